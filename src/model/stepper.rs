@@ -1,0 +1,159 @@
+//! Exact discretisation of `ẋ = A x + B u(t) + E u̇ + b` over a step of length h, for inputs
+//! that vary linearly over the step, `u(τ) = u0 + u1·τ`:
+//!
+//! `x(h) = Φ x(0) + Γ0 u0 + Γ1 u1 + γ`, read off `exp(M h)` of the augmented matrix
+//! ```text
+//!       x    u    u1   1
+//! M = [ A    B    E    b ]   x
+//!     [ 0    0    I    0 ]   u   (u̇ = u1)
+//!     [ 0    0    0    0 ]   u1
+//!     [ 0    0    0    0 ]   1
+//! ```
+//! Held inputs are the case u1 = 0. There is no step-size limit and no truncation error.
+
+use nalgebra::DMatrix;
+
+use super::assembly::{Mat20, Mat20x4, StateSpace, Vec20, Vec4, NU, NX};
+
+/// Φ, Γ0, Γ1, γ for one step size.
+#[derive(Clone, Debug)]
+pub struct Discretisation {
+    pub h: f64,
+    pub phi: Mat20,
+    pub gamma0: Mat20x4,
+    pub gamma1: Mat20x4,
+    pub offset: Vec20,
+}
+
+impl Discretisation {
+    pub fn new(ss: &StateSpace, bias: &Vec20, h: f64) -> Self {
+        let n = NX + 2 * NU + 1;
+        let mut m = DMatrix::<f64>::zeros(n, n);
+        m.view_mut((0, 0), (NX, NX)).copy_from(&ss.a);
+        m.view_mut((0, NX), (NX, NU)).copy_from(&ss.b);
+        m.view_mut((0, NX + NU), (NX, NU)).copy_from(&ss.e);
+        m.view_mut((0, n - 1), (NX, 1)).copy_from(bias);
+        for i in 0..NU {
+            m[(NX + i, NX + NU + i)] = 1.0;
+        }
+        let ex = (m * h).exp();
+        Self {
+            h,
+            phi: ex.fixed_view::<NX, NX>(0, 0).into_owned(),
+            gamma0: ex.fixed_view::<NX, NU>(0, NX).into_owned(),
+            gamma1: ex.fixed_view::<NX, NU>(0, NX + NU).into_owned(),
+            offset: ex.fixed_view::<NX, 1>(0, n - 1).into_owned(),
+        }
+    }
+
+    /// `out = Φ x + Γ0 u0 + Γ1 u1 + γ`; the u1 and γ terms are skipped when zero.
+    #[inline]
+    pub fn apply(&self, x: &Vec20, u0: &Vec4, u1: &Vec4, with_u1: bool, out: &mut Vec20) {
+        out.gemv(1.0, &self.phi, x, 0.0);
+        out.gemv(1.0, &self.gamma0, u0, 1.0);
+        if with_u1 {
+            out.gemv(1.0, &self.gamma1, u1, 1.0);
+        }
+        *out += &self.offset;
+    }
+}
+
+/// Discretisations for the last few step sizes, so that variable communication steps and a
+/// master that alternates two step sizes cost one matrix exponential per new size only.
+#[derive(Clone, Debug, Default)]
+pub struct StepCache {
+    entries: Vec<Discretisation>,
+    next: usize,
+}
+
+/// Step sizes that agree to this relative tolerance share one discretisation: a master's
+/// rounding of h (t_{n+1} − t_n) must not force a new exponential every step, and the
+/// resulting error (relative 1e-13 of the step) is far below anything measurable.
+const SAME_H: f64 = 1e-13;
+const CAPACITY: usize = 8;
+
+impl StepCache {
+    pub fn clear(&mut self) {
+        self.entries.clear();
+        self.next = 0;
+    }
+
+    pub fn get(&mut self, ss: &StateSpace, bias: &Vec20, h: f64) -> &Discretisation {
+        if let Some(i) = self.entries.iter().position(|d| (d.h - h).abs() <= SAME_H * h) {
+            return &self.entries[i];
+        }
+        let d = Discretisation::new(ss, bias, h);
+        let slot = if self.entries.len() < CAPACITY {
+            self.entries.push(d);
+            self.entries.len() - 1
+        } else {
+            let s = self.next;
+            self.entries[s] = d;
+            self.next = (s + 1) % CAPACITY;
+            s
+        };
+        &self.entries[slot]
+    }
+
+    pub fn len(&self) -> usize {
+        self.entries.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.entries.is_empty()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::assembly::assemble;
+    use crate::model::params::Params;
+
+    /// Classical RK4 with a tiny step, as an independent reference for the exponential.
+    fn rk4(ss: &StateSpace, x0: &Vec20, u0: &Vec4, u1: &Vec4, h: f64, n: usize) -> Vec20 {
+        let f = |t: f64, x: &Vec20| ss.a * x + ss.b * (u0 + u1 * t) + ss.e * u1;
+        let dt = h / n as f64;
+        let mut x = *x0;
+        for k in 0..n {
+            let t = k as f64 * dt;
+            let k1 = f(t, &x);
+            let k2 = f(t + dt / 2.0, &(x + k1 * (dt / 2.0)));
+            let k3 = f(t + dt / 2.0, &(x + k2 * (dt / 2.0)));
+            let k4 = f(t + dt, &(x + k3 * dt));
+            x += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt / 6.0);
+        }
+        x
+    }
+
+    #[test]
+    fn exponential_step_matches_fine_rk4_with_ramp_inputs() {
+        let mut p = Params::default();
+        p.Dwf = 2000.0; // exercise the E·u̇ path
+        let ss = assemble(&p, [true; 4]).state_space();
+        let x0 = Vec20::from_fn(|i, _| 1e-3 * ((i as f64) * 0.7).sin());
+        let u0 = Vec4::new(0.01, -0.02, 0.005, 0.0);
+        let u1 = Vec4::new(0.3, 0.0, -0.1, 0.2);
+        for h in [1e-3, 1e-2, 5e-2] {
+            let d = Discretisation::new(&ss, &Vec20::zeros(), h);
+            let mut out = Vec20::zeros();
+            d.apply(&x0, &u0, &u1, true, &mut out);
+            let r = rk4(&ss, &x0, &u0, &u1, h, (h / 2e-6) as usize);
+            let err = (out - r).abs().max() / r.abs().max();
+            assert!(err < 1e-9, "h = {h}: relative error {err}");
+        }
+    }
+
+    #[test]
+    fn cache_reuses_rounded_step_sizes() {
+        let ss = assemble(&Params::default(), [true; 4]).state_space();
+        let mut c = StepCache::default();
+        c.get(&ss, &Vec20::zeros(), 1e-3);
+        c.get(&ss, &Vec20::zeros(), 0.3 - 0.299); // 1e-3 with rounding
+        assert_eq!(c.len(), 1);
+        for k in 1..=20 {
+            c.get(&ss, &Vec20::zeros(), k as f64 * 1e-4);
+        }
+        assert_eq!(c.len(), CAPACITY);
+    }
+}

@@ -1,0 +1,236 @@
+//! The assembled vehicle: parameters → matrices → equilibrium → exact stepping → forces.
+//!
+//! The state `x = [q̃; q̃̇]` is measured from the static equilibrium on a flat road, so gravity
+//! drops out of the dynamics (`K q0 = f_g` cancels it) and `x = 0` is the vehicle at rest.
+
+use nalgebra::Complex;
+
+use super::assembly::{assemble, Assembly, StateSpace, Vec10, Vec20, Vec4};
+use super::elements::NQ;
+use super::elements::coord;
+use super::equilibrium::{self, Equilibrium};
+use super::modal;
+use super::params::{Derived, Params};
+use super::stepper::StepCache;
+use super::ModelError;
+
+#[derive(Clone, Debug)]
+pub struct Truck {
+    params: Params,
+    derived: Derived,
+    asm: Assembly,
+    ss: StateSpace,
+    equilibrium: Equilibrium,
+    frequencies: [f64; 10],
+    eigenvalues: [Complex<f64>; 20],
+    tyre_k: [f64; 4],
+    tyre_c: [f64; 4],
+    cache: StepCache,
+    scratch: Vec20,
+}
+
+impl Truck {
+    /// Validates the parameters and builds the model; refuses a singular or unstable system.
+    pub fn new(params: Params) -> Result<Self, ModelError> {
+        params.validate()?;
+        let asm = assemble(&params, [true; 4]);
+        let equilibrium = equilibrium::solve(&asm, &Vec4::zeros())?;
+        let ss = asm.state_space();
+        let eigenvalues = modal::eigenvalues(&ss.a);
+        let worst = eigenvalues.iter().map(|l| l.re).fold(f64::NEG_INFINITY, f64::max);
+        let scale = eigenvalues.iter().map(|l| l.norm()).fold(0.0, f64::max);
+        if !(worst <= 1e-9 * scale) {
+            return Err(ModelError::Unstable(format!("an eigenvalue has real part {worst:.3e} 1/s > 0")));
+        }
+        let frequencies = modal::natural_frequencies(&asm);
+        let p = &params;
+        Ok(Self {
+            derived: params.derived(),
+            tyre_k: [p.Cwf, p.Cwr, p.Cwtf, p.Cwtr],
+            tyre_c: [p.Dwf, p.Dwr, p.Dwtf, p.Dwtr],
+            params,
+            asm,
+            ss,
+            equilibrium,
+            frequencies,
+            eigenvalues,
+            cache: StepCache::default(),
+            scratch: Vec20::zeros(),
+        })
+    }
+
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+    pub fn derived(&self) -> &Derived {
+        &self.derived
+    }
+    pub fn assembly(&self) -> &Assembly {
+        &self.asm
+    }
+    pub fn state_space(&self) -> &StateSpace {
+        &self.ss
+    }
+    /// Flat-road static equilibrium.
+    pub fn equilibrium(&self) -> &Equilibrium {
+        &self.equilibrium
+    }
+    /// Static contact forces F1..F4 on a flat road, N.
+    pub fn static_forces(&self) -> [f64; 4] {
+        self.equilibrium.contact_forces
+    }
+    /// Undamped natural frequencies, Hz, ascending.
+    pub fn natural_frequencies(&self) -> &[f64; 10] {
+        &self.frequencies
+    }
+    /// Eigenvalues of A, 1/s, by modulus.
+    pub fn eigenvalues(&self) -> &[Complex<f64>; 20] {
+        &self.eigenvalues
+    }
+
+    /// The state at rest on road heights `z0` (zero for a flat road).
+    pub fn at_rest(&self, z0: &Vec4) -> Result<Vec20, ModelError> {
+        let q = equilibrium::solve_spd(&self.asm, &(self.asm.road_stiffness * z0))?;
+        let mut x = Vec20::zeros();
+        x.fixed_rows_mut::<NQ>(0).copy_from(&q);
+        Ok(x)
+    }
+
+    /// Advances `x` by `h` seconds with road heights `z + ż·τ` over the step, exactly.
+    /// On a non-finite result `x` is left unchanged and an error returned.
+    pub fn step(&mut self, x: &mut Vec20, z: &Vec4, zdot: &Vec4, h: f64) -> Result<(), ModelError> {
+        if !(h > 0.0 && h.is_finite()) {
+            return Err(ModelError::NonFinite(format!("step size {h} s must be positive and finite")));
+        }
+        let ramp = zdot.iter().any(|&v| v != 0.0);
+        let d = self.cache.get(&self.ss, &Vec20::zeros(), h);
+        d.apply(x, z, zdot, ramp, &mut self.scratch);
+        if !self.scratch.sum().is_finite() {
+            return Err(ModelError::NonFinite(format!("the state became non-finite over a step of {h} s")));
+        }
+        std::mem::swap(x, &mut self.scratch);
+        Ok(())
+    }
+
+    /// Tyre contact forces F1..F4, N, positive in compression (static + dynamic).
+    #[inline]
+    pub fn contact_forces(&self, x: &Vec20, z: &Vec4, zdot: &Vec4) -> [f64; 4] {
+        let f0 = &self.equilibrium.contact_forces;
+        std::array::from_fn(|i| {
+            let j = coord::AXLE[i];
+            f0[i] + self.tyre_k[i] * (z[i] - x[j]) + self.tyre_c[i] * (zdot[i] - x[NQ + j])
+        })
+    }
+
+    /// `ẋ = A x + B z + E ż`.
+    pub fn derivative(&self, x: &Vec20, z: &Vec4, zdot: &Vec4) -> Vec20 {
+        self.ss.a * x + self.ss.b * z + self.ss.e * zdot
+    }
+
+    /// Time derivatives of order 1 or 2 of the state, for inputs `z + ż·t` (z̈ = 0).
+    pub fn state_derivatives(&self, x: &Vec20, z: &Vec4, zdot: &Vec4) -> (Vec20, Vec20) {
+        let d1 = self.derivative(x, z, zdot);
+        let d2 = self.ss.a * d1 + self.ss.b * zdot;
+        (d1, d2)
+    }
+
+    /// d^k F_i / dt^k for k = 1, 2 (inputs linear in time).
+    pub fn force_derivatives(&self, x: &Vec20, z: &Vec4, zdot: &Vec4, order: u32) -> [f64; 4] {
+        let (d1, d2) = self.state_derivatives(x, z, zdot);
+        std::array::from_fn(|i| {
+            let j = coord::AXLE[i];
+            match order {
+                1 => self.tyre_k[i] * (zdot[i] - d1[j]) - self.tyre_c[i] * d1[NQ + j],
+                _ => -self.tyre_k[i] * d2[j] - self.tyre_c[i] * d2[NQ + j],
+            }
+        })
+    }
+
+    /// Coordinates measured from the flat-road equilibrium, m / rad.
+    pub fn coordinates(x: &Vec20) -> Vec10 {
+        x.fixed_rows::<NQ>(0).into_owned()
+    }
+
+    /// Number of step sizes whose discretisation is cached.
+    pub fn cached_step_sizes(&self) -> usize {
+        self.cache.len()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn flat_road_keeps_static_forces() {
+        let mut t = Truck::new(Params::default()).unwrap();
+        let mut x = t.at_rest(&Vec4::zeros()).unwrap();
+        let f0 = t.static_forces();
+        for _ in 0..60_000 {
+            t.step(&mut x, &Vec4::zeros(), &Vec4::zeros(), 1e-3).unwrap();
+        }
+        let f = t.contact_forces(&x, &Vec4::zeros(), &Vec4::zeros());
+        for i in 0..4 {
+            assert!((f[i] - f0[i]).abs() < 1e-9 * f0[i]);
+        }
+    }
+
+    #[test]
+    fn constant_raised_road_settles_to_the_same_forces() {
+        let mut t = Truck::new(Params::default()).unwrap();
+        let mut x = Vec20::zeros();
+        let z = Vec4::repeat(0.02);
+        for _ in 0..60_000 {
+            t.step(&mut x, &z, &Vec4::zeros(), 1e-3).unwrap();
+        }
+        let f = t.contact_forces(&x, &z, &Vec4::zeros());
+        let f0 = t.static_forces();
+        for i in 0..4 {
+            assert!((f[i] - f0[i]).abs() < 1e-6 * f0[i], "{i}: {} vs {}", f[i], f0[i]);
+        }
+        let rest = t.at_rest(&z).unwrap();
+        let dev = (rest - x).abs().max();
+        assert!(dev < 1e-9, "deviation from rest {dev}");
+    }
+
+    #[test]
+    fn refuses_bad_parameters_and_non_positive_steps() {
+        let e = Truck::new(Params { m_ur: -1.0, ..Params::default() }).unwrap_err();
+        assert!(e.to_string().contains("m_ur = -1"), "{e}");
+        let mut t = Truck::new(Params::default()).unwrap();
+        let mut x = Vec20::zeros();
+        assert!(t.step(&mut x, &Vec4::zeros(), &Vec4::zeros(), 0.0).is_err());
+        assert!(t.step(&mut x, &Vec4::zeros(), &Vec4::zeros(), f64::NAN).is_err());
+        assert!(t.step(&mut x, &Vec4::repeat(f64::INFINITY), &Vec4::zeros(), 1e-3).is_err());
+        assert_eq!(x, Vec20::zeros());
+    }
+
+    #[test]
+    fn force_derivatives_match_finite_differences() {
+        let mut p = Params::default();
+        p.Dwr = 3000.0;
+        let mut t = Truck::new(p).unwrap();
+        let mut x = Vec20::zeros();
+        let z = Vec4::new(0.01, 0.02, -0.01, 0.0);
+        let zd = Vec4::new(0.1, -0.2, 0.0, 0.05);
+        t.step(&mut x, &z, &zd, 0.05).unwrap();
+        let z1 = z + zd * 0.05;
+        let h = 1e-5;
+        let f = |t: &mut Truck, dt: f64| {
+            let mut y = x;
+            if dt > 0.0 {
+                t.step(&mut y, &z1, &zd, dt).unwrap();
+            }
+            t.contact_forces(&y, &(z1 + zd * dt), &zd)
+        };
+        let (f0, f1, f2) = (f(&mut t, 0.0), f(&mut t, h), f(&mut t, 2.0 * h));
+        let d1 = t.force_derivatives(&x, &z1, &zd, 1);
+        let d2 = t.force_derivatives(&x, &z1, &zd, 2);
+        for i in 0..4 {
+            let fd1 = (-3.0 * f0[i] + 4.0 * f1[i] - f2[i]) / (2.0 * h);
+            let fd2 = (f0[i] - 2.0 * f1[i] + f2[i]) / (h * h);
+            assert!((fd1 - d1[i]).abs() <= 1e-4 * d1[i].abs().max(1e3), "{i}: {fd1} vs {}", d1[i]);
+            assert!((fd2 - d2[i]).abs() <= 2e-2 * d2[i].abs().max(1e5), "{i}: {fd2} vs {}", d2[i]);
+        }
+    }
+}
