@@ -71,7 +71,7 @@ macro_rules! define_params {
             pub const fn name(self) -> &'static str {
                 match self { $( ParamId::$field => stringify!($field), )* }
             }
-            /// SI unit symbol, in FMI notation ("N/m", "kg.m2", ...); "" for dimensionless.
+            /// SI unit symbol, in FMI notation ("N/m", "kg.m2", ...); "1" for dimensionless.
             pub const fn unit(self) -> &'static str {
                 match self { $( ParamId::$field => $unit, )* }
             }
@@ -150,7 +150,7 @@ define_params! {
     payload_truck = 20000.0, "kg", NonNegative, "Truck payload at full load (whole vehicle)";
     kerb_trailer = 11000.0, "kg", Positive, "Trailer sprung kerb mass (whole vehicle; the model takes half)";
     payload_trailer = 31000.0, "kg", NonNegative, "Trailer payload at full load (whole vehicle)";
-    load_fraction = 1.0, "", Fraction, "Share of the payload carried: 1 full load, 0.5 half load (Table 2 masses), 0 no load";
+    load_fraction = 1.0, "1", Fraction, "Share of the payload carried: 1 full load, 0.5 half load (Table 2 masses), 0 no load";
     // Motion along the road
     Vx = 20.0, "m/s", NonNegative, "Constant forward speed";
     s1 = 1.365, "m", NonNegative, "Truck front axle group behind the vehicle front";

@@ -1,1 +1,41 @@
-fn main() {}
+//! Project tasks: `cargo xtask <command>`.
+
+mod bench;
+mod fmu;
+mod run;
+mod sim;
+mod testcmd;
+mod util;
+
+use std::process::ExitCode;
+
+const USAGE: &str = "usage: cargo xtask <command>
+  fmu     build the release library and write target/fmu/TimberTruck.fmu
+  md      write modelDescription/modelDescription.xml from the variable table
+  run     default simulation through the FMU (full load, 20 m/s, the report's bump)
+  test    every test: Rust unit and integration tests, the FMU, the Python (fmpy) tests
+  bench   steps per second through the C ABI, against the arithmetic floor";
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let rest = args.get(1..).unwrap_or(&[]);
+    let result = match args.first().map(String::as_str) {
+        Some("fmu") => fmu::cmd(rest),
+        Some("md") => fmu::write_model_description().map(|_| ()),
+        Some("run") => run::cmd(rest),
+        Some("test") => testcmd::cmd(rest),
+        Some("bench") => bench::cmd(rest),
+        Some("help") | Some("--help") | None => {
+            println!("{USAGE}");
+            Ok(())
+        }
+        Some(other) => Err(format!("unknown command '{other}'\n{USAGE}")),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

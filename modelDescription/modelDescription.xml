@@ -1,0 +1,554 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="TimberTruck" guid="{4209b1ee-9e44-6507-c9ac-2394589bf092}" description="Dynamic tyre contact forces of a timber truck + drawbar + trailer (half vehicle, 20-state linear model of the TME180 2025 report) for bridge studies" version="0.1.0" generationTool="TimberTruck cargo xtask" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="TimberTruck" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="2" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+      <DisplayUnit name="%" factor="100"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="kN" factor="0.001"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+      <DisplayUnit name="kN/mm" factor="0.000001"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+      <DisplayUnit name="kN.s/m" factor="0.001"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+      <DisplayUnit name="t" factor="0.001"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Initialization, equilibrium, step-size cache and state events"/>
+    <Category name="logStatusWarning" description="Calls that returned fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Calls that returned fmi2Discard"/>
+    <Category name="logStatusError" description="Calls that returned fmi2Error, with the reason (always reported)"/>
+    <Category name="logAll" description="Everything"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="8" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="z1" valueReference="0" description="Road height under the truck front axle group, upward positive, added to the built-in road (for a bridge: the deck displacement there)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="z2" valueReference="1" description="Road height under the truck rear axle group, upward positive, added to the built-in road (for a bridge: the deck displacement there)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="z3" valueReference="2" description="Road height under the trailer front axle group, upward positive, added to the built-in road (for a bridge: the deck displacement there)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="z4" valueReference="3" description="Road height under the trailer rear axle group, upward positive, added to the built-in road (for a bridge: the deck displacement there)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F1" valueReference="4" description="Tyre contact force of the truck front axle group on the road, positive in compression (static + dynamic)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F2" valueReference="5" description="Tyre contact force of the truck rear axle group on the road, positive in compression (static + dynamic)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F3" valueReference="6" description="Tyre contact force of the trailer front axle group on the road, positive in compression (static + dynamic)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F4" valueReference="7" description="Tyre contact force of the trailer rear axle group on the road, positive in compression (static + dynamic)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_total" valueReference="8" description="Sum of the four contact forces, positive in compression" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="x1" valueReference="9" description="Road coordinate of the truck front axle group: x_start + Vx·(t − t_start) − s1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="x2" valueReference="10" description="Road coordinate of the truck rear axle group: x_start + Vx·(t − t_start) − s2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="x3" valueReference="11" description="Road coordinate of the trailer front axle group: x_start + Vx·(t − t_start) − s3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="x4" valueReference="12" description="Road coordinate of the trailer rear axle group: x_start + Vx·(t − t_start) − s4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y" valueReference="13" description="Truck body heave at its CoG, upward positive, from static equilibrium on a flat road" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi1" valueReference="14" description="Truck body pitch, positive nose down (front end lowered), from static equilibrium on a flat road" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="Y" valueReference="15" description="Trailer body heave at its CoG, upward positive, from static equilibrium on a flat road" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi2" valueReference="16" description="Trailer body pitch, positive nose down, from static equilibrium on a flat road" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="w" valueReference="17" description="Drawbar heave at its CoG, upward positive, from static equilibrium on a flat road" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi3" valueReference="18" description="Drawbar pitch, positive nose down, from static equilibrium on a flat road" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="y1" valueReference="19" description="Truck front axle group heave, upward positive, from static equilibrium on a flat road" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y2" valueReference="20" description="Truck rear axle group heave, upward positive, from static equilibrium on a flat road" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y3" valueReference="21" description="Trailer front axle group heave, upward positive, from static equilibrium on a flat road" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y4" valueReference="22" description="Trailer rear axle group heave, upward positive, from static equilibrium on a flat road" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="Csf" valueReference="23" description="Truck front suspension stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="200000"/>
+    </ScalarVariable>
+    <ScalarVariable name="Dsf" valueReference="24" description="Truck front suspension damping" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="12000"/>
+    </ScalarVariable>
+    <ScalarVariable name="Csr" valueReference="25" description="Truck rear suspension stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="600000"/>
+    </ScalarVariable>
+    <ScalarVariable name="Dsr" valueReference="26" description="Truck rear suspension damping" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="36000"/>
+    </ScalarVariable>
+    <ScalarVariable name="Csft" valueReference="27" description="Trailer front suspension stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="500000"/>
+    </ScalarVariable>
+    <ScalarVariable name="Dsft" valueReference="28" description="Trailer front suspension damping" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="26000"/>
+    </ScalarVariable>
+    <ScalarVariable name="Csrt" valueReference="29" description="Trailer rear suspension stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="750000"/>
+    </ScalarVariable>
+    <ScalarVariable name="Dsrt" valueReference="30" description="Trailer rear suspension damping" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="39000"/>
+    </ScalarVariable>
+    <ScalarVariable name="Csd" valueReference="31" description="Drawbar joint stiffness (each of the two joints)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="6000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="Dsd" valueReference="32" description="Drawbar joint damping (each of the two joints)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="50000"/>
+    </ScalarVariable>
+    <ScalarVariable name="Cwf" valueReference="33" description="Truck front axle group tyre radial stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="850000"/>
+    </ScalarVariable>
+    <ScalarVariable name="Dwf" valueReference="34" description="Truck front axle group tyre damping" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Cwr" valueReference="35" description="Truck rear axle group tyre radial stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="2550000"/>
+    </ScalarVariable>
+    <ScalarVariable name="Dwr" valueReference="36" description="Truck rear axle group tyre damping" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Cwtf" valueReference="37" description="Trailer front axle group tyre radial stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="1700000"/>
+    </ScalarVariable>
+    <ScalarVariable name="Dwtf" valueReference="38" description="Trailer front axle group tyre damping" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Cwtr" valueReference="39" description="Trailer rear axle group tyre radial stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="2550000"/>
+    </ScalarVariable>
+    <ScalarVariable name="Dwtr" valueReference="40" description="Trailer rear axle group tyre damping" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_uf" valueReference="41" description="Truck front axle group unsprung mass (half vehicle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" displayUnit="t" min="0" start="250"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_ur" valueReference="42" description="Truck rear axle group unsprung mass (half vehicle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" displayUnit="t" min="0" start="750"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_uft" valueReference="43" description="Trailer front axle group unsprung mass (half vehicle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" displayUnit="t" min="0" start="500"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_urt" valueReference="44" description="Trailer rear axle group unsprung mass (half vehicle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" displayUnit="t" min="0" start="500"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_d" valueReference="45" description="Drawbar mass (half vehicle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" displayUnit="t" min="0" start="125"/>
+    </ScalarVariable>
+    <ScalarVariable name="lf" valueReference="46" description="Truck CoG to front axle group" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="4.528"/>
+    </ScalarVariable>
+    <ScalarVariable name="lr" valueReference="47" description="Truck CoG to rear axle group" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.942"/>
+    </ScalarVariable>
+    <ScalarVariable name="lft" valueReference="48" description="Trailer CoG to front axle group" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="3.965"/>
+    </ScalarVariable>
+    <ScalarVariable name="lrt" valueReference="49" description="Trailer CoG to rear axle group" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="2.985"/>
+    </ScalarVariable>
+    <ScalarVariable name="a1" valueReference="50" description="Truck CoG to drawbar front joint (behind the CoG)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="3.867"/>
+    </ScalarVariable>
+    <ScalarVariable name="a2" valueReference="51" description="Trailer CoG to drawbar rear joint (ahead of the CoG)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="5.565"/>
+    </ScalarVariable>
+    <ScalarVariable name="lfd" valueReference="52" description="Drawbar CoG to its front joint" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="1.1025"/>
+    </ScalarVariable>
+    <ScalarVariable name="lrd" valueReference="53" description="Drawbar CoG to its rear joint" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.8525"/>
+    </ScalarVariable>
+    <ScalarVariable name="kerb_truck" valueReference="54" description="Truck sprung kerb mass (whole vehicle; the model takes half)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" displayUnit="t" min="0" start="12000"/>
+    </ScalarVariable>
+    <ScalarVariable name="payload_truck" valueReference="55" description="Truck payload at full load (whole vehicle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" displayUnit="t" min="0" start="20000"/>
+    </ScalarVariable>
+    <ScalarVariable name="kerb_trailer" valueReference="56" description="Trailer sprung kerb mass (whole vehicle; the model takes half)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" displayUnit="t" min="0" start="11000"/>
+    </ScalarVariable>
+    <ScalarVariable name="payload_trailer" valueReference="57" description="Trailer payload at full load (whole vehicle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" displayUnit="t" min="0" start="31000"/>
+    </ScalarVariable>
+    <ScalarVariable name="load_fraction" valueReference="58" description="Share of the payload carried: 1 full load, 0.5 half load (Table 2 masses), 0 no load" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="1" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="Vx" valueReference="59" description="Constant forward speed" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" displayUnit="km/h" min="0" start="20"/>
+    </ScalarVariable>
+    <ScalarVariable name="s1" valueReference="60" description="Truck front axle group behind the vehicle front" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="1.365"/>
+    </ScalarVariable>
+    <ScalarVariable name="s2" valueReference="61" description="Truck rear axle group behind the vehicle front" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="6.835"/>
+    </ScalarVariable>
+    <ScalarVariable name="s3" valueReference="62" description="Trailer front axle group behind the vehicle front" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="13.315"/>
+    </ScalarVariable>
+    <ScalarVariable name="s4" valueReference="63" description="Trailer rear axle group behind the vehicle front" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="20.265"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_start" valueReference="64" description="Road coordinate of the vehicle front at the start time" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="g" valueReference="65" description="Gravitational acceleration (the report&apos;s script uses 9.81)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0" start="9.81"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_c" valueReference="66" description="Truck sprung half-mass (kerb_truck + load_fraction·payload_truck)/2" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" displayUnit="t"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_ct" valueReference="67" description="Trailer sprung half-mass (kerb_trailer + load_fraction·payload_trailer)/2" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg" displayUnit="t"/>
+    </ScalarVariable>
+    <ScalarVariable name="Iy" valueReference="68" description="Truck pitch inertia m_c(lf² + lr²)/2" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="Iyt" valueReference="69" description="Trailer pitch inertia m_ct(lft² + lrt²)/2" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="Iyd" valueReference="70" description="Drawbar pitch inertia m_d(lfd² + lrd²)/2" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="F1_static" valueReference="71" description="Static contact force of the truck front axle group on a flat road, from the equilibrium K·q0 = f_g" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F2_static" valueReference="72" description="Static contact force of the truck rear axle group on a flat road, from the equilibrium K·q0 = f_g" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F3_static" valueReference="73" description="Static contact force of the trailer front axle group on a flat road, from the equilibrium K·q0 = f_g" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F4_static" valueReference="74" description="Static contact force of the trailer rear axle group on a flat road, from the equilibrium K·q0 = f_g" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F1_static_script" valueReference="75" description="Static load of the truck front axle group by the report script&apos;s formula (ignores the drawbar&apos;s load sharing; for comparison)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F2_static_script" valueReference="76" description="Static load of the truck rear axle group by the report script&apos;s formula (ignores the drawbar&apos;s load sharing; for comparison)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F3_static_script" valueReference="77" description="Static load of the trailer front axle group by the report script&apos;s formula (ignores the drawbar&apos;s load sharing; for comparison)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F4_static_script" valueReference="78" description="Static load of the trailer rear axle group by the report script&apos;s formula (ignores the drawbar&apos;s load sharing; for comparison)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_n1" valueReference="79" description="Undamped natural frequency 1 of 10 (ascending), all tyres in contact" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_n2" valueReference="80" description="Undamped natural frequency 2 of 10 (ascending), all tyres in contact" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_n3" valueReference="81" description="Undamped natural frequency 3 of 10 (ascending), all tyres in contact" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_n4" valueReference="82" description="Undamped natural frequency 4 of 10 (ascending), all tyres in contact" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_n5" valueReference="83" description="Undamped natural frequency 5 of 10 (ascending), all tyres in contact" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_n6" valueReference="84" description="Undamped natural frequency 6 of 10 (ascending), all tyres in contact" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_n7" valueReference="85" description="Undamped natural frequency 7 of 10 (ascending), all tyres in contact" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_n8" valueReference="86" description="Undamped natural frequency 8 of 10 (ascending), all tyres in contact" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_n9" valueReference="87" description="Undamped natural frequency 9 of 10 (ascending), all tyres in contact" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_n10" valueReference="88" description="Undamped natural frequency 10 of 10 (ascending), all tyres in contact" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_re01" valueReference="89" description="Real part of eigenvalue 1 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_im01" valueReference="90" description="Imaginary part of eigenvalue 1 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_re02" valueReference="91" description="Real part of eigenvalue 2 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_im02" valueReference="92" description="Imaginary part of eigenvalue 2 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_re03" valueReference="93" description="Real part of eigenvalue 3 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_im03" valueReference="94" description="Imaginary part of eigenvalue 3 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_re04" valueReference="95" description="Real part of eigenvalue 4 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_im04" valueReference="96" description="Imaginary part of eigenvalue 4 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_re05" valueReference="97" description="Real part of eigenvalue 5 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_im05" valueReference="98" description="Imaginary part of eigenvalue 5 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_re06" valueReference="99" description="Real part of eigenvalue 6 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_im06" valueReference="100" description="Imaginary part of eigenvalue 6 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_re07" valueReference="101" description="Real part of eigenvalue 7 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_im07" valueReference="102" description="Imaginary part of eigenvalue 7 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_re08" valueReference="103" description="Real part of eigenvalue 8 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_im08" valueReference="104" description="Imaginary part of eigenvalue 8 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_re09" valueReference="105" description="Real part of eigenvalue 9 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_im09" valueReference="106" description="Imaginary part of eigenvalue 9 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_re10" valueReference="107" description="Real part of eigenvalue 10 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_im10" valueReference="108" description="Imaginary part of eigenvalue 10 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_re11" valueReference="109" description="Real part of eigenvalue 11 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_im11" valueReference="110" description="Imaginary part of eigenvalue 11 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_re12" valueReference="111" description="Real part of eigenvalue 12 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_im12" valueReference="112" description="Imaginary part of eigenvalue 12 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_re13" valueReference="113" description="Real part of eigenvalue 13 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_im13" valueReference="114" description="Imaginary part of eigenvalue 13 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_re14" valueReference="115" description="Real part of eigenvalue 14 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_im14" valueReference="116" description="Imaginary part of eigenvalue 14 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_re15" valueReference="117" description="Real part of eigenvalue 15 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_im15" valueReference="118" description="Imaginary part of eigenvalue 15 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_re16" valueReference="119" description="Real part of eigenvalue 16 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_im16" valueReference="120" description="Imaginary part of eigenvalue 16 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_re17" valueReference="121" description="Real part of eigenvalue 17 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_im17" valueReference="122" description="Imaginary part of eigenvalue 17 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_re18" valueReference="123" description="Real part of eigenvalue 18 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_im18" valueReference="124" description="Imaginary part of eigenvalue 18 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_re19" valueReference="125" description="Real part of eigenvalue 19 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_im19" valueReference="126" description="Imaginary part of eigenvalue 19 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_re20" valueReference="127" description="Real part of eigenvalue 20 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="eig_im20" valueReference="128" description="Imaginary part of eigenvalue 20 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="5" dependencies="1" dependenciesKind="fixed"/>
+      <Unknown index="6" dependencies="2" dependenciesKind="fixed"/>
+      <Unknown index="7" dependencies="3" dependenciesKind="fixed"/>
+      <Unknown index="8" dependencies="4" dependenciesKind="fixed"/>
+      <Unknown index="9" dependencies="1 2 3 4" dependenciesKind="fixed fixed fixed fixed"/>
+      <Unknown index="10" dependencies=""/>
+      <Unknown index="11" dependencies=""/>
+      <Unknown index="12" dependencies=""/>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies=""/>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
+      <Unknown index="23" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,496 @@
+//! The `fmi2*` C symbols. Each is a thin shim: check the pointers, turn them into slices and
+//! strings, and call the safe [`Instance`] method inside a panic guard. This file holds all
+//! `unsafe` code of the crate.
+#![allow(non_snake_case, clippy::missing_safety_doc, clippy::not_unsafe_ptr_arg_deref)]
+
+use std::ffi::CStr;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+use super::ffi::*;
+use super::instance::{Instance, StatusValue};
+use super::logger::Logger;
+use super::Status;
+
+/// What fmi2Component points to. The magic word lets us refuse a pointer that is not (or no
+/// longer) one of our instances instead of corrupting memory.
+struct Component {
+    magic: u64,
+    inst: Instance,
+}
+
+const MAGIC: u64 = 0x5454_5255_434b_2d32; // "TTRUCK-2"
+const FREED: u64 = 0xdead_dead_dead_dead;
+
+const ERROR: fmi2Status = Status::Error as fmi2Status;
+
+fn component<'a>(c: fmi2Component) -> Option<&'a mut Component> {
+    if c.is_null() || (c as usize) % std::mem::align_of::<Component>() != 0 {
+        return None;
+    }
+    // SAFETY: non-null and aligned; the importer passes what fmi2Instantiate returned. The
+    // magic check below catches freed or foreign pointers in practice (it cannot make a
+    // dangling pointer safe, which no C API can).
+    let comp = unsafe { &mut *(c as *mut Component) };
+    (comp.magic == MAGIC).then_some(comp)
+}
+
+fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
+    p.downcast_ref::<&str>().map(|s| s.to_string()).or_else(|| p.downcast_ref::<String>().cloned()).unwrap_or_else(|| "panic".into())
+}
+
+/// Runs `f` on the instance behind `c`, never letting a panic cross the C boundary.
+fn with(c: fmi2Component, func: &str, f: impl FnOnce(&mut Instance) -> Status) -> fmi2Status {
+    let Some(comp) = component(c) else { return ERROR };
+    match catch_unwind(AssertUnwindSafe(|| f(&mut comp.inst))) {
+        Ok(s) => s as fmi2Status,
+        Err(p) => {
+            let what = panic_text(&*p);
+            let _ = catch_unwind(AssertUnwindSafe(|| comp.inst.on_panic(func, &what)));
+            ERROR
+        }
+    }
+}
+
+/// A slice from a C array; `None` for NULL with n > 0.
+unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+    if n == 0 {
+        Some(&[])
+    } else if p.is_null() {
+        None
+    } else {
+        Some(std::slice::from_raw_parts(p, n))
+    }
+}
+
+unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+    if n == 0 {
+        Some(&mut [])
+    } else if p.is_null() {
+        None
+    } else {
+        Some(std::slice::from_raw_parts_mut(p, n))
+    }
+}
+
+unsafe fn text<'a>(p: fmi2String) -> Option<&'a str> {
+    if p.is_null() {
+        None
+    } else {
+        CStr::from_ptr(p).to_str().ok()
+    }
+}
+
+fn null_arg(inst: &Instance, func: &str, what: &str) -> Status {
+    inst.fail(func, format!("{what} is NULL"))
+}
+
+// ----- inquiry ---------------------------------------------------------------------------
+
+#[no_mangle]
+pub extern "C" fn fmi2GetTypesPlatform() -> fmi2String {
+    c"default".as_ptr()
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetVersion() -> fmi2String {
+    c"2.0".as_ptr()
+}
+
+// ----- creation and destruction ----------------------------------------------------------
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instanceName: fmi2String,
+    fmuType: fmi2Type,
+    fmuGUID: fmi2String,
+    fmuResourceLocation: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    loggingOn: fmi2Boolean,
+) -> fmi2Component {
+    catch_unwind(AssertUnwindSafe(|| {
+        if functions.is_null() {
+            return std::ptr::null_mut();
+        }
+        let cb = &*functions;
+        let name = text(instanceName);
+        let logger = Logger::new(cb.logger, cb.componentEnvironment, name.unwrap_or("?"));
+        match Instance::instantiate(name, fmuType == fmi2CoSimulation, text(fmuGUID), text(fmuResourceLocation), logger, loggingOn != fmi2False) {
+            Some(inst) => Box::into_raw(Box::new(Component { magic: MAGIC, inst })) as fmi2Component,
+            None => std::ptr::null_mut(),
+        }
+    }))
+    .unwrap_or(std::ptr::null_mut())
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+    if component(c).is_none() {
+        return;
+    }
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: `component` confirmed this is a live Component made by Box::into_raw.
+        let mut b = unsafe { Box::from_raw(c as *mut Component) };
+        b.magic = FREED;
+        drop(b);
+    }));
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, loggingOn: fmi2Boolean, nCategories: usize, categories: *const fmi2String) -> fmi2Status {
+    with(c, "fmi2SetDebugLogging", |inst| {
+        let Some(cats) = slice(categories, nCategories) else { return null_arg(inst, "fmi2SetDebugLogging", "categories") };
+        let names: Vec<Option<&str>> = cats.iter().map(|&p| text(p)).collect();
+        inst.set_debug_logging(loggingOn != fmi2False, &names)
+    })
+}
+
+// ----- initialization, termination, reset ------------------------------------------------
+
+#[no_mangle]
+pub extern "C" fn fmi2SetupExperiment(
+    c: fmi2Component,
+    toleranceDefined: fmi2Boolean,
+    tolerance: fmi2Real,
+    startTime: fmi2Real,
+    stopTimeDefined: fmi2Boolean,
+    stopTime: fmi2Real,
+) -> fmi2Status {
+    with(c, "fmi2SetupExperiment", |inst| {
+        inst.setup_experiment((toleranceDefined != fmi2False).then_some(tolerance), startTime, (stopTimeDefined != fmi2False).then_some(stopTime))
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+    with(c, "fmi2EnterInitializationMode", Instance::enter_initialization_mode)
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+    with(c, "fmi2ExitInitializationMode", Instance::exit_initialization_mode)
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+    with(c, "fmi2Terminate", Instance::terminate)
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+    with(c, "fmi2Reset", Instance::reset)
+}
+
+// ----- get and set -----------------------------------------------------------------------
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status {
+    with(c, "fmi2GetReal", |inst| match (slice(vr, nvr), slice_mut(value, nvr)) {
+        (Some(v), Some(out)) => inst.get_real(v, out),
+        _ => null_arg(inst, "fmi2GetReal", "vr or value"),
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
+    with(c, "fmi2SetReal", |inst| match (slice(vr, nvr), slice(value, nvr)) {
+        (Some(v), Some(vals)) => inst.set_real(v, vals),
+        _ => null_arg(inst, "fmi2SetReal", "vr or value"),
+    })
+}
+
+unsafe fn no_such_type<T>(c: fmi2Component, func: &str, ty: &str, vr: *const fmi2ValueReference, nvr: usize, value: *const T, mask: u8) -> fmi2Status {
+    with(c, func, |inst| match (slice(vr, nvr), slice(value, nvr)) {
+        (Some(v), Some(_)) => inst.no_variables_of_type(func, ty, v, mask),
+        _ => null_arg(inst, func, "vr or value"),
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Integer) -> fmi2Status {
+    no_such_type(c, "fmi2GetInteger", "Integer", vr, nvr, value as *const fmi2Integer, Instance::get_mask())
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Boolean) -> fmi2Status {
+    no_such_type(c, "fmi2GetBoolean", "Boolean", vr, nvr, value as *const fmi2Boolean, Instance::get_mask())
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
+    no_such_type(c, "fmi2GetString", "String", vr, nvr, value as *const fmi2String, Instance::get_mask())
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Integer) -> fmi2Status {
+    no_such_type(c, "fmi2SetInteger", "Integer", vr, nvr, value, Instance::set_mask())
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Boolean) -> fmi2Status {
+    no_such_type(c, "fmi2SetBoolean", "Boolean", vr, nvr, value, Instance::set_mask())
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status {
+    no_such_type(c, "fmi2SetString", "String", vr, nvr, value, Instance::set_mask())
+}
+
+// ----- FMU state -------------------------------------------------------------------------
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    with(c, "fmi2GetFMUstate", |inst| {
+        if state.is_null() {
+            return null_arg(inst, "fmi2GetFMUstate", "FMUstate");
+        }
+        let into = (!(*state).is_null()).then(|| *state as usize);
+        match inst.get_fmu_state(into) {
+            Ok(key) => {
+                *state = key as fmi2FMUstate;
+                Status::Ok
+            }
+            Err(s) => s,
+        }
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    with(c, "fmi2SetFMUstate", |inst| {
+        if state.is_null() {
+            return null_arg(inst, "fmi2SetFMUstate", "FMUstate");
+        }
+        inst.set_fmu_state(state as usize)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    with(c, "fmi2FreeFMUstate", |inst| {
+        // The standard: a NULL state is ignored.
+        if state.is_null() || (*state).is_null() {
+            return Status::Ok;
+        }
+        let s = inst.free_fmu_state(*state as usize);
+        if s == Status::Ok {
+            *state = std::ptr::null_mut();
+        }
+        s
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+    with(c, "fmi2SerializedFMUstateSize", |inst| {
+        if size.is_null() || state.is_null() {
+            return null_arg(inst, "fmi2SerializedFMUstateSize", "FMUstate or size");
+        }
+        match inst.serialized_size(state as usize) {
+            Ok(n) => {
+                *size = n;
+                Status::Ok
+            }
+            Err(s) => s,
+        }
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, state: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize) -> fmi2Status {
+    with(c, "fmi2SerializeFMUstate", |inst| {
+        if state.is_null() {
+            return null_arg(inst, "fmi2SerializeFMUstate", "FMUstate");
+        }
+        match slice_mut(bytes as *mut u8, size) {
+            Some(out) => inst.serialize(state as usize, out),
+            None => null_arg(inst, "fmi2SerializeFMUstate", "serializedState"),
+        }
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> fmi2Status {
+    with(c, "fmi2DeSerializeFMUstate", |inst| {
+        if state.is_null() {
+            return null_arg(inst, "fmi2DeSerializeFMUstate", "FMUstate");
+        }
+        let Some(b) = slice(bytes as *const u8, size) else { return null_arg(inst, "fmi2DeSerializeFMUstate", "serializedState") };
+        let into = (!(*state).is_null()).then(|| *state as usize);
+        match inst.deserialize(b, into) {
+            Ok(key) => {
+                *state = key as fmi2FMUstate;
+                Status::Ok
+            }
+            Err(s) => s,
+        }
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetDirectionalDerivative(
+    c: fmi2Component,
+    _vUnknown: *const fmi2ValueReference,
+    _nUnknown: usize,
+    _vKnown: *const fmi2ValueReference,
+    _nKnown: usize,
+    _dvKnown: *const fmi2Real,
+    _dvUnknown: *mut fmi2Real,
+) -> fmi2Status {
+    with(c, "fmi2GetDirectionalDerivative", |inst| {
+        inst.fail("fmi2GetDirectionalDerivative", "not provided (providesDirectionalDerivative = false)")
+    })
+}
+
+// ----- co-simulation ---------------------------------------------------------------------
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    with(c, "fmi2SetRealInputDerivatives", |inst| match (slice(vr, nvr), slice(order, nvr), slice(value, nvr)) {
+        (Some(v), Some(o), Some(x)) => inst.set_real_input_derivatives(v, o, x),
+        _ => null_arg(inst, "fmi2SetRealInputDerivatives", "vr, order or value"),
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    with(c, "fmi2GetRealOutputDerivatives", |inst| match (slice(vr, nvr), slice(order, nvr), slice_mut(value, nvr)) {
+        (Some(v), Some(o), Some(x)) => inst.get_real_output_derivatives(v, o, x),
+        _ => null_arg(inst, "fmi2GetRealOutputDerivatives", "vr, order or value"),
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2DoStep(c: fmi2Component, currentCommunicationPoint: fmi2Real, communicationStepSize: fmi2Real, _noSetFMUStatePriorToCurrentPoint: fmi2Boolean) -> fmi2Status {
+    with(c, "fmi2DoStep", |inst| inst.do_step(currentCommunicationPoint, communicationStepSize))
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+    with(c, "fmi2CancelStep", |inst| inst.cancel_step())
+}
+
+unsafe fn status_query<T>(c: fmi2Component, func: &str, kind: fmi2StatusKind, value: *mut T, store: impl FnOnce(StatusValue, &mut T) -> bool) -> fmi2Status {
+    with(c, func, |inst| {
+        if value.is_null() {
+            return null_arg(inst, func, "value");
+        }
+        match inst.get_status(func, kind) {
+            (Status::Ok, Some(v)) => {
+                if store(v, &mut *value) {
+                    Status::Ok
+                } else {
+                    inst.fail(func, "internal status type mismatch")
+                }
+            }
+            (s, _) => s,
+        }
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
+    status_query(c, "fmi2GetStatus", s, value, |_, _| false)
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
+    status_query(c, "fmi2GetRealStatus", s, value, |v, out| match v {
+        StatusValue::Real(r) => {
+            *out = r;
+            true
+        }
+        _ => false,
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Integer) -> fmi2Status {
+    status_query(c, "fmi2GetIntegerStatus", s, value, |_, _| false)
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
+    status_query(c, "fmi2GetBooleanStatus", s, value, |v, out| match v {
+        StatusValue::Boolean(b) => {
+            *out = b as fmi2Boolean;
+            true
+        }
+        _ => false,
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2String) -> fmi2Status {
+    status_query(c, "fmi2GetStringStatus", s, value, |_, _| false)
+}
+
+// ----- model exchange: not provided --------------------------------------------------------
+// fmpy and other importers bind every fmi2 symbol when they load the library, so these exist;
+// each refuses with a logged reason.
+
+fn no_model_exchange(c: fmi2Component, func: &str) -> fmi2Status {
+    with(c, func, |inst| inst.fail(func, "Model Exchange is not provided by this FMU (Co-Simulation only)"))
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
+    no_model_exchange(c, "fmi2EnterEventMode")
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, _info: *mut std::ffi::c_void) -> fmi2Status {
+    no_model_exchange(c, "fmi2NewDiscreteStates")
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
+    no_model_exchange(c, "fmi2EnterContinuousTimeMode")
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2CompletedIntegratorStep(c: fmi2Component, _noSetFMUStatePriorToCurrentPoint: fmi2Boolean, _enterEventMode: *mut fmi2Boolean, _terminateSimulation: *mut fmi2Boolean) -> fmi2Status {
+    no_model_exchange(c, "fmi2CompletedIntegratorStep")
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2SetTime(c: fmi2Component, _time: fmi2Real) -> fmi2Status {
+    no_model_exchange(c, "fmi2SetTime")
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2SetContinuousStates(c: fmi2Component, _x: *const fmi2Real, _nx: usize) -> fmi2Status {
+    no_model_exchange(c, "fmi2SetContinuousStates")
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetDerivatives(c: fmi2Component, _derivatives: *mut fmi2Real, _nx: usize) -> fmi2Status {
+    no_model_exchange(c, "fmi2GetDerivatives")
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetEventIndicators(c: fmi2Component, _eventIndicators: *mut fmi2Real, _ni: usize) -> fmi2Status {
+    no_model_exchange(c, "fmi2GetEventIndicators")
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetContinuousStates(c: fmi2Component, _x: *mut fmi2Real, _nx: usize) -> fmi2Status {
+    no_model_exchange(c, "fmi2GetContinuousStates")
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetNominalsOfContinuousStates(c: fmi2Component, _x_nominal: *mut fmi2Real, _nx: usize) -> fmi2Status {
+    no_model_exchange(c, "fmi2GetNominalsOfContinuousStates")
+}

@@ -1,0 +1,45 @@
+//! C types of the FMI 2.0 standard (fmi2TypesPlatform.h, fmi2FunctionTypes.h).
+#![allow(non_camel_case_types, non_snake_case, non_upper_case_globals)]
+
+use std::ffi::{c_char, c_int, c_uint, c_void};
+
+pub type fmi2Component = *mut c_void;
+pub type fmi2ComponentEnvironment = *mut c_void;
+pub type fmi2FMUstate = *mut c_void;
+pub type fmi2ValueReference = c_uint;
+pub type fmi2Real = f64;
+pub type fmi2Integer = c_int;
+pub type fmi2Boolean = c_int;
+pub type fmi2Char = c_char;
+pub type fmi2String = *const fmi2Char;
+pub type fmi2Byte = c_char;
+pub type fmi2Status = c_int;
+pub type fmi2Type = c_int;
+pub type fmi2StatusKind = c_int;
+
+pub const fmi2True: fmi2Boolean = 1;
+pub const fmi2False: fmi2Boolean = 0;
+
+pub const fmi2ModelExchange: fmi2Type = 0;
+pub const fmi2CoSimulation: fmi2Type = 1;
+
+pub const fmi2DoStepStatus: fmi2StatusKind = 0;
+pub const fmi2PendingStatus: fmi2StatusKind = 1;
+pub const fmi2LastSuccessfulTime: fmi2StatusKind = 2;
+pub const fmi2Terminated: fmi2StatusKind = 3;
+
+/// `void logger(env, instanceName, status, category, message, ...)`: variadic, printf-style.
+pub type fmi2CallbackLogger =
+    unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...);
+pub type fmi2CallbackAllocateMemory = unsafe extern "C" fn(usize, usize) -> *mut c_void;
+pub type fmi2CallbackFreeMemory = unsafe extern "C" fn(*mut c_void);
+pub type fmi2StepFinished = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2Status);
+
+#[repr(C)]
+pub struct fmi2CallbackFunctions {
+    pub logger: Option<fmi2CallbackLogger>,
+    pub allocateMemory: Option<fmi2CallbackAllocateMemory>,
+    pub freeMemory: Option<fmi2CallbackFreeMemory>,
+    pub stepFinished: Option<fmi2StepFinished>,
+    pub componentEnvironment: fmi2ComponentEnvironment,
+}
