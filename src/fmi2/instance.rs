@@ -175,25 +175,34 @@ impl Instance {
         }
     }
 
-    /// Logs an error of function `func` and returns the status to give back.
+    /// Logs an error of function `func` and returns the status to give back. Cold: keeping
+    /// the formatting out of line keeps the per-step paths short.
+    #[cold]
+    #[inline(never)]
     pub fn fail(&self, func: &str, msg: impl Display) -> Status {
         self.log(Status::Error, "logStatusError", &format!("{func}: {msg}"));
         Status::Error
     }
 
+    #[inline]
     fn check(&self, func: &str, mask: u8) -> Result<(), Status> {
         if self.mode as u8 & mask != 0 {
             Ok(())
         } else {
-            Err(self.fail(func, format!("not allowed in state {} (allowed in: {})", self.mode.name(), mask_names(mask))))
+            Err(self.refuse_call(func, mask))
         }
+    }
+
+    #[cold]
+    fn refuse_call(&self, func: &str, mask: u8) -> Status {
+        self.fail(func, format_args!("not allowed in state {} (allowed in: {})", self.mode.name(), mask_names(mask)))
     }
 
     /// Called by the export layer when a panic was caught: nothing the instance holds can be
     /// trusted any more.
     pub fn on_panic(&mut self, func: &str, what: &str) {
         self.mode = Mode::Error;
-        self.fail(func, format!("internal error ({what}); the instance is in the Error state, call fmi2Reset or fmi2FreeInstance"));
+        self.fail(func, format_args!("internal error ({what}); the instance is in the Error state, call fmi2Reset or fmi2FreeInstance"));
     }
 
     pub fn set_debug_logging(&mut self, on: bool, categories: &[Option<&str>]) -> Status {
@@ -203,7 +212,7 @@ impl Instance {
                 Some(k) => bits |= 1 << k,
                 None => {
                     let known: Vec<_> = CATEGORIES.iter().map(|(c, _)| *c).collect();
-                    return self.fail("fmi2SetDebugLogging", format!("unknown log category {:?} (known: {})", c.unwrap_or("NULL"), known.join(", ")));
+                    return self.fail("fmi2SetDebugLogging", format_args!("unknown log category {:?} (known: {})", c.unwrap_or("NULL"), known.join(", ")));
                 }
             }
         }
@@ -220,11 +229,11 @@ impl Instance {
             return s;
         }
         if !start.is_finite() {
-            return self.fail(F, format!("startTime = {start} must be finite"));
+            return self.fail(F, format_args!("startTime = {start} must be finite"));
         }
         if let Some(stop) = stop {
             if !(stop.is_finite() && stop >= start) {
-                return self.fail(F, format!("stopTime = {stop} must be finite and >= startTime = {start}"));
+                return self.fail(F, format_args!("stopTime = {stop} must be finite and >= startTime = {start}"));
             }
         }
         if let Some(tol) = tolerance {
@@ -251,7 +260,7 @@ impl Instance {
             return s;
         }
         if let Err(e) = self.settle() {
-            return self.fail(F, format!("the model cannot be initialized: {e}"));
+            return self.fail(F, format_args!("the model cannot be initialized: {e}"));
         }
         self.mode = Mode::StepComplete;
         if self.category_enabled("logEvents") {
@@ -317,11 +326,11 @@ impl Instance {
         Ok(())
     }
 
-    fn value_of(&self, var: &Variable, forces: &mut Option<[f64; 4]>) -> f64 {
+    fn value_of(&self, slot: Slot, forces: &mut Option<[f64; 4]>) -> f64 {
         let truck = self.truck.as_ref().expect("callers build the model first");
         let mut f = || *forces.get_or_insert_with(|| truck.contact_forces(&self.x, &self.z, &self.zdot));
         let p = &self.params;
-        match var.slot {
+        match slot {
             Slot::Input(i) => self.z[i],
             Slot::Force(i) => f()[i],
             Slot::ForceTotal => f().iter().sum(),
@@ -333,7 +342,7 @@ impl Instance {
                 [d.m_c, d.m_ct, d.Iy, d.Iyt, d.Iyd][k]
             }
             Slot::StaticForce(i) => truck.static_forces()[i],
-            Slot::ScriptStaticForce(i) => p.script_static_loads()[i],
+            Slot::ScriptStaticForce(i) => truck.script_static_forces()[i],
             Slot::NaturalFrequency(k) => truck.natural_frequencies()[k],
             Slot::EigenRe(k) => truck.eigenvalues()[k].re,
             Slot::EigenIm(k) => truck.eigenvalues()[k].im,
@@ -342,7 +351,7 @@ impl Instance {
 
     fn lookup(&self, func: &str, vr: u32) -> Result<&'static Variable, Status> {
         variables::lookup(vr).ok_or_else(|| {
-            self.fail(func, format!("unknown value reference {vr} (this FMU has 0..{})", variables::table().len() - 1))
+            self.fail(func, format_args!("unknown value reference {vr} (this FMU has 0..{})", variables::table().len() - 1))
         })
     }
 
@@ -358,13 +367,28 @@ impl Instance {
         if vrs.is_empty() {
             return Ok(Status::Ok);
         }
-        if let Err(e) = self.settle() {
-            return Err(self.fail(func, format!("the model cannot be built from the current parameters: {e}")));
+        // While stepping the model is built and settled; before that, build it on demand.
+        if self.truck.is_none() || self.at_rest_pending {
+            if let Err(e) = self.settle() {
+                return Err(self.fail(func, format_args!("the model cannot be built from the current parameters: {e}")));
+            }
+        }
+        // The common case while stepping: contact forces only.
+        if vrs.iter().all(|vr| variables::FORCES.contains(vr)) {
+            let truck = self.truck.as_ref().expect("settled above");
+            let f = truck.contact_forces(&self.x, &self.z, &self.zdot);
+            for (&vr, out) in vrs.iter().zip(values.iter_mut()) {
+                *out = f[(vr - variables::FORCES.start) as usize];
+            }
+            return Ok(Status::Ok);
         }
         let mut forces = None;
+        let slots = variables::slots();
         for (&vr, out) in vrs.iter().zip(values.iter_mut()) {
-            let var = self.lookup(func, vr)?;
-            *out = self.value_of(var, &mut forces);
+            let Some(&slot) = slots.get(vr as usize) else {
+                return Err(self.lookup(func, vr).err().unwrap_or(Status::Error));
+            };
+            *out = self.value_of(slot, &mut forces);
         }
         Ok(Status::Ok)
     }
@@ -376,13 +400,24 @@ impl Instance {
     fn set_real_inner(&mut self, vrs: &[u32], values: &[f64]) -> Outcome {
         const F: &str = "fmi2SetReal";
         self.check(F, MASK_SET)?;
-        // Check everything first, so that a refused call changes nothing.
+        let slots = variables::slots();
+        // The common case while stepping: finite road heights only.
+        if vrs.iter().zip(values).all(|(vr, v)| variables::INPUTS.contains(vr) && v.is_finite()) {
+            for (&vr, &v) in vrs.iter().zip(values) {
+                let i = (vr - variables::INPUTS.start) as usize;
+                self.z[i] = v;
+                self.zdot[i] = 0.0;
+            }
+            self.at_rest_pending |= self.mode as u8 & MASK_SET_FIXED != 0;
+            return Ok(Status::Ok);
+        }
+        // Otherwise check everything first, so that a refused call changes nothing.
         for (&vr, &v) in vrs.iter().zip(values) {
             let var = self.lookup(F, vr)?;
             match var.slot {
                 Slot::Input(_) => {
                     if !v.is_finite() {
-                        return Err(self.fail(F, format!("input {} = {v} refused: must be a finite number (m)", var.name)));
+                        return Err(self.fail(F, format_args!("input {} = {v} refused: must be a finite number (m)", var.name)));
                     }
                 }
                 Slot::Param(id) => {
@@ -393,19 +428,21 @@ impl Instance {
                         ));
                     }
                     if let Err(why) = id.rule().check(v) {
-                        return Err(self.fail(F, format!("parameter {} = {v} refused: {why}", var.name)));
+                        return Err(self.fail(F, format_args!("parameter {} = {v} refused: {why}", var.name)));
                     }
                 }
-                _ => return Err(self.fail(F, format!("{} is {}; only inputs and parameters can be set", var.name, causality_text(var.causality)))),
+                _ => return Err(self.fail(F, format_args!("{} is {}; only inputs and parameters can be set", var.name, causality_text(var.causality)))),
             }
         }
+        // Before the first step, the start state follows the inputs (at rest on them).
+        let before_start = self.mode as u8 & MASK_SET_FIXED != 0;
         for (&vr, &v) in vrs.iter().zip(values) {
-            match variables::table()[vr as usize].slot {
+            match slots[vr as usize] {
                 Slot::Input(i) => {
                     self.z[i] = v;
                     // A new value ends the extrapolation of the old one.
                     self.zdot[i] = 0.0;
-                    self.at_rest_pending = true;
+                    self.at_rest_pending |= before_start;
                 }
                 Slot::Param(id) => {
                     if self.params.get(id).to_bits() != v.to_bits() {
@@ -429,8 +466,8 @@ impl Instance {
         match vrs.first() {
             None => Status::Ok,
             Some(&vr) => match variables::lookup(vr) {
-                Some(v) => self.fail(func, format!("value reference {vr} ({}) is a Real variable, not {type_name}", v.name)),
-                None => self.fail(func, format!("unknown value reference {vr}: this FMU has no {type_name} variables")),
+                Some(v) => self.fail(func, format_args!("value reference {vr} ({}) is a Real variable, not {type_name}", v.name)),
+                None => self.fail(func, format_args!("unknown value reference {vr}: this FMU has no {type_name} variables")),
             },
         }
     }
@@ -452,13 +489,13 @@ impl Instance {
         for ((&vr, &order), &v) in vrs.iter().zip(orders).zip(values) {
             let var = self.lookup(F, vr)?;
             if !matches!(var.slot, Slot::Input(_)) {
-                return Err(self.fail(F, format!("{} is {}, not an input", var.name, causality_text(var.causality))));
+                return Err(self.fail(F, format_args!("{} is {}, not an input", var.name, causality_text(var.causality))));
             }
             if order != 1 {
-                return Err(self.fail(F, format!("derivative order {order} of {} refused: this FMU interpolates inputs linearly (order 1 only)", var.name)));
+                return Err(self.fail(F, format_args!("derivative order {order} of {} refused: this FMU interpolates inputs linearly (order 1 only)", var.name)));
             }
             if !v.is_finite() {
-                return Err(self.fail(F, format!("derivative of {} = {v} refused: must be finite (m/s)", var.name)));
+                return Err(self.fail(F, format_args!("derivative of {} = {v} refused: must be finite (m/s)", var.name)));
             }
         }
         for (&vr, &v) in vrs.iter().zip(values) {
@@ -482,10 +519,10 @@ impl Instance {
         for ((&vr, &order), out) in vrs.iter().zip(orders).zip(values.iter_mut()) {
             let var = self.lookup(F, vr)?;
             if var.causality != Causality::Output {
-                return Err(self.fail(F, format!("{} is {}, not an output", var.name, causality_text(var.causality))));
+                return Err(self.fail(F, format_args!("{} is {}, not an output", var.name, causality_text(var.causality))));
             }
             if !(1..=MAX_OUTPUT_DERIVATIVE_ORDER).contains(&order) {
-                return Err(self.fail(F, format!("derivative order {order} of {} refused: orders 1 to {MAX_OUTPUT_DERIVATIVE_ORDER} are provided", var.name)));
+                return Err(self.fail(F, format_args!("derivative order {order} of {} refused: orders 1 to {MAX_OUTPUT_DERIVATIVE_ORDER} are provided", var.name)));
             }
             let truck = self.truck.as_ref().expect("settled");
             let order = order as u32;
@@ -522,34 +559,36 @@ impl Instance {
         const F: &str = "fmi2DoStep";
         self.check(F, MASK_DO_STEP)?;
         if !(h > 0.0 && h.is_finite()) {
-            return Err(self.fail(F, format!("communicationStepSize = {h} refused: must be > 0 and finite")));
+            return Err(self.fail(F, format_args!("communicationStepSize = {h} refused: must be > 0 and finite")));
         }
         // Masters that accumulate t += h and those that compute t = t0 + n·h differ by
         // rounding; that is accepted. A real mismatch (a skipped or repeated step without
         // fmi2SetFMUstate) is refused.
         let tol = 1e-6 * h + 16.0 * f64::EPSILON * t.abs().max(self.time.abs()).max(1.0);
-        if !t.is_finite() || (t - self.time).abs() > tol {
-            return Err(self.fail(F, format!("currentCommunicationPoint = {t} s does not match the FMU time {} s", self.time)));
+        if t != self.time && !(t.is_finite() && (t - self.time).abs() <= tol) {
+            return Err(self.fail(F, format_args!("currentCommunicationPoint = {t} s does not match the FMU time {} s", self.time)));
         }
         let end = t + h;
         if let Some(stop) = self.stop_time {
             if end > stop + tol {
-                return Err(self.fail(F, format!("a step to {end} s goes beyond stopTime = {stop} s")));
+                return Err(self.fail(F, format_args!("a step to {end} s goes beyond stopTime = {stop} s")));
             }
         }
-        let (z, zdot) = (self.z, self.zdot);
-        let mut x = self.x;
-        let result = match self.truck() {
-            Ok(truck) => truck.step(&mut x, &z, &zdot, h).map_err(|e| e.to_string()),
-            Err(e) => Err(e),
-        };
+        if self.truck.is_none() {
+            if let Err(e) = self.truck() {
+                self.mode = Mode::Error;
+                return Err(self.fail(F, format_args!("the model cannot be built: {e}")));
+            }
+        }
+        let truck = self.truck.as_mut().expect("built above");
+        let ramp = self.zdot != Vec4::zeros();
+        let result = if ramp { truck.step(&mut self.x, &self.z, &self.zdot, h) } else { truck.step_held(&mut self.x, &self.z, h) };
         if let Err(e) = result {
             self.mode = Mode::Error;
-            return Err(self.fail(F, format!("step from t = {t} s failed: {e}")));
+            return Err(self.fail(F, format_args!("step from t = {t} s failed: {e}")));
         }
-        self.x = x;
-        if zdot.iter().any(|&v| v != 0.0) {
-            self.z += zdot * h;
+        if ramp {
+            self.z += self.zdot * h;
         }
         self.time = end;
         Ok(Status::Ok)
@@ -606,7 +645,7 @@ impl Instance {
     }
 
     fn known_state(&self, func: &str, key: usize) -> Result<&Snapshot, Status> {
-        self.states.get(&key).map(|b| &**b).ok_or_else(|| self.fail(func, format!("FMU state {key:#x} was not created by this instance or was already freed")))
+        self.states.get(&key).map(|b| &**b).ok_or_else(|| self.fail(func, format_args!("FMU state {key:#x} was not created by this instance or was already freed")))
     }
 
     fn insert_state(&mut self, func: &str, s: Snapshot, into: Option<usize>) -> Result<usize, Status> {
@@ -616,7 +655,7 @@ impl Instance {
                     **slot = s;
                     Ok(key)
                 }
-                None => Err(self.fail(func, format!("FMU state {key:#x} was not created by this instance or was already freed"))),
+                None => Err(self.fail(func, format_args!("FMU state {key:#x} was not created by this instance or was already freed"))),
             },
             None => {
                 let b = Box::new(s);
@@ -657,7 +696,7 @@ impl Instance {
         }
         match self.states.remove(&key) {
             Some(_) => Status::Ok,
-            None => self.fail(F, format!("FMU state {key:#x} was not created by this instance or was already freed")),
+            None => self.fail(F, format_args!("FMU state {key:#x} was not created by this instance or was already freed")),
         }
     }
 
@@ -676,7 +715,7 @@ impl Instance {
         match self.known_state(F, key) {
             Ok(s) => {
                 if out.len() < serialized_len() {
-                    return self.fail(F, format!("buffer of {} bytes is smaller than the {} bytes of fmi2SerializedFMUstateSize", out.len(), serialized_len()));
+                    return self.fail(F, format_args!("buffer of {} bytes is smaller than the {} bytes of fmi2SerializedFMUstateSize", out.len(), serialized_len()));
                 }
                 out[..serialized_len()].copy_from_slice(&s.to_bytes());
                 Status::Ok

@@ -291,6 +291,13 @@ pub fn lookup(vr: u32) -> Option<&'static Variable> {
     table().get(vr as usize)
 }
 
+/// Just the slots, `slots()[vr]`: a compact copy of the table for the get/set hot path.
+#[inline]
+pub fn slots() -> &'static [Slot] {
+    static SLOTS: OnceLock<Vec<Slot>> = OnceLock::new();
+    SLOTS.get_or_init(|| table().iter().map(|v| v.slot).collect())
+}
+
 pub fn by_name(name: &str) -> Option<&'static Variable> {
     table().iter().find(|v| v.name == name)
 }
@@ -299,6 +306,12 @@ pub fn by_name(name: &str) -> Option<&'static Variable> {
 pub fn input_vr(i: usize) -> u32 {
     table().iter().find(|v| v.slot == Slot::Input(i)).map(|v| v.vr).expect("every input is in the table")
 }
+
+/// The table starts with z1..z4 (value references 0..4) and F1..F4 (4..8), so that the calls
+/// made every step (set the road heights, read the forces) need no table look-up.
+/// `hot_path_layout_matches_the_table` checks it.
+pub const INPUTS: std::ops::Range<u32> = 0..4;
+pub const FORCES: std::ops::Range<u32> = 4..8;
 
 /// 64-bit FNV-1a.
 pub fn fnv1a(seed: u64, bytes: &[u8]) -> u64 {
@@ -365,5 +378,16 @@ mod tests {
             assert!(by_name(n).is_some(), "{n} missing");
         }
         assert!(guid().starts_with('{') && guid().len() == 38);
+    }
+
+    #[test]
+    fn hot_path_layout_matches_the_table() {
+        for (k, vr) in INPUTS.enumerate() {
+            assert_eq!(table()[vr as usize].slot, Slot::Input(k));
+        }
+        for (k, vr) in FORCES.enumerate() {
+            assert_eq!(table()[vr as usize].slot, Slot::Force(k));
+        }
+        assert_eq!(slots().len(), table().len());
     }
 }

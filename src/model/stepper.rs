@@ -46,8 +46,8 @@ impl Discretisation {
         }
     }
 
-    /// `out = Φ x + Γ0 u0 + Γ1 u1 + γ`; the u1 and γ terms are skipped when zero.
-    #[inline]
+    /// `out = Φ x + Γ0 u0 + Γ1 u1 + γ`; the u1 terms are skipped when `with_u1` is false.
+    #[inline(always)]
     pub fn apply(&self, x: &Vec20, u0: &Vec4, u1: &Vec4, with_u1: bool, out: &mut Vec20) {
         out.gemv(1.0, &self.phi, x, 0.0);
         out.gemv(1.0, &self.gamma0, u0, 1.0);
@@ -55,6 +55,45 @@ impl Discretisation {
             out.gemv(1.0, &self.gamma1, u1, 1.0);
         }
         *out += &self.offset;
+    }
+
+    /// `x ← Φ x + Γ0 u0 + Γ1 u1 + γ`. Returns false, leaving `x` unchanged, if the result is
+    /// not finite.
+    #[inline]
+    pub fn step(&self, x: &mut Vec20, u0: &Vec4, u1: &Vec4, with_u1: bool) -> bool {
+        if with_u1 {
+            self.step_ramp(x, u0, u1)
+        } else {
+            self.step_held(x, u0)
+        }
+    }
+
+    // Two monomorphic, non-inlined bodies: with the input flag a compile-time constant and the
+    // function kept apart from its caller, LLVM keeps the 20 accumulators of nalgebra's
+    // fixed-size gemv in registers; inlined, or with the flag a runtime value, it was measured
+    // 2× slower (spills and shuffles). `cargo xtask bench` shows the figures.
+    #[inline(never)]
+    fn step_held(&self, x: &mut Vec20, u0: &Vec4) -> bool {
+        let mut out = Vec20::zeros();
+        self.apply(x, u0, u0, false, &mut out);
+        commit(x, &out)
+    }
+
+    #[inline(never)]
+    fn step_ramp(&self, x: &mut Vec20, u0: &Vec4, u1: &Vec4) -> bool {
+        let mut out = Vec20::zeros();
+        self.apply(x, u0, u1, true, &mut out);
+        commit(x, &out)
+    }
+}
+
+#[inline(always)]
+fn commit(x: &mut Vec20, out: &Vec20) -> bool {
+    if out.iter().all(|v| v.is_finite()) {
+        *x = *out;
+        true
+    } else {
+        false
     }
 }
 
@@ -78,7 +117,17 @@ impl StepCache {
         self.next = 0;
     }
 
+    #[inline]
     pub fn get(&mut self, ss: &StateSpace, bias: &Vec20, h: f64) -> &Discretisation {
+        // Fast path: a constant step size.
+        if self.entries.first().is_some_and(|d| d.h == h) {
+            return &self.entries[0];
+        }
+        self.get_slow(ss, bias, h)
+    }
+
+    #[inline(never)]
+    fn get_slow(&mut self, ss: &StateSpace, bias: &Vec20, h: f64) -> &Discretisation {
         if let Some(i) = self.entries.iter().position(|d| (d.h - h).abs() <= SAME_H * h) {
             return &self.entries[i];
         }
@@ -142,6 +191,28 @@ mod tests {
             let err = (out - r).abs().max() / r.abs().max();
             assert!(err < 1e-9, "h = {h}: relative error {err}");
         }
+    }
+
+    #[test]
+    fn in_place_step_equals_apply_and_refuses_non_finite() {
+        let ss = assemble(&Params::default(), [true; 4]).state_space();
+        let d = Discretisation::new(&ss, &Vec20::from_fn(|i, _| i as f64), 2e-3);
+        let x = Vec20::from_fn(|i, _| (i as f64 * 1.3).cos());
+        let (u0, u1) = (Vec4::new(0.1, 0.2, -0.3, 0.4), Vec4::new(1.0, -2.0, 0.5, 0.0));
+        for with_u1 in [false, true] {
+            let mut a = Vec20::zeros();
+            d.apply(&x, &u0, &u1, with_u1, &mut a);
+            let mut b = x;
+            assert!(d.step(&mut b, &u0, &u1, with_u1));
+            for i in 0..NX {
+                assert!((a[i] - b[i]).abs() <= 1e-12 * a.abs().max(), "{i}");
+            }
+        }
+        let mut bad = Vec20::repeat(1.0);
+        bad[3] = f64::INFINITY;
+        let keep = bad;
+        assert!(!d.step(&mut bad, &Vec4::zeros(), &Vec4::zeros(), false));
+        assert_eq!(bad.map(f64::to_bits), keep.map(f64::to_bits));
     }
 
     #[test]

@@ -25,8 +25,10 @@ pub struct Truck {
     eigenvalues: [Complex<f64>; 20],
     tyre_k: [f64; 4],
     tyre_c: [f64; 4],
+    script_loads: [f64; 4],
+    /// Constant term b of ẋ = A x + B u + b: zero about the equilibrium of the linear model.
+    bias: Vec20,
     cache: StepCache,
-    scratch: Vec20,
 }
 
 impl Truck {
@@ -48,6 +50,8 @@ impl Truck {
             derived: params.derived(),
             tyre_k: [p.Cwf, p.Cwr, p.Cwtf, p.Cwtr],
             tyre_c: [p.Dwf, p.Dwr, p.Dwtf, p.Dwtr],
+            script_loads: p.script_static_loads(),
+            bias: Vec20::zeros(),
             params,
             asm,
             ss,
@@ -55,7 +59,6 @@ impl Truck {
             frequencies,
             eigenvalues,
             cache: StepCache::default(),
-            scratch: Vec20::zeros(),
         })
     }
 
@@ -79,6 +82,10 @@ impl Truck {
     pub fn static_forces(&self) -> [f64; 4] {
         self.equilibrium.contact_forces
     }
+    /// Static axle loads by the report script's formula, N (for comparison).
+    pub fn script_static_forces(&self) -> [f64; 4] {
+        self.script_loads
+    }
     /// Undamped natural frequencies, Hz, ascending.
     pub fn natural_frequencies(&self) -> &[f64; 10] {
         &self.frequencies
@@ -99,17 +106,26 @@ impl Truck {
     /// Advances `x` by `h` seconds with road heights `z + ż·τ` over the step, exactly.
     /// On a non-finite result `x` is left unchanged and an error returned.
     pub fn step(&mut self, x: &mut Vec20, z: &Vec4, zdot: &Vec4, h: f64) -> Result<(), ModelError> {
+        let ramp = zdot.iter().any(|&v| v != 0.0);
+        self.advance(x, z, zdot, ramp, h)
+    }
+
+    /// [`Truck::step`] for inputs held constant over the step (ż = 0).
+    pub fn step_held(&mut self, x: &mut Vec20, z: &Vec4, h: f64) -> Result<(), ModelError> {
+        self.advance(x, z, &Vec4::zeros(), false, h)
+    }
+
+    #[inline]
+    fn advance(&mut self, x: &mut Vec20, z: &Vec4, zdot: &Vec4, ramp: bool, h: f64) -> Result<(), ModelError> {
         if !(h > 0.0 && h.is_finite()) {
             return Err(ModelError::NonFinite(format!("step size {h} s must be positive and finite")));
         }
-        let ramp = zdot.iter().any(|&v| v != 0.0);
-        let d = self.cache.get(&self.ss, &Vec20::zeros(), h);
-        d.apply(x, z, zdot, ramp, &mut self.scratch);
-        if !self.scratch.sum().is_finite() {
-            return Err(ModelError::NonFinite(format!("the state became non-finite over a step of {h} s")));
+        let d = self.cache.get(&self.ss, &self.bias, h);
+        if d.step(x, z, zdot, ramp) {
+            Ok(())
+        } else {
+            Err(ModelError::NonFinite(format!("the state became non-finite over a step of {h} s")))
         }
-        std::mem::swap(x, &mut self.scratch);
-        Ok(())
     }
 
     /// Tyre contact forces F1..F4, N, positive in compression (static + dynamic).

@@ -1,1 +1,236 @@
-pub fn cmd(_a: &[String]) -> crate::util::Result { Err("not yet".into()) }
+//! `cargo xtask bench`: the cost of a communication step through the C ABI, as a ratio to the
+//! arithmetic floor of one exact step, and the time of a 60-case sweep.
+//!
+//! The library is loaded with libloading and called exactly as a C importer would:
+//! fmi2SetReal(z1..z4), fmi2DoStep, fmi2GetReal(F1..F4) per step, on one core.
+
+use std::ffi::{c_char, c_int, c_void, CString};
+use std::hint::black_box;
+use std::time::Instant;
+
+use libloading::{Library, Symbol};
+use timbertruck::fmi2::ffi::{fmi2CallbackFunctions, fmi2CoSimulation};
+use timbertruck::fmi2::variables::{by_name, guid};
+use timbertruck::model::assembly::{Vec20, Vec4};
+use timbertruck::model::stepper::Discretisation;
+use timbertruck::model::{Params, Truck};
+
+use crate::fmu;
+use crate::util::{target_dir, Result};
+
+type Instantiate = unsafe extern "C" fn(*const c_char, c_int, *const c_char, *const c_char, *const fmi2CallbackFunctions, c_int, c_int) -> *mut c_void;
+type Setup = unsafe extern "C" fn(*mut c_void, c_int, f64, f64, c_int, f64) -> c_int;
+type Simple = unsafe extern "C" fn(*mut c_void) -> c_int;
+type Free = unsafe extern "C" fn(*mut c_void);
+type Real = unsafe extern "C" fn(*mut c_void, *const u32, usize, *mut f64) -> c_int;
+type SetRealFn = unsafe extern "C" fn(*mut c_void, *const u32, usize, *const f64) -> c_int;
+type DoStep = unsafe extern "C" fn(*mut c_void, f64, f64, c_int) -> c_int;
+
+struct Api<'l> {
+    instantiate: Symbol<'l, Instantiate>,
+    setup: Symbol<'l, Setup>,
+    enter: Symbol<'l, Simple>,
+    exit: Symbol<'l, Simple>,
+    terminate: Symbol<'l, Simple>,
+    free: Symbol<'l, Free>,
+    get_real: Symbol<'l, Real>,
+    set_real: Symbol<'l, SetRealFn>,
+    do_step: Symbol<'l, DoStep>,
+}
+
+fn api(lib: &Library) -> Result<Api<'_>> {
+    // SAFETY: the symbols are the fmi2 functions with the standard's signatures.
+    unsafe {
+        let s = |e: libloading::Error| e.to_string();
+        Ok(Api {
+            instantiate: lib.get(b"fmi2Instantiate").map_err(s)?,
+            setup: lib.get(b"fmi2SetupExperiment").map_err(s)?,
+            enter: lib.get(b"fmi2EnterInitializationMode").map_err(s)?,
+            exit: lib.get(b"fmi2ExitInitializationMode").map_err(s)?,
+            terminate: lib.get(b"fmi2Terminate").map_err(s)?,
+            free: lib.get(b"fmi2FreeInstance").map_err(s)?,
+            get_real: lib.get(b"fmi2GetReal").map_err(s)?,
+            set_real: lib.get(b"fmi2SetReal").map_err(s)?,
+            do_step: lib.get(b"fmi2DoStep").map_err(s)?,
+        })
+    }
+}
+
+fn vr(name: &str) -> u32 {
+    by_name(name).expect("variable exists").vr
+}
+
+/// Runs one case through the C ABI: returns the number of steps taken.
+fn run_case(api: &Api, params: &[(u32, f64)], steps: usize, h: f64, road: impl Fn(f64) -> f64) -> Result<usize> {
+    let callbacks = fmi2CallbackFunctions { logger: None, allocateMemory: None, freeMemory: None, stepFinished: None, componentEnvironment: std::ptr::null_mut() };
+    let name = CString::new("bench").expect("no NUL");
+    let g = CString::new(guid()).expect("no NUL");
+    let z: [u32; 4] = [vr("z1"), vr("z2"), vr("z3"), vr("z4")];
+    let f: [u32; 4] = [vr("F1"), vr("F2"), vr("F3"), vr("F4")];
+    // SAFETY: standard-conforming calls on a live instance.
+    unsafe {
+        let c = (api.instantiate)(name.as_ptr(), fmi2CoSimulation, g.as_ptr(), std::ptr::null(), &callbacks, 0, 0);
+        if c.is_null() {
+            return Err("fmi2Instantiate returned NULL".into());
+        }
+        (api.setup)(c, 0, 0.0, 0.0, 0, 0.0);
+        for (v, x) in params {
+            (api.set_real)(c, v, 1, x);
+        }
+        (api.enter)(c);
+        if (api.exit)(c) != 0 {
+            return Err("fmi2ExitInitializationMode failed".into());
+        }
+        let mut forces = [0.0; 4];
+        let mut sum = 0.0;
+        for k in 0..steps {
+            let t = k as f64 * h;
+            let u = road(t);
+            let zs = [u, u, u, u];
+            (api.set_real)(c, z.as_ptr(), 4, zs.as_ptr());
+            if (api.do_step)(c, t, h, 1) != 0 {
+                return Err(format!("fmi2DoStep failed at t = {t}"));
+            }
+            (api.get_real)(c, f.as_ptr(), 4, forces.as_mut_ptr());
+            sum += forces[0];
+        }
+        black_box(sum);
+        (api.terminate)(c);
+        (api.free)(c);
+    }
+    Ok(steps)
+}
+
+/// Median of `reps` timings of `f`, in seconds.
+fn median_time(reps: usize, mut f: impl FnMut()) -> f64 {
+    let mut v: Vec<f64> = (0..reps)
+        .map(|_| {
+            let t = Instant::now();
+            f();
+            t.elapsed().as_secs_f64()
+        })
+        .collect();
+    v.sort_by(f64::total_cmp);
+    v[reps / 2]
+}
+
+/// The floor: one exact step is Φx + Γu, a dense 20×20 and a 20×4 matrix–vector product.
+fn floor_per_step(n: usize) -> (f64, f64, f64) {
+    let truck = Truck::new(Params::default()).expect("defaults are valid");
+    let d = Discretisation::new(truck.state_space(), &Vec20::zeros(), 1e-3);
+    // nalgebra, as the FMU uses it
+    let mut x = Vec20::repeat(1e-3);
+    let mut out = Vec20::zeros();
+    let u = Vec4::repeat(0.01);
+    let t_nalgebra = median_time(5, || {
+        for _ in 0..n {
+            d.apply(black_box(&x), &u, &u, false, &mut out);
+            std::mem::swap(&mut x, &mut out);
+        }
+        black_box(&x);
+    }) / n as f64;
+    // plain loops over column-major arrays, as a second opinion on what the hardware gives
+    let phi: Vec<f64> = d.phi.as_slice().to_vec();
+    let gam: Vec<f64> = d.gamma0.as_slice().to_vec();
+    let mut xs = [1e-3f64; 20];
+    let us = [0.01f64; 4];
+    let t_plain = median_time(5, || {
+        for _ in 0..n {
+            let mut o = [0.0f64; 20];
+            for j in 0..20 {
+                let xj = xs[j];
+                for i in 0..20 {
+                    o[i] += phi[j * 20 + i] * xj;
+                }
+            }
+            for j in 0..4 {
+                for i in 0..20 {
+                    o[i] += gam[j * 20 + i] * us[j];
+                }
+            }
+            xs = black_box(o);
+        }
+    }) / n as f64;
+    // the in-place step with its finiteness check, as the FMU calls it
+    let mut xk = Vec20::repeat(1e-3);
+    let t_kernel = median_time(5, || {
+        for _ in 0..n {
+            d.step(black_box(&mut xk), &u, &u, false);
+        }
+        black_box(&xk);
+    }) / n as f64;
+    (t_nalgebra, t_plain, t_kernel)
+}
+
+/// Truck::step called directly from Rust (no C ABI), with the same input pattern.
+fn direct_step(n: usize) -> f64 {
+    let mut truck = Truck::new(Params::default()).expect("defaults are valid");
+    let mut x = Vec20::zeros();
+    let zero = Vec4::zeros();
+    median_time(5, || {
+        for k in 0..n {
+            let u = if k as f64 * 1e-3 > 0.5 { 0.03 } else { 0.0 };
+            truck.step(&mut x, &Vec4::repeat(u), &zero, 1e-3).expect("finite");
+        }
+        black_box(&x);
+    }) / n as f64
+}
+
+pub fn cmd(args: &[String]) -> Result {
+    if let Some(a) = args.first() {
+        return Err(format!("cargo xtask bench takes no arguments (got {a})"));
+    }
+    fmu::build()?;
+    // TIMBERTRUCK_LIB points at another build of the library (for example the `profiling` profile).
+    let lib_path = std::env::var_os("TIMBERTRUCK_LIB").map(std::path::PathBuf::from).unwrap_or_else(|| {
+        target_dir().join("release").join(format!("{}timbertruck{}", std::env::consts::DLL_PREFIX, std::env::consts::DLL_SUFFIX))
+    });
+    // SAFETY: our own library; its initialisers have no preconditions.
+    let lib = unsafe { Library::new(&lib_path) }.map_err(|e| format!("cannot load {}: {e}", lib_path.display()))?;
+    let api = api(&lib)?;
+    // TIMBERTRUCK_BENCH_STEPS shortens the run (for instruction counting under callgrind).
+    let n = std::env::var("TIMBERTRUCK_BENCH_STEPS").ok().and_then(|v| v.parse().ok()).unwrap_or(2_000_000);
+    let (floor_nalgebra, floor_plain, floor_kernel) = floor_per_step(n);
+    let floor = floor_nalgebra.min(floor_plain);
+    let t_direct = direct_step(n);
+    let mut err = None;
+    let t_abi = median_time(5, || {
+        if let Err(e) = run_case(&api, &[], n, 1e-3, |t| if t > 0.5 { 0.03 } else { 0.0 }) {
+            err = Some(e);
+        }
+    }) / n as f64;
+    if let Some(e) = err {
+        return Err(e);
+    }
+    // The report's sweep shape: 3 loads × 5 speeds × 4 roads = 60 cases of 8 s at 1 kHz.
+    let (load, speed) = (vr("load_fraction"), vr("Vx"));
+    let t_sweep = median_time(3, || {
+        for lf in [1.0, 0.5, 0.0] {
+            for v in [5.0, 10.0, 15.0, 20.0, 25.0] {
+                for kind in 0..4 {
+                    let road = move |t: f64| match kind {
+                        0 => timbertruck::model::road::bump(v * t, v * 0.5, 0.5, 0.1),
+                        1 => timbertruck::model::road::step(v * t, v, 0.03),
+                        2 => 0.01 * (2.0 * std::f64::consts::PI * v * t / 10.0).sin(),
+                        _ => 0.0,
+                    };
+                    if let Err(e) = run_case(&api, &[(load, lf), (speed, v)], 8000, 1e-3, road) {
+                        err = Some(e);
+                    }
+                }
+            }
+        }
+    });
+    if let Some(e) = err {
+        return Err(e);
+    }
+    println!("exact step, arithmetic floor (Φx + Γu, 20×20 + 20×4):");
+    println!("  nalgebra gemv       {:8.1} ns/step", floor_nalgebra * 1e9);
+    println!("  plain loops         {:8.1} ns/step", floor_plain * 1e9);
+    println!("  + finiteness check  {:8.1} ns/step (the FMU's Discretisation::step)", floor_kernel * 1e9);
+    println!("Truck::step called from Rust: {:8.1} ns/step", t_direct * 1e9);
+    println!("through the C ABI (fmi2SetReal z1..z4, fmi2DoStep h = 1 ms, fmi2GetReal F1..F4):");
+    println!("  {:8.1} ns/step = {:.2} million steps/s, {:.2}× the floor", t_abi * 1e9, 1e-6 / t_abi, t_abi / floor);
+    println!("60-case sweep (3 loads × 5 speeds × 4 roads, 8 s at 1 kHz, one core): {:.3} s", t_sweep);
+    Ok(())
+}

@@ -1,0 +1,91 @@
+import os
+import pathlib
+import shutil
+import tempfile
+
+import pytest
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
+from fmpy.fmi2 import fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE, calloc, free
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="session")
+def fmu_path() -> str:
+    path = os.environ.get("TIMBERTRUCK_FMU", str(ROOT / "target" / "fmu" / "TimberTruck.fmu"))
+    assert os.path.isfile(path), f"{path} is missing: run `cargo xtask fmu` first"
+    return path
+
+
+@pytest.fixture(scope="session")
+def model_description(fmu_path):
+    return read_model_description(fmu_path)
+
+
+@pytest.fixture(scope="session")
+def unzipped(fmu_path):
+    d = tempfile.mkdtemp(prefix="timbertruck-")
+    extract(fmu_path, d)
+    yield d
+    shutil.rmtree(d, ignore_errors=True)
+
+
+class Slave:
+    """An fmpy FMU2Slave with a logger that records every message."""
+
+    def __init__(self, md, unzipped, name="test"):
+        self.md = md
+        self.vr = {v.name: v.valueReference for v in md.modelVariables}
+        self.messages = []
+
+        def log(env, instance, status, category, message):
+            self.messages.append((status, category.decode(), message.decode()))
+
+        self.callbacks = fmi2CallbackFunctions()
+        self.callbacks.logger = fmi2CallbackLoggerTYPE(log)
+        self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        from fmpy.logging import addLoggerProxy
+        from ctypes import byref
+        addLoggerProxy(byref(self.callbacks))
+        self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipped,
+                             modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+        self.fmu.instantiate(callbacks=self.callbacks, loggingOn=False)
+
+    def refs(self, names):
+        return [self.vr[n] for n in names]
+
+    def set(self, **values):
+        self.fmu.setReal(self.refs(values), list(values.values()))
+
+    def get(self, *names):
+        return self.fmu.getReal(self.refs(names))
+
+    def ready(self, stop=None, **params):
+        self.fmu.setupExperiment(startTime=0.0, stopTime=stop)
+        if params:
+            self.set(**params)
+        self.fmu.enterInitializationMode()
+        self.fmu.exitInitializationMode()
+        return self
+
+    def close(self):
+        self.fmu.freeInstance()
+
+
+@pytest.fixture
+def slave(model_description, unzipped):
+    made = []
+
+    def make(name="test"):
+        s = Slave(model_description, unzipped, name)
+        made.append(s)
+        return s
+
+    yield make
+    for s in made:
+        try:
+            s.close()
+        except Exception:
+            pass
