@@ -180,7 +180,7 @@ pub fn cmd(args: &[String]) -> Result {
     if let Some(a) = args.first() {
         return Err(format!("cargo xtask bench takes no arguments (got {a})"));
     }
-    fmu::build()?;
+    fmu::build(true)?;
     // TIMBERTRUCK_LIB points at another build of the library (for example the `profiling` profile).
     let lib_path = std::env::var_os("TIMBERTRUCK_LIB").map(std::path::PathBuf::from).unwrap_or_else(|| {
         target_dir().join("release").join(format!("{}timbertruck{}", std::env::consts::DLL_PREFIX, std::env::consts::DLL_SUFFIX))

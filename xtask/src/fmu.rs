@@ -27,11 +27,30 @@ pub fn write_model_description() -> Result<String> {
     Ok(xml)
 }
 
-/// Builds the host binary in release mode and returns its path.
-fn build_host_library() -> Result<PathBuf> {
-    run(cargo().args(["build", "--release", "--lib", "-p", "timbertruck"]))?;
-    let name = format!("{}timbertruck{}", std::env::consts::DLL_PREFIX, std::env::consts::DLL_SUFFIX);
-    let lib = target_dir().join("release").join(name);
+/// The Windows target of the FMU's win64 binary (mingw-w64; no runtime DLLs beyond Windows').
+pub const WINDOWS_TARGET: &str = "x86_64-pc-windows-gnu";
+
+fn lib_file(dir: &Path, os: &str) -> PathBuf {
+    match os {
+        "windows" => dir.join("timbertruck.dll"),
+        "macos" => dir.join("libtimbertruck.dylib"),
+        _ => dir.join("libtimbertruck.so"),
+    }
+}
+
+/// Builds the release library for `target` (None: this host) and returns its path.
+fn build_library(target: Option<&str>) -> Result<PathBuf> {
+    let mut cmd = cargo();
+    cmd.args(["build", "--release", "--lib", "-p", "timbertruck"]);
+    if let Some(t) = target {
+        cmd.args(["--target", t]);
+    }
+    run(&mut cmd)?;
+    let (dir, os) = match target {
+        Some(t) => (target_dir().join(t).join("release"), if t.contains("windows") { "windows" } else { "linux" }),
+        None => (target_dir().join("release"), std::env::consts::OS),
+    };
+    let lib = lib_file(&dir, os);
     if lib.is_file() {
         Ok(lib)
     } else {
@@ -39,7 +58,24 @@ fn build_host_library() -> Result<PathBuf> {
     }
 }
 
-fn platform_dir() -> Result<&'static str> {
+/// Checks that the win64 cross build can run here, with the fix if not.
+fn check_windows_toolchain() -> Result {
+    let installed = std::process::Command::new("rustup").args(["target", "list", "--installed"]).output();
+    if let Ok(out) = &installed {
+        if out.status.success() && !String::from_utf8_lossy(&out.stdout).lines().any(|l| l.trim() == WINDOWS_TARGET) {
+            return Err(format!(
+                "the Rust target {WINDOWS_TARGET} is not installed, so binaries/win64 cannot be built: run `rustup target add {WINDOWS_TARGET}` (or `bash .ci/setup`), or pass --host-only"
+            ));
+        }
+    }
+    let linker = std::process::Command::new("x86_64-w64-mingw32-gcc").arg("--version").output();
+    if !linker.map(|o| o.status.success()).unwrap_or(false) {
+        return Err("the mingw-w64 linker x86_64-w64-mingw32-gcc is missing, so binaries/win64 cannot be built: install Debian's gcc-mingw-w64-x86-64 (or run `bash .ci/setup`), or pass --host-only".into());
+    }
+    Ok(())
+}
+
+fn host_platform_dir() -> Result<&'static str> {
     match (std::env::consts::OS, std::env::consts::ARCH) {
         ("linux", "x86_64") | ("linux", "aarch64") => Ok("linux64"),
         ("windows", "x86_64") => Ok("win64"),
@@ -142,23 +178,32 @@ pub fn write_zip(entries: &[(String, Vec<u8>, bool)], out: &Path) -> Result {
     Ok(())
 }
 
-/// Builds the FMU for this host and returns its path.
-pub fn build() -> Result<PathBuf> {
-    let lib = build_host_library()?;
-    let bin = format!("binaries/{}/{MODEL_IDENTIFIER}{}", platform_dir()?, std::env::consts::DLL_SUFFIX);
-    let entries = archive_entries(&[(bin.clone(), lib)])?;
+/// Builds the FMU and returns its path: the host binary and, unless `host_only`, the win64 one.
+pub fn build(host_only: bool) -> Result<PathBuf> {
+    let host_dir = host_platform_dir()?;
+    let mut binaries = vec![(format!("binaries/{host_dir}/{MODEL_IDENTIFIER}{}", std::env::consts::DLL_SUFFIX), build_library(None)?)];
+    if !host_only && host_dir != "win64" {
+        check_windows_toolchain()?;
+        binaries.push((format!("binaries/win64/{MODEL_IDENTIFIER}.dll"), build_library(Some(WINDOWS_TARGET))?));
+    }
+    let entries = archive_entries(&binaries)?;
     let out = fmu_path();
     write_zip(&entries, &out)?;
     let size = fs::metadata(&out).map(|m| m.len()).unwrap_or(0);
-    eprintln!("wrote {} ({} kB): {} entries, binary {bin}", out.display(), size / 1024, entries.len());
+    let names: Vec<&str> = binaries.iter().map(|b| b.0.as_str()).collect();
+    eprintln!("wrote {} ({} kB, {} entries) with {}", out.display(), size / 1024, entries.len(), names.join(" and "));
     Ok(out)
 }
 
 pub fn cmd(args: &[String]) -> Result {
-    if let Some(a) = args.first() {
-        return Err(format!("cargo xtask fmu takes no arguments yet (got {a})"));
+    let mut host_only = false;
+    for a in args {
+        match a.as_str() {
+            "--host-only" => host_only = true,
+            other => return Err(format!("unknown option {other} (cargo xtask fmu [--host-only])")),
+        }
     }
-    build().map(|_| ())
+    build(host_only).map(|_| ())
 }
 
 #[cfg(test)]

@@ -10,7 +10,8 @@ mod util;
 use std::process::ExitCode;
 
 const USAGE: &str = "usage: cargo xtask <command>
-  fmu     build the release library and write target/fmu/TimberTruck.fmu
+  fmu     build linux64 and win64 binaries and write target/fmu/TimberTruck.fmu
+          (--host-only: this platform's binary only)
   md      write modelDescription/modelDescription.xml from the variable table
   run     default simulation through the FMU (full load, 20 m/s, the report's bump)
   test    every test: Rust unit and integration tests, the FMU, the Python (fmpy) tests

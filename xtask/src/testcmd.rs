@@ -29,7 +29,7 @@ pub fn venv_python() -> Result<PathBuf> {
 
 pub fn cmd(args: &[String]) -> Result {
     let pytest_args: Vec<&String> = args.iter().collect();
-    let fmu = fmu::build()?;
+    let fmu = fmu::build(false)?;
     run(cargo().args(["test", "--workspace"]).env("TIMBERTRUCK_FMU", &fmu))?;
     let python = venv_python()?;
     run(Command::new(python)

@@ -1,0 +1,126 @@
+"""The FMU carries a Linux and a Windows binary. Both export exactly the fmi2 functions, the DLL
+needs nothing beyond what Windows provides, and the DLL really runs: a C master compiled with
+mingw-w64 drives it under Wine and gets the same forces as the same master on Linux.
+
+Missing tools are a failure, not a skip: an FMU without binaries/win64 is useless to most users."""
+
+import os
+import pathlib
+import re
+import shutil
+import subprocess
+import zipfile
+
+import pytest
+
+HERE = pathlib.Path(__file__).resolve().parent
+WIN64 = HERE.parent / "win64"
+
+FMI2_FUNCTIONS = sorted("""
+fmi2GetTypesPlatform fmi2GetVersion fmi2SetDebugLogging fmi2Instantiate fmi2FreeInstance
+fmi2SetupExperiment fmi2EnterInitializationMode fmi2ExitInitializationMode fmi2Terminate fmi2Reset
+fmi2GetReal fmi2GetInteger fmi2GetBoolean fmi2GetString fmi2SetReal fmi2SetInteger fmi2SetBoolean
+fmi2SetString fmi2GetFMUstate fmi2SetFMUstate fmi2FreeFMUstate fmi2SerializedFMUstateSize
+fmi2SerializeFMUstate fmi2DeSerializeFMUstate fmi2GetDirectionalDerivative
+fmi2EnterEventMode fmi2NewDiscreteStates fmi2EnterContinuousTimeMode fmi2CompletedIntegratorStep
+fmi2SetTime fmi2SetContinuousStates fmi2GetDerivatives fmi2GetEventIndicators
+fmi2GetContinuousStates fmi2GetNominalsOfContinuousStates
+fmi2SetRealInputDerivatives fmi2GetRealOutputDerivatives fmi2DoStep fmi2CancelStep fmi2GetStatus
+fmi2GetRealStatus fmi2GetIntegerStatus fmi2GetBooleanStatus fmi2GetStringStatus
+""".split())
+
+# DLLs every Windows 10/11 installation has.
+SYSTEM_DLLS = {
+    "kernel32.dll", "ntdll.dll", "msvcrt.dll", "userenv.dll", "ws2_32.dll", "advapi32.dll",
+    "bcryptprimitives.dll", "bcrypt.dll", "api-ms-win-core-synch-l1-2-0.dll", "user32.dll",
+}
+
+
+def tool(name):
+    path = shutil.which(name)
+    assert path, f"{name} is not installed: run `bash .ci/setup` (it installs the win64 tool chain and Wine)"
+    return path
+
+
+@pytest.fixture(scope="module")
+def binaries(fmu_path, tmp_path_factory):
+    d = tmp_path_factory.mktemp("win64")
+    with zipfile.ZipFile(fmu_path) as z:
+        names = z.namelist()
+        assert "binaries/win64/TimberTruck.dll" in names, (
+            "the FMU has no binaries/win64/TimberTruck.dll: build it with `cargo xtask fmu` "
+            "(needs `rustup target add x86_64-pc-windows-gnu` and gcc-mingw-w64-x86-64)")
+        assert "binaries/linux64/TimberTruck.so" in names
+        z.extractall(d)
+    return d
+
+
+def test_shared_object_exports_only_fmi2(binaries):
+    out = subprocess.run([tool("nm"), "-D", "--defined-only", str(binaries / "binaries/linux64/TimberTruck.so")],
+                         check=True, capture_output=True, text=True).stdout
+    symbols = sorted(line.split()[-1] for line in out.splitlines() if line.strip())
+    assert symbols == FMI2_FUNCTIONS
+
+
+def pe_info(dll):
+    out = subprocess.run([tool("x86_64-w64-mingw32-objdump"), "-p", str(dll)],
+                         check=True, capture_output=True, text=True).stdout
+    imports = {m.lower() for m in re.findall(r"DLL Name: (\S+)", out)}
+    table = out.split("[Ordinal/Name Pointer] Table", 1)
+    assert len(table) == 2, "the DLL has no export name table"
+    exports = sorted(re.findall(r"\]\s+(fmi2\w+|\w+)\s*$", table[1].split("\n\n", 1)[0], re.M))
+    return imports, exports
+
+
+def test_dll_needs_only_windows_and_exports_only_fmi2(binaries):
+    imports, exports = pe_info(binaries / "binaries/win64/TimberTruck.dll")
+    assert imports, "no import table found"
+    runtime = [d for d in imports if re.match(r"lib(gcc|winpthread|stdc\+\+|ssp)", d)]
+    assert not runtime, f"mingw runtime DLLs would be needed at load time: {runtime}"
+    assert imports <= SYSTEM_DLLS, f"imports beyond Windows' own DLLs: {sorted(imports - SYSTEM_DLLS)}"
+    assert exports == FMI2_FUNCTIONS
+
+
+def vr(model_description, name):
+    return next(v.valueReference for v in model_description.modelVariables if v.name == name)
+
+
+def run_harness(cmd, env=None):
+    r = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=600)
+    out = r.stdout
+    assert r.returncode == 0 and "FAILED" not in out, f"{cmd[0]} failed ({r.returncode}):\n{out}\n{r.stderr[-2000:]}"
+    forces = [float(x) for x in re.search(r"^forces (.+)$", out, re.M).group(1).split()]
+    total = float(re.search(r"^sum (.+)$", out, re.M).group(1))
+    return forces, total
+
+
+def test_windows_binary_runs_under_wine_and_matches_linux(binaries, model_description, tmp_path):
+    z1, f1 = vr(model_description, "z1"), vr(model_description, "F1")
+    # The harness takes consecutive value references.
+    assert [vr(model_description, f"z{i}") for i in range(1, 5)] == list(range(z1, z1 + 4))
+    assert [vr(model_description, f"F{i}") for i in range(1, 5)] == list(range(f1, f1 + 4))
+    guid = model_description.guid
+    steps = "1000"
+
+    linux_exe = tmp_path / "harness"
+    subprocess.run([tool("gcc"), "-O1", "-o", str(linux_exe), str(WIN64 / "harness.c"), "-ldl"], check=True)
+    linux = run_harness([str(linux_exe), str(binaries / "binaries/linux64/TimberTruck.so"), guid,
+                         (binaries / "resources").as_uri(), str(z1), str(f1), steps])
+
+    win = tmp_path / "win"
+    win.mkdir()
+    cc = tool("x86_64-w64-mingw32-gcc")
+    subprocess.run([cc, "-O1", "-o", str(win / "harness.exe"), str(WIN64 / "harness.c")], check=True)
+    subprocess.run([cc, "-shared", "-O1", "-o", str(win / "bcryptprimitives.dll"), str(WIN64 / "processprng_shim.c")], check=True)
+    shutil.copy(binaries / "binaries/win64/TimberTruck.dll", win / "TimberTruck.dll")
+    env = dict(os.environ, WINEPREFIX=str(tmp_path / "prefix"), WINEDEBUG="-all",
+               WINEDLLOVERRIDES="bcryptprimitives=n,b")
+    # A resource URI with a Windows drive letter and a percent-escaped space.
+    windows = run_harness([tool("wine"), str(win / "harness.exe"), "TimberTruck.dll", guid,
+                           "file:///C:/Program%20Files/TimberTruck/resources", str(z1), str(f1), steps], env=env)
+
+    for a, b in zip(linux[0], windows[0]):
+        assert a == pytest.approx(b, rel=1e-12)
+    assert linux[1] == pytest.approx(windows[1], rel=1e-12)
+    # And the step did something: the front axle's force moved away from its static value.
+    assert abs(linux[0][0] - 29196.97) > 100
