@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TimberTruck" guid="{4209b1ee-9e44-6507-c9ac-2394589bf092}" description="Dynamic tyre contact forces of a timber truck + drawbar + trailer (half vehicle, 20-state linear model of the TME180 2025 report) for bridge studies" version="0.1.0" generationTool="TimberTruck cargo xtask" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TimberTruck" guid="{a0ec6d27-fe1d-d893-12dc-fbd614ab1b6e}" description="Dynamic tyre contact forces of a timber truck + drawbar + trailer (half vehicle, 20-state linear model of the TME180 2025 report) for bridge studies" version="0.1.0" generationTool="TimberTruck cargo xtask" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TimberTruck" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="2" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -57,16 +57,16 @@
   <DefaultExperiment startTime="0" stopTime="8" stepSize="0.001"/>
   <ModelVariables>
     <ScalarVariable name="z1" valueReference="0" description="Road height under the truck front axle group, upward positive, added to the built-in road (for a bridge: the deck displacement there)" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="z2" valueReference="1" description="Road height under the truck rear axle group, upward positive, added to the built-in road (for a bridge: the deck displacement there)" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="z3" valueReference="2" description="Road height under the trailer front axle group, upward positive, added to the built-in road (for a bridge: the deck displacement there)" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="z4" valueReference="3" description="Road height under the trailer rear axle group, upward positive, added to the built-in road (for a bridge: the deck displacement there)" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="F1" valueReference="4" description="Tyre contact force of the truck front axle group on the road, positive in compression (static + dynamic)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" displayUnit="kN"/>

@@ -39,6 +39,11 @@ const MASK_DO_STEP: u8 = STEP_COMPLETE;
 const MASK_STATUS: u8 = STEP_COMPLETE | STEP_FAILED | TERMINATED;
 const MASK_FMU_STATE: u8 = ANY;
 
+/// Road heights beyond ±1 km, or rates beyond ±10 km/s, are unit errors, not roads; refusing
+/// them also keeps every state finite (an overflow would need inputs near 1e308).
+pub const MAX_ROAD_HEIGHT: f64 = 1e3;
+pub const MAX_ROAD_RATE: f64 = 1e4;
+
 /// Highest output derivative order (modelDescription maxOutputDerivativeOrder).
 pub const MAX_OUTPUT_DERIVATIVE_ORDER: i32 = 2;
 
@@ -134,7 +139,8 @@ impl Instance {
             },
             None => inst.log(Status::Warning, "logStatusWarning", "fmi2Instantiate: fmuResourceLocation is NULL; resources will not be available"),
         }
-        inst.event(&format!("instantiated '{}' (GUID {})", inst.name, variables::guid()));
+        let res = inst.resource_dir.as_ref().map(|p| p.display().to_string()).unwrap_or_else(|| "none".into());
+        inst.event(&format!("instantiated '{}' (GUID {}), resources: {res}", inst.name, variables::guid()));
         Some(inst)
     }
 
@@ -402,7 +408,7 @@ impl Instance {
         self.check(F, MASK_SET)?;
         let slots = variables::slots();
         // The common case while stepping: finite road heights only.
-        if vrs.iter().zip(values).all(|(vr, v)| variables::INPUTS.contains(vr) && v.is_finite()) {
+        if vrs.iter().zip(values).all(|(vr, v)| variables::INPUTS.contains(vr) && v.abs() <= MAX_ROAD_HEIGHT) {
             for (&vr, &v) in vrs.iter().zip(values) {
                 let i = (vr - variables::INPUTS.start) as usize;
                 self.z[i] = v;
@@ -416,8 +422,8 @@ impl Instance {
             let var = self.lookup(F, vr)?;
             match var.slot {
                 Slot::Input(_) => {
-                    if !v.is_finite() {
-                        return Err(self.fail(F, format_args!("input {} = {v} refused: must be a finite number (m)", var.name)));
+                    if !(v.abs() <= MAX_ROAD_HEIGHT) {
+                        return Err(self.fail(F, format_args!("input {} = {v} refused: must be a finite road height within ±{MAX_ROAD_HEIGHT} m", var.name)));
                     }
                 }
                 Slot::Param(id) => {
@@ -494,8 +500,8 @@ impl Instance {
             if order != 1 {
                 return Err(self.fail(F, format_args!("derivative order {order} of {} refused: this FMU interpolates inputs linearly (order 1 only)", var.name)));
             }
-            if !v.is_finite() {
-                return Err(self.fail(F, format_args!("derivative of {} = {v} refused: must be finite (m/s)", var.name)));
+            if !(v.abs() <= MAX_ROAD_RATE) {
+                return Err(self.fail(F, format_args!("derivative of {} = {v} refused: must be finite and within ±{MAX_ROAD_RATE} m/s", var.name)));
             }
         }
         for (&vr, &v) in vrs.iter().zip(values) {

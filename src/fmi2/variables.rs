@@ -164,6 +164,9 @@ fn build() -> Vec<Variable> {
             ),
             Slot::Input(i),
         );
+        let z = v.last_mut().expect("just pushed");
+        z.min = Some(-crate::fmi2::instance::MAX_ROAD_HEIGHT);
+        z.max = Some(crate::fmi2::instance::MAX_ROAD_HEIGHT);
     }
     for i in 0..4 {
         push!(

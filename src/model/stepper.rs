@@ -37,6 +37,7 @@ impl Discretisation {
             m[(NX + i, NX + NU + i)] = 1.0;
         }
         let ex = (m * h).exp();
+        // A finite discretisation is checked by the caller (`is_finite`).
         Self {
             h,
             phi: ex.fixed_view::<NX, NX>(0, 0).into_owned(),
@@ -55,6 +56,11 @@ impl Discretisation {
             out.gemv(1.0, &self.gamma1, u1, 1.0);
         }
         *out += &self.offset;
+    }
+
+    /// Whether every entry is finite (an absurd parameter set can overflow the exponential).
+    pub fn is_finite(&self) -> bool {
+        self.phi.iter().chain(self.gamma0.iter()).chain(self.gamma1.iter()).chain(self.offset.iter()).all(|v| v.is_finite())
     }
 
     /// `x ← Φ x + Γ0 u0 + Γ1 u1 + γ`. Returns false, leaving `x` unchanged, if the result is

@@ -46,7 +46,7 @@ impl Truck {
         }
         let frequencies = modal::natural_frequencies(&asm);
         let p = &params;
-        Ok(Self {
+        let mut truck = Self {
             derived: params.derived(),
             tyre_k: [p.Cwf, p.Cwr, p.Cwtf, p.Cwtr],
             tyre_c: [p.Dwf, p.Dwr, p.Dwtf, p.Dwtr],
@@ -59,7 +59,16 @@ impl Truck {
             frequencies,
             eigenvalues,
             cache: StepCache::default(),
-        })
+        };
+        // Absurd magnitudes (say masses of 1e-300 kg) pass every check above and still overflow
+        // the matrix exponential: refuse them now, with the reason, rather than at the first step.
+        let h = 1e-3;
+        if !truck.cache.get(&truck.ss, &truck.bias, h).is_finite() {
+            return Err(ModelError::NonFinite(format!(
+                "the exact discretisation is not finite (fastest eigenvalue {scale:.3e} 1/s): check the masses and stiffnesses"
+            )));
+        }
+        Ok(truck)
     }
 
     pub fn params(&self) -> &Params {
@@ -123,6 +132,8 @@ impl Truck {
         let d = self.cache.get(&self.ss, &self.bias, h);
         if d.step(x, z, zdot, ramp) {
             Ok(())
+        } else if !d.is_finite() {
+            Err(ModelError::NonFinite(format!("the exact discretisation for a step of {h} s is not finite: check the parameters (masses, stiffnesses)")))
         } else {
             Err(ModelError::NonFinite(format!("the state became non-finite over a step of {h} s")))
         }

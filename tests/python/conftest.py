@@ -89,3 +89,24 @@ def slave(model_description, unzipped):
             s.close()
         except Exception:
             pass
+
+
+@pytest.fixture(scope="session")
+def lib(unzipped):
+    import abi
+    return abi.Lib(os.path.join(unzipped, "binaries", "linux64", "TimberTruck.so"))
+
+
+@pytest.fixture
+def inst(lib, model_description):
+    import abi
+    made = []
+
+    def make(**kw):
+        i = abi.Instance(lib, model_description, **kw)
+        made.append(i)
+        return i
+
+    yield make
+    for i in made:
+        i.free()
