@@ -38,13 +38,14 @@ impl Truck {
         let asm = assemble(&params, [true; 4]);
         let equilibrium = equilibrium::solve(&asm, &Vec4::zeros())?;
         let ss = asm.state_space();
-        let eigenvalues = modal::eigenvalues(&ss.a);
+        let unusable = || ModelError::NonFinite("the state matrix is not finite or has no computable eigenvalues: check the masses and stiffnesses".into());
+        let eigenvalues = modal::eigenvalues(&ss.a).ok_or_else(unusable)?;
         let worst = eigenvalues.iter().map(|l| l.re).fold(f64::NEG_INFINITY, f64::max);
         let scale = eigenvalues.iter().map(|l| l.norm()).fold(0.0, f64::max);
         if !(worst <= 1e-9 * scale) {
             return Err(ModelError::Unstable(format!("an eigenvalue has real part {worst:.3e} 1/s > 0")));
         }
-        let frequencies = modal::natural_frequencies(&asm);
+        let frequencies = modal::natural_frequencies(&asm).ok_or_else(unusable)?;
         let p = &params;
         let mut truck = Self {
             derived: params.derived(),

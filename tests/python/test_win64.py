@@ -14,7 +14,7 @@ import zipfile
 import pytest
 
 HERE = pathlib.Path(__file__).resolve().parent
-WIN64 = HERE.parent / "win64"
+CSRC = HERE.parent / "c"
 
 FMI2_FUNCTIONS = sorted("""
 fmi2GetTypesPlatform fmi2GetVersion fmi2SetDebugLogging fmi2Instantiate fmi2FreeInstance
@@ -103,15 +103,15 @@ def test_windows_binary_runs_under_wine_and_matches_linux(binaries, model_descri
     steps = "1000"
 
     linux_exe = tmp_path / "harness"
-    subprocess.run([tool("gcc"), "-O1", "-o", str(linux_exe), str(WIN64 / "harness.c"), "-ldl"], check=True)
+    subprocess.run([tool("gcc"), "-O1", "-o", str(linux_exe), str(CSRC / "harness.c"), "-ldl"], check=True)
     linux = run_harness([str(linux_exe), str(binaries / "binaries/linux64/TimberTruck.so"), guid,
                          (binaries / "resources").as_uri(), str(z1), str(f1), steps])
 
     win = tmp_path / "win"
     win.mkdir()
     cc = tool("x86_64-w64-mingw32-gcc")
-    subprocess.run([cc, "-O1", "-o", str(win / "harness.exe"), str(WIN64 / "harness.c")], check=True)
-    subprocess.run([cc, "-shared", "-O1", "-o", str(win / "bcryptprimitives.dll"), str(WIN64 / "processprng_shim.c")], check=True)
+    subprocess.run([cc, "-O1", "-o", str(win / "harness.exe"), str(CSRC / "harness.c")], check=True)
+    subprocess.run([cc, "-shared", "-O1", "-o", str(win / "bcryptprimitives.dll"), str(CSRC / "processprng_shim.c")], check=True)
     shutil.copy(binaries / "binaries/win64/TimberTruck.dll", win / "TimberTruck.dll")
     env = dict(os.environ, WINEPREFIX=str(tmp_path / "prefix"), WINEDEBUG="-all",
                WINEDLLOVERRIDES="bcryptprimitives=n,b")

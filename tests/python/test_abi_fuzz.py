@@ -1,0 +1,40 @@
+"""Bounded random testing of the C ABI (fuzz_driver.py) in a child process, so that a crash is
+seen as a failure with the seed that caused it. Seeds that once failed are kept in
+fuzz_regressions.txt and run every time. FUZZ_SECONDS sets the time budget (default 20 s)."""
+
+import os
+import pathlib
+import subprocess
+import sys
+import time
+
+HERE = pathlib.Path(__file__).resolve().parent
+
+
+def regression_seeds():
+    path = HERE / "fuzz_regressions.txt"
+    return [int(line.split()[0]) for line in path.read_text().splitlines() if line.strip() and not line.startswith("#")]
+
+
+def drive(unzipped, first, seconds, seeds=()):
+    lib = os.path.join(unzipped, "binaries", "linux64", "TimberTruck.so")
+    cmd = [sys.executable, str(HERE / "fuzz_driver.py"), lib, unzipped, str(first), str(seconds), *map(str, seeds)]
+    r = subprocess.run(cmd, capture_output=True, text=True, cwd=HERE, timeout=seconds + 300)
+    last_seed = [l for l in r.stderr.splitlines() if l.startswith("seed ")][-1:] or ["(none)"]
+    assert r.returncode == 0, (f"the fuzz driver died ({r.returncode}) at {last_seed[0]}: add it to "
+                               f"fuzz_regressions.txt\n{r.stdout}\n{r.stderr[-3000:]}")
+    return r.stdout.strip()
+
+
+def test_regression_seeds(unzipped):
+    seeds = regression_seeds()
+    if seeds:
+        drive(unzipped, 0, 0, seeds)
+
+
+def test_random_call_sequences(unzipped):
+    seconds = float(os.environ.get("FUZZ_SECONDS", "20"))
+    first = int(os.environ.get("FUZZ_FIRST_SEED", str(int(time.time()) % 1_000_000 * 1000)))
+    summary = drive(unzipped, first, seconds)
+    print(f"fuzz: first seed {first}, {summary}")
+    assert summary.startswith("sequences ")

@@ -1,0 +1,59 @@
+"""No leaks and no invalid memory access over many instance life cycles: valgrind memcheck on a
+C master (tests/c/lifecycle.c) that exercises every allocation path of the FMU."""
+
+import os
+import pathlib
+import re
+import shutil
+import subprocess
+
+import pytest
+
+HERE = pathlib.Path(__file__).resolve().parent
+
+
+@pytest.fixture(scope="module")
+def lifecycle(tmp_path_factory):
+    exe = tmp_path_factory.mktemp("lifecycle") / "lifecycle"
+    subprocess.run([shutil.which("gcc"), "-g", "-O1", "-o", str(exe), str(HERE.parent / "c" / "lifecycle.c"), "-ldl"],
+                   check=True)
+    return exe
+
+
+def memcheck(lifecycle, unzipped, md, cycles, unload=False):
+    valgrind = shutil.which("valgrind")
+    assert valgrind, "valgrind is not installed: run `bash .ci/setup`"
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    lib = os.path.join(unzipped, "binaries", "linux64", "TimberTruck.so")
+    cmd = [valgrind, "--tool=memcheck", "--leak-check=full", "--show-leak-kinds=definite,indirect,possible",
+           str(lifecycle), lib, md.guid, str(vr["z1"]), str(vr["F1"]), str(vr["Csf"]), str(cycles)]
+    if unload:
+        cmd.append("unload")
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=900)
+    assert r.returncode == 0, f"exit {r.returncode}\n{r.stdout}\n{r.stderr[-4000:]}"
+    assert f"cycles {cycles}" in r.stdout
+    report = r.stderr
+    errors = int(re.search(r"ERROR SUMMARY: (\d+) errors", report).group(1))
+
+    def lost(kind):
+        m = re.search(kind + r" lost: ([\d,]+) bytes", report)
+        return int(m.group(1).replace(",", "")) if m else 0
+
+    invalid = re.findall(r"(Invalid (?:read|write|free)|Conditional jump|uninitialised)", report)
+    return invalid, errors, lost("definitely") + lost("indirectly") + lost("possibly"), report
+
+
+def test_instance_life_cycles_leak_nothing(lifecycle, unzipped, model_description):
+    invalid, errors, lost, report = memcheck(lifecycle, unzipped, model_description, 25)
+    assert not invalid, report[-4000:]
+    assert errors == 0 and lost == 0, report[-4000:]
+
+
+def test_unloading_the_library_loses_only_its_one_time_tables(lifecycle, unzipped, model_description):
+    """Rust never runs destructors of statics: the variable table (built once per load) is not
+    freed by dlclose. That is a fixed amount per load, whatever the number of instances."""
+    one = memcheck(lifecycle, unzipped, model_description, 1, unload=True)
+    many = memcheck(lifecycle, unzipped, model_description, 20, unload=True)
+    assert not one[0] and not many[0], many[3][-4000:]
+    assert many[2] == one[2], f"{one[2]} bytes lost after 1 cycle, {many[2]} after 20"
+    assert one[2] < 100_000

@@ -1,0 +1,78 @@
+"""8 threads, each with its own instances, run the same cases at once through the C ABI; the
+results are bit-identical to a serial run. ctypes releases the GIL during each foreign call,
+so the FMU code really runs concurrently."""
+
+import math
+import struct
+import threading
+from ctypes import byref, c_double, c_int, c_size_t, c_void_p, create_string_buffer
+
+from abi import ERROR, OK, Instance, vr_array
+
+
+def case(lib, md, seed):
+    """A run with state rollback, serialization and refused calls; returns every force bit."""
+    i = Instance(lib, md, name=f"thread{seed}")
+    assert i.c
+    load = [1.0, 0.5, 0.0][seed % 3]
+    vx = 5.0 + 2.5 * seed
+    i.ready(load_fraction=load, Vx=vx)
+    zv, fv = i.refs(["z1", "z2", "z3", "z4"]), i.refs(["F1", "F2", "F3", "F4"])
+    z, f = vr_array(zv), vr_array(fv)
+    out = (c_double * 4)()
+    bits = []
+    h = 1e-3
+    state = c_void_p()
+    for k in range(3000):
+        t = k * h
+        x = vx * t - 10.0
+        bump = 0.1 * math.sin(math.pi * x / 0.5) if 0.0 <= x <= 0.5 else 0.0
+        zs = (c_double * 4)(bump, 0.5 * bump, 0.0, bump)
+        assert i.call("fmi2SetReal", z, 4, zs) == OK
+        assert i.step(t, h) == OK
+        assert i.call("fmi2GetReal", f, 4, out) == OK
+        bits.append(struct.pack("4d", *out))
+        if k == 1000:
+            assert i.call("fmi2GetFMUstate", byref(state)) == OK
+        if k % 500 == 0:
+            assert i.call("fmi2GetReal", vr_array([10 ** 6]), 1, out) == ERROR
+            assert i.step(t + 7.0, h) == ERROR
+    n = c_size_t()
+    assert i.call("fmi2SerializedFMUstateSize", state, byref(n)) == OK
+    buf = create_string_buffer(n.value)
+    assert i.call("fmi2SerializeFMUstate", state, buf, n.value) == OK
+    other = c_void_p()
+    assert i.call("fmi2DeSerializeFMUstate", buf.raw, n.value, byref(other)) == OK
+    assert i.call("fmi2SetFMUstate", other) == OK
+    for k in range(1001, 1501):
+        assert i.step(k * h, h) == OK
+        assert i.call("fmi2GetReal", f, 4, out) == OK
+        bits.append(struct.pack("4d", *out))
+    i.call("fmi2FreeFMUstate", byref(state))
+    i.call("fmi2FreeFMUstate", byref(other))
+    assert i.call("fmi2Terminate") == OK
+    i.free()
+    return b"".join(bits)
+
+
+def test_eight_threads_match_a_serial_run(lib, model_description):
+    seeds = list(range(8))
+    serial = {s: case(lib, model_description, s) for s in seeds}
+    results, errors = {}, []
+
+    def work(s):
+        try:
+            for _ in range(2):  # each thread runs its case twice, overlapping the others
+                r = case(lib, model_description, s)
+                assert r == serial[s], f"thread {s} differs from the serial run"
+            results[s] = True
+        except BaseException as e:  # reported below
+            errors.append((s, repr(e)))
+
+    threads = [threading.Thread(target=work, args=(s,)) for s in seeds]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert not errors, errors
+    assert sorted(results) == seeds
