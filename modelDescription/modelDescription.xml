@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TimberTruck" guid="{a0ec6d27-fe1d-d893-12dc-fbd614ab1b6e}" description="Dynamic tyre contact forces of a timber truck + drawbar + trailer (half vehicle, 20-state linear model of the TME180 2025 report) for bridge studies" version="0.1.0" generationTool="TimberTruck cargo xtask" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TimberTruck" guid="{3aef1075-56f3-df7d-520b-e0f5abf07bb0}" description="Dynamic tyre contact forces of a timber truck + drawbar + trailer (half vehicle, 20-state linear model of the TME180 2025 report) for bridge studies" version="0.1.0" generationTool="TimberTruck cargo xtask" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TimberTruck" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="2" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -125,322 +125,394 @@
     <ScalarVariable name="y4" valueReference="22" description="Trailer rear axle group heave, upward positive, from static equilibrium on a flat road" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="Csf" valueReference="23" description="Truck front suspension stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road1" valueReference="23" description="Road height under the truck front axle group as its tyre sees it (built-in road, averaged over contact_length) plus z1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="road2" valueReference="24" description="Road height under the truck rear axle group as its tyre sees it (built-in road, averaged over contact_length) plus z2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="road3" valueReference="25" description="Road height under the trailer front axle group as its tyre sees it (built-in road, averaged over contact_length) plus z3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="road4" valueReference="26" description="Road height under the trailer rear axle group as its tyre sees it (built-in road, averaged over contact_length) plus z4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact1" valueReference="27" description="Whether the truck front axle group&apos;s tyres touch the road (false while it flies after a lift-off)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="contact2" valueReference="28" description="Whether the truck rear axle group&apos;s tyres touch the road (false while it flies after a lift-off)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="contact3" valueReference="29" description="Whether the trailer front axle group&apos;s tyres touch the road (false while it flies after a lift-off)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="contact4" valueReference="30" description="Whether the trailer rear axle group&apos;s tyres touch the road (false while it flies after a lift-off)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="Csf" valueReference="31" description="Truck front suspension stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" start="200000"/>
     </ScalarVariable>
-    <ScalarVariable name="Dsf" valueReference="24" description="Truck front suspension damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Dsf" valueReference="32" description="Truck front suspension damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0" start="12000"/>
     </ScalarVariable>
-    <ScalarVariable name="Csr" valueReference="25" description="Truck rear suspension stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Csr" valueReference="33" description="Truck rear suspension stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" start="600000"/>
     </ScalarVariable>
-    <ScalarVariable name="Dsr" valueReference="26" description="Truck rear suspension damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Dsr" valueReference="34" description="Truck rear suspension damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0" start="36000"/>
     </ScalarVariable>
-    <ScalarVariable name="Csft" valueReference="27" description="Trailer front suspension stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Csft" valueReference="35" description="Trailer front suspension stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" start="500000"/>
     </ScalarVariable>
-    <ScalarVariable name="Dsft" valueReference="28" description="Trailer front suspension damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Dsft" valueReference="36" description="Trailer front suspension damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0" start="26000"/>
     </ScalarVariable>
-    <ScalarVariable name="Csrt" valueReference="29" description="Trailer rear suspension stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Csrt" valueReference="37" description="Trailer rear suspension stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" start="750000"/>
     </ScalarVariable>
-    <ScalarVariable name="Dsrt" valueReference="30" description="Trailer rear suspension damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Dsrt" valueReference="38" description="Trailer rear suspension damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0" start="39000"/>
     </ScalarVariable>
-    <ScalarVariable name="Csd" valueReference="31" description="Drawbar joint stiffness (each of the two joints)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Csd" valueReference="39" description="Drawbar joint stiffness (each of the two joints)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" start="6000000"/>
     </ScalarVariable>
-    <ScalarVariable name="Dsd" valueReference="32" description="Drawbar joint damping (each of the two joints)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Dsd" valueReference="40" description="Drawbar joint damping (each of the two joints)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0" start="50000"/>
     </ScalarVariable>
-    <ScalarVariable name="Cwf" valueReference="33" description="Truck front axle group tyre radial stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Cwf" valueReference="41" description="Truck front axle group tyre radial stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" start="850000"/>
     </ScalarVariable>
-    <ScalarVariable name="Dwf" valueReference="34" description="Truck front axle group tyre damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Dwf" valueReference="42" description="Truck front axle group tyre damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="Cwr" valueReference="35" description="Truck rear axle group tyre radial stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Cwr" valueReference="43" description="Truck rear axle group tyre radial stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" start="2550000"/>
     </ScalarVariable>
-    <ScalarVariable name="Dwr" valueReference="36" description="Truck rear axle group tyre damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Dwr" valueReference="44" description="Truck rear axle group tyre damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="Cwtf" valueReference="37" description="Trailer front axle group tyre radial stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Cwtf" valueReference="45" description="Trailer front axle group tyre radial stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" start="1700000"/>
     </ScalarVariable>
-    <ScalarVariable name="Dwtf" valueReference="38" description="Trailer front axle group tyre damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Dwtf" valueReference="46" description="Trailer front axle group tyre damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="Cwtr" valueReference="39" description="Trailer rear axle group tyre radial stiffness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Cwtr" valueReference="47" description="Trailer rear axle group tyre radial stiffness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0" start="2550000"/>
     </ScalarVariable>
-    <ScalarVariable name="Dwtr" valueReference="40" description="Trailer rear axle group tyre damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Dwtr" valueReference="48" description="Trailer rear axle group tyre damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="m_uf" valueReference="41" description="Truck front axle group unsprung mass (half vehicle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m_uf" valueReference="49" description="Truck front axle group unsprung mass (half vehicle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" displayUnit="t" min="0" start="250"/>
     </ScalarVariable>
-    <ScalarVariable name="m_ur" valueReference="42" description="Truck rear axle group unsprung mass (half vehicle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m_ur" valueReference="50" description="Truck rear axle group unsprung mass (half vehicle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" displayUnit="t" min="0" start="750"/>
     </ScalarVariable>
-    <ScalarVariable name="m_uft" valueReference="43" description="Trailer front axle group unsprung mass (half vehicle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m_uft" valueReference="51" description="Trailer front axle group unsprung mass (half vehicle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" displayUnit="t" min="0" start="500"/>
     </ScalarVariable>
-    <ScalarVariable name="m_urt" valueReference="44" description="Trailer rear axle group unsprung mass (half vehicle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m_urt" valueReference="52" description="Trailer rear axle group unsprung mass (half vehicle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" displayUnit="t" min="0" start="500"/>
     </ScalarVariable>
-    <ScalarVariable name="m_d" valueReference="45" description="Drawbar mass (half vehicle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m_d" valueReference="53" description="Drawbar mass (half vehicle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" displayUnit="t" min="0" start="125"/>
     </ScalarVariable>
-    <ScalarVariable name="lf" valueReference="46" description="Truck CoG to front axle group" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lf" valueReference="54" description="Truck CoG to front axle group" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="4.528"/>
     </ScalarVariable>
-    <ScalarVariable name="lr" valueReference="47" description="Truck CoG to rear axle group" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lr" valueReference="55" description="Truck CoG to rear axle group" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0.942"/>
     </ScalarVariable>
-    <ScalarVariable name="lft" valueReference="48" description="Trailer CoG to front axle group" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lft" valueReference="56" description="Trailer CoG to front axle group" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="3.965"/>
     </ScalarVariable>
-    <ScalarVariable name="lrt" valueReference="49" description="Trailer CoG to rear axle group" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lrt" valueReference="57" description="Trailer CoG to rear axle group" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="2.985"/>
     </ScalarVariable>
-    <ScalarVariable name="a1" valueReference="50" description="Truck CoG to drawbar front joint (behind the CoG)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="a1" valueReference="58" description="Truck CoG to drawbar front joint (behind the CoG)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="3.867"/>
     </ScalarVariable>
-    <ScalarVariable name="a2" valueReference="51" description="Trailer CoG to drawbar rear joint (ahead of the CoG)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="a2" valueReference="59" description="Trailer CoG to drawbar rear joint (ahead of the CoG)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="5.565"/>
     </ScalarVariable>
-    <ScalarVariable name="lfd" valueReference="52" description="Drawbar CoG to its front joint" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lfd" valueReference="60" description="Drawbar CoG to its front joint" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="1.1025"/>
     </ScalarVariable>
-    <ScalarVariable name="lrd" valueReference="53" description="Drawbar CoG to its rear joint" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lrd" valueReference="61" description="Drawbar CoG to its rear joint" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0.8525"/>
     </ScalarVariable>
-    <ScalarVariable name="kerb_truck" valueReference="54" description="Truck sprung kerb mass (whole vehicle; the model takes half)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kerb_truck" valueReference="62" description="Truck sprung kerb mass (whole vehicle; the model takes half)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" displayUnit="t" min="0" start="12000"/>
     </ScalarVariable>
-    <ScalarVariable name="payload_truck" valueReference="55" description="Truck payload at full load (whole vehicle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="payload_truck" valueReference="63" description="Truck payload at full load (whole vehicle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" displayUnit="t" min="0" start="20000"/>
     </ScalarVariable>
-    <ScalarVariable name="kerb_trailer" valueReference="56" description="Trailer sprung kerb mass (whole vehicle; the model takes half)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kerb_trailer" valueReference="64" description="Trailer sprung kerb mass (whole vehicle; the model takes half)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" displayUnit="t" min="0" start="11000"/>
     </ScalarVariable>
-    <ScalarVariable name="payload_trailer" valueReference="57" description="Trailer payload at full load (whole vehicle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="payload_trailer" valueReference="65" description="Trailer payload at full load (whole vehicle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" displayUnit="t" min="0" start="31000"/>
     </ScalarVariable>
-    <ScalarVariable name="load_fraction" valueReference="58" description="Share of the payload carried: 1 full load, 0.5 half load (Table 2 masses), 0 no load" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="load_fraction" valueReference="66" description="Share of the payload carried: 1 full load, 0.5 half load (Table 2 masses), 0 no load" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="Vx" valueReference="59" description="Constant forward speed" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Vx" valueReference="67" description="Constant forward speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" displayUnit="km/h" min="0" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="s1" valueReference="60" description="Truck front axle group behind the vehicle front" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="s1" valueReference="68" description="Truck front axle group behind the vehicle front" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="1.365"/>
     </ScalarVariable>
-    <ScalarVariable name="s2" valueReference="61" description="Truck rear axle group behind the vehicle front" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="s2" valueReference="69" description="Truck rear axle group behind the vehicle front" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="6.835"/>
     </ScalarVariable>
-    <ScalarVariable name="s3" valueReference="62" description="Trailer front axle group behind the vehicle front" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="s3" valueReference="70" description="Trailer front axle group behind the vehicle front" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="13.315"/>
     </ScalarVariable>
-    <ScalarVariable name="s4" valueReference="63" description="Trailer rear axle group behind the vehicle front" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="s4" valueReference="71" description="Trailer rear axle group behind the vehicle front" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="20.265"/>
     </ScalarVariable>
-    <ScalarVariable name="x_start" valueReference="64" description="Road coordinate of the vehicle front at the start time" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="x_start" valueReference="72" description="Road coordinate of the vehicle front at the start time" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="g" valueReference="65" description="Gravitational acceleration (the report&apos;s script uses 9.81)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="g" valueReference="73" description="Gravitational acceleration (the report&apos;s script uses 9.81)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0" start="9.81"/>
     </ScalarVariable>
-    <ScalarVariable name="m_c" valueReference="66" description="Truck sprung half-mass (kerb_truck + load_fraction·payload_truck)/2" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="bump_x" valueReference="74" description="Road coordinate where the half-sine speed bump starts (road_profile 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="8.635"/>
+    </ScalarVariable>
+    <ScalarVariable name="bump_width" valueReference="75" description="Length of the speed bump along the road" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="bump_height" valueReference="76" description="Height of the speed bump" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="step_x" valueReference="77" description="Road coordinate of the expansion-joint step (road_profile 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="18.635"/>
+    </ScalarVariable>
+    <ScalarVariable name="step_height" valueReference="78" description="Height of the step (up for positive values)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.03"/>
+    </ScalarVariable>
+    <ScalarVariable name="plank_x" valueReference="79" description="Road coordinate where the plank starts (road_profile 3)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="8.635"/>
+    </ScalarVariable>
+    <ScalarVariable name="plank_width" valueReference="80" description="Length of the plank along the road" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="plank_height" valueReference="81" description="Thickness of the plank (Eurocode: 30 mm)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.03"/>
+    </ScalarVariable>
+    <ScalarVariable name="sine_wavelength" valueReference="82" description="Wavelength of the sinusoidal road (road_profile 4; the report&apos;s lambda)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="sine_amplitude" valueReference="83" description="Amplitude of the sinusoidal road" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact_length" valueReference="84" description="Tyre contact length for enveloping: the tyre sees the road averaged over it (0: point contact, as the report)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="road_profile" valueReference="85" description="Built-in road: 0 flat, 1 speed bump, 2 expansion-joint step, 3 plank, 4 sine, 5 ISO 8608 random road, 6 profile file" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="iso_class" valueReference="86" description="ISO 8608 road class of road_profile 5: 1 = A, 2 = B, ... 8 = H (Gd(0.1 cycles/m) = 16·4^(class-1) × 1e-6 m³)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="road_seed" valueReference="87" description="Seed of the random phases of the ISO 8608 road: the same seed gives the same road" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="tyre_liftoff" valueReference="88" description="Unilateral tyre contact: a tyre whose contact force would turn tensile leaves the road and lands again (false: the report&apos;s linear tyre)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="profile_file" valueReference="89" description="Road profile file of road_profile 6: CSV of road coordinate (m) and height (m); an absolute path or a name in the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <ScalarVariable name="m_c" valueReference="90" description="Truck sprung half-mass (kerb_truck + load_fraction·payload_truck)/2" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" displayUnit="t"/>
     </ScalarVariable>
-    <ScalarVariable name="m_ct" valueReference="67" description="Trailer sprung half-mass (kerb_trailer + load_fraction·payload_trailer)/2" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="m_ct" valueReference="91" description="Trailer sprung half-mass (kerb_trailer + load_fraction·payload_trailer)/2" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg" displayUnit="t"/>
     </ScalarVariable>
-    <ScalarVariable name="Iy" valueReference="68" description="Truck pitch inertia m_c(lf² + lr²)/2" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="Iy" valueReference="92" description="Truck pitch inertia m_c(lf² + lr²)/2" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="Iyt" valueReference="69" description="Trailer pitch inertia m_ct(lft² + lrt²)/2" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="Iyt" valueReference="93" description="Trailer pitch inertia m_ct(lft² + lrt²)/2" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="Iyd" valueReference="70" description="Drawbar pitch inertia m_d(lfd² + lrd²)/2" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="Iyd" valueReference="94" description="Drawbar pitch inertia m_d(lfd² + lrd²)/2" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="F1_static" valueReference="71" description="Static contact force of the truck front axle group on a flat road, from the equilibrium K·q0 = f_g" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="F1_static" valueReference="95" description="Static contact force of the truck front axle group on a flat road, from the equilibrium K·q0 = f_g" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="F2_static" valueReference="72" description="Static contact force of the truck rear axle group on a flat road, from the equilibrium K·q0 = f_g" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="F2_static" valueReference="96" description="Static contact force of the truck rear axle group on a flat road, from the equilibrium K·q0 = f_g" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="F3_static" valueReference="73" description="Static contact force of the trailer front axle group on a flat road, from the equilibrium K·q0 = f_g" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="F3_static" valueReference="97" description="Static contact force of the trailer front axle group on a flat road, from the equilibrium K·q0 = f_g" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="F4_static" valueReference="74" description="Static contact force of the trailer rear axle group on a flat road, from the equilibrium K·q0 = f_g" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="F4_static" valueReference="98" description="Static contact force of the trailer rear axle group on a flat road, from the equilibrium K·q0 = f_g" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="F1_static_script" valueReference="75" description="Static load of the truck front axle group by the report script&apos;s formula (ignores the drawbar&apos;s load sharing; for comparison)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="F1_static_script" valueReference="99" description="Static load of the truck front axle group by the report script&apos;s formula (ignores the drawbar&apos;s load sharing; for comparison)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="F2_static_script" valueReference="76" description="Static load of the truck rear axle group by the report script&apos;s formula (ignores the drawbar&apos;s load sharing; for comparison)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="F2_static_script" valueReference="100" description="Static load of the truck rear axle group by the report script&apos;s formula (ignores the drawbar&apos;s load sharing; for comparison)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="F3_static_script" valueReference="77" description="Static load of the trailer front axle group by the report script&apos;s formula (ignores the drawbar&apos;s load sharing; for comparison)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="F3_static_script" valueReference="101" description="Static load of the trailer front axle group by the report script&apos;s formula (ignores the drawbar&apos;s load sharing; for comparison)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="F4_static_script" valueReference="78" description="Static load of the trailer rear axle group by the report script&apos;s formula (ignores the drawbar&apos;s load sharing; for comparison)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="F4_static_script" valueReference="102" description="Static load of the trailer rear axle group by the report script&apos;s formula (ignores the drawbar&apos;s load sharing; for comparison)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <ScalarVariable name="f_n1" valueReference="79" description="Undamped natural frequency 1 of 10 (ascending), all tyres in contact" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f_n1" valueReference="103" description="Undamped natural frequency 1 of 10 (ascending), all tyres in contact" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f_n2" valueReference="80" description="Undamped natural frequency 2 of 10 (ascending), all tyres in contact" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f_n2" valueReference="104" description="Undamped natural frequency 2 of 10 (ascending), all tyres in contact" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f_n3" valueReference="81" description="Undamped natural frequency 3 of 10 (ascending), all tyres in contact" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f_n3" valueReference="105" description="Undamped natural frequency 3 of 10 (ascending), all tyres in contact" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f_n4" valueReference="82" description="Undamped natural frequency 4 of 10 (ascending), all tyres in contact" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f_n4" valueReference="106" description="Undamped natural frequency 4 of 10 (ascending), all tyres in contact" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f_n5" valueReference="83" description="Undamped natural frequency 5 of 10 (ascending), all tyres in contact" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f_n5" valueReference="107" description="Undamped natural frequency 5 of 10 (ascending), all tyres in contact" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f_n6" valueReference="84" description="Undamped natural frequency 6 of 10 (ascending), all tyres in contact" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f_n6" valueReference="108" description="Undamped natural frequency 6 of 10 (ascending), all tyres in contact" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f_n7" valueReference="85" description="Undamped natural frequency 7 of 10 (ascending), all tyres in contact" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f_n7" valueReference="109" description="Undamped natural frequency 7 of 10 (ascending), all tyres in contact" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f_n8" valueReference="86" description="Undamped natural frequency 8 of 10 (ascending), all tyres in contact" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f_n8" valueReference="110" description="Undamped natural frequency 8 of 10 (ascending), all tyres in contact" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f_n9" valueReference="87" description="Undamped natural frequency 9 of 10 (ascending), all tyres in contact" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f_n9" valueReference="111" description="Undamped natural frequency 9 of 10 (ascending), all tyres in contact" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f_n10" valueReference="88" description="Undamped natural frequency 10 of 10 (ascending), all tyres in contact" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f_n10" valueReference="112" description="Undamped natural frequency 10 of 10 (ascending), all tyres in contact" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_re01" valueReference="89" description="Real part of eigenvalue 1 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_re01" valueReference="113" description="Real part of eigenvalue 1 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_im01" valueReference="90" description="Imaginary part of eigenvalue 1 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_im01" valueReference="114" description="Imaginary part of eigenvalue 1 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_re02" valueReference="91" description="Real part of eigenvalue 2 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_re02" valueReference="115" description="Real part of eigenvalue 2 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_im02" valueReference="92" description="Imaginary part of eigenvalue 2 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_im02" valueReference="116" description="Imaginary part of eigenvalue 2 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_re03" valueReference="93" description="Real part of eigenvalue 3 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_re03" valueReference="117" description="Real part of eigenvalue 3 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_im03" valueReference="94" description="Imaginary part of eigenvalue 3 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_im03" valueReference="118" description="Imaginary part of eigenvalue 3 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_re04" valueReference="95" description="Real part of eigenvalue 4 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_re04" valueReference="119" description="Real part of eigenvalue 4 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_im04" valueReference="96" description="Imaginary part of eigenvalue 4 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_im04" valueReference="120" description="Imaginary part of eigenvalue 4 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_re05" valueReference="97" description="Real part of eigenvalue 5 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_re05" valueReference="121" description="Real part of eigenvalue 5 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_im05" valueReference="98" description="Imaginary part of eigenvalue 5 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_im05" valueReference="122" description="Imaginary part of eigenvalue 5 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_re06" valueReference="99" description="Real part of eigenvalue 6 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_re06" valueReference="123" description="Real part of eigenvalue 6 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_im06" valueReference="100" description="Imaginary part of eigenvalue 6 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_im06" valueReference="124" description="Imaginary part of eigenvalue 6 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_re07" valueReference="101" description="Real part of eigenvalue 7 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_re07" valueReference="125" description="Real part of eigenvalue 7 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_im07" valueReference="102" description="Imaginary part of eigenvalue 7 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_im07" valueReference="126" description="Imaginary part of eigenvalue 7 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_re08" valueReference="103" description="Real part of eigenvalue 8 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_re08" valueReference="127" description="Real part of eigenvalue 8 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_im08" valueReference="104" description="Imaginary part of eigenvalue 8 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_im08" valueReference="128" description="Imaginary part of eigenvalue 8 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_re09" valueReference="105" description="Real part of eigenvalue 9 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_re09" valueReference="129" description="Real part of eigenvalue 9 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_im09" valueReference="106" description="Imaginary part of eigenvalue 9 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_im09" valueReference="130" description="Imaginary part of eigenvalue 9 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_re10" valueReference="107" description="Real part of eigenvalue 10 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_re10" valueReference="131" description="Real part of eigenvalue 10 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_im10" valueReference="108" description="Imaginary part of eigenvalue 10 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_im10" valueReference="132" description="Imaginary part of eigenvalue 10 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_re11" valueReference="109" description="Real part of eigenvalue 11 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_re11" valueReference="133" description="Real part of eigenvalue 11 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_im11" valueReference="110" description="Imaginary part of eigenvalue 11 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_im11" valueReference="134" description="Imaginary part of eigenvalue 11 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_re12" valueReference="111" description="Real part of eigenvalue 12 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_re12" valueReference="135" description="Real part of eigenvalue 12 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_im12" valueReference="112" description="Imaginary part of eigenvalue 12 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_im12" valueReference="136" description="Imaginary part of eigenvalue 12 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_re13" valueReference="113" description="Real part of eigenvalue 13 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_re13" valueReference="137" description="Real part of eigenvalue 13 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_im13" valueReference="114" description="Imaginary part of eigenvalue 13 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_im13" valueReference="138" description="Imaginary part of eigenvalue 13 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_re14" valueReference="115" description="Real part of eigenvalue 14 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_re14" valueReference="139" description="Real part of eigenvalue 14 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_im14" valueReference="116" description="Imaginary part of eigenvalue 14 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_im14" valueReference="140" description="Imaginary part of eigenvalue 14 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_re15" valueReference="117" description="Real part of eigenvalue 15 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_re15" valueReference="141" description="Real part of eigenvalue 15 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_im15" valueReference="118" description="Imaginary part of eigenvalue 15 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_im15" valueReference="142" description="Imaginary part of eigenvalue 15 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_re16" valueReference="119" description="Real part of eigenvalue 16 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_re16" valueReference="143" description="Real part of eigenvalue 16 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_im16" valueReference="120" description="Imaginary part of eigenvalue 16 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_im16" valueReference="144" description="Imaginary part of eigenvalue 16 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_re17" valueReference="121" description="Real part of eigenvalue 17 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_re17" valueReference="145" description="Real part of eigenvalue 17 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_im17" valueReference="122" description="Imaginary part of eigenvalue 17 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_im17" valueReference="146" description="Imaginary part of eigenvalue 17 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_re18" valueReference="123" description="Real part of eigenvalue 18 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_re18" valueReference="147" description="Real part of eigenvalue 18 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_im18" valueReference="124" description="Imaginary part of eigenvalue 18 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_im18" valueReference="148" description="Imaginary part of eigenvalue 18 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_re19" valueReference="125" description="Real part of eigenvalue 19 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_re19" valueReference="149" description="Real part of eigenvalue 19 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_im19" valueReference="126" description="Imaginary part of eigenvalue 19 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_im19" valueReference="150" description="Imaginary part of eigenvalue 19 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_re20" valueReference="127" description="Real part of eigenvalue 20 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_re20" valueReference="151" description="Real part of eigenvalue 20 of 20 of the state matrix A (sorted by modulus, then imaginary part)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <ScalarVariable name="eig_im20" valueReference="128" description="Imaginary part of eigenvalue 20 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="eig_im20" valueReference="152" description="Imaginary part of eigenvalue 20 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
   </ModelVariables>
@@ -465,6 +537,14 @@
       <Unknown index="21" dependencies=""/>
       <Unknown index="22" dependencies=""/>
       <Unknown index="23" dependencies=""/>
+      <Unknown index="24" dependencies=""/>
+      <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="5"/>
@@ -486,30 +566,14 @@
       <Unknown index="21"/>
       <Unknown index="22"/>
       <Unknown index="23"/>
-      <Unknown index="67"/>
-      <Unknown index="68"/>
-      <Unknown index="69"/>
-      <Unknown index="70"/>
-      <Unknown index="71"/>
-      <Unknown index="72"/>
-      <Unknown index="73"/>
-      <Unknown index="74"/>
-      <Unknown index="75"/>
-      <Unknown index="76"/>
-      <Unknown index="77"/>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
-      <Unknown index="81"/>
-      <Unknown index="82"/>
-      <Unknown index="83"/>
-      <Unknown index="84"/>
-      <Unknown index="85"/>
-      <Unknown index="86"/>
-      <Unknown index="87"/>
-      <Unknown index="88"/>
-      <Unknown index="89"/>
-      <Unknown index="90"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
       <Unknown index="91"/>
       <Unknown index="92"/>
       <Unknown index="93"/>
@@ -549,6 +613,30 @@
       <Unknown index="127"/>
       <Unknown index="128"/>
       <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

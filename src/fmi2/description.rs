@@ -7,7 +7,7 @@ use quick_xml::Writer;
 
 use super::instance::MAX_OUTPUT_DERIVATIVE_ORDER;
 use super::logger::CATEGORIES;
-use super::variables::{self, Causality, Initial, Slot, Variability, Variable, UNITS};
+use super::variables::{self, Causality, Initial, Slot, VarType, Variability, Variable, UNITS};
 
 pub const MODEL_IDENTIFIER: &str = "TimberTruck";
 
@@ -33,6 +33,7 @@ fn causality(c: Causality) -> &'static str {
 fn variability(v: Variability) -> &'static str {
     match v {
         Variability::Fixed => "fixed",
+        Variability::Discrete => "discrete",
         Variability::Continuous => "continuous",
     }
 }
@@ -173,6 +174,34 @@ fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
     let min = v.min.map(num);
     let max = v.max.map(num);
     w.create_element("ScalarVariable").with_attributes(attrs).write_inner_content(|w| {
+        match v.ty {
+            VarType::Real => {}
+            VarType::Integer => {
+                let start = v.start.map(|s| (s as i64).to_string());
+                let mut e = w.create_element("Integer");
+                if let Some(s) = &start {
+                    e = e.with_attribute(("start", s.as_str()));
+                }
+                e.write_empty()?;
+                return Ok(());
+            }
+            VarType::Boolean => {
+                let mut e = w.create_element("Boolean");
+                if let Some(s) = v.start {
+                    e = e.with_attribute(("start", if s != 0.0 { "true" } else { "false" }));
+                }
+                e.write_empty()?;
+                return Ok(());
+            }
+            VarType::String => {
+                let mut e = w.create_element("String");
+                if v.start.is_some() {
+                    e = e.with_attribute(("start", ""));
+                }
+                e.write_empty()?;
+                return Ok(());
+            }
+        }
         let mut r: Vec<(&str, &str)> = vec![("unit", v.unit)];
         if let Some(d) = v.display_unit {
             r.push(("displayUnit", d));

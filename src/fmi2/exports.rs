@@ -199,41 +199,67 @@ pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueRefer
     })
 }
 
-unsafe fn no_such_type<T>(c: fmi2Component, func: &str, ty: &str, vr: *const fmi2ValueReference, nvr: usize, value: *const T, mask: u8) -> fmi2Status {
-    with(c, func, |inst| match (slice(vr, nvr), slice(value, nvr)) {
-        (Some(v), Some(_)) => inst.no_variables_of_type(func, ty, v, mask),
-        _ => null_arg(inst, func, "vr or value"),
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Integer) -> fmi2Status {
+    with(c, "fmi2GetInteger", |inst| match (slice(vr, nvr), slice_mut(value, nvr)) {
+        (Some(v), Some(out)) => inst.get_integer(v, out),
+        _ => null_arg(inst, "fmi2GetInteger", "vr or value"),
     })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Integer) -> fmi2Status {
-    no_such_type(c, "fmi2GetInteger", "Integer", vr, nvr, value as *const fmi2Integer, Instance::get_mask())
+pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Integer) -> fmi2Status {
+    with(c, "fmi2SetInteger", |inst| match (slice(vr, nvr), slice(value, nvr)) {
+        (Some(v), Some(vals)) => inst.set_integer(v, vals),
+        _ => null_arg(inst, "fmi2SetInteger", "vr or value"),
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Boolean) -> fmi2Status {
-    no_such_type(c, "fmi2GetBoolean", "Boolean", vr, nvr, value as *const fmi2Boolean, Instance::get_mask())
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
-    no_such_type(c, "fmi2GetString", "String", vr, nvr, value as *const fmi2String, Instance::get_mask())
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Integer) -> fmi2Status {
-    no_such_type(c, "fmi2SetInteger", "Integer", vr, nvr, value, Instance::set_mask())
+    with(c, "fmi2GetBoolean", |inst| match (slice(vr, nvr), slice_mut(value, nvr)) {
+        (Some(v), Some(out)) => {
+            let mut b = vec![false; v.len()];
+            let s = inst.get_boolean(v, &mut b);
+            if s == Status::Ok {
+                for (o, x) in out.iter_mut().zip(b) {
+                    *o = if x { fmi2True } else { fmi2False };
+                }
+            }
+            s
+        }
+        _ => null_arg(inst, "fmi2GetBoolean", "vr or value"),
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Boolean) -> fmi2Status {
-    no_such_type(c, "fmi2SetBoolean", "Boolean", vr, nvr, value, Instance::set_mask())
+    with(c, "fmi2SetBoolean", |inst| match (slice(vr, nvr), slice(value, nvr)) {
+        (Some(v), Some(vals)) => {
+            let b: Vec<bool> = vals.iter().map(|&x| x != fmi2False).collect();
+            inst.set_boolean(v, &b)
+        }
+        _ => null_arg(inst, "fmi2SetBoolean", "vr or value"),
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
+    with(c, "fmi2GetString", |inst| match (slice(vr, nvr), slice_mut(value, nvr)) {
+        (Some(v), Some(out)) => inst.get_string(v, out),
+        _ => null_arg(inst, "fmi2GetString", "vr or value"),
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status {
-    no_such_type(c, "fmi2SetString", "String", vr, nvr, value, Instance::set_mask())
+    with(c, "fmi2SetString", |inst| match (slice(vr, nvr), slice(value, nvr)) {
+        (Some(v), Some(vals)) => {
+            let texts: Vec<Option<&str>> = vals.iter().map(|&p| text(p)).collect();
+            inst.set_string(v, &texts)
+        }
+        _ => null_arg(inst, "fmi2SetString", "vr or value"),
+    })
 }
 
 // ----- FMU state -------------------------------------------------------------------------

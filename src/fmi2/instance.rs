@@ -11,12 +11,15 @@ use std::fmt::Display;
 use std::path::PathBuf;
 
 use super::logger::{Logger, CATEGORIES};
-use super::state::{serialized_len, Snapshot};
+use super::state::Snapshot;
 use super::uri::file_uri_to_path;
-use super::variables::{self, Causality, Slot, Variable};
+use super::variables::{self, Causality, Slot, VarType, Variable};
 use super::{Mode, Status};
 use crate::model::assembly::NQ;
-use crate::model::{Params, Truck, Vec20, Vec4};
+use crate::model::drive::{self, ContactEvent, Drive, EVENT_DT, FULL};
+use crate::model::road::{self as road, Profile};
+use crate::model::{Params, Settings, Truck, Vec20, Vec4};
+use std::ffi::{c_char, CString};
 
 const INSTANTIATED: u8 = Mode::Instantiated as u8;
 const INIT: u8 = Mode::InitializationMode as u8;
@@ -73,8 +76,17 @@ pub struct Instance {
     categories: u32,
     mode: Mode,
     params: Params,
+    settings: Settings,
     /// The built model; `None` after a parameter change until it is needed.
     truck: Option<Truck>,
+    /// The road and contact law; `None` after a change until it is needed.
+    drive: Option<Drive>,
+    /// Contact mode: bit i set while tyre i touches the road.
+    mask: u8,
+    scratch: Vec<f64>,
+    events: Vec<ContactEvent>,
+    /// Strings handed out by fmi2GetString, valid until the next call.
+    strings: Vec<CString>,
     /// Before the first step: the state must be recomputed at rest for the current inputs.
     at_rest_pending: bool,
     x: Vec20,
@@ -121,7 +133,13 @@ impl Instance {
             categories: u32::MAX,
             mode: Mode::Instantiated,
             params: Params::default(),
+            settings: Settings::default(),
             truck: None,
+            drive: None,
+            mask: FULL,
+            scratch: Vec::new(),
+            events: Vec::new(),
+            strings: Vec::new(),
             at_rest_pending: true,
             x: Vec20::zeros(),
             z: Vec4::zeros(),
@@ -248,6 +266,7 @@ impl Instance {
         self.start_time = start;
         self.time = start;
         self.stop_time = stop;
+        self.drive = None;
         Status::Ok
     }
 
@@ -299,7 +318,10 @@ impl Instance {
     pub fn reset(&mut self) -> Status {
         self.mode = Mode::Instantiated;
         self.params = Params::default();
+        self.settings = Settings::default();
         self.truck = None;
+        self.drive = None;
+        self.mask = FULL;
         self.at_rest_pending = true;
         self.x = Vec20::zeros();
         self.z = Vec4::zeros();
@@ -314,19 +336,83 @@ impl Instance {
 
     fn truck(&mut self) -> Result<&mut Truck, String> {
         if self.truck.is_none() {
+            self.settings.validate().map_err(|e| e.to_string())?;
             self.truck = Some(Truck::new(self.params.clone()).map_err(|e| e.to_string())?);
+            self.drive = None;
+        }
+        if self.drive.is_none() {
+            self.drive = Some(self.build_drive()?);
         }
         Ok(self.truck.as_mut().expect("just built"))
+    }
+
+    /// The road from the settings and parameters.
+    fn build_drive(&self) -> Result<Drive, String> {
+        let p = &self.params;
+        let st = &self.settings;
+        let profile = match st.road_profile {
+            0 => Profile::Flat,
+            1 => Profile::Bump { x: p.bump_x, width: p.bump_width, height: p.bump_height },
+            2 => Profile::Step { x: p.step_x, height: p.step_height },
+            3 => Profile::Plank { x: p.plank_x, width: p.plank_width, height: p.plank_height },
+            4 => Profile::Sine { wavelength: p.sine_wavelength, amplitude: p.sine_amplitude },
+            5 => {
+                // As long as the run: from behind the last axle to ahead of the front at stopTime
+                // (10 minutes if no stopTime is set; beyond that the road is level).
+                let duration = self.stop_time.map(|s| s - self.start_time).unwrap_or(600.0).max(0.0);
+                let from = p.x_start - p.s4 - p.contact_length - 1.0;
+                let length = p.Vx * duration + p.s4 + 2.0 * p.contact_length + 2.0;
+                Profile::Table(road::iso8608(st.iso_class as u32, st.road_seed as u32 as u64, from, length))
+            }
+            _ => {
+                let path = road::resolve_profile_path(&st.profile_file, self.resource_dir.as_deref());
+                Profile::Table(road::read_profile_file(&path).map_err(|e| e.to_string())?)
+            }
+        };
+        Ok(Drive {
+            profile,
+            contact_length: p.contact_length,
+            vx: p.Vx,
+            x_start: p.x_start,
+            t0: self.start_time,
+            offsets: p.axle_offsets(),
+            liftoff: st.tyre_liftoff,
+        })
+    }
+
+    /// Road heights under the axle groups now (built-in road + z) and their rates.
+    fn road_now(&self) -> (Vec4, Vec4) {
+        match &self.drive {
+            Some(d) if !d.profile.is_flat() => {
+                let r = d.road(self.time);
+                let rate = d.road_rate(self.time);
+                (r + self.z, rate + self.zdot)
+            }
+            _ => (self.z, self.zdot),
+        }
+    }
+
+    /// Contact forces now, N: zero for a tyre off the road.
+    fn forces_now(&self) -> [f64; 4] {
+        let truck = self.truck.as_ref().expect("callers build the model first");
+        if self.mask == FULL && self.drive.as_ref().is_none_or(|d| d.profile.is_flat()) {
+            return truck.contact_forces(&self.x, &self.z, &self.zdot);
+        }
+        let (u, ud) = self.road_now();
+        std::array::from_fn(|i| if drive::in_contact(self.mask, i) { truck.contact_force(&self.x, &u, &ud, i) } else { 0.0 })
     }
 
     /// Before the first step: build the model and place it at rest on the current inputs.
     fn settle(&mut self) -> Result<(), String> {
         let z = self.z;
         let before_start = matches!(self.mode, Mode::Instantiated | Mode::InitializationMode) && self.at_rest_pending;
-        let truck = self.truck()?;
+        self.truck()?;
         if before_start {
-            let x = truck.at_rest(&z).map_err(|e| e.to_string())?;
+            let road0 = self.drive.as_ref().map(|d| d.road(self.start_time)).unwrap_or_else(Vec4::zeros);
+            let truck = self.truck.as_ref().expect("built above");
+            let x = truck.at_rest(&(road0 + z)).map_err(|e| e.to_string())?;
             self.x = x;
+            self.mask = FULL;
             self.at_rest_pending = false;
         }
         Ok(())
@@ -334,7 +420,7 @@ impl Instance {
 
     fn value_of(&self, slot: Slot, forces: &mut Option<[f64; 4]>) -> f64 {
         let truck = self.truck.as_ref().expect("callers build the model first");
-        let mut f = || *forces.get_or_insert_with(|| truck.contact_forces(&self.x, &self.z, &self.zdot));
+        let mut f = || *forces.get_or_insert_with(|| self.forces_now());
         let p = &self.params;
         match slot {
             Slot::Input(i) => self.z[i],
@@ -352,6 +438,11 @@ impl Instance {
             Slot::NaturalFrequency(k) => truck.natural_frequencies()[k],
             Slot::EigenRe(k) => truck.eigenvalues()[k].re,
             Slot::EigenIm(k) => truck.eigenvalues()[k].im,
+            Slot::Road(i) => self.road_now().0[i],
+            Slot::Contact(i) => drive::in_contact(self.mask, i) as u8 as f64,
+            Slot::IntSetting(k) => [self.settings.road_profile, self.settings.iso_class, self.settings.road_seed][k] as f64,
+            Slot::Liftoff => self.settings.tyre_liftoff as u8 as f64,
+            Slot::ProfileFile => f64::NAN,
         }
     }
 
@@ -381,8 +472,7 @@ impl Instance {
         }
         // The common case while stepping: contact forces only.
         if vrs.iter().all(|vr| variables::FORCES.contains(vr)) {
-            let truck = self.truck.as_ref().expect("settled above");
-            let f = truck.contact_forces(&self.x, &self.z, &self.zdot);
+            let f = self.forces_now();
             for (&vr, out) in vrs.iter().zip(values.iter_mut()) {
                 *out = f[(vr - variables::FORCES.start) as usize];
             }
@@ -394,6 +484,10 @@ impl Instance {
             let Some(&slot) = slots.get(vr as usize) else {
                 return Err(self.lookup(func, vr).err().unwrap_or(Status::Error));
             };
+            let ty = variables::table()[vr as usize].ty;
+            if ty != VarType::Real {
+                return Err(self.wrong_type(func, vr, "Real"));
+            }
             *out = self.value_of(slot, &mut forces);
         }
         Ok(Status::Ok)
@@ -420,6 +514,9 @@ impl Instance {
         // Otherwise check everything first, so that a refused call changes nothing.
         for (&vr, &v) in vrs.iter().zip(values) {
             let var = self.lookup(F, vr)?;
+            if var.ty != VarType::Real {
+                return Err(self.wrong_type(F, vr, "Real"));
+            }
             match var.slot {
                 Slot::Input(_) => {
                     if !(v.abs() <= MAX_ROAD_HEIGHT) {
@@ -463,27 +560,161 @@ impl Instance {
         Ok(Status::Ok)
     }
 
-    /// fmi2Get/SetInteger, Boolean, String: this FMU has no such variables; a call naming a
-    /// value reference is refused with the reason.
-    pub fn no_variables_of_type(&self, func: &str, type_name: &str, vrs: &[u32], mask: u8) -> Status {
-        if let Err(s) = self.check(func, mask) {
-            return s;
-        }
-        match vrs.first() {
-            None => Status::Ok,
-            Some(&vr) => match variables::lookup(vr) {
-                Some(v) => self.fail(func, format_args!("value reference {vr} ({}) is a Real variable, not {type_name}", v.name)),
-                None => self.fail(func, format_args!("unknown value reference {vr}: this FMU has no {type_name} variables")),
-            },
+    #[cold]
+    fn wrong_type(&self, func: &str, vr: u32, wanted: &str) -> Status {
+        match variables::lookup(vr) {
+            Some(v) => self.fail(func, format_args!("value reference {vr} ({}) is a {} variable, not {wanted}", v.name, v.ty.name())),
+            None => self.fail(func, format_args!("unknown value reference {vr}")),
         }
     }
 
-    pub fn get_mask() -> u8 {
-        MASK_GET
+    /// The variables of `vrs`, all of type `ty`, or the refusal.
+    fn typed(&self, func: &str, vrs: &[u32], ty: VarType, mask: u8) -> Result<Vec<&'static Variable>, Status> {
+        self.check(func, mask)?;
+        vrs.iter()
+            .map(|&vr| match variables::lookup(vr) {
+                Some(v) if v.ty == ty => Ok(v),
+                Some(_) => Err(self.wrong_type(func, vr, ty.name())),
+                None => Err(self.fail(func, format_args!("unknown value reference {vr}"))),
+            })
+            .collect()
     }
-    pub fn set_mask() -> u8 {
-        MASK_SET
+
+    fn check_setting(&self, func: &str, v: &Variable) -> Result<(), Status> {
+        if v.causality != Causality::Parameter {
+            return Err(self.fail(func, format_args!("{} is {}; only parameters of this type can be set", v.name, causality_text(v.causality))));
+        }
+        if self.mode as u8 & MASK_SET_FIXED == 0 {
+            return Err(self.fail(func, format_args!("{} is a fixed parameter and cannot be set in state {} (only before fmi2ExitInitializationMode)", v.name, self.mode.name())));
+        }
+        Ok(())
     }
+
+    fn settings_changed(&mut self) {
+        self.truck = None;
+        self.drive = None;
+        self.at_rest_pending = true;
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
+        match self.typed("fmi2GetInteger", vrs, VarType::Integer, MASK_GET) {
+            Ok(vars) => {
+                let s = &self.settings;
+                for (v, o) in vars.iter().zip(out.iter_mut()) {
+                    if let Slot::IntSetting(k) = v.slot {
+                        *o = [s.road_profile, s.iso_class, s.road_seed][k];
+                    }
+                }
+                Status::Ok
+            }
+            Err(st) => st,
+        }
+    }
+
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Status {
+        const F: &str = "fmi2SetInteger";
+        let vars = match self.typed(F, vrs, VarType::Integer, MASK_SET) {
+            Ok(v) => v,
+            Err(st) => return st,
+        };
+        for (v, &x) in vars.iter().zip(values) {
+            if let Err(st) = self.check_setting(F, v) {
+                return st;
+            }
+            if let Err(e) = Settings::check_int(variables::INT_SETTINGS[match v.slot { Slot::IntSetting(k) => k, _ => 0 }], x) {
+                return self.fail(F, format_args!("parameter {} = {x} refused: {}", v.name, e.reason));
+            }
+        }
+        for (v, &x) in vars.iter().zip(values) {
+            if let Slot::IntSetting(k) = v.slot {
+                let s = &mut self.settings;
+                *[&mut s.road_profile, &mut s.iso_class, &mut s.road_seed][k] = x;
+            }
+        }
+        if !vars.is_empty() {
+            self.settings_changed();
+        }
+        Status::Ok
+    }
+
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Status {
+        const F: &str = "fmi2GetBoolean";
+        match self.typed(F, vrs, VarType::Boolean, MASK_GET) {
+            Ok(vars) => {
+                if vars.iter().any(|v| matches!(v.slot, Slot::Contact(_))) {
+                    if let Err(e) = self.settle() {
+                        return self.fail(F, e);
+                    }
+                }
+                for (v, o) in vars.iter().zip(out.iter_mut()) {
+                    *o = match v.slot {
+                        Slot::Contact(i) => drive::in_contact(self.mask, i),
+                        _ => self.settings.tyre_liftoff,
+                    };
+                }
+                Status::Ok
+            }
+            Err(st) => st,
+        }
+    }
+
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Status {
+        const F: &str = "fmi2SetBoolean";
+        let vars = match self.typed(F, vrs, VarType::Boolean, MASK_SET) {
+            Ok(v) => v,
+            Err(st) => return st,
+        };
+        for v in &vars {
+            if let Err(st) = self.check_setting(F, v) {
+                return st;
+            }
+        }
+        for &x in values.iter().take(vars.len()) {
+            self.settings.tyre_liftoff = x;
+        }
+        if !vars.is_empty() {
+            self.settings_changed();
+        }
+        Status::Ok
+    }
+
+    /// fmi2GetString: the pointers stay valid until the next fmi2GetString call.
+    pub fn get_string(&mut self, vrs: &[u32], out: &mut [*const c_char]) -> Status {
+        match self.typed("fmi2GetString", vrs, VarType::String, MASK_GET) {
+            Ok(vars) => {
+                self.strings = vars.iter().map(|_| super::logger::to_cstring(&self.settings.profile_file)).collect();
+                for (o, c) in out.iter_mut().zip(&self.strings) {
+                    *o = c.as_ptr();
+                }
+                Status::Ok
+            }
+            Err(st) => st,
+        }
+    }
+
+    pub fn set_string(&mut self, vrs: &[u32], values: &[Option<&str>]) -> Status {
+        const F: &str = "fmi2SetString";
+        let vars = match self.typed(F, vrs, VarType::String, MASK_SET) {
+            Ok(v) => v,
+            Err(st) => return st,
+        };
+        for (v, x) in vars.iter().zip(values) {
+            if let Err(st) = self.check_setting(F, v) {
+                return st;
+            }
+            if x.is_none() {
+                return self.fail(F, format_args!("{}: the value is NULL or not UTF-8", v.name));
+            }
+        }
+        for x in values.iter().take(vars.len()).flatten() {
+            self.settings.profile_file = x.to_string();
+        }
+        if !vars.is_empty() {
+            self.settings_changed();
+        }
+        Status::Ok
+    }
+
 
     pub fn set_real_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Status {
         guard(self.set_input_derivatives_inner(vrs, orders, values))
@@ -530,11 +761,19 @@ impl Instance {
             if !(1..=MAX_OUTPUT_DERIVATIVE_ORDER).contains(&order) {
                 return Err(self.fail(F, format_args!("derivative order {order} of {} refused: orders 1 to {MAX_OUTPUT_DERIVATIVE_ORDER} are provided", var.name)));
             }
-            let truck = self.truck.as_ref().expect("settled");
+            let (u, ud) = self.road_now();
+            let mask = self.mask;
+            let truck = self.truck.as_mut().expect("settled");
             let order = order as u32;
+            let fd = |truck: &mut Truck| {
+                let d = truck.force_derivatives_in_mode(&self.x, mask, &u, &ud, order);
+                std::array::from_fn::<f64, 4, _>(|i| if drive::in_contact(mask, i) { d[i] } else { 0.0 })
+            };
             *out = match var.slot {
-                Slot::Force(i) => truck.force_derivatives(&self.x, &self.z, &self.zdot, order)[i],
-                Slot::ForceTotal => truck.force_derivatives(&self.x, &self.z, &self.zdot, order).iter().sum(),
+                Slot::Force(i) => fd(truck)[i],
+                Slot::ForceTotal => fd(truck).iter().sum(),
+                Slot::Road(i) => ud[i],
+                Slot::Contact(_) => 0.0,
                 Slot::Position(_) => {
                     if order == 1 {
                         self.params.Vx
@@ -546,7 +785,7 @@ impl Instance {
                     if order == 1 {
                         self.x[NQ + j]
                     } else {
-                        truck.derivative(&self.x, &self.z, &self.zdot)[NQ + j]
+                        truck.derivative_in_mode(&self.x, mask, &u, &ud)[NQ + j]
                     }
                 }
                 _ => unreachable!("every output slot is listed"),
@@ -580,18 +819,46 @@ impl Instance {
                 return Err(self.fail(F, format_args!("a step to {end} s goes beyond stopTime = {stop} s")));
             }
         }
-        if self.truck.is_none() {
+        if self.truck.is_none() || self.drive.is_none() {
             if let Err(e) = self.truck() {
                 self.mode = Mode::Error;
                 return Err(self.fail(F, format_args!("the model cannot be built: {e}")));
             }
         }
         let truck = self.truck.as_mut().expect("built above");
+        let drive = self.drive.as_ref().expect("built above");
         let ramp = self.zdot != Vec4::zeros();
-        let result = if ramp { truck.step(&mut self.x, &self.z, &self.zdot, h) } else { truck.step_held(&mut self.x, &self.z, h) };
-        if let Err(e) = result {
-            self.mode = Mode::Error;
-            return Err(self.fail(F, format_args!("step from t = {t} s failed: {e}")));
+        // Fast path: no road to follow, all tyres down, no internal step needed.
+        let mut slow = !(drive.profile.is_flat() && self.mask == FULL && (!drive.liftoff || h <= EVENT_DT));
+        if !slow {
+            let before = self.x;
+            let result = if ramp { truck.step(&mut self.x, &self.z, &self.zdot, h) } else { truck.step_held(&mut self.x, &self.z, h) };
+            if let Err(e) = result {
+                self.mode = Mode::Error;
+                return Err(self.fail(F, format_args!("step from t = {t} s failed: {e}")));
+            }
+            if drive.liftoff {
+                let u = self.z + self.zdot * h;
+                if (0..4).any(|i| truck.contact_force(&self.x, &u, &self.zdot, i) < 0.0) {
+                    // A tyre leaves the road within this step: redo it with the event located.
+                    self.x = before;
+                    slow = true;
+                }
+            }
+        }
+        if slow {
+            self.events.clear();
+            let r = drive::advance(truck, drive, &mut self.x, &mut self.mask, t, h, &self.z, &self.zdot, &mut self.scratch, &mut self.events);
+            if let Err(e) = r {
+                self.mode = Mode::Error;
+                return Err(self.fail(F, format_args!("step from t = {t} s failed: {e}")));
+            }
+            if !self.events.is_empty() && self.category_enabled("logEvents") {
+                for ev in &self.events {
+                    let what = if ev.lands { "lands" } else { "leaves the road" };
+                    self.logger.log(Status::Ok, "logEvents", &format!("t = {:.6} s: axle group {} {what}", ev.time, ev.axle + 1));
+                }
+            }
         }
         if ramp {
             self.z += self.zdot * h;
@@ -625,6 +892,8 @@ impl Instance {
         Snapshot {
             mode: self.mode,
             params: self.params.clone(),
+            settings: self.settings.clone(),
+            mask: self.mask,
             x: self.x.into(),
             z: self.z.into(),
             zdot: self.zdot.into(),
@@ -635,9 +904,14 @@ impl Instance {
     }
 
     fn restore(&mut self, s: &Snapshot) {
-        if self.truck.as_ref().is_some_and(|t| *t.params() != s.params) {
+        if self.truck.as_ref().is_some_and(|t| *t.params() != s.params) || self.settings != s.settings {
             self.truck = None;
         }
+        if self.start_time != s.start_time || self.stop_time != s.stop_time {
+            self.drive = None;
+        }
+        self.settings = s.settings.clone();
+        self.mask = s.mask;
         self.params = s.params.clone();
         self.mode = s.mode;
         self.x = Vec20::from(s.x);
@@ -709,8 +983,7 @@ impl Instance {
     pub fn serialized_size(&self, key: usize) -> Result<usize, Status> {
         const F: &str = "fmi2SerializedFMUstateSize";
         self.check(F, MASK_FMU_STATE)?;
-        self.known_state(F, key)?;
-        Ok(serialized_len())
+        Ok(self.known_state(F, key)?.serialized_len())
     }
 
     pub fn serialize(&self, key: usize, out: &mut [u8]) -> Status {
@@ -720,10 +993,11 @@ impl Instance {
         }
         match self.known_state(F, key) {
             Ok(s) => {
-                if out.len() < serialized_len() {
-                    return self.fail(F, format_args!("buffer of {} bytes is smaller than the {} bytes of fmi2SerializedFMUstateSize", out.len(), serialized_len()));
+                let n = s.serialized_len();
+                if out.len() < n {
+                    return self.fail(F, format_args!("buffer of {} bytes is smaller than the {n} bytes of fmi2SerializedFMUstateSize", out.len()));
                 }
-                out[..serialized_len()].copy_from_slice(&s.to_bytes());
+                out[..n].copy_from_slice(&s.to_bytes());
                 Status::Ok
             }
             Err(st) => st,

@@ -18,8 +18,28 @@ pub enum Causality {
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum VarType {
+    Real,
+    Integer,
+    Boolean,
+    String,
+}
+
+impl VarType {
+    pub fn name(self) -> &'static str {
+        match self {
+            VarType::Real => "Real",
+            VarType::Integer => "Integer",
+            VarType::Boolean => "Boolean",
+            VarType::String => "String",
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Variability {
     Fixed,
+    Discrete,
     Continuous,
 }
 
@@ -55,12 +75,26 @@ pub enum Slot {
     NaturalFrequency(usize),
     EigenRe(usize),
     EigenIm(usize),
+    /// Road height under axle group i: the built-in road as the tyre sees it, plus z_i.
+    Road(usize),
+    /// Whether axle group i is in contact with the road (Boolean).
+    Contact(usize),
+    /// road_profile, iso_class, road_seed (Integer parameters).
+    IntSetting(usize),
+    /// tyre_liftoff (Boolean parameter).
+    Liftoff,
+    /// profile_file (String parameter).
+    ProfileFile,
 }
+
+/// Names of the Integer settings, in `Slot::IntSetting` order.
+pub const INT_SETTINGS: [&str; 3] = ["road_profile", "iso_class", "road_seed"];
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Variable {
     pub name: String,
     pub vr: u32,
+    pub ty: VarType,
     pub causality: Causality,
     pub variability: Variability,
     pub initial: Initial,
@@ -133,6 +167,7 @@ fn build() -> Vec<Variable> {
         v.push(Variable {
             name,
             vr,
+            ty: VarType::Real,
             causality,
             variability,
             initial,
@@ -196,6 +231,33 @@ fn build() -> Vec<Variable> {
     for (name, j, unit, desc) in COORDS {
         push!(name.into(), Output, Continuous, Initial::Calculated, None, unit, format!("{desc}, from static equilibrium on a flat road"), Slot::Coord(j));
     }
+    for i in 0..4 {
+        push!(
+            format!("road{}", i + 1),
+            Output,
+            Continuous,
+            Initial::Calculated,
+            None,
+            "m",
+            format!("Road height under the {} axle group as its tyre sees it (built-in road, averaged over contact_length) plus z{}", AXLE_NAMES[i], i + 1),
+            Slot::Road(i),
+        );
+    }
+    for i in 0..4 {
+        push!(
+            format!("contact{}", i + 1),
+            Output,
+            Continuous,
+            Initial::Calculated,
+            None,
+            "1",
+            format!("Whether the {} axle group's tyres touch the road (false while it flies after a lift-off)", AXLE_NAMES[i]),
+            Slot::Contact(i),
+        );
+        let c = v.last_mut().expect("just pushed");
+        c.ty = VarType::Boolean;
+        c.variability = Variability::Discrete;
+    }
     for &id in ParamId::ALL {
         push!(id.name().into(), Parameter, Fixed, Initial::Exact, Some(id.default_value()), id.unit(), id.description().into(), Slot::Param(id));
         let var = v.last_mut().expect("just pushed");
@@ -208,6 +270,21 @@ fn build() -> Vec<Variable> {
             Rule::Finite => {}
         }
     }
+    let int_settings = [
+        (3, "road_profile", 0.0, "Built-in road: 0 flat, 1 speed bump, 2 expansion-joint step, 3 plank, 4 sine, 5 ISO 8608 random road, 6 profile file"),
+        (4, "iso_class", 3.0, "ISO 8608 road class of road_profile 5: 1 = A, 2 = B, ... 8 = H (Gd(0.1 cycles/m) = 16·4^(class-1) × 1e-6 m³)"),
+        (5, "road_seed", 1.0, "Seed of the random phases of the ISO 8608 road: the same seed gives the same road"),
+    ];
+    for (k, (_, name, start, desc)) in int_settings.into_iter().enumerate() {
+        push!(name.into(), Parameter, Fixed, Initial::Exact, Some(start), "1", desc.into(), Slot::IntSetting(k));
+        v.last_mut().expect("just pushed").ty = VarType::Integer;
+    }
+    push!("tyre_liftoff".into(), Parameter, Fixed, Initial::Exact, Some(1.0), "1",
+        "Unilateral tyre contact: a tyre whose contact force would turn tensile leaves the road and lands again (false: the report's linear tyre)".into(), Slot::Liftoff);
+    v.last_mut().expect("just pushed").ty = VarType::Boolean;
+    push!("profile_file".into(), Parameter, Fixed, Initial::Exact, Some(0.0), "1",
+        "Road profile file of road_profile 6: CSV of road coordinate (m) and height (m); an absolute path or a name in the FMU's resources folder".into(), Slot::ProfileFile);
+    v.last_mut().expect("just pushed").ty = VarType::String;
     let derived = [
         ("m_c", "kg", "Truck sprung half-mass (kerb_truck + load_fraction·payload_truck)/2"),
         ("m_ct", "kg", "Trailer sprung half-mass (kerb_trailer + load_fraction·payload_trailer)/2"),
@@ -330,11 +407,11 @@ pub fn fnv1a(seed: u64, bytes: &[u8]) -> u64 {
 pub fn fingerprint() -> [u64; 2] {
     static FP: OnceLock<[u64; 2]> = OnceLock::new();
     *FP.get_or_init(|| {
-        let mut text = format!("TimberTruck {} state-format 1\n", env!("CARGO_PKG_VERSION"));
+        let mut text = format!("TimberTruck {} state-format 2\n", env!("CARGO_PKG_VERSION"));
         for v in table() {
             text.push_str(&format!(
-                "{}|{}|{:?}|{:?}|{:?}|{:?}|{}|{:?}|{:?}\n",
-                v.vr, v.name, v.causality, v.variability, v.initial, v.start.map(f64::to_bits), v.unit, v.min, v.max
+                "{}|{}|{:?}|{:?}|{:?}|{:?}|{:?}|{}|{:?}|{:?}\n",
+                v.vr, v.name, v.ty, v.causality, v.variability, v.initial, v.start.map(f64::to_bits), v.unit, v.min, v.max
             ));
         }
         [fnv1a(0xcbf2_9ce4_8422_2325, text.as_bytes()), fnv1a(0x6c62_272e_07bb_0142, text.as_bytes())]

@@ -6,6 +6,7 @@
 #![forbid(unsafe_code)]
 
 pub mod assembly;
+pub mod drive;
 pub mod elements;
 pub mod equilibrium;
 pub mod modal;
@@ -15,7 +16,7 @@ pub mod stepper;
 pub mod truck;
 
 pub use assembly::{Vec20, Vec4};
-pub use params::{ParamError, ParamId, Params};
+pub use params::{ParamError, ParamId, Params, Settings};
 pub use truck::Truck;
 
 use std::fmt;

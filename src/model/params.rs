@@ -47,7 +47,12 @@ pub struct ParamError {
 
 impl fmt::Display for ParamError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "parameter {} = {} refused: {}", self.name, self.value, self.reason)
+        if self.value.is_nan() {
+            // A setting that is not a number (a file name): the reason says what is wrong.
+            write!(f, "parameter {} refused: {}", self.name, self.reason)
+        } else {
+            write!(f, "parameter {} = {} refused: {}", self.name, self.value, self.reason)
+        }
     }
 }
 
@@ -159,6 +164,63 @@ define_params! {
     s4 = 20.265, "m", NonNegative, "Trailer rear axle group behind the vehicle front";
     x_start = 0.0, "m", Finite, "Road coordinate of the vehicle front at the start time";
     g = 9.81, "m/s2", Positive, "Gravitational acceleration (the report's script uses 9.81)";
+    // Built-in roads (road_profile selects one). Defaults give the report's timing at the
+    // default Vx = 20 m/s: the front axle (s1 = 1.365 m) reaches the bump at 0.5 s and the step
+    // at 1.0 s; for another speed set bump_x = Vx·0.5 − s1 and step_x = Vx·1.0 − s1.
+    bump_x = 8.635, "m", Finite, "Road coordinate where the half-sine speed bump starts (road_profile 1)";
+    bump_width = 0.5, "m", Positive, "Length of the speed bump along the road";
+    bump_height = 0.1, "m", Finite, "Height of the speed bump";
+    step_x = 18.635, "m", Finite, "Road coordinate of the expansion-joint step (road_profile 2)";
+    step_height = 0.03, "m", Finite, "Height of the step (up for positive values)";
+    plank_x = 8.635, "m", Finite, "Road coordinate where the plank starts (road_profile 3)";
+    plank_width = 0.3, "m", Positive, "Length of the plank along the road";
+    plank_height = 0.03, "m", Finite, "Thickness of the plank (Eurocode: 30 mm)";
+    sine_wavelength = 10.0, "m", Positive, "Wavelength of the sinusoidal road (road_profile 4; the report's lambda)";
+    sine_amplitude = 0.01, "m", Finite, "Amplitude of the sinusoidal road";
+    contact_length = 0.0, "m", NonNegative, "Tyre contact length for enveloping: the tyre sees the road averaged over it (0: point contact, as the report)";
+}
+
+/// The non-real settings: which road, its randomness, the contact law, a profile file.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Settings {
+    /// 0 flat, 1 bump, 2 step, 3 plank, 4 sine, 5 ISO 8608, 6 profile file.
+    pub road_profile: i32,
+    /// ISO 8608 class, 1 = A … 8 = H.
+    pub iso_class: i32,
+    /// Seed of the ISO road's random phases.
+    pub road_seed: i32,
+    /// Unilateral tyre contact: the tyre can leave the road.
+    pub tyre_liftoff: bool,
+    /// Profile file (road_profile 6): absolute, or relative to the FMU's resources folder.
+    pub profile_file: String,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Self { road_profile: 0, iso_class: 3, road_seed: 1, tyre_liftoff: true, profile_file: String::new() }
+    }
+}
+
+pub const ROAD_PROFILES: [&str; 7] = ["flat", "bump", "step", "plank", "sine", "ISO 8608", "file"];
+
+impl Settings {
+    pub fn check_int(name: &'static str, v: i32) -> Result<(), ParamError> {
+        let bad = |reason: &str| Err(ParamError { name, value: v as f64, reason: reason.into() });
+        match name {
+            "road_profile" if !(0..=6).contains(&v) => bad("must be 0 flat, 1 bump, 2 step, 3 plank, 4 sine, 5 ISO 8608 or 6 file"),
+            "iso_class" if !(1..=8).contains(&v) => bad("must be an ISO 8608 class 1 (A) to 8 (H)"),
+            _ => Ok(()),
+        }
+    }
+
+    pub fn validate(&self) -> Result<(), ParamError> {
+        Self::check_int("road_profile", self.road_profile)?;
+        Self::check_int("iso_class", self.iso_class)?;
+        if self.road_profile == 6 && self.profile_file.trim().is_empty() {
+            return Err(ParamError { name: "profile_file", value: f64::NAN, reason: "is empty, but road_profile 6 reads the road from a file".into() });
+        }
+        Ok(())
+    }
 }
 
 /// Quantities the report's script derives from the parameters (appendix B.2, lines 122-128).

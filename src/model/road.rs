@@ -1,6 +1,12 @@
-//! Road profiles along the road coordinate x (m), heights upward positive (m).
+//! Road profiles along the road coordinate x (m), heights upward positive (m), and the tyre's
+//! view of them: point contact, or the average over a contact length (enveloping).
+//!
+//! Every profile also provides its antiderivative, so that the moving average over the contact
+//! length `Lc`, `(I(x + Lc/2) − I(x − Lc/2)) / Lc`, is exact (also across the step's jump).
 
 use std::f64::consts::PI;
+use std::fmt;
+use std::path::{Path, PathBuf};
 
 /// The report's speed bump (appendix D.1): a half sine of `height` over `width`, starting at
 /// `start`.
@@ -32,6 +38,264 @@ pub fn step(x: f64, at: f64, height: f64) -> f64 {
     }
 }
 
+/// ISO 8608 classes A..H: Gd(n0) at n0 = 0.1 cycles/m, m³, the geometric class means
+/// (16·4^k × 10⁻⁶), waviness w = 2.
+pub fn iso8608_gd0(class: u32) -> f64 {
+    16e-6 * 4f64.powi(class as i32 - 1)
+}
+
+/// Spatial frequency band of the generated ISO road, cycles/m (ISO 8608's 0.011–2.83).
+pub const ISO_BAND: (f64, f64) = (0.011, 2.83);
+/// Grid spacing of the generated ISO road, m: 17 points per shortest wavelength (0.35 m).
+pub const ISO_DX: f64 = 0.02;
+
+/// A profile given at points (x_k, h_k), linear in between, held constant outside.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Tabulated {
+    x: Vec<f64>,
+    h: Vec<f64>,
+    /// ∫ from x_0 to x_k of the profile.
+    cum: Vec<f64>,
+    /// Uniform spacing, if the points are equally spaced (index by division, not search).
+    dx: Option<f64>,
+}
+
+impl Tabulated {
+    /// Points must be strictly increasing in x, at least two, all finite (callers check).
+    pub fn new(x: Vec<f64>, h: Vec<f64>, uniform: bool) -> Self {
+        let mut cum = Vec::with_capacity(x.len());
+        cum.push(0.0);
+        for k in 1..x.len() {
+            cum.push(cum[k - 1] + 0.5 * (h[k] + h[k - 1]) * (x[k] - x[k - 1]));
+        }
+        let dx = uniform.then(|| (x[x.len() - 1] - x[0]) / (x.len() - 1) as f64);
+        Self { x, h, cum, dx }
+    }
+
+    fn segment(&self, x: f64) -> usize {
+        let n = self.x.len();
+        match self.dx {
+            Some(dx) => (((x - self.x[0]) / dx).floor().max(0.0) as usize).min(n - 2),
+            None => self.x.partition_point(|&xk| xk <= x).clamp(1, n - 1) - 1,
+        }
+    }
+
+    pub fn height(&self, x: f64) -> f64 {
+        let n = self.x.len();
+        if x <= self.x[0] {
+            return self.h[0];
+        }
+        if x >= self.x[n - 1] {
+            return self.h[n - 1];
+        }
+        let k = self.segment(x);
+        let s = (x - self.x[k]) / (self.x[k + 1] - self.x[k]);
+        self.h[k] + s * (self.h[k + 1] - self.h[k])
+    }
+
+    /// ∫ from x_0 to x (constant continuation outside the table).
+    pub fn integral(&self, x: f64) -> f64 {
+        let n = self.x.len();
+        if x <= self.x[0] {
+            return (x - self.x[0]) * self.h[0];
+        }
+        if x >= self.x[n - 1] {
+            return self.cum[n - 1] + (x - self.x[n - 1]) * self.h[n - 1];
+        }
+        let k = self.segment(x);
+        let d = x - self.x[k];
+        let slope = (self.h[k + 1] - self.h[k]) / (self.x[k + 1] - self.x[k]);
+        self.cum[k] + self.h[k] * d + 0.5 * slope * d * d
+    }
+
+    pub fn len(&self) -> usize {
+        self.x.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.x.is_empty()
+    }
+
+    /// Root mean square of the heights, m.
+    pub fn rms(&self) -> f64 {
+        (self.h.iter().map(|v| v * v).sum::<f64>() / self.h.len() as f64).sqrt()
+    }
+}
+
+/// A built-in road.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Profile {
+    Flat,
+    /// Half-sine bump starting at `x`.
+    Bump { x: f64, width: f64, height: f64 },
+    /// Step up by `height` at `x`.
+    Step { x: f64, height: f64 },
+    /// A plank: up by `height` at `x`, down again at `x + width` (Eurocode's 30 mm plank).
+    Plank { x: f64, width: f64, height: f64 },
+    /// `amplitude · sin(2π x / wavelength)`.
+    Sine { wavelength: f64, amplitude: f64 },
+    /// Tabulated: an ISO 8608 road or a profile file.
+    Table(Tabulated),
+}
+
+impl Profile {
+    pub fn is_flat(&self) -> bool {
+        matches!(self, Profile::Flat)
+    }
+
+    pub fn height(&self, x: f64) -> f64 {
+        match self {
+            Profile::Flat => 0.0,
+            Profile::Bump { x: x0, width, height } => bump(x, *x0, *width, *height),
+            Profile::Step { x: x0, height } => step(x, *x0, *height),
+            Profile::Plank { x: x0, width, height } => {
+                if x >= *x0 && x < x0 + width {
+                    *height
+                } else {
+                    0.0
+                }
+            }
+            Profile::Sine { wavelength, amplitude } => amplitude * (2.0 * PI * x / wavelength).sin(),
+            Profile::Table(t) => t.height(x),
+        }
+    }
+
+    /// An antiderivative of the height, m².
+    pub fn integral(&self, x: f64) -> f64 {
+        match self {
+            Profile::Flat => 0.0,
+            Profile::Bump { x: x0, width, height } => {
+                let s = ((x - x0) / width).clamp(0.0, 1.0);
+                height * width / PI * (1.0 - (PI * s).cos())
+            }
+            Profile::Step { x: x0, height } => height * (x - x0).max(0.0),
+            Profile::Plank { x: x0, width, height } => height * ((x - x0).max(0.0) - (x - x0 - width).max(0.0)),
+            Profile::Sine { wavelength, amplitude } => -amplitude * wavelength / (2.0 * PI) * (2.0 * PI * x / wavelength).cos(),
+            Profile::Table(t) => t.integral(x),
+        }
+    }
+
+    /// The road as a tyre of contact length `lc` sees it: the average over [x − lc/2, x + lc/2]
+    /// (point contact for lc = 0).
+    pub fn seen(&self, x: f64, lc: f64) -> f64 {
+        if lc > 0.0 {
+            (self.integral(x + 0.5 * lc) - self.integral(x - 0.5 * lc)) / lc
+        } else {
+            self.height(x)
+        }
+    }
+}
+
+/// A 64-bit SplitMix generator: the same seed gives the same road on every platform.
+struct SplitMix64(u64);
+
+impl SplitMix64 {
+    fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
+    }
+    /// Uniform in [0, 1).
+    fn next_f64(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// An ISO 8608 random road of `class` (1 = A … 8 = H) covering [x_from, x_from + length]:
+/// a sum of cosines with amplitudes `sqrt(2·Gd(n)·Δn)` at the frequencies `k·Δn` of the band
+/// (Δn = 1/period, the period at least the length) and phases from `seed`, evaluated by an
+/// inverse FFT on a grid of [`ISO_DX`].
+pub fn iso8608(class: u32, seed: u64, x_from: f64, length: f64) -> Tabulated {
+    let needed = (length / ISO_DX).ceil() as usize + 2;
+    let m = needed.next_power_of_two().max(1024);
+    let period = m as f64 * ISO_DX;
+    let dn = 1.0 / period;
+    let gd0 = iso8608_gd0(class);
+    let mut rng = SplitMix64(seed ^ 0x5444_5452_4f41_4400); // "TTROAD"
+    let mut spectrum = vec![rustfft::num_complex::Complex::new(0.0, 0.0); m];
+    for (k, bin) in spectrum.iter_mut().enumerate().take(m / 2).skip(1) {
+        let n = k as f64 * dn;
+        let phase = 2.0 * PI * rng.next_f64();
+        if n < ISO_BAND.0 || n > ISO_BAND.1 {
+            continue;
+        }
+        let gd = gd0 * (n / 0.1).powi(-2);
+        let amp = (2.0 * gd * dn).sqrt();
+        // h(x_j) = Σ amp·cos(2π n x_j + φ) = Re Σ amp·e^{iφ}·e^{2πi k j / m}
+        *bin = rustfft::num_complex::Complex::from_polar(amp, phase);
+    }
+    let mut planner = rustfft::FftPlanner::new();
+    let fft = planner.plan_fft_inverse(m);
+    fft.process(&mut spectrum);
+    let x: Vec<f64> = (0..m).map(|j| x_from + j as f64 * ISO_DX).collect();
+    let h: Vec<f64> = spectrum.iter().map(|c| c.re).collect();
+    Tabulated::new(x, h, true)
+}
+
+/// Why a profile file was refused.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ProfileFileError(pub String);
+
+impl fmt::Display for ProfileFileError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+/// Resolves a profile file name: absolute as given, relative against the FMU's resources.
+pub fn resolve_profile_path(name: &str, resources: Option<&Path>) -> PathBuf {
+    let p = Path::new(name);
+    match resources {
+        Some(r) if p.is_relative() => r.join(p),
+        _ => p.to_path_buf(),
+    }
+}
+
+/// Reads a profile CSV: two columns, road coordinate (m) and height (m), separated by a comma,
+/// semicolon, tab or spaces; lines starting with '#' and blank lines are skipped. The
+/// coordinates must increase strictly; at least two points.
+pub fn read_profile_file(path: &Path) -> Result<Tabulated, ProfileFileError> {
+    let name = path.display();
+    let text = std::fs::read_to_string(path).map_err(|e| ProfileFileError(format!("profile file {name}: cannot be read: {e}")))?;
+    let (mut xs, mut hs) = (Vec::new(), Vec::new());
+    for (i, line) in text.lines().enumerate() {
+        let line_no = i + 1;
+        let t = line.trim();
+        if t.is_empty() || t.starts_with('#') {
+            continue;
+        }
+        let cols: Vec<&str> = t.split(|c: char| c == ',' || c == ';' || c.is_whitespace()).filter(|c| !c.is_empty()).collect();
+        if cols.len() != 2 {
+            return Err(ProfileFileError(format!("profile file {name}, line {line_no}: expected two columns (x, height), found {}: {t:?}", cols.len())));
+        }
+        let parse = |s: &str, what: &str| -> Result<f64, ProfileFileError> {
+            match s.parse::<f64>() {
+                Ok(v) if v.is_finite() => Ok(v),
+                _ => Err(ProfileFileError(format!("profile file {name}, line {line_no}: {what} {s:?} is not a finite number"))),
+            }
+        };
+        let (x, h) = (parse(cols[0], "road coordinate")?, parse(cols[1], "height")?);
+        if let Some(&prev) = xs.last() {
+            if x <= prev {
+                return Err(ProfileFileError(format!(
+                    "profile file {name}, line {line_no}: road coordinate {x} does not increase (previous {prev})"
+                )));
+            }
+        }
+        if h.abs() > 10.0 {
+            return Err(ProfileFileError(format!("profile file {name}, line {line_no}: height {h} m is not a road height (|h| > 10 m)")));
+        }
+        xs.push(x);
+        hs.push(h);
+    }
+    if xs.len() < 2 {
+        return Err(ProfileFileError(format!("profile file {name}: needs at least two points, has {}", xs.len())));
+    }
+    Ok(Tabulated::new(xs, hs, false))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -46,5 +310,68 @@ mod tests {
         assert!((fd - bump_slope(10.1, 10.0, 0.5, 0.1)).abs() < 1e-6);
         assert_eq!(step(0.99, 1.0, 0.03), 0.0);
         assert_eq!(step(1.0, 1.0, 0.03), 0.03);
+    }
+
+    /// Each antiderivative against a fine midpoint sum of the height.
+    #[test]
+    fn integrals_match_quadrature() {
+        let tab = Tabulated::new(vec![0.0, 1.0, 1.5, 4.0], vec![0.0, 0.02, -0.01, 0.05], false);
+        let profiles = [
+            Profile::Bump { x: 1.0, width: 0.5, height: 0.1 },
+            Profile::Step { x: 1.2, height: 0.03 },
+            Profile::Plank { x: 0.7, width: 0.3, height: 0.03 },
+            Profile::Sine { wavelength: 0.8, amplitude: 0.01 },
+            Profile::Table(tab),
+        ];
+        for p in &profiles {
+            let (a, b) = (-0.5, 4.5);
+            let n = 200_000;
+            let dx = (b - a) / n as f64;
+            let q: f64 = (0..n).map(|k| p.height(a + (k as f64 + 0.5) * dx) * dx).sum();
+            let exact = p.integral(b) - p.integral(a);
+            assert!((q - exact).abs() < 1e-7, "{p:?}: {q} vs {exact}");
+        }
+    }
+
+    #[test]
+    fn envelope_of_a_sine_is_sinc() {
+        for (lambda, gain) in [(0.24, 0.0), (0.48, 0.6366), (1.0, 0.9079)] {
+            let p = Profile::Sine { wavelength: lambda, amplitude: 1.0 };
+            let peak = (0..2000).map(|k| p.seen(k as f64 * lambda / 2000.0, 0.24).abs()).fold(0.0, f64::max);
+            assert!((peak - gain).abs() < 2e-4, "λ = {lambda}: {peak} vs {gain}");
+        }
+    }
+
+    #[test]
+    fn iso_road_has_the_class_rms_and_is_reproducible() {
+        // ISO 8608 class A over 0.011–2.83 cycles/m: 3.81 mm.
+        let a = iso8608(1, 7, 0.0, 5000.0);
+        assert!((a.rms() - 3.81e-3).abs() < 0.15e-3, "rms {}", a.rms());
+        assert_eq!(a, iso8608(1, 7, 0.0, 5000.0));
+        let c = iso8608(3, 7, 0.0, 5000.0);
+        assert!((c.rms() / a.rms() - 4.0).abs() < 1e-9, "class C is 4× class A for the same seed");
+        assert_ne!(a, iso8608(1, 8, 0.0, 5000.0));
+    }
+
+    #[test]
+    fn profile_files_are_checked_line_by_line() {
+        let dir = std::env::temp_dir().join(format!("tt-profile-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let write = |name: &str, text: &str| {
+            let p = dir.join(name);
+            std::fs::write(&p, text).unwrap();
+            p
+        };
+        let ok = read_profile_file(&write("ok.csv", "# x, h\n0, 0\n1.5; 0.01\n3 0.0\n")).unwrap();
+        assert!((ok.height(0.75) - 0.005).abs() < 1e-15);
+        let e = read_profile_file(&write("bad.csv", "0,0\n1,abc\n")).unwrap_err().0;
+        assert!(e.contains("bad.csv, line 2") && e.contains("abc"), "{e}");
+        let e = read_profile_file(&write("order.csv", "0,0\n2,0\n1,0\n")).unwrap_err().0;
+        assert!(e.contains("line 3") && e.contains("does not increase"), "{e}");
+        let e = read_profile_file(&write("cols.csv", "0,0,1\n")).unwrap_err().0;
+        assert!(e.contains("line 1") && e.contains("two columns"), "{e}");
+        let e = read_profile_file(&dir.join("missing.csv")).unwrap_err().0;
+        assert!(e.contains("missing.csv") && e.contains("cannot be read"), "{e}");
+        std::fs::remove_dir_all(&dir).ok();
     }
 }

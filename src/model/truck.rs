@@ -29,7 +29,22 @@ pub struct Truck {
     /// Constant term b of ẋ = A x + B u + b: zero about the equilibrium of the linear model.
     bias: Vec20,
     cache: StepCache,
+    /// The contact modes with some tyre off the road (bit i set: tyre i in contact), built
+    /// when first needed.
+    lifted: Vec<Option<Box<ModeModel>>>,
 }
+
+/// The dynamics of one contact mode: tyres off the road drop out of K, C and B, and so does
+/// their share of the static load, which becomes the constant term b.
+#[derive(Clone, Debug)]
+struct ModeModel {
+    ss: StateSpace,
+    bias: Vec20,
+    cache: StepCache,
+}
+
+/// All four tyres on the road.
+pub const ALL_CONTACT: u8 = 0b1111;
 
 impl Truck {
     /// Validates the parameters and builds the model; refuses a singular or unstable system.
@@ -60,6 +75,7 @@ impl Truck {
             frequencies,
             eigenvalues,
             cache: StepCache::default(),
+            lifted: vec![None; ALL_CONTACT as usize],
         };
         // Absurd magnitudes (say masses of 1e-300 kg) pass every check above and still overflow
         // the matrix exponential: refuse them now, with the reason, rather than at the first step.
@@ -138,6 +154,97 @@ impl Truck {
         } else {
             Err(ModelError::NonFinite(format!("the state became non-finite over a step of {h} s")))
         }
+    }
+
+    fn mode_model(&mut self, mask: u8) -> &mut ModeModel {
+        let k = mask as usize;
+        if self.lifted[k].is_none() {
+            let contact = std::array::from_fn(|i| mask & (1 << i) != 0);
+            let asm = assemble(&self.params, contact);
+            let mut bias = Vec20::zeros();
+            for i in 0..4 {
+                if !contact[i] {
+                    let j = coord::AXLE[i];
+                    bias[NQ + j] = -self.equilibrium.contact_forces[i] / asm.mass[j];
+                }
+            }
+            self.lifted[k] = Some(Box::new(ModeModel { ss: asm.state_space(), bias, cache: StepCache::default() }));
+        }
+        self.lifted[k].as_mut().expect("built above")
+    }
+
+    /// Advances `x` by `h` in contact mode `mask` (bit i: tyre i on the road) with road heights
+    /// `u0 + u1·τ`, exactly. `x` is unchanged on error.
+    pub fn step_in_mode(&mut self, x: &mut Vec20, mask: u8, u0: &Vec4, u1: &Vec4, h: f64) -> Result<(), ModelError> {
+        if mask == ALL_CONTACT {
+            return self.step(x, u0, u1, h);
+        }
+        if !(h > 0.0 && h.is_finite()) {
+            return Err(ModelError::NonFinite(format!("step size {h} s must be positive and finite")));
+        }
+        let m = self.mode_model(mask);
+        let d = m.cache.get(&m.ss, &m.bias, h);
+        if d.step(x, u0, u1, true) {
+            Ok(())
+        } else {
+            Err(ModelError::NonFinite(format!("the state became non-finite over a step of {h} s")))
+        }
+    }
+
+    /// The state after `tau` seconds in mode `mask` from `x`, without caching the
+    /// discretisation (for locating contact events).
+    pub fn state_after(&mut self, x: &Vec20, mask: u8, u0: &Vec4, u1: &Vec4, tau: f64) -> Vec20 {
+        let (ss, bias) = if mask == ALL_CONTACT {
+            (self.ss.clone(), self.bias)
+        } else {
+            let m = self.mode_model(mask);
+            (m.ss.clone(), m.bias)
+        };
+        let d = super::stepper::Discretisation::new(&ss, &bias, tau);
+        let mut out = Vec20::zeros();
+        d.apply(x, u0, u1, true, &mut out);
+        out
+    }
+
+    /// `ẋ` in contact mode `mask`.
+    pub fn derivative_in_mode(&mut self, x: &Vec20, mask: u8, u: &Vec4, udot: &Vec4) -> Vec20 {
+        if mask == ALL_CONTACT {
+            return self.derivative(x, u, udot);
+        }
+        let m = self.mode_model(mask);
+        m.ss.a * x + m.ss.b * u + m.ss.e * udot + m.bias
+    }
+
+    /// d^k F_i / dt^k (k = 1, 2) in contact mode `mask`, for inputs linear in time; the value
+    /// for a tyre off the road is meaningless (its force is zero).
+    pub fn force_derivatives_in_mode(&mut self, x: &Vec20, mask: u8, u: &Vec4, udot: &Vec4, order: u32) -> [f64; 4] {
+        if mask == ALL_CONTACT {
+            return self.force_derivatives(x, u, udot, order);
+        }
+        let d1 = self.derivative_in_mode(x, mask, u, udot);
+        let m = self.mode_model(mask);
+        let d2 = m.ss.a * d1 + m.ss.b * udot;
+        std::array::from_fn(|i| {
+            let j = coord::AXLE[i];
+            match order {
+                1 => self.tyre_k[i] * (udot[i] - d1[j]) - self.tyre_c[i] * d1[NQ + j],
+                _ => -self.tyre_k[i] * d2[j] - self.tyre_c[i] * d2[NQ + j],
+            }
+        })
+    }
+
+    /// Tyre compression of axle group i, m: positive when the tyre presses on the road (at
+    /// rest it is the static deflection F0/k).
+    #[inline]
+    pub fn compression(&self, x: &Vec20, u: &Vec4, i: usize) -> f64 {
+        u[i] - x[coord::AXLE[i]] + self.equilibrium.contact_forces[i] / self.tyre_k[i]
+    }
+
+    /// The force tyre i would carry if in contact (may be negative), N.
+    #[inline]
+    pub fn contact_force(&self, x: &Vec20, u: &Vec4, udot: &Vec4, i: usize) -> f64 {
+        let j = coord::AXLE[i];
+        self.equilibrium.contact_forces[i] + self.tyre_k[i] * (u[i] - x[j]) + self.tyre_c[i] * (udot[i] - x[NQ + j])
     }
 
     /// Tyre contact forces F1..F4, N, positive in compression (static + dynamic).

@@ -62,6 +62,11 @@ class Slave:
     def get(self, *names):
         return self.fmu.getReal(self.refs(names))
 
+    def linear(self):
+        """The report's linear tyre (no lift-off)."""
+        self.fmu.setBoolean([self.vr["tyre_liftoff"]], [False])
+        return self
+
     def ready(self, stop=None, **params):
         self.fmu.setupExperiment(startTime=0.0, stopTime=stop)
         if params:

@@ -22,12 +22,14 @@ def test_fmpy_validate_finds_no_problem(fmu_path):
 
 
 def test_defaults_are_table_2(model_description):
-    start = {v.name: float(v.start) for v in model_description.modelVariables if v.causality == "parameter"}
+    start = {v.name: float(v.start) for v in model_description.modelVariables
+             if v.causality == "parameter" and v.type == "Real"}
     for name, value in ref.TABLE2.items():
         assert start[name] == pytest.approx(value, rel=1e-15), name
     for v in model_description.modelVariables:
         assert v.description, v.name
-        assert v.unit, v.name
+        if v.type == "Real":
+            assert v.unit, v.name
 
 
 def test_simulate_fmu_with_defaults_keeps_static_loads(fmu_path):
@@ -141,7 +143,7 @@ def road(kind, vx, s1):
 @pytest.mark.parametrize("kind,load,vx,t_end", ROAD_CASES)
 def test_forces_match_scipy_for_held_inputs(slave, kind, load, vx, t_end, h):
     lin = ref.Linear(ref.params(load_fraction=load, Vx=vx))
-    s = slave().ready(load_fraction=load, Vx=vx)
+    s = slave().linear().ready(load_fraction=load, Vx=vx)
     worst = drive(s, lin, road(kind, vx, lin.p["s1"]), vx, h, t_end)
     assert np.all(worst < 1e-4), f"largest difference {worst} of the static load"
 
@@ -152,7 +154,7 @@ def test_linearly_varying_inputs_are_integrated_exactly(slave):
     vx, h = 25.0, 5e-3
     over = dict(Vx=vx, Dwf=3000.0, Dwtr=1500.0)
     lin = ref.Linear(ref.params(**over))
-    s = slave().ready(**over)
+    s = slave().linear().ready(**over)
     worst = drive(s, lin, road("bump", vx, lin.p["s1"]), vx, h, 1.5, interpolate=True)
     assert np.all(worst < 1e-4), worst
 
@@ -169,7 +171,7 @@ def test_direct_feedthrough(slave):
 def test_output_derivatives_match_the_reference_state(slave):
     vx, h = 20.0, 1e-3
     lin = ref.Linear(ref.params(Vx=vx))
-    s = slave().ready(Vx=vx)
+    s = slave().linear().ready(Vx=vx)
     x = lin.at_rest()
     zv = s.refs(Z)
     for k in range(300):
@@ -188,7 +190,7 @@ def test_output_derivatives_match_the_reference_state(slave):
 
 
 def test_fmu_state_rollback_and_serialization(slave):
-    s = slave().ready(load_fraction=0.0, Vx=25.0)
+    s = slave().linear().ready(load_fraction=0.0, Vx=25.0)
     zv, fv = s.refs(Z), s.refs(F)
 
     def run(k0, n):

@@ -1,0 +1,227 @@
+//! Driving along a road: the road under each axle group in time, sub-stepping so that the
+//! result does not depend on the communication step, and unilateral tyre contact with located
+//! lift-off and landing events.
+
+use super::assembly::{Vec20, Vec4};
+use super::road::Profile;
+use super::truck::{Truck, ALL_CONTACT};
+use super::ModelError;
+
+/// Spacing along the road of the nodes between which the built-in road is interpolated
+/// linearly in time, m. 5 mm: the half-sine bump's chord error is 0.1 % of its height.
+pub const ROAD_DX: f64 = 0.005;
+/// Longest internal step with lift-off enabled, s: a contact event shorter than this could be
+/// stepped over.
+pub const EVENT_DT: f64 = 1e-3;
+/// Most contact events within one internal step before the step is refused (chattering).
+const MAX_EVENTS: usize = 64;
+
+/// What a run drives over.
+#[derive(Clone, Debug)]
+pub struct Drive {
+    pub profile: Profile,
+    /// Tyre contact length for enveloping, m (0: point contact).
+    pub contact_length: f64,
+    /// Forward speed, m/s.
+    pub vx: f64,
+    /// Road coordinate of the vehicle front at `t0`, m.
+    pub x_start: f64,
+    pub t0: f64,
+    /// Axle group offsets behind the vehicle front, m.
+    pub offsets: [f64; 4],
+    pub liftoff: bool,
+}
+
+/// A contact change found while stepping.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ContactEvent {
+    pub time: f64,
+    pub axle: usize,
+    pub lands: bool,
+}
+
+impl Drive {
+    /// Road coordinate of axle group i at time t, m.
+    pub fn position(&self, t: f64, i: usize) -> f64 {
+        self.x_start + self.vx * (t - self.t0) - self.offsets[i]
+    }
+
+    /// Time between road nodes, if the road varies under the vehicle.
+    fn node_dt(&self) -> Option<f64> {
+        (!self.profile.is_flat() && self.vx > 0.0).then(|| ROAD_DX / self.vx)
+    }
+
+    fn road_exact(&self, t: f64) -> Vec4 {
+        Vec4::from_fn(|i, _| self.profile.seen(self.position(t, i), self.contact_length))
+    }
+
+    /// The built-in road under each axle group at time t, m: exact at the nodes
+    /// `t0 + k·ROAD_DX/vx`, linear between them. The same function of time whatever the
+    /// communication steps are.
+    pub fn road(&self, t: f64) -> Vec4 {
+        match self.node_dt() {
+            None => self.road_exact(t),
+            Some(dt) => {
+                let k = ((t - self.t0) / dt).floor();
+                let (ta, tb) = (self.t0 + k * dt, self.t0 + (k + 1.0) * dt);
+                let s = ((t - ta) / dt).clamp(0.0, 1.0);
+                let (ra, rb) = (self.road_exact(ta), self.road_exact(tb));
+                ra + (rb - ra) * s
+            }
+        }
+    }
+
+    /// Rate of [`Drive::road`] at time t (the slope of the segment that starts at or before t), m/s.
+    pub fn road_rate(&self, t: f64) -> Vec4 {
+        match self.node_dt() {
+            None => Vec4::zeros(),
+            Some(dt) => {
+                let k = ((t - self.t0) / dt).floor();
+                let (ta, tb) = (self.t0 + k * dt, self.t0 + (k + 1.0) * dt);
+                (self.road_exact(tb) - self.road_exact(ta)) / dt
+            }
+        }
+    }
+
+    /// The internal step boundaries of [t, t + h].
+    fn boundaries(&self, t: f64, h: f64, out: &mut Vec<f64>) {
+        out.clear();
+        out.push(t);
+        let end = t + h;
+        if let Some(dt) = self.node_dt() {
+            let mut k = ((t - self.t0) / dt).floor() + 1.0;
+            loop {
+                let tk = self.t0 + k * dt;
+                // Skip nodes within rounding of an end point (no sliver steps).
+                if tk >= end - 1e-12 * dt {
+                    break;
+                }
+                if tk > t + 1e-12 * dt {
+                    out.push(tk);
+                }
+                k += 1.0;
+            }
+        } else if self.liftoff && h > EVENT_DT {
+            let n = (h / EVENT_DT).ceil();
+            for k in 1..n as usize {
+                out.push(t + h * k as f64 / n);
+            }
+        }
+        out.push(end);
+    }
+}
+
+/// Event function of tyre i: in contact, the contact force (lift-off when it turns negative);
+/// off the road, the smaller of k·compression and the force it would carry (landing when both
+/// are positive).
+fn event_value(truck: &Truck, x: &Vec20, u: &Vec4, udot: &Vec4, i: usize, in_contact: bool, k: f64) -> f64 {
+    let f = truck.contact_force(x, u, udot, i);
+    if in_contact {
+        f
+    } else {
+        (k * truck.compression(x, u, i)).min(f)
+    }
+}
+
+fn triggered(truck: &Truck, x: &Vec20, u: &Vec4, udot: &Vec4, mask: u8, k: &[f64; 4]) -> u8 {
+    let mut hit = 0;
+    for i in 0..4 {
+        let on = mask & (1 << i) != 0;
+        let e = event_value(truck, x, u, udot, i, on, k[i]);
+        if (on && e < 0.0) || (!on && e > 0.0) {
+            hit |= 1 << i;
+        }
+    }
+    hit
+}
+
+/// Advances the state over the communication step [t, t + h]: built-in road plus the inputs
+/// `z + ż·(τ − t)`, internal steps at the road nodes, contact events located in time.
+/// `boundaries` is scratch space. On error `x` and `mask` may hold a partial step.
+#[allow(clippy::too_many_arguments)]
+pub fn advance(
+    truck: &mut Truck,
+    drive: &Drive,
+    x: &mut Vec20,
+    mask: &mut u8,
+    t: f64,
+    h: f64,
+    z: &Vec4,
+    zdot: &Vec4,
+    boundaries: &mut Vec<f64>,
+    events: &mut Vec<ContactEvent>,
+) -> Result<(), ModelError> {
+    drive.boundaries(t, h, boundaries);
+    let k = [truck.params().Cwf, truck.params().Cwr, truck.params().Cwtf, truck.params().Cwtr];
+    let input = |tau: f64| drive.road(tau) + z + zdot * (tau - t);
+    for w in boundaries.windows(2) {
+        let (mut a, b) = (w[0], w[1]);
+        let ua = input(a);
+        let u1 = (input(b) - ua) / (b - a);
+        let mut ua = ua;
+        for _ in 0..MAX_EVENTS {
+            let dt = b - a;
+            let mut x_end = *x;
+            truck.step_in_mode(&mut x_end, *mask, &ua, &u1, dt)?;
+            let ub = ua + u1 * dt;
+            let hit = if drive.liftoff { triggered(truck, &x_end, &ub, &u1, *mask, &k) } else { 0 };
+            if hit == 0 {
+                *x = x_end;
+                a = b;
+                break;
+            }
+            // Bisection on the exact solution: [lo, hi] brackets the first event.
+            let (mut lo, mut hi) = (0.0, dt);
+            let mut x_hi = x_end;
+            let mut hit_hi = hit;
+            for _ in 0..48 {
+                let mid = 0.5 * (lo + hi);
+                if mid <= lo || mid >= hi {
+                    break;
+                }
+                let xm = truck.state_after(x, *mask, &ua, &u1, mid);
+                let hm = triggered(truck, &xm, &(ua + u1 * mid), &u1, *mask, &k);
+                if hm == 0 {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                    x_hi = xm;
+                    hit_hi = hm;
+                }
+                if hi - lo <= 1e-10 {
+                    break;
+                }
+            }
+            if hi < dt {
+                x_hi = truck.state_after(x, *mask, &ua, &u1, hi);
+            }
+            if !x_hi.iter().all(|v| v.is_finite()) {
+                return Err(ModelError::NonFinite("the state became non-finite while locating a contact event".into()));
+            }
+            *x = x_hi;
+            for i in 0..4 {
+                if hit_hi & (1 << i) != 0 {
+                    events.push(ContactEvent { time: a + hi, axle: i, lands: *mask & (1 << i) == 0 });
+                }
+            }
+            *mask ^= hit_hi;
+            ua += u1 * hi;
+            a += hi;
+            if b - a <= 1e-12 * h.max(1e-300) {
+                break;
+            }
+        }
+        if a < b - 1e-12 * h {
+            // MAX_EVENTS reached without finishing the internal step.
+            return Err(ModelError::NonFinite(format!("more than {MAX_EVENTS} contact changes within one internal step at t = {a} s (chattering)")));
+        }
+    }
+    Ok(())
+}
+
+/// Whether tyre i is in contact in `mask`.
+pub fn in_contact(mask: u8, i: usize) -> bool {
+    mask & (1 << i) != 0
+}
+
+pub const FULL: u8 = ALL_CONTACT;
