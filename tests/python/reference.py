@@ -94,8 +94,13 @@ class Linear:
     """ẋ = A x + B z + E ż + c for x = [q; q̇] in absolute coordinates, read off `rhs` (which
     is affine, so unit perturbations give the matrices exactly)."""
 
-    def __init__(self, p: dict):
+    def __init__(self, p: dict, contact=(True, True, True, True)):
+        """`contact[i]` false: tyre i is off the road and carries nothing."""
         self.p = p
+        p = dict(p)
+        for i, (k, c) in enumerate([("Cwf", "Dwf"), ("Cwr", "Dwr"), ("Cwtf", "Dwtf"), ("Cwtr", "Dwtr")]):
+            if not contact[i]:
+                p[k], p[c] = 0.0, 0.0
         zero10, zero4 = np.zeros(10), np.zeros(4)
         base = rhs(p, zero10, zero10, zero4, zero4)
         acc_q = np.column_stack([rhs(p, e, zero10, zero4, zero4) - base for e in np.eye(10)])
@@ -106,8 +111,9 @@ class Linear:
         self.B = np.vstack([np.zeros((10, 4)), acc_z])
         self.E = np.vstack([np.zeros((10, 4)), acc_zd])
         self.c = np.concatenate([np.zeros(10), base])
-        self.tyre_k = np.array([p["Cwf"], p["Cwr"], p["Cwtf"], p["Cwtr"]])
-        self.tyre_c = np.array([p["Dwf"], p["Dwr"], p["Dwtf"], p["Dwtr"]])
+        q = self.p
+        self.tyre_k = np.array([q["Cwf"], q["Cwr"], q["Cwtf"], q["Cwtr"]])
+        self.tyre_c = np.array([q["Dwf"], q["Dwr"], q["Dwtf"], q["Dwtr"]])
 
     def at_rest(self, z0=np.zeros(4)):
         """Static equilibrium: accelerations zero with q̇ = 0."""

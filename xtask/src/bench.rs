@@ -25,6 +25,7 @@ type Free = unsafe extern "C" fn(*mut c_void);
 type Real = unsafe extern "C" fn(*mut c_void, *const u32, usize, *mut f64) -> c_int;
 type SetRealFn = unsafe extern "C" fn(*mut c_void, *const u32, usize, *const f64) -> c_int;
 type DoStep = unsafe extern "C" fn(*mut c_void, f64, f64, c_int) -> c_int;
+type SetBool = unsafe extern "C" fn(*mut c_void, *const u32, usize, *const c_int) -> c_int;
 
 struct Api<'l> {
     instantiate: Symbol<'l, Instantiate>,
@@ -36,6 +37,7 @@ struct Api<'l> {
     get_real: Symbol<'l, Real>,
     set_real: Symbol<'l, SetRealFn>,
     do_step: Symbol<'l, DoStep>,
+    set_boolean: Symbol<'l, SetBool>,
 }
 
 fn api(lib: &Library) -> Result<Api<'_>> {
@@ -52,6 +54,7 @@ fn api(lib: &Library) -> Result<Api<'_>> {
             get_real: lib.get(b"fmi2GetReal").map_err(s)?,
             set_real: lib.get(b"fmi2SetReal").map_err(s)?,
             do_step: lib.get(b"fmi2DoStep").map_err(s)?,
+            set_boolean: lib.get(b"fmi2SetBoolean").map_err(s)?,
         })
     }
 }
@@ -61,7 +64,7 @@ fn vr(name: &str) -> u32 {
 }
 
 /// Runs one case through the C ABI: returns the number of steps taken.
-fn run_case(api: &Api, params: &[(u32, f64)], steps: usize, h: f64, road: impl Fn(f64) -> f64) -> Result<usize> {
+fn run_case(api: &Api, params: &[(u32, f64)], liftoff: bool, steps: usize, h: f64, road: impl Fn(f64) -> f64) -> Result<usize> {
     let callbacks = fmi2CallbackFunctions { logger: None, allocateMemory: None, freeMemory: None, stepFinished: None, componentEnvironment: std::ptr::null_mut() };
     let name = CString::new("bench").expect("no NUL");
     let g = CString::new(guid()).expect("no NUL");
@@ -77,6 +80,8 @@ fn run_case(api: &Api, params: &[(u32, f64)], steps: usize, h: f64, road: impl F
         for (v, x) in params {
             (api.set_real)(c, v, 1, x);
         }
+        let lo = vr("tyre_liftoff");
+        (api.set_boolean)(c, &lo, 1, &(liftoff as c_int));
         (api.enter)(c);
         if (api.exit)(c) != 0 {
             return Err("fmi2ExitInitializationMode failed".into());
@@ -194,11 +199,15 @@ pub fn cmd(args: &[String]) -> Result {
     let floor = floor_nalgebra.min(floor_plain);
     let t_direct = direct_step(n);
     let mut err = None;
-    let t_abi = median_time(5, || {
-        if let Err(e) = run_case(&api, &[], n, 1e-3, |t| if t > 0.5 { 0.03 } else { 0.0 }) {
-            err = Some(e);
-        }
-    }) / n as f64;
+    // The report's linear model (tyre_liftoff = false), and with the default unilateral tyre.
+    let mut t_abi = [0.0; 2];
+    for (k, liftoff) in [false, true].into_iter().enumerate() {
+        t_abi[k] = median_time(5, || {
+            if let Err(e) = run_case(&api, &[], liftoff, n, 1e-3, |t| if t > 0.5 { 0.03 } else { 0.0 }) {
+                err = Some(e);
+            }
+        }) / n as f64;
+    }
     if let Some(e) = err {
         return Err(e);
     }
@@ -214,7 +223,7 @@ pub fn cmd(args: &[String]) -> Result {
                         2 => 0.01 * (2.0 * std::f64::consts::PI * v * t / 10.0).sin(),
                         _ => 0.0,
                     };
-                    if let Err(e) = run_case(&api, &[(load, lf), (speed, v)], 8000, 1e-3, road) {
+                    if let Err(e) = run_case(&api, &[(load, lf), (speed, v)], false, 8000, 1e-3, road) {
                         err = Some(e);
                     }
                 }
@@ -230,7 +239,9 @@ pub fn cmd(args: &[String]) -> Result {
     println!("  + finiteness check  {:8.1} ns/step (the FMU's Discretisation::step)", floor_kernel * 1e9);
     println!("Truck::step called from Rust: {:8.1} ns/step", t_direct * 1e9);
     println!("through the C ABI (fmi2SetReal z1..z4, fmi2DoStep h = 1 ms, fmi2GetReal F1..F4):");
-    println!("  {:8.1} ns/step = {:.2} million steps/s, {:.2}× the floor", t_abi * 1e9, 1e-6 / t_abi, t_abi / floor);
+    for (k, what) in ["linear tyre (the report's model)", "unilateral tyre (lift-off checked)"].iter().enumerate() {
+        println!("  {what:36} {:8.1} ns/step = {:.2} million steps/s, {:.2}× the floor", t_abi[k] * 1e9, 1e-6 / t_abi[k], t_abi[k] / floor);
+    }
     println!("60-case sweep (3 loads × 5 speeds × 4 roads, 8 s at 1 kHz, one core): {:.3} s", t_sweep);
     Ok(())
 }

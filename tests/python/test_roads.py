@@ -1,0 +1,253 @@
+"""Built-in roads and tyre models inside the FMU, against independent references: a fine-step
+scipy solution with the exact road (sub-stepping), an event-located scipy solution of the
+piecewise-linear contact problem (lift-off), |sinc| (enveloping), ISO 8608 statistics."""
+
+import math
+
+import numpy as np
+import pytest
+from fmpy.fmi1 import FMICallException
+from scipy.integrate import solve_ivp
+
+import reference as ref
+
+F = ["F1", "F2", "F3", "F4"]
+ROAD = ["road1", "road2", "road3", "road4"]
+OFFSETS = np.array([ref.TABLE2[f"s{i}"] for i in range(1, 5)])
+
+
+def setup(slave, profile, liftoff=False, ints=None, stop=None, **params):
+    s = slave()
+    s.fmu.setupExperiment(startTime=0.0, stopTime=stop)
+    ints = dict(ints or {})
+    ints["road_profile"] = profile
+    s.fmu.setInteger([s.vr[k] for k in ints], list(ints.values()))
+    s.fmu.setBoolean([s.vr["tyre_liftoff"]], [liftoff])
+    if params:
+        s.set(**params)
+    s.fmu.enterInitializationMode()
+    s.fmu.exitInitializationMode()
+    return s
+
+
+def run_fmu(s, h, t_end, names=F):
+    n = int(round(t_end / h))
+    vr = s.refs(names)
+    out = [s.fmu.getReal(vr)]
+    for k in range(n):
+        s.fmu.doStep(k * h, h)
+        out.append(s.fmu.getReal(vr))
+    return np.arange(n + 1) * h, np.array(out)
+
+
+def reference_run(p, road_x, vx, t_end, liftoff, t_eval):
+    """The report's equations with the road under each axle as an exact function of time; with
+    lift-off, contact loss and landing are located as solve_ivp events and the mode switched."""
+    lins = {}
+
+    def lin(mask):
+        if mask not in lins:
+            lins[mask] = ref.Linear(p, contact=tuple(bool(mask >> i & 1) for i in range(4)))
+        return lins[mask]
+
+    def z(t):
+        return road_x(vx * t - OFFSETS)
+
+    full = lin(15)
+    x = full.at_rest(z(0.0))
+    mask, t = 15, 0.0
+    ts, fs = [], []
+    k = full.tyre_k
+    while t < t_end - 1e-12:
+        L = lin(mask)
+
+        def f(tt, s):
+            return L.A @ s + L.B @ z(tt) + L.c
+
+        events = []
+        if liftoff:
+            for i in range(4):
+                if mask >> i & 1:
+                    ev = (lambda tt, s, i=i: k[i] * (z(tt)[i] - s[ref.AXLE[i]]))
+                    ev.direction = -1
+                else:
+                    ev = (lambda tt, s, i=i: k[i] * (z(tt)[i] - s[ref.AXLE[i]]))
+                    ev.direction = 1
+                ev.terminal = True
+                events.append(ev)
+        sol = solve_ivp(f, (t, t_end), x, method="DOP853", rtol=1e-10, atol=1e-12, max_step=2e-4,
+                        dense_output=True, events=events or None)
+        t_stop = sol.t[-1]
+        sel = t_eval[(t_eval >= t) & (t_eval <= t_stop)]
+        for te in sel:
+            xs = sol.sol(te)
+            fz = k * (z(te) - xs[ref.AXLE])
+            fs.append(np.where([mask >> i & 1 for i in range(4)], fz, 0.0))
+            ts.append(te)
+        x = sol.y[:, -1]
+        if sol.status == 1:
+            for i, te in enumerate(sol.t_events):
+                if len(te):
+                    mask ^= 1 << i
+        t = t_stop
+    # de-duplicate samples at event instants
+    order = np.unique(np.array(ts), return_index=True)[1]
+    return np.array(ts)[order], np.array(fs)[order]
+
+
+def bump_case(vx):
+    start = vx * 0.5 - ref.TABLE2["s1"]
+    return start, (lambda x: ref.bump(x, start))
+
+
+@pytest.mark.parametrize("h", [1e-4, 1e-3, 1e-2])
+def test_builtin_bump_is_independent_of_the_communication_step(slave, h):
+    vx, t_end = 25.0, 1.6
+    start, road_x = bump_case(vx)
+    s = setup(slave, 1, Vx=vx, bump_x=start)
+    t, f = run_fmu(s, h, t_end)
+    p = ref.params(Vx=vx)
+    tr, fr = reference_run(p, road_x, vx, t_end, False, t)
+    static = ref.Linear(p).forces(ref.Linear(p).at_rest(), np.zeros(4))
+    err = np.max(np.abs(f - fr), axis=0) / static
+    assert np.all(err < 5e-3), f"h = {h}: largest difference {err} of the static load"
+    # the bump is really felt: the front axle force rises well above static
+    assert f[:, 0].max() > 2.0 * static[0]
+
+
+# Jumps placed off the sampling instants (a sample exactly at a jump compares two sides of it).
+@pytest.mark.parametrize("kind,params", [(2, {"step_x": 20.0 * 1.0 - 1.365 + 0.0101}), (3, {"plank_x": 10.0101}),
+                                         (4, {"sine_wavelength": 10.0, "sine_amplitude": 0.01})])
+def test_other_builtin_roads_match_the_reference(slave, kind, params):
+    vx, t_end, h = 20.0, 2.0, 1e-3
+    s = setup(slave, kind, Vx=vx, **params)
+    t, f = run_fmu(s, h, t_end)
+    if kind == 2:
+        road_x = lambda x: ref.step(x, params["step_x"])
+    elif kind == 3:
+        road_x = lambda x: np.where((x >= 10.0101) & (x < 10.3101), 0.03, 0.0)
+    else:
+        road_x = lambda x: 0.01 * np.sin(2 * np.pi * x / 10.0)
+    p = ref.params(Vx=vx)
+    tr, fr = reference_run(p, road_x, vx, t_end, False, t)
+    static = ref.Linear(p).forces(ref.Linear(p).at_rest(), np.zeros(4))
+    err = np.max(np.abs(f - fr), axis=0) / static
+    # Jumps (step, plank) are ramped over one 5 mm road node in the FMU: allow 1 %.
+    assert np.all(err < (1e-2 if kind in (2, 3) else 5e-3)), err
+
+
+def test_liftoff_against_event_located_reference(slave):
+    """No load over the bump at 25 m/s: the linear tyre pulls the wheel down with tensile
+    'contact' forces; with lift-off the axle flies and lands, located in time."""
+    vx, t_end, h = 25.0, 1.6, 1e-3
+    start, road_x = bump_case(vx)
+    s_lin = setup(slave, 1, liftoff=False, Vx=vx, bump_x=start, load_fraction=0.0)
+    _, f_lin = run_fmu(s_lin, h, t_end)
+    # Table 2, no load, 25 m/s: about −78 kN of "contact" force on the truck front axle.
+    assert f_lin.min() < -50e3, f"the linear tyre's most tensile force is {f_lin.min() / 1e3:.1f} kN"
+    s = setup(slave, 1, liftoff=True, Vx=vx, bump_x=start, load_fraction=0.0)
+    n = int(round(t_end / h))
+    f, contact = [], []
+    for k in range(n + 1):
+        f.append(s.get(*F))
+        contact.append(s.fmu.getBoolean(s.refs(["contact1", "contact2", "contact3", "contact4"])))
+        if k < n:
+            s.fmu.doStep(k * h, h)
+    f, contact = np.array(f), np.array(contact, dtype=bool)
+    t = np.arange(n + 1) * h
+    assert f.min() >= -1e-6 * 1e5, "a force in flight or contact must not be tensile"
+    assert not contact.all(), "some axle group must leave the road"
+    assert np.all(f[~contact] == 0.0)
+    p = ref.params(Vx=vx, load_fraction=0.0)
+    tr, fr = reference_run(p, road_x, vx, t_end, True, t)
+    static = ref.Linear(p).forces(ref.Linear(p).at_rest(), np.zeros(4))
+    err = np.max(np.abs(f - fr), axis=0) / static
+    assert np.all(err < 2e-2), f"largest difference {err} of the static load"
+    # The flights, in time, agree with the reference to within a communication step.
+    ref_contact = fr > 0
+    mismatch = np.mean(ref_contact != contact, axis=0)
+    assert np.all(mismatch < 0.01), mismatch
+
+
+@pytest.mark.parametrize("lam,gain", [(0.24, 0.0), (0.48, 0.6366), (1.0, 0.9079)])
+def test_enveloping_gain_is_sinc(slave, lam, gain):
+    lc, vx = 0.24, 5.0
+    s = setup(slave, 4, Vx=vx, sine_wavelength=lam, sine_amplitude=0.01, contact_length=lc)
+    t, r = run_fmu(s, 1e-4, 2 * lam / vx + 0.01, names=ROAD)
+    amp = np.max(np.abs(r[:, 0]))
+    assert amp == pytest.approx(0.01 * gain, abs=2e-5), (amp, gain)
+
+
+def test_iso_road_rms_and_reproducibility(slave):
+    vx, h, t_end = 25.0, 5e-3, 40.0
+    a = setup(slave, 5, ints={"iso_class": 1, "road_seed": 11}, stop=t_end, Vx=vx)
+    _, ra = run_fmu(a, h, t_end, names=["road1"])
+    # ISO 8608 class A over 0.011-2.83 cycles/m: 3.81 mm rms (1 km of road here).
+    assert np.std(ra) == pytest.approx(3.81e-3, rel=0.25)
+    b = setup(slave, 5, ints={"iso_class": 1, "road_seed": 11}, stop=t_end, Vx=vx)
+    _, rb = run_fmu(b, h, t_end, names=["road1"])
+    assert np.array_equal(ra, rb), "the same seed must give the same road"
+    c = setup(slave, 5, ints={"iso_class": 1, "road_seed": 12}, stop=t_end, Vx=vx)
+    _, rc = run_fmu(c, h, t_end, names=["road1"])
+    assert not np.array_equal(ra, rc)
+
+
+def dlc(slave, iso_class, vx, load, t_end=60.0, h=2e-3, seed=3):
+    s = setup(slave, 5, ints={"iso_class": iso_class, "road_seed": seed}, stop=t_end, Vx=vx, load_fraction=load)
+    static = np.array(s.get("F1_static", "F2_static", "F3_static", "F4_static"))
+    _, f = run_fmu(s, h, t_end)
+    settle = int(5.0 / h)
+    return np.std(f[settle:], axis=0) / static
+
+
+def test_dlc_scales_with_the_square_root_of_gd_and_of_speed(slave):
+    base = dlc(slave, 2, 20.0, 1.0)
+    # Class D has Gd(n0) 16× class B's: with the same seed and the linear tyre, exactly 4×.
+    np.testing.assert_allclose(dlc(slave, 4, 20.0, 1.0) / base, 4.0, rtol=1e-9)
+    # Speed: close to √(Vx) where the band limits do not matter.
+    ratio = dlc(slave, 2, 25.0, 1.0) / dlc(slave, 2, 12.5, 1.0)
+    assert np.all(np.abs(ratio / math.sqrt(2.0) - 1.0) < 0.2), ratio
+
+
+def test_dlc_table(slave, capsys):
+    rows = []
+    for load in (1.0, 0.0):
+        for kmh in (50, 70, 90):
+            for cls in (1, 2, 3, 4):
+                d = dlc(slave, cls, kmh / 3.6, load, t_end=40.0)
+                rows.append((load, kmh, "ABCD"[cls - 1], d))
+    with capsys.disabled():
+        print("\nDLC = std(F)/F_static, ISO 8608 road, seed 3, linear tyre, 35 s after 5 s settling")
+        print("load  km/h class   F1     F2     F3     F4")
+        for load, kmh, cls, d in rows:
+            print(f"{load:4.1f} {kmh:5d}   {cls}   " + " ".join(f"{v:6.3f}" for v in d))
+    assert all(np.all(np.isfinite(r[3])) for r in rows)
+
+
+def test_profile_file_errors_name_the_file_and_line(slave, tmp_path):
+    good = tmp_path / "road.csv"
+    good.write_text("# x, height\n0, 0\n10, 0\n10.5, 0.02\n11, 0\n100, 0\n")
+    s = slave()
+    s.fmu.setupExperiment(startTime=0.0)
+    s.fmu.setInteger([s.vr["road_profile"]], [6])
+    s.fmu.setString([s.vr["profile_file"]], [str(good)])
+    s.fmu.enterInitializationMode()
+    s.fmu.exitInitializationMode()
+    for k in range(1000):
+        s.fmu.doStep(k * 1e-3, 1e-3)
+    assert s.fmu.getString([s.vr["profile_file"]])[0].decode() == str(good)
+    for name, text, needle in [("missing.csv", None, "cannot be read"),
+                               ("order.csv", "0,0\n2,0\n1,0\n", "line 3"),
+                               ("text.csv", "0,0\n1,zero\n", "line 2")]:
+        path = tmp_path / name
+        if text is not None:
+            path.write_text(text)
+        b = slave()
+        b.fmu.setupExperiment(startTime=0.0)
+        b.fmu.setInteger([b.vr["road_profile"]], [6])
+        b.fmu.setString([b.vr["profile_file"]], [str(path)])
+        b.fmu.enterInitializationMode()
+        with pytest.raises(FMICallException):
+            b.fmu.exitInitializationMode()
+        msg = [m for st, _, m in b.messages if st == 3][-1]
+        assert name in msg and needle in msg, msg
