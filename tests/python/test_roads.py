@@ -40,7 +40,7 @@ def run_fmu(s, h, t_end, names=F):
     return np.arange(n + 1) * h, np.array(out)
 
 
-def reference_run(p, road_x, vx, t_end, liftoff, t_eval):
+def reference_run(p, road_x, vx, t_end, liftoff, t_eval, damping=False):
     """The report's equations with the road under each axle as an exact function of time; with
     lift-off, contact loss and landing are located as solve_ivp events and the mode switched."""
     lins = {}
@@ -53,6 +53,9 @@ def reference_run(p, road_x, vx, t_end, liftoff, t_eval):
     def z(t):
         return road_x(vx * t - OFFSETS)
 
+    def zd(t, e=1e-7):
+        return (z(t + e) - z(t - e)) / (2 * e) if damping else np.zeros(4)
+
     full = lin(15)
     x = full.at_rest(z(0.0))
     mask, t = 15, 0.0
@@ -62,7 +65,7 @@ def reference_run(p, road_x, vx, t_end, liftoff, t_eval):
         L = lin(mask)
 
         def f(tt, s):
-            return L.A @ s + L.B @ z(tt) + L.c
+            return L.A @ s + L.B @ z(tt) + L.E @ zd(tt) + L.c
 
         events = []
         if liftoff:
@@ -81,7 +84,7 @@ def reference_run(p, road_x, vx, t_end, liftoff, t_eval):
         sel = t_eval[(t_eval >= t) & (t_eval <= t_stop)]
         for te in sel:
             xs = sol.sol(te)
-            fz = k * (z(te) - xs[ref.AXLE])
+            fz = k * (z(te) - xs[ref.AXLE]) + full.tyre_c * (zd(te) - xs[10:][ref.AXLE])
             fs.append(np.where([mask >> i & 1 for i in range(4)], fz, 0.0))
             ts.append(te)
         x = sol.y[:, -1]
@@ -116,6 +119,38 @@ def test_builtin_bump_is_independent_of_the_communication_step(slave, h):
 
 
 # Jumps placed off the sampling instants (a sample exactly at a jump compares two sides of it).
+def test_tyre_damping_acts_on_the_rate_of_the_builtin_road(slave):
+    vx, t_end, h = 25.0, 1.6, 1e-3
+    # The bump's edges off the sampling instants: the road rate jumps there, and a sample at a
+    # kink compares the rate on one side with the rate on the other.
+    start = vx * 0.5 - ref.TABLE2["s1"] + 0.0101
+    road_x = lambda x: ref.bump(x, start)
+    over = dict(Vx=vx, bump_x=start, Dwf=2000.0, Dwtr=1000.0)
+    s = setup(slave, 1, **over)
+    t, f = run_fmu(s, h, t_end)
+    p = ref.params(**{k: v for k, v in over.items() if k != "bump_x"})
+    tr, fr = reference_run(p, road_x, vx, t_end, False, t, damping=True)
+    static = ref.Linear(p).forces(ref.Linear(p).at_rest(), np.zeros(4))
+    err = np.max(np.abs(f - fr), axis=0) / static
+    # The FMU follows the road linearly between nodes 5 mm apart, so its road rate is a chord
+    # slope: off the true rate by up to ½·max|z''|·Δx·Vx, times the tyre damping.
+    curvature = 0.1 * math.pi ** 2 / 0.5 ** 2
+    chord = np.array([2000.0, 0.0, 0.0, 1000.0]) * 0.5 * curvature * 0.005 * vx / static
+    assert np.all(err < 5e-3 + chord), (err, chord)
+    assert np.any(err[[0, 3]] > 0)  # the damped axles see it
+
+
+def test_profile_file_from_the_resources_folder(slave):
+    s = slave()
+    s.fmu.setupExperiment(startTime=0.0)
+    s.fmu.setInteger([s.vr["road_profile"]], [6])
+    s.fmu.setString([s.vr["profile_file"]], ["expansion_joint.csv"])
+    s.fmu.enterInitializationMode()
+    s.fmu.exitInitializationMode()
+    t, r = run_fmu(s, 1e-3, 1.2, names=["road1"])
+    assert r[0, 0] == 0.0 and r[-1, 0] == pytest.approx(0.03)
+
+
 @pytest.mark.parametrize("kind,params", [(2, {"step_x": 20.0 * 1.0 - 1.365 + 0.0101}), (3, {"plank_x": 10.0101}),
                                          (4, {"sine_wavelength": 10.0, "sine_amplitude": 0.01})])
 def test_other_builtin_roads_match_the_reference(slave, kind, params):
