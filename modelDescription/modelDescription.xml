@@ -518,11 +518,11 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="5" dependencies="1" dependenciesKind="fixed"/>
-      <Unknown index="6" dependencies="2" dependenciesKind="fixed"/>
-      <Unknown index="7" dependencies="3" dependenciesKind="fixed"/>
-      <Unknown index="8" dependencies="4" dependenciesKind="fixed"/>
-      <Unknown index="9" dependencies="1 2 3 4" dependenciesKind="fixed fixed fixed fixed"/>
+      <Unknown index="5" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="6" dependencies="2" dependenciesKind="dependent"/>
+      <Unknown index="7" dependencies="3" dependenciesKind="dependent"/>
+      <Unknown index="8" dependencies="4" dependenciesKind="dependent"/>
+      <Unknown index="9" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="10" dependencies=""/>
       <Unknown index="11" dependencies=""/>
       <Unknown index="12" dependencies=""/>
@@ -537,10 +537,10 @@
       <Unknown index="21" dependencies=""/>
       <Unknown index="22" dependencies=""/>
       <Unknown index="23" dependencies=""/>
-      <Unknown index="24" dependencies=""/>
-      <Unknown index="25" dependencies=""/>
-      <Unknown index="26" dependencies=""/>
-      <Unknown index="27" dependencies=""/>
+      <Unknown index="24" dependencies="1" dependenciesKind="constant"/>
+      <Unknown index="25" dependencies="2" dependenciesKind="constant"/>
+      <Unknown index="26" dependencies="3" dependenciesKind="constant"/>
+      <Unknown index="27" dependencies="4" dependenciesKind="constant"/>
       <Unknown index="28" dependencies=""/>
       <Unknown index="29" dependencies=""/>
       <Unknown index="30" dependencies=""/>

@@ -47,7 +47,7 @@ fn index(v: &Variable) -> String {
 fn output_dependencies(v: &Variable) -> Vec<&'static Variable> {
     let inputs = variables::table().iter().filter(|w| w.causality == Causality::Input);
     match v.slot {
-        Slot::Force(i) => inputs.filter(|w| w.slot == Slot::Input(i)).collect(),
+        Slot::Force(i) | Slot::Road(i) => inputs.filter(|w| w.slot == Slot::Input(i)).collect(),
         Slot::ForceTotal => inputs.collect(),
         _ => Vec::new(),
     }
@@ -129,7 +129,10 @@ fn write() -> io::Result<String> {
                     for v in table.iter().filter(|v| v.causality == Causality::Output) {
                         let deps = output_dependencies(v);
                         let idx: Vec<String> = deps.iter().map(|d| index(d)).collect();
-                        let kinds: Vec<&str> = deps.iter().map(|_| "fixed").collect();
+                        // road_i = road + z_i: a constant factor. F_i: Cw_i in contact, 0 in
+                        // flight (lift-off), so a general dependency.
+                        let kind = if matches!(v.slot, Slot::Road(_)) { "constant" } else { "dependent" };
+                        let kinds: Vec<&str> = deps.iter().map(|_| kind).collect();
                         let (idx, kinds) = (idx.join(" "), kinds.join(" "));
                         let mut e = w.create_element("Unknown").with_attributes([("index", index(v).as_str()), ("dependencies", idx.as_str())]);
                         if !deps.is_empty() {

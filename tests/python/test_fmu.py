@@ -166,6 +166,7 @@ def test_direct_feedthrough(slave):
     f1 = s.get(*F)
     assert f1[1] - f0[1] == pytest.approx(ref.TABLE2["Cwr"] * 0.004, rel=1e-9)
     assert f1[0] == f0[0] and f1[2] == f0[2] and f1[3] == f0[3]
+    assert s.get("road2")[0] == 0.004  # road2 = built-in road (flat) + z2, also direct
 
 
 def test_output_derivatives_match_the_reference_state(slave):
