@@ -81,6 +81,14 @@ def test_dll_needs_only_windows_and_exports_only_fmi2(binaries):
     assert exports == FMI2_FUNCTIONS
 
 
+def test_dll_carries_no_link_time_stamp(binaries):
+    """A time stamp in the PE header would make every build's archive differ."""
+    out = subprocess.run([tool("x86_64-w64-mingw32-objdump"), "-p", str(binaries / "binaries/win64/TimberTruck.dll")],
+                         check=True, capture_output=True, text=True).stdout
+    stamp = re.search(r"^Time/Date\s+(.+)$", out, re.M).group(1)
+    assert "1970" in stamp, f"the DLL has a link time stamp: {stamp}"
+
+
 def vr(model_description, name):
     return next(v.valueReference for v in model_description.modelVariables if v.name == name)
 
