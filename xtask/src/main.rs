@@ -4,6 +4,7 @@ mod bench;
 mod fmu;
 mod run;
 mod sim;
+mod study;
 mod testcmd;
 mod util;
 
@@ -13,6 +14,7 @@ const USAGE: &str = "usage: cargo xtask <command>
   fmu     build linux64 and win64 binaries and write target/fmu/TimberTruck.fmu
           (--host-only: this platform's binary only)
   md      write modelDescription/modelDescription.xml from the variable table
+  study   the report's load × speed × road sweep through the FMU (--help for options)
   run     default simulation through the FMU (full load, 20 m/s, the report's bump)
   test    every test: Rust unit and integration tests, the FMU, the Python (fmpy) tests
   bench   steps per second through the C ABI, against the arithmetic floor";
@@ -24,6 +26,7 @@ fn main() -> ExitCode {
         Some("fmu") => fmu::cmd(rest),
         Some("md") => fmu::write_model_description().map(|_| ()),
         Some("run") => run::cmd(rest),
+        Some("study") => study::cmd(rest),
         Some("test") => testcmd::cmd(rest),
         Some("bench") => bench::cmd(rest),
         Some("help") | Some("--help") | None => {

@@ -1,0 +1,92 @@
+"""`cargo xtask study` — the report's sweep through the FMU: its amplification factors against
+an independent scipy solution, the report's qualitative findings, refusal of bad options."""
+
+import csv
+import os
+import pathlib
+import subprocess
+
+import numpy as np
+import pytest
+
+import reference as ref
+from test_roads import reference_run
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+XTASK = ROOT / "target" / "release" / "xtask"
+AXLES = ["truck front", "truck rear", "trailer front", "trailer rear"]
+
+
+def study(fmu_path, out, *args):
+    assert XTASK.is_file(), f"{XTASK} is missing: run the tests through `cargo xtask test`"
+    return subprocess.run([str(XTASK), "study", "--fmu", fmu_path, "--out", str(out), *args],
+                          capture_output=True, text=True, timeout=900)
+
+
+@pytest.fixture(scope="module")
+def sweep(fmu_path, tmp_path_factory):
+    out = tmp_path_factory.mktemp("study")
+    r = study(fmu_path, out)
+    assert r.returncode == 0, r.stderr[-3000:]
+    rows = list(csv.DictReader(open(out / "summary.csv")))
+    assert len(rows) == 3 * 5 * 2 * 2 * 4
+    assert (out / "report.md").read_text().count("|") > 100
+    assert len(list((out / "cases").glob("*.csv"))) == 60
+    return rows
+
+
+def value(rows, load, v, road, tyre, axle, key):
+    for r in rows:
+        if (r["load"], float(r["speed_m_s"]), r["road"], r["tyre"], r["axle_group"]) == (load, v, road, tyre, axle):
+            return float(r[key])
+    raise KeyError((load, v, road, tyre, axle))
+
+
+@pytest.mark.parametrize("load,fraction,v", [("FullLoad", 1.0, 25.0), ("HalfLoad", 0.5, 15.0), ("NoLoad", 0.0, 5.0)])
+def test_amplification_matches_an_independent_solution(sweep, load, fraction, v):
+    p = ref.params(Vx=v, load_fraction=fraction)
+    start = v * 0.5 - p["s1"]
+    t = np.arange(8001) * 1e-3
+    _, f = reference_run(p, lambda x: ref.bump(x, start), v, 8.0, False, t)
+    lin = ref.Linear(p)
+    static = lin.forces(lin.at_rest(), np.zeros(4))
+    for i, axle in enumerate(AXLES):
+        af = value(sweep, load, v, "bump", "linear", axle, "amplification")
+        assert af == pytest.approx(f[:, i].max() / static[i], rel=5e-3), axle
+
+
+def test_the_reports_findings_hold(sweep):
+    speeds = [5.0, 10.0, 15.0, 20.0, 25.0]
+    for load in ("FullLoad", "HalfLoad", "NoLoad"):
+        for axle in AXLES:
+            # Expansion joint: the peak is nearly independent of speed.
+            peaks = [value(sweep, load, v, "step", "linear", axle, "peak_N") for v in speeds]
+            assert (max(peaks) - min(peaks)) / np.mean(peaks) < 0.05, (load, axle, peaks)
+            # Speed bump: amplification grows with speed.
+            af = [value(sweep, load, v, "bump", "linear", axle, "amplification") for v in speeds]
+            assert all(b > a for a, b in zip(af, af[1:])), (load, axle, af)
+    for road in ("bump", "step"):
+        for v in speeds:
+            for axle in AXLES:
+                # No load: the highest amplification and the lowest peak force.
+                for key, better in (("amplification", max), ("peak_N", min)):
+                    vals = {l: value(sweep, l, v, road, "linear", axle, key) for l in ("FullLoad", "HalfLoad", "NoLoad")}
+                    assert better(vals, key=vals.get) == "NoLoad", (road, v, axle, key, vals)
+
+
+def test_liftoff_removes_tension_that_the_linear_tyre_shows(sweep):
+    tensile = [r for r in sweep if r["tyre"] == "linear" and float(r["min_N"]) < 0]
+    assert tensile, "the linear model should pull some wheel down somewhere in the sweep"
+    for r in tensile:
+        lifted = value(sweep, r["load"], float(r["speed_m_s"]), r["road"], "liftoff", r["axle_group"], "min_N")
+        assert lifted >= -1e-3
+        assert value(sweep, r["load"], float(r["speed_m_s"]), r["road"], "liftoff", r["axle_group"], "time_without_contact_s") > 0
+
+
+@pytest.mark.parametrize("args,needle", [(["--roads", "cobbles"], "cobbles"), (["--speeds", "-5"], "-5"),
+                                         (["--loads", "2"], "'2'"), (["--liftoff", "maybe"], "maybe")])
+def test_bad_options_fail_before_any_simulation(fmu_path, tmp_path, args, needle):
+    out = tmp_path / "never"
+    r = study(fmu_path, out, *args)
+    assert r.returncode != 0 and needle in r.stderr, r.stderr
+    assert not out.exists()

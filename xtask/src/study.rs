@@ -1,0 +1,395 @@
+//! `cargo xtask study`: the report's load × speed × road sweep (appendix B.2, D) through the
+//! FMU, loaded through its C ABI with the `fmi` crate. Writes time histories, a summary and a
+//! report page into one folder.
+
+use std::fmt::Write as _;
+use std::fs;
+use std::io::Write as _;
+use std::path::PathBuf;
+use std::time::Instant;
+
+use fmi::fmi2::instance::{CoSimulation, Common};
+
+use crate::fmu;
+use crate::sim::Fmu;
+use crate::util::Result;
+
+const LOADS: [(&str, f64); 3] = [("FullLoad", 1.0), ("HalfLoad", 0.5), ("NoLoad", 0.0)];
+const ROADS: [(&str, i32); 6] = [("flat", 0), ("bump", 1), ("step", 2), ("plank", 3), ("sine", 4), ("iso", 5)];
+const AXLES: [&str; 4] = ["truck front", "truck rear", "trailer front", "trailer rear"];
+/// The script's suspension set (appendix B.2 lines 10-19).
+const SCRIPT_SUSPENSION: [(&str, f64); 8] =
+    [("Csf", 120e3), ("Dsf", 6e3), ("Csr", 450e3), ("Dsr", 18e3), ("Csft", 240e3), ("Dsft", 13e3), ("Csrt", 450e3), ("Dsrt", 19.5e3)];
+
+#[derive(Clone, Debug)]
+pub struct Options {
+    pub loads: Vec<(String, f64)>,
+    pub speeds: Vec<f64>,
+    pub roads: Vec<(String, i32)>,
+    /// Tyre models to run: false = the report's linear tyre, true = lift-off.
+    pub liftoff: Vec<bool>,
+    pub script_params: bool,
+    pub contact_length: f64,
+    pub span: f64,
+    pub duration: f64,
+    pub step: f64,
+    pub out: PathBuf,
+    pub fmu: Option<PathBuf>,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            loads: LOADS.iter().map(|(n, f)| (n.to_string(), *f)).collect(),
+            speeds: vec![5.0, 10.0, 15.0, 20.0, 25.0],
+            roads: vec![("bump".into(), 1), ("step".into(), 2)],
+            liftoff: vec![false, true],
+            script_params: false,
+            contact_length: 0.0,
+            span: 15.0,
+            duration: 8.0,
+            step: 1e-3,
+            out: PathBuf::from("study-output"),
+            fmu: None,
+        }
+    }
+}
+
+const HELP: &str = "cargo xtask study [options]
+  --loads LIST        full,half,none or load fractions in [0, 1] (default full,half,none)
+  --speeds LIST       m/s, > 0 (default 5,10,15,20,25)
+  --roads LIST        flat,bump,step,plank,sine,iso (default bump,step)
+  --liftoff MODE      off (the report's linear tyre), on, or both (default both)
+  --params SET        table2 (default) or script (appendix B.2 suspension values)
+  --contact-length M  tyre enveloping length, m (default 0: point contact)
+  --span M            bridge span for the force along the span, m (default 15, as the script)
+  --duration S        simulated time per case, s (default 8)
+  --step S            communication step, s (default 0.001)
+  --out DIR           output folder (default study-output)
+  --fmu PATH          use this FMU instead of building one";
+
+fn parse_list<T>(v: &str, what: &str, f: impl Fn(&str) -> Option<T>) -> Result<Vec<T>> {
+    let items: Vec<T> = v.split(',').map(str::trim).filter(|s| !s.is_empty()).map(|s| f(s).ok_or_else(|| format!("{what}: '{s}' is not valid"))).collect::<Result<_>>()?;
+    if items.is_empty() {
+        return Err(format!("{what}: the list is empty"));
+    }
+    Ok(items)
+}
+
+pub fn parse(args: &[String]) -> Result<Options> {
+    let mut o = Options::default();
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        if a == "--help" || a == "-h" {
+            return Err(HELP.into());
+        }
+        let v = it.next().ok_or_else(|| format!("{a} needs a value\n{HELP}"))?;
+        let num = |what: &str| v.parse::<f64>().ok().filter(|x| x.is_finite()).ok_or_else(|| format!("{what} {v}: not a number"));
+        match a.as_str() {
+            "--loads" => {
+                o.loads = parse_list(v, "--loads", |s| match s {
+                    "full" => Some(("FullLoad".into(), 1.0)),
+                    "half" => Some(("HalfLoad".into(), 0.5)),
+                    "none" | "no" => Some(("NoLoad".into(), 0.0)),
+                    _ => s.parse::<f64>().ok().filter(|f| (0.0..=1.0).contains(f)).map(|f| (format!("Load{f}"), f)),
+                })
+                .map_err(|e| format!("{e} (use full, half, none or a load fraction in [0, 1])"))?
+            }
+            "--speeds" => o.speeds = parse_list(v, "--speeds", |s| s.parse::<f64>().ok().filter(|x| *x > 0.0 && x.is_finite())).map_err(|e| format!("{e} (speeds are m/s, > 0)"))?,
+            "--roads" => {
+                o.roads = parse_list(v, "--roads", |s| ROADS.iter().find(|(n, _)| *n == s).map(|(n, k)| (n.to_string(), *k)))
+                    .map_err(|e| format!("{e} (roads: flat, bump, step, plank, sine, iso)"))?
+            }
+            "--liftoff" => {
+                o.liftoff = match v.as_str() {
+                    "off" => vec![false],
+                    "on" => vec![true],
+                    "both" => vec![false, true],
+                    _ => return Err(format!("--liftoff {v}: use off, on or both")),
+                }
+            }
+            "--params" => {
+                o.script_params = match v.as_str() {
+                    "table2" => false,
+                    "script" => true,
+                    _ => return Err(format!("--params {v}: use table2 or script")),
+                }
+            }
+            "--contact-length" => o.contact_length = num("--contact-length").and_then(|x| if x >= 0.0 { Ok(x) } else { Err(format!("--contact-length {x}: must be >= 0")) })?,
+            "--span" => o.span = num("--span").and_then(|x| if x > 0.0 { Ok(x) } else { Err(format!("--span {x}: must be > 0")) })?,
+            "--duration" => o.duration = num("--duration").and_then(|x| if x > 0.0 { Ok(x) } else { Err(format!("--duration {x}: must be > 0")) })?,
+            "--step" => o.step = num("--step").and_then(|x| if x > 0.0 && x <= 0.1 { Ok(x) } else { Err(format!("--step {x}: must be in (0, 0.1] s")) })?,
+            "--out" => o.out = PathBuf::from(v),
+            "--fmu" => o.fmu = Some(PathBuf::from(v)),
+            other => return Err(format!("unknown option {other}\n{HELP}")),
+        }
+    }
+    Ok(o)
+}
+
+/// One case's results per axle group.
+#[derive(Clone, Debug, Default)]
+pub struct AxleResult {
+    pub static_eq: f64,
+    pub static_script: f64,
+    pub peak: f64,
+    pub min: f64,
+    pub amplification: f64,
+    pub settling: f64,
+    pub dlc: f64,
+    pub airborne: f64,
+    pub peak_on_span: f64,
+}
+
+/// The script's settling time (B.2 lines 75-90): the last time the force is outside ±5 % of its
+/// final value.
+pub fn settling_time(t: &[f64], f: &[f64]) -> f64 {
+    let last = *f.last().unwrap_or(&0.0);
+    let (lo, hi) = (last * 0.95, last * 1.05);
+    let (lo, hi) = (lo.min(hi), lo.max(hi));
+    t.iter().zip(f).filter(|(_, &v)| v < lo || v > hi).map(|(&t, _)| t).last().unwrap_or(0.0)
+}
+
+/// Dynamic amplification for bridges, Trafikverket eq. 8-1 (report eqs. 1-3): D = (180 +
+/// 8(v − 10)) / (20 + L) %, v in km/h, L = 1.3 · mean span length.
+pub fn trafikverket_daf(v_kmh: f64, dynamic_length: f64) -> f64 {
+    (180.0 + 8.0 * (v_kmh - 10.0)) / (20.0 + dynamic_length)
+}
+
+struct Case {
+    load: (String, f64),
+    speed: f64,
+    road: (String, i32),
+    liftoff: bool,
+}
+
+impl Case {
+    fn tag(&self) -> String {
+        format!("{}_V{:02}_{}_{}", self.load.0, self.speed.round() as i64, self.road.0, if self.liftoff { "liftoff" } else { "linear" })
+    }
+}
+
+fn run_case(fmu: &Fmu, o: &Options, c: &Case) -> Result<(Vec<AxleResult>, String)> {
+    let e = |what: &'static str| move |err: fmi::fmi2::Fmi2Error| format!("{what} failed: {err:?}");
+    let mut inst = fmu.instantiate(&c.tag())?;
+    let s1 = 1.365;
+    inst.setup_experiment(None, 0.0, Some(o.duration)).map_err(e("fmi2SetupExperiment"))?;
+    let mut reals: Vec<(&str, f64)> = vec![
+        ("load_fraction", c.load.1),
+        ("Vx", c.speed),
+        // The report's timing: the front axle reaches the bump (and the plank) at 0.5 s, the
+        // step at 1.0 s.
+        ("bump_x", c.speed * 0.5 - s1),
+        ("plank_x", c.speed * 0.5 - s1),
+        ("step_x", c.speed * 1.0 - s1),
+        ("contact_length", o.contact_length),
+    ];
+    if o.script_params {
+        reals.extend(SCRIPT_SUSPENSION);
+    }
+    for (n, v) in &reals {
+        inst.set_real(&[fmu.vr(n)?], &[*v]).map_err(e("fmi2SetReal"))?;
+    }
+    inst.set_integer(&[fmu.vr("road_profile")?], &[c.road.1]).map_err(e("fmi2SetInteger"))?;
+    inst.set_boolean(&[fmu.vr("tyre_liftoff")?], &[c.liftoff as i32]).map_err(e("fmi2SetBoolean"))?;
+    inst.enter_initialization_mode().map_err(e("fmi2EnterInitializationMode"))?;
+    inst.exit_initialization_mode().map_err(e("fmi2ExitInitializationMode"))?;
+    let names = ["road1", "road2", "road3", "road4", "F1", "F2", "F3", "F4", "x1", "x2", "x3", "x4", "y", "phi1", "Y", "phi2", "w", "phi3"];
+    let vrs: Vec<u32> = names.iter().map(|n| fmu.vr(n)).collect::<Result<_>>()?;
+    let cvr = fmu.vrs(["contact1", "contact2", "contact3", "contact4"])?;
+    let mut st = [0.0; 8];
+    inst.get_real(&fmu.vrs(["F1_static", "F2_static", "F3_static", "F4_static", "F1_static_script", "F2_static_script", "F3_static_script", "F4_static_script"])?, &mut st)
+        .map_err(e("fmi2GetReal"))?;
+    let n = (o.duration / o.step).round() as usize;
+    let mut csv = String::from("time,road1,road2,road3,road4,F1,F2,F3,F4,x1,x2,x3,x4,y,phi1,Y,phi2,w,phi3,contact1,contact2,contact3,contact4\n");
+    let (mut t, mut f, mut xs, mut contact) = (Vec::with_capacity(n + 1), vec![Vec::with_capacity(n + 1); 4], vec![Vec::with_capacity(n + 1); 4], vec![Vec::with_capacity(n + 1); 4]);
+    let mut v = vec![0.0; names.len()];
+    let mut b = [0; 4];
+    for k in 0..=n {
+        let tk = k as f64 * o.step;
+        inst.get_real(&vrs, &mut v).map_err(e("fmi2GetReal"))?;
+        inst.get_boolean(&cvr, &mut b).map_err(e("fmi2GetBoolean"))?;
+        let _ = write!(csv, "{tk}");
+        for x in &v {
+            let _ = write!(csv, ",{x}");
+        }
+        for x in &b {
+            let _ = write!(csv, ",{}", *x != 0);
+        }
+        csv.push('\n');
+        t.push(tk);
+        for i in 0..4 {
+            f[i].push(v[4 + i]);
+            xs[i].push(v[8 + i]);
+            contact[i].push(b[i] != 0);
+        }
+        if k < n {
+            inst.do_step(tk, o.step, true).map_err(e("fmi2DoStep"))?;
+        }
+    }
+    inst.terminate().map_err(e("fmi2Terminate"))?;
+    // The disturbance (and the bridge, for the force along the span) starts where the road
+    // feature starts; for flat, sine and ISO roads at the front axle's start position.
+    let x_dist = match c.road.1 {
+        1 | 3 => c.speed * 0.5 - s1,
+        2 => c.speed * 1.0 - s1,
+        _ => -s1,
+    };
+    let mut out = Vec::new();
+    for i in 0..4 {
+        let peak = f[i].iter().cloned().fold(f64::MIN, f64::max);
+        let min = f[i].iter().cloned().fold(f64::MAX, f64::min);
+        let arrive = t.iter().position(|&tk| tk >= (x_dist + [1.365, 6.835, 13.315, 20.265][i] - 0.0) / c.speed - 1e-12).unwrap_or(0);
+        let window = &f[i][arrive.min(f[i].len() - 1)..];
+        let mean = window.iter().sum::<f64>() / window.len() as f64;
+        let std = (window.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / window.len() as f64).sqrt();
+        let on_span = f[i].iter().zip(&xs[i]).filter(|(_, &x)| x >= x_dist && x <= x_dist + o.span).map(|(&v, _)| v).fold(f64::MIN, f64::max);
+        out.push(AxleResult {
+            static_eq: st[i],
+            static_script: st[4 + i],
+            peak,
+            min,
+            amplification: peak / st[i],
+            settling: settling_time(&t, &f[i]),
+            dlc: std / st[i],
+            airborne: contact[i].iter().filter(|&&c| !c).count() as f64 * o.step,
+            peak_on_span: on_span,
+        });
+    }
+    Ok((out, csv))
+}
+
+pub fn run(o: &Options) -> Result<Vec<(String, String, f64, String, bool, Vec<AxleResult>)>> {
+    let path = match &o.fmu {
+        Some(p) => p.clone(),
+        None => fmu::build(true)?,
+    };
+    let fmu = Fmu::load(&path)?;
+    let cases: Vec<Case> = o
+        .loads
+        .iter()
+        .flat_map(|l| o.speeds.iter().flat_map(move |&v| o.roads.iter().flat_map(move |r| o.liftoff.iter().map(move |&lo| Case { load: l.clone(), speed: v, road: r.clone(), liftoff: lo }))))
+        .collect();
+    fs::create_dir_all(o.out.join("cases")).map_err(|e| format!("cannot create {}: {e}", o.out.display()))?;
+    let started = Instant::now();
+    let mut results = Vec::new();
+    for (k, c) in cases.iter().enumerate() {
+        let done = (k * 30) / cases.len().max(1);
+        eprint!("\r[{}{}] {:3}/{} {:40}", "#".repeat(done), ".".repeat(30 - done), k + 1, cases.len(), c.tag());
+        let _ = std::io::stderr().flush();
+        let (r, csv) = run_case(&fmu, o, c).map_err(|e| format!("case {}: {e}", c.tag()))?;
+        fs::write(o.out.join("cases").join(format!("{}.csv", c.tag())), csv).map_err(|e| e.to_string())?;
+        results.push((c.tag(), c.load.0.clone(), c.speed, c.road.0.clone(), c.liftoff, r));
+    }
+    eprintln!("\r[{}] {} cases in {:.2} s{:40}", "#".repeat(30), cases.len(), started.elapsed().as_secs_f64(), "");
+    Ok(results)
+}
+
+pub fn cmd(args: &[String]) -> Result {
+    let o = parse(args)?;
+    let results = run(&o)?;
+    let mut summary = String::from(
+        "case,load,speed_m_s,road,tyre,axle_group,static_equilibrium_N,static_script_formula_N,peak_N,min_N,amplification,settling_time_s,dlc,time_without_contact_s,peak_on_span_N\n",
+    );
+    for (tag, load, v, road, lo, axles) in &results {
+        for (i, a) in axles.iter().enumerate() {
+            let _ = writeln!(
+                summary,
+                "{tag},{load},{v},{road},{},{},{:.3},{:.3},{:.3},{:.3},{:.5},{:.4},{:.5},{:.4},{:.3}",
+                if *lo { "liftoff" } else { "linear" },
+                AXLES[i],
+                a.static_eq,
+                a.static_script,
+                a.peak,
+                a.min,
+                a.amplification,
+                a.settling,
+                a.dlc,
+                a.airborne,
+                a.peak_on_span
+            );
+        }
+    }
+    fs::write(o.out.join("summary.csv"), &summary).map_err(|e| e.to_string())?;
+    fs::write(o.out.join("report.md"), report(&o, &results)).map_err(|e| e.to_string())?;
+    println!("wrote {} (summary.csv, report.md, cases/*.csv)", o.out.display());
+    Ok(())
+}
+
+fn report(o: &Options, results: &[(String, String, f64, String, bool, Vec<AxleResult>)]) -> String {
+    let mut r = String::new();
+    let _ = writeln!(r, "# TimberTruck study: load × speed × road through the FMU\n");
+    let _ = writeln!(
+        r,
+        "Parameters: {} suspension set, loads {:?}, speeds {:?} m/s, roads {:?}, {} s at a {} s communication step, contact length {} m, span {} m. \
+         Peak = largest contact force (compression), amplification = peak / static (equilibrium), settling = last time outside ±5 % of the final force (the script's definition), \
+         DLC = std(F)/static after the axle reaches the disturbance.\n",
+        if o.script_params { "the script's (appendix B.2)" } else { "Table 2" },
+        o.loads.iter().map(|l| &l.0).collect::<Vec<_>>(),
+        o.speeds,
+        o.roads.iter().map(|r| &r.0).collect::<Vec<_>>(),
+        o.duration,
+        o.step,
+        o.contact_length,
+        o.span
+    );
+    let _ = writeln!(r, "## Amplification (peak / static), linear tyre vs lift-off\n");
+    let _ = writeln!(r, "| load | road | V m/s | axle group | static kN | peak kN (linear) | AF linear | peak kN (lift-off) | AF lift-off | min kN linear | airborne s |");
+    let _ = writeln!(r, "|---|---|---|---|---|---|---|---|---|---|---|");
+    for (_, load, v, road, lo, axles) in results.iter().filter(|x| !x.4) {
+        let other = results.iter().find(|y| y.4 && &y.1 == load && y.2 == *v && &y.3 == road);
+        for (i, a) in axles.iter().enumerate() {
+            let (p2, af2, air) = other.map(|y| (format!("{:.1}", y.5[i].peak / 1e3), format!("{:.3}", y.5[i].amplification), format!("{:.3}", y.5[i].airborne))).unwrap_or_default();
+            let _ = lo;
+            let _ = writeln!(
+                r,
+                "| {load} | {road} | {v} | {} | {:.1} | {:.1} | {:.3} | {p2} | {af2} | {:.1} | {air} |",
+                AXLES[i],
+                a.static_eq / 1e3,
+                a.peak / 1e3,
+                a.amplification,
+                a.min / 1e3
+            );
+        }
+    }
+    let _ = writeln!(r, "\n## Dynamic amplification for bridges (Trafikverket eq. 8-1, report eqs. 1-3)\n");
+    let lm = (8.0 + 10.0 + 8.0) / 3.0;
+    let l = 1.3 * lm;
+    let _ = writeln!(r, "D = (180 + 8(v − 10)) / (20 + L) %, v in km/h; the report's bridge: l_m = (8 + 10 + 8)/3 = {lm:.3} m, L = 1.3·l_m = {l:.3} m.");
+    let _ = writeln!(r, "For v = 80 km/h: D = 740 / {:.3} = {:.2} % (the report prints the denominator, 31.267, as the result).\n", 20.0 + l, trafikverket_daf(80.0, l));
+    let _ = writeln!(r, "| V m/s | km/h | D % |\n|---|---|---|");
+    for v in &o.speeds {
+        let _ = writeln!(r, "| {v} | {:.0} | {:.2} |", v * 3.6, trafikverket_daf(v * 3.6, l));
+    }
+    r
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn daf_arithmetic() {
+        let l = 1.3 * (8.0 + 10.0 + 8.0) / 3.0;
+        assert!((trafikverket_daf(80.0, l) - 23.667).abs() < 1e-3);
+    }
+
+    #[test]
+    fn settling_time_is_the_last_time_outside_the_band() {
+        let t = [0.0, 1.0, 2.0, 3.0];
+        assert_eq!(settling_time(&t, &[100.0, 120.0, 101.0, 100.0]), 1.0);
+        assert_eq!(settling_time(&t, &[100.0; 4]), 0.0);
+    }
+
+    #[test]
+    fn bad_options_are_refused() {
+        let a = |v: &[&str]| parse(&v.iter().map(|s| s.to_string()).collect::<Vec<_>>());
+        assert!(a(&["--roads", "cobbles"]).unwrap_err().contains("cobbles"));
+        assert!(a(&["--speeds", "-5"]).unwrap_err().contains("-5"));
+        assert!(a(&["--loads", "2"]).unwrap_err().contains("'2'"));
+        assert!(a(&["--liftoff", "maybe"]).is_err());
+        assert!(a(&["--span"]).is_err());
+        let o = a(&["--loads", "full,none", "--speeds", "5,25", "--roads", "bump,iso"]).unwrap();
+        assert_eq!((o.loads.len(), o.speeds.len(), o.roads.len()), (2, 2, 2));
+    }
+}
