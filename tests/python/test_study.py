@@ -26,7 +26,7 @@ def study(fmu_path, out, *args):
 @pytest.fixture(scope="module")
 def sweep(fmu_path, tmp_path_factory):
     out = tmp_path_factory.mktemp("study")
-    r = study(fmu_path, out)
+    r = study(fmu_path, out, "--no-plots")
     assert r.returncode == 0, r.stderr[-3000:]
     rows = list(csv.DictReader(open(out / "summary.csv")))
     assert len(rows) == 3 * 5 * 2 * 2 * 4
@@ -90,3 +90,19 @@ def test_bad_options_fail_before_any_simulation(fmu_path, tmp_path, args, needle
     r = study(fmu_path, out, *args)
     assert r.returncode != 0 and needle in r.stderr, r.stderr
     assert not out.exists()
+
+
+def test_plots_and_report_page(fmu_path, tmp_path):
+    out = tmp_path / "small"
+    r = study(fmu_path, out, "--loads", "full,none", "--speeds", "10,25", "--roads", "bump,plank", "--liftoff", "both")
+    assert r.returncode == 0, r.stderr[-3000:]
+    pngs = sorted(p.name for p in (out / "plots").glob("*.png"))
+    assert "AF_vs_speed_bump_linear.png" in pngs and "peak_vs_speed_plank_liftoff.png" in pngs
+    assert "settling_vs_speed_bump_linear.png" in pngs
+    assert sum(p.endswith("_forces.png") for p in pngs) == 2 * 2 * 2 * 2
+    assert any(p.endswith("_span.png") for p in pngs)
+    for p in (out / "plots").glob("*.png"):
+        assert p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and p.stat().st_size > 5000
+    report = (out / "report.md").read_text()
+    assert "![AF_vs_speed_bump_linear.png](plots/AF_vs_speed_bump_linear.png)" in report
+    assert "23.67 %" in report

@@ -35,6 +35,7 @@ pub struct Options {
     pub step: f64,
     pub out: PathBuf,
     pub fmu: Option<PathBuf>,
+    pub plots: bool,
 }
 
 impl Default for Options {
@@ -51,6 +52,7 @@ impl Default for Options {
             step: 1e-3,
             out: PathBuf::from("study-output"),
             fmu: None,
+            plots: true,
         }
     }
 }
@@ -66,7 +68,8 @@ const HELP: &str = "cargo xtask study [options]
   --duration S        simulated time per case, s (default 8)
   --step S            communication step, s (default 0.001)
   --out DIR           output folder (default study-output)
-  --fmu PATH          use this FMU instead of building one";
+  --fmu PATH          use this FMU instead of building one
+  --no-plots          skip the PNG plots (they need the Python venv with matplotlib)";
 
 fn parse_list<T>(v: &str, what: &str, f: impl Fn(&str) -> Option<T>) -> Result<Vec<T>> {
     let items: Vec<T> = v.split(',').map(str::trim).filter(|s| !s.is_empty()).map(|s| f(s).ok_or_else(|| format!("{what}: '{s}' is not valid"))).collect::<Result<_>>()?;
@@ -82,6 +85,10 @@ pub fn parse(args: &[String]) -> Result<Options> {
     while let Some(a) = it.next() {
         if a == "--help" || a == "-h" {
             return Err(HELP.into());
+        }
+        if a == "--no-plots" {
+            o.plots = false;
+            continue;
         }
         let v = it.next().ok_or_else(|| format!("{a} needs a value\n{HELP}"))?;
         let num = |what: &str| v.parse::<f64>().ok().filter(|x| x.is_finite()).ok_or_else(|| format!("{what} {v}: not a number"));
@@ -311,12 +318,27 @@ pub fn cmd(args: &[String]) -> Result {
         }
     }
     fs::write(o.out.join("summary.csv"), &summary).map_err(|e| e.to_string())?;
-    fs::write(o.out.join("report.md"), report(&o, &results)).map_err(|e| e.to_string())?;
-    println!("wrote {} (summary.csv, report.md, cases/*.csv)", o.out.display());
+    let mut plots = Vec::new();
+    if o.plots {
+        let python = crate::testcmd::venv_python()?;
+        let script = crate::util::root().join("xtask").join("plots.py");
+        let out = std::process::Command::new(python)
+            .arg(&script)
+            .arg(&o.out)
+            .arg(o.span.to_string())
+            .output()
+            .map_err(|e| format!("cannot run {}: {e}", script.display()))?;
+        if !out.status.success() {
+            return Err(format!("plotting failed: {}", String::from_utf8_lossy(&out.stderr)));
+        }
+        plots = String::from_utf8_lossy(&out.stdout).lines().map(str::to_string).collect();
+    }
+    fs::write(o.out.join("report.md"), report(&o, &results, &plots)).map_err(|e| e.to_string())?;
+    println!("wrote {} (summary.csv, report.md, cases/*.csv, {} plots)", o.out.display(), plots.len());
     Ok(())
 }
 
-fn report(o: &Options, results: &[(String, String, f64, String, bool, Vec<AxleResult>)]) -> String {
+fn report(o: &Options, results: &[(String, String, f64, String, bool, Vec<AxleResult>)], plots: &[String]) -> String {
     let mut r = String::new();
     let _ = writeln!(r, "# TimberTruck study: load × speed × road through the FMU\n");
     let _ = writeln!(
@@ -360,6 +382,13 @@ fn report(o: &Options, results: &[(String, String, f64, String, bool, Vec<AxleRe
     let _ = writeln!(r, "| V m/s | km/h | D % |\n|---|---|---|");
     for v in &o.speeds {
         let _ = writeln!(r, "| {v} | {:.0} | {:.2} |", v * 3.6, trafikverket_daf(v * 3.6, l));
+    }
+    if !plots.is_empty() {
+        let _ = writeln!(r, "\n## Plots\n");
+        for p in plots.iter().filter(|p| p.contains("_vs_speed_") || p.ends_with("_span.png")) {
+            let _ = writeln!(r, "![{p}](plots/{p})\n");
+        }
+        let _ = writeln!(r, "Forces of every case: `plots/<case>_forces.png`.");
     }
     r
 }

@@ -1,0 +1,97 @@
+"""Plots of a `cargo xtask study` folder, like the report's figures 6-17 and 19-51: forces per
+case (tractor and trailer), amplification, peak force and settling time against speed per load
+case, and the force along the span. Writes PNG files into OUT/plots and prints their names.
+
+usage: python plots.py OUT SPAN"""
+
+import csv
+import pathlib
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+AXLES = ["truck front", "truck rear", "trailer front", "trailer rear"]
+STYLES = {"FullLoad": "-", "HalfLoad": "--", "NoLoad": ":"}
+
+
+def read_case(path):
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    cols = {k: [float(r[k]) if r[k] not in ("true", "false") else float(r[k] == "true") for r in rows] for k in rows[0]}
+    return cols
+
+
+def main():
+    out = pathlib.Path(sys.argv[1])
+    span = float(sys.argv[2])
+    plots = out / "plots"
+    plots.mkdir(exist_ok=True)
+    summary = list(csv.DictReader(open(out / "summary.csv")))
+    written = []
+
+    def save(fig, name):
+        fig.tight_layout()
+        fig.savefig(plots / name, dpi=110)
+        plt.close(fig)
+        written.append(name)
+
+    # Forces per case: tractor (F1, F2) and trailer (F3, F4).
+    for case in sorted((out / "cases").glob("*.csv")):
+        c = read_case(case)
+        fig, ax = plt.subplots(1, 2, figsize=(11, 3.6), sharex=True)
+        for a, (i, j, title) in zip(ax, [(1, 2, "Tractor"), (3, 4, "Trailer")]):
+            a.plot(c["time"], [v / 1e3 for v in c[f"F{i}"]], "r-", label="front")
+            a.plot(c["time"], [v / 1e3 for v in c[f"F{j}"]], "b--", label="rear")
+            a.set_title(f"{title} tyre forces ({case.stem})", fontsize=9)
+            a.set_xlabel("time [s]")
+            a.set_ylabel("contact force [kN]")
+            a.grid(True)
+            a.legend()
+        save(fig, f"{case.stem}_forces.png")
+
+    # Summary against speed, per road and tyre model.
+    groups = sorted({(r["road"], r["tyre"]) for r in summary})
+    for road, tyre in groups:
+        for key, label, name in [("amplification", "amplification factor [-]", "AF"), ("peak_N", "peak force [kN]", "peak"),
+                                 ("settling_time_s", "settling time [s]", "settling")]:
+            fig, ax = plt.subplots(1, 2, figsize=(11, 3.8))
+            for a, (pair, title) in zip(ax, [((0, 1), "Tractor"), ((2, 3), "Trailer")]):
+                for load in STYLES:
+                    for k, color in zip(pair, ("r", "b")):
+                        pts = sorted((float(r["speed_m_s"]), float(r[key])) for r in summary
+                                     if r["road"] == road and r["tyre"] == tyre and r["load"] == load and r["axle_group"] == AXLES[k])
+                        if pts:
+                            ys = [y / 1e3 if key == "peak_N" else y for _, y in pts]
+                            a.plot([x for x, _ in pts], ys, color + STYLES[load] + "o", label=f"{load} {AXLES[k].split()[1]}")
+                a.set_title(f"{title}: {road}, {tyre} tyre", fontsize=9)
+                a.set_xlabel("speed [m/s]")
+                a.set_ylabel(label)
+                a.grid(True)
+                a.legend(fontsize=7)
+            save(fig, f"{name}_vs_speed_{road}_{tyre}.png")
+
+    # Force along the span for the fastest full-load case of each road.
+    for case in sorted((out / "cases").glob("FullLoad_V*_linear.csv"))[-2:]:
+        c = read_case(case)
+        fig, ax = plt.subplots(figsize=(7, 3.6))
+        for i in range(4):
+            xs = c[f"x{i + 1}"]
+            x0 = min(x for x, f in zip(xs, c[f"road{i + 1}"]) if f != 0.0) if any(c[f"road{i + 1}"]) else 0.0
+            pts = [(x - x0, f / 1e3) for x, f in zip(xs, c[f"F{i + 1}"]) if 0.0 <= x - x0 <= span]
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], label=AXLES[i])
+        ax.set_title(f"Force along the span ({case.stem})", fontsize=9)
+        ax.set_xlabel("distance from the span start [m]")
+        ax.set_ylabel("contact force [kN]")
+        ax.grid(True)
+        ax.legend(fontsize=7)
+        save(fig, f"{case.stem}_span.png")
+
+    for name in written:
+        print(name)
+
+
+if __name__ == "__main__":
+    main()
