@@ -83,6 +83,8 @@ pub struct Instance {
     drive: Option<Drive>,
     /// Contact mode: bit i set while tyre i touches the road.
     mask: u8,
+    /// The built road is flat (or not built yet): forces need no road term.
+    flat_road: bool,
     scratch: Vec<f64>,
     events: Vec<ContactEvent>,
     /// Strings handed out by fmi2GetString, valid until the next call.
@@ -137,6 +139,7 @@ impl Instance {
             truck: None,
             drive: None,
             mask: FULL,
+            flat_road: true,
             scratch: Vec::new(),
             events: Vec::new(),
             strings: Vec::new(),
@@ -341,7 +344,9 @@ impl Instance {
             self.drive = None;
         }
         if self.drive.is_none() {
-            self.drive = Some(self.build_drive()?);
+            let d = self.build_drive()?;
+            self.flat_road = d.profile.is_flat();
+            self.drive = Some(d);
         }
         Ok(self.truck.as_mut().expect("just built"))
     }
@@ -395,7 +400,7 @@ impl Instance {
     /// Contact forces now, N: zero for a tyre off the road.
     fn forces_now(&self) -> [f64; 4] {
         let truck = self.truck.as_ref().expect("callers build the model first");
-        if self.mask == FULL && self.drive.as_ref().is_none_or(|d| d.profile.is_flat()) {
+        if self.mask == FULL && self.flat_road {
             return truck.contact_forces(&self.x, &self.z, &self.zdot);
         }
         let (u, ud) = self.road_now();
@@ -465,7 +470,7 @@ impl Instance {
             return Ok(Status::Ok);
         }
         // While stepping the model is built and settled; before that, build it on demand.
-        if self.truck.is_none() || self.at_rest_pending {
+        if self.truck.is_none() || self.drive.is_none() || self.at_rest_pending {
             if let Err(e) = self.settle() {
                 return Err(self.fail(func, format_args!("the model cannot be built from the current parameters: {e}")));
             }
@@ -831,13 +836,13 @@ impl Instance {
         // Fast path: no road to follow, all tyres down, no internal step needed.
         let mut slow = !(drive.profile.is_flat() && self.mask == FULL && (!drive.liftoff || h <= EVENT_DT));
         if !slow {
-            let before = self.x;
+            let before = if drive.liftoff { Some(self.x) } else { None };
             let result = if ramp { truck.step(&mut self.x, &self.z, &self.zdot, h) } else { truck.step_held(&mut self.x, &self.z, h) };
             if let Err(e) = result {
                 self.mode = Mode::Error;
                 return Err(self.fail(F, format_args!("step from t = {t} s failed: {e}")));
             }
-            if drive.liftoff {
+            if let Some(before) = before {
                 let u = self.z + self.zdot * h;
                 if (0..4).any(|i| truck.contact_force(&self.x, &u, &self.zdot, i) < 0.0) {
                     // A tyre leaves the road within this step: redo it with the event located.
