@@ -106,3 +106,14 @@ def test_plots_and_report_page(fmu_path, tmp_path):
     report = (out / "report.md").read_text()
     assert "![AF_vs_speed_bump_linear.png](plots/AF_vs_speed_bump_linear.png)" in report
     assert "23.67 %" in report
+
+
+def test_profile_file_road_from_the_resources(fmu_path, tmp_path):
+    out = tmp_path / "file"
+    r = study(fmu_path, out, "--loads", "full", "--speeds", "20", "--roads", "file",
+              "--profile-file", "expansion_joint.csv", "--liftoff", "off", "--no-plots")
+    assert r.returncode == 0, r.stderr[-3000:]
+    rows = list(csv.DictReader(open(out / "summary.csv")))
+    assert len(rows) == 4 and all(float(r["amplification"]) > 1.05 for r in rows)
+    r = study(fmu_path, tmp_path / "x", "--roads", "file")
+    assert r.returncode != 0 and "--profile-file" in r.stderr

@@ -15,7 +15,7 @@ use crate::sim::Fmu;
 use crate::util::Result;
 
 const LOADS: [(&str, f64); 3] = [("FullLoad", 1.0), ("HalfLoad", 0.5), ("NoLoad", 0.0)];
-const ROADS: [(&str, i32); 6] = [("flat", 0), ("bump", 1), ("step", 2), ("plank", 3), ("sine", 4), ("iso", 5)];
+const ROADS: [(&str, i32); 7] = [("flat", 0), ("bump", 1), ("step", 2), ("plank", 3), ("sine", 4), ("iso", 5), ("file", 6)];
 const AXLES: [&str; 4] = ["truck front", "truck rear", "trailer front", "trailer rear"];
 /// The script's suspension set (appendix B.2 lines 10-19).
 const SCRIPT_SUSPENSION: [(&str, f64); 8] =
@@ -36,6 +36,8 @@ pub struct Options {
     pub out: PathBuf,
     pub fmu: Option<PathBuf>,
     pub plots: bool,
+    /// The profile file of the `file` road: a path, or a name in the FMU's resources.
+    pub profile_file: Option<String>,
 }
 
 impl Default for Options {
@@ -53,6 +55,7 @@ impl Default for Options {
             out: PathBuf::from("study-output"),
             fmu: None,
             plots: true,
+            profile_file: None,
         }
     }
 }
@@ -60,7 +63,8 @@ impl Default for Options {
 const HELP: &str = "cargo xtask study [options]
   --loads LIST        full,half,none or load fractions in [0, 1] (default full,half,none)
   --speeds LIST       m/s, > 0 (default 5,10,15,20,25)
-  --roads LIST        flat,bump,step,plank,sine,iso (default bump,step)
+  --roads LIST        flat,bump,step,plank,sine,iso,file (default bump,step)
+  --profile-file F    the road of `file`: a CSV path, or a name in the FMU's resources
   --liftoff MODE      off (the report's linear tyre), on, or both (default both)
   --params SET        table2 (default) or script (appendix B.2 suspension values)
   --contact-length M  tyre enveloping length, m (default 0: point contact)
@@ -105,7 +109,7 @@ pub fn parse(args: &[String]) -> Result<Options> {
             "--speeds" => o.speeds = parse_list(v, "--speeds", |s| s.parse::<f64>().ok().filter(|x| *x > 0.0 && x.is_finite())).map_err(|e| format!("{e} (speeds are m/s, > 0)"))?,
             "--roads" => {
                 o.roads = parse_list(v, "--roads", |s| ROADS.iter().find(|(n, _)| *n == s).map(|(n, k)| (n.to_string(), *k)))
-                    .map_err(|e| format!("{e} (roads: flat, bump, step, plank, sine, iso)"))?
+                    .map_err(|e| format!("{e} (roads: flat, bump, step, plank, sine, iso, file)"))?
             }
             "--liftoff" => {
                 o.liftoff = match v.as_str() {
@@ -127,9 +131,13 @@ pub fn parse(args: &[String]) -> Result<Options> {
             "--duration" => o.duration = num("--duration").and_then(|x| if x > 0.0 { Ok(x) } else { Err(format!("--duration {x}: must be > 0")) })?,
             "--step" => o.step = num("--step").and_then(|x| if x > 0.0 && x <= 0.1 { Ok(x) } else { Err(format!("--step {x}: must be in (0, 0.1] s")) })?,
             "--out" => o.out = PathBuf::from(v),
+            "--profile-file" => o.profile_file = Some(v.clone()),
             "--fmu" => o.fmu = Some(PathBuf::from(v)),
             other => return Err(format!("unknown option {other}\n{HELP}")),
         }
+    }
+    if o.roads.iter().any(|r| r.1 == 6) && o.profile_file.is_none() {
+        return Err("--roads file needs --profile-file".into());
     }
     Ok(o)
 }
@@ -198,6 +206,10 @@ fn run_case(fmu: &Fmu, o: &Options, c: &Case) -> Result<(Vec<AxleResult>, String
         inst.set_real(&[fmu.vr(n)?], &[*v]).map_err(e("fmi2SetReal"))?;
     }
     inst.set_integer(&[fmu.vr("road_profile")?], &[c.road.1]).map_err(e("fmi2SetInteger"))?;
+    if let (6, Some(f)) = (c.road.1, &o.profile_file) {
+        let name = std::ffi::CString::new(f.as_str()).map_err(|_| "--profile-file contains a NUL byte".to_string())?;
+        inst.set_string(&[fmu.vr("profile_file")?], &[name]).map_err(e("fmi2SetString"))?;
+    }
     inst.set_boolean(&[fmu.vr("tyre_liftoff")?], &[c.liftoff as i32]).map_err(e("fmi2SetBoolean"))?;
     inst.enter_initialization_mode().map_err(e("fmi2EnterInitializationMode"))?;
     inst.exit_initialization_mode().map_err(e("fmi2ExitInitializationMode"))?;
