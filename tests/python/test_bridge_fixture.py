@@ -1,0 +1,57 @@
+"""The bridge fixture alone (tests/bridge/Bridge.py, built with pythonfmu) against Frýba's
+moving-force solution: a constant force P crossing an undamped simply supported beam; maximum
+midspan deflection while the force is on the span over the static PL³/48EI."""
+
+import pathlib
+import shutil
+import subprocess
+
+import pytest
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+
+HERE = pathlib.Path(__file__).resolve().parent
+
+# Frýba's series evaluated for α = v / (2 f1 L) (reference data of the design notes).
+FRYBA = {0.05: 1.0482, 0.10: 1.0965, 0.15: 1.1703, 0.20: 1.0653, 0.25: 1.2576, 0.30: 1.4105, 0.50: 1.7054, 1.00: 1.548}
+
+
+@pytest.fixture(scope="module")
+def bridge(tmp_path_factory):
+    d = tmp_path_factory.mktemp("bridge")
+    exe = shutil.which("pythonfmu", path=str(pathlib.Path(__import__("sys").executable).parent))
+    assert exe, "pythonfmu is not installed in the venv (tests/python/requirements.txt)"
+    subprocess.run([exe, "build", "-f", str(HERE.parent / "bridge" / "Bridge.py"), "-d", str(d)], check=True,
+                   capture_output=True)
+    fmu = d / "Bridge.fmu"
+    md = read_model_description(str(fmu))
+    unz = extract(str(fmu), str(d / "x"))
+    return md, unz
+
+
+@pytest.mark.parametrize("alpha", sorted(FRYBA))
+def test_moving_force_matches_fryba(bridge, alpha):
+    md, unz = bridge
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    s = FMU2Slave(guid=md.guid, unzipDirectory=unz, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="b")
+    s.instantiate()
+    L, EI, mu, P = 15.0, 2.0e10, 1.0e4, 1.0e5
+    s.setupExperiment(startTime=0.0)
+    s.setReal([vr["L"], vr["EI"], vr["mu"], vr["zeta"]], [L, EI, mu, 0.0])
+    s.setInteger([vr["n_modes"]], [20])
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    f1 = s.getReal([vr["f1"]])[0]
+    v = alpha * 2 * f1 * L
+    n = 3000
+    h = L / v / n
+    w_static = P * L ** 3 / (48 * EI)
+    peak = 0.0
+    for k in range(n):
+        # the load at the middle of the step, held over it
+        s.setReal([vr["F1"], vr["x1"]], [P, v * (k + 0.5) * h])
+        s.doStep(k * h, h)
+        peak = max(peak, s.getReal([vr["w_mid"]])[0])
+    s.terminate()
+    s.freeInstance()
+    assert peak / w_static == pytest.approx(FRYBA[alpha], rel=5e-3)
