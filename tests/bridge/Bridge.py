@@ -58,6 +58,18 @@ class Bridge(Fmi2Slave):
         self.f1 = (math.pi / self.L) ** 2 * math.sqrt(self.EI / self.mu) / (2 * math.pi)
         self._outputs()
 
+    # pythonfmu's FMU state holds the registered variables only: add the modal state, so that
+    # fmi2GetFMUstate/fmi2SetFMUstate roll the beam back (iterated coupling needs it).
+    def _get_fmu_state(self):
+        state = super()._get_fmu_state()
+        state["q"], state["qd"] = list(self.q), list(self.qd)
+        return state
+
+    def _set_fmu_state(self, state):
+        super()._set_fmu_state(state)
+        self.q, self.qd = list(state["q"]), list(state["qd"])
+        self._outputs()
+
     def _shape(self, j, x):
         xi = x - self.x0
         return math.sin(j * math.pi * xi / self.L) if 0.0 <= xi <= self.L else 0.0

@@ -115,3 +115,19 @@ def inst(lib, model_description):
     yield make
     for i in made:
         i.free()
+
+
+@pytest.fixture(scope="session")
+def bridge(tmp_path_factory):
+    """The bridge FMU fixture (tests/bridge/Bridge.py) built with pythonfmu."""
+    import shutil
+    import subprocess
+    import sys
+    d = tmp_path_factory.mktemp("bridge")
+    exe = shutil.which("pythonfmu", path=str(pathlib.Path(sys.executable).parent))
+    assert exe, "pythonfmu is not installed in the venv (tests/python/requirements.txt)"
+    subprocess.run([exe, "build", "-f", str(ROOT / "tests" / "bridge" / "Bridge.py"), "-d", str(d)], check=True,
+                   capture_output=True)
+    fmu = d / "Bridge.fmu"
+    md = read_model_description(str(fmu))
+    return md, extract(str(fmu), str(d / "x"))

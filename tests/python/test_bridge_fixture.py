@@ -2,31 +2,11 @@
 moving-force solution: a constant force P crossing an undamped simply supported beam; maximum
 midspan deflection while the force is on the span over the static PL³/48EI."""
 
-import pathlib
-import shutil
-import subprocess
-
 import pytest
-from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
-
-HERE = pathlib.Path(__file__).resolve().parent
 
 # Frýba's series evaluated for α = v / (2 f1 L) (reference data of the design notes).
 FRYBA = {0.05: 1.0482, 0.10: 1.0965, 0.15: 1.1703, 0.20: 1.0653, 0.25: 1.2576, 0.30: 1.4105, 0.50: 1.7054, 1.00: 1.548}
-
-
-@pytest.fixture(scope="module")
-def bridge(tmp_path_factory):
-    d = tmp_path_factory.mktemp("bridge")
-    exe = shutil.which("pythonfmu", path=str(pathlib.Path(__import__("sys").executable).parent))
-    assert exe, "pythonfmu is not installed in the venv (tests/python/requirements.txt)"
-    subprocess.run([exe, "build", "-f", str(HERE.parent / "bridge" / "Bridge.py"), "-d", str(d)], check=True,
-                   capture_output=True)
-    fmu = d / "Bridge.fmu"
-    md = read_model_description(str(fmu))
-    unz = extract(str(fmu), str(d / "x"))
-    return md, unz
 
 
 @pytest.mark.parametrize("alpha", sorted(FRYBA))
