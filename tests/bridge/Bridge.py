@@ -8,7 +8,8 @@ downward positive) and the midspan bending moment M_mid (N·m, sagging positive)
 
 Mode j: q_j'' + 2ζω_j q_j' + ω_j² q_j = (2/(μL)) Σ_i F_i sin(jπξ_i/L), ω_j = (jπ/L)² √(EI/μ),
 deflection v(ξ) = Σ_j q_j sin(jπξ/L), ξ = x − x0. Each step is exact for loads and positions
-held over the step."""
+held over the step. The outputs are evaluated when read, from the modal state and the current
+inputs: w_i has direct feedthrough from x_i (set x_i, read the deck displacement there)."""
 
 import math
 
@@ -30,9 +31,6 @@ class Bridge(Fmi2Slave):
         for i in range(1, 5):
             setattr(self, f"F{i}", 0.0)
             setattr(self, f"x{i}", -1.0e9)
-            setattr(self, f"w{i}", 0.0)
-        self.w_mid = 0.0
-        self.M_mid = 0.0
         self.f1 = 0.0
         P, F = Fmi2Causality.parameter, Fmi2Variability.fixed
         self.register_variable(Integer("n_modes", causality=P, variability=F, description="number of modes"))
@@ -45,9 +43,12 @@ class Bridge(Fmi2Slave):
             self.register_variable(Real(f"F{i}", causality=Fmi2Causality.input, description=f"load {i} on the deck, N, downward"))
             self.register_variable(Real(f"x{i}", causality=Fmi2Causality.input, description=f"road coordinate of load {i}, m"))
         for i in range(1, 5):
-            self.register_variable(Real(f"w{i}", causality=Fmi2Causality.output, description=f"deck displacement under load {i}, m, upward"))
-        self.register_variable(Real("w_mid", causality=Fmi2Causality.output, description="midspan deflection, m, downward"))
-        self.register_variable(Real("M_mid", causality=Fmi2Causality.output, description="midspan bending moment, N.m, sagging"))
+            self.register_variable(Real(f"w{i}", causality=Fmi2Causality.output, getter=lambda i=i: self._deck(i),
+                                        description=f"deck displacement under load {i}, m, upward"))
+        self.register_variable(Real("w_mid", causality=Fmi2Causality.output, getter=self._w_mid,
+                                    description="midspan deflection, m, downward"))
+        self.register_variable(Real("M_mid", causality=Fmi2Causality.output, getter=self._m_mid,
+                                    description="midspan bending moment, N.m, sagging"))
         self.register_variable(Real("f1", causality=Fmi2Causality.output, description="first natural frequency, Hz"))
         self.q = []
         self.qd = []
@@ -56,7 +57,6 @@ class Bridge(Fmi2Slave):
         self.q = [0.0] * self.n_modes
         self.qd = [0.0] * self.n_modes
         self.f1 = (math.pi / self.L) ** 2 * math.sqrt(self.EI / self.mu) / (2 * math.pi)
-        self._outputs()
 
     # pythonfmu's FMU state holds the registered variables only: add the modal state, so that
     # fmi2GetFMUstate/fmi2SetFMUstate roll the beam back (iterated coupling needs it).
@@ -68,19 +68,22 @@ class Bridge(Fmi2Slave):
     def _set_fmu_state(self, state):
         super()._set_fmu_state(state)
         self.q, self.qd = list(state["q"]), list(state["qd"])
-        self._outputs()
 
     def _shape(self, j, x):
         xi = x - self.x0
         return math.sin(j * math.pi * xi / self.L) if 0.0 <= xi <= self.L else 0.0
 
-    def _outputs(self):
+    def _w_mid(self):
         mid = self.x0 + self.L / 2
-        self.w_mid = sum(q * self._shape(j + 1, mid) for j, q in enumerate(self.q))
-        self.M_mid = self.EI * sum(q * (((j + 1) * math.pi / self.L) ** 2) * self._shape(j + 1, mid) for j, q in enumerate(self.q))
-        for i in range(1, 5):
-            x = getattr(self, f"x{i}")
-            setattr(self, f"w{i}", -sum(q * self._shape(j + 1, x) for j, q in enumerate(self.q)))
+        return sum(q * self._shape(j + 1, mid) for j, q in enumerate(self.q))
+
+    def _m_mid(self):
+        mid = self.x0 + self.L / 2
+        return self.EI * sum(q * (((j + 1) * math.pi / self.L) ** 2) * self._shape(j + 1, mid) for j, q in enumerate(self.q))
+
+    def _deck(self, i):
+        x = getattr(self, f"x{i}")
+        return -sum(q * self._shape(j + 1, x) for j, q in enumerate(self.q))
 
     def do_step(self, t, h):
         loads = [(getattr(self, f"F{i}"), getattr(self, f"x{i}")) for i in range(1, 5)]
@@ -97,5 +100,4 @@ class Bridge(Fmi2Slave):
             e = s * (e0 * (co + z * w / wd * sn) + ed0 * sn / wd)
             ed = s * (-e0 * w * w / wd * sn + ed0 * (co - z * w / wd * sn))
             self.q[j], self.qd[j] = qp + e, ed
-        self._outputs()
         return True

@@ -118,16 +118,20 @@ def inst(lib, model_description):
 
 
 @pytest.fixture(scope="session")
-def bridge(tmp_path_factory):
-    """The bridge FMU fixture (tests/bridge/Bridge.py) built with pythonfmu."""
-    import shutil
-    import subprocess
-    import sys
-    d = tmp_path_factory.mktemp("bridge")
-    exe = shutil.which("pythonfmu", path=str(pathlib.Path(sys.executable).parent))
-    assert exe, "pythonfmu is not installed in the venv (tests/python/requirements.txt)"
-    subprocess.run([exe, "build", "-f", str(ROOT / "tests" / "bridge" / "Bridge.py"), "-d", str(d)], check=True,
-                   capture_output=True)
-    fmu = d / "Bridge.fmu"
-    md = read_model_description(str(fmu))
-    return md, extract(str(fmu), str(d / "x"))
+def bridge_fmu(tmp_path_factory) -> str:
+    """The bridge FMU fixture (tests/bridge/Bridge.py) built with pythonfmu: its path."""
+    import coupling
+    return coupling.build_bridge(tmp_path_factory.mktemp("bridge"))
+
+
+@pytest.fixture(scope="session")
+def bridge(bridge_fmu, tmp_path_factory):
+    """The bridge fixture: (model description, unzip directory)."""
+    return read_model_description(bridge_fmu), extract(bridge_fmu, str(tmp_path_factory.mktemp("bridge-x")))
+
+
+@pytest.fixture(scope="session")
+def truck_on_bridge_ssp(fmu_path, bridge_fmu, tmp_path_factory) -> str:
+    """tests/bridge/SystemStructure.ssd packed with both FMUs as an .ssp archive."""
+    import coupling
+    return coupling.build_ssp(fmu_path, bridge_fmu, tmp_path_factory.mktemp("ssp") / "TruckOnBridge.ssp")

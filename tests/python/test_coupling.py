@@ -1,139 +1,106 @@
-"""TimberTruck coupled with the separately built bridge FMU, by a Python master (fmpy):
-Jacobi and Gauss-Seidel one-pass schemes and Gauss-Seidel iterated to convergence with
-fmi2GetFMUstate/fmi2SetFMUstate rollback, against one monolithic scipy solution of the same
-truck + beam equations."""
-
-import math
+"""TimberTruck coupled with the separately built bridge FMU by the Python masters of
+coupling.py (Jacobi, Gauss-Seidel, Gauss-Seidel iterated with state rollback), against one
+monolithic scipy solution of the same truck + beam equations."""
 
 import numpy as np
 import pytest
-from fmpy.fmi2 import FMU2Slave
-from scipy.integrate import solve_ivp
 
-import reference as ref
+import coupling as cp
 
-L, EI, MU, X0, MODES, VX = 15.0, 2.0e9, 5.0e3, 25.0, 8, 20.0
-T_END = (X0 + L + ref.TABLE2["s4"]) / VX + 0.1
-
-
-def make(md, unz, name):
-    s = FMU2Slave(guid=md.guid, unzipDirectory=unz, modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
-    s.instantiate()
-    return s, {v.name: v.valueReference for v in md.modelVariables}
+TRUCK = cp.Truck(Vx=20.0, load_fraction=1.0)
+# The report's bridge (10 m span), one wheel line's share of a concrete slab: f1 = 10.2 Hz.
+REPORT_BRIDGE = cp.Beam()
+# A light, flexible deck (100 kg/m, f1 = 8.6 Hz): the deck under an axle is lighter than the
+# axle groups on their tyres, the strongly coupled case where one-pass schemes drift.
+LIGHT_DECK = cp.Beam(mu=100.0, EI=3.0e7, modes=6)
+STEPS = (1e-3, 2e-3, 5e-3, 1e-2)
+FINE = 1e-3
 
 
-def coupled(model_description, unzipped, bridge, h, scheme, tol=1e-8, max_iter=30):
-    truck, tv = make(model_description, unzipped, "truck")
-    beam, bv = make(*bridge, "bridge")
-    truck.setupExperiment(startTime=0.0)
-    truck.setBoolean([tv["tyre_liftoff"]], [False])
-    truck.setReal([tv["Vx"]], [VX])
-    truck.enterInitializationMode()
-    truck.exitInitializationMode()
-    beam.setupExperiment(startTime=0.0)
-    beam.setReal([bv[k] for k in ("L", "EI", "mu", "zeta", "x0")], [L, EI, MU, 0.02, X0])
-    beam.setInteger([bv["n_modes"]], [MODES])
-    beam.enterInitializationMode()
-    beam.exitInitializationMode()
-    F, X, Z = tv["F1"], tv["x1"], tv["z1"]
-    tF = [tv[f"F{i}"] for i in range(1, 5)]
-    tX = [tv[f"x{i}"] for i in range(1, 5)]
-    tZ = [tv[f"z{i}"] for i in range(1, 5)]
-    bF = [bv[f"F{i}"] for i in range(1, 5)]
-    bX = [bv[f"x{i}"] for i in range(1, 5)]
-    bW = [bv[f"w{i}"] for i in range(1, 5)]
-    n = int(round(T_END / h))
-    mid, iters = [0.0], []
-    for k in range(n):
-        t = k * h
-        w_now = beam.getReal(bW)
-        f_now, x_now = truck.getReal(tF), truck.getReal(tX)
-        if scheme == "jacobi":
-            truck.setReal(tZ, w_now)
-            beam.setReal(bF + bX, f_now + x_now)
-            truck.doStep(t, h)
-            beam.doStep(t, h)
-        else:
-            # Gauss-Seidel, truck first; iterated: repeat the step until the deck displacement
-            # the truck saw equals the one the bridge returns, rolling both back each time.
-            st_t, st_b = truck.getFMUstate(), beam.getFMUstate()
-            z = list(w_now)
-            for it in range(max_iter if scheme == "iterated" else 1):
-                truck.setReal(tZ, z)
-                truck.doStep(t, h)
-                f_end, x_end = truck.getReal(tF), truck.getReal(tX)
-                beam.setReal(bF + bX, f_end + x_end)
-                beam.doStep(t, h)
-                z_new = beam.getReal(bW)
-                if scheme != "iterated" or max(abs(a - b) for a, b in zip(z, z_new)) < tol or it == max_iter - 1:
-                    break
-                z = z_new
-                truck.setFMUstate(st_t)
-                beam.setFMUstate(st_b)
-            iters.append(it + 1)
-            truck.freeFMUstate(st_t)
-            beam.freeFMUstate(st_b)
-        mid.append(beam.getReal([bv["w_mid"]])[0])
-    truck.terminate(); truck.freeInstance()
-    beam.terminate(); beam.freeInstance()
-    return np.arange(n + 1) * h, np.array(mid), iters
-
-
-def monolithic(t_eval):
-    """Truck (the report's equations, reference.py) and beam modes as one ODE."""
-    p = ref.params(Vx=VX)
-    lin = ref.Linear(p)
-    offsets = np.array([p[f"s{i}"] for i in range(1, 5)])
-    c = math.sqrt(EI / MU)
-    w = np.array([((j + 1) * math.pi / L) ** 2 * c for j in range(MODES)])
-    zeta = 0.02
-
-    def shapes(t):
-        xi = VX * t - offsets - X0
-        on = (xi >= 0) & (xi <= L)
-        return np.array([np.where(on, np.sin((j + 1) * math.pi * xi / L), 0.0) for j in range(MODES)])  # (modes, 4)
-
-    def f(t, s):
-        x, q, qd = s[:20], s[20:20 + MODES], s[20 + MODES:]
-        phi = shapes(t)
-        z = -(q @ phi)  # deck displacement under each axle, up
-        forces = lin.forces(x, z)  # compression, includes the static load
-        dx = lin.A @ x + lin.B @ z + lin.c
-        Q = 2.0 / (MU * L) * (phi @ forces)
-        qdd = Q - 2 * zeta * w * qd - w ** 2 * q
-        return np.concatenate([dx, qd, qdd])
-
-    s0 = np.concatenate([lin.at_rest(), np.zeros(2 * MODES)])
-    sol = solve_ivp(f, (0.0, t_eval[-1]), s0, method="DOP853", rtol=1e-10, atol=1e-13, t_eval=t_eval, max_step=1e-3)
-    q = sol.y[20:20 + MODES]
-    mid = np.array([math.sin((j + 1) * math.pi / 2) for j in range(MODES)]) @ q
-    return mid
+def error_table(truck_fmu, bridge_fmu, beam):
+    """Max midspan-deflection error over the peak, and max axle-force error over the largest
+    static load, of every scheme and step against the monolithic solution."""
+    # a duration that is a whole number of every step
+    t_end = np.ceil(cp.passage_time(beam, TRUCK) / max(STEPS)) * max(STEPS)
+    t_ref = np.arange(int(round(t_end / FINE)) + 1) * FINE
+    mid_ref, F_ref = cp.monolithic(beam, TRUCK, t_ref)
+    peak = np.max(np.abs(mid_ref))
+    out = {}
+    for h in STEPS:
+        for scheme in cp.SCHEMES:
+            r = cp.cosimulate(truck_fmu, bridge_fmu, beam, TRUCK, h, scheme, t_end=t_end)
+            idx = np.rint(r.t / FINE).astype(int)
+            assert np.allclose(t_ref[idx], r.t, atol=1e-12)
+            err = np.max(np.abs(r.w_mid - mid_ref[idx])) / peak
+            ferr = np.max(np.abs(r.F - F_ref[idx])) / np.max(r.static_loads)
+            out[(scheme, h)] = (err, ferr, max(r.iterations, default=1))
+    for (scheme, h), (err, ferr, it) in out.items():
+        print(f"{scheme:13s} h = {h * 1e3:4.1f} ms: midspan {err:.3e}, forces {ferr:.3e}, iterations {it}")
+    return out, peak
 
 
 @pytest.fixture(scope="module")
-def runs(model_description, unzipped, bridge):
-    out = {}
-    for h in (1e-3, 5e-3):
-        for scheme in ("jacobi", "gauss-seidel", "iterated"):
-            out[(scheme, h)] = coupled(model_description, unzipped, bridge, h, scheme)
-    return out
+def report_bridge(model_description, unzipped, bridge):
+    return error_table((model_description, unzipped), bridge, REPORT_BRIDGE)
 
 
-def test_iterated_coupling_matches_the_monolithic_solution(runs):
-    t, mid, iters = runs[("iterated", 1e-3)]
-    exact = monolithic(t)
-    peak = np.max(np.abs(exact))
-    assert peak > 1e-3  # the truck really bends the beam (mm)
-    err = np.max(np.abs(mid - exact)) / peak
-    assert err < 1e-2, err
-    assert max(iters) < 30, "the iteration must converge within every step"
+@pytest.fixture(scope="module")
+def light_deck(model_description, unzipped, bridge):
+    return error_table((model_description, unzipped), bridge, LIGHT_DECK)
 
 
-def test_errors_shrink_with_the_step_and_iteration_beats_one_pass(runs):
-    errors = {}
-    for (scheme, h), (t, mid, _) in runs.items():
-        exact = monolithic(t)
-        errors[(scheme, h)] = np.max(np.abs(mid - exact)) / np.max(np.abs(exact))
-    print({k: round(v, 5) for k, v in errors.items()})
-    for scheme in ("jacobi", "gauss-seidel", "iterated"):
-        assert errors[(scheme, 1e-3)] < errors[(scheme, 5e-3)], (scheme, errors)
+def test_the_monolithic_peak_is_a_plausible_dynamic_amplification(report_bridge):
+    """The reference's peak against the closed-form static deflection of the static axle loads
+    (from reference.py) passing over the span: a smooth deck amplifies a little (Frýba's single
+    force at this α = v/(2·f1·L) = 0.098 gives 1.0965)."""
+    _, peak = report_bridge
+    p = cp.ref.params(Vx=TRUCK.Vx, load_fraction=TRUCK.load_fraction)
+    lin = cp.ref.Linear(p)
+    static_loads = lin.forces(lin.at_rest(), np.zeros(4))
+    offsets = np.array([p[f"s{i}"] for i in range(1, 5)])
+    positions = np.linspace(0.0, 60.0, 60001)[:, None] - offsets
+    static = np.max(REPORT_BRIDGE.static_midspan(static_loads[None, :], positions))
+    assert 1.0 < peak / static < 1.2, (peak, static)
+
+
+def test_one_pass_schemes_converge_with_first_order(report_bridge):
+    errors, _ = report_bridge
+    for scheme in ("jacobi", "gauss-seidel"):
+        e = [errors[(scheme, h)][0] for h in STEPS]
+        assert all(a < b for a, b in zip(e, e[1:])), (scheme, e)
+        order = np.log(e[2] / e[0]) / np.log(STEPS[2] / STEPS[0])
+        assert 0.8 < order < 1.3, (scheme, order, e)
+        assert e[0] < 1e-2, (scheme, e)
+
+
+def test_iterated_scheme_matches_the_monolithic_solution(report_bridge):
+    """Converged, the iterated scheme leaves only the bridge's input hold over a step: its
+    higher modes (mode 10 is at 1 kHz) are not resolved by steps of several ms, so its error
+    is not a clean power of h; it stays an order of magnitude below the one-pass schemes."""
+    errors, _ = report_bridge
+    for h in STEPS:
+        err, ferr, it = errors[("iterated", h)]
+        one_pass = min(errors[("jacobi", h)][0], errors[("gauss-seidel", h)][0])
+        assert ferr < 1e-3, (h, ferr)
+        assert err < (1e-3 if h <= 5e-3 else 1e-2), (h, err)
+        assert err < one_pass / (10 if h <= 5e-3 else 5), (h, err, one_pass)
+        assert it <= 10, (h, it)
+    assert errors[("iterated", 1e-3)][0] < errors[("gauss-seidel", 1e-3)][0] / 100
+
+
+def test_light_deck_one_pass_schemes_drift_where_the_iterated_one_holds(light_deck):
+    errors, _ = light_deck
+    # at 1 ms every scheme is close
+    for scheme in cp.SCHEMES:
+        assert errors[(scheme, 1e-3)][0] < 1e-2, (scheme, errors[(scheme, 1e-3)])
+    # at 10 ms Jacobi is unstable (grows without bound), Gauss-Seidel drifts by several per
+    # cent, the iterated scheme stays within 1 %
+    assert errors[("jacobi", 1e-2)][0] > 1.0, errors[("jacobi", 1e-2)]
+    assert errors[("gauss-seidel", 1e-2)][0] > 3e-2, errors[("gauss-seidel", 1e-2)]
+    assert errors[("iterated", 1e-2)][0] < 1e-2, errors[("iterated", 1e-2)]
+    assert errors[("iterated", 1e-2)][2] < 20
+
+
+def test_unknown_scheme_is_refused(model_description, unzipped, bridge):
+    with pytest.raises(ValueError, match="waveform"):
+        cp.cosimulate((model_description, unzipped), bridge, REPORT_BRIDGE, TRUCK, 1e-3, "waveform")

@@ -1,0 +1,329 @@
+"""TimberTruck coupled with a bridge FMU: Python co-simulation masters (fmpy), the monolithic
+reference solution of truck + beam (scipy) and the bridge's dynamic amplification.
+
+Wiring (the design's coupling contract): truck F1..F4 (N, compression) and x1..x4 (m, road
+coordinate) → bridge F1..F4, x1..x4; bridge w1..w4 (m, deck displacement under each axle,
+upward) → truck z1..z4. The beam is one wheel line's share of the bridge (half the deck's EI
+and mass per length), so the truck's half-vehicle forces go in unscaled.
+
+Masters, for a communication step h from t_k to t_k+1 = t_k + h:
+- jacobi: both FMUs get the other's outputs at t_k and step in parallel;
+- gauss-seidel: the truck steps on the deck displacement at t_k, the bridge then steps on the
+  truck's forces and positions at t_k+1;
+- iterated: Gauss-Seidel repeated with fmi2GetFMUstate/fmi2SetFMUstate rollback until the
+  deck displacement at t_k+1 that the truck assumed equals the one the bridge returns (Aitken
+  relaxation of the fixed point); the truck gets the deck displacement as a ramp from t_k to
+  t_k+1 (fmi2SetRealInputDerivatives), the bridge the step's mean force at the mean position
+  (trapezoidal) and, after its step, the end positions, at which it returns the deck
+  displacement (direct feedthrough x_i → w_i), so the converged scheme is of second order.
+"""
+
+from __future__ import annotations
+
+import math
+import pathlib
+import shutil
+import subprocess
+import sys
+import zipfile
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+from fmpy.fmi2 import FMU2Slave
+from scipy.integrate import solve_ivp
+
+import reference as ref
+
+SCHEMES = ("jacobi", "gauss-seidel", "iterated")
+BRIDGE_DIR = pathlib.Path(__file__).resolve().parents[1] / "bridge"
+
+
+def build_bridge(out_dir) -> str:
+    """Builds the bridge fixture (tests/bridge/Bridge.py) with pythonfmu into out_dir."""
+    exe = shutil.which("pythonfmu", path=str(pathlib.Path(sys.executable).parent)) or shutil.which("pythonfmu")
+    if not exe:
+        raise RuntimeError("pythonfmu is not installed (tests/python/requirements.txt)")
+    r = subprocess.run([exe, "build", "-f", str(BRIDGE_DIR / "Bridge.py"), "-d", str(out_dir)], capture_output=True, text=True)
+    if r.returncode != 0:
+        raise RuntimeError(f"pythonfmu build failed:\n{r.stdout}\n{r.stderr}")
+    return str(pathlib.Path(out_dir) / "Bridge.fmu")
+
+
+def build_ssp(truck_fmu, bridge_fmu, out) -> str:
+    """Packs tests/bridge/SystemStructure.ssd with the two FMUs into an SSP archive."""
+    with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as z:
+        z.write(BRIDGE_DIR / "SystemStructure.ssd", "SystemStructure.ssd")
+        z.write(truck_fmu, "resources/TimberTruck.fmu")
+        z.write(bridge_fmu, "resources/Bridge.fmu")
+    return str(out)
+
+
+def ssp_parameter_set(ssp):
+    """The SSD's component parameter bindings as one fmpy ParameterSet with 'Component.name'
+    names: fmpy's simulate_ssp applies only a parameter set it is given."""
+    from fmpy.ssp.ssd import Parameter, ParameterSet, read_ssd
+    ps = ParameterSet()
+    ps.parameters = []
+    for c in read_ssd(ssp).system.elements:
+        for b in c.parameterBindings:
+            for values in b.parameterValues:
+                for p in values.parameters:
+                    ps.parameters.append(Parameter(name=f"{c.name}.{p.name}", type=p.type, value=p.value))
+    return ps
+
+
+@dataclass(frozen=True)
+class Beam:
+    """Simply supported Euler-Bernoulli beam (the bridge fixture's parameters, SI units)."""
+    L: float = 10.0          # span, m (the report's bridge, section 4.5)
+    EI: float = 2.2e9        # N·m²: half of a 7 m wide, 0.6 m thick concrete slab, E = 35 GPa
+    mu: float = 5250.0       # kg/m: the same half slab at 2500 kg/m³
+    zeta: float = 0.022      # EN 1991-2 lower bound for reinforced concrete: 1.5 + 0.07·(20 − L) %
+    x0: float = 20.0         # road coordinate of the left support, m
+    modes: int = 10
+
+    def omega(self) -> np.ndarray:
+        j = np.arange(1, self.modes + 1)
+        return (j * math.pi / self.L) ** 2 * math.sqrt(self.EI / self.mu)
+
+    def f1(self) -> float:
+        return self.omega()[0] / (2 * math.pi)
+
+    def static_midspan(self, loads, positions) -> np.ndarray:
+        """Closed-form midspan deflection (m, downward) of point loads (N) at road coordinates
+        (m), arrays of shape (..., 4): P·a·(3L² − 4a²)/(48·EI), a the distance to the nearer
+        support; zero off the span."""
+        a = np.asarray(positions) - self.x0
+        a = np.where(a > self.L / 2, self.L - a, a)
+        on = (np.asarray(positions) >= self.x0) & (np.asarray(positions) <= self.x0 + self.L)
+        d = np.where(on, a * (3 * self.L ** 2 - 4 * a ** 2) / (48 * self.EI), 0.0)
+        return np.sum(np.asarray(loads) * d, axis=-1)
+
+
+@dataclass(frozen=True)
+class Truck:
+    """What the coupled runs set on TimberTruck (FMU variable names)."""
+    Vx: float = 20.0
+    load_fraction: float = 1.0
+    tyre_liftoff: bool = False
+    road_profile: int = 0            # 0 smooth deck, 2 expansion-joint step (at step_x)
+    step_x: float = 20.0
+    step_height: float = 0.03
+
+    def values(self):
+        return {"Vx": self.Vx, "load_fraction": self.load_fraction, "tyre_liftoff": self.tyre_liftoff,
+                "road_profile": self.road_profile, "step_x": self.step_x, "step_height": self.step_height}
+
+
+def passage_time(beam: Beam, truck: Truck, after: float = 0.1) -> float:
+    """From the start (front of the truck at x = 0) until the last axle group leaves the span."""
+    return (beam.x0 + beam.L + ref.TABLE2["s4"]) / truck.Vx + after
+
+
+class Slave:
+    """An FMU2Slave with its variables by name."""
+
+    def __init__(self, md, unzipped, name):
+        self.md = md
+        self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.coSimulation.modelIdentifier,
+                             instanceName=name)
+        self.var = {v.name: v for v in md.modelVariables}
+        self.fmu.instantiate()
+
+    def vr(self, names):
+        return [self.var[n].valueReference for n in names]
+
+    def set(self, values: dict):
+        for name, v in values.items():
+            t = self.var[name].type
+            if t == "Real":
+                self.fmu.setReal(self.vr([name]), [float(v)])
+            elif t == "Integer":
+                self.fmu.setInteger(self.vr([name]), [int(v)])
+            elif t == "Boolean":
+                self.fmu.setBoolean(self.vr([name]), [bool(v)])
+            else:
+                raise TypeError(f"{name}: {t}")
+
+    def init(self, values: dict):
+        self.fmu.setupExperiment(startTime=0.0)
+        self.set(values)
+        self.fmu.enterInitializationMode()
+        self.fmu.exitInitializationMode()
+
+    def close(self):
+        self.fmu.terminate()
+        self.fmu.freeInstance()
+
+
+TF, TX, TZ = [f"F{i}" for i in range(1, 5)], [f"x{i}" for i in range(1, 5)], [f"z{i}" for i in range(1, 5)]
+BF, BX, BW = TF, TX, [f"w{i}" for i in range(1, 5)]
+
+
+@dataclass
+class Result:
+    t: np.ndarray
+    w_mid: np.ndarray        # midspan deflection, m, downward
+    F: np.ndarray            # (n+1, 4) axle forces, N
+    x: np.ndarray            # (n+1, 4) axle positions, m
+    iterations: list = field(default_factory=list)
+    static_loads: np.ndarray = None
+
+
+def cosimulate(truck_fmu, bridge_fmu, beam: Beam, truck: Truck, h: float, scheme: str, t_end: float | None = None,
+               tol: float = 1e-10, max_iter: int = 50) -> Result:
+    """Runs the coupled pair with one of SCHEMES. truck_fmu and bridge_fmu are (model
+    description, unzip directory). tol: deck displacement change (m) that ends the iteration."""
+    if scheme not in SCHEMES:
+        raise ValueError(f"unknown scheme {scheme!r}: one of {SCHEMES}")
+    t_end = passage_time(beam, truck) if t_end is None else t_end
+    tr, br = Slave(*truck_fmu, "truck"), Slave(*bridge_fmu, "bridge")
+    try:
+        tr.init(truck.values())
+        br.init({"L": beam.L, "EI": beam.EI, "mu": beam.mu, "zeta": beam.zeta, "x0": beam.x0, "n_modes": beam.modes})
+        tF, tX, tZ = tr.vr(TF), tr.vr(TX), tr.vr(TZ)
+        bF, bX, bW, bM = br.vr(BF), br.vr(BX), br.vr(BW), br.vr(["w_mid"])
+        static = np.array(tr.fmu.getReal(tr.vr([f"F{i}_static" for i in range(1, 5)])))
+        n = int(round(t_end / h))
+        F, X, mid, iters = [tr.fmu.getReal(tF)], [tr.fmu.getReal(tX)], [br.fmu.getReal(bM)[0]], []
+        w = br.fmu.getReal(bW)
+        for k in range(n):
+            t = k * h
+            f0, x0 = F[-1], X[-1]
+            if scheme == "jacobi":
+                tr.fmu.setReal(tZ, w)
+                br.fmu.setReal(bF + bX, f0 + x0)
+                tr.fmu.doStep(t, h)
+                br.fmu.doStep(t, h)
+                f1, x1 = tr.fmu.getReal(tF), tr.fmu.getReal(tX)
+                w = br.fmu.getReal(bW)
+            elif scheme == "gauss-seidel":
+                tr.fmu.setReal(tZ, w)
+                tr.fmu.doStep(t, h)
+                f1, x1 = tr.fmu.getReal(tF), tr.fmu.getReal(tX)
+                br.fmu.setReal(bF + bX, f1 + x1)
+                br.fmu.doStep(t, h)
+                w = br.fmu.getReal(bW)
+            else:
+                f1, x1, w, it = _iterated_step(tr, br, t, h, w, f0, x0, tol, max_iter)
+                iters.append(it)
+            F.append(f1)
+            X.append(x1)
+            mid.append(br.fmu.getReal(bM)[0])
+        return Result(np.arange(n + 1) * h, np.array(mid), np.array(F), np.array(X), iters, static)
+    finally:
+        tr.close()
+        br.close()
+
+
+def _iterated_step(tr, br, t, h, w0, f0, x0, tol, max_iter):
+    tF, tX, tZ = tr.vr(TF), tr.vr(TX), tr.vr(TZ)
+    bF, bX, bW = br.vr(BF), br.vr(BX), br.vr(BW)
+    st_t, st_b = tr.fmu.getFMUstate(), br.fmu.getFMUstate()
+    w0 = np.array(w0)
+    # First guess: the deck displacement held (robust where an axle enters the span and its
+    # deck displacement jumps).
+    guess = w0.copy()
+    r_prev, omega = None, 0.5
+    try:
+        for it in range(1, max_iter + 1):
+            tr.fmu.setReal(tZ, list(w0))
+            tr.fmu.setRealInputDerivatives(tZ, [1] * 4, list((guess - w0) / h))
+            tr.fmu.doStep(t, h)
+            f1, x1 = tr.fmu.getReal(tF), tr.fmu.getReal(tX)
+            br.fmu.setReal(bF + bX, [(a + b) / 2 for a, b in zip(f0, f1)] + [(a + b) / 2 for a, b in zip(x0, x1)])
+            br.fmu.doStep(t, h)
+            # w has direct feedthrough from x: read the deck displacement where the axles are now.
+            br.fmu.setReal(bX, x1)
+            w1 = np.array(br.fmu.getReal(bW))
+            r = w1 - guess
+            if np.max(np.abs(r)) < tol:
+                return f1, x1, list(w1), it
+            if it == max_iter:
+                raise RuntimeError(f"t = {t:.4f} s: the coupling iteration did not converge in {max_iter} iterations "
+                                   f"(residual {np.max(np.abs(r)):.3e} m)")
+            # Aitken's dynamic relaxation of the fixed point guess -> w1.
+            if r_prev is not None:
+                dr = r - r_prev
+                den = float(dr @ dr)
+                if den > 0:
+                    omega = -omega * float(r_prev @ dr) / den
+            r_prev = r
+            guess = guess + omega * r
+            tr.fmu.setFMUstate(st_t)
+            br.fmu.setFMUstate(st_b)
+    finally:
+        tr.fmu.freeFMUstate(st_t)
+        br.fmu.freeFMUstate(st_b)
+
+
+def monolithic(beam: Beam, truck: Truck, t_eval, rtol=1e-10):
+    """Truck (the report's equations, reference.py, linear tyre) and the beam's modes as one
+    ODE: z_i = road(x_i) − v(x_i), the modal loads from the tyre forces. Integrated piecewise
+    between the instants at which an axle enters or leaves the span or crosses the road step,
+    where the right-hand side jumps. Returns (midspan deflection, axle forces (n, 4))."""
+    assert not truck.tyre_liftoff, "the monolithic reference has the linear tyre"
+    p = ref.params(Vx=truck.Vx, load_fraction=truck.load_fraction)
+    lin = ref.Linear(p)
+    offsets = np.array([p[f"s{i}"] for i in range(1, 5)])
+    w = beam.omega()
+    jpi = np.arange(1, beam.modes + 1) * math.pi / beam.L
+    m = beam.modes
+
+    def road(x):
+        if truck.road_profile == 0:
+            return np.zeros_like(x)
+        if truck.road_profile == 2:
+            return ref.step(x, truck.step_x, truck.step_height)
+        raise ValueError("monolithic reference: smooth deck or step only")
+
+    def parts(t):
+        x = truck.Vx * t - offsets
+        xi = x - beam.x0
+        on = (xi >= 0) & (xi <= beam.L)
+        phi = np.where(on, np.sin(np.outer(jpi, xi)), 0.0)                                 # (modes, 4)
+        dphi = np.where(on, (jpi[:, None] * np.cos(np.outer(jpi, xi))) * truck.Vx, 0.0)     # d/dt along the axle
+        return x, phi, dphi
+
+    def f(t, s):
+        xs, q, qd = s[:20], s[20:20 + m], s[20 + m:]
+        x, phi, dphi = parts(t)
+        z = road(x) - q @ phi
+        zd = -(qd @ phi + q @ dphi)
+        forces = lin.forces(xs, z, zd)
+        dx = lin.A @ xs + lin.B @ z + lin.E @ zd + lin.c
+        Q = 2.0 / (beam.mu * beam.L) * (phi @ forces)
+        qdd = Q - 2 * beam.zeta * w * qd - w ** 2 * q
+        return np.concatenate([dx, qd, qdd])
+
+    t_eval = np.asarray(t_eval)
+    marks = [(beam.x0 + offsets) / truck.Vx, (beam.x0 + beam.L + offsets) / truck.Vx]
+    if truck.road_profile == 2:
+        marks.append((truck.step_x + offsets) / truck.Vx)
+    breaks = sorted(b for b in np.concatenate(marks) if 0 < b < t_eval[-1])
+    edges = [0.0] + breaks + [t_eval[-1]]
+    z0 = road(-offsets)
+    s = np.concatenate([lin.at_rest(z0), np.zeros(2 * m)])
+    ys = np.empty((len(s), len(t_eval)))
+    for a, b in zip(edges[:-1], edges[1:]):
+        sel = (t_eval >= a) & (t_eval < b) if b < t_eval[-1] else (t_eval >= a)
+        pts = np.append(t_eval[sel], b) if b < t_eval[-1] else t_eval[sel]
+        sol = solve_ivp(f, (a, b), s, method="DOP853", rtol=rtol, atol=1e-13, t_eval=pts, max_step=2e-3)
+        assert sol.success, sol.message
+        ys[:, sel] = sol.y[:, :int(sel.sum())]
+        s = sol.y[:, -1]
+    mid = np.array([math.sin((j + 1) * math.pi / 2) for j in range(m)]) @ ys[20:20 + m]
+    # Forces just after each sample (the right-continuous value, as the FMU reports at t).
+    F = np.empty((len(t_eval), 4))
+    for k, t in enumerate(t_eval):
+        x, phi, dphi = parts(t)
+        q, qd = ys[20:20 + m, k], ys[20 + m:, k]
+        F[k] = lin.forces(ys[:20, k], road(x) - q @ phi, -(qd @ phi + q @ dphi))
+    return mid, F
+
+
+def daf(result: Result, beam: Beam) -> float:
+    """Midspan dynamic amplification: the largest dynamic midspan deflection over the largest
+    static one, the truck's static axle loads passing at the same positions."""
+    static = beam.static_midspan(result.static_loads[None, :], result.x)
+    return float(np.max(result.w_mid) / np.max(static))
