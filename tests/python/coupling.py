@@ -106,13 +106,17 @@ class Truck:
     Vx: float = 20.0
     load_fraction: float = 1.0
     tyre_liftoff: bool = False
-    road_profile: int = 0            # 0 smooth deck, 2 expansion-joint step (at step_x)
+    road_profile: int = 0            # 0 smooth deck, 1 speed bump (at bump_x), 2 step (at step_x)
     step_x: float = 20.0
     step_height: float = 0.03
+    bump_x: float = 19.5
+    bump_width: float = 0.5
+    bump_height: float = 0.1
 
     def values(self):
         return {"Vx": self.Vx, "load_fraction": self.load_fraction, "tyre_liftoff": self.tyre_liftoff,
-                "road_profile": self.road_profile, "step_x": self.step_x, "step_height": self.step_height}
+                "road_profile": self.road_profile, "step_x": self.step_x, "step_height": self.step_height,
+                "bump_x": self.bump_x, "bump_width": self.bump_width, "bump_height": self.bump_height}
 
 
 def passage_time(beam: Beam, truck: Truck, after: float = 0.1) -> float:
@@ -166,6 +170,7 @@ class Result:
     w_mid: np.ndarray        # midspan deflection, m, downward
     F: np.ndarray            # (n+1, 4) axle forces, N
     x: np.ndarray            # (n+1, 4) axle positions, m
+    contact: np.ndarray      # (n+1, 4) tyre on the deck (the truck's contact1..4)
     iterations: list = field(default_factory=list)
     static_loads: np.ndarray = None
 
@@ -181,11 +186,12 @@ def cosimulate(truck_fmu, bridge_fmu, beam: Beam, truck: Truck, h: float, scheme
     try:
         tr.init(truck.values())
         br.init({"L": beam.L, "EI": beam.EI, "mu": beam.mu, "zeta": beam.zeta, "x0": beam.x0, "n_modes": beam.modes})
-        tF, tX, tZ = tr.vr(TF), tr.vr(TX), tr.vr(TZ)
+        tF, tX, tZ, tC = tr.vr(TF), tr.vr(TX), tr.vr(TZ), tr.vr([f"contact{i}" for i in range(1, 5)])
         bF, bX, bW, bM = br.vr(BF), br.vr(BX), br.vr(BW), br.vr(["w_mid"])
         static = np.array(tr.fmu.getReal(tr.vr([f"F{i}_static" for i in range(1, 5)])))
         n = int(round(t_end / h))
         F, X, mid, iters = [tr.fmu.getReal(tF)], [tr.fmu.getReal(tX)], [br.fmu.getReal(bM)[0]], []
+        C = [tr.fmu.getBoolean(tC)]
         w = br.fmu.getReal(bW)
         for k in range(n):
             t = k * h
@@ -210,7 +216,9 @@ def cosimulate(truck_fmu, bridge_fmu, beam: Beam, truck: Truck, h: float, scheme
             F.append(f1)
             X.append(x1)
             mid.append(br.fmu.getReal(bM)[0])
-        return Result(np.arange(n + 1) * h, np.array(mid), np.array(F), np.array(X), iters, static)
+            C.append(tr.fmu.getBoolean(tC))
+        return Result(np.arange(n + 1) * h, np.array(mid), np.array(F), np.array(X), np.array(C, dtype=bool), iters,
+                      static)
     finally:
         tr.close()
         br.close()
@@ -257,11 +265,18 @@ def _iterated_step(tr, br, t, h, w0, f0, x0, tol, max_iter):
         br.fmu.freeFMUstate(st_b)
 
 
-def monolithic(beam: Beam, truck: Truck, t_eval, rtol=1e-10):
+ROAD_DX = 0.005  # the FMU's road node spacing, m (documented: exact at the nodes, linear between)
+
+
+def monolithic(beam: Beam, truck: Truck, t_eval, rtol=1e-10, road_dx=ROAD_DX):
     """Truck (the report's equations, reference.py, linear tyre) and the beam's modes as one
     ODE: z_i = road(x_i) − v(x_i), the modal loads from the tyre forces. Integrated piecewise
     between the instants at which an axle enters or leaves the span or crosses the road step,
-    where the right-hand side jumps. Returns (midspan deflection, axle forces (n, 4))."""
+    where the right-hand side jumps or kinks. The FMU samples its built-in road at nodes every
+    5 mm and interpolates linearly, which makes its step a ramp over one node interval; with
+    road_dx > 0 the step here is that ramp too, so that a comparison sees the coupling alone
+    (road_dx = 0: the exact step; the bump's 5 mm chords differ by 0.1 % of its height and are
+    not modelled). Returns (midspan deflection, axle forces (n, 4))."""
     assert not truck.tyre_liftoff, "the monolithic reference has the linear tyre"
     p = ref.params(Vx=truck.Vx, load_fraction=truck.load_fraction)
     lin = ref.Linear(p)
@@ -270,12 +285,32 @@ def monolithic(beam: Beam, truck: Truck, t_eval, rtol=1e-10):
     jpi = np.arange(1, beam.modes + 1) * math.pi / beam.L
     m = beam.modes
 
-    def road(x):
+    # the node interval [ta, tb] of each axle in which the FMU's road ramps up the step
+    dt_node = road_dx / truck.Vx
+    if road_dx > 0:
+        tb = np.ceil((truck.step_x + offsets) / truck.Vx / dt_node - 1e-9) * dt_node
+        ta = tb - dt_node
+
+    def road(t, x):
         if truck.road_profile == 0:
             return np.zeros_like(x)
+        if truck.road_profile == 1:
+            return ref.bump(x, truck.bump_x, truck.bump_width, truck.bump_height)
         if truck.road_profile == 2:
+            if road_dx > 0:
+                return truck.step_height * np.clip((t - ta) / dt_node, 0.0, 1.0)
             return ref.step(x, truck.step_x, truck.step_height)
-        raise ValueError("monolithic reference: smooth deck or step only")
+        raise ValueError("monolithic reference: smooth deck, bump or step only")
+
+    def road_rate(t, x):
+        """d/dt of road(t, x) along each axle (the tyre damping sees it)."""
+        if truck.road_profile == 1:
+            u = (x - truck.bump_x) / truck.bump_width
+            inside = (u >= 0) & (u <= 1)
+            return np.where(inside, truck.bump_height * math.pi / truck.bump_width * np.cos(math.pi * u) * truck.Vx, 0.0)
+        if truck.road_profile == 2 and road_dx > 0:
+            return np.where((t >= ta) & (t < tb), truck.step_height / dt_node, 0.0)
+        return np.zeros_like(x)
 
     def parts(t):
         x = truck.Vx * t - offsets
@@ -288,8 +323,8 @@ def monolithic(beam: Beam, truck: Truck, t_eval, rtol=1e-10):
     def f(t, s):
         xs, q, qd = s[:20], s[20:20 + m], s[20 + m:]
         x, phi, dphi = parts(t)
-        z = road(x) - q @ phi
-        zd = -(qd @ phi + q @ dphi)
+        z = road(t, x) - q @ phi
+        zd = road_rate(t, x) - (qd @ phi + q @ dphi)
         forces = lin.forces(xs, z, zd)
         dx = lin.A @ xs + lin.B @ z + lin.E @ zd + lin.c
         Q = 2.0 / (beam.mu * beam.L) * (phi @ forces)
@@ -298,11 +333,13 @@ def monolithic(beam: Beam, truck: Truck, t_eval, rtol=1e-10):
 
     t_eval = np.asarray(t_eval)
     marks = [(beam.x0 + offsets) / truck.Vx, (beam.x0 + beam.L + offsets) / truck.Vx]
+    if truck.road_profile == 1:
+        marks += [(truck.bump_x + offsets) / truck.Vx, (truck.bump_x + truck.bump_width + offsets) / truck.Vx]
     if truck.road_profile == 2:
-        marks.append((truck.step_x + offsets) / truck.Vx)
-    breaks = sorted(b for b in np.concatenate(marks) if 0 < b < t_eval[-1])
+        marks += [ta, tb] if road_dx > 0 else [(truck.step_x + offsets) / truck.Vx]
+    breaks = sorted({float(b) for b in np.concatenate(marks) if 0 < b < t_eval[-1]})
     edges = [0.0] + breaks + [t_eval[-1]]
-    z0 = road(-offsets)
+    z0 = road(0.0, -offsets)
     s = np.concatenate([lin.at_rest(z0), np.zeros(2 * m)])
     ys = np.empty((len(s), len(t_eval)))
     for a, b in zip(edges[:-1], edges[1:]):
@@ -318,7 +355,7 @@ def monolithic(beam: Beam, truck: Truck, t_eval, rtol=1e-10):
     for k, t in enumerate(t_eval):
         x, phi, dphi = parts(t)
         q, qd = ys[20:20 + m, k], ys[20 + m:, k]
-        F[k] = lin.forces(ys[:20, k], road(x) - q @ phi, -(qd @ phi + q @ dphi))
+        F[k] = lin.forces(ys[:20, k], road(t, x) - q @ phi, road_rate(t, x) - (qd @ phi + q @ dphi))
     return mid, F
 
 

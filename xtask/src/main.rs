@@ -1,6 +1,7 @@
 //! Project tasks: `cargo xtask <command>`.
 
 mod bench;
+mod bridge;
 mod fmu;
 mod run;
 mod sim;
@@ -17,7 +18,8 @@ const USAGE: &str = "usage: cargo xtask <command>
   study   the report's load × speed × road sweep through the FMU (--help for options)
   run     default simulation through the FMU (full load, 20 m/s, the report's bump)
   test    every test: Rust unit and integration tests, the FMU, the Python (fmpy) tests
-  bench   steps per second through the C ABI, against the arithmetic floor";
+  bench   steps per second through the C ABI, against the arithmetic floor
+  bridge  the truck coupled with a bridge FMU: midspan dynamic amplification (--help)";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -29,6 +31,7 @@ fn main() -> ExitCode {
         Some("study") => study::cmd(rest),
         Some("test") => testcmd::cmd(rest),
         Some("bench") => bench::cmd(rest),
+        Some("bridge") => bridge::cmd(rest),
         Some("help") | Some("--help") | None => {
             println!("{USAGE}");
             Ok(())

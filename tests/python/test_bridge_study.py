@@ -1,0 +1,75 @@
+"""`cargo xtask bridge` (xtask/bridge_study.py): the bridge's midspan DAF from coupled runs,
+against the monolithic truck + beam solution, and the effect of the lift-off tyre."""
+
+import pathlib
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import coupling as cp
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "xtask"))
+import bridge_study as bs  # noqa: E402
+
+BEAM = cp.Beam()
+
+
+@pytest.fixture(scope="module")
+def fmus(model_description, unzipped, bridge):
+    return (model_description, unzipped), bridge
+
+
+@pytest.mark.parametrize("deck,load,speed", [("smooth", 0.5, 15.0), ("joint", 1.0, 25.0), ("bump", 0.0, 25.0)])
+def test_linear_daf_equals_the_monolithic_one(fmus, deck, load, speed):
+    r = bs.run_case(*fmus, BEAM, load, speed, deck, False, 1e-3, "iterated")
+    truck = cp.Truck(Vx=speed, load_fraction=load, road_profile=bs.DECKS[deck], step_x=BEAM.x0, bump_x=BEAM.x0 - 0.5)
+    t = np.arange(int(round(cp.passage_time(BEAM, truck) / 1e-3)) + 1) * 1e-3
+    mid, _ = cp.monolithic(BEAM, truck, t)
+    # the static reference from reference.py's equilibrium, not from the FMU
+    p = cp.ref.params(Vx=speed, load_fraction=load)
+    lin = cp.ref.Linear(p)
+    loads = lin.forces(lin.at_rest(), np.zeros(4))
+    x = speed * t[:, None] - np.array([p[f"s{i}"] for i in range(1, 5)])
+    daf = np.max(mid) / np.max(BEAM.static_midspan(loads[None, :], x))
+    print(f"{deck} deck, load {load}, {speed} m/s: coupled DAF {r['daf']:.6f}, monolithic {daf:.6f}")
+    assert abs(r["daf"] - daf) < 1e-3 * daf, (r["daf"], daf)
+    assert r["daf"] > 1.0
+
+
+def test_liftoff_changes_the_daf_only_where_a_wheel_leaves_the_deck(fmus):
+    smooth = [bs.run_case(*fmus, BEAM, 0.0, 25.0, "smooth", lo, 1e-3, "iterated") for lo in (False, True)]
+    assert max(smooth[1]["time_off_deck_ms"]) == 0.0
+    assert smooth[0]["daf"] == pytest.approx(smooth[1]["daf"], rel=1e-12)
+    bump = [bs.run_case(*fmus, BEAM, 0.0, 20.0, "bump", lo, 1e-3, "iterated") for lo in (False, True)]
+    assert max(bump[1]["time_off_deck_ms"]) > 10.0
+    assert abs(bump[1]["daf"] - bump[0]["daf"]) > 0.01 * bump[0]["daf"], (bump[0]["daf"], bump[1]["daf"])
+
+
+def test_the_command_writes_the_table(fmu_path, bridge_fmu, tmp_path):
+    out = tmp_path / "b"
+    r = subprocess.run([sys.executable, str(ROOT / "xtask" / "bridge_study.py"), "--fmu", fmu_path, "--bridge-fmu",
+                        bridge_fmu, "--out", str(out), "--loads", "full,none", "--speeds", "20", "--decks", "bump",
+                        "--jobs", "2"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    rows = (out / "daf.csv").read_text().splitlines()
+    assert len(rows) == 1 + 4
+    md = (out / "daf.md").read_text()
+    assert "| full, linear |" in md and "| none, lift-off |" in md and "off " in md
+    assert (out / "daf_bump.png").stat().st_size > 10_000
+
+
+@pytest.mark.parametrize("args,message", [
+    (["--speeds", "-5"], "'-5' must be > 0"),
+    (["--loads", "2"], "'2' is outside [0, 1]"),
+    (["--decks", "cobbles"], "'cobbles' is not one of"),
+    (["--EI", "0"], "--EI: 0.0 must be > 0"),
+    (["--liftoff", "maybe"], "invalid choice"),
+])
+def test_bad_options_fail_before_any_simulation(fmu_path, bridge_fmu, tmp_path, args, message):
+    r = subprocess.run([sys.executable, str(ROOT / "xtask" / "bridge_study.py"), "--fmu", fmu_path, "--bridge-fmu",
+                        bridge_fmu, "--out", str(tmp_path / "x"), *args], capture_output=True, text=True)
+    assert r.returncode == 2 and message in r.stderr, r.stderr
+    assert not (tmp_path / "x").exists()
