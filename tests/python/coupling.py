@@ -49,10 +49,14 @@ def build_bridge(out_dir) -> str:
     return str(pathlib.Path(out_dir) / "Bridge.fmu")
 
 
-def build_ssp(truck_fmu, bridge_fmu, out) -> str:
-    """Packs tests/bridge/SystemStructure.ssd with the two FMUs into an SSP archive."""
+def build_ssp(truck_fmu, bridge_fmu, out, ssd: str | None = None) -> str:
+    """Packs tests/bridge/SystemStructure.ssd (or the given SSD text) with the two FMUs into an
+    SSP archive."""
     with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as z:
-        z.write(BRIDGE_DIR / "SystemStructure.ssd", "SystemStructure.ssd")
+        if ssd is None:
+            z.write(BRIDGE_DIR / "SystemStructure.ssd", "SystemStructure.ssd")
+        else:
+            z.writestr("SystemStructure.ssd", ssd)
         z.write(truck_fmu, "resources/TimberTruck.fmu")
         z.write(bridge_fmu, "resources/Bridge.fmu")
     return str(out)

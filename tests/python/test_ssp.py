@@ -115,3 +115,31 @@ def test_libcosim_step_that_is_not_a_whole_number_of_microseconds(truck_on_bridg
     k = np.rint(times / h).astype(int)
     assert len(k) >= n - 1
     assert np.max(np.abs(mid - ours.w_mid[k])) < 1e-9 * np.max(np.abs(ours.w_mid))
+
+
+def whole_deck_ssd():
+    """The SSD with a beam for the whole deck (twice the EI and mass per length) that carries
+    both wheel lines: each force connection scaled by 2 (ssc:LinearTransformation)."""
+    s = (cp.BRIDGE_DIR / "SystemStructure.ssd").read_text()
+    for i in range(1, 5):
+        old = f'<ssd:Connection startElement="Truck" startConnector="F{i}" endElement="Bridge" endConnector="F{i}"/>'
+        assert old in s
+        s = s.replace(old, old[:-2] + '><ssc:LinearTransformation factor="2.0"/></ssd:Connection>')
+    for old, new in (('value="2.2e9"', 'value="4.4e9"'), ('value="5250.0"', 'value="10500.0"')):
+        assert s.count(old) == 1
+        s = s.replace(old, new)
+    return s
+
+
+def test_both_wheel_lines_on_a_whole_deck_beam(truck_on_bridge_ssp, fmu_path, bridge_fmu, tmp_path):
+    """A beam for the whole deck loaded by both wheel lines (forces × 2) deflects as the
+    half-deck beam loaded by one: libcosim applies the connection factor. fmpy's runner
+    ignores ssc:LinearTransformation, so there the whole-deck beam sees one wheel line only
+    and deflects about half as much (use the half-deck beam with fmpy)."""
+    whole = cp.build_ssp(fmu_path, bridge_fmu, tmp_path / "whole.ssp", whole_deck_ssd())
+    _, half_mid, _, _ = libcosim_run(truck_on_bridge_ssp, 1_000_000, T_END)
+    _, whole_mid, _, _ = libcosim_run(whole, 1_000_000, T_END)
+    assert np.max(np.abs(whole_mid - half_mid)) < 1e-12 * np.max(half_mid)
+    res = simulate_ssp(whole, stop_time=T_END, step_size=1e-3, parameter_set=cp.ssp_parameter_set(whole))
+    ratio = np.max(res["Bridge.w_mid"]) / np.max(half_mid)
+    assert 0.4 < ratio < 0.6, ratio
