@@ -204,7 +204,7 @@ def write_report(path, rows, beam, o):
                 lines.append(f"| {ln}, {tyre} | " + " | ".join(cells) + " |")
         lines += ["", "Trafikverket's dynamic amplification for comparison (report eq. 1 with L = the span): "
                   + ", ".join(f"{v:g} m/s: {1 + trafikverket_daf(v, beam.L):.3f}" for v in o.speeds), ""]
-    lines += ["\"off N ms\": the longest time an axle group spent without contact on the span (lift-off tyre).", ""]
+    lines += ["\"off N ms\": the most time any axle group spent without contact while on the span (lift-off tyre).", ""]
     path.write_text("\n".join(lines))
 
 
