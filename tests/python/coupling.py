@@ -20,6 +20,7 @@ Masters, for a communication step h from t_k to t_k+1 = t_k + h:
 
 from __future__ import annotations
 
+import itertools
 import math
 import pathlib
 import shutil
@@ -273,7 +274,7 @@ ROAD_DX = 0.005  # the FMU's road node spacing, m (documented: exact at the node
 
 
 def monolithic(beam: Beam, truck: Truck, t_eval, rtol=1e-10, road_dx=ROAD_DX):
-    """Truck (the report's equations, reference.py, linear tyre) and the beam's modes as one
+    """Truck (the report's equations, reference.py; linear or unilateral tyre) and the beam's modes as one
     ODE: z_i = road(x_i) − v(x_i), the modal loads from the tyre forces. Integrated piecewise
     between the instants at which an axle enters or leaves the span or crosses the road step,
     where the right-hand side jumps or kinks. The FMU samples its built-in road at nodes every
@@ -281,9 +282,22 @@ def monolithic(beam: Beam, truck: Truck, t_eval, rtol=1e-10, road_dx=ROAD_DX):
     road_dx > 0 the step here is that ramp too, so that a comparison sees the coupling alone
     (road_dx = 0: the exact step; the bump's 5 mm chords differ by 0.1 % of its height and are
     not modelled). Returns (midspan deflection, axle forces (n, 4))."""
-    assert not truck.tyre_liftoff, "the monolithic reference has the linear tyre"
     p = ref.params(Vx=truck.Vx, load_fraction=truck.load_fraction)
     lin = ref.Linear(p)
+    # Unilateral tyre: with no tyre damping (Table 2) the contact force max(0, k·(z − y_i)) is
+    # continuous, so the tyre is simply left out while it would pull: one linear model per
+    # contact pattern, chosen from the sign of the linear tyre force (no events needed).
+    if truck.tyre_liftoff:
+        assert not np.any(lin.tyre_c), "the lift-off reference assumes no tyre damping"
+        patterns = {c: ref.Linear(p, contact=c) for c in itertools.product((True, False), repeat=4)}
+
+    def model(xs, z, zd):
+        """The linear model in force and its contact forces."""
+        forces = lin.forces(xs, z, zd)
+        if not truck.tyre_liftoff:
+            return lin, forces
+        c = tuple(bool(f > 0.0) for f in forces)
+        return patterns[c], np.maximum(forces, 0.0)
     offsets = np.array([p[f"s{i}"] for i in range(1, 5)])
     w = beam.omega()
     jpi = np.arange(1, beam.modes + 1) * math.pi / beam.L
@@ -329,8 +343,8 @@ def monolithic(beam: Beam, truck: Truck, t_eval, rtol=1e-10, road_dx=ROAD_DX):
         x, phi, dphi = parts(t)
         z = road(t, x) - q @ phi
         zd = road_rate(t, x) - (qd @ phi + q @ dphi)
-        forces = lin.forces(xs, z, zd)
-        dx = lin.A @ xs + lin.B @ z + lin.E @ zd + lin.c
+        mdl, forces = model(xs, z, zd)
+        dx = mdl.A @ xs + mdl.B @ z + mdl.E @ zd + mdl.c
         Q = 2.0 / (beam.mu * beam.L) * (phi @ forces)
         qdd = Q - 2 * beam.zeta * w * qd - w ** 2 * q
         return np.concatenate([dx, qd, qdd])
@@ -359,7 +373,7 @@ def monolithic(beam: Beam, truck: Truck, t_eval, rtol=1e-10, road_dx=ROAD_DX):
     for k, t in enumerate(t_eval):
         x, phi, dphi = parts(t)
         q, qd = ys[20:20 + m, k], ys[20 + m:, k]
-        F[k] = lin.forces(ys[:20, k], road(t, x) - q @ phi, road_rate(t, x) - (qd @ phi + q @ dphi))
+        F[k] = model(ys[:20, k], road(t, x) - q @ phi, road_rate(t, x) - (qd @ phi + q @ dphi))[1]
     return mid, F
 
 

@@ -39,6 +39,22 @@ def test_linear_daf_equals_the_monolithic_one(fmus, deck, load, speed):
     assert r["daf"] > 1.0
 
 
+@pytest.mark.parametrize("load,speed", [(0.0, 20.0), (1.0, 25.0)])
+def test_liftoff_coupling_against_the_monolithic_unilateral_tyre(fmus, load, speed):
+    """After the bump wheels leave the deck: the coupled run (the FMU locates lift-off and
+    landing) against the monolithic ODE with the tyre force max(0, k·(z − y))."""
+    truck = cp.Truck(Vx=speed, load_fraction=load, tyre_liftoff=True, road_profile=1, bump_x=BEAM.x0 - 0.5)
+    r = cp.cosimulate(*fmus, BEAM, truck, 1e-3, "iterated")
+    mid, F = cp.monolithic(BEAM, truck, r.t)
+    assert np.any(~r.contact), "the case must lift a wheel"
+    err = np.max(np.abs(r.w_mid - mid)) / np.max(mid)
+    ferr = np.max(np.abs(r.F - F)) / np.max(r.static_loads)
+    same_contact = np.mean(r.contact == (F > 0.0))
+    print(f"lift-off, load {load}, {speed} m/s: midspan {err:.2e}, forces {ferr:.2e}, contact agrees in {same_contact:.4%}")
+    assert err < 1e-3 and ferr < 2e-3, (err, ferr)
+    assert same_contact > 0.995
+
+
 def test_liftoff_changes_the_daf_only_where_a_wheel_leaves_the_deck(fmus):
     smooth = [bs.run_case(*fmus, BEAM, 0.0, 25.0, "smooth", lo, 1e-3, "iterated") for lo in (False, True)]
     assert max(smooth[1]["time_off_deck_ms"]) == 0.0
