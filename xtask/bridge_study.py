@@ -154,9 +154,11 @@ def main(argv=None):
     print(f"\n{len(cases)} coupled runs in {time.time() - t0:.1f} s", file=sys.stderr)
     write_csv(out / "daf.csv", rows)
     write_report(out / "daf.md", rows, beam, o)
+    # the same system as an SSP archive, to open in OMSimulator, libcosim or fmpy
+    cp.build_ssp(o.fmu, o.bridge_fmu, out / "TruckOnBridge.ssp")
     if not o.no_plots:
         plot(out, rows, o)
-    print(f"wrote {out / 'daf.md'} and {out / 'daf.csv'}")
+    print(f"wrote {out / 'daf.md'}, {out / 'daf.csv'} and {out / 'TruckOnBridge.ssp'}")
     return rows
 
 

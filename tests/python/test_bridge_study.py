@@ -75,6 +75,8 @@ def test_the_command_writes_the_table(fmu_path, bridge_fmu, tmp_path):
     md = (out / "daf.md").read_text()
     assert "| full, linear |" in md and "| none, lift-off |" in md and "off " in md
     assert (out / "daf_bump.png").stat().st_size > 10_000
+    from fmpy.ssp.ssd import read_ssd
+    assert len(read_ssd(str(out / "TruckOnBridge.ssp")).system.elements) == 2
 
 
 @pytest.mark.parametrize("args,message", [
