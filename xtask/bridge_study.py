@@ -30,7 +30,7 @@ def parse(argv):
     a = argparse.ArgumentParser(prog="cargo xtask bridge", description=__doc__.split("\n\n")[0],
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     a.add_argument("--fmu", required=True, help="TimberTruck.fmu")
-    a.add_argument("--bridge-fmu", required=True, help="the bridge FMU (tests/bridge/Bridge.py built with pythonfmu)")
+    a.add_argument("--bridge-fmu", help="the bridge FMU (default: tests/bridge/Bridge.py built with pythonfmu into OUT)")
     a.add_argument("--out", default="bridge-output", help="output folder (default bridge-output)")
     a.add_argument("--loads", default="full,half,none", help="full,half,none or load fractions in [0, 1]")
     a.add_argument("--speeds", default="5,10,15,20,25", help="m/s, > 0 (default 5,10,15,20,25)")
@@ -98,17 +98,20 @@ def trafikverket_daf(v, L):
     return (180.0 + 8.0 * (v * 3.6 - 10.0)) / (20.0 + L) / 100.0
 
 
+def deck_truck(beam, load, v, deck, liftoff):
+    """The truck of a case: the joint's step at the entrance, the bump ending there."""
+    return cp.Truck(Vx=v, load_fraction=load, tyre_liftoff=liftoff, road_profile=DECKS[deck], step_x=beam.x0,
+                    bump_x=beam.x0 - 0.5, bump_width=0.5)
+
+
 def run_case(truck_fmu, bridge_fmu, beam, load, v, deck, liftoff, h, scheme):
-    truck = cp.Truck(Vx=v, load_fraction=load, tyre_liftoff=liftoff, road_profile=DECKS[deck], step_x=beam.x0,
-                     bump_x=beam.x0 - 0.5, bump_width=0.5)
-    r = cp.cosimulate(truck_fmu, bridge_fmu, beam, truck, h, scheme)
-    static = beam.static_midspan(r.static_loads[None, :], r.x)
+    r = cp.cosimulate(truck_fmu, bridge_fmu, beam, deck_truck(beam, load, v, deck, liftoff), h, scheme)
     on = (r.x >= beam.x0) & (r.x <= beam.x0 + beam.L)
     off_deck = np.sum(~r.contact & on, axis=0) * h
     return {
         "max_dynamic_mm": 1e3 * float(np.max(r.w_mid)),
-        "max_static_mm": 1e3 * float(np.max(static)),
-        "daf": float(np.max(r.w_mid) / np.max(static)),
+        "max_static_mm": 1e3 * float(np.max(cp.static_midspan_history(r, beam))),
+        "daf": cp.daf(r, beam),
         "max_force_on_span_kN": [1e-3 * float(np.max(np.where(on[:, i], r.F[:, i], 0.0))) for i in range(4)],
         "time_off_deck_ms": [1e3 * float(x) for x in off_deck],
         "iterations": max(r.iterations, default=1),
@@ -134,6 +137,8 @@ def main(argv=None):
     o = parse(sys.argv[1:] if argv is None else argv)
     out = pathlib.Path(o.out)
     out.mkdir(parents=True, exist_ok=True)
+    if o.bridge_fmu is None:
+        o.bridge_fmu = cp.build_bridge(out)
     beam = cp.Beam(L=o.span, EI=o.EI, mu=o.mu, zeta=o.zeta, modes=o.modes)
     cases = [(ln, lf, v, d, lo) for d in o.decks for ln, lf in o.loads for v in o.speeds for lo in o.tyres]
     work = [(beam, c, o.step, o.scheme) for c in cases]

@@ -216,7 +216,7 @@ def cosimulate(truck_fmu, bridge_fmu, beam: Beam, truck: Truck, h: float, scheme
                 br.fmu.doStep(t, h)
                 w = br.fmu.getReal(bW)
             else:
-                f1, x1, w, it = _iterated_step(tr, br, t, h, w, f0, x0, tol, max_iter)
+                f1, x1, w, it = _iterated_step(tr, br, (tF, tX, tZ, bF, bX, bW), t, h, w, f0, x0, tol, max_iter)
                 iters.append(it)
             F.append(f1)
             X.append(x1)
@@ -229,9 +229,8 @@ def cosimulate(truck_fmu, bridge_fmu, beam: Beam, truck: Truck, h: float, scheme
         br.close()
 
 
-def _iterated_step(tr, br, t, h, w0, f0, x0, tol, max_iter):
-    tF, tX, tZ = tr.vr(TF), tr.vr(TX), tr.vr(TZ)
-    bF, bX, bW = br.vr(BF), br.vr(BX), br.vr(BW)
+def _iterated_step(tr, br, vrs, t, h, w0, f0, x0, tol, max_iter):
+    tF, tX, tZ, bF, bX, bW = vrs
     st_t, st_b = tr.fmu.getFMUstate(), br.fmu.getFMUstate()
     w0 = np.array(w0)
     # First guess: the deck displacement held (robust where an axle enters the span and its
@@ -377,8 +376,19 @@ def monolithic(beam: Beam, truck: Truck, t_eval, rtol=1e-10, road_dx=ROAD_DX):
     return mid, F
 
 
+def static_midspan_history(result: Result, beam: Beam) -> np.ndarray:
+    """The midspan deflection of the truck's static axle loads at the run's axle positions."""
+    return beam.static_midspan(result.static_loads[None, :], result.x)
+
+
 def daf(result: Result, beam: Beam) -> float:
     """Midspan dynamic amplification: the largest dynamic midspan deflection over the largest
     static one, the truck's static axle loads passing at the same positions."""
-    static = beam.static_midspan(result.static_loads[None, :], result.x)
-    return float(np.max(result.w_mid) / np.max(static))
+    return float(np.max(result.w_mid) / np.max(static_midspan_history(result, beam)))
+
+
+def reference_static_loads(truck: Truck):
+    """Static axle loads (N) from reference.py's equilibrium, and the axle offsets s1..s4 (m)."""
+    p = ref.params(Vx=truck.Vx, load_fraction=truck.load_fraction)
+    lin = ref.Linear(p)
+    return lin.forces(lin.at_rest(), np.zeros(4)), np.array([p[f"s{i}"] for i in range(1, 5)])

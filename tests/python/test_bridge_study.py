@@ -25,14 +25,12 @@ def fmus(model_description, unzipped, bridge):
 @pytest.mark.parametrize("deck,load,speed", [("smooth", 0.5, 15.0), ("joint", 1.0, 25.0), ("bump", 0.0, 25.0)])
 def test_linear_daf_equals_the_monolithic_one(fmus, deck, load, speed):
     r = bs.run_case(*fmus, BEAM, load, speed, deck, False, 1e-3, "iterated")
-    truck = cp.Truck(Vx=speed, load_fraction=load, road_profile=bs.DECKS[deck], step_x=BEAM.x0, bump_x=BEAM.x0 - 0.5)
+    truck = bs.deck_truck(BEAM, load, speed, deck, False)
     t = np.arange(int(round(cp.passage_time(BEAM, truck) / 1e-3)) + 1) * 1e-3
     mid, _ = cp.monolithic(BEAM, truck, t)
     # the static reference from reference.py's equilibrium, not from the FMU
-    p = cp.ref.params(Vx=speed, load_fraction=load)
-    lin = cp.ref.Linear(p)
-    loads = lin.forces(lin.at_rest(), np.zeros(4))
-    x = speed * t[:, None] - np.array([p[f"s{i}"] for i in range(1, 5)])
+    loads, offsets = cp.reference_static_loads(truck)
+    x = speed * t[:, None] - offsets
     daf = np.max(mid) / np.max(BEAM.static_midspan(loads[None, :], x))
     print(f"{deck} deck, load {load}, {speed} m/s: coupled DAF {r['daf']:.6f}, monolithic {daf:.6f}")
     assert abs(r["daf"] - daf) < 1e-3 * daf, (r["daf"], daf)
@@ -43,7 +41,7 @@ def test_linear_daf_equals_the_monolithic_one(fmus, deck, load, speed):
 def test_liftoff_coupling_against_the_monolithic_unilateral_tyre(fmus, load, speed):
     """After the bump wheels leave the deck: the coupled run (the FMU locates lift-off and
     landing) against the monolithic ODE with the tyre force max(0, k·(z − y))."""
-    truck = cp.Truck(Vx=speed, load_fraction=load, tyre_liftoff=True, road_profile=1, bump_x=BEAM.x0 - 0.5)
+    truck = bs.deck_truck(BEAM, load, speed, "bump", True)
     r = cp.cosimulate(*fmus, BEAM, truck, 1e-3, "iterated")
     mid, F = cp.monolithic(BEAM, truck, r.t)
     assert np.any(~r.contact), "the case must lift a wheel"

@@ -54,10 +54,7 @@ def test_the_monolithic_peak_is_a_plausible_dynamic_amplification(report_bridge)
     (from reference.py) passing over the span: a smooth deck amplifies a little (Frýba's single
     force at this α = v/(2·f1·L) = 0.098 gives 1.0965)."""
     _, peak = report_bridge
-    p = cp.ref.params(Vx=TRUCK.Vx, load_fraction=TRUCK.load_fraction)
-    lin = cp.ref.Linear(p)
-    static_loads = lin.forces(lin.at_rest(), np.zeros(4))
-    offsets = np.array([p[f"s{i}"] for i in range(1, 5)])
+    static_loads, offsets = cp.reference_static_loads(TRUCK)
     positions = np.linspace(0.0, 60.0, 60001)[:, None] - offsets
     static = np.max(REPORT_BRIDGE.static_midspan(static_loads[None, :], positions))
     assert 1.0 < peak / static < 1.2, (peak, static)

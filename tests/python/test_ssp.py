@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from fmpy import read_model_description
 from fmpy.ssp.simulation import simulate_ssp
-from fmpy.ssp.ssd import read_ssd
+from fmpy.ssp.ssd import get_connections, read_ssd
 
 import coupling as cp
 
@@ -24,13 +24,12 @@ def reference():
 def test_the_ssd_matches_both_model_descriptions(truck_on_bridge_ssp, fmu_path, bridge_fmu):
     ssd = read_ssd(truck_on_bridge_ssp, validate=True)  # against the SSP 1.0 schemas
     mds = {"Truck": read_model_description(fmu_path), "Bridge": read_model_description(bridge_fmu)}
-    kinds = {"input": "input", "output": "output", "parameter": "parameter"}
     for c in ssd.system.elements:
         variables = {v.name: v for v in mds[c.name].modelVariables}
         for k in c.connectors:
             assert k.name in variables, (c.name, k.name)
-            assert variables[k.name].causality == kinds[k.kind], (c.name, k.name, variables[k.name].causality)
-    wired = {(a.parent.name, a.name, b.parent.name, b.name) for a, b in cp_connections(ssd)}
+            assert variables[k.name].causality == k.kind, (c.name, k.name, variables[k.name].causality)
+    wired = {(a.parent.name, a.name, b.parent.name, b.name) for a, b in get_connections(ssd.system)}
     expected = set()
     for i in range(1, 5):
         expected |= {("Truck", f"F{i}", "Bridge", f"F{i}"), ("Truck", f"x{i}", "Bridge", f"x{i}"),
@@ -41,11 +40,6 @@ def test_the_ssd_matches_both_model_descriptions(truck_on_bridge_ssp, fmu_path, 
     assert values == {"Truck.Vx": TRUCK.Vx, "Truck.load_fraction": TRUCK.load_fraction, "Bridge.L": BEAM.L,
                       "Bridge.EI": BEAM.EI, "Bridge.mu": BEAM.mu, "Bridge.zeta": BEAM.zeta, "Bridge.x0": BEAM.x0,
                       "Bridge.n_modes": BEAM.modes}
-
-
-def cp_connections(ssd):
-    from fmpy.ssp.ssd import get_connections
-    return get_connections(ssd.system)
 
 
 def jacobi(model_description, unzipped, bridge, h):
