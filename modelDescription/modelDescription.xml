@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TimberTruck" guid="{3aef1075-56f3-df7d-520b-e0f5abf07bb0}" description="Dynamic tyre contact forces of a timber truck + drawbar + trailer (half vehicle, 20-state linear model of the TME180 2025 report) for bridge studies" version="0.1.0" generationTool="TimberTruck cargo xtask" variableNamingConvention="flat" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="TimberTruck" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="2" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="TimberTruck" guid="{9bde8bd6-90bd-5ec2-72da-0127befd32a3}" description="Dynamic tyre contact forces of a timber truck + drawbar + trailer (half vehicle, 20-state linear model of the TME180 2025 report) for bridge studies" version="0.1.0" generationTool="TimberTruck cargo xtask" variableNamingConvention="flat" numberOfEventIndicators="4">
+  <ModelExchange modelIdentifier="TimberTruck" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="TimberTruck" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="2" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
@@ -46,9 +47,16 @@
     <Unit name="1/s">
       <BaseUnit s="-1"/>
     </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
   </UnitDefinitions>
   <LogCategories>
-    <Category name="logEvents" description="Initialization, equilibrium, step-size cache and state events"/>
+    <Category name="logEvents" description="Instantiation, initialization, contact (state) events and time events"/>
     <Category name="logStatusWarning" description="Calls that returned fmi2Warning"/>
     <Category name="logStatusDiscard" description="Calls that returned fmi2Discard"/>
     <Category name="logStatusError" description="Calls that returned fmi2Error, with the reason (always reported)"/>
@@ -96,34 +104,34 @@
       <Real unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="y" valueReference="13" description="Truck body heave at its CoG, upward positive, from static equilibrium on a flat road" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+      <Real unit="m" nominal="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="phi1" valueReference="14" description="Truck body pitch, positive nose down (front end lowered), from static equilibrium on a flat road" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real unit="rad" displayUnit="deg" nominal="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="Y" valueReference="15" description="Trailer body heave at its CoG, upward positive, from static equilibrium on a flat road" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+      <Real unit="m" nominal="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="phi2" valueReference="16" description="Trailer body pitch, positive nose down, from static equilibrium on a flat road" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real unit="rad" displayUnit="deg" nominal="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="w" valueReference="17" description="Drawbar heave at its CoG, upward positive, from static equilibrium on a flat road" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+      <Real unit="m" nominal="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="phi3" valueReference="18" description="Drawbar pitch, positive nose down, from static equilibrium on a flat road" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real unit="rad" displayUnit="deg" nominal="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="y1" valueReference="19" description="Truck front axle group heave, upward positive, from static equilibrium on a flat road" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+      <Real unit="m" nominal="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="y2" valueReference="20" description="Truck rear axle group heave, upward positive, from static equilibrium on a flat road" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+      <Real unit="m" nominal="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="y3" valueReference="21" description="Trailer front axle group heave, upward positive, from static equilibrium on a flat road" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+      <Real unit="m" nominal="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="y4" valueReference="22" description="Trailer rear axle group heave, upward positive, from static equilibrium on a flat road" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+      <Real unit="m" nominal="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="road1" valueReference="23" description="Road height under the truck front axle group as its tyre sees it (built-in road, averaged over contact_length) plus z1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
@@ -515,28 +523,130 @@
     <ScalarVariable name="eig_im20" valueReference="152" description="Imaginary part of eigenvalue 20 of 20 of the state matrix A" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="1/s"/>
     </ScalarVariable>
+    <ScalarVariable name="dz1" valueReference="153" description="Rate of z1 for the truck front tyre damper, upward positive. Model Exchange only (a solver cannot differentiate an input: connect the deck velocity if the tyres are damped); Co-Simulation ignores it and takes the rate of z from fmi2SetRealInputDerivatives" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" min="-10000" max="10000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="dz2" valueReference="154" description="Rate of z2 for the truck rear tyre damper, upward positive. Model Exchange only (a solver cannot differentiate an input: connect the deck velocity if the tyres are damped); Co-Simulation ignores it and takes the rate of z from fmi2SetRealInputDerivatives" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" min="-10000" max="10000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="dz3" valueReference="155" description="Rate of z3 for the trailer front tyre damper, upward positive. Model Exchange only (a solver cannot differentiate an input: connect the deck velocity if the tyres are damped); Co-Simulation ignores it and takes the rate of z from fmi2SetRealInputDerivatives" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" min="-10000" max="10000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="dz4" valueReference="156" description="Rate of z4 for the trailer rear tyre damper, upward positive. Model Exchange only (a solver cannot differentiate an input: connect the deck velocity if the tyres are damped); Co-Simulation ignores it and takes the rate of z from fmi2SetRealInputDerivatives" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" min="-10000" max="10000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_dot" valueReference="157" description="Rate of y (Truck body heave at its CoG, upward positive)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h" nominal="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="y1_dot" valueReference="158" description="Rate of y1 (Truck front axle group heave, upward positive)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h" nominal="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="y2_dot" valueReference="159" description="Rate of y2 (Truck rear axle group heave, upward positive)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h" nominal="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi1_dot" valueReference="160" description="Rate of phi1 (Truck body pitch, positive nose down (front end lowered))" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" nominal="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="Y_dot" valueReference="161" description="Rate of Y (Trailer body heave at its CoG, upward positive)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h" nominal="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="y3_dot" valueReference="162" description="Rate of y3 (Trailer front axle group heave, upward positive)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h" nominal="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="y4_dot" valueReference="163" description="Rate of y4 (Trailer rear axle group heave, upward positive)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h" nominal="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi2_dot" valueReference="164" description="Rate of phi2 (Trailer body pitch, positive nose down)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" nominal="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="w_dot" valueReference="165" description="Rate of w (Drawbar heave at its CoG, upward positive)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h" nominal="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi3_dot" valueReference="166" description="Rate of phi3 (Drawbar pitch, positive nose down)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" nominal="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(y)" valueReference="167" description="Time derivative of y" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="14" unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(y1)" valueReference="168" description="Time derivative of y1" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="20" unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(y2)" valueReference="169" description="Time derivative of y2" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="21" unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(phi1)" valueReference="170" description="Time derivative of phi1" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="15" unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(Y)" valueReference="171" description="Time derivative of Y" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="16" unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(y3)" valueReference="172" description="Time derivative of y3" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="22" unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(y4)" valueReference="173" description="Time derivative of y4" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="23" unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(phi2)" valueReference="174" description="Time derivative of phi2" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="17" unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(w)" valueReference="175" description="Time derivative of w" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="18" unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(phi3)" valueReference="176" description="Time derivative of phi3" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="19" unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(y_dot)" valueReference="177" description="Time derivative of y_dot" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="158" unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(y1_dot)" valueReference="178" description="Time derivative of y1_dot" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="159" unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(y2_dot)" valueReference="179" description="Time derivative of y2_dot" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="160" unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(phi1_dot)" valueReference="180" description="Time derivative of phi1_dot" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="161" unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(Y_dot)" valueReference="181" description="Time derivative of Y_dot" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="162" unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(y3_dot)" valueReference="182" description="Time derivative of y3_dot" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="163" unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(y4_dot)" valueReference="183" description="Time derivative of y4_dot" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="164" unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(phi2_dot)" valueReference="184" description="Time derivative of phi2_dot" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="165" unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(w_dot)" valueReference="185" description="Time derivative of w_dot" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="166" unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(phi3_dot)" valueReference="186" description="Time derivative of phi3_dot" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="167" unit="rad/s2"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="5" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="6" dependencies="2" dependenciesKind="dependent"/>
-      <Unknown index="7" dependencies="3" dependenciesKind="dependent"/>
-      <Unknown index="8" dependencies="4" dependenciesKind="dependent"/>
-      <Unknown index="9" dependencies="1 2 3 4" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="5" dependencies="1 20 154 159" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="6" dependencies="2 21 155 160" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="7" dependencies="3 22 156 163" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="8" dependencies="4 23 157 164" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="9" dependencies="1 2 3 4 20 21 22 23 154 155 156 157 159 160 163 164" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="10" dependencies=""/>
       <Unknown index="11" dependencies=""/>
       <Unknown index="12" dependencies=""/>
       <Unknown index="13" dependencies=""/>
-      <Unknown index="14" dependencies=""/>
-      <Unknown index="15" dependencies=""/>
-      <Unknown index="16" dependencies=""/>
-      <Unknown index="17" dependencies=""/>
-      <Unknown index="18" dependencies=""/>
-      <Unknown index="19" dependencies=""/>
-      <Unknown index="20" dependencies=""/>
-      <Unknown index="21" dependencies=""/>
-      <Unknown index="22" dependencies=""/>
-      <Unknown index="23" dependencies=""/>
+      <Unknown index="14" dependencies="14" dependenciesKind="constant"/>
+      <Unknown index="15" dependencies="15" dependenciesKind="constant"/>
+      <Unknown index="16" dependencies="16" dependenciesKind="constant"/>
+      <Unknown index="17" dependencies="17" dependenciesKind="constant"/>
+      <Unknown index="18" dependencies="18" dependenciesKind="constant"/>
+      <Unknown index="19" dependencies="19" dependenciesKind="constant"/>
+      <Unknown index="20" dependencies="20" dependenciesKind="constant"/>
+      <Unknown index="21" dependencies="21" dependenciesKind="constant"/>
+      <Unknown index="22" dependencies="22" dependenciesKind="constant"/>
+      <Unknown index="23" dependencies="23" dependenciesKind="constant"/>
       <Unknown index="24" dependencies="1" dependenciesKind="constant"/>
       <Unknown index="25" dependencies="2" dependenciesKind="constant"/>
       <Unknown index="26" dependencies="3" dependenciesKind="constant"/>
@@ -546,6 +656,28 @@
       <Unknown index="30" dependencies=""/>
       <Unknown index="31" dependencies=""/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="168" dependencies="158" dependenciesKind="constant"/>
+      <Unknown index="169" dependencies="159" dependenciesKind="constant"/>
+      <Unknown index="170" dependencies="160" dependenciesKind="constant"/>
+      <Unknown index="171" dependencies="161" dependenciesKind="constant"/>
+      <Unknown index="172" dependencies="162" dependenciesKind="constant"/>
+      <Unknown index="173" dependencies="163" dependenciesKind="constant"/>
+      <Unknown index="174" dependencies="164" dependenciesKind="constant"/>
+      <Unknown index="175" dependencies="165" dependenciesKind="constant"/>
+      <Unknown index="176" dependencies="166" dependenciesKind="constant"/>
+      <Unknown index="177" dependencies="167" dependenciesKind="constant"/>
+      <Unknown index="178" dependencies="14 15 18 19 20 21 158 159 160 161 166 167" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="179" dependencies="1 14 15 20 154 158 159 161" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="180" dependencies="2 14 15 21 155 158 160 161" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="181" dependencies="14 15 18 19 20 21 158 159 160 161 166 167" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="182" dependencies="16 17 18 19 22 23 162 163 164 165 166 167" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="183" dependencies="3 16 17 22 156 162 163 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="184" dependencies="4 16 17 23 157 162 164 165" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="185" dependencies="16 17 18 19 22 23 162 163 164 165 166 167" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="186" dependencies="14 15 16 17 18 19 158 161 162 165 166 167" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="187" dependencies="14 15 16 17 18 19 158 161 162 165 166 167" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="5"/>
       <Unknown index="6"/>
@@ -637,6 +769,36 @@
       <Unknown index="151"/>
       <Unknown index="152"/>
       <Unknown index="153"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,21 +1,27 @@
 //! The `fmi2*` C symbols. Each is a thin shim: check the pointers, turn them into slices and
-//! strings, and call the safe [`Instance`] method inside a panic guard. This file holds all
-//! `unsafe` code of the crate.
+//! strings, and call the safe [`Instance`] method inside a panic guard. With the logger
+//! callback in `logger.rs`, this file holds all `unsafe` code of the crate.
+//!
+//! The symbols are bound to one model, [`crate::Exported`]: a shared library carries one set
+//! of fmi2 symbols, so one binary is one FMU.
 #![allow(non_snake_case, clippy::missing_safety_doc, clippy::not_unsafe_ptr_arg_deref)]
 
 use std::ffi::CStr;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
+use super::cosim::StatusValue;
 use super::ffi::*;
-use super::instance::{Instance, StatusValue};
+use super::instance::{Call, Instance};
 use super::logger::Logger;
-use super::Status;
+use super::{Interface, Status};
+
+type Inst = Instance<crate::Exported>;
 
 /// What fmi2Component points to. The magic word lets us refuse a pointer that is not (or no
 /// longer) one of our instances instead of corrupting memory.
 struct Component {
     magic: u64,
-    inst: Instance,
+    inst: Inst,
 }
 
 const MAGIC: u64 = 0x5454_5255_434b_2d32; // "TTRUCK-2"
@@ -39,7 +45,8 @@ fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
 }
 
 /// Runs `f` on the instance behind `c`, never letting a panic cross the C boundary.
-fn with(c: fmi2Component, func: &str, f: impl FnOnce(&mut Instance) -> Status) -> fmi2Status {
+#[inline]
+fn with(c: fmi2Component, func: &str, f: impl FnOnce(&mut Inst) -> Status) -> fmi2Status {
     let Some(comp) = component(c) else { return ERROR };
     match catch_unwind(AssertUnwindSafe(|| f(&mut comp.inst))) {
         Ok(s) => s as fmi2Status,
@@ -80,7 +87,7 @@ unsafe fn text<'a>(p: fmi2String) -> Option<&'a str> {
     }
 }
 
-fn null_arg(inst: &Instance, func: &str, what: &str) -> Status {
+fn null_arg(inst: &Inst, func: &str, what: &str) -> Status {
     inst.fail(func, format!("{what} is NULL"))
 }
 
@@ -115,7 +122,15 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let cb = &*functions;
         let name = text(instanceName);
         let logger = Logger::new(cb.logger, cb.componentEnvironment, name.unwrap_or("?"));
-        match Instance::instantiate(name, fmuType == fmi2CoSimulation, text(fmuGUID), text(fmuResourceLocation), logger, loggingOn != fmi2False) {
+        let interface = match fmuType {
+            t if t == fmi2CoSimulation => Interface::CoSimulation,
+            t if t == fmi2ModelExchange => Interface::ModelExchange,
+            t => {
+                logger.log(Status::Error, "logStatusError", &format!("fmi2Instantiate: fmuType = {t} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"));
+                return std::ptr::null_mut();
+            }
+        };
+        match Inst::instantiate(name, interface, text(fmuGUID), text(fmuResourceLocation), logger, loggingOn != fmi2False) {
             Some(inst) => Box::into_raw(Box::new(Component { magic: MAGIC, inst })) as fmi2Component,
             None => std::ptr::null_mut(),
         }
@@ -163,22 +178,22 @@ pub extern "C" fn fmi2SetupExperiment(
 
 #[no_mangle]
 pub extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-    with(c, "fmi2EnterInitializationMode", Instance::enter_initialization_mode)
+    with(c, "fmi2EnterInitializationMode", Inst::enter_initialization_mode)
 }
 
 #[no_mangle]
 pub extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-    with(c, "fmi2ExitInitializationMode", Instance::exit_initialization_mode)
+    with(c, "fmi2ExitInitializationMode", Inst::exit_initialization_mode)
 }
 
 #[no_mangle]
 pub extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-    with(c, "fmi2Terminate", Instance::terminate)
+    with(c, "fmi2Terminate", Inst::terminate)
 }
 
 #[no_mangle]
 pub extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-    with(c, "fmi2Reset", Instance::reset)
+    with(c, "fmi2Reset", Inst::reset)
 }
 
 // ----- get and set -----------------------------------------------------------------------
@@ -354,17 +369,19 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, bytes: *const
 }
 
 #[no_mangle]
-pub extern "C" fn fmi2GetDirectionalDerivative(
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: fmi2Component,
-    _vUnknown: *const fmi2ValueReference,
-    _nUnknown: usize,
-    _vKnown: *const fmi2ValueReference,
-    _nKnown: usize,
-    _dvKnown: *const fmi2Real,
-    _dvUnknown: *mut fmi2Real,
+    vUnknown: *const fmi2ValueReference,
+    nUnknown: usize,
+    vKnown: *const fmi2ValueReference,
+    nKnown: usize,
+    dvKnown: *const fmi2Real,
+    dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    with(c, "fmi2GetDirectionalDerivative", |inst| {
-        inst.fail("fmi2GetDirectionalDerivative", "not provided (providesDirectionalDerivative = false)")
+    const F: &str = "fmi2GetDirectionalDerivative";
+    with(c, F, |inst| match (slice(vUnknown, nUnknown), slice(vKnown, nKnown), slice(dvKnown, nKnown), slice_mut(dvUnknown, nUnknown)) {
+        (Some(u), Some(k), Some(seed), Some(out)) => inst.directional_derivative(u, k, seed, out),
+        _ => null_arg(inst, F, "vUnknown_ref, vKnown_ref, dvKnown or dvUnknown"),
     })
 }
 
@@ -408,12 +425,13 @@ pub extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
     with(c, "fmi2CancelStep", |inst| inst.cancel_step())
 }
 
-unsafe fn status_query<T>(c: fmi2Component, func: &str, kind: fmi2StatusKind, value: *mut T, store: impl FnOnce(StatusValue, &mut T) -> bool) -> fmi2Status {
+unsafe fn status_query<T>(c: fmi2Component, call: Call, kind: fmi2StatusKind, value: *mut T, store: impl FnOnce(StatusValue, &mut T) -> bool) -> fmi2Status {
+    let func = call.name();
     with(c, func, |inst| {
         if value.is_null() {
             return null_arg(inst, func, "value");
         }
-        match inst.get_status(func, kind) {
+        match inst.get_status(call, kind) {
             (Status::Ok, Some(v)) => {
                 if store(v, &mut *value) {
                     Status::Ok
@@ -428,12 +446,12 @@ unsafe fn status_query<T>(c: fmi2Component, func: &str, kind: fmi2StatusKind, va
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
-    status_query(c, "fmi2GetStatus", s, value, |_, _| false)
+    status_query(c, Call::GetStatus, s, value, |_, _| false)
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
-    status_query(c, "fmi2GetRealStatus", s, value, |v, out| match v {
+    status_query(c, Call::GetRealStatus, s, value, |v, out| match v {
         StatusValue::Real(r) => {
             *out = r;
             true
@@ -444,12 +462,12 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, 
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Integer) -> fmi2Status {
-    status_query(c, "fmi2GetIntegerStatus", s, value, |_, _| false)
+    status_query(c, Call::GetIntegerStatus, s, value, |_, _| false)
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
-    status_query(c, "fmi2GetBooleanStatus", s, value, |v, out| match v {
+    status_query(c, Call::GetBooleanStatus, s, value, |v, out| match v {
         StatusValue::Boolean(b) => {
             *out = b as fmi2Boolean;
             true
@@ -460,63 +478,115 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKin
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2String) -> fmi2Status {
-    status_query(c, "fmi2GetStringStatus", s, value, |_, _| false)
+    status_query(c, Call::GetStringStatus, s, value, |_, _| false)
 }
 
-// ----- model exchange: not provided --------------------------------------------------------
-// fmpy and other importers bind every fmi2 symbol when they load the library, so these exist;
-// each refuses with a logged reason.
-
-fn no_model_exchange(c: fmi2Component, func: &str) -> fmi2Status {
-    with(c, func, |inst| inst.fail(func, "Model Exchange is not provided by this FMU (Co-Simulation only)"))
-}
+// ----- model exchange ----------------------------------------------------------------------
 
 #[no_mangle]
 pub extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
-    no_model_exchange(c, "fmi2EnterEventMode")
+    with(c, "fmi2EnterEventMode", Inst::enter_event_mode)
 }
 
 #[no_mangle]
-pub extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, _info: *mut std::ffi::c_void) -> fmi2Status {
-    no_model_exchange(c, "fmi2NewDiscreteStates")
+pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, info: *mut fmi2EventInfo) -> fmi2Status {
+    const F: &str = "fmi2NewDiscreteStates";
+    with(c, F, |inst| {
+        if info.is_null() {
+            return null_arg(inst, F, "fmi2EventInfo");
+        }
+        match inst.new_discrete_states() {
+            Ok(e) => {
+                let b = |v: bool| if v { fmi2True } else { fmi2False };
+                *info = fmi2EventInfo {
+                    newDiscreteStatesNeeded: b(e.new_discrete_states_needed),
+                    terminateSimulation: b(e.terminate_simulation),
+                    nominalsOfContinuousStatesChanged: b(e.nominals_changed),
+                    valuesOfContinuousStatesChanged: b(e.values_changed),
+                    nextEventTimeDefined: b(e.next_event_time.is_some()),
+                    nextEventTime: e.next_event_time.unwrap_or(0.0),
+                };
+                Status::Ok
+            }
+            Err(s) => s,
+        }
+    })
 }
 
 #[no_mangle]
 pub extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
-    no_model_exchange(c, "fmi2EnterContinuousTimeMode")
+    with(c, "fmi2EnterContinuousTimeMode", Inst::enter_continuous_time_mode)
 }
 
 #[no_mangle]
-pub extern "C" fn fmi2CompletedIntegratorStep(c: fmi2Component, _noSetFMUStatePriorToCurrentPoint: fmi2Boolean, _enterEventMode: *mut fmi2Boolean, _terminateSimulation: *mut fmi2Boolean) -> fmi2Status {
-    no_model_exchange(c, "fmi2CompletedIntegratorStep")
+pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+    c: fmi2Component,
+    _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+    enterEventMode: *mut fmi2Boolean,
+    terminateSimulation: *mut fmi2Boolean,
+) -> fmi2Status {
+    const F: &str = "fmi2CompletedIntegratorStep";
+    with(c, F, |inst| {
+        if enterEventMode.is_null() || terminateSimulation.is_null() {
+            return null_arg(inst, F, "enterEventMode or terminateSimulation");
+        }
+        match inst.completed_integrator_step() {
+            Ok((event, terminate)) => {
+                *enterEventMode = event as fmi2Boolean;
+                *terminateSimulation = terminate as fmi2Boolean;
+                Status::Ok
+            }
+            Err(s) => s,
+        }
+    })
 }
 
 #[no_mangle]
-pub extern "C" fn fmi2SetTime(c: fmi2Component, _time: fmi2Real) -> fmi2Status {
-    no_model_exchange(c, "fmi2SetTime")
+pub extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+    with(c, "fmi2SetTime", |inst| inst.set_time(time))
 }
 
 #[no_mangle]
-pub extern "C" fn fmi2SetContinuousStates(c: fmi2Component, _x: *const fmi2Real, _nx: usize) -> fmi2Status {
-    no_model_exchange(c, "fmi2SetContinuousStates")
+pub unsafe extern "C" fn fmi2SetContinuousStates(c: fmi2Component, x: *const fmi2Real, nx: usize) -> fmi2Status {
+    const F: &str = "fmi2SetContinuousStates";
+    with(c, F, |inst| match slice(x, nx) {
+        Some(x) => inst.set_continuous_states(x),
+        None => null_arg(inst, F, "x"),
+    })
 }
 
 #[no_mangle]
-pub extern "C" fn fmi2GetDerivatives(c: fmi2Component, _derivatives: *mut fmi2Real, _nx: usize) -> fmi2Status {
-    no_model_exchange(c, "fmi2GetDerivatives")
+pub unsafe extern "C" fn fmi2GetDerivatives(c: fmi2Component, derivatives: *mut fmi2Real, nx: usize) -> fmi2Status {
+    const F: &str = "fmi2GetDerivatives";
+    with(c, F, |inst| match slice_mut(derivatives, nx) {
+        Some(out) => inst.get_derivatives(out),
+        None => null_arg(inst, F, "derivatives"),
+    })
 }
 
 #[no_mangle]
-pub extern "C" fn fmi2GetEventIndicators(c: fmi2Component, _eventIndicators: *mut fmi2Real, _ni: usize) -> fmi2Status {
-    no_model_exchange(c, "fmi2GetEventIndicators")
+pub unsafe extern "C" fn fmi2GetEventIndicators(c: fmi2Component, eventIndicators: *mut fmi2Real, ni: usize) -> fmi2Status {
+    const F: &str = "fmi2GetEventIndicators";
+    with(c, F, |inst| match slice_mut(eventIndicators, ni) {
+        Some(out) => inst.get_event_indicators(out),
+        None => null_arg(inst, F, "eventIndicators"),
+    })
 }
 
 #[no_mangle]
-pub extern "C" fn fmi2GetContinuousStates(c: fmi2Component, _x: *mut fmi2Real, _nx: usize) -> fmi2Status {
-    no_model_exchange(c, "fmi2GetContinuousStates")
+pub unsafe extern "C" fn fmi2GetContinuousStates(c: fmi2Component, x: *mut fmi2Real, nx: usize) -> fmi2Status {
+    const F: &str = "fmi2GetContinuousStates";
+    with(c, F, |inst| match slice_mut(x, nx) {
+        Some(out) => inst.get_continuous_states(out),
+        None => null_arg(inst, F, "x"),
+    })
 }
 
 #[no_mangle]
-pub extern "C" fn fmi2GetNominalsOfContinuousStates(c: fmi2Component, _x_nominal: *mut fmi2Real, _nx: usize) -> fmi2Status {
-    no_model_exchange(c, "fmi2GetNominalsOfContinuousStates")
+pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(c: fmi2Component, x_nominal: *mut fmi2Real, nx: usize) -> fmi2Status {
+    const F: &str = "fmi2GetNominalsOfContinuousStates";
+    with(c, F, |inst| match slice_mut(x_nominal, nx) {
+        Some(out) => inst.get_nominals(out),
+        None => null_arg(inst, F, "x_nominal"),
+    })
 }

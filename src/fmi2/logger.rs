@@ -7,7 +7,7 @@ use super::Status;
 
 /// Log categories declared in the model description.
 pub const CATEGORIES: &[(&str, &str)] = &[
-    ("logEvents", "Initialization, equilibrium, step-size cache and state events"),
+    ("logEvents", "Instantiation, initialization, contact (state) events and time events"),
     ("logStatusWarning", "Calls that returned fmi2Warning"),
     ("logStatusDiscard", "Calls that returned fmi2Discard"),
     ("logStatusError", "Calls that returned fmi2Error, with the reason (always reported)"),

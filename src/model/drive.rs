@@ -83,6 +83,33 @@ impl Drive {
         }
     }
 
+    /// Times in [t0, until] at which the road under some axle group jumps or kinks (a step,
+    /// plank edges, the ends of a bump): the two road nodes around each such point, so that a
+    /// Model Exchange solver stops there instead of integrating across it. Sorted, distinct.
+    pub fn time_events(&self, until: f64) -> Vec<f64> {
+        let Some(dt) = self.node_dt() else { return Vec::new() };
+        let half = 0.5 * self.contact_length;
+        let mut out = Vec::new();
+        for b in self.profile.breakpoints() {
+            // An enveloping tyre sees a breakpoint from half a contact length ahead to behind.
+            let seen: &[f64] = if half > 0.0 { &[b - half, b + half] } else { &[b] };
+            for &xb in seen {
+                for &s in &self.offsets {
+                    let tau = self.t0 + (xb - self.x_start + s) / self.vx;
+                    let ta = self.t0 + ((tau - self.t0) / dt).floor() * dt;
+                    for te in [ta, ta + dt] {
+                        if te > self.t0 && te <= until {
+                            out.push(te);
+                        }
+                    }
+                }
+            }
+        }
+        out.sort_by(f64::total_cmp);
+        out.dedup_by(|a, b| (*a - *b).abs() <= 1e-12 * dt);
+        out
+    }
+
     /// The internal step boundaries of [t, t + h].
     fn boundaries(&self, t: f64, h: f64, out: &mut Vec<f64>) {
         out.clear();
@@ -114,7 +141,7 @@ impl Drive {
 /// Event function of tyre i: in contact, the contact force (lift-off when it turns negative);
 /// off the road, the smaller of k·compression and the force it would carry (landing when both
 /// are positive).
-fn event_value(truck: &Truck, x: &Vec20, u: &Vec4, udot: &Vec4, i: usize, in_contact: bool, k: f64) -> f64 {
+pub fn event_value(truck: &Truck, x: &Vec20, u: &Vec4, udot: &Vec4, i: usize, in_contact: bool, k: f64) -> f64 {
     let f = truck.contact_force(x, u, udot, i);
     if in_contact {
         f

@@ -160,6 +160,16 @@ impl Profile {
         }
     }
 
+    /// Road coordinates where the height or its slope jumps, m.
+    pub fn breakpoints(&self) -> Vec<f64> {
+        match self {
+            Profile::Bump { x, width, .. } => vec![*x, x + width],
+            Profile::Step { x, .. } => vec![*x],
+            Profile::Plank { x, width, .. } => vec![*x, x + width],
+            Profile::Flat | Profile::Sine { .. } | Profile::Table(_) => Vec::new(),
+        }
+    }
+
     /// An antiderivative of the height, m².
     pub fn integral(&self, x: f64) -> f64 {
         match self {

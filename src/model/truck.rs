@@ -206,6 +206,21 @@ impl Truck {
         out
     }
 
+    /// The state-space matrices of contact mode `mask` (bit i: tyre i on the road) and the
+    /// constant term b of `ẋ = A x + B u + E u̇ + b`.
+    pub fn mode_state_space(&mut self, mask: u8) -> (&StateSpace, &Vec20) {
+        if mask == ALL_CONTACT {
+            return (&self.ss, &self.bias);
+        }
+        let m = self.mode_model(mask);
+        (&m.ss, &m.bias)
+    }
+
+    /// Radial stiffness (N/m) and damping (N·s/m) of tyre i.
+    pub fn tyre(&self, i: usize) -> (f64, f64) {
+        (self.tyre_k[i], self.tyre_c[i])
+    }
+
     /// `ẋ` in contact mode `mask`.
     pub fn derivative_in_mode(&mut self, x: &Vec20, mask: u8, u: &Vec4, udot: &Vec4) -> Vec20 {
         if mask == ALL_CONTACT {

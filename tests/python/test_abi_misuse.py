@@ -49,12 +49,13 @@ def test_inquiry_functions(lib):
 
 def test_instantiate_refuses_bad_arguments(lib, model_description, inst):
     assert inst(guid="{00000000-0000-0000-0000-000000000000}").c is None
-    assert inst(fmu_type=0).c is None  # Model Exchange
+    assert inst(fmu_type=2).c is None
     assert inst(name=None).c is None
     assert inst(name="").c is None
     assert inst(guid=False).c is None
-    i = inst(fmu_type=0)
-    assert "ModelExchange is not supported" in i.last_error()
+    i = inst(fmu_type=2)
+    assert "fmuType = 2 is neither" in i.last_error()
+    assert inst(fmu_type=0).c is not None  # Model Exchange
     i = inst(guid="{bad}")
     assert "does not match" in i.last_error()
     assert lib.f.fmi2Instantiate(b"x", 1, model_description.guid.encode(), b"file:///tmp", None, 0, 0) is None
@@ -87,8 +88,8 @@ def test_unusable_resource_uri_is_a_warning_not_a_failure(inst, uri):
 
 # ----- call sequence ---------------------------------------------------------------------------
 
-def make_in_state(inst, state):
-    i = inst()
+def make_in_state(inst, state, fmu_type=1):
+    i = inst(fmu_type=fmu_type)
     if state == "Instantiated":
         return i
     i.call("fmi2SetupExperiment", 0, 0.0, 0.0, 0, 0.0)
@@ -96,7 +97,11 @@ def make_in_state(inst, state):
     if state == "InitializationMode":
         return i
     assert i.call("fmi2ExitInitializationMode") == OK
-    if state == "StepComplete":
+    if state in ("StepComplete", "EventMode"):
+        return i
+    if state == "ContinuousTimeMode":
+        assert i.call("fmi2NewDiscreteStates", byref(EventInfo())) == OK
+        assert i.call("fmi2EnterContinuousTimeMode") == OK
         return i
     if state == "Terminated":
         assert i.call("fmi2Terminate") == OK
@@ -105,7 +110,7 @@ def make_in_state(inst, state):
         # No finite input can make the state overflow, so the Error state is reached through a
         # serialized state whose mode byte says Error (with its checksum recomputed).
         st, blob = serialized(i)
-        forged = with_checksum(blob[:32] + bytes([32]) + blob[33:])
+        forged = with_checksum(blob[:32] + bytes([ERROR_MODE_BYTE]) + blob[33:])
         out = c_void_p()
         assert i.call("fmi2DeSerializeFMUstate", forged, len(forged), byref(out)) == OK, i.last_error()
         assert i.call("fmi2SetFMUstate", out) == OK
@@ -113,66 +118,116 @@ def make_in_state(inst, state):
     raise ValueError(state)
 
 
-STATES = ["Instantiated", "InitializationMode", "StepComplete", "Terminated", "Error"]
+# The mode byte of the Error state in a serialized FMU state (src/fmi2/mod.rs, Mode::Error).
+ERROR_MODE_BYTE = 128
+
+CS_STATES = ["Instantiated", "InitializationMode", "StepComplete", "Terminated", "Error"]
+ME_STATES = ["Instantiated", "InitializationMode", "EventMode", "ContinuousTimeMode", "Terminated", "Error"]
+ALL_STATES = set(CS_STATES) | set(ME_STATES)
+READ = {"InitializationMode", "StepComplete", "EventMode", "ContinuousTimeMode", "Terminated", "Error"}
+ME_READ = {"InitializationMode", "EventMode", "ContinuousTimeMode", "Terminated", "Error"}
 
 
+class EventInfo(ctypes.Structure):
+    _fields_ = [("newDiscreteStatesNeeded", c_int), ("terminateSimulation", c_int),
+                ("nominalsOfContinuousStatesChanged", c_int), ("valuesOfContinuousStatesChanged", c_int),
+                ("nextEventTimeDefined", c_int), ("nextEventTime", c_double)]
+
+
+# name: (call, states it is allowed in, interface type: "both", "me" or "cs").
 def calls(i):
     z1, f1, csf = i.vr["z1"], i.vr["F1"], i.vr["Csf"]
     out = (c_double * 1)()
+    x20 = (c_double * 20)()
+    ind = (c_double * 4)()
     st = c_void_p()
+    flag = (c_int * 1)()
     return {
-        "fmi2SetupExperiment": (lambda: i.call("fmi2SetupExperiment", 0, 0.0, 0.0, 0, 0.0), {"Instantiated"}),
-        "fmi2EnterInitializationMode": (lambda: i.call("fmi2EnterInitializationMode"), {"Instantiated"}),
-        "fmi2ExitInitializationMode": (lambda: i.call("fmi2ExitInitializationMode"), {"InitializationMode"}),
-        "fmi2Terminate": (lambda: i.call("fmi2Terminate"), {"StepComplete"}),
-        "fmi2GetReal": (lambda: i.call("fmi2GetReal", vr_array([f1]), 1, out),
-                        {"InitializationMode", "StepComplete", "Terminated", "Error"}),
-        "fmi2SetReal input": (lambda: i.set_real([z1], [0.0]), {"Instantiated", "InitializationMode", "StepComplete"}),
-        "fmi2SetReal parameter": (lambda: i.set_real([csf], [2e5]), {"Instantiated", "InitializationMode"}),
-        "fmi2DoStep": (lambda: i.step(0.0, 1e-3), {"StepComplete"}),
+        "fmi2SetupExperiment": (lambda: i.call("fmi2SetupExperiment", 0, 0.0, 0.0, 0, 0.0), {"Instantiated"}, "both"),
+        "fmi2EnterInitializationMode": (lambda: i.call("fmi2EnterInitializationMode"), {"Instantiated"}, "both"),
+        "fmi2ExitInitializationMode": (lambda: i.call("fmi2ExitInitializationMode"), {"InitializationMode"}, "both"),
+        "fmi2Terminate": (lambda: i.call("fmi2Terminate"), {"StepComplete", "EventMode", "ContinuousTimeMode"}, "both"),
+        "fmi2GetReal": (lambda: i.call("fmi2GetReal", vr_array([f1]), 1, out), READ, "both"),
+        "fmi2SetReal input": (lambda: i.set_real([z1], [0.0]),
+                              {"Instantiated", "InitializationMode", "StepComplete", "EventMode", "ContinuousTimeMode"}, "both"),
+        "fmi2SetReal parameter": (lambda: i.set_real([csf], [2e5]), {"Instantiated", "InitializationMode"}, "both"),
+        "fmi2GetDirectionalDerivative": (lambda: i.call("fmi2GetDirectionalDerivative", vr_array([f1]), 1, vr_array([z1]), 1,
+                                                        real_array([1.0]), out), READ, "both"),
+        "fmi2DoStep": (lambda: i.step(0.0, 1e-3), {"StepComplete"}, "cs"),
         "fmi2SetRealInputDerivatives": (lambda: i.call("fmi2SetRealInputDerivatives", vr_array([z1]), 1,
                                                        (c_int * 1)(1), real_array([0.0])),
-                                        {"Instantiated", "InitializationMode", "StepComplete"}),
+                                        {"Instantiated", "InitializationMode", "StepComplete"}, "cs"),
         "fmi2GetRealOutputDerivatives": (lambda: i.call("fmi2GetRealOutputDerivatives", vr_array([f1]), 1,
-                                                        (c_int * 1)(1), out), {"StepComplete", "Terminated", "Error"}),
-        "fmi2GetRealStatus": (lambda: i.call("fmi2GetRealStatus", 2, out), {"StepComplete", "Terminated"}),
-        "fmi2GetFMUstate": (lambda: i.call("fmi2GetFMUstate", byref(st)), set(STATES)),
-        "fmi2Reset": (lambda: i.call("fmi2Reset"), set(STATES)),
+                                                        (c_int * 1)(1), out), {"StepComplete", "Terminated", "Error"}, "cs"),
+        "fmi2GetRealStatus": (lambda: i.call("fmi2GetRealStatus", 2, out), {"StepComplete", "Terminated"}, "cs"),
+        "fmi2EnterEventMode": (lambda: i.call("fmi2EnterEventMode"), {"EventMode", "ContinuousTimeMode"}, "me"),
+        "fmi2NewDiscreteStates": (lambda: i.call("fmi2NewDiscreteStates", byref(EventInfo())), {"EventMode"}, "me"),
+        "fmi2EnterContinuousTimeMode": (lambda: i.call("fmi2EnterContinuousTimeMode"), {"EventMode"}, "me"),
+        "fmi2CompletedIntegratorStep": (lambda: i.call("fmi2CompletedIntegratorStep", 1, flag, flag), {"ContinuousTimeMode"}, "me"),
+        "fmi2SetTime": (lambda: i.call("fmi2SetTime", 0.0), {"EventMode", "ContinuousTimeMode"}, "me"),
+        "fmi2SetContinuousStates": (lambda: i.call("fmi2SetContinuousStates", x20, 20), {"ContinuousTimeMode"}, "me"),
+        "fmi2GetContinuousStates": (lambda: i.call("fmi2GetContinuousStates", x20, 20), ME_READ, "me"),
+        "fmi2GetDerivatives": (lambda: i.call("fmi2GetDerivatives", x20, 20), ME_READ, "me"),
+        "fmi2GetEventIndicators": (lambda: i.call("fmi2GetEventIndicators", ind, 4), ME_READ, "me"),
+        "fmi2GetNominalsOfContinuousStates": (lambda: i.call("fmi2GetNominalsOfContinuousStates", x20, 20),
+                                              ME_READ | {"Instantiated"}, "me"),
+        "fmi2GetFMUstate": (lambda: i.call("fmi2GetFMUstate", byref(st)), ALL_STATES, "both"),
+        "fmi2Reset": (lambda: i.call("fmi2Reset"), ALL_STATES, "both"),
     }
 
 
-CALL_NAMES = list(calls(type("X", (), {"vr": {"z1": 0, "F1": 4, "Csf": 30}, "call": None, "set_real": None,
-                                        "step": None})()).keys())
+CALL_NAMES = ["fmi2SetupExperiment", "fmi2EnterInitializationMode", "fmi2ExitInitializationMode", "fmi2Terminate",
+              "fmi2GetReal", "fmi2SetReal input", "fmi2SetReal parameter", "fmi2GetDirectionalDerivative", "fmi2DoStep",
+              "fmi2SetRealInputDerivatives", "fmi2GetRealOutputDerivatives", "fmi2GetRealStatus", "fmi2EnterEventMode",
+              "fmi2NewDiscreteStates", "fmi2EnterContinuousTimeMode", "fmi2CompletedIntegratorStep", "fmi2SetTime",
+              "fmi2SetContinuousStates", "fmi2GetContinuousStates", "fmi2GetDerivatives", "fmi2GetEventIndicators",
+              "fmi2GetNominalsOfContinuousStates", "fmi2GetFMUstate", "fmi2Reset"]
+CASES = [(1, s) for s in CS_STATES] + [(0, s) for s in ME_STATES]
 
 
-@pytest.mark.parametrize("state", STATES)
+def test_call_table_covers_every_case():
+    class Dummy:
+        vr = {"z1": 0, "F1": 4, "Csf": 30}
+    assert sorted(calls(Dummy())) == sorted(CALL_NAMES)
+
+
+@pytest.mark.parametrize("fmu_type,state", CASES)
 @pytest.mark.parametrize("what", CALL_NAMES)
-def test_call_sequence(inst, state, what):
-    i = make_in_state(inst, state)
-    fn, allowed = calls(i)[what]
+def test_call_sequence(inst, fmu_type, state, what):
+    i = make_in_state(inst, state, fmu_type)
+    fn, allowed, iface = calls(i)[what]
     before = len(i.messages)
     status = fn()
-    if state in allowed:
+    mine = iface == "both" or iface == ("me" if fmu_type == 0 else "cs")
+    if mine and state in allowed:
         assert status == OK, i.last_error()
     else:
         assert status == ERROR
         new = [m for s, _, m in i.messages[before:] if s == ERROR]
-        assert new and ("in state " + state) in new[-1], new
+        expect = ("in state " + state) if mine else ("is a Model Exchange function" if iface == "me" else "is a Co-Simulation function")
+        assert new and expect in new[-1], new
     # Where the standard allows going on, the instance still works: a reset brings it back.
     assert i.call("fmi2Reset") == OK
     i.ready()
-    assert i.step(0.0, 1e-3) == OK
+    if fmu_type == 1:
+        assert i.step(0.0, 1e-3) == OK
+    else:
+        assert i.call("fmi2NewDiscreteStates", byref(EventInfo())) == OK
+        assert i.call("fmi2EnterContinuousTimeMode") == OK
 
 
-def test_error_state_allows_only_diagnostics_and_reset(inst):
-    i = make_in_state(inst, "Error")
+@pytest.mark.parametrize("fmu_type", [0, 1])
+def test_error_state_allows_only_diagnostics_and_reset(inst, fmu_type):
+    i = make_in_state(inst, "Error", fmu_type)
     assert i.step(0.0, 1e-3) == ERROR
     assert i.call("fmi2Terminate") == ERROR
+    assert i.call("fmi2EnterContinuousTimeMode") == ERROR
     s, _ = i.get_real([i.vr["F1"]])
     assert s == OK
     assert i.call("fmi2Reset") == OK
     i.ready()
-    assert i.step(0.0, 1e-3) == OK
+    if fmu_type == 1:
+        assert i.step(0.0, 1e-3) == OK
 
 
 # ----- values ----------------------------------------------------------------------------------
@@ -334,11 +389,12 @@ def test_status_queries(inst):
 
 
 @pytest.mark.parametrize("fname", ["fmi2EnterEventMode", "fmi2EnterContinuousTimeMode", "fmi2SetTime",
-                                   "fmi2GetDerivatives", "fmi2GetContinuousStates", "fmi2GetDirectionalDerivative"])
-def test_unsupported_functions_refuse_with_a_reason(inst, fname):
+                                   "fmi2GetDerivatives", "fmi2GetContinuousStates", "fmi2GetEventIndicators",
+                                   "fmi2SetContinuousStates", "fmi2GetNominalsOfContinuousStates"])
+def test_model_exchange_functions_refuse_on_a_co_simulation_instance(inst, fname):
     i = ready(inst)
     assert i.call(fname, *zero_args(fname)) == ERROR
-    assert "not provided" in i.last_error()
+    assert "is a Model Exchange function; this instance was instantiated for Co-Simulation" in i.last_error()
     assert i.step(0.0, 1e-3) == OK
 
 

@@ -10,7 +10,7 @@ use std::time::Instant;
 
 use libloading::{Library, Symbol};
 use timbertruck::fmi2::ffi::{fmi2CallbackFunctions, fmi2CoSimulation};
-use timbertruck::fmi2::variables::{by_name, guid};
+use timbertruck::fmu::variables::{by_name, guid};
 use timbertruck::model::assembly::{Vec20, Vec4};
 use timbertruck::model::stepper::Discretisation;
 use timbertruck::model::{Params, Truck};

@@ -4,8 +4,9 @@ use std::fs;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-use timbertruck::fmi2::description::{model_description_xml, MODEL_IDENTIFIER};
-use timbertruck::fmi2::variables::{self, Causality};
+use timbertruck::fmu::model_description_xml;
+use timbertruck::fmu::variables::MODEL_IDENTIFIER;
+use timbertruck::fmu::variables;
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
@@ -90,16 +91,11 @@ pub fn documentation_html() -> Result<String> {
     let template = fs::read_to_string(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
     let mut rows = String::new();
     for v in variables::table() {
-        let causality = match v.causality {
-            Causality::Parameter => "parameter",
-            Causality::CalculatedParameter => "calculated parameter",
-            Causality::Input => "input",
-            Causality::Output => "output",
-        };
+        let causality = v.causality.xml();
         let start = v.start.map(|s| s.to_string()).unwrap_or_default();
         rows.push_str(&format!(
             "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
-            v.name,
+            html_escape(&v.name),
             v.vr,
             causality,
             html_escape(v.unit),

@@ -1,0 +1,154 @@
+//! fmi2Get/Set{Real,Integer,Boolean,String}: the layer checks value references, types and
+//! whether the variable may be set in the current state; the model checks values.
+
+use std::ffi::c_char;
+
+use super::instance::{done, Call, Instance, Outcome};
+use super::logger::to_cstring;
+use super::model::Model;
+use super::variables::{Causality, VarType, Variability};
+use super::Status;
+
+impl<M: Model> Instance<M> {
+    #[cold]
+    fn bad_reference(&self, call: Call, vr: u32, ty: VarType) -> Status {
+        let info = M::info();
+        match info.variable(vr) {
+            Some(v) => self.fail(call.name(), format_args!("value reference {vr} ({}) is a {} variable, not {}", v.name, v.ty.name(), ty.name())),
+            None => self.fail(call.name(), format_args!("unknown value reference {vr} (this FMU has 0..{})", info.variables.len().saturating_sub(1))),
+        }
+    }
+
+    #[cold]
+    fn not_settable(&self, call: Call, vr: u32) -> Status {
+        let v = &M::info().variables[vr as usize];
+        let mode = self.env.mode;
+        match v.causality {
+            Causality::Parameter if v.variability == Variability::Fixed => self.fail(
+                call.name(),
+                format_args!("{} is a fixed parameter and cannot be set in state {} (only before fmi2ExitInitializationMode)", v.name, mode.name()),
+            ),
+            Causality::Parameter | Causality::Input => self.fail(call.name(), format_args!("{} is {} and cannot be set in state {}", v.name, v.causality.text(), mode.name())),
+            c => self.fail(call.name(), format_args!("{} is {}; only inputs and parameters can be set", v.name, c.text())),
+        }
+    }
+
+    /// Every value reference exists and has type `ty`.
+    #[inline]
+    fn check_readable(&self, call: Call, vrs: &[u32], ty: VarType) -> Result<(), Status> {
+        self.check(call)?;
+        let vars = &M::info().variables;
+        match vrs.iter().find(|&&vr| vars.get(vr as usize).is_none_or(|v| v.ty != ty)) {
+            None => Ok(()),
+            Some(&vr) => Err(self.bad_reference(call, vr, ty)),
+        }
+    }
+
+    /// Every value reference exists, has type `ty` and may be set now.
+    #[inline]
+    fn check_settable(&self, call: Call, vrs: &[u32], ty: VarType) -> Result<(), Status> {
+        self.check_readable(call, vrs, ty)?;
+        let info = M::info();
+        let mode = self.env.mode as u8;
+        match vrs.iter().find(|&&vr| info.settable[vr as usize] & mode == 0) {
+            None => Ok(()),
+            Some(&vr) => Err(self.not_settable(call, vr)),
+        }
+    }
+
+    fn apply(&mut self, call: Call, r: super::model::ModelResult) -> Outcome {
+        match r {
+            Ok(()) => Ok(Status::Ok),
+            Err(f) => Err(self.fault(call, f)),
+        }
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
+        const C: Call = Call::GetReal;
+        if let Err(s) = self.check_readable(C, vrs, VarType::Real) {
+            return s;
+        }
+        let r = self.model.get_real(&self.env, vrs, out);
+        done(self.apply(C, r))
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
+        const C: Call = Call::SetReal;
+        if let Err(s) = self.check_settable(C, vrs, VarType::Real) {
+            return s;
+        }
+        let r = self.model.set_real(&self.env, vrs, values);
+        done(self.apply(C, r))
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
+        const C: Call = Call::GetInteger;
+        if let Err(s) = self.check_readable(C, vrs, VarType::Integer) {
+            return s;
+        }
+        let r = self.model.get_integer(&self.env, vrs, out);
+        done(self.apply(C, r))
+    }
+
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Status {
+        const C: Call = Call::SetInteger;
+        if let Err(s) = self.check_settable(C, vrs, VarType::Integer) {
+            return s;
+        }
+        let r = self.model.set_integer(&self.env, vrs, values);
+        done(self.apply(C, r))
+    }
+
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Status {
+        const C: Call = Call::GetBoolean;
+        if let Err(s) = self.check_readable(C, vrs, VarType::Boolean) {
+            return s;
+        }
+        let r = self.model.get_boolean(&self.env, vrs, out);
+        done(self.apply(C, r))
+    }
+
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Status {
+        const C: Call = Call::SetBoolean;
+        if let Err(s) = self.check_settable(C, vrs, VarType::Boolean) {
+            return s;
+        }
+        let r = self.model.set_boolean(&self.env, vrs, values);
+        done(self.apply(C, r))
+    }
+
+    /// fmi2GetString: the pointers stay valid until the next fmi2GetString call.
+    pub fn get_string(&mut self, vrs: &[u32], out: &mut [*const c_char]) -> Status {
+        const C: Call = Call::GetString;
+        if let Err(s) = self.check_readable(C, vrs, VarType::String) {
+            return s;
+        }
+        match self.model.get_string(&self.env, vrs) {
+            Ok(texts) => {
+                self.strings = texts.iter().map(|t| to_cstring(t)).collect();
+                for (o, c) in out.iter_mut().zip(&self.strings) {
+                    *o = c.as_ptr();
+                }
+                Status::Ok
+            }
+            Err(f) => self.fault(C, f),
+        }
+    }
+
+    /// fmi2SetString; `None` is a NULL or non-UTF-8 value, refused.
+    pub fn set_string(&mut self, vrs: &[u32], values: &[Option<&str>]) -> Status {
+        const C: Call = Call::SetString;
+        if let Err(s) = self.check_settable(C, vrs, VarType::String) {
+            return s;
+        }
+        let mut texts = Vec::with_capacity(values.len());
+        for (&vr, v) in vrs.iter().zip(values) {
+            match v {
+                Some(t) => texts.push(*t),
+                None => return self.fail(C.name(), format_args!("{}: the value is NULL or not UTF-8", M::info().variables[vr as usize].name)),
+            }
+        }
+        let r = self.model.set_string(&self.env, vrs, &texts);
+        done(self.apply(C, r))
+    }
+}

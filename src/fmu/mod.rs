@@ -1,0 +1,665 @@
+//! The TimberTruck FMU: the truck model ([`crate::model`]) behind the generic FMI layer's
+//! [`Model`] trait. Here live what the FMU adds to the physics: the road the truck drives
+//! over, the tyre contact set, exact stepping between communication points (CS), the
+//! right-hand side, event indicators and time events (ME), and FMU states.
+//!
+//! Conventions: the state is x = [q; q̇] measured from the flat-road static equilibrium
+//! (heave up, pitch nose-down positive); forces positive in compression; SI units.
+
+pub mod snapshot;
+pub mod variables;
+
+use crate::fmi2::model::{Env, EventInfo, Fault, Model, ModelInfo, ModelResult};
+use crate::fmi2::Interface;
+use crate::model::assembly::NQ;
+use crate::model::drive::{self, ContactEvent, Drive, EVENT_DT, FULL};
+use crate::model::elements::coord;
+use crate::model::road::{self as road, Profile};
+use crate::model::{Params, Settings, Truck, Vec20, Vec4};
+pub use snapshot::TruckSnapshot;
+use variables::{Slot, INT_SETTINGS, MAX_ROAD_HEIGHT, MAX_ROAD_RATE};
+
+/// `modelDescription.xml` of the TimberTruck FMU.
+pub fn model_description_xml() -> String {
+    crate::fmi2::description::model_description_xml(variables::info())
+}
+
+/// The truck as an FMU model.
+pub struct TruckFmu {
+    params: Params,
+    settings: Settings,
+    /// The built model; `None` after a parameter change until it is needed.
+    truck: Option<Truck>,
+    /// The road and contact law, and the (start, stop) times it was built for.
+    drive: Option<(Drive, (f64, Option<f64>))>,
+    /// Model Exchange: the times where the road jumps or kinks under an axle group.
+    time_events: Vec<f64>,
+    /// Tyres in contact: bit i set while tyre i touches the road.
+    contact: u8,
+    /// Before the first step: the state must be recomputed at rest for the current inputs.
+    at_rest_pending: bool,
+    x: Vec20,
+    /// Road heights added to the built-in road, m.
+    z: Vec4,
+    /// Co-Simulation: their rates over the step (fmi2SetRealInputDerivatives), m/s.
+    zdot: Vec4,
+    /// Model Exchange: their rates as inputs dz1..dz4, m/s.
+    dz: Vec4,
+    dz_warned: bool,
+    scratch: Vec<f64>,
+    events: Vec<ContactEvent>,
+}
+
+fn refuse(msg: impl Into<String>) -> Fault {
+    Fault::refuse(msg)
+}
+
+impl TruckFmu {
+    /// Builds what the parameters, settings and experiment define (the vehicle, the road),
+    /// if not built yet.
+    fn build(&mut self, env: &Env) -> Result<(), String> {
+        if self.truck.is_none() {
+            self.settings.validate().map_err(|e| e.to_string())?;
+            self.truck = Some(Truck::new(self.params.clone()).map_err(|e| e.to_string())?);
+            self.drive = None;
+        }
+        let key = (env.start_time, env.stop_time);
+        if self.drive.as_ref().is_none_or(|(_, k)| *k != key) {
+            let d = self.build_drive(env)?;
+            self.time_events = if env.interface == Interface::ModelExchange {
+                d.time_events(env.stop_time.unwrap_or(env.start_time + 600.0))
+            } else {
+                Vec::new()
+            };
+            self.drive = Some((d, key));
+        }
+        Ok(())
+    }
+
+    #[inline]
+    fn built(&self, env: &Env) -> bool {
+        self.truck.is_some() && self.drive.as_ref().is_some_and(|(_, k)| *k == (env.start_time, env.stop_time))
+    }
+
+    /// The road from the settings and parameters.
+    fn build_drive(&self, env: &Env) -> Result<Drive, String> {
+        let p = &self.params;
+        let st = &self.settings;
+        let profile = match st.road_profile {
+            0 => Profile::Flat,
+            1 => Profile::Bump { x: p.bump_x, width: p.bump_width, height: p.bump_height },
+            2 => Profile::Step { x: p.step_x, height: p.step_height },
+            3 => Profile::Plank { x: p.plank_x, width: p.plank_width, height: p.plank_height },
+            4 => Profile::Sine { wavelength: p.sine_wavelength, amplitude: p.sine_amplitude },
+            5 => {
+                // As long as the run: from behind the last axle to ahead of the front at stopTime
+                // (10 minutes if no stopTime is set; beyond that the road is level).
+                let duration = env.stop_time.map(|s| s - env.start_time).unwrap_or(600.0).max(0.0);
+                let from = p.x_start - p.s4 - p.contact_length - 1.0;
+                let length = p.Vx * duration + p.s4 + 2.0 * p.contact_length + 2.0;
+                Profile::Table(road::iso8608(st.iso_class as u32, st.road_seed as u32 as u64, from, length))
+            }
+            _ => {
+                let path = road::resolve_profile_path(&st.profile_file, env.resource_dir.as_deref());
+                Profile::Table(road::read_profile_file(&path).map_err(|e| e.to_string())?)
+            }
+        };
+        Ok(Drive {
+            profile,
+            contact_length: p.contact_length,
+            vx: p.Vx,
+            x_start: p.x_start,
+            t0: env.start_time,
+            offsets: p.axle_offsets(),
+            liftoff: st.tyre_liftoff,
+        })
+    }
+
+    /// Builds the model if needed and, before the first step, places it at rest on the road
+    /// and the current inputs.
+    fn settle(&mut self, env: &Env) -> Result<(), String> {
+        self.build(env)?;
+        if env.before_start() && self.at_rest_pending {
+            let (d, _) = self.drive.as_ref().expect("built above");
+            let road0 = d.road(env.start_time);
+            let x = self.truck.as_ref().expect("built above").at_rest(&(road0 + self.z)).map_err(|e| e.to_string())?;
+            self.x = x;
+            self.contact = FULL;
+            self.at_rest_pending = false;
+        }
+        Ok(())
+    }
+
+    fn ready(&mut self, env: &Env, what: &str) -> ModelResult {
+        if !self.built(env) || self.at_rest_pending {
+            self.settle(env).map_err(|e| refuse(format!("{what}: {e}")))?;
+        }
+        Ok(())
+    }
+
+    /// The rate of the external road z: the CS ramp, or the ME inputs dz.
+    #[inline]
+    fn external_rate(&self, env: &Env) -> Vec4 {
+        match env.interface {
+            Interface::CoSimulation => self.zdot,
+            Interface::ModelExchange => self.dz,
+        }
+    }
+
+    /// Road heights under the axle groups now (built-in road + z) and their rates.
+    fn road_now(&self, env: &Env) -> (Vec4, Vec4) {
+        let rate = self.external_rate(env);
+        match &self.drive {
+            Some((d, _)) if !d.profile.is_flat() => (d.road(env.time) + self.z, d.road_rate(env.time) + rate),
+            _ => (self.z, rate),
+        }
+    }
+
+    fn flat_road(&self) -> bool {
+        self.drive.as_ref().is_none_or(|(d, _)| d.profile.is_flat())
+    }
+
+    /// Contact forces now, N: zero for a tyre off the road.
+    fn forces_now(&self, env: &Env) -> [f64; 4] {
+        let truck = self.truck.as_ref().expect("callers build the model first");
+        if self.contact == FULL && self.flat_road() {
+            return truck.contact_forces(&self.x, &self.z, &self.external_rate(env));
+        }
+        let (u, ud) = self.road_now(env);
+        std::array::from_fn(|i| if drive::in_contact(self.contact, i) { truck.contact_force(&self.x, &u, &ud, i) } else { 0.0 })
+    }
+
+    /// ẋ now, in the current contact set.
+    fn derivative_now(&mut self, env: &Env) -> Vec20 {
+        let (u, ud) = self.road_now(env);
+        let (x, contact) = (self.x, self.contact);
+        self.truck.as_mut().expect("callers build the model first").derivative_in_mode(&x, contact, &u, &ud)
+    }
+
+    fn value_of(&mut self, env: &Env, slot: Slot, forces: &mut Option<[f64; 4]>, der: &mut Option<Vec20>) -> f64 {
+        if let Slot::Derivative(k) = slot {
+            if der.is_none() {
+                *der = Some(self.derivative_now(env));
+            }
+            return der.expect("just set")[k];
+        }
+        let truck = self.truck.as_ref().expect("callers build the model first");
+        let mut f = || *forces.get_or_insert_with(|| self.forces_now(env));
+        let p = &self.params;
+        match slot {
+            Slot::Input(i) => self.z[i],
+            Slot::InputRate(i) => self.dz[i],
+            Slot::Force(i) => f()[i],
+            Slot::ForceTotal => f().iter().sum(),
+            Slot::Position(i) => p.x_start + p.Vx * (env.time - env.start_time) - p.axle_offsets()[i],
+            Slot::Coord(j) => self.x[j],
+            Slot::Velocity(j) => self.x[NQ + j],
+            Slot::Param(id) => p.get(id),
+            Slot::Derived(k) => {
+                let d = truck.derived();
+                [d.m_c, d.m_ct, d.Iy, d.Iyt, d.Iyd][k]
+            }
+            Slot::StaticForce(i) => truck.static_forces()[i],
+            Slot::ScriptStaticForce(i) => truck.script_static_forces()[i],
+            Slot::NaturalFrequency(k) => truck.natural_frequencies()[k],
+            Slot::EigenRe(k) => truck.eigenvalues()[k].re,
+            Slot::EigenIm(k) => truck.eigenvalues()[k].im,
+            Slot::Road(i) => self.road_now(env).0[i],
+            Slot::Derivative(_) | Slot::Contact(_) | Slot::IntSetting(_) | Slot::Liftoff | Slot::ProfileFile => {
+                unreachable!("not a Real variable, or handled above")
+            }
+        }
+    }
+
+    fn settings_changed(&mut self) {
+        self.truck = None;
+        self.drive = None;
+        self.at_rest_pending = true;
+    }
+
+    /// ∂unknown/∂known in the current contact set (knowns: inputs z, dz and the states).
+    fn partial(&self, env: &Env, ss: &crate::model::assembly::StateSpace, unknown: Slot, known: Slot) -> f64 {
+        let truck = self.truck.as_ref().expect("built");
+        let on = |i: usize| drive::in_contact(self.contact, i);
+        let me = env.interface == Interface::ModelExchange;
+        match (unknown, known) {
+            (Slot::Derivative(r), Slot::Coord(j)) => ss.a[(r, j)],
+            (Slot::Derivative(r), Slot::Velocity(j)) => ss.a[(r, NQ + j)],
+            (Slot::Derivative(r), Slot::Input(i)) => ss.b[(r, i)],
+            (Slot::Derivative(r), Slot::InputRate(i)) => ss.e[(r, i)],
+            (Slot::Force(i), k) if on(i) => {
+                let (kt, ct) = truck.tyre(i);
+                match k {
+                    Slot::Input(m) if m == i => kt,
+                    Slot::InputRate(m) if m == i && me => ct,
+                    Slot::Coord(j) if j == coord::AXLE[i] => -kt,
+                    Slot::Velocity(j) if j == coord::AXLE[i] => -ct,
+                    _ => 0.0,
+                }
+            }
+            (Slot::ForceTotal, k) => (0..4).map(|i| self.partial(env, ss, Slot::Force(i), k)).sum(),
+            (Slot::Road(i), Slot::Input(m)) if m == i => 1.0,
+            (Slot::Coord(j), Slot::Coord(m)) if j == m => 1.0,
+            _ => 0.0,
+        }
+    }
+}
+
+impl Model for TruckFmu {
+    type Snapshot = TruckSnapshot;
+
+    fn info() -> &'static ModelInfo {
+        variables::info()
+    }
+
+    fn new(_env: &Env) -> Self {
+        TruckFmu {
+            params: Params::default(),
+            settings: Settings::default(),
+            truck: None,
+            drive: None,
+            time_events: Vec::new(),
+            contact: FULL,
+            at_rest_pending: true,
+            x: Vec20::zeros(),
+            z: Vec4::zeros(),
+            zdot: Vec4::zeros(),
+            dz: Vec4::zeros(),
+            dz_warned: false,
+            scratch: Vec::new(),
+            events: Vec::new(),
+        }
+    }
+
+    fn setup_experiment(&mut self, env: &Env, tolerance: Option<f64>) {
+        if let (Some(tol), Interface::CoSimulation) = (tolerance, env.interface) {
+            env.event(|| format!("tolerance {tol} ignored: Co-Simulation steps are exact"));
+        }
+        self.at_rest_pending = true;
+    }
+
+    fn exit_initialization(&mut self, env: &Env) -> ModelResult {
+        self.settle(env).map_err(refuse)?;
+        let t = self.truck.as_ref().expect("settled");
+        env.event(|| {
+            let f = t.static_forces();
+            format!(
+                "initialized at t = {} s: static contact forces F1..F4 = {:.3} {:.3} {:.3} {:.3} kN (total {:.3} kN), lowest natural frequency {:.3} Hz",
+                env.time,
+                f[0] / 1e3,
+                f[1] / 1e3,
+                f[2] / 1e3,
+                f[3] / 1e3,
+                t.equilibrium().total_weight / 1e3,
+                t.natural_frequencies()[0]
+            )
+        });
+        Ok(())
+    }
+
+    // ----- get / set -----------------------------------------------------------------------
+
+    fn get_real(&mut self, env: &Env, vrs: &[u32], out: &mut [f64]) -> ModelResult {
+        if vrs.is_empty() {
+            return Ok(());
+        }
+        // While stepping the model is built and settled; before that, build it on demand.
+        self.ready(env, "the model cannot be built from the current parameters")?;
+        // The common case while stepping: contact forces only.
+        if vrs.iter().all(|vr| variables::FORCES.contains(vr)) {
+            let f = self.forces_now(env);
+            for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
+                *o = f[(vr - variables::FORCES.start) as usize];
+            }
+            return Ok(());
+        }
+        let (mut forces, mut der) = (None, None);
+        let slots = variables::slots();
+        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
+            *o = self.value_of(env, slots[vr as usize], &mut forces, &mut der);
+        }
+        Ok(())
+    }
+
+    fn set_real(&mut self, env: &Env, vrs: &[u32], values: &[f64]) -> ModelResult {
+        let before_start = env.before_start();
+        // The common case while stepping: finite road heights only.
+        if vrs.iter().zip(values).all(|(vr, v)| variables::INPUTS.contains(vr) && v.abs() <= MAX_ROAD_HEIGHT) {
+            for (&vr, &v) in vrs.iter().zip(values) {
+                let i = (vr - variables::INPUTS.start) as usize;
+                self.z[i] = v;
+                // A new value ends the extrapolation of the old one.
+                self.zdot[i] = 0.0;
+            }
+            self.at_rest_pending |= before_start;
+            return Ok(());
+        }
+        // Otherwise check everything first, so that a refused call changes nothing.
+        let slots = variables::slots();
+        let table = variables::table();
+        for (&vr, &v) in vrs.iter().zip(values) {
+            let name = &table[vr as usize].name;
+            match slots[vr as usize] {
+                Slot::Input(_) if !(v.abs() <= MAX_ROAD_HEIGHT) => {
+                    return Err(refuse(format!("input {name} = {v} refused: must be a finite road height within ±{MAX_ROAD_HEIGHT} m")));
+                }
+                Slot::InputRate(_) if !(v.abs() <= MAX_ROAD_RATE) => {
+                    return Err(refuse(format!("input {name} = {v} refused: must be a finite rate within ±{MAX_ROAD_RATE} m/s")));
+                }
+                Slot::Param(id) => id.rule().check(v).map_err(|why| refuse(format!("parameter {name} = {v} refused: {why}")))?,
+                _ => {}
+            }
+        }
+        for (&vr, &v) in vrs.iter().zip(values) {
+            match slots[vr as usize] {
+                Slot::Input(i) => {
+                    self.z[i] = v;
+                    self.zdot[i] = 0.0;
+                    self.at_rest_pending |= before_start;
+                }
+                Slot::InputRate(i) => {
+                    self.dz[i] = v;
+                    if v != 0.0 && env.interface == Interface::CoSimulation && !self.dz_warned {
+                        self.dz_warned = true;
+                        env.warn(&format!(
+                            "fmi2SetReal: {} = {v} is ignored in Co-Simulation (Model Exchange input); give the rate of z with fmi2SetRealInputDerivatives",
+                            table[vr as usize].name
+                        ));
+                    }
+                }
+                Slot::Param(id) => {
+                    if self.params.get(id).to_bits() != v.to_bits() {
+                        self.params.set(id, v);
+                        self.truck = None;
+                        self.at_rest_pending = true;
+                    }
+                }
+                s => unreachable!("the layer lets only inputs and parameters be set, not {s:?}"),
+            }
+        }
+        Ok(())
+    }
+
+    fn get_integer(&mut self, _env: &Env, vrs: &[u32], out: &mut [i32]) -> ModelResult {
+        let s = &self.settings;
+        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
+            if let Slot::IntSetting(k) = variables::slots()[vr as usize] {
+                *o = [s.road_profile, s.iso_class, s.road_seed][k];
+            }
+        }
+        Ok(())
+    }
+
+    fn set_integer(&mut self, _env: &Env, vrs: &[u32], values: &[i32]) -> ModelResult {
+        let k_of = |vr: u32| match variables::slots()[vr as usize] {
+            Slot::IntSetting(k) => k,
+            s => unreachable!("Integer variable in slot {s:?}"),
+        };
+        for (&vr, &x) in vrs.iter().zip(values) {
+            Settings::check_int(INT_SETTINGS[k_of(vr)], x).map_err(|e| refuse(format!("parameter {} = {x} refused: {}", e.name, e.reason)))?;
+        }
+        for (&vr, &x) in vrs.iter().zip(values) {
+            let s = &mut self.settings;
+            *[&mut s.road_profile, &mut s.iso_class, &mut s.road_seed][k_of(vr)] = x;
+        }
+        if !vrs.is_empty() {
+            self.settings_changed();
+        }
+        Ok(())
+    }
+
+    fn get_boolean(&mut self, env: &Env, vrs: &[u32], out: &mut [bool]) -> ModelResult {
+        let slots = variables::slots();
+        if vrs.iter().any(|&vr| matches!(slots[vr as usize], Slot::Contact(_))) {
+            self.ready(env, "the model cannot be built from the current parameters")?;
+        }
+        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
+            *o = match slots[vr as usize] {
+                Slot::Contact(i) => drive::in_contact(self.contact, i),
+                _ => self.settings.tyre_liftoff,
+            };
+        }
+        Ok(())
+    }
+
+    fn set_boolean(&mut self, _env: &Env, vrs: &[u32], values: &[bool]) -> ModelResult {
+        // tyre_liftoff is the only settable Boolean.
+        if let Some(&x) = values.iter().take(vrs.len()).last() {
+            self.settings.tyre_liftoff = x;
+            self.settings_changed();
+        }
+        Ok(())
+    }
+
+    fn get_string(&mut self, _env: &Env, vrs: &[u32]) -> ModelResult<Vec<String>> {
+        Ok(vrs.iter().map(|_| self.settings.profile_file.clone()).collect())
+    }
+
+    fn set_string(&mut self, _env: &Env, vrs: &[u32], values: &[&str]) -> ModelResult {
+        // profile_file is the only String.
+        if let Some(x) = values.iter().take(vrs.len()).last() {
+            self.settings.profile_file = x.to_string();
+            self.settings_changed();
+        }
+        Ok(())
+    }
+
+    // ----- Co-Simulation -------------------------------------------------------------------
+
+    fn do_step(&mut self, env: &Env, h: f64) -> ModelResult {
+        let t = env.time;
+        if !self.built(env) {
+            self.build(env).map_err(|e| Fault::fail(format!("the model cannot be built: {e}")))?;
+        }
+        let truck = self.truck.as_mut().expect("built above");
+        let (drive, _) = self.drive.as_ref().expect("built above");
+        let ramp = self.zdot != Vec4::zeros();
+        let failed = |e: crate::model::ModelError| Fault::fail(format!("step from t = {t} s failed: {e}"));
+        // Fast path: no road to follow, all tyres down, no internal step needed.
+        let mut slow = !(drive.profile.is_flat() && self.contact == FULL && (!drive.liftoff || h <= EVENT_DT));
+        if !slow {
+            let before = if drive.liftoff { Some(self.x) } else { None };
+            if ramp {
+                truck.step(&mut self.x, &self.z, &self.zdot, h).map_err(failed)?;
+            } else {
+                truck.step_held(&mut self.x, &self.z, h).map_err(failed)?;
+            }
+            if let Some(before) = before {
+                let u = self.z + self.zdot * h;
+                if (0..4).any(|i| truck.contact_force(&self.x, &u, &self.zdot, i) < 0.0) {
+                    // A tyre leaves the road within this step: redo it with the event located.
+                    self.x = before;
+                    slow = true;
+                }
+            }
+        }
+        if slow {
+            self.events.clear();
+            drive::advance(truck, drive, &mut self.x, &mut self.contact, t, h, &self.z, &self.zdot, &mut self.scratch, &mut self.events).map_err(failed)?;
+            for ev in &self.events {
+                env.event(|| format!("t = {:.6} s: axle group {} {}", ev.time, ev.axle + 1, if ev.lands { "lands" } else { "leaves the road" }));
+            }
+        }
+        if ramp {
+            self.z += self.zdot * h;
+        }
+        Ok(())
+    }
+
+    fn set_input_derivatives(&mut self, _env: &Env, vrs: &[u32], _orders: &[i32], values: &[f64]) -> ModelResult {
+        let slots = variables::slots();
+        for (&vr, &v) in vrs.iter().zip(values) {
+            let name = &variables::table()[vr as usize].name;
+            if !matches!(slots[vr as usize], Slot::Input(_)) {
+                return Err(refuse(format!("{name} takes no input derivatives: they are for the road heights z1..z4")));
+            }
+            if !(v.abs() <= MAX_ROAD_RATE) {
+                return Err(refuse(format!("derivative of {name} = {v} refused: must be finite and within ±{MAX_ROAD_RATE} m/s")));
+            }
+        }
+        for (&vr, &v) in vrs.iter().zip(values) {
+            if let Slot::Input(i) = slots[vr as usize] {
+                self.zdot[i] = v;
+            }
+        }
+        Ok(())
+    }
+
+    fn get_output_derivatives(&mut self, env: &Env, vrs: &[u32], orders: &[i32], out: &mut [f64]) -> ModelResult {
+        self.ready(env, "the model cannot be built")?;
+        let (u, ud) = self.road_now(env);
+        let (x, contact) = (self.x, self.contact);
+        let vx = self.params.Vx;
+        let truck = self.truck.as_mut().expect("settled");
+        for ((&vr, &order), o) in vrs.iter().zip(orders).zip(out.iter_mut()) {
+            let order = order as u32;
+            let mut fd = || {
+                let d = truck.force_derivatives_in_mode(&x, contact, &u, &ud, order);
+                std::array::from_fn::<f64, 4, _>(|i| if drive::in_contact(contact, i) { d[i] } else { 0.0 })
+            };
+            *o = match variables::slots()[vr as usize] {
+                Slot::Force(i) => fd()[i],
+                Slot::ForceTotal => fd().iter().sum(),
+                Slot::Road(i) => {
+                    if order == 1 {
+                        ud[i]
+                    } else {
+                        0.0
+                    }
+                }
+                Slot::Contact(_) => 0.0,
+                Slot::Position(_) => {
+                    if order == 1 {
+                        vx
+                    } else {
+                        0.0
+                    }
+                }
+                Slot::Coord(j) => {
+                    if order == 1 {
+                        x[NQ + j]
+                    } else {
+                        truck.derivative_in_mode(&x, contact, &u, &ud)[NQ + j]
+                    }
+                }
+                s => unreachable!("output in slot {s:?}"),
+            };
+        }
+        Ok(())
+    }
+
+    // ----- Model Exchange ------------------------------------------------------------------
+
+    fn get_continuous_states(&mut self, env: &Env, out: &mut [f64]) -> ModelResult {
+        self.ready(env, "the model cannot be built")?;
+        out.copy_from_slice(self.x.as_slice());
+        Ok(())
+    }
+
+    fn set_continuous_states(&mut self, _env: &Env, x: &[f64]) -> ModelResult {
+        if let Some(k) = x.iter().position(|v| !v.is_finite()) {
+            let name = &variables::table()[Self::info().states[k] as usize].name;
+            return Err(refuse(format!("x[{k}] ({name}) = {} refused: continuous states must be finite", x[k])));
+        }
+        self.x.as_mut_slice().copy_from_slice(x);
+        Ok(())
+    }
+
+    fn get_derivatives(&mut self, env: &Env, out: &mut [f64]) -> ModelResult {
+        self.ready(env, "the model cannot be built")?;
+        let d = self.derivative_now(env);
+        out.copy_from_slice(d.as_slice());
+        Ok(())
+    }
+
+    /// Per tyre: in contact, its force over the static force (lift-off when it turns
+    /// negative); in flight, the smaller of its compression and its would-be force (landing
+    /// when both turn positive). Constant 1 with the linear tyre.
+    fn get_event_indicators(&mut self, env: &Env, out: &mut [f64]) -> ModelResult {
+        if !self.settings.tyre_liftoff {
+            out.fill(1.0);
+            return Ok(());
+        }
+        self.ready(env, "the model cannot be built")?;
+        let (u, ud) = self.road_now(env);
+        let truck = self.truck.as_ref().expect("settled");
+        let f0 = truck.static_forces();
+        for (i, o) in out.iter_mut().enumerate() {
+            let (k, _) = truck.tyre(i);
+            *o = drive::event_value(truck, &self.x, &u, &ud, i, drive::in_contact(self.contact, i), k) / f0[i];
+        }
+        Ok(())
+    }
+
+    fn event_update(&mut self, env: &Env) -> ModelResult<EventInfo> {
+        self.ready(env, "the model cannot be built")?;
+        if self.settings.tyre_liftoff {
+            let (u, ud) = self.road_now(env);
+            let truck = self.truck.as_ref().expect("settled");
+            for i in 0..4 {
+                let on = drive::in_contact(self.contact, i);
+                let (k, _) = truck.tyre(i);
+                let e = drive::event_value(truck, &self.x, &u, &ud, i, on, k);
+                if (on && e < 0.0) || (!on && e > 0.0) {
+                    self.contact ^= 1 << i;
+                    env.event(|| format!("t = {:.6} s: axle group {} {}", env.time, i + 1, if on { "leaves the road" } else { "lands" }));
+                }
+            }
+        }
+        let eps = 1e-12 * env.time.abs().max(1.0);
+        let next = self.time_events.iter().copied().find(|&te| te > env.time + eps);
+        Ok(EventInfo { next_event_time: next, ..EventInfo::default() })
+    }
+
+    // ----- both ----------------------------------------------------------------------------
+
+    fn directional_derivative(&mut self, env: &Env, unknowns: &[u32], knowns: &[u32], seed: &[f64], out: &mut [f64]) -> ModelResult {
+        self.ready(env, "the model cannot be built")?;
+        let contact = self.contact;
+        let ss = self.truck.as_mut().expect("settled").mode_state_space(contact).0.clone();
+        let slots = variables::slots();
+        for (&u, o) in unknowns.iter().zip(out.iter_mut()) {
+            *o = knowns.iter().zip(seed).map(|(&k, &s)| s * self.partial(env, &ss, slots[u as usize], slots[k as usize])).sum();
+        }
+        Ok(())
+    }
+
+    fn snapshot(&self) -> TruckSnapshot {
+        TruckSnapshot {
+            params: self.params.clone(),
+            settings: self.settings.clone(),
+            contact: self.contact,
+            x: self.x.into(),
+            z: self.z.into(),
+            zdot: self.zdot.into(),
+            dz: self.dz.into(),
+        }
+    }
+
+    fn restore(&mut self, env: &Env, s: &TruckSnapshot) {
+        if self.truck.as_ref().is_some_and(|t| *t.params() != s.params) || self.settings != s.settings {
+            self.truck = None;
+            self.drive = None;
+        }
+        self.params = s.params.clone();
+        self.settings = s.settings.clone();
+        self.contact = s.contact;
+        self.x = Vec20::from(s.x);
+        self.z = Vec4::from(s.z);
+        self.zdot = Vec4::from(s.zdot);
+        self.dz = Vec4::from(s.dz);
+        // A state taken before initialization holds no settled vehicle yet.
+        self.at_rest_pending = env.before_start();
+    }
+
+    fn encode(s: &TruckSnapshot, out: &mut Vec<u8>) {
+        snapshot::encode(s, out)
+    }
+
+    fn decode(bytes: &[u8]) -> Result<TruckSnapshot, String> {
+        snapshot::decode(bytes)
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,318 @@
+//! The truck through the generic layer, in safe Rust (the C ABI is tested from Python and
+//! through the `fmi` crate).
+
+use std::path::PathBuf;
+
+use super::variables::{by_name, guid, table, Slot};
+use super::*;
+use crate::fmi2::instance::Instance;
+use crate::fmi2::logger::Logger;
+use crate::fmi2::{Interface, Mode, Status};
+
+type Inst = Instance<TruckFmu>;
+
+fn vr(name: &str) -> u32 {
+    by_name(name).unwrap_or_else(|| panic!("no variable {name}")).vr
+}
+
+fn new(interface: Interface) -> Inst {
+    Inst::instantiate(Some("t"), interface, Some(guid()), Some("file:///tmp/x%20y"), Logger::silent(), false).unwrap()
+}
+
+fn ready(interface: Interface) -> Inst {
+    let mut i = new(interface);
+    assert_eq!(i.setup_experiment(None, 0.0, Some(10.0)), Status::Ok);
+    assert_eq!(i.enter_initialization_mode(), Status::Ok);
+    assert_eq!(i.exit_initialization_mode(), Status::Ok);
+    i
+}
+
+fn get(i: &mut Inst, names: &[&str]) -> Vec<f64> {
+    let vrs: Vec<u32> = names.iter().map(|n| vr(n)).collect();
+    let mut out = vec![f64::NAN; vrs.len()];
+    assert_eq!(i.get_real(&vrs, &mut out), Status::Ok, "get {names:?}");
+    out
+}
+
+/// The checked-in file is what the code generates: value references, names and the GUID
+/// of the binary and of the XML cannot drift apart.
+#[test]
+fn checked_in_model_description_is_current() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription/modelDescription.xml");
+    let on_disk = std::fs::read_to_string(path).unwrap_or_default();
+    assert!(
+        on_disk == model_description_xml(),
+        "modelDescription/modelDescription.xml is out of date: run `cargo xtask fmu` (or `cargo xtask md`) and commit it"
+    );
+}
+
+#[test]
+fn every_variable_appears_once_with_its_reference() {
+    let xml = model_description_xml();
+    for v in table() {
+        let needle = format!("name=\"{}\" valueReference=\"{}\"", v.name.replace('(', "(").replace(')', ")"), v.vr);
+        assert_eq!(xml.matches(&needle).count(), 1, "{needle}");
+    }
+    assert!(xml.contains(guid()));
+    assert!(xml.contains("<ModelExchange") && xml.contains("<CoSimulation"));
+    assert_eq!(xml.matches("<Unknown index=").count(), table().iter().filter(|v| v.causality == crate::fmi2::variables::Causality::Output).count() + 20 + table().iter().filter(|v| v.initial == crate::fmi2::variables::Initial::Calculated).count());
+}
+
+#[test]
+fn instantiate_checks_arguments() {
+    let g = guid();
+    assert!(Inst::instantiate(None, Interface::CoSimulation, Some(g), None, Logger::silent(), false).is_none());
+    assert!(Inst::instantiate(Some("a"), Interface::CoSimulation, Some("{wrong}"), None, Logger::silent(), false).is_none());
+    assert!(Inst::instantiate(Some("a"), Interface::ModelExchange, None, None, Logger::silent(), false).is_none());
+    let i = Inst::instantiate(Some("a"), Interface::ModelExchange, Some(g), Some("file:///tmp/x%20y"), Logger::silent(), false).unwrap();
+    assert_eq!(i.resource_dir().unwrap(), &PathBuf::from("/tmp/x y"));
+    assert_eq!(i.interface(), Interface::ModelExchange);
+}
+
+#[test]
+fn call_sequence_is_enforced() {
+    let mut i = new(Interface::CoSimulation);
+    assert_eq!(i.do_step(0.0, 1e-3), Status::Error);
+    assert_eq!(i.exit_initialization_mode(), Status::Error);
+    let mut v = [0.0];
+    assert_eq!(i.get_real(&[vr("F1")], &mut v), Status::Error);
+    assert_eq!(i.enter_initialization_mode(), Status::Ok);
+    assert_eq!(i.setup_experiment(None, 0.0, None), Status::Error);
+    assert_eq!(i.exit_initialization_mode(), Status::Ok);
+    assert_eq!(i.mode(), Mode::StepComplete);
+    assert_eq!(i.set_time(0.5), Status::Error, "a Model Exchange call on a CS instance");
+    assert_eq!(i.do_step(0.0, 1e-3), Status::Ok);
+    assert_eq!(i.terminate(), Status::Ok);
+    assert_eq!(i.do_step(1e-3, 1e-3), Status::Error);
+    assert_eq!(i.reset(), Status::Ok);
+    assert_eq!(i.mode(), Mode::Instantiated);
+
+    let mut m = new(Interface::ModelExchange);
+    assert_eq!(m.enter_initialization_mode(), Status::Ok);
+    assert_eq!(m.exit_initialization_mode(), Status::Ok);
+    assert_eq!(m.mode(), Mode::EventMode);
+    assert_eq!(m.do_step(0.0, 1e-3), Status::Error, "a CS call on an ME instance");
+    assert_eq!(m.set_continuous_states(&[0.0; 20]), Status::Error, "only in continuous-time mode");
+    assert!(m.new_discrete_states().is_ok());
+    assert_eq!(m.enter_continuous_time_mode(), Status::Ok);
+    assert!(m.new_discrete_states().is_err(), "only in event mode");
+    assert_eq!(m.set_continuous_states(&[0.0; 19]), Status::Error, "wrong nx");
+    assert_eq!(m.set_continuous_states(&[0.0; 20]), Status::Ok);
+    assert_eq!(m.enter_event_mode(), Status::Ok);
+    assert_eq!(m.terminate(), Status::Ok);
+}
+
+#[test]
+fn refused_sets_change_nothing() {
+    let mut i = ready(Interface::CoSimulation);
+    let (z1, f1, csf) = (vr("z1"), vr("F1"), vr("Csf"));
+    assert_eq!(i.set_real(&[z1, z1], &[0.01, f64::NAN]), Status::Error);
+    assert_eq!(get(&mut i, &["z1"]), [0.0]);
+    assert_eq!(i.set_real(&[z1], &[0.01]), Status::Ok);
+    assert_eq!(i.set_real(&[z1, z1], &[0.02, 2e3]), Status::Error);
+    assert_eq!(get(&mut i, &["z1"]), [0.01], "the refused call left z1 as it was");
+    assert_eq!(i.set_real(&[csf], &[1.0]), Status::Error, "fixed parameter after initialization");
+    assert_eq!(get(&mut i, &["Csf"]), [200e3]);
+    assert_eq!(i.set_real(&[f1], &[1.0]), Status::Error, "outputs cannot be set");
+    assert_eq!(i.set_real(&[99_999], &[1.0]), Status::Error);
+    assert_eq!(i.do_step(0.0, 0.0), Status::Error);
+    assert_eq!(i.do_step(0.0, -1e-3), Status::Error);
+    assert_eq!(i.do_step(0.5, 1e-3), Status::Error, "communication point mismatch");
+    assert_eq!(i.do_step(1e-13, 1e-3), Status::Ok, "rounding is accepted");
+    assert_eq!(i.mode(), Mode::StepComplete);
+}
+
+#[test]
+fn parameters_are_checked_when_set_and_when_initializing() {
+    let mut i = new(Interface::CoSimulation);
+    assert_eq!(i.set_real(&[vr("m_uf")], &[-5.0]), Status::Error);
+    assert_eq!(i.set_real(&[vr("load_fraction")], &[2.0]), Status::Error);
+    assert_eq!(i.set_real(&[vr("s2")], &[30.0]), Status::Ok, "valid alone");
+    assert_eq!(i.enter_initialization_mode(), Status::Ok);
+    assert_eq!(i.exit_initialization_mode(), Status::Error, "s2 > s3 is refused at initialization");
+    assert_eq!(i.mode(), Mode::InitializationMode);
+    assert_eq!(i.set_real(&[vr("s2")], &[6.835]), Status::Ok);
+    assert_eq!(i.exit_initialization_mode(), Status::Ok);
+    assert_eq!(get(&mut i, &["m_uf", "load_fraction"]), [250.0, 1.0]);
+}
+
+#[test]
+fn state_round_trip_is_bit_identical() {
+    let mut i = ready(Interface::CoSimulation);
+    let z = [vr("z1"), vr("z2")];
+    let f = [vr("F1"), vr("F2"), vr("F3"), vr("F4")];
+    assert_eq!(i.set_real(&z, &[0.01, 0.02]), Status::Ok);
+    for k in 0..10 {
+        assert_eq!(i.do_step(k as f64 * 1e-3, 1e-3), Status::Ok);
+    }
+    let s = i.get_fmu_state(None).unwrap();
+    let mut a = [[0.0; 4]; 50];
+    for (k, out) in a.iter_mut().enumerate() {
+        assert_eq!(i.do_step(0.01 + k as f64 * 1e-3, 1e-3), Status::Ok);
+        assert_eq!(i.get_real(&f, out), Status::Ok);
+    }
+    assert_eq!(i.set_fmu_state(s), Status::Ok);
+    let mut bytes = vec![0u8; i.serialized_size(s).unwrap()];
+    assert_eq!(i.serialize(s, &mut bytes), Status::Ok);
+    let s2 = i.deserialize(&bytes, None).unwrap();
+    for round in [s, s2] {
+        assert_eq!(i.set_fmu_state(round), Status::Ok);
+        for (k, expect) in a.iter().enumerate() {
+            let mut out = [0.0; 4];
+            assert_eq!(i.do_step(0.01 + k as f64 * 1e-3, 1e-3), Status::Ok);
+            assert_eq!(i.get_real(&f, &mut out), Status::Ok);
+            assert_eq!(out.map(f64::to_bits), expect.map(f64::to_bits));
+        }
+    }
+    bytes[40] ^= 1;
+    assert!(i.deserialize(&bytes, None).is_err());
+    assert_eq!(i.free_fmu_state(s), Status::Ok);
+    assert_eq!(i.free_fmu_state(s), Status::Error, "double free is refused");
+    assert_eq!(i.set_fmu_state(12345), Status::Error);
+}
+
+#[test]
+fn every_single_byte_corruption_of_a_state_is_refused() {
+    let mut i = ready(Interface::CoSimulation);
+    assert_eq!(i.set_real(&[vr("z3")], &[0.02]), Status::Ok);
+    assert_eq!(i.do_step(0.0, 0.05), Status::Ok);
+    let s = i.get_fmu_state(None).unwrap();
+    let mut b = vec![0u8; i.serialized_size(s).unwrap()];
+    assert_eq!(i.serialize(s, &mut b), Status::Ok);
+    for k in 0..b.len() {
+        let mut c = b.clone();
+        c[k] ^= 0x5a;
+        assert!(i.deserialize(&c, None).is_err(), "flipping byte {k} was not detected");
+    }
+    for n in [0, 7, 31, 32, b.len() - 1] {
+        assert!(i.deserialize(&b[..n], None).is_err(), "{n} bytes");
+    }
+    assert!(i.deserialize(&b, None).is_ok());
+}
+
+#[test]
+fn snapshot_payload_round_trips() {
+    let s = TruckSnapshot {
+        params: Params { load_fraction: 0.5, Vx: 12.5, ..Params::default() },
+        settings: Settings { road_profile: 6, profile_file: "roads/E4 km 12.csv".into(), ..Settings::default() },
+        contact: 0b1011,
+        x: std::array::from_fn(|i| i as f64 * 1e-3 - 0.004),
+        z: [0.01, 0.0, -0.02, 0.03],
+        zdot: [0.0, 0.5, 0.0, 0.0],
+        dz: [0.0, 0.0, 0.1, 0.0],
+    };
+    let mut b = Vec::new();
+    snapshot::encode(&s, &mut b);
+    assert_eq!(snapshot::decode(&b).unwrap(), s);
+    let mut bad = b.clone();
+    let o = b.len() - 4 - "roads/E4 km 12.csv".len() - 3 * 4 - 4;
+    bad[o] = 0b1_0000;
+    assert!(snapshot::decode(&bad).unwrap_err().contains("contact"));
+}
+
+/// ME right-hand side: ẋ = A x + B u (+ E u̇) of the report, here checked against the
+/// matrices the exact stepper uses and against a CS step.
+#[test]
+fn model_exchange_derivatives_are_the_state_space_model() {
+    let mut m = ready(Interface::ModelExchange);
+    assert_eq!(m.set_real(&[vr("z2")], &[0.01]), Status::Ok);
+    assert!(m.new_discrete_states().is_ok());
+    assert_eq!(m.enter_continuous_time_mode(), Status::Ok);
+    let mut x: Vec<f64> = (0..20).map(|k| 1e-3 * ((k * 7 % 11) as f64 - 5.0)).collect();
+    x[NQ + 1] = 0.05;
+    assert_eq!(m.set_continuous_states(&x), Status::Ok);
+    let mut d = vec![0.0; 20];
+    assert_eq!(m.get_derivatives(&mut d), Status::Ok);
+    let truck = Truck::new(Params::default()).unwrap();
+    let xv = Vec20::from_column_slice(&x);
+    let expect = truck.derivative(&xv, &Vec4::new(0.0, 0.01, 0.0, 0.0), &Vec4::zeros());
+    for k in 0..20 {
+        assert!((d[k] - expect[k]).abs() <= 1e-12 * expect[k].abs().max(1.0), "{k}: {} vs {}", d[k], expect[k]);
+    }
+    // The derivative variables read the same values.
+    let names: Vec<String> = (0..20).map(|k| table()[Inst::info_of().derivatives[k] as usize].name.clone()).collect();
+    let refs: Vec<&str> = names.iter().map(String::as_str).collect();
+    assert_eq!(get(&mut m, &refs), d);
+}
+
+impl Inst {
+    fn info_of() -> &'static crate::fmi2::model::ModelInfo {
+        <TruckFmu as crate::fmi2::model::Model>::info()
+    }
+}
+
+#[test]
+fn nan_states_are_refused_with_the_state_named() {
+    let mut m = ready(Interface::ModelExchange);
+    assert!(m.new_discrete_states().is_ok());
+    assert_eq!(m.enter_continuous_time_mode(), Status::Ok);
+    let mut x = [0.0; 20];
+    x[3] = f64::NAN;
+    assert_eq!(m.set_continuous_states(&x), Status::Error);
+    let mut back = [1.0; 20];
+    assert_eq!(m.get_continuous_states(&mut back), Status::Ok);
+    assert!(back.iter().all(|v| *v == 0.0), "the refused call changed nothing");
+    let mut ind = [0.0; 4];
+    assert_eq!(m.get_event_indicators(&mut ind), Status::Ok);
+    assert!(ind.iter().all(|v| (*v - 1.0).abs() < 1e-12), "at rest every tyre carries its static load: {ind:?}");
+    assert_eq!(m.get_event_indicators(&mut [0.0; 3]), Status::Error, "wrong ni");
+}
+
+#[test]
+fn time_events_bracket_the_step_under_every_axle() {
+    let mut m = new(Interface::ModelExchange);
+    assert_eq!(m.setup_experiment(None, 0.0, Some(3.0)), Status::Ok);
+    assert_eq!(m.set_integer(&[vr("road_profile")], &[2]), Status::Ok);
+    assert_eq!(m.enter_initialization_mode(), Status::Ok);
+    assert_eq!(m.exit_initialization_mode(), Status::Ok);
+    let p = Params::default();
+    let dt = crate::model::drive::ROAD_DX / p.Vx;
+    let mut t = 0.0;
+    let mut events = Vec::new();
+    loop {
+        assert_eq!(m.set_time(t), Status::Ok);
+        let e = m.new_discrete_states().unwrap();
+        match e.next_event_time {
+            Some(te) => {
+                assert!(te > t);
+                events.push(te);
+                t = te;
+            }
+            None => break,
+        }
+    }
+    assert_eq!(events.len(), 8, "{events:?}");
+    for (i, s) in p.axle_offsets().iter().enumerate() {
+        let tau = (p.step_x + s) / p.Vx;
+        let (a, b) = (events[2 * i], events[2 * i + 1]);
+        assert!(a <= tau + 1e-12 && tau <= b + 1e-12 && (b - a - dt).abs() < 1e-12, "axle {i}: {tau} not in [{a}, {b}]");
+    }
+}
+
+#[test]
+fn directional_derivatives_are_the_jacobian() {
+    let mut m = ready(Interface::ModelExchange);
+    let info = Inst::info_of();
+    let truck = Truck::new(Params::default()).unwrap();
+    let ss = truck.state_space();
+    // One column of ∂ẋ/∂x and ∂F/∂x at a time.
+    for c in [0usize, 1, 5, 13] {
+        let mut out = vec![0.0; 20];
+        assert_eq!(m.directional_derivative(&info.derivatives, &[info.states[c]], &[1.0], &mut out), Status::Ok);
+        for r in 0..20 {
+            assert_eq!(out[r], ss.a[(r, c)], "A[{r},{c}]");
+        }
+    }
+    let mut df = [0.0; 1];
+    assert_eq!(m.directional_derivative(&[vr("F2")], &[vr("z2")], &[1.0], &mut df), Status::Ok);
+    assert_eq!(df[0], Params::default().Cwr);
+    assert_eq!(m.directional_derivative(&[vr("F2")], &[vr("y2")], &[2.0], &mut df), Status::Ok);
+    assert_eq!(df[0], -2.0 * Params::default().Cwr);
+    assert_eq!(m.directional_derivative(&[vr("F2")], &[vr("Csf")], &[1.0], &mut df), Status::Error, "a parameter is no known");
+    assert_eq!(m.directional_derivative(&[vr("z1")], &[vr("z2")], &[1.0], &mut df), Status::Error, "an input is no unknown");
+    let mut cs = ready(Interface::CoSimulation);
+    assert_eq!(cs.directional_derivative(&[vr("F3")], &[vr("z3")], &[1.0], &mut df), Status::Ok);
+    assert_eq!(df[0], Params::default().Cwtf);
+    assert_eq!(cs.directional_derivative(&[vr("F3")], &[vr("y3")], &[1.0], &mut df), Status::Error, "no states in CS");
+    let _ = Slot::ForceTotal;
+}

@@ -1,0 +1,562 @@
+//! The TimberTruck variable table: the single source of every FMU variable's name, value
+//! reference, type, causality, variability, initial, start, unit and description, and of the
+//! model structure (output and derivative dependencies) written to modelDescription.xml.
+//!
+//! The value reference of a variable is its position in the table, so the get/set code (which
+//! indexes the table), `modelDescription.xml` (written from the table) and the GUID (a hash of
+//! the table) cannot disagree.
+
+use std::sync::OnceLock;
+
+use crate::fmi2::model::{Capabilities, ModelInfo};
+use crate::fmi2::variables::{Causality, DependencyKind, Initial, UnitDef, Unknown, VarType, Variability, Variable};
+use crate::model::assembly::{assemble, NQ};
+use crate::model::elements::coord;
+use crate::model::params::{ParamId, Params, Rule};
+
+/// Road heights beyond ±1 km, or rates beyond ±10 km/s, are unit errors, not roads; refusing
+/// them also keeps every state finite (an overflow would need inputs near 1e308).
+pub const MAX_ROAD_HEIGHT: f64 = 1e3;
+pub const MAX_ROAD_RATE: f64 = 1e4;
+
+/// Highest output derivative order (modelDescription maxOutputDerivativeOrder).
+pub const MAX_OUTPUT_DERIVATIVE_ORDER: i32 = 2;
+
+pub const MODEL_IDENTIFIER: &str = "TimberTruck";
+
+/// Default experiment: the report's runs last 8 s; 1 ms is the communication step of the
+/// study (the model itself has no step-size limit).
+pub const DEFAULT_STOP_TIME: f64 = 8.0;
+pub const DEFAULT_STEP_SIZE: f64 = 1e-3;
+
+/// Version of the truck's part of a serialized FMU state.
+pub const STATE_FORMAT: u32 = 3;
+
+/// Where a variable's value lives.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Slot {
+    /// Road height z_i under axle group i (added to the built-in road).
+    Input(usize),
+    /// Rate of z_i for the tyre damper (Model Exchange).
+    InputRate(usize),
+    /// Contact force F_i.
+    Force(usize),
+    /// Sum of the four contact forces.
+    ForceTotal,
+    /// Road coordinate x_i of axle group i.
+    Position(usize),
+    /// Coordinate q_j (index into the model's q), from static equilibrium; a continuous state.
+    Coord(usize),
+    /// Rate of q_j; a continuous state.
+    Velocity(usize),
+    /// Derivative of state k of x = [q; q̇].
+    Derivative(usize),
+    Param(ParamId),
+    /// m_c, m_ct, Iy, Iyt, Iyd.
+    Derived(usize),
+    /// Static contact force from the equilibrium solution.
+    StaticForce(usize),
+    /// Static axle load by the report script's formula.
+    ScriptStaticForce(usize),
+    /// Undamped natural frequency k (ascending).
+    NaturalFrequency(usize),
+    EigenRe(usize),
+    EigenIm(usize),
+    /// Road height under axle group i: the built-in road as the tyre sees it, plus z_i.
+    Road(usize),
+    /// Whether axle group i is in contact with the road (Boolean).
+    Contact(usize),
+    /// road_profile, iso_class, road_seed (Integer parameters).
+    IntSetting(usize),
+    /// tyre_liftoff (Boolean parameter).
+    Liftoff,
+    /// profile_file (String parameter).
+    ProfileFile,
+}
+
+/// Names of the Integer settings, in `Slot::IntSetting` order.
+pub const INT_SETTINGS: [&str; 3] = ["road_profile", "iso_class", "road_seed"];
+
+pub const UNITS: &[UnitDef] = &[
+    UnitDef { name: "1", kg: 0, m: 0, s: 0, rad: 0, display: &[("%", 100.0)] },
+    UnitDef { name: "m", kg: 0, m: 1, s: 0, rad: 0, display: &[("mm", 1000.0)] },
+    UnitDef { name: "rad", kg: 0, m: 0, s: 0, rad: 1, display: &[("deg", 57.295_779_513_082_32)] },
+    UnitDef { name: "N", kg: 1, m: 1, s: -2, rad: 0, display: &[("kN", 1e-3)] },
+    UnitDef { name: "N/m", kg: 1, m: 0, s: -2, rad: 0, display: &[("kN/mm", 1e-6)] },
+    UnitDef { name: "N.s/m", kg: 1, m: 0, s: -1, rad: 0, display: &[("kN.s/m", 1e-3)] },
+    UnitDef { name: "kg", kg: 1, m: 0, s: 0, rad: 0, display: &[("t", 1e-3)] },
+    UnitDef { name: "kg.m2", kg: 1, m: 2, s: 0, rad: 0, display: &[] },
+    UnitDef { name: "m/s", kg: 0, m: 1, s: -1, rad: 0, display: &[("km/h", 3.6)] },
+    UnitDef { name: "m/s2", kg: 0, m: 1, s: -2, rad: 0, display: &[] },
+    UnitDef { name: "Hz", kg: 0, m: 0, s: -1, rad: 0, display: &[] },
+    UnitDef { name: "1/s", kg: 0, m: 0, s: -1, rad: 0, display: &[] },
+    UnitDef { name: "rad/s", kg: 0, m: 0, s: -1, rad: 1, display: &[("deg/s", 57.295_779_513_082_32)] },
+    UnitDef { name: "rad/s2", kg: 0, m: 0, s: -2, rad: 1, display: &[] },
+];
+
+const AXLE_NAMES: [&str; 4] = ["truck front", "truck rear", "trailer front", "trailer rear"];
+
+/// The coordinates in the interface order, with their index into the model's q.
+pub const COORDS: [(&str, usize, &str, &str); 10] = [
+    ("y", 0, "m", "Truck body heave at its CoG, upward positive"),
+    ("phi1", 3, "rad", "Truck body pitch, positive nose down (front end lowered)"),
+    ("Y", 4, "m", "Trailer body heave at its CoG, upward positive"),
+    ("phi2", 7, "rad", "Trailer body pitch, positive nose down"),
+    ("w", 8, "m", "Drawbar heave at its CoG, upward positive"),
+    ("phi3", 9, "rad", "Drawbar pitch, positive nose down"),
+    ("y1", 1, "m", "Truck front axle group heave, upward positive"),
+    ("y2", 2, "m", "Truck rear axle group heave, upward positive"),
+    ("y3", 5, "m", "Trailer front axle group heave, upward positive"),
+    ("y4", 6, "m", "Trailer rear axle group heave, upward positive"),
+];
+
+fn display_for(unit: &str) -> Option<&'static str> {
+    match unit {
+        "N" => Some("kN"),
+        "m/s" => Some("km/h"),
+        "rad" => Some("deg"),
+        "kg" => Some("t"),
+        _ => None,
+    }
+}
+
+
+/// The COORDS entry of coordinate q_j.
+fn coord_by_index(j: usize) -> (&'static str, usize, &'static str, &'static str) {
+    *COORDS.iter().find(|c| c.1 == j).expect("every coordinate is listed")
+}
+
+fn build() -> (Vec<Variable>, Vec<Slot>) {
+    let mut v: Vec<Variable> = Vec::new();
+    let mut slots: Vec<Slot> = Vec::new();
+    #[allow(clippy::too_many_arguments)]
+    fn add(v: &mut Vec<Variable>, slots: &mut Vec<Slot>, name: String, causality: Causality, variability: Variability, initial: Initial, start: Option<f64>, unit: &'static str, description: String, slot: Slot) {
+        let mut var = Variable::real(v.len() as u32, name, causality, variability, initial, unit, description);
+        var.start = start;
+        var.display_unit = display_for(unit);
+        v.push(var);
+        slots.push(slot);
+    }
+    macro_rules! push {
+        ($($a:expr),* $(,)?) => { add(&mut v, &mut slots, $($a),*) };
+    }
+    use Causality::*;
+    use Variability::*;
+    for i in 0..4 {
+        push!(
+            format!("z{}", i + 1),
+            Input,
+            Continuous,
+            Initial::None,
+            Some(0.0),
+            "m",
+            format!(
+                "Road height under the {} axle group, upward positive, added to the built-in road (for a bridge: the deck displacement there)",
+                AXLE_NAMES[i]
+            ),
+            Slot::Input(i),
+        );
+        let z = v.last_mut().expect("just pushed");
+        z.min = Some(-MAX_ROAD_HEIGHT);
+        z.max = Some(MAX_ROAD_HEIGHT);
+    }
+    for i in 0..4 {
+        push!(
+            format!("F{}", i + 1),
+            Output,
+            Continuous,
+            Initial::Calculated,
+            None,
+            "N",
+            format!("Tyre contact force of the {} axle group on the road, positive in compression (static + dynamic)", AXLE_NAMES[i]),
+            Slot::Force(i),
+        );
+    }
+    push!("F_total".into(), Output, Continuous, Initial::Calculated, None, "N", "Sum of the four contact forces, positive in compression".into(), Slot::ForceTotal);
+    for i in 0..4 {
+        push!(
+            format!("x{}", i + 1),
+            Output,
+            Continuous,
+            Initial::Calculated,
+            None,
+            "m",
+            format!("Road coordinate of the {} axle group: x_start + Vx·(t − t_start) − s{}", AXLE_NAMES[i], i + 1),
+            Slot::Position(i),
+        );
+    }
+    for (name, j, unit, desc) in COORDS {
+        push!(name.into(), Output, Continuous, Initial::Calculated, None, unit, format!("{desc}, from static equilibrium on a flat road"), Slot::Coord(j));
+        v.last_mut().expect("just pushed").nominal = Some(if unit == "rad" { 1e-3 } else { 1e-2 });
+    }
+    for i in 0..4 {
+        push!(
+            format!("road{}", i + 1),
+            Output,
+            Continuous,
+            Initial::Calculated,
+            None,
+            "m",
+            format!("Road height under the {} axle group as its tyre sees it (built-in road, averaged over contact_length) plus z{}", AXLE_NAMES[i], i + 1),
+            Slot::Road(i),
+        );
+    }
+    for i in 0..4 {
+        push!(
+            format!("contact{}", i + 1),
+            Output,
+            Continuous,
+            Initial::Calculated,
+            None,
+            "1",
+            format!("Whether the {} axle group's tyres touch the road (false while it flies after a lift-off)", AXLE_NAMES[i]),
+            Slot::Contact(i),
+        );
+        let c = v.last_mut().expect("just pushed");
+        c.ty = VarType::Boolean;
+        c.variability = Variability::Discrete;
+    }
+    for &id in ParamId::ALL {
+        push!(id.name().into(), Parameter, Fixed, Initial::Exact, Some(id.default_value()), id.unit(), id.description().into(), Slot::Param(id));
+        let var = v.last_mut().expect("just pushed");
+        match id.rule() {
+            Rule::Positive | Rule::NonNegative => var.min = Some(0.0),
+            Rule::Fraction => {
+                var.min = Some(0.0);
+                var.max = Some(1.0);
+            }
+            Rule::Finite => {}
+        }
+    }
+    let int_settings = [
+        (3, "road_profile", 0.0, "Built-in road: 0 flat, 1 speed bump, 2 expansion-joint step, 3 plank, 4 sine, 5 ISO 8608 random road, 6 profile file"),
+        (4, "iso_class", 3.0, "ISO 8608 road class of road_profile 5: 1 = A, 2 = B, ... 8 = H (Gd(0.1 cycles/m) = 16·4^(class-1) × 1e-6 m³)"),
+        (5, "road_seed", 1.0, "Seed of the random phases of the ISO 8608 road: the same seed gives the same road"),
+    ];
+    for (k, (_, name, start, desc)) in int_settings.into_iter().enumerate() {
+        push!(name.into(), Parameter, Fixed, Initial::Exact, Some(start), "1", desc.into(), Slot::IntSetting(k));
+        v.last_mut().expect("just pushed").ty = VarType::Integer;
+    }
+    push!("tyre_liftoff".into(), Parameter, Fixed, Initial::Exact, Some(1.0), "1",
+        "Unilateral tyre contact: a tyre whose contact force would turn tensile leaves the road and lands again (false: the report's linear tyre)".into(), Slot::Liftoff);
+    v.last_mut().expect("just pushed").ty = VarType::Boolean;
+    push!("profile_file".into(), Parameter, Fixed, Initial::Exact, Some(0.0), "1",
+        "Road profile file of road_profile 6: CSV of road coordinate (m) and height (m); an absolute path or a name in the FMU's resources folder".into(), Slot::ProfileFile);
+    v.last_mut().expect("just pushed").ty = VarType::String;
+    let derived = [
+        ("m_c", "kg", "Truck sprung half-mass (kerb_truck + load_fraction·payload_truck)/2"),
+        ("m_ct", "kg", "Trailer sprung half-mass (kerb_trailer + load_fraction·payload_trailer)/2"),
+        ("Iy", "kg.m2", "Truck pitch inertia m_c(lf² + lr²)/2"),
+        ("Iyt", "kg.m2", "Trailer pitch inertia m_ct(lft² + lrt²)/2"),
+        ("Iyd", "kg.m2", "Drawbar pitch inertia m_d(lfd² + lrd²)/2"),
+    ];
+    for (k, (name, unit, desc)) in derived.into_iter().enumerate() {
+        push!(name.into(), CalculatedParameter, Fixed, Initial::Calculated, None, unit, desc.into(), Slot::Derived(k));
+    }
+    for i in 0..4 {
+        push!(
+            format!("F{}_static", i + 1),
+            CalculatedParameter,
+            Fixed,
+            Initial::Calculated,
+            None,
+            "N",
+            format!("Static contact force of the {} axle group on a flat road, from the equilibrium K·q0 = f_g", AXLE_NAMES[i]),
+            Slot::StaticForce(i),
+        );
+    }
+    for i in 0..4 {
+        push!(
+            format!("F{}_static_script", i + 1),
+            CalculatedParameter,
+            Fixed,
+            Initial::Calculated,
+            None,
+            "N",
+            format!(
+                "Static load of the {} axle group by the report script's formula (ignores the drawbar's load sharing; for comparison)",
+                AXLE_NAMES[i]
+            ),
+            Slot::ScriptStaticForce(i),
+        );
+    }
+    for k in 0..10 {
+        push!(
+            format!("f_n{}", k + 1),
+            CalculatedParameter,
+            Fixed,
+            Initial::Calculated,
+            None,
+            "Hz",
+            format!("Undamped natural frequency {} of 10 (ascending), all tyres in contact", k + 1),
+            Slot::NaturalFrequency(k),
+        );
+    }
+    for k in 0..20 {
+        push!(
+            format!("eig_re{:02}", k + 1),
+            CalculatedParameter,
+            Fixed,
+            Initial::Calculated,
+            None,
+            "1/s",
+            format!("Real part of eigenvalue {} of 20 of the state matrix A (sorted by modulus, then imaginary part)", k + 1),
+            Slot::EigenRe(k),
+        );
+        push!(
+            format!("eig_im{:02}", k + 1),
+            CalculatedParameter,
+            Fixed,
+            Initial::Calculated,
+            None,
+            "1/s",
+            format!("Imaginary part of eigenvalue {} of 20 of the state matrix A", k + 1),
+            Slot::EigenIm(k),
+        );
+    }
+    // Appended after the variables of the first release, so that their value references stay.
+    for i in 0..4 {
+        push!(
+            format!("dz{}", i + 1),
+            Input,
+            Continuous,
+            Initial::None,
+            Some(0.0),
+            "m/s",
+            format!(
+                "Rate of z{} for the {} tyre damper, upward positive. Model Exchange only (a solver cannot differentiate an input: connect the deck velocity if the tyres are damped); Co-Simulation ignores it and takes the rate of z from fmi2SetRealInputDerivatives",
+                i + 1,
+                AXLE_NAMES[i]
+            ),
+            Slot::InputRate(i),
+        );
+        let d = v.last_mut().expect("just pushed");
+        d.min = Some(-MAX_ROAD_RATE);
+        d.max = Some(MAX_ROAD_RATE);
+    }
+    // Velocities: the other ten continuous states (Model Exchange).
+    for j in 0..NQ {
+        let (name, _, unit, desc) = coord_by_index(j);
+        let vunit = if unit == "rad" { "rad/s" } else { "m/s" };
+        push!(format!("{name}_dot"), Local, Continuous, Initial::Calculated, None, vunit, format!("Rate of {name} ({desc})"), Slot::Velocity(j));
+        v.last_mut().expect("just pushed").nominal = Some(if unit == "rad" { 1e-2 } else { 1e-1 });
+    }
+    // State derivatives in state-vector order x = [q; q̇]: this order is the ME state vector.
+    for k in 0..2 * NQ {
+        let want = if k < NQ { Slot::Coord(k) } else { Slot::Velocity(k - NQ) };
+        let state = slots.iter().position(|s| *s == want).expect("states are in the table");
+        let (sname, sunit) = (v[state].name.clone(), v[state].unit);
+        let unit = match sunit {
+            "m" => "m/s",
+            "rad" => "rad/s",
+            "m/s" => "m/s2",
+            _ => "rad/s2",
+        };
+        push!(format!("der({sname})"), Local, Continuous, Initial::Calculated, None, unit, format!("Time derivative of {sname}"), Slot::Derivative(k));
+        v.last_mut().expect("just pushed").derivative_of = Some(state as u32);
+    }
+    (v, slots)
+}
+
+fn vr_of(slots: &[Slot], s: Slot) -> u32 {
+    slots.iter().position(|x| *x == s).expect("slot is in the table") as u32
+}
+
+/// ModelStructure. Dependencies are structural: a coefficient that is zero for the default
+/// parameters (undamped tyres) but not for others is listed. Contact modes remove tyre terms
+/// at events, so such dependencies are `dependent`, not `fixed`.
+fn structure(v: &[Variable], slots: &[Slot]) -> (Vec<Unknown>, Vec<Unknown>, Vec<Unknown>) {
+    use DependencyKind::*;
+    let input = |i| vr_of(slots, Slot::Input(i));
+    let rate = |i| vr_of(slots, Slot::InputRate(i));
+    let state = |k: usize| if k < NQ { vr_of(slots, Slot::Coord(k)) } else { vr_of(slots, Slot::Velocity(k - NQ)) };
+    let tyre = |i: usize| vec![(input(i), Dependent), (rate(i), Dependent), (state(coord::AXLE[i]), Dependent), (state(NQ + coord::AXLE[i]), Dependent)];
+    let outputs = v
+        .iter()
+        .zip(slots)
+        .filter(|(var, _)| var.causality == Causality::Output)
+        .map(|(var, &s)| {
+            let mut deps = match s {
+                Slot::Force(i) => tyre(i),
+                Slot::ForceTotal => (0..4).flat_map(tyre).collect(),
+                Slot::Road(i) => vec![(input(i), Constant)],
+                Slot::Coord(j) => vec![(state(j), Constant)],
+                _ => Vec::new(),
+            };
+            deps.sort_by_key(|d| d.0);
+            Unknown { vr: var.vr, deps: Some(deps) }
+        })
+        .collect();
+    // Structural pattern of A, B and E: every element damped, every tyre in contact.
+    let mut p = Params::default();
+    for id in [ParamId::Dwf, ParamId::Dwr, ParamId::Dwtf, ParamId::Dwtr] {
+        p.set(id, 1.0);
+    }
+    let ss = assemble(&p, [true; 4]).state_space();
+    let derivatives = (0..2 * NQ)
+        .map(|k| {
+            let der = vr_of(slots, Slot::Derivative(k));
+            let mut deps = Vec::new();
+            for m in 0..2 * NQ {
+                if ss.a[(k, m)] != 0.0 {
+                    // der(q) = q̇ exactly; the rest changes with the contact mode.
+                    deps.push((state(m), if k < NQ { Constant } else { Dependent }));
+                }
+            }
+            for i in 0..4 {
+                if ss.b[(k, i)] != 0.0 {
+                    deps.push((input(i), Dependent));
+                }
+                if ss.e[(k, i)] != 0.0 {
+                    deps.push((rate(i), Dependent));
+                }
+            }
+            deps.sort_by_key(|d| d.0);
+            Unknown { vr: der, deps: Some(deps) }
+        })
+        .collect();
+    // An initial unknown may depend on every parameter and input: no dependencies attribute.
+    let initial = v.iter().filter(|var| var.initial == Initial::Calculated).map(|var| Unknown { vr: var.vr, deps: None }).collect();
+    (outputs, derivatives, initial)
+}
+
+fn build_info() -> ModelInfo {
+    let (v, slots) = build();
+    let (outputs, derivatives, initial) = structure(&v, &slots);
+    ModelInfo::new(
+        MODEL_IDENTIFIER,
+        "Dynamic tyre contact forces of a timber truck + drawbar + trailer (half vehicle, 20-state linear model of the TME180 2025 report) for bridge studies",
+        env!("CARGO_PKG_VERSION"),
+        *b"TTRUCKS\0",
+        STATE_FORMAT,
+        v,
+        UNITS,
+        4,
+        outputs,
+        derivatives,
+        initial,
+        (0.0, DEFAULT_STOP_TIME, DEFAULT_STEP_SIZE),
+        Capabilities {
+            max_output_derivative_order: MAX_OUTPUT_DERIVATIVE_ORDER,
+            can_interpolate_inputs: true,
+            provides_directional_derivative: true,
+            completed_integrator_step_not_needed: true,
+        },
+    )
+}
+
+struct Tables {
+    info: ModelInfo,
+    slots: Vec<Slot>,
+}
+
+fn tables() -> &'static Tables {
+    static T: OnceLock<Tables> = OnceLock::new();
+    T.get_or_init(|| Tables { info: build_info(), slots: build().1 })
+}
+
+/// The model description's content.
+pub fn info() -> &'static ModelInfo {
+    &tables().info
+}
+
+/// All variables; `table()[vr]` is the variable with value reference `vr`.
+pub fn table() -> &'static [Variable] {
+    &info().variables
+}
+
+/// `slots()[vr]`: where the value of variable `vr` lives.
+#[inline]
+pub fn slots() -> &'static [Slot] {
+    &tables().slots
+}
+
+/// The variable with value reference `vr`, if there is one.
+pub fn lookup(vr: u32) -> Option<&'static Variable> {
+    table().get(vr as usize)
+}
+
+pub fn by_name(name: &str) -> Option<&'static Variable> {
+    table().iter().find(|v| v.name == name)
+}
+
+/// The value reference of the variable in `slot`.
+pub fn vr(slot: Slot) -> u32 {
+    vr_of(slots(), slot)
+}
+
+pub fn guid() -> &'static str {
+    &info().guid
+}
+
+/// The table starts with z1..z4 (value references 0..4) and F1..F4 (4..8), so that the calls
+/// made every step (set the road heights, read the forces) need no table look-up.
+/// `hot_path_layout_matches_the_table` checks it.
+pub const INPUTS: std::ops::Range<u32> = 0..4;
+pub const FORCES: std::ops::Range<u32> = 4..8;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::collections::HashSet;
+
+    #[test]
+    fn table_is_consistent() {
+        let t = table();
+        let mut names = HashSet::new();
+        assert_eq!(t.len(), slots().len());
+        for (i, v) in t.iter().enumerate() {
+            assert_eq!(v.vr as usize, i);
+            assert!(names.insert(v.name.clone()), "duplicate name {}", v.name);
+            assert!(!v.description.is_empty() && !v.unit.is_empty(), "{}", v.name);
+            assert!(UNITS.iter().any(|u| u.name == v.unit), "unit {} of {} is not defined", v.unit, v.name);
+            match v.causality {
+                Causality::Input | Causality::Parameter => assert!(v.start.is_some()),
+                _ => assert!(v.start.is_none()),
+            }
+        }
+        // The names of the interface contract.
+        for n in ["z1", "z4", "F1", "F4", "x1", "x4", "y", "phi1", "Y", "phi2", "w", "phi3", "y1", "y4", "Csf", "Dsd", "Cwf", "Dwtr", "m_uf", "m_d", "lf", "lrd", "kerb_truck", "payload_trailer", "load_fraction", "Vx", "s1", "s4", "x_start", "m_c", "m_ct", "Iy", "Iyt", "Iyd", "F1_static", "F4_static"] {
+            assert!(by_name(n).is_some(), "{n} missing");
+        }
+        assert!(guid().starts_with('{') && guid().len() == 38);
+    }
+
+    #[test]
+    fn hot_path_layout_matches_the_table() {
+        for (k, vr) in INPUTS.enumerate() {
+            assert_eq!(slots()[vr as usize], Slot::Input(k));
+        }
+        for (k, vr) in FORCES.enumerate() {
+            assert_eq!(slots()[vr as usize], Slot::Force(k));
+        }
+    }
+
+    #[test]
+    fn states_are_the_model_state_vector_in_order() {
+        let info = info();
+        assert_eq!(info.n_states(), 2 * NQ);
+        for (k, (&s, &d)) in info.states.iter().zip(&info.derivatives).enumerate() {
+            let want = if k < NQ { Slot::Coord(k) } else { Slot::Velocity(k - NQ) };
+            assert_eq!(slots()[s as usize], want);
+            assert_eq!(slots()[d as usize], Slot::Derivative(k));
+            assert_eq!(table()[d as usize].derivative_of, Some(s));
+            assert!(table()[s as usize].nominal.is_some());
+        }
+    }
+
+    #[test]
+    fn derivative_dependencies_follow_the_equations() {
+        let info = info();
+        let names = |k: usize| -> Vec<String> {
+            info.derivative_dependencies[k].deps.as_ref().unwrap().iter().map(|(vr, _)| table()[*vr as usize].name.clone()).collect()
+        };
+        // der(y1) = y1_dot; der(y1_dot) couples truck heave, pitch, y1 and its tyre input.
+        assert_eq!(names(coord::Y1), ["y1_dot"]);
+        let d = names(NQ + coord::Y1);
+        for n in ["z1", "dz1", "y", "phi1", "y1", "y_dot", "phi1_dot", "y1_dot"] {
+            assert!(d.contains(&n.to_string()), "der(y1_dot) lacks {n}: {d:?}");
+        }
+        assert!(!d.contains(&"z2".to_string()) && !d.contains(&"Y".to_string()), "{d:?}");
+    }
+}
