@@ -37,8 +37,8 @@ impl<M: Model> Instance<M> {
     #[inline]
     fn check_readable(&self, call: Call, vrs: &[u32], ty: VarType) -> Result<(), Status> {
         self.check(call)?;
-        let vars = &M::info().variables;
-        match vrs.iter().find(|&&vr| vars.get(vr as usize).is_none_or(|v| v.ty != ty)) {
+        let access = &M::info().access;
+        match vrs.iter().find(|&&vr| access.get(vr as usize).is_none_or(|a| a.0 != ty)) {
             None => Ok(()),
             Some(&vr) => Err(self.bad_reference(call, vr, ty)),
         }
@@ -50,7 +50,7 @@ impl<M: Model> Instance<M> {
         self.check_readable(call, vrs, ty)?;
         let info = M::info();
         let mode = self.env.mode as u8;
-        match vrs.iter().find(|&&vr| info.settable[vr as usize] & mode == 0) {
+        match vrs.iter().find(|&&vr| info.access[vr as usize].1 & mode == 0) {
             None => Ok(()),
             Some(&vr) => Err(self.not_settable(call, vr)),
         }

@@ -10,7 +10,7 @@ use std::path::PathBuf;
 use std::sync::OnceLock;
 
 use super::logger::{Logger, CATEGORIES};
-use super::variables::{fingerprint, guid_from, Causality, UnitDef, Unknown, Variable, Variability};
+use super::variables::{fingerprint, guid_from, Causality, UnitDef, Unknown, VarType, Variable, Variability};
 use super::{Interface, Mode, Status};
 
 /// Why a model refused or failed a call. `fatal` moves the instance to the Error state (the
@@ -141,8 +141,9 @@ pub struct ModelInfo {
     pub capabilities: Capabilities,
     pub fingerprint: [u64; 2],
     pub guid: String,
-    /// Per value reference: the states in which it can be set (0: never).
-    pub(crate) settable: Vec<u8>,
+    /// Per value reference: its type and the states in which it can be set (0: never); a
+    /// compact copy of the table for the checks on every get and set.
+    pub(crate) access: Vec<(VarType, u8)>,
     /// Per value reference: its index in `states`, if it is a continuous state.
     pub(crate) state_index: Vec<Option<usize>>,
 }
@@ -170,11 +171,11 @@ impl ModelInfo {
         let states: Vec<u32> = derivatives.iter().map(|&d| variables[d as usize].derivative_of.expect("filtered")).collect();
         let tag = format!("{model_identifier} {version} state-format {state_format}");
         let fp = fingerprint(&tag, &variables);
-        let settable = variables
+        let access = variables
             .iter()
             .map(|v| {
                 let before = Mode::Instantiated as u8 | Mode::InitializationMode as u8;
-                match (v.causality, v.variability) {
+                let settable = match (v.causality, v.variability) {
                     (Causality::Parameter, Variability::Fixed) => before,
                     (Causality::Parameter, _) => before | Mode::EventMode as u8 | Mode::StepComplete as u8,
                     (Causality::Input, Variability::Continuous) => {
@@ -182,7 +183,8 @@ impl ModelInfo {
                     }
                     (Causality::Input, _) => before | Mode::EventMode as u8 | Mode::StepComplete as u8,
                     _ => 0,
-                }
+                };
+                (v.ty, settable)
             })
             .collect();
         let mut state_index = vec![None; variables.len()];
@@ -207,7 +209,7 @@ impl ModelInfo {
             capabilities,
             fingerprint: fp,
             guid: guid_from(fp),
-            settable,
+            access,
             state_index,
         }
     }

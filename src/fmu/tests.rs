@@ -225,7 +225,9 @@ fn model_exchange_derivatives_are_the_state_space_model() {
     assert_eq!(m.get_derivatives(&mut d), Status::Ok);
     let truck = Truck::new(Params::default()).unwrap();
     let xv = Vec20::from_column_slice(&x);
-    let expect = truck.derivative(&xv, &Vec4::new(0.0, 0.01, 0.0, 0.0), &Vec4::zeros());
+    // The full state-space product, not the FMU's structured right-hand side.
+    let ss = truck.state_space();
+    let expect = ss.a * xv + ss.b * Vec4::new(0.0, 0.01, 0.0, 0.0);
     for k in 0..20 {
         assert!((d[k] - expect[k]).abs() <= 1e-12 * expect[k].abs().max(1.0), "{k}: {} vs {}", d[k], expect[k]);
     }

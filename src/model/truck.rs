@@ -3,7 +3,7 @@
 //! The state `x = [q̃; q̃̇]` is measured from the static equilibrium on a flat road, so gravity
 //! drops out of the dynamics (`K q0 = f_g` cancels it) and `x = 0` is the vehicle at rest.
 
-use nalgebra::Complex;
+use nalgebra::{Complex, SMatrix, SVector};
 
 use super::assembly::{assemble, Assembly, StateSpace, Vec10, Vec20, Vec4};
 use super::elements::NQ;
@@ -28,6 +28,8 @@ pub struct Truck {
     script_loads: [f64; 4],
     /// Constant term b of ẋ = A x + B u + b: zero about the equilibrium of the linear model.
     bias: Vec20,
+    /// The lower half of [A B E] (A's upper half is [0 I]: q̇ = q̇), for the right-hand side.
+    rhs_lower: SMatrix<f64, NQ, { 2 * NQ + 8 }>,
     cache: StepCache,
     /// The contact modes with some tyre off the road (bit i set: tyre i in contact), built
     /// when first needed.
@@ -61,8 +63,13 @@ impl Truck {
             return Err(ModelError::Unstable(format!("an eigenvalue has real part {worst:.3e} 1/s > 0")));
         }
         let frequencies = modal::natural_frequencies(&asm).ok_or_else(unusable)?;
+        let mut rhs_lower = SMatrix::<f64, NQ, { 2 * NQ + 8 }>::zeros();
+        rhs_lower.fixed_view_mut::<NQ, { 2 * NQ }>(0, 0).copy_from(&ss.a.fixed_view::<NQ, { 2 * NQ }>(NQ, 0));
+        rhs_lower.fixed_view_mut::<NQ, 4>(0, 2 * NQ).copy_from(&ss.b.fixed_view::<NQ, 4>(NQ, 0));
+        rhs_lower.fixed_view_mut::<NQ, 4>(0, 2 * NQ + 4).copy_from(&ss.e.fixed_view::<NQ, 4>(NQ, 0));
         let p = &params;
         let mut truck = Self {
+            rhs_lower,
             derived: params.derived(),
             tyre_k: [p.Cwf, p.Cwr, p.Cwtf, p.Cwtr],
             tyre_c: [p.Dwf, p.Dwr, p.Dwtf, p.Dwtr],
@@ -272,9 +279,19 @@ impl Truck {
         })
     }
 
-    /// `ẋ = A x + B z + E ż`.
+    /// `ẋ = A x + B z + E ż`, all tyres in contact. A's upper half is [0 I], so the work is
+    /// one 10×28 product: `q̈ = [A B E]_lower · [x; z; ż]`, and `d/dt q = q̇` is a copy.
     pub fn derivative(&self, x: &Vec20, z: &Vec4, zdot: &Vec4) -> Vec20 {
-        self.ss.a * x + self.ss.b * z + self.ss.e * zdot
+        let mut xu = SVector::<f64, { 2 * NQ + 8 }>::zeros();
+        xu.fixed_rows_mut::<{ 2 * NQ }>(0).copy_from(x);
+        xu.fixed_rows_mut::<4>(2 * NQ).copy_from(z);
+        xu.fixed_rows_mut::<4>(2 * NQ + 4).copy_from(zdot);
+        let mut acc = Vec10::zeros();
+        acc.gemv(1.0, &self.rhs_lower, &xu, 0.0);
+        let mut d = Vec20::zeros();
+        d.fixed_rows_mut::<NQ>(0).copy_from(&x.fixed_rows::<NQ>(NQ));
+        d.fixed_rows_mut::<NQ>(NQ).copy_from(&acc);
+        d
     }
 
     /// Time derivatives of order 1 or 2 of the state, for inputs `z + ż·t` (z̈ = 0).

@@ -167,6 +167,95 @@ fn floor_per_step(n: usize) -> (f64, f64, f64) {
     (t_nalgebra, t_plain, t_kernel)
 }
 
+type FloorSteps = unsafe extern "C" fn(*const f64, *mut f64, *const f64, usize) -> f64;
+type FloorMatvec = unsafe extern "C" fn(*const f64, *const f64, *mut f64, usize) -> f64;
+
+/// The plain-C floor (xtask/bench_floor.c, -O3, baseline x86-64): ns per exact step and per
+/// 20×20 mat-vec.
+fn c_floor(n: usize) -> Result<(f64, f64)> {
+    let src = crate::util::root().join("xtask/bench_floor.c");
+    let dir = target_dir().join("bench");
+    std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
+    let so = dir.join("libbench_floor.so");
+    let cc = std::env::var("CC").unwrap_or_else(|_| "cc".into());
+    crate::util::run(std::process::Command::new(&cc).args(["-O3", "-shared", "-fPIC", "-o"]).arg(&so).arg(&src))?;
+    let truck = Truck::new(Params::default()).expect("defaults are valid");
+    let d = Discretisation::new(truck.state_space(), &Vec20::zeros(), 1e-3);
+    let mut m: Vec<f64> = d.phi.as_slice().to_vec();
+    m.extend_from_slice(d.gamma0.as_slice());
+    let a: Vec<f64> = truck.state_space().a.as_slice().to_vec();
+    // SAFETY: our own C file, functions with the signatures above, buffers of the sizes they use.
+    unsafe {
+        let lib = Library::new(&so).map_err(|e| e.to_string())?;
+        let steps: Symbol<FloorSteps> = lib.get(b"floor_steps").map_err(|e| e.to_string())?;
+        let matvec: Symbol<FloorMatvec> = lib.get(b"floor_matvec").map_err(|e| e.to_string())?;
+        let mut x = [1e-3f64; 20];
+        let u = [0.01f64; 4];
+        let t_step = median_time(5, || {
+            black_box(steps(m.as_ptr(), x.as_mut_ptr(), u.as_ptr(), n));
+        }) / n as f64;
+        let mut out = [0.0f64; 20];
+        let t_mv = median_time(5, || {
+            black_box(matvec(a.as_ptr(), x.as_ptr(), out.as_mut_ptr(), n));
+        }) / n as f64;
+        Ok((t_step, t_mv))
+    }
+}
+
+type SetTimeFn = unsafe extern "C" fn(*mut c_void, f64) -> c_int;
+type StatesFn = unsafe extern "C" fn(*mut c_void, *mut f64, usize) -> c_int;
+type SetStatesFn = unsafe extern "C" fn(*mut c_void, *const f64, usize) -> c_int;
+type EventInfoFn = unsafe extern "C" fn(*mut c_void, *mut timbertruck::fmi2::ffi::fmi2EventInfo) -> c_int;
+
+/// Model Exchange through the C ABI: ns per fmi2GetDerivatives, and per set time + set states +
+/// get derivatives (one right-hand side evaluation of a solver).
+fn me_calls(lib: &Library, api: &Api, n: usize) -> Result<(f64, f64)> {
+    let callbacks = fmi2CallbackFunctions { logger: None, allocateMemory: None, freeMemory: None, stepFinished: None, componentEnvironment: std::ptr::null_mut() };
+    let name = CString::new("bench-me").expect("no NUL");
+    let g = CString::new(guid()).expect("no NUL");
+    // SAFETY: standard-conforming calls on a live instance.
+    unsafe {
+        let s = |e: libloading::Error| e.to_string();
+        let set_time: Symbol<SetTimeFn> = lib.get(b"fmi2SetTime").map_err(s)?;
+        let get_der: Symbol<StatesFn> = lib.get(b"fmi2GetDerivatives").map_err(s)?;
+        let set_states: Symbol<SetStatesFn> = lib.get(b"fmi2SetContinuousStates").map_err(s)?;
+        let new_discrete: Symbol<EventInfoFn> = lib.get(b"fmi2NewDiscreteStates").map_err(s)?;
+        let enter_ct: Symbol<Simple> = lib.get(b"fmi2EnterContinuousTimeMode").map_err(s)?;
+        let c = (api.instantiate)(name.as_ptr(), timbertruck::fmi2::ffi::fmi2ModelExchange, g.as_ptr(), std::ptr::null(), &callbacks, 0, 0);
+        if c.is_null() {
+            return Err("fmi2Instantiate (Model Exchange) returned NULL".into());
+        }
+        (api.setup)(c, 0, 0.0, 0.0, 0, 0.0);
+        let lo = vr("tyre_liftoff");
+        (api.set_boolean)(c, &lo, 1, &0);
+        (api.enter)(c);
+        (api.exit)(c);
+        let mut info = timbertruck::fmi2::ffi::fmi2EventInfo::default();
+        new_discrete(c, &mut info);
+        enter_ct(c);
+        let x = [1e-3f64; 20];
+        set_states(c, x.as_ptr(), 20);
+        let mut d = [0.0f64; 20];
+        let t_der = median_time(5, || {
+            for _ in 0..n {
+                get_der(c, d.as_mut_ptr(), 20);
+                black_box(&d);
+            }
+        }) / n as f64;
+        let t_rhs = median_time(5, || {
+            for k in 0..n {
+                set_time(c, k as f64 * 1e-6);
+                set_states(c, x.as_ptr(), 20);
+                get_der(c, d.as_mut_ptr(), 20);
+                black_box(&d);
+            }
+        }) / n as f64;
+        (api.terminate)(c);
+        (api.free)(c);
+        Ok((t_der, t_rhs))
+    }
+}
+
 /// Truck::step called directly from Rust (no C ABI), with the same input pattern.
 fn direct_step(n: usize) -> f64 {
     let mut truck = Truck::new(Params::default()).expect("defaults are valid");
@@ -197,7 +286,9 @@ pub fn cmd(args: &[String]) -> Result {
     let n = std::env::var("TIMBERTRUCK_BENCH_STEPS").ok().and_then(|v| v.parse().ok()).unwrap_or(2_000_000);
     let (floor_nalgebra, floor_plain, floor_kernel) = floor_per_step(n);
     let floor = floor_nalgebra.min(floor_plain);
+    let (c_step, c_matvec) = c_floor(n)?;
     let t_direct = direct_step(n);
+    let (t_der, t_rhs) = me_calls(&lib, &api, n)?;
     let mut err = None;
     // The report's linear model (tyre_liftoff = false), and with the default unilateral tyre.
     let mut t_abi = [0.0; 2];
@@ -237,11 +328,16 @@ pub fn cmd(args: &[String]) -> Result {
     println!("  nalgebra gemv       {:8.1} ns/step", floor_nalgebra * 1e9);
     println!("  plain loops         {:8.1} ns/step", floor_plain * 1e9);
     println!("  + finiteness check  {:8.1} ns/step (the FMU's Discretisation::step)", floor_kernel * 1e9);
+    println!("  plain C, -O3        {:8.1} ns/step (column-wise 20×24 multiply-add, baseline x86-64)", c_step * 1e9);
     println!("Truck::step called from Rust: {:8.1} ns/step", t_direct * 1e9);
     println!("through the C ABI (fmi2SetReal z1..z4, fmi2DoStep h = 1 ms, fmi2GetReal F1..F4):");
     for (k, what) in ["linear tyre (the report's model)", "unilateral tyre (lift-off checked)"].iter().enumerate() {
         println!("  {what:36} {:8.1} ns/step = {:.2} million steps/s, {:.2}× the floor", t_abi[k] * 1e9, 1e-6 / t_abi[k], t_abi[k] / floor);
     }
+    println!("  linear tyre against the plain-C step: {:.2}×", t_abi[0] / c_step);
+    println!("Model Exchange through the C ABI:");
+    println!("  fmi2GetDerivatives                   {:8.1} ns = {:.2}× a plain-C 20×20 mat-vec ({:.1} ns)", t_der * 1e9, t_der / c_matvec, c_matvec * 1e9);
+    println!("  fmi2SetTime + SetContinuousStates + GetDerivatives {:8.1} ns", t_rhs * 1e9);
     println!("60-case sweep (3 loads × 5 speeds × 4 roads, 8 s at 1 kHz, one core): {:.3} s", t_sweep);
     Ok(())
 }
