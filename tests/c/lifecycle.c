@@ -1,7 +1,10 @@
 /* The whole life of many instances, for valgrind memcheck: instantiate, set parameters,
  * initialize, step, save / serialize / deserialize / restore / free FMU states, refused calls
  * (whose error messages allocate), reset, terminate, free. One state is deliberately left to
- * fmi2FreeInstance. Exits non-zero if a call that must succeed fails.
+ * fmi2FreeInstance. Each cycle also runs a Model Exchange instance: event and continuous-time
+ * mode, explicit Euler steps through fmi2SetTime / fmi2SetContinuousStates /
+ * fmi2GetDerivatives / fmi2GetEventIndicators, directional derivatives, a saved state, refused
+ * calls. Exits non-zero if a call that must succeed fails.
  *
  * usage: lifecycle LIBRARY GUID VR_Z1 VR_F1 VR_CSF CYCLES [unload]
  * With `unload` the library is dlclose'd at the end, as some hosts do. */
@@ -50,6 +53,17 @@ F(fmi2SerializedFMUstateSize, int, C, void *, size_t *)
 F(fmi2SerializeFMUstate, int, C, void *, char *, size_t)
 F(fmi2DeSerializeFMUstate, int, C, const char *, size_t, void **)
 F(fmi2SetDebugLogging, int, C, int, size_t, const char *const *)
+typedef struct { int newDiscreteStatesNeeded, terminateSimulation, nominalsChanged, valuesChanged, nextEventTimeDefined; double nextEventTime; } EventInfo;
+F(fmi2NewDiscreteStates, int, C, EventInfo *)
+F(fmi2EnterEventMode, int, C)
+F(fmi2EnterContinuousTimeMode, int, C)
+F(fmi2CompletedIntegratorStep, int, C, int, int *, int *)
+F(fmi2SetTime, int, C, double)
+F(fmi2SetContinuousStates, int, C, const double *, size_t)
+F(fmi2GetContinuousStates, int, C, double *, size_t)
+F(fmi2GetDerivatives, int, C, double *, size_t)
+F(fmi2GetEventIndicators, int, C, double *, size_t)
+F(fmi2GetDirectionalDerivative, int, C, const VR *, size_t, const VR *, size_t, const double *, double *)
 
 #define LOADSYM(name) if (!(name = (name##_t)dlsym(lib, #name))) { printf("missing %s\n", #name); return 2; }
 #define MUST(call) do { if ((call) != 0) { printf("FAILED: %s (cycle %d)\n", #call, k); return 3; } } while (0)
@@ -64,7 +78,10 @@ int main(int argc, char **argv) {
     LOADSYM(fmi2Reset) LOADSYM(fmi2GetReal) LOADSYM(fmi2SetReal) LOADSYM(fmi2DoStep)
     LOADSYM(fmi2GetFMUstate) LOADSYM(fmi2SetFMUstate) LOADSYM(fmi2FreeFMUstate)
     LOADSYM(fmi2SerializedFMUstateSize) LOADSYM(fmi2SerializeFMUstate) LOADSYM(fmi2DeSerializeFMUstate)
-    LOADSYM(fmi2SetDebugLogging)
+    LOADSYM(fmi2SetDebugLogging) LOADSYM(fmi2NewDiscreteStates) LOADSYM(fmi2EnterEventMode)
+    LOADSYM(fmi2EnterContinuousTimeMode) LOADSYM(fmi2CompletedIntegratorStep) LOADSYM(fmi2SetTime)
+    LOADSYM(fmi2SetContinuousStates) LOADSYM(fmi2GetContinuousStates) LOADSYM(fmi2GetDerivatives)
+    LOADSYM(fmi2GetEventIndicators) LOADSYM(fmi2GetDirectionalDerivative)
     Callbacks cb = {logger, calloc, free, NULL, NULL};
     VR z0 = (VR)atoi(argv[3]), f0 = (VR)atoi(argv[4]), csf = (VR)atoi(argv[5]);
     int cycles = atoi(argv[6]);
@@ -114,6 +131,46 @@ int main(int argc, char **argv) {
         MUST(fmi2FreeFMUstate(c, &s1));
         MUST(fmi2Terminate(c));
         fmi2FreeInstance(c);
+
+        /* Model Exchange */
+        C m = fmi2Instantiate("leak-me", 0, argv[2], "file:///tmp/a%20b/resources", &cb, 0, k % 2);
+        if (!m) { printf("FAILED: instantiate ME (cycle %d)\n", k); return 3; }
+        MUST(fmi2SetDebugLogging(m, 1, 1, cats));
+        MUST(fmi2SetupExperiment(m, 1, 1e-6, 0.0, 1, 1.0));
+        MUST(fmi2EnterInitializationMode(m));
+        MUST(fmi2ExitInitializationMode(m));
+        EventInfo info;
+        MUST(fmi2NewDiscreteStates(m, &info));
+        MUST(fmi2EnterContinuousTimeMode(m));
+        double x[20], dx[20], ind[4], dd[4], one = 1.0;
+        int enter = 0, term = 0;
+        MUST(fmi2GetContinuousStates(m, x, 20));
+        MUSTNOT(fmi2GetContinuousStates(m, x, 19));
+        void *ms = NULL;
+        for (int n = 0; n < 200; n++) {
+            zs[0] = zs[1] = zs[2] = zs[3] = (n > 50) ? 0.03 : 0.0;
+            MUST(fmi2SetReal(m, z, 4, zs));
+            MUST(fmi2GetDerivatives(m, dx, 20));
+            for (int i = 0; i < 20; i++) x[i] += 1e-4 * dx[i];
+            MUST(fmi2SetTime(m, (n + 1) * 1e-4));
+            MUST(fmi2SetContinuousStates(m, x, 20));
+            MUST(fmi2GetEventIndicators(m, ind, 4));
+            MUST(fmi2CompletedIntegratorStep(m, 1, &enter, &term));
+            if (n == 100) {
+                MUST(fmi2GetFMUstate(m, &ms));
+                MUST(fmi2GetDirectionalDerivative(m, f, 4, z, 1, &one, dd));
+                MUST(fmi2EnterEventMode(m));
+                MUST(fmi2NewDiscreteStates(m, &info));
+                MUST(fmi2EnterContinuousTimeMode(m));
+            }
+        }
+        x[3] = nan;
+        MUSTNOT(fmi2SetContinuousStates(m, x, 20));
+        MUSTNOT(fmi2DoStep(m, 0.0, 1e-3, 1));
+        MUST(fmi2SetFMUstate(m, ms));
+        if (k % 2) MUST(fmi2FreeFMUstate(m, &ms)); /* else left for fmi2FreeInstance */
+        MUST(fmi2Terminate(m));
+        fmi2FreeInstance(m);
     }
     printf("cycles %d messages %ld\n", cycles, messages);
     if (argc == 8 && strcmp(argv[7], "unload") == 0) dlclose(lib);

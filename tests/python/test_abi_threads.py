@@ -76,3 +76,69 @@ def test_eight_threads_match_a_serial_run(lib, model_description):
         t.join()
     assert not errors, errors
     assert sorted(results) == seeds
+
+
+def me_case(lib, md, seed):
+    """A Model Exchange run (Heun's method, lift-off events handled, a state rollback); returns
+    every force bit."""
+    import abi
+    from test_abi_misuse import EventInfo
+    i = Instance(lib, md, name=f"me{seed}", fmu_type=0)
+    assert i.c
+    assert i.call("fmi2SetInteger", vr_array([i.vr["road_profile"]]), 1, (c_int * 1)(1)) == OK
+    i.ready(load_fraction=[1.0, 0.5, 0.0][seed % 3], Vx=15.0 + seed, bump_x=2.0 - 1.365)
+    info = EventInfo()
+    assert i.call("fmi2NewDiscreteStates", byref(info)) == OK
+    assert i.call("fmi2EnterContinuousTimeMode") == OK
+    x, d, d2, z = (c_double * 20)(), (c_double * 20)(), (c_double * 20)(), (c_double * 4)()
+    f, out = vr_array(i.refs(["F1", "F2", "F3", "F4"])), (c_double * 4)()
+    assert i.call("fmi2GetContinuousStates", x, 20) == OK
+    bits, h, state = [], 2e-4, c_void_p()
+    zprev = None
+    for k in range(2500):
+        t = k * h
+        assert i.call("fmi2GetDerivatives", d, 20) == OK
+        xp = (c_double * 20)(*[x[j] + h * d[j] for j in range(20)])
+        assert i.call("fmi2SetTime", t + h) == OK
+        assert i.call("fmi2SetContinuousStates", xp, 20) == OK
+        assert i.call("fmi2GetDerivatives", d2, 20) == OK
+        for j in range(20):
+            x[j] += 0.5 * h * (d[j] + d2[j])
+        assert i.call("fmi2SetContinuousStates", x, 20) == OK
+        assert i.call("fmi2GetEventIndicators", z, 4) == OK
+        if zprev is not None and any((a > 0) != (b > 0) for a, b in zip(zprev, z)):
+            assert i.call("fmi2EnterEventMode") == OK
+            assert i.call("fmi2NewDiscreteStates", byref(info)) == OK
+            assert i.call("fmi2EnterContinuousTimeMode") == OK
+            assert i.call("fmi2GetEventIndicators", z, 4) == OK
+        zprev = list(z)
+        assert i.call("fmi2GetReal", f, 4, out) == OK
+        bits.append(struct.pack("4d", *out))
+        if k == 1000:
+            assert i.call("fmi2GetFMUstate", byref(state)) == OK
+    assert i.call("fmi2SetFMUstate", state) == OK
+    assert i.call("fmi2GetReal", f, 4, out) == OK
+    bits.append(struct.pack("4d", *out))
+    i.call("fmi2FreeFMUstate", byref(state))
+    i.free()
+    return b"".join(bits)
+
+
+def test_eight_model_exchange_threads_match_a_serial_run(lib, model_description):
+    seeds = list(range(8))
+    serial = {s: me_case(lib, model_description, s) for s in seeds}
+    assert len(set(serial.values())) == len(seeds), "the cases differ from each other"
+    errors = []
+
+    def work(s):
+        try:
+            assert me_case(lib, model_description, s) == serial[s], f"thread {s} differs from the serial run"
+        except BaseException as e:  # reported below
+            errors.append((s, repr(e)))
+
+    threads = [threading.Thread(target=work, args=(s,)) for s in seeds]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert not errors, errors

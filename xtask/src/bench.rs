@@ -106,17 +106,16 @@ fn run_case(api: &Api, params: &[(u32, f64)], liftoff: bool, steps: usize, h: f6
     Ok(steps)
 }
 
-/// Median of `reps` timings of `f`, in seconds.
-fn median_time(reps: usize, mut f: impl FnMut()) -> f64 {
-    let mut v: Vec<f64> = (0..reps)
+/// Best of `reps` timings of `f`, in seconds. On a shared, noisy host the fastest run is the
+/// one least disturbed; floor and FMU are measured the same way, so their ratio is fair.
+fn best_time(reps: usize, mut f: impl FnMut()) -> f64 {
+    (0..reps)
         .map(|_| {
             let t = Instant::now();
             f();
             t.elapsed().as_secs_f64()
         })
-        .collect();
-    v.sort_by(f64::total_cmp);
-    v[reps / 2]
+        .fold(f64::INFINITY, f64::min)
 }
 
 /// The floor: one exact step is Φx + Γu, a dense 20×20 and a 20×4 matrix–vector product.
@@ -127,7 +126,7 @@ fn floor_per_step(n: usize) -> (f64, f64, f64) {
     let mut x = Vec20::repeat(1e-3);
     let mut out = Vec20::zeros();
     let u = Vec4::repeat(0.01);
-    let t_nalgebra = median_time(5, || {
+    let t_nalgebra = best_time(5, || {
         for _ in 0..n {
             d.apply(black_box(&x), &u, &u, false, &mut out);
             std::mem::swap(&mut x, &mut out);
@@ -139,7 +138,7 @@ fn floor_per_step(n: usize) -> (f64, f64, f64) {
     let gam: Vec<f64> = d.gamma0.as_slice().to_vec();
     let mut xs = [1e-3f64; 20];
     let us = [0.01f64; 4];
-    let t_plain = median_time(5, || {
+    let t_plain = best_time(5, || {
         for _ in 0..n {
             let mut o = [0.0f64; 20];
             for j in 0..20 {
@@ -158,7 +157,7 @@ fn floor_per_step(n: usize) -> (f64, f64, f64) {
     }) / n as f64;
     // the in-place step with its finiteness check, as the FMU calls it
     let mut xk = Vec20::repeat(1e-3);
-    let t_kernel = median_time(5, || {
+    let t_kernel = best_time(5, || {
         for _ in 0..n {
             d.step(black_box(&mut xk), &u, &u, false);
         }
@@ -191,11 +190,11 @@ fn c_floor(n: usize) -> Result<(f64, f64)> {
         let matvec: Symbol<FloorMatvec> = lib.get(b"floor_matvec").map_err(|e| e.to_string())?;
         let mut x = [1e-3f64; 20];
         let u = [0.01f64; 4];
-        let t_step = median_time(5, || {
+        let t_step = best_time(5, || {
             black_box(steps(m.as_ptr(), x.as_mut_ptr(), u.as_ptr(), n));
         }) / n as f64;
         let mut out = [0.0f64; 20];
-        let t_mv = median_time(5, || {
+        let t_mv = best_time(5, || {
             black_box(matvec(a.as_ptr(), x.as_ptr(), out.as_mut_ptr(), n));
         }) / n as f64;
         Ok((t_step, t_mv))
@@ -236,13 +235,13 @@ fn me_calls(lib: &Library, api: &Api, n: usize) -> Result<(f64, f64)> {
         let x = [1e-3f64; 20];
         set_states(c, x.as_ptr(), 20);
         let mut d = [0.0f64; 20];
-        let t_der = median_time(5, || {
+        let t_der = best_time(5, || {
             for _ in 0..n {
                 get_der(c, d.as_mut_ptr(), 20);
                 black_box(&d);
             }
         }) / n as f64;
-        let t_rhs = median_time(5, || {
+        let t_rhs = best_time(5, || {
             for k in 0..n {
                 set_time(c, k as f64 * 1e-6);
                 set_states(c, x.as_ptr(), 20);
@@ -261,7 +260,7 @@ fn direct_step(n: usize) -> f64 {
     let mut truck = Truck::new(Params::default()).expect("defaults are valid");
     let mut x = Vec20::zeros();
     let zero = Vec4::zeros();
-    median_time(5, || {
+    best_time(5, || {
         for k in 0..n {
             let u = if k as f64 * 1e-3 > 0.5 { 0.03 } else { 0.0 };
             truck.step(&mut x, &Vec4::repeat(u), &zero, 1e-3).expect("finite");
@@ -274,7 +273,7 @@ pub fn cmd(args: &[String]) -> Result {
     if let Some(a) = args.first() {
         return Err(format!("cargo xtask bench takes no arguments (got {a})"));
     }
-    fmu::build(true)?;
+    fmu::build(false)?;
     // TIMBERTRUCK_LIB points at another build of the library (for example the `profiling` profile).
     let lib_path = std::env::var_os("TIMBERTRUCK_LIB").map(std::path::PathBuf::from).unwrap_or_else(|| {
         target_dir().join("release").join(format!("{}timbertruck{}", std::env::consts::DLL_PREFIX, std::env::consts::DLL_SUFFIX))
@@ -293,7 +292,7 @@ pub fn cmd(args: &[String]) -> Result {
     // The report's linear model (tyre_liftoff = false), and with the default unilateral tyre.
     let mut t_abi = [0.0; 2];
     for (k, liftoff) in [false, true].into_iter().enumerate() {
-        t_abi[k] = median_time(5, || {
+        t_abi[k] = best_time(5, || {
             if let Err(e) = run_case(&api, &[], liftoff, n, 1e-3, |t| if t > 0.5 { 0.03 } else { 0.0 }) {
                 err = Some(e);
             }
@@ -304,7 +303,7 @@ pub fn cmd(args: &[String]) -> Result {
     }
     // The report's sweep shape: 3 loads × 5 speeds × 4 roads = 60 cases of 8 s at 1 kHz.
     let (load, speed) = (vr("load_fraction"), vr("Vx"));
-    let t_sweep = median_time(3, || {
+    let t_sweep = best_time(3, || {
         for lf in [1.0, 0.5, 0.0] {
             for v in [5.0, 10.0, 15.0, 20.0, 25.0] {
                 for kind in 0..4 {

@@ -15,6 +15,6 @@ pub fn cmd(args: &[String]) -> Result {
     if args.iter().any(|a| a == "--help" || a == "-h") {
         return run(Command::new(&python).arg(&script).args(["--fmu", "-", "--help"]));
     }
-    let truck = fmu::build(true)?;
+    let truck = fmu::build(false)?;
     run(Command::new(&python).arg(&script).arg("--fmu").arg(&truck).args(args))
 }

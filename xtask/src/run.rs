@@ -28,7 +28,7 @@ pub fn cmd(args: &[String]) -> Result {
     if !(0.0..=1.0).contains(&load) {
         return Err(format!("--load {load}: must lie in [0, 1]"));
     }
-    let path = fmu::build(true)?;
+    let path = fmu::build(false)?;
     let fmu = Fmu::load(&path)?;
     let s1 = 1.365;
     // The report's timing: the front axle reaches the bump start at 0.5 s (x_start = 0).

@@ -281,7 +281,7 @@ fn run_case(fmu: &Fmu, o: &Options, c: &Case) -> Result<(Vec<AxleResult>, String
 pub fn run(o: &Options) -> Result<Vec<(String, String, f64, String, bool, Vec<AxleResult>)>> {
     let path = match &o.fmu {
         Some(p) => p.clone(),
-        None => fmu::build(true)?,
+        None => fmu::build(false)?,
     };
     let fmu = Fmu::load(&path)?;
     let cases: Vec<Case> = o
