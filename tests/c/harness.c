@@ -1,7 +1,9 @@
 /* A minimal FMI 2.0 co-simulation master in C, for the same test on Linux (dlopen) and on
  * Windows (LoadLibrary, run under Wine): instantiate -> setup -> initialize -> N steps over a
  * 30 mm step in the road -> forces -> terminate -> free. Prints the final forces and the sum of
- * all forces seen, with 17 significant digits, and exits non-zero on any failed call.
+ * all forces seen, with 17 significant digits, and exits non-zero on any failed call. Then the
+ * same as a Model Exchange instance, integrated by explicit Euler at 0.1 ms: `me_forces`,
+ * `me_sum`.
  *
  * usage: harness LIBRARY GUID RESOURCE_URI VR_Z1 VR_F1 STEPS
  * (z1..z4 and F1..F4 have consecutive value references) */
@@ -40,6 +42,11 @@ typedef void (*Free)(fmi2Component);
 typedef fmi2Status (*GetReal)(fmi2Component, const fmi2ValueReference *, size_t, double *);
 typedef fmi2Status (*SetReal)(fmi2Component, const fmi2ValueReference *, size_t, const double *);
 typedef fmi2Status (*DoStep)(fmi2Component, double, double, int);
+typedef struct { int newDiscreteStatesNeeded, terminateSimulation, nominalsChanged, valuesChanged, nextEventTimeDefined; double nextEventTime; } fmi2EventInfo;
+typedef fmi2Status (*NewDiscreteStates)(fmi2Component, fmi2EventInfo *);
+typedef fmi2Status (*SetTime)(fmi2Component, double);
+typedef fmi2Status (*States)(fmi2Component, double *, size_t);
+typedef fmi2Status (*SetStates)(fmi2Component, const double *, size_t);
 
 static void logger(void *env, const char *name, fmi2Status status, const char *category, const char *message, ...) {
     va_list ap;
@@ -109,6 +116,46 @@ int main(int argc, char **argv) {
     free_instance(c);
     printf("forces %.17g %.17g %.17g %.17g\n", fs[0], fs[1], fs[2], fs[3]);
     printf("sum %.17g\n", sum);
+
+    NewDiscreteStates new_discrete = (NewDiscreteStates)SYM(lib, "fmi2NewDiscreteStates");
+    Simple enter_ct = (Simple)SYM(lib, "fmi2EnterContinuousTimeMode");
+    SetTime set_time = (SetTime)SYM(lib, "fmi2SetTime");
+    States get_states = (States)SYM(lib, "fmi2GetContinuousStates");
+    States get_der = (States)SYM(lib, "fmi2GetDerivatives");
+    SetStates set_states = (SetStates)SYM(lib, "fmi2SetContinuousStates");
+    if (!new_discrete || !enter_ct || !set_time || !get_states || !get_der || !set_states) {
+        printf("FAILED: a Model Exchange function is missing\n");
+        return 2;
+    }
+    c = instantiate("harness-me", 0, argv[2], argv[3], &cb, 0, 0);
+    if (!c) {
+        printf("FAILED: fmi2Instantiate (Model Exchange) returned NULL\n");
+        return 2;
+    }
+    fmi2EventInfo info;
+    double x[20], dx[20], dt = 1e-4;
+    sum = 0.0;
+    CHECK(setup(c, 0, 0.0, 0.0, 0, 0.0));
+    CHECK(enter(c));
+    CHECK(exit_init(c));
+    CHECK(new_discrete(c, &info));
+    CHECK(enter_ct(c));
+    CHECK(get_states(c, x, 20));
+    for (int k = 0; k < 10 * steps; k++) {
+        double t = k * dt;
+        for (int i = 0; i < 4; i++) zs[i] = (t >= 0.1 + 0.15 * i) ? 0.03 : 0.0;
+        CHECK(set_real(c, z, 4, zs));
+        CHECK(get_der(c, dx, 20));
+        for (int i = 0; i < 20; i++) x[i] += dt * dx[i];
+        CHECK(set_time(c, t + dt));
+        CHECK(set_states(c, x, 20));
+        CHECK(get_real(c, f, 4, fs));
+        sum += fs[0] + fs[1] + fs[2] + fs[3];
+    }
+    CHECK(terminate(c));
+    free_instance(c);
+    printf("me_forces %.17g %.17g %.17g %.17g\n", fs[0], fs[1], fs[2], fs[3]);
+    printf("me_sum %.17g\n", sum);
     UNLOAD(lib);
     return 0;
 }

@@ -99,7 +99,9 @@ def run_harness(cmd, env=None):
     assert r.returncode == 0 and "FAILED" not in out, f"{cmd[0]} failed ({r.returncode}):\n{out}\n{r.stderr[-2000:]}"
     forces = [float(x) for x in re.search(r"^forces (.+)$", out, re.M).group(1).split()]
     total = float(re.search(r"^sum (.+)$", out, re.M).group(1))
-    return forces, total
+    me_forces = [float(x) for x in re.search(r"^me_forces (.+)$", out, re.M).group(1).split()]
+    me_total = float(re.search(r"^me_sum (.+)$", out, re.M).group(1))
+    return forces, total, me_forces, me_total
 
 
 def test_windows_binary_runs_under_wine_and_matches_linux(binaries, model_description, tmp_path):
@@ -130,5 +132,12 @@ def test_windows_binary_runs_under_wine_and_matches_linux(binaries, model_descri
     for a, b in zip(linux[0], windows[0]):
         assert a == pytest.approx(b, rel=1e-12)
     assert linux[1] == pytest.approx(windows[1], rel=1e-12)
+    # Model Exchange: the same Euler integration through either binary gives the same forces.
+    for a, b in zip(linux[2], windows[2]):
+        assert a == pytest.approx(b, rel=1e-12)
+    assert linux[3] == pytest.approx(windows[3], rel=1e-12)
+    # Euler at 0.1 ms follows the exact CS step closely (first order: within 1 % of static).
+    for a, b in zip(linux[0], linux[2]):
+        assert abs(a - b) < 0.01 * 29196.97
     # And the step did something: the front axle's force moved away from its static value.
     assert abs(linux[0][0] - 29196.97) > 100
