@@ -49,35 +49,27 @@ fn write(info: &ModelInfo) -> io::Result<String> {
             ("numberOfEventIndicators", n_ind.as_str()),
         ])
         .write_inner_content(|w| {
+            // The attributes both interface elements share, around each one's own.
             let dd = flag(caps.provides_directional_derivative);
-            w.create_element("ModelExchange")
-                .with_attributes([
-                    ("modelIdentifier", info.model_identifier),
-                    ("needsExecutionTool", "false"),
-                    ("completedIntegratorStepNotNeeded", flag(caps.completed_integrator_step_not_needed)),
-                    ("canBeInstantiatedOnlyOncePerProcess", "false"),
-                    ("canNotUseMemoryManagementFunctions", "true"),
-                    ("canGetAndSetFMUstate", "true"),
-                    ("canSerializeFMUstate", "true"),
-                    ("providesDirectionalDerivative", dd),
-                ])
-                .write_empty()?;
+            let head = [("modelIdentifier", info.model_identifier), ("needsExecutionTool", "false")];
+            let tail = [
+                ("canBeInstantiatedOnlyOncePerProcess", "false"),
+                ("canNotUseMemoryManagementFunctions", "true"),
+                ("canGetAndSetFMUstate", "true"),
+                ("canSerializeFMUstate", "true"),
+                ("providesDirectionalDerivative", dd),
+            ];
             let max_order = caps.max_output_derivative_order.to_string();
-            w.create_element("CoSimulation")
-                .with_attributes([
-                    ("modelIdentifier", info.model_identifier),
-                    ("needsExecutionTool", "false"),
-                    ("canHandleVariableCommunicationStepSize", "true"),
-                    ("canInterpolateInputs", flag(caps.can_interpolate_inputs)),
-                    ("maxOutputDerivativeOrder", max_order.as_str()),
-                    ("canRunAsynchronuously", "false"),
-                    ("canBeInstantiatedOnlyOncePerProcess", "false"),
-                    ("canNotUseMemoryManagementFunctions", "true"),
-                    ("canGetAndSetFMUstate", "true"),
-                    ("canSerializeFMUstate", "true"),
-                    ("providesDirectionalDerivative", dd),
-                ])
-                .write_empty()?;
+            let me = [("completedIntegratorStepNotNeeded", flag(caps.completed_integrator_step_not_needed))];
+            let cs = [
+                ("canHandleVariableCommunicationStepSize", "true"),
+                ("canInterpolateInputs", flag(caps.can_interpolate_inputs)),
+                ("maxOutputDerivativeOrder", max_order.as_str()),
+                ("canRunAsynchronuously", "false"),
+            ];
+            for (element, own) in [("ModelExchange", &me[..]), ("CoSimulation", &cs[..])] {
+                w.create_element(element).with_attributes(head.iter().chain(own).chain(&tail).copied()).write_empty()?;
+            }
             w.create_element("UnitDefinitions").write_inner_content(|w| {
                 for u in info.units {
                     w.create_element("Unit").with_attribute(("name", u.name)).write_inner_content(|w| {

@@ -58,13 +58,19 @@ def case(lib, md, seed):
 def test_eight_threads_match_a_serial_run(lib, model_description):
     seeds = list(range(8))
     serial = {s: case(lib, model_description, s) for s in seeds}
+    # Each thread runs its case twice, overlapping the others.
+    in_threads(seeds, lambda s: case(lib, model_description, s), serial, repeat=2)
+
+
+def in_threads(seeds, run, serial, repeat=1):
+    """Runs `run(seed)` in one thread per seed, `repeat` times each; every result must equal
+    the serial one."""
     results, errors = {}, []
 
     def work(s):
         try:
-            for _ in range(2):  # each thread runs its case twice, overlapping the others
-                r = case(lib, model_description, s)
-                assert r == serial[s], f"thread {s} differs from the serial run"
+            for _ in range(repeat):
+                assert run(s) == serial[s], f"thread {s} differs from the serial run"
             results[s] = True
         except BaseException as e:  # reported below
             errors.append((s, repr(e)))
@@ -128,17 +134,4 @@ def test_eight_model_exchange_threads_match_a_serial_run(lib, model_description)
     seeds = list(range(8))
     serial = {s: me_case(lib, model_description, s) for s in seeds}
     assert len(set(serial.values())) == len(seeds), "the cases differ from each other"
-    errors = []
-
-    def work(s):
-        try:
-            assert me_case(lib, model_description, s) == serial[s], f"thread {s} differs from the serial run"
-        except BaseException as e:  # reported below
-            errors.append((s, repr(e)))
-
-    threads = [threading.Thread(target=work, args=(s,)) for s in seeds]
-    for t in threads:
-        t.start()
-    for t in threads:
-        t.join()
-    assert not errors, errors
+    in_threads(seeds, lambda s: me_case(lib, model_description, s), serial)
