@@ -21,20 +21,20 @@ impl<M: Model> Instance<M> {
     fn do_step_inner(&mut self, t: f64, h: f64) -> Outcome {
         const C: Call = Call::DoStep;
         self.check(C)?;
-        let now = self.env.time;
         if !(h > 0.0 && h.is_finite()) {
             return Err(self.fail(C.name(), format_args!("communicationStepSize = {h} refused: must be > 0 and finite")));
         }
+        let now = self.env.time;
         // Masters that accumulate t += h and those that compute t = t0 + n·h differ by
         // rounding; that is accepted. A real mismatch (a skipped or repeated step without
         // fmi2SetFMUstate) is refused.
-        let tol = 1e-6 * h + 16.0 * f64::EPSILON * t.abs().max(now.abs()).max(1.0);
-        if t != now && !(t.is_finite() && (t - now).abs() <= tol) {
+        let tol = || 1e-6 * h + 16.0 * f64::EPSILON * t.abs().max(now.abs()).max(1.0);
+        if t != now && !(t.is_finite() && (t - now).abs() <= tol()) {
             return Err(self.fail(C.name(), format_args!("currentCommunicationPoint = {t} s does not match the FMU time {now} s")));
         }
         let end = t + h;
         if let Some(stop) = self.env.stop_time {
-            if end > stop + tol {
+            if end > stop + tol() {
                 return Err(self.fail(C.name(), format_args!("a step to {end} s goes beyond stopTime = {stop} s")));
             }
         }

@@ -44,16 +44,20 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// Every value reference exists, has type `ty` and may be set now.
+    /// Every value reference exists, has type `ty` and may be set now (one pass).
     #[inline]
     fn check_settable(&self, call: Call, vrs: &[u32], ty: VarType) -> Result<(), Status> {
-        self.check_readable(call, vrs, ty)?;
-        let info = M::info();
+        self.check(call)?;
+        let access = &M::info().access;
         let mode = self.env.mode as u8;
-        match vrs.iter().find(|&&vr| info.access[vr as usize].1 & mode == 0) {
-            None => Ok(()),
-            Some(&vr) => Err(self.not_settable(call, vr)),
+        for &vr in vrs {
+            match access.get(vr as usize) {
+                Some(&(t, settable)) if t == ty && settable & mode != 0 => {}
+                Some(&(t, _)) if t == ty => return Err(self.not_settable(call, vr)),
+                _ => return Err(self.bad_reference(call, vr, ty)),
+            }
         }
+        Ok(())
     }
 
     fn apply(&mut self, call: Call, r: super::model::ModelResult) -> Outcome {
