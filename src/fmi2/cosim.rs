@@ -86,6 +86,9 @@ impl<M: Model> Instance<M> {
             if v.ty != super::variables::VarType::Real {
                 return Err(self.fail(call.name(), format_args!("{} is a {} variable, not Real", v.name, v.ty.name())));
             }
+            if max == 0 {
+                return Err(self.fail(call.name(), format_args!("not provided by this model (derivatives of {} are not used)", v.name)));
+            }
             if !(1..=max).contains(&order) {
                 return Err(self.fail(call.name(), format_args!("derivative order {order} of {} refused: orders 1 to {max} are provided", v.name)));
             }

@@ -2,8 +2,10 @@
 //! strings, and call the safe [`Instance`] method inside a panic guard. With the logger
 //! callback in `logger.rs`, this file holds all `unsafe` code of the crate.
 //!
-//! The symbols are bound to one model, [`crate::Exported`]: a shared library carries one set
-//! of fmi2 symbols, so one binary is one FMU.
+//! A shared library carries one set of fmi2 symbols; this one serves every model of
+//! [`crate::MODELS`]: fmi2Instantiate picks the model by the GUID the importer passes (each
+//! FMU's modelDescription.xml has its own), and the other calls go through [`Api`]. The same
+//! binary is packed into each FMU under that FMU's model identifier.
 #![allow(non_snake_case, clippy::missing_safety_doc, clippy::not_unsafe_ptr_arg_deref)]
 
 use std::ffi::CStr;
@@ -11,17 +13,18 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use super::cosim::StatusValue;
 use super::ffi::*;
-use super::instance::{Call, Instance};
+use super::api::Api;
+use super::instance::Call;
 use super::logger::Logger;
 use super::{Interface, Status};
 
-type Inst = Instance<crate::Exported>;
+type Inst = dyn Api;
 
 /// What fmi2Component points to. The magic word lets us refuse a pointer that is not (or no
 /// longer) one of our instances instead of corrupting memory.
 struct Component {
     magic: u64,
-    inst: Inst,
+    inst: Box<Inst>,
 }
 
 const MAGIC: u64 = 0x5454_5255_434b_2d32; // "TTRUCK-2"
@@ -48,7 +51,7 @@ fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
 #[inline]
 fn with(c: fmi2Component, func: &str, f: impl FnOnce(&mut Inst) -> Status) -> fmi2Status {
     let Some(comp) = component(c) else { return ERROR };
-    match catch_unwind(AssertUnwindSafe(|| f(&mut comp.inst))) {
+    match catch_unwind(AssertUnwindSafe(|| f(&mut *comp.inst))) {
         Ok(s) => s as fmi2Status,
         Err(p) => {
             let what = panic_text(&*p);
@@ -88,7 +91,7 @@ unsafe fn text<'a>(p: fmi2String) -> Option<&'a str> {
 }
 
 fn null_arg(inst: &Inst, func: &str, what: &str) -> Status {
-    inst.fail(func, format!("{what} is NULL"))
+    inst.fail_text(func, &format!("{what} is NULL"))
 }
 
 // ----- inquiry ---------------------------------------------------------------------------
@@ -130,7 +133,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 return std::ptr::null_mut();
             }
         };
-        match Inst::instantiate(name, interface, text(fmuGUID), text(fmuResourceLocation), logger, loggingOn != fmi2False) {
+        match crate::instantiate(name, interface, text(fmuGUID), text(fmuResourceLocation), logger, loggingOn != fmi2False) {
             Some(inst) => Box::into_raw(Box::new(Component { magic: MAGIC, inst })) as fmi2Component,
             None => std::ptr::null_mut(),
         }
@@ -178,22 +181,22 @@ pub extern "C" fn fmi2SetupExperiment(
 
 #[no_mangle]
 pub extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-    with(c, "fmi2EnterInitializationMode", Inst::enter_initialization_mode)
+    with(c, "fmi2EnterInitializationMode", |i| i.enter_initialization_mode())
 }
 
 #[no_mangle]
 pub extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-    with(c, "fmi2ExitInitializationMode", Inst::exit_initialization_mode)
+    with(c, "fmi2ExitInitializationMode", |i| i.exit_initialization_mode())
 }
 
 #[no_mangle]
 pub extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-    with(c, "fmi2Terminate", Inst::terminate)
+    with(c, "fmi2Terminate", |i| i.terminate())
 }
 
 #[no_mangle]
 pub extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-    with(c, "fmi2Reset", Inst::reset)
+    with(c, "fmi2Reset", |i| i.reset())
 }
 
 // ----- get and set -----------------------------------------------------------------------
@@ -436,7 +439,7 @@ unsafe fn status_query<T>(c: fmi2Component, call: Call, kind: fmi2StatusKind, va
                 if store(v, &mut *value) {
                     Status::Ok
                 } else {
-                    inst.fail(func, "internal status type mismatch")
+                    inst.fail_text(func, "internal status type mismatch")
                 }
             }
             (s, _) => s,
@@ -485,7 +488,7 @@ pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: fmi2StatusKind
 
 #[no_mangle]
 pub extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
-    with(c, "fmi2EnterEventMode", Inst::enter_event_mode)
+    with(c, "fmi2EnterEventMode", |i| i.enter_event_mode())
 }
 
 #[no_mangle]
@@ -515,7 +518,7 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, info: *mut fmi2
 
 #[no_mangle]
 pub extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
-    with(c, "fmi2EnterContinuousTimeMode", Inst::enter_continuous_time_mode)
+    with(c, "fmi2EnterContinuousTimeMode", |i| i.enter_continuous_time_mode())
 }
 
 #[no_mangle]

@@ -124,6 +124,9 @@ impl<M: Model> Instance<M> {
             return s;
         }
         let info = M::info();
+        if !info.capabilities.provides_directional_derivative {
+            return self.fail(C.name(), "not provided by this model (providesDirectionalDerivative = false)");
+        }
         let me = self.env.interface == Interface::ModelExchange;
         for &vr in unknowns {
             let ok = info.variable(vr).is_some_and(|v| v.ty == VarType::Real && (v.causality == Causality::Output || (me && v.derivative_of.is_some())));

@@ -15,6 +15,7 @@
 //! Nothing here knows about trucks: the tests in [`testmodel`] run a damped oscillator
 //! through the same layer.
 
+pub mod api;
 pub mod cosim;
 pub mod description;
 pub mod exports;

@@ -131,6 +131,26 @@ def bridge(bridge_fmu, tmp_path_factory):
 
 
 @pytest.fixture(scope="session")
+def our_bridge_fmu(fmu_path) -> str:
+    """The project's own Bridge.fmu (src/bridge), written by `cargo xtask fmu` beside the truck."""
+    path = os.environ.get("TIMBERTRUCK_BRIDGE_FMU", os.path.join(os.path.dirname(fmu_path), "Bridge.fmu"))
+    assert os.path.isfile(path), f"{path} is missing: run `cargo xtask fmu` first"
+    return path
+
+
+@pytest.fixture(scope="session")
+def our_bridge(our_bridge_fmu, tmp_path_factory):
+    """Our Bridge.fmu: (model description, unzip directory)."""
+    return read_model_description(our_bridge_fmu), extract(our_bridge_fmu, str(tmp_path_factory.mktemp("our-bridge-x")))
+
+
+@pytest.fixture(scope="session", params=["pythonfmu fixture", "our Bridge.fmu"])
+def any_bridge(request):
+    """Each bridge in turn: (model description, unzip directory)."""
+    return request.getfixturevalue("bridge" if request.param == "pythonfmu fixture" else "our_bridge")
+
+
+@pytest.fixture(scope="session")
 def truck_on_bridge_ssp(fmu_path, bridge_fmu, tmp_path_factory) -> str:
     """tests/bridge/SystemStructure.ssd packed with both FMUs as an .ssp archive."""
     import coupling

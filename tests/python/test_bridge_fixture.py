@@ -1,5 +1,5 @@
-"""The bridge fixture alone (tests/bridge/Bridge.py, built with pythonfmu) against Frýba's
-moving-force solution: a constant force P crossing an undamped simply supported beam; maximum
+"""Each bridge alone — the fixture (tests/bridge/Bridge.py, built with pythonfmu) and our
+Bridge.fmu (src/bridge) — against Frýba's moving-force solution: a constant force P crossing an undamped simply supported beam; maximum
 midspan deflection while the force is on the span over the static PL³/48EI."""
 
 import pytest
@@ -10,14 +10,14 @@ FRYBA = {0.05: 1.0482, 0.10: 1.0965, 0.15: 1.1703, 0.20: 1.0653, 0.25: 1.2576, 0
 
 
 @pytest.mark.parametrize("alpha", sorted(FRYBA))
-def test_moving_force_matches_fryba(bridge, alpha):
-    md, unz = bridge
+def test_moving_force_matches_fryba(any_bridge, alpha):
+    md, unz = any_bridge
     vr = {v.name: v.valueReference for v in md.modelVariables}
     s = FMU2Slave(guid=md.guid, unzipDirectory=unz, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="b")
     s.instantiate()
     L, EI, mu, P = 15.0, 2.0e10, 1.0e4, 1.0e5
     s.setupExperiment(startTime=0.0)
-    s.setReal([vr["L"], vr["EI"], vr["mu"], vr["zeta"]], [L, EI, mu, 0.0])
+    s.setReal([vr["L"], vr["EI"], vr["mu"], vr["zeta"], vr["x0"]], [L, EI, mu, 0.0, 0.0])
     s.setInteger([vr["n_modes"]], [20])
     s.enterInitializationMode()
     s.exitInitializationMode()

@@ -1,12 +1,14 @@
-//! `cargo xtask fmu`: build the cdylib, write modelDescription.xml, zip the .fmu.
+//! `cargo xtask fmu`: build the cdylib once, write both model descriptions, zip
+//! TimberTruck.fmu and Bridge.fmu (the same binary under each FMU's model identifier: its
+//! fmi2Instantiate picks the model by GUID).
 
 use std::fs;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-use timbertruck::fmu::model_description_xml;
+use timbertruck::fmi2::model::ModelInfo;
 use timbertruck::fmu::variables::MODEL_IDENTIFIER;
-use timbertruck::fmu::variables;
+use timbertruck::{bridge, fmu};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
@@ -16,10 +18,42 @@ pub fn fmu_path() -> PathBuf {
     target_dir().join("fmu").join(format!("{MODEL_IDENTIFIER}.fmu"))
 }
 
-/// Writes modelDescription/modelDescription.xml if it differs from the generated text.
+pub fn bridge_fmu_path() -> PathBuf {
+    target_dir().join("fmu").join(format!("{}.fmu", bridge::variables::MODEL_IDENTIFIER))
+}
+
+/// One FMU of the library: its description, where its XML is checked in, its documentation
+/// template, and the folder of fmu-build it takes extra files from.
+struct Product {
+    info: &'static ModelInfo,
+    xml: fn() -> String,
+    checked_in: &'static str,
+    doc_template: &'static str,
+    extra: Option<&'static str>,
+}
+
+fn truck() -> Product {
+    Product { info: fmu::variables::info(), xml: fmu::model_description_xml, checked_in: "modelDescription.xml", doc_template: "documentation/index.html", extra: Some("") }
+}
+
+fn bridge_product() -> Product {
+    Product { info: bridge::variables::info(), xml: bridge::model_description_xml, checked_in: "Bridge.xml", doc_template: "bridge/index.html", extra: None }
+}
+
+/// Writes modelDescription/{modelDescription,Bridge}.xml where they differ from the generated
+/// text; returns the truck's.
 pub fn write_model_description() -> Result<String> {
-    let xml = model_description_xml();
-    let path = root().join("modelDescription").join("modelDescription.xml");
+    let mut first = None;
+    for p in [truck(), bridge_product()] {
+        let xml = write_checked_in(&p)?;
+        first.get_or_insert(xml);
+    }
+    Ok(first.expect("two products"))
+}
+
+fn write_checked_in(p: &Product) -> Result<String> {
+    let xml = (p.xml)();
+    let path = root().join("modelDescription").join(p.checked_in);
     if fs::read_to_string(&path).ok().as_deref() != Some(xml.as_str()) {
         fs::create_dir_all(path.parent().expect("has a parent")).map_err(|e| e.to_string())?;
         fs::write(&path, &xml).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
@@ -85,12 +119,12 @@ fn host_platform_dir() -> Result<&'static str> {
     }
 }
 
-/// The documentation page: the template in fmu-build with the variable table filled in.
-pub fn documentation_html() -> Result<String> {
-    let path = root().join("fmu-build/documentation/index.html");
+/// A documentation page: the template in fmu-build with the variable table filled in.
+fn doc_page(p: &Product) -> Result<String> {
+    let path = root().join("fmu-build").join(p.doc_template);
     let template = fs::read_to_string(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
     let mut rows = String::new();
-    for v in variables::table() {
+    for v in &p.info.variables {
         let causality = v.causality.xml();
         let start = v.start.map(|s| s.to_string()).unwrap_or_default();
         rows.push_str(&format!(
@@ -105,7 +139,7 @@ pub fn documentation_html() -> Result<String> {
     }
     Ok(template
         .replace("<!--VARIABLES-->", &rows)
-        .replace("<!--GUID-->", variables::guid())
+        .replace("<!--GUID-->", &p.info.guid)
         .replace("<!--VERSION-->", env!("CARGO_PKG_VERSION")))
 }
 
@@ -135,21 +169,30 @@ fn files_under(dir: &Path) -> Result<Vec<(String, PathBuf)>> {
     Ok(out)
 }
 
-/// The archive's entries: (name in the archive, bytes, executable).
+/// The truck archive's entries: (name in the archive, bytes, executable).
+#[cfg(test)]
 pub fn archive_entries(binaries: &[(String, PathBuf)]) -> Result<Vec<(String, Vec<u8>, bool)>> {
-    let mut entries = vec![("modelDescription.xml".to_string(), write_model_description()?.into_bytes(), false)];
+    product_entries(&truck(), binaries)
+}
+
+/// An archive's entries; `binaries` are (platform folder, file), named here by the product's
+/// model identifier.
+fn product_entries(p: &Product, binaries: &[(String, PathBuf)]) -> Result<Vec<(String, Vec<u8>, bool)>> {
+    let mut entries = vec![("modelDescription.xml".to_string(), write_checked_in(p)?.into_bytes(), false)];
     for (name, path) in binaries {
         let bytes = fs::read(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
-        entries.push((name.clone(), bytes, true));
+        entries.push((name.replace(MODEL_IDENTIFIER, p.info.model_identifier), bytes, true));
     }
-    entries.push(("documentation/index.html".into(), documentation_html()?.into_bytes(), false));
-    let extra = root().join("fmu-build");
-    for (rel, path) in files_under(&extra)? {
-        // The template is filled in above; the folder README is for developers.
-        if rel == "documentation/index.html" || rel == "README.md" {
-            continue;
+    entries.push(("documentation/index.html".into(), doc_page(p)?.into_bytes(), false));
+    if let Some(sub) = p.extra {
+        for (rel, path) in files_under(&root().join("fmu-build").join(sub))? {
+            // The template is filled in above; the folder README is for developers; bridge/
+            // is the other FMU's.
+            if rel == "documentation/index.html" || rel == "README.md" || rel.starts_with("bridge/") {
+                continue;
+            }
+            entries.push((rel, fs::read(&path).map_err(|e| e.to_string())?, false));
         }
-        entries.push((rel, fs::read(&path).map_err(|e| e.to_string())?, false));
     }
     entries.sort_by(|a, b| a.0.cmp(&b.0));
     Ok(entries)
@@ -182,13 +225,14 @@ pub fn build(host_only: bool) -> Result<PathBuf> {
         check_windows_toolchain()?;
         binaries.push((format!("binaries/win64/{MODEL_IDENTIFIER}.dll"), build_library(Some(WINDOWS_TARGET))?));
     }
-    let entries = archive_entries(&binaries)?;
-    let out = fmu_path();
-    write_zip(&entries, &out)?;
-    let size = fs::metadata(&out).map(|m| m.len()).unwrap_or(0);
-    let names: Vec<&str> = binaries.iter().map(|b| b.0.as_str()).collect();
-    eprintln!("wrote {} ({} kB, {} entries) with {}", out.display(), size / 1024, entries.len(), names.join(" and "));
-    Ok(out)
+    for (p, out) in [(truck(), fmu_path()), (bridge_product(), bridge_fmu_path())] {
+        let entries = product_entries(&p, &binaries)?;
+        write_zip(&entries, &out)?;
+        let size = fs::metadata(&out).map(|m| m.len()).unwrap_or(0);
+        let names: Vec<&str> = entries.iter().filter(|e| e.2).map(|e| e.0.as_str()).collect();
+        eprintln!("wrote {} ({} kB, {} entries) with {}", out.display(), size / 1024, entries.len(), names.join(" and "));
+    }
+    Ok(fmu_path())
 }
 
 pub fn cmd(args: &[String]) -> Result {

@@ -2,6 +2,9 @@
 
 mod bench;
 mod bridge;
+mod couple;
+mod import;
+mod master;
 mod fmu;
 mod run;
 mod sim;
@@ -19,7 +22,8 @@ const USAGE: &str = "usage: cargo xtask <command>
   run     default simulation through the FMU (full load, 20 m/s, the report's bump)
   test    every test: Rust unit and integration tests, the FMU, the Python (fmpy) tests
   bench   steps per second through the C ABI, against the arithmetic floor
-  bridge  the truck coupled with a bridge FMU: midspan dynamic amplification (--help)";
+  bridge  the truck coupled with a bridge FMU: midspan dynamic amplification (--help)
+  couple  coupled runs with the native master from a case file (see xtask/src/couple.rs)";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -32,6 +36,7 @@ fn main() -> ExitCode {
         Some("test") => testcmd::cmd(rest),
         Some("bench") => bench::cmd(rest),
         Some("bridge") => bridge::cmd(rest),
+        Some("couple") => couple::cmd(rest),
         Some("help") | Some("--help") | None => {
             println!("{USAGE}");
             Ok(())

@@ -1,0 +1,294 @@
+//! The bridge FMU: a simply supported Euler–Bernoulli beam by modal superposition ([`beam`])
+//! behind the same generic FMI layer as the truck, for users without a bridge model of their
+//! own and for fast coupled studies.
+//!
+//! Interface (the coupling contract of the design, for up to [`N_TRUCKS`] trucks): loads
+//! `F1..F{4N}` (N, pressing down) at road coordinates `x1..x{4N}` (m) in; the deck
+//! displacement under each load `w1..w{4N}` (m, **upward**, ready for the truck's z) out, with
+//! direct feedthrough from the positions; `w_mid` (m, downward) and `M_mid` (N·m, sagging,
+//! mode-acceleration method). Truck k's axle group i is load 4(k−1)+i; unused loads stay at
+//! zero force (and far off the span). The names of the first four loads and of the parameters
+//! are those of the pythonfmu bridge in the tests, so either bridge plugs into the same master.
+
+pub mod beam;
+pub mod variables;
+
+use crate::fmi2::model::{Env, EventInfo, Fault, Model, ModelInfo, ModelResult};
+use beam::Beam;
+use variables::{Slot, MAX_MODES, N_LOADS};
+
+pub use variables::N_TRUCKS;
+
+/// `modelDescription.xml` of the Bridge FMU.
+pub fn model_description_xml() -> String {
+    crate::fmi2::description::model_description_xml(variables::info())
+}
+
+/// The beam as an FMU model.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BridgeFmu {
+    beam: Beam,
+    loads: [f64; N_LOADS],
+    positions: [f64; N_LOADS],
+    /// Modal coordinates (m) and their rates; modes above `beam.modes` stay at zero.
+    q: [f64; MAX_MODES],
+    qd: [f64; MAX_MODES],
+}
+
+/// The defaults: one wheel line's share of the report's 10 m bridge (half of a 7 m × 0.6 m
+/// concrete slab: EI 2.2e9 N·m², 5250 kg/m; ζ 2.2 %, EN 1991-2's lower bound for L = 10 m).
+pub const DEFAULT_BEAM: Beam = Beam { span: 10.0, ei: 2.2e9, mu: 5250.0, zeta: 0.022, x0: 20.0, modes: 10 };
+/// Start value of the load positions: far from the span.
+pub const OFF_SPAN: f64 = -1e9;
+
+impl BridgeFmu {
+    fn modal_forces(&self) -> [f64; MAX_MODES] {
+        std::array::from_fn(|k| if k < self.beam.modes { self.beam.modal_force(k + 1, &self.loads, &self.positions) } else { 0.0 })
+    }
+
+    fn deck(&self, x: f64) -> f64 {
+        -(0..self.beam.modes).map(|k| self.q[k] * self.beam.shape(k + 1, x)).sum::<f64>()
+    }
+
+    fn value(&self, slot: Slot, forces: &mut Option<[f64; MAX_MODES]>) -> f64 {
+        let b = &self.beam;
+        let mid = b.x0 + b.span / 2.0;
+        match slot {
+            Slot::Load(i) => self.loads[i],
+            Slot::Position(i) => self.positions[i],
+            Slot::Deck(i) => self.deck(self.positions[i]),
+            Slot::MidDeflection => (0..b.modes).map(|k| self.q[k] * b.shape(k + 1, mid)).sum(),
+            Slot::MidMoment => {
+                let f = forces.get_or_insert_with(|| self.modal_forces());
+                let dynamic: f64 = (0..b.modes)
+                    .map(|k| {
+                        let j = k + 1;
+                        let kj = j as f64 * std::f64::consts::PI / b.span;
+                        b.ei * kj * kj * (self.q[k] - f[k] / b.omega(j).powi(2)) * b.shape(j, mid)
+                    })
+                    .sum();
+                b.static_midspan_moment(&self.loads, &self.positions) + dynamic
+            }
+            Slot::Span => b.span,
+            Slot::Ei => b.ei,
+            Slot::Mu => b.mu,
+            Slot::Zeta => b.zeta,
+            Slot::X0 => b.x0,
+            Slot::F1 => b.omega(1) / (2.0 * std::f64::consts::PI),
+            Slot::Q(k) => self.q[k],
+            Slot::Qd(k) => self.qd[k],
+            Slot::Der(k) => self.derivative(k, forces),
+            Slot::Modes => b.modes as f64,
+        }
+    }
+
+    /// Derivative k of the state [q; q̇].
+    fn derivative(&self, k: usize, forces: &mut Option<[f64; MAX_MODES]>) -> f64 {
+        let m = k % MAX_MODES;
+        if m >= self.beam.modes {
+            return 0.0;
+        }
+        if k < MAX_MODES {
+            return self.qd[m];
+        }
+        let f = forces.get_or_insert_with(|| self.modal_forces());
+        let w = self.beam.omega(m + 1);
+        f[m] - 2.0 * self.beam.zeta * w * self.qd[m] - w * w * self.q[m]
+    }
+}
+
+fn check(name: &str, v: f64, ok: bool, rule: &str) -> ModelResult {
+    if ok {
+        Ok(())
+    } else {
+        Err(Fault::refuse(format!("{name} = {v} refused: {rule}")))
+    }
+}
+
+impl Model for BridgeFmu {
+    type Snapshot = BridgeFmu;
+
+    fn info() -> &'static ModelInfo {
+        variables::info()
+    }
+
+    fn new(_env: &Env) -> Self {
+        BridgeFmu { beam: DEFAULT_BEAM, loads: [0.0; N_LOADS], positions: [OFF_SPAN; N_LOADS], q: [0.0; MAX_MODES], qd: [0.0; MAX_MODES] }
+    }
+
+    /// The beam starts at rest and unloaded (the loads come from the truck's first outputs).
+    fn exit_initialization(&mut self, _env: &Env) -> ModelResult {
+        self.q = [0.0; MAX_MODES];
+        self.qd = [0.0; MAX_MODES];
+        Ok(())
+    }
+
+    fn get_real(&mut self, _env: &Env, vrs: &[u32], out: &mut [f64]) -> ModelResult {
+        let slots = variables::slots();
+        let mut forces = None;
+        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
+            *o = self.value(slots[vr as usize], &mut forces);
+        }
+        Ok(())
+    }
+
+    fn set_real(&mut self, _env: &Env, vrs: &[u32], values: &[f64]) -> ModelResult {
+        let slots = variables::slots();
+        let table = variables::table();
+        for (&vr, &v) in vrs.iter().zip(values) {
+            let name = &table[vr as usize].name;
+            let finite = v.is_finite();
+            match slots[vr as usize] {
+                Slot::Load(_) => check(name, v, finite && v.abs() <= 1e9, "a load must be finite and within ±1e9 N")?,
+                Slot::Position(_) | Slot::X0 => check(name, v, finite && v.abs() <= 1e12, "must be a finite road coordinate")?,
+                Slot::Span | Slot::Ei | Slot::Mu => check(name, v, finite && v > 0.0, "must be finite and > 0")?,
+                Slot::Zeta => check(name, v, finite && (0.0..=10.0).contains(&v), "must lie in [0, 10]")?,
+                s => unreachable!("the layer lets only inputs and parameters be set, not {s:?}"),
+            }
+        }
+        for (&vr, &v) in vrs.iter().zip(values) {
+            match slots[vr as usize] {
+                Slot::Load(i) => self.loads[i] = v,
+                Slot::Position(i) => self.positions[i] = v,
+                Slot::Span => self.beam.span = v,
+                Slot::Ei => self.beam.ei = v,
+                Slot::Mu => self.beam.mu = v,
+                Slot::Zeta => self.beam.zeta = v,
+                Slot::X0 => self.beam.x0 = v,
+                _ => unreachable!("checked above"),
+            }
+        }
+        Ok(())
+    }
+
+    fn get_integer(&mut self, _env: &Env, _vrs: &[u32], out: &mut [i32]) -> ModelResult {
+        out.fill(self.beam.modes as i32);
+        Ok(())
+    }
+
+    fn set_integer(&mut self, _env: &Env, vrs: &[u32], values: &[i32]) -> ModelResult {
+        if let Some(&bad) = values.iter().take(vrs.len()).find(|v| !(1..=MAX_MODES as i32).contains(v)) {
+            return Err(Fault::refuse(format!("n_modes = {bad} refused: must be 1 to {MAX_MODES}")));
+        }
+        if let Some(&v) = values.iter().take(vrs.len()).last() {
+            self.beam.modes = v as usize;
+        }
+        Ok(())
+    }
+
+    fn get_boolean(&mut self, _: &Env, _: &[u32], _: &mut [bool]) -> ModelResult {
+        unreachable!("the bridge has no Boolean variable: the layer refuses")
+    }
+    fn set_boolean(&mut self, _: &Env, _: &[u32], _: &[bool]) -> ModelResult {
+        unreachable!("the bridge has no Boolean variable: the layer refuses")
+    }
+    fn get_string(&mut self, _: &Env, _: &[u32]) -> ModelResult<Vec<String>> {
+        unreachable!("the bridge has no String variable: the layer refuses")
+    }
+    fn set_string(&mut self, _: &Env, _: &[u32], _: &[&str]) -> ModelResult {
+        unreachable!("the bridge has no String variable: the layer refuses")
+    }
+
+    /// Exact per mode for loads and positions held over the step.
+    fn do_step(&mut self, _env: &Env, h: f64) -> ModelResult {
+        let f = self.modal_forces();
+        for k in 0..self.beam.modes {
+            self.beam.step_mode(k + 1, &mut self.q[k], &mut self.qd[k], f[k], h);
+        }
+        if self.q.iter().chain(&self.qd).any(|v| !v.is_finite()) {
+            return Err(Fault::fail("the modal state became non-finite"));
+        }
+        Ok(())
+    }
+
+    fn set_input_derivatives(&mut self, _: &Env, _: &[u32], _: &[i32], _: &[f64]) -> ModelResult {
+        unreachable!("canInterpolateInputs is false: the layer refuses")
+    }
+    fn get_output_derivatives(&mut self, _: &Env, _: &[u32], _: &[i32], _: &mut [f64]) -> ModelResult {
+        unreachable!("maxOutputDerivativeOrder is 0: the layer refuses")
+    }
+
+    fn get_continuous_states(&mut self, _env: &Env, out: &mut [f64]) -> ModelResult {
+        out[..MAX_MODES].copy_from_slice(&self.q);
+        out[MAX_MODES..].copy_from_slice(&self.qd);
+        Ok(())
+    }
+
+    fn set_continuous_states(&mut self, _env: &Env, x: &[f64]) -> ModelResult {
+        if let Some(k) = x.iter().position(|v| !v.is_finite()) {
+            let name = &variables::table()[Self::info().states[k] as usize].name;
+            return Err(Fault::refuse(format!("x[{k}] ({name}) = {} refused: continuous states must be finite", x[k])));
+        }
+        self.q.copy_from_slice(&x[..MAX_MODES]);
+        self.qd.copy_from_slice(&x[MAX_MODES..]);
+        Ok(())
+    }
+
+    fn get_derivatives(&mut self, _env: &Env, out: &mut [f64]) -> ModelResult {
+        let mut forces = None;
+        for (k, o) in out.iter_mut().enumerate() {
+            *o = self.derivative(k, &mut forces);
+        }
+        Ok(())
+    }
+
+    fn get_event_indicators(&mut self, _env: &Env, _out: &mut [f64]) -> ModelResult {
+        Ok(())
+    }
+
+    fn event_update(&mut self, _env: &Env) -> ModelResult<EventInfo> {
+        Ok(EventInfo::default())
+    }
+
+    fn directional_derivative(&mut self, _: &Env, _: &[u32], _: &[u32], _: &[f64], _: &mut [f64]) -> ModelResult {
+        unreachable!("providesDirectionalDerivative is false: the layer refuses")
+    }
+
+    fn snapshot(&self) -> BridgeFmu {
+        self.clone()
+    }
+
+    fn restore(&mut self, _env: &Env, s: &BridgeFmu) {
+        *self = s.clone();
+    }
+
+    /// Span, EI, μ, ζ, x0 (f64), modes (u32), then loads, positions, q, q̇ (f64 each).
+    fn encode(s: &BridgeFmu, out: &mut Vec<u8>) {
+        let b = &s.beam;
+        for v in [b.span, b.ei, b.mu, b.zeta, b.x0] {
+            out.extend_from_slice(&v.to_le_bytes());
+        }
+        out.extend_from_slice(&(b.modes as u32).to_le_bytes());
+        for v in s.loads.iter().chain(&s.positions).chain(&s.q).chain(&s.qd) {
+            out.extend_from_slice(&v.to_le_bytes());
+        }
+    }
+
+    fn decode(bytes: &[u8]) -> Result<BridgeFmu, String> {
+        let need = 5 * 8 + 4 + 8 * (2 * N_LOADS + 2 * MAX_MODES);
+        if bytes.len() != need {
+            return Err(format!("the bridge's part has {} bytes, {need} expected", bytes.len()));
+        }
+        let f = |k: usize| f64::from_le_bytes(bytes[8 * k..8 * k + 8].try_into().expect("8 bytes"));
+        let modes = u32::from_le_bytes(bytes[40..44].try_into().expect("4 bytes")) as usize;
+        let g = |k: usize| f64::from_le_bytes(bytes[44 + 8 * k..52 + 8 * k].try_into().expect("8 bytes"));
+        let beam = Beam { span: f(0), ei: f(1), mu: f(2), zeta: f(3), x0: f(4), modes };
+        if !(1..=MAX_MODES).contains(&modes) || !(beam.span > 0.0 && beam.ei > 0.0 && beam.mu > 0.0 && (0.0..=10.0).contains(&beam.zeta) && beam.x0.is_finite()) {
+            return Err(format!("invalid beam {beam:?}"));
+        }
+        let s = BridgeFmu {
+            beam,
+            loads: std::array::from_fn(|i| g(i)),
+            positions: std::array::from_fn(|i| g(N_LOADS + i)),
+            q: std::array::from_fn(|i| g(2 * N_LOADS + i)),
+            qd: std::array::from_fn(|i| g(2 * N_LOADS + MAX_MODES + i)),
+        };
+        if s.loads.iter().chain(&s.positions).chain(&s.q).chain(&s.qd).any(|v| !v.is_finite()) {
+            return Err("a value is not finite".into());
+        }
+        Ok(s)
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,114 @@
+//! The bridge through the generic layer.
+
+use super::variables::{by_name, info, table};
+use super::*;
+use crate::fmi2::instance::Instance;
+use crate::fmi2::logger::Logger;
+use crate::fmi2::{Interface, Status};
+
+type Inst = Instance<BridgeFmu>;
+
+fn vr(n: &str) -> u32 {
+    by_name(n).unwrap().vr
+}
+
+fn ready(interface: Interface) -> Inst {
+    let mut i = Inst::instantiate(Some("b"), interface, Some(&info().guid), None, Logger::silent(), false).unwrap();
+    assert_eq!(i.enter_initialization_mode(), Status::Ok);
+    assert_eq!(i.exit_initialization_mode(), Status::Ok);
+    i
+}
+
+#[test]
+fn checked_in_model_description_is_current() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription/Bridge.xml");
+    assert!(std::fs::read_to_string(path).unwrap_or_default() == model_description_xml(), "modelDescription/Bridge.xml is out of date: run `cargo xtask md`");
+    assert_eq!(table().len(), 3 * N_LOADS + 2 + 7 + 4 * MAX_MODES);
+}
+
+/// A load parked at midspan: the beam settles to the closed-form static deflection and
+/// moment, and the deck displacement under the load is the deflection there, upward.
+#[test]
+fn parked_load_gives_the_static_solution() {
+    let mut i = ready(Interface::CoSimulation);
+    let mid = DEFAULT_BEAM.x0 + DEFAULT_BEAM.span / 2.0;
+    assert_eq!(i.set_real(&[vr("F3"), vr("x3")], &[1e5, mid]), Status::Ok);
+    for k in 0..20_000 {
+        assert_eq!(i.do_step(k as f64 * 1e-3, 1e-3), Status::Ok);
+    }
+    let mut out = [0.0; 3];
+    assert_eq!(i.get_real(&[vr("w_mid"), vr("M_mid"), vr("w3")], &mut out), Status::Ok);
+    let b = DEFAULT_BEAM;
+    let (v0, m0) = (1e5 * b.span.powi(3) / (48.0 * b.ei), 1e5 * b.span / 4.0);
+    assert!((out[0] - v0).abs() < 2e-3 * v0, "{} vs {v0}", out[0]);
+    assert!((out[1] - m0).abs() < 1e-6 * m0, "mode acceleration gives the exact static moment: {} vs {m0}", out[1]);
+    assert!((out[2] + out[0]).abs() < 1e-15, "w3 is the upward deck displacement under load 3");
+}
+
+/// ME right-hand side and CS exact steps describe the same beam: an explicit integration of
+/// the ME derivatives follows the CS result.
+#[test]
+fn model_exchange_follows_co_simulation() {
+    let (mut cs, mut me) = (ready(Interface::CoSimulation), ready(Interface::ModelExchange));
+    assert!(me.new_discrete_states().is_ok());
+    assert_eq!(me.enter_continuous_time_mode(), Status::Ok);
+    let n = info().n_states();
+    let (mut x, mut d) = (vec![0.0; n], vec![0.0; n]);
+    let h = 1e-5;
+    for k in 0..20_000 {
+        let t = k as f64 * h;
+        let xs = DEFAULT_BEAM.x0 + 20.0 * t;
+        for inst in [&mut cs, &mut me] {
+            assert_eq!(inst.set_real(&[vr("F1"), vr("x1")], &[8e4, xs]), Status::Ok);
+        }
+        if k % 100 == 0 {
+            assert_eq!(cs.do_step(t, 100.0 * h), Status::Ok);
+        }
+        // RK2 (midpoint) on the ME derivatives.
+        assert_eq!(me.get_derivatives(&mut d), Status::Ok);
+        let xm: Vec<f64> = x.iter().zip(&d).map(|(a, b)| a + 0.5 * h * b).collect();
+        assert_eq!(me.set_continuous_states(&xm), Status::Ok);
+        assert_eq!(me.set_real(&[vr("x1")], &[xs + 10.0 * h]), Status::Ok);
+        assert_eq!(me.get_derivatives(&mut d), Status::Ok);
+        for (a, b) in x.iter_mut().zip(&d) {
+            *a += h * b;
+        }
+        assert_eq!(me.set_continuous_states(&x), Status::Ok);
+    }
+    let (mut a, mut b) = ([0.0], [0.0]);
+    assert_eq!(cs.get_real(&[vr("w_mid")], &mut a), Status::Ok);
+    assert_eq!(me.get_real(&[vr("w_mid")], &mut b), Status::Ok);
+    // CS holds the load's position over each 1 ms step; the error of that is O(h).
+    assert!((a[0] - b[0]).abs() < 2e-2 * a[0].abs(), "{} vs {}", a[0], b[0]);
+    assert_eq!(cs.directional_derivative(&[vr("w1")], &[vr("x1")], &[1.0], &mut a), Status::Error, "not provided");
+    assert_eq!(cs.set_real_input_derivatives(&[vr("F1")], &[1], &[1.0]), Status::Error);
+}
+
+#[test]
+fn bad_values_are_refused_and_states_round_trip() {
+    let mut i = Inst::instantiate(Some("b"), Interface::CoSimulation, Some(&info().guid), None, Logger::silent(), false).unwrap();
+    assert_eq!(i.set_real(&[vr("EI")], &[-1.0]), Status::Error);
+    assert_eq!(i.set_real(&[vr("zeta")], &[f64::NAN]), Status::Error);
+    assert_eq!(i.set_integer(&[vr("n_modes")], &[0]), Status::Error);
+    assert_eq!(i.set_integer(&[vr("n_modes")], &[(MAX_MODES + 1) as i32]), Status::Error);
+    assert_eq!(i.set_integer(&[vr("n_modes")], &[4]), Status::Ok);
+    assert_eq!(i.enter_initialization_mode(), Status::Ok);
+    assert_eq!(i.exit_initialization_mode(), Status::Ok);
+    assert_eq!(i.set_real(&[vr("F2")], &[f64::INFINITY]), Status::Error);
+    assert_eq!(i.set_real(&[vr("F2"), vr("x2")], &[5e4, 24.0]), Status::Ok);
+    assert_eq!(i.do_step(0.0, 0.01), Status::Ok);
+    let s = i.get_fmu_state(None).unwrap();
+    let mut bytes = vec![0; i.serialized_size(s).unwrap()];
+    assert_eq!(i.serialize(s, &mut bytes), Status::Ok);
+    let mut w = [0.0];
+    assert_eq!(i.do_step(0.01, 0.01), Status::Ok);
+    assert_eq!(i.get_real(&[vr("w_mid")], &mut w), Status::Ok);
+    let s2 = i.deserialize(&bytes, None).unwrap();
+    assert_eq!(i.set_fmu_state(s2), Status::Ok);
+    let mut w2 = [0.0];
+    assert_eq!(i.do_step(0.01, 0.01), Status::Ok);
+    assert_eq!(i.get_real(&[vr("w_mid")], &mut w2), Status::Ok);
+    assert_eq!(w[0].to_bits(), w2[0].to_bits());
+    bytes[60] ^= 4;
+    assert!(i.deserialize(&bytes, None).is_err());
+}

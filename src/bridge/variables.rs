@@ -1,0 +1,205 @@
+//! The Bridge FMU's variable table and model structure (the single source for its value
+//! references, modelDescription.xml and GUID).
+
+use std::sync::OnceLock;
+
+use super::{DEFAULT_BEAM, OFF_SPAN};
+use crate::fmi2::model::{Capabilities, ModelInfo};
+use crate::fmi2::variables::{Causality, DependencyKind, Initial, UnitDef, Unknown, VarType, Variability, Variable};
+
+/// Trucks the bridge carries at once, and their loads (four axle groups each).
+pub const N_TRUCKS: usize = 8;
+pub const N_LOADS: usize = 4 * N_TRUCKS;
+/// Modes the bridge can use (n_modes ≤ this); the Model Exchange state has 2·MAX_MODES entries.
+pub const MAX_MODES: usize = 20;
+
+pub const MODEL_IDENTIFIER: &str = "Bridge";
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Slot {
+    Load(usize),
+    Position(usize),
+    Deck(usize),
+    MidDeflection,
+    MidMoment,
+    Span,
+    Ei,
+    Mu,
+    Zeta,
+    X0,
+    Modes,
+    F1,
+    Q(usize),
+    Qd(usize),
+    /// Derivative of state k of [q; q̇].
+    Der(usize),
+}
+
+const UNITS: &[UnitDef] = &[
+    UnitDef { name: "1", kg: 0, m: 0, s: 0, rad: 0, display: &[] },
+    UnitDef { name: "m", kg: 0, m: 1, s: 0, rad: 0, display: &[("mm", 1000.0)] },
+    UnitDef { name: "m/s", kg: 0, m: 1, s: -1, rad: 0, display: &[] },
+    UnitDef { name: "m/s2", kg: 0, m: 1, s: -2, rad: 0, display: &[] },
+    UnitDef { name: "N", kg: 1, m: 1, s: -2, rad: 0, display: &[("kN", 1e-3)] },
+    UnitDef { name: "N.m", kg: 1, m: 2, s: -2, rad: 0, display: &[("kN.m", 1e-3)] },
+    UnitDef { name: "N.m2", kg: 1, m: 3, s: -2, rad: 0, display: &[] },
+    UnitDef { name: "kg/m", kg: 1, m: -1, s: 0, rad: 0, display: &[] },
+    UnitDef { name: "Hz", kg: 0, m: 0, s: -1, rad: 0, display: &[] },
+];
+
+fn build() -> (Vec<Variable>, Vec<Slot>) {
+    use Causality::*;
+    use Variability::*;
+    let mut v: Vec<Variable> = Vec::new();
+    let mut slots = Vec::new();
+    #[allow(clippy::too_many_arguments)]
+    fn push(v: &mut Vec<Variable>, slots: &mut Vec<Slot>, name: String, c: Causality, var: Variability, init: Initial, start: Option<f64>, unit: &'static str, desc: String, slot: Slot) {
+        let mut x = Variable::real(v.len() as u32, name, c, var, init, unit, desc);
+        x.start = start;
+        v.push(x);
+        slots.push(slot);
+    }
+    macro_rules! add {
+        ($($a:expr),* $(,)?) => { push(&mut v, &mut slots, $($a),*) };
+    }
+    for i in 0..N_LOADS {
+        let (k, a) = (i / 4 + 1, i % 4 + 1);
+        add!(format!("F{}", i + 1), Input, Continuous, Initial::None, Some(0.0), "N",
+            format!("Load {} on the deck, N, pressing down (truck {k}, axle group {a}: its F{a})", i + 1), Slot::Load(i));
+    }
+    for i in 0..N_LOADS {
+        add!(format!("x{}", i + 1), Input, Continuous, Initial::None, Some(OFF_SPAN), "m",
+            format!("Road coordinate of load {}, m (off the span: no effect)", i + 1), Slot::Position(i));
+    }
+    for i in 0..N_LOADS {
+        add!(format!("w{}", i + 1), Output, Continuous, Initial::Calculated, None, "m",
+            format!("Deck displacement under load {}, m, upward positive (for the truck's z; 0 off the span)", i + 1), Slot::Deck(i));
+    }
+    add!("w_mid".into(), Output, Continuous, Initial::Calculated, None, "m", "Midspan deflection, m, downward positive".into(), Slot::MidDeflection);
+    add!("M_mid".into(), Output, Continuous, Initial::Calculated, None, "N.m",
+        "Midspan bending moment, N·m, sagging positive: the exact static moment of the current loads plus the modal dynamic part (mode-acceleration method)".into(), Slot::MidMoment);
+    let b = DEFAULT_BEAM;
+    add!("L".into(), Parameter, Fixed, Initial::Exact, Some(b.span), "m", "Span, m".into(), Slot::Span);
+    add!("EI".into(), Parameter, Fixed, Initial::Exact, Some(b.ei), "N.m2", "Bending stiffness of the beam that carries one wheel line, N·m²".into(), Slot::Ei);
+    add!("mu".into(), Parameter, Fixed, Initial::Exact, Some(b.mu), "kg/m", "Mass per length of that beam, kg/m".into(), Slot::Mu);
+    add!("zeta".into(), Parameter, Fixed, Initial::Exact, Some(b.zeta), "1", "Modal damping ratio of every mode".into(), Slot::Zeta);
+    add!("x0".into(), Parameter, Fixed, Initial::Exact, Some(b.x0), "m", "Road coordinate of the left support, m".into(), Slot::X0);
+    add!("n_modes".into(), Parameter, Fixed, Initial::Exact, Some(b.modes as f64), "1", format!("Number of modes, 1 to {MAX_MODES}"), Slot::Modes);
+    v.last_mut().expect("just pushed").ty = VarType::Integer;
+    add!("f1".into(), CalculatedParameter, Fixed, Initial::Calculated, None, "Hz", "First natural frequency, Hz".into(), Slot::F1);
+    for k in 0..MAX_MODES {
+        add!(format!("q{}", k + 1), Local, Continuous, Initial::Calculated, None, "m", format!("Modal coordinate {} (midspan-scaled deflection of mode {}), m, downward", k + 1, k + 1), Slot::Q(k));
+        v.last_mut().expect("just pushed").nominal = Some(1e-3);
+    }
+    for k in 0..MAX_MODES {
+        add!(format!("q{}_dot", k + 1), Local, Continuous, Initial::Calculated, None, "m/s", format!("Rate of modal coordinate {}", k + 1), Slot::Qd(k));
+        v.last_mut().expect("just pushed").nominal = Some(1e-2);
+    }
+    for k in 0..2 * MAX_MODES {
+        let state = if k < MAX_MODES { format!("q{}", k + 1) } else { format!("q{}_dot", k - MAX_MODES + 1) };
+        let svr = v.iter().position(|x| x.name == state).expect("states first") as u32;
+        add!(format!("der({state})"), Local, Continuous, Initial::Calculated, None, if k < MAX_MODES { "m/s" } else { "m/s2" }, format!("Time derivative of {state}"), Slot::Der(k));
+        v.last_mut().expect("just pushed").derivative_of = Some(svr);
+    }
+    for x in v.iter_mut() {
+        match x.name.as_str() {
+            "L" | "EI" | "mu" => x.min = Some(0.0),
+            "zeta" => {
+                x.min = Some(0.0);
+                x.max = Some(10.0);
+            }
+            "n_modes" => {
+                x.min = Some(1.0);
+                x.max = Some(MAX_MODES as f64);
+            }
+            _ => {}
+        }
+    }
+    (v, slots)
+}
+
+fn structure(v: &[Variable], slots: &[Slot]) -> (Vec<Unknown>, Vec<Unknown>, Vec<Unknown>) {
+    use DependencyKind::Dependent;
+    let vr = |s: Slot| slots.iter().position(|x| *x == s).expect("in the table") as u32;
+    let modes = |deps: &mut Vec<(u32, DependencyKind)>| deps.extend((0..MAX_MODES).map(|k| (vr(Slot::Q(k)), Dependent)));
+    let outputs = v
+        .iter()
+        .zip(slots)
+        .filter(|(x, _)| x.causality == Causality::Output)
+        .map(|(x, &s)| {
+            let mut deps = Vec::new();
+            match s {
+                Slot::Deck(i) => deps.push((vr(Slot::Position(i)), Dependent)),
+                Slot::MidMoment => deps.extend((0..N_LOADS).flat_map(|i| [(vr(Slot::Load(i)), Dependent), (vr(Slot::Position(i)), Dependent)])),
+                _ => {}
+            }
+            modes(&mut deps);
+            deps.sort_by_key(|d| d.0);
+            Unknown { vr: x.vr, deps: Some(deps) }
+        })
+        .collect();
+    let derivatives = (0..2 * MAX_MODES)
+        .map(|k| {
+            let m = k % MAX_MODES;
+            let mut deps = vec![(vr(Slot::Qd(m)), Dependent)];
+            if k >= MAX_MODES {
+                deps.push((vr(Slot::Q(m)), Dependent));
+                deps.extend((0..N_LOADS).flat_map(|i| [(vr(Slot::Load(i)), Dependent), (vr(Slot::Position(i)), Dependent)]));
+            }
+            deps.sort_by_key(|d| d.0);
+            Unknown { vr: vr(Slot::Der(k)), deps: Some(deps) }
+        })
+        .collect();
+    let initial = v.iter().filter(|x| x.initial == Initial::Calculated).map(|x| Unknown { vr: x.vr, deps: None }).collect();
+    (outputs, derivatives, initial)
+}
+
+struct Tables {
+    info: ModelInfo,
+    slots: Vec<Slot>,
+}
+
+fn tables() -> &'static Tables {
+    static T: OnceLock<Tables> = OnceLock::new();
+    T.get_or_init(|| {
+        let (v, slots) = build();
+        let (outputs, derivatives, initial) = structure(&v, &slots);
+        let info = ModelInfo::new(
+            MODEL_IDENTIFIER,
+            "Simply supported Euler-Bernoulli beam by modal superposition under up to 32 moving loads (8 trucks), for coupling with TimberTruck",
+            env!("CARGO_PKG_VERSION"),
+            *b"TTBRIDGE",
+            1,
+            v,
+            UNITS,
+            0,
+            outputs,
+            derivatives,
+            initial,
+            (0.0, 3.0, 1e-3),
+            Capabilities {
+                max_output_derivative_order: 0,
+                can_interpolate_inputs: false,
+                provides_directional_derivative: false,
+                completed_integrator_step_not_needed: true,
+            },
+        );
+        Tables { info, slots }
+    })
+}
+
+pub fn info() -> &'static ModelInfo {
+    &tables().info
+}
+
+pub fn table() -> &'static [Variable] {
+    &info().variables
+}
+
+pub fn slots() -> &'static [Slot] {
+    &tables().slots
+}
+
+pub fn by_name(name: &str) -> Option<&'static Variable> {
+    table().iter().find(|v| v.name == name)
+}
