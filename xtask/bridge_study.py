@@ -1,6 +1,8 @@
-"""`cargo xtask bridge`: TimberTruck crossing a bridge FMU, coupled by the iterated
-Gauss-Seidel master of tests/python/coupling.py, for the report's load cases and speeds, with
-the lift-off tyre and the linear one; the bridge's midspan dynamic amplification (DAF).
+"""`cargo xtask bridge`: TimberTruck crossing a bridge FMU (by default the project's own
+Bridge.fmu), coupled by the native master (`cargo xtask couple`, iterated Gauss-Seidel by
+default; `--engine python` runs the Python master of tests/python/coupling.py instead), for the
+report's load cases and speeds, with the lift-off tyre and the linear one; the bridge's
+midspan dynamic amplification (DAF).
 
 Usage: bridge_study.py --fmu TimberTruck.fmu --bridge-fmu Bridge.fmu --out DIR [options]
 """
@@ -30,7 +32,11 @@ def parse(argv):
     a = argparse.ArgumentParser(prog="cargo xtask bridge", description=__doc__.split("\n\n")[0],
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     a.add_argument("--fmu", required=True, help="TimberTruck.fmu")
-    a.add_argument("--bridge-fmu", help="the bridge FMU (default: tests/bridge/Bridge.py built with pythonfmu into OUT)")
+    a.add_argument("--bridge-fmu", help="the bridge FMU: ours (target/fmu/Bridge.fmu, passed by cargo xtask bridge) or any "
+                                        "with its variable names; 'fixture': tests/bridge/Bridge.py built with pythonfmu into OUT")
+    a.add_argument("--engine", default="native", choices=["native", "python"],
+                   help="coupling master: native (cargo xtask couple, default) or python (tests/python/coupling.py)")
+    a.add_argument("--xtask", help="the xtask binary that runs the native master (passed by cargo xtask bridge)")
     a.add_argument("--out", default="bridge-output", help="output folder (default bridge-output)")
     a.add_argument("--loads", default="full,half,none", help="full,half,none or load fractions in [0, 1]")
     a.add_argument("--speeds", default="5,10,15,20,25", help="m/s, > 0 (default 5,10,15,20,25)")
@@ -105,7 +111,11 @@ def deck_truck(beam, load, v, deck, liftoff):
 
 
 def run_case(truck_fmu, bridge_fmu, beam, load, v, deck, liftoff, h, scheme):
-    r = cp.cosimulate(truck_fmu, bridge_fmu, beam, deck_truck(beam, load, v, deck, liftoff), h, scheme)
+    return summarize(cp.cosimulate(truck_fmu, bridge_fmu, beam, deck_truck(beam, load, v, deck, liftoff), h, scheme), beam, h)
+
+
+def summarize(r, beam, h):
+    """The figures of one coupled run."""
     on = (r.x >= beam.x0) & (r.x <= beam.x0 + beam.L)
     off_deck = np.sum(~r.contact & on, axis=0) * h
     return {
@@ -133,17 +143,50 @@ def _case(args):
     return dict(load=ln, load_fraction=lf, speed=v, deck=d, tyre="lift-off" if lo else "linear", **r)
 
 
+def native(o, beam, cases, out):
+    """All cases in one run of the native master; the histories back as coupling.Result."""
+    import subprocess
+    import tempfile
+    lines = []
+    for k, (ln, lf, v, d, lo) in enumerate(cases):
+        t = deck_truck(beam, lf, v, d, lo)
+        tv = " ".join(f"{name}={float(x)}" for name, x in t.values().items())
+        bv = f"L={beam.L} EI={beam.EI} mu={beam.mu} zeta={beam.zeta} x0={beam.x0} n_modes={beam.modes}"
+        lines.append(f"c{k:04d} | {tv} | {bv} | h={o.step} t_end={cp.passage_time(beam, t)} scheme={o.scheme}")
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = pathlib.Path(tmp)
+        (tmp / "cases.txt").write_text("\n".join(lines) + "\n")
+        r = subprocess.run([o.xtask, "couple", "--cases", str(tmp / "cases.txt"), "--truck-fmu", o.fmu, "--bridge-fmu",
+                            o.bridge_fmu, "--out", str(tmp / "h"), "--jobs", str(o.jobs)], stdout=subprocess.PIPE)
+        if r.returncode != 0:
+            sys.exit(f"the native master failed ({r.returncode})")
+        rows = []
+        for k, (ln, lf, v, d, lo) in enumerate(cases):
+            a = np.fromfile(tmp / "h" / f"c{k:04d}.bin")
+            n, c = int(a[0]), int(a[1])
+            h = a[2:].reshape(n, c)
+            res = cp.Result(h[:, 0], h[:, 1], h[:, 2:6], h[:, 6:10], h[:, 10:14].astype(bool),
+                            list(h[1:, 14].astype(int)), h[:4, 15].copy())
+            rows.append(dict(load=ln, load_fraction=lf, speed=v, deck=d, tyre="lift-off" if lo else "linear",
+                             **summarize(res, beam, o.step)))
+    return rows
+
+
 def main(argv=None):
     o = parse(sys.argv[1:] if argv is None else argv)
     out = pathlib.Path(o.out)
     out.mkdir(parents=True, exist_ok=True)
-    if o.bridge_fmu is None:
+    if o.bridge_fmu in (None, "fixture"):
         o.bridge_fmu = cp.build_bridge(out)
     beam = cp.Beam(L=o.span, EI=o.EI, mu=o.mu, zeta=o.zeta, modes=o.modes)
     cases = [(ln, lf, v, d, lo) for d in o.decks for ln, lf in o.loads for v in o.speeds for lo in o.tyres]
     work = [(beam, c, o.step, o.scheme) for c in cases]
     t0 = time.time()
-    if o.jobs > 1 and len(cases) > 1:
+    if o.engine == "native":
+        if not o.xtask:
+            sys.exit("--engine native needs --xtask (cargo xtask bridge passes it)")
+        rows = native(o, beam, cases, out)
+    elif o.jobs > 1 and len(cases) > 1:
         import multiprocessing
         with multiprocessing.get_context("spawn").Pool(min(o.jobs, len(cases)), _load, (o.fmu, o.bridge_fmu)) as pool:
             rows = []
@@ -156,7 +199,7 @@ def main(argv=None):
         for k, w in enumerate(work, 1):
             rows.append(_case(w))
             progress(k, len(cases), rows[-1])
-    print(f"\n{len(cases)} coupled runs in {time.time() - t0:.1f} s", file=sys.stderr)
+    print(f"\n{len(cases)} coupled runs in {time.time() - t0:.2f} s ({o.engine} master)", file=sys.stderr)
     write_csv(out / "daf.csv", rows)
     write_report(out / "daf.md", rows, beam, o)
     # the same system as an SSP archive, to open in OMSimulator, libcosim or fmpy

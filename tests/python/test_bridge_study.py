@@ -62,19 +62,24 @@ def test_liftoff_changes_the_daf_only_where_a_wheel_leaves_the_deck(fmus):
     assert abs(bump[1]["daf"] - bump[0]["daf"]) > 0.01 * bump[0]["daf"], (bump[0]["daf"], bump[1]["daf"])
 
 
-def test_the_command_writes_the_table(fmu_path, bridge_fmu, tmp_path):
-    out = tmp_path / "b"
-    r = subprocess.run([sys.executable, str(ROOT / "xtask" / "bridge_study.py"), "--fmu", fmu_path, "--bridge-fmu",
-                        bridge_fmu, "--out", str(out), "--loads", "full,none", "--speeds", "20", "--decks", "bump",
-                        "--jobs", "2"], capture_output=True, text=True)
-    assert r.returncode == 0, r.stderr
-    rows = (out / "daf.csv").read_text().splitlines()
-    assert len(rows) == 1 + 4
-    md = (out / "daf.md").read_text()
-    assert "| full, linear |" in md and "| none, lift-off |" in md and "off " in md
-    assert (out / "daf_bump.png").stat().st_size > 10_000
-    from fmpy.ssp.ssd import read_ssd
-    assert len(read_ssd(str(out / "TruckOnBridge.ssp")).system.elements) == 2
+def test_the_command_writes_the_table(fmu_path, our_bridge_fmu, tmp_path):
+    xtask = ROOT / "target" / "release" / "xtask"
+    tables = {}
+    for engine in ("native", "python"):
+        out = tmp_path / engine
+        r = subprocess.run([sys.executable, str(ROOT / "xtask" / "bridge_study.py"), "--fmu", fmu_path, "--bridge-fmu",
+                            our_bridge_fmu, "--out", str(out), "--loads", "full,none", "--speeds", "20", "--decks", "bump",
+                            "--jobs", "2", "--engine", engine, "--xtask", str(xtask)], capture_output=True, text=True)
+        assert r.returncode == 0, r.stderr
+        tables[engine] = (out / "daf.csv").read_text()
+        rows = tables[engine].splitlines()
+        assert len(rows) == 1 + 4
+        md = (out / "daf.md").read_text()
+        assert "| full, linear |" in md and "| none, lift-off |" in md and "off " in md
+        assert (out / "daf_bump.png").stat().st_size > 10_000
+        from fmpy.ssp.ssd import read_ssd
+        assert len(read_ssd(str(out / "TruckOnBridge.ssp")).system.elements) == 2
+    assert tables["native"] == tables["python"], "the native master gives the Python master's table"
 
 
 @pytest.mark.parametrize("args,message", [

@@ -255,6 +255,40 @@ fn me_calls(lib: &Library, api: &Api, n: usize) -> Result<(f64, f64)> {
     }
 }
 
+/// One coupled crossing through the native master: (s per crossing, s per step, the master's
+/// own s per step, steps), best of 5.
+fn coupled_crossing() -> Result<(f64, f64, f64, usize)> {
+    use crate::import::{scratch_dir, Fmu};
+    use crate::master::{cosimulate, Case, Scheme};
+    let dir = scratch_dir("bench")?;
+    let truck = Fmu::load(&fmu::fmu_path(), &dir.join("t"))?;
+    let bridge = Fmu::load(&fmu::bridge_fmu_path(), &dir.join("b"))?;
+    let v = |pairs: &[(&str, f64)]| pairs.iter().map(|(k, x)| (k.to_string(), *x)).collect::<Vec<_>>();
+    let case = Case {
+        name: "bench".into(),
+        truck: v(&[("Vx", 20.0), ("load_fraction", 1.0), ("tyre_liftoff", 0.0)]),
+        bridge: v(&[("L", 10.0), ("EI", 2.2e9), ("mu", 5250.0), ("zeta", 0.022), ("x0", 20.0), ("n_modes", 10.0)]),
+        h: 1e-3,
+        t_end: (20.0 + 10.0 + 20.265) / 20.0 + 0.1,
+        scheme: Scheme::Iterated,
+        tol: 1e-10,
+        max_iter: 50,
+    };
+    let mut best = (f64::INFINITY, 0.0);
+    let mut steps = 0;
+    for _ in 0..5 {
+        let t0 = Instant::now();
+        let h = cosimulate(&truck, &bridge, &case)?;
+        let wall = t0.elapsed().as_secs_f64();
+        steps = h.rows.len() - 1;
+        if wall < best.0 {
+            best = (wall, h.fmu_step_seconds);
+        }
+    }
+    std::fs::remove_dir_all(&dir).ok();
+    Ok((best.0, best.0 / steps as f64, (best.0 - best.1) / steps as f64, steps))
+}
+
 /// Truck::step called directly from Rust (no C ABI), with the same input pattern.
 fn direct_step(n: usize) -> f64 {
     let mut truck = Truck::new(Params::default()).expect("defaults are valid");
@@ -337,6 +371,9 @@ pub fn cmd(args: &[String]) -> Result {
     println!("Model Exchange through the C ABI:");
     println!("  fmi2GetDerivatives                   {:8.1} ns = {:.2}× a plain-C 20×20 mat-vec ({:.1} ns)", t_der * 1e9, t_der / c_matvec, c_matvec * 1e9);
     println!("  fmi2SetTime + SetContinuousStates + GetDerivatives {:8.1} ns", t_rhs * 1e9);
+    let (crossing, per_step, master_share, steps) = coupled_crossing()?;
+    println!("coupled crossing of the report's 10 m bridge (our Bridge.fmu, 10 modes), 20 m/s, full load, h = 1 ms, iterated Gauss-Seidel (native master):");
+    println!("  {:.1} ms per crossing ({steps} steps, {:.2} µs per step); the master's own share {:.2} µs per step, the FMUs' doStep the rest", crossing * 1e3, per_step * 1e6, master_share * 1e6);
     println!("60-case sweep (3 loads × 5 speeds × 4 roads, 8 s at 1 kHz, one core): {:.3} s", t_sweep);
     Ok(())
 }

@@ -1,7 +1,8 @@
-//! `cargo xtask bridge`: TimberTruck coupled with the bridge FMU of the tests (a modal beam
-//! built with pythonfmu) for the report's loads and speeds, with the linear and the lift-off
-//! tyre; writes the bridge's midspan dynamic amplification. The master and the study are
-//! Python (fmpy), in the pinned venv: `xtask/bridge_study.py`, `tests/python/coupling.py`.
+//! `cargo xtask bridge`: TimberTruck coupled with a bridge FMU (by default the project's own
+//! Bridge.fmu) for the report's loads and speeds, with the linear and the lift-off tyre;
+//! writes the bridge's midspan dynamic amplification. The coupled runs go through the native
+//! master (`cargo xtask couple`); the case list, the summary, the report and the plots are
+//! `xtask/bridge_study.py` in the pinned venv.
 
 use std::process::Command;
 
@@ -16,5 +17,11 @@ pub fn cmd(args: &[String]) -> Result {
         return run(Command::new(&python).arg(&script).args(["--fmu", "-", "--help"]));
     }
     let truck = fmu::build(false)?;
-    run(Command::new(&python).arg(&script).arg("--fmu").arg(&truck).args(args))
+    let exe = std::env::current_exe().map_err(|e| format!("cannot find the xtask binary: {e}"))?;
+    let mut cmd = Command::new(&python);
+    cmd.arg(&script).arg("--fmu").arg(&truck).arg("--xtask").arg(exe);
+    if !args.iter().any(|a| a == "--bridge-fmu" || a.starts_with("--bridge-fmu=")) {
+        cmd.arg("--bridge-fmu").arg(fmu::bridge_fmu_path());
+    }
+    run(cmd.args(args))
 }
