@@ -5,7 +5,10 @@
  * same as a Model Exchange instance, integrated by explicit Euler at 0.1 ms: `me_forces`,
  * `me_sum`.
  *
- * usage: harness LIBRARY GUID RESOURCE_URI VR_Z1 VR_F1 STEPS
+ * With BRIDGE_GUID VR_F1 VR_X1 VR_W1 after STEPS it also runs a Bridge instance of the same
+ * library (picked by GUID) under a moving load: `bridge_w`, `bridge_sum`.
+ *
+ * usage: harness LIBRARY GUID RESOURCE_URI VR_Z1 VR_F1 STEPS [BRIDGE_GUID VR_F1 VR_X1 VR_W1]
  * (z1..z4 and F1..F4 have consecutive value references) */
 #include <stdarg.h>
 #include <stdio.h>
@@ -68,8 +71,8 @@ static void logger(void *env, const char *name, fmi2Status status, const char *c
     } while (0)
 
 int main(int argc, char **argv) {
-    if (argc != 7) {
-        fprintf(stderr, "usage: %s LIBRARY GUID RESOURCE_URI VR_Z1 VR_F1 STEPS\n", argv[0]);
+    if (argc != 7 && argc != 11) {
+        fprintf(stderr, "usage: %s LIBRARY GUID RESOURCE_URI VR_Z1 VR_F1 STEPS [BRIDGE_GUID VR_F1 VR_X1 VR_W1]\n", argv[0]);
         return 1;
     }
     void *lib = LOAD(argv[1]);
@@ -156,6 +159,32 @@ int main(int argc, char **argv) {
     free_instance(c);
     printf("me_forces %.17g %.17g %.17g %.17g\n", fs[0], fs[1], fs[2], fs[3]);
     printf("me_sum %.17g\n", sum);
+
+    if (argc == 11) {
+        c = instantiate("harness-bridge", 1, argv[7], argv[3], &cb, 0, 0);
+        if (!c) {
+            printf("FAILED: fmi2Instantiate (Bridge) returned NULL\n");
+            return 2;
+        }
+        fmi2ValueReference fx[2] = {(unsigned)atoi(argv[8]), (unsigned)atoi(argv[9])}, w = (unsigned)atoi(argv[10]);
+        double load[2], wv = 0.0;
+        sum = 0.0;
+        CHECK(setup(c, 0, 0.0, 0.0, 0, 0.0));
+        CHECK(enter(c));
+        CHECK(exit_init(c));
+        for (int k = 0; k < steps; k++) {
+            load[0] = 1e5;
+            load[1] = 20.0 + 5.0 * k / steps; /* onto the span, to midspan */
+            CHECK(set_real(c, fx, 2, load));
+            CHECK(do_step(c, k * h, h, 1));
+            CHECK(get_real(c, &w, 1, &wv));
+            sum += wv;
+        }
+        CHECK(terminate(c));
+        free_instance(c);
+        printf("bridge_w %.17g\n", wv);
+        printf("bridge_sum %.17g\n", sum);
+    }
     UNLOAD(lib);
     return 0;
 }

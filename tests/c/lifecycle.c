@@ -4,7 +4,9 @@
  * fmi2FreeInstance. Each cycle also runs a Model Exchange instance: event and continuous-time
  * mode, explicit Euler steps through fmi2SetTime / fmi2SetContinuousStates /
  * fmi2GetDerivatives / fmi2GetEventIndicators, directional derivatives, a saved state, refused
- * calls. Exits non-zero if a call that must succeed fails.
+ * calls. With LIFECYCLE_BRIDGE="GUID VR_F1 VR_X1 VR_WMID" in the environment each cycle also
+ * runs a Bridge instance from the same library (it picks the model by GUID). Exits non-zero
+ * if a call that must succeed fails.
  *
  * usage: lifecycle LIBRARY GUID VR_Z1 VR_F1 VR_CSF CYCLES [unload]
  * With `unload` the library is dlclose'd at the end, as some hosts do. */
@@ -171,6 +173,53 @@ int main(int argc, char **argv) {
         if (k % 2) MUST(fmi2FreeFMUstate(m, &ms)); /* else left for fmi2FreeInstance */
         MUST(fmi2Terminate(m));
         fmi2FreeInstance(m);
+    }
+    const char *bridge = getenv("LIFECYCLE_BRIDGE");
+    if (bridge) {
+        char bguid[64];
+        unsigned bf, bx, bw;
+        if (sscanf(bridge, "%63s %u %u %u", bguid, &bf, &bx, &bw) != 4) { printf("FAILED: LIFECYCLE_BRIDGE\n"); return 3; }
+        for (int k = 0; k < cycles; k++) {
+            C b = fmi2Instantiate("leak-bridge", k % 2, bguid, "file:///tmp/x", &cb, 0, k % 2);
+            if (!b) { printf("FAILED: instantiate bridge (cycle %d)\n", k); return 3; }
+            MUST(fmi2SetDebugLogging(b, 1, 1, cats));
+            MUST(fmi2SetupExperiment(b, 0, 0.0, 0.0, 0, 0.0));
+            MUST(fmi2EnterInitializationMode(b));
+            MUST(fmi2ExitInitializationMode(b));
+            double load[2] = {1e5, 20.0}, w, nanv = 0.0 / 0.0;
+            VR fx[2] = {bf, bx};
+            MUSTNOT(fmi2SetReal(b, &bf, 1, &nanv));
+            void *bs = NULL;
+            if (k % 2) { /* Co-Simulation */
+                for (int n = 0; n < 200; n++) {
+                    load[1] = 20.0 + 0.02 * n;
+                    MUST(fmi2SetReal(b, fx, 2, load));
+                    MUST(fmi2DoStep(b, n * 1e-3, 1e-3, 1));
+                    MUST(fmi2GetReal(b, &bw, 1, &w));
+                    if (n == 100) MUST(fmi2GetFMUstate(b, &bs));
+                }
+            } else { /* Model Exchange */
+                EventInfo info;
+                double xs[40], dx[40];
+                MUST(fmi2NewDiscreteStates(b, &info));
+                MUST(fmi2EnterContinuousTimeMode(b));
+                MUST(fmi2GetContinuousStates(b, xs, 40));
+                for (int n = 0; n < 200; n++) {
+                    load[1] = 20.0 + 0.002 * n;
+                    MUST(fmi2SetReal(b, fx, 2, load));
+                    MUST(fmi2GetDerivatives(b, dx, 40));
+                    for (int i = 0; i < 40; i++) xs[i] += 1e-4 * dx[i];
+                    MUST(fmi2SetTime(b, (n + 1) * 1e-4));
+                    MUST(fmi2SetContinuousStates(b, xs, 40));
+                    MUST(fmi2GetReal(b, &bw, 1, &w));
+                    if (n == 100) MUST(fmi2GetFMUstate(b, &bs));
+                }
+            }
+            MUST(fmi2SetFMUstate(b, bs));
+            if (k % 3) MUST(fmi2FreeFMUstate(b, &bs)); /* else left for fmi2FreeInstance */
+            MUST(fmi2Terminate(b));
+            fmi2FreeInstance(b);
+        }
     }
     printf("cycles %d messages %ld\n", cycles, messages);
     if (argc == 8 && strcmp(argv[7], "unload") == 0) dlclose(lib);

@@ -20,7 +20,7 @@ def lifecycle(tmp_path_factory):
     return exe
 
 
-def memcheck(lifecycle, unzipped, md, cycles, unload=False):
+def memcheck(lifecycle, unzipped, md, cycles, unload=False, bridge_md=None):
     valgrind = shutil.which("valgrind")
     assert valgrind, "valgrind is not installed: run `bash .ci/setup`"
     vr = {v.name: v.valueReference for v in md.modelVariables}
@@ -29,7 +29,12 @@ def memcheck(lifecycle, unzipped, md, cycles, unload=False):
            str(lifecycle), lib, md.guid, str(vr["z1"]), str(vr["F1"]), str(vr["Csf"]), str(cycles)]
     if unload:
         cmd.append("unload")
-    r = subprocess.run(cmd, capture_output=True, text=True, timeout=900)
+    env = dict(os.environ)
+    if bridge_md is not None:
+        # The same library serves the bridge, chosen by its GUID.
+        b = {v.name: v.valueReference for v in bridge_md.modelVariables}
+        env["LIFECYCLE_BRIDGE"] = f"{bridge_md.guid} {b['F1']} {b['x1']} {b['w1']}"
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=900, env=env)
     assert r.returncode == 0, f"exit {r.returncode}\n{r.stdout}\n{r.stderr[-4000:]}"
     assert f"cycles {cycles}" in r.stdout
     report = r.stderr
@@ -43,8 +48,8 @@ def memcheck(lifecycle, unzipped, md, cycles, unload=False):
     return invalid, errors, lost("definitely") + lost("indirectly") + lost("possibly"), report
 
 
-def test_instance_life_cycles_leak_nothing(lifecycle, unzipped, model_description):
-    invalid, errors, lost, report = memcheck(lifecycle, unzipped, model_description, 25)
+def test_instance_life_cycles_leak_nothing(lifecycle, unzipped, model_description, our_bridge):
+    invalid, errors, lost, report = memcheck(lifecycle, unzipped, model_description, 25, bridge_md=our_bridge[0])
     assert not invalid, report[-4000:]
     assert errors == 0 and lost == 0, report[-4000:]
 
@@ -56,4 +61,6 @@ def test_unloading_the_library_loses_only_its_one_time_tables(lifecycle, unzippe
     many = memcheck(lifecycle, unzipped, model_description, 20, unload=True)
     assert not one[0] and not many[0], many[3][-4000:]
     assert many[2] == one[2], f"{one[2]} bytes lost after 1 cycle, {many[2]} after 20"
-    assert one[2] < 100_000
+    # The one-time tables: both models' variable tables, model structure and GUIDs (the bridge's
+    # are built at the first fmi2Instantiate, which compares the GUID with it): ~170 kB today.
+    assert one[2] < 250_000

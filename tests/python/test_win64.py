@@ -101,21 +101,26 @@ def run_harness(cmd, env=None):
     total = float(re.search(r"^sum (.+)$", out, re.M).group(1))
     me_forces = [float(x) for x in re.search(r"^me_forces (.+)$", out, re.M).group(1).split()]
     me_total = float(re.search(r"^me_sum (.+)$", out, re.M).group(1))
-    return forces, total, me_forces, me_total
+    bridge = [float(re.search(rf"^bridge_{k} (.+)$", out, re.M).group(1)) for k in ("w", "sum")]
+    return forces, total, me_forces, me_total, bridge
 
 
-def test_windows_binary_runs_under_wine_and_matches_linux(binaries, model_description, tmp_path):
+def test_windows_binary_runs_under_wine_and_matches_linux(binaries, model_description, our_bridge, tmp_path):
     z1, f1 = vr(model_description, "z1"), vr(model_description, "F1")
     # The harness takes consecutive value references.
     assert [vr(model_description, f"z{i}") for i in range(1, 5)] == list(range(z1, z1 + 4))
     assert [vr(model_description, f"F{i}") for i in range(1, 5)] == list(range(f1, f1 + 4))
     guid = model_description.guid
     steps = "1000"
+    bmd = our_bridge[0]
+    bvr = {v.name: v.valueReference for v in bmd.modelVariables}
+    # The same binary serves the bridge (picked by its GUID).
+    bridge_args = [bmd.guid, str(bvr["F1"]), str(bvr["x1"]), str(bvr["w1"])]
 
     linux_exe = tmp_path / "harness"
     subprocess.run([tool("gcc"), "-O1", "-o", str(linux_exe), str(CSRC / "harness.c"), "-ldl"], check=True)
     linux = run_harness([str(linux_exe), str(binaries / "binaries/linux64/TimberTruck.so"), guid,
-                         (binaries / "resources").as_uri(), str(z1), str(f1), steps])
+                         (binaries / "resources").as_uri(), str(z1), str(f1), steps, *bridge_args])
 
     win = tmp_path / "win"
     win.mkdir()
@@ -127,7 +132,7 @@ def test_windows_binary_runs_under_wine_and_matches_linux(binaries, model_descri
                WINEDLLOVERRIDES="bcryptprimitives=n,b")
     # A resource URI with a Windows drive letter and a percent-escaped space.
     windows = run_harness([tool("wine"), str(win / "harness.exe"), "TimberTruck.dll", guid,
-                           "file:///C:/Program%20Files/TimberTruck/resources", str(z1), str(f1), steps], env=env)
+                           "file:///C:/Program%20Files/TimberTruck/resources", str(z1), str(f1), steps, *bridge_args], env=env)
 
     for a, b in zip(linux[0], windows[0]):
         assert a == pytest.approx(b, rel=1e-12)
@@ -136,6 +141,9 @@ def test_windows_binary_runs_under_wine_and_matches_linux(binaries, model_descri
     for a, b in zip(linux[2], windows[2]):
         assert a == pytest.approx(b, rel=1e-12)
     assert linux[3] == pytest.approx(windows[3], rel=1e-12)
+    # The bridge under a moving load, through the DLL and the .so.
+    assert linux[4] == pytest.approx(windows[4], rel=1e-12)
+    assert linux[4][0] < -1e-4, "the load pressing down moves the deck down (w is upward)"
     # Euler at 0.1 ms follows the exact CS step closely (first order: within 1 % of static).
     for a, b in zip(linux[0], linux[2]):
         assert abs(a - b) < 0.01 * 29196.97
