@@ -162,11 +162,7 @@ def native(o, beam, cases, out):
             sys.exit(f"the native master failed ({r.returncode})")
         rows = []
         for k, (ln, lf, v, d, lo) in enumerate(cases):
-            a = np.fromfile(tmp / "h" / f"c{k:04d}.bin")
-            n, c = int(a[0]), int(a[1])
-            h = a[2:].reshape(n, c)
-            res = cp.Result(h[:, 0], h[:, 1], h[:, 2:6], h[:, 6:10], h[:, 10:14].astype(bool),
-                            list(h[1:, 14].astype(int)), h[:4, 15].copy())
+            res = cp.history_result(cp.read_history(tmp / "h" / f"c{k:04d}.bin"))
             rows.append(dict(load=ln, load_fraction=lf, speed=v, deck=d, tyre="lift-off" if lo else "linear",
                              **summarize(res, beam, o.step)))
     return rows

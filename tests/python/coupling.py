@@ -376,6 +376,21 @@ def monolithic(beam: Beam, truck: Truck, t_eval, rtol=1e-10, road_dx=ROAD_DX):
     return mid, F
 
 
+def read_history(path) -> np.ndarray:
+    """A run of the native master (`cargo xtask couple`): rows of t, w_mid, iterations, then
+    per truck F1..F4, x1..x4, contact1..4, F_static (the static loads in the first 4 rows)."""
+    a = np.fromfile(path)
+    n, c = int(a[0]), int(a[1])
+    return a[3:].reshape(n, c)
+
+
+def history_result(h: np.ndarray, truck: int = 0) -> Result:
+    """One truck of a native history as a Result."""
+    k = 3 + 13 * truck
+    return Result(h[:, 0], h[:, 1], h[:, k:k + 4], h[:, k + 4:k + 8], h[:, k + 8:k + 12].astype(bool),
+                  list(h[1:, 2].astype(int)), h[:4, k + 12].copy())
+
+
 def static_midspan_history(result: Result, beam: Beam) -> np.ndarray:
     """The midspan deflection of the truck's static axle loads at the run's axle positions."""
     return beam.static_midspan(result.static_loads[None, :], result.x)

@@ -86,10 +86,12 @@ def couple(tmp_path, cases, jobs=2, truck=None, bridge=None):
     return out, r.stderr
 
 
-def load(path):
-    a = np.fromfile(path)
-    n, c = int(a[0]), int(a[1])
-    return a[2:].reshape(n, c)
+def load(path, truck=0):
+    """A history of `cargo xtask couple` in the single-truck column order of coupling.Result:
+    t, w_mid, F1..F4, x1..x4, contact1..4, iterations, F_static."""
+    h = cp.read_history(path)
+    k = 3 + 13 * truck
+    return np.column_stack([h[:, 0], h[:, 1], h[:, k:k + 12], h[:, 2], h[:, k + 12]])
 
 
 def case_line(name, truck: cp.Truck, beam: cp.Beam, h, scheme):

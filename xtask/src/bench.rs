@@ -266,7 +266,7 @@ fn coupled_crossing() -> Result<(f64, f64, f64, usize)> {
     let v = |pairs: &[(&str, f64)]| pairs.iter().map(|(k, x)| (k.to_string(), *x)).collect::<Vec<_>>();
     let case = Case {
         name: "bench".into(),
-        truck: v(&[("Vx", 20.0), ("load_fraction", 1.0), ("tyre_liftoff", 0.0)]),
+        trucks: vec![v(&[("Vx", 20.0), ("load_fraction", 1.0), ("tyre_liftoff", 0.0)])],
         bridge: v(&[("L", 10.0), ("EI", 2.2e9), ("mu", 5250.0), ("zeta", 0.022), ("x0", 20.0), ("n_modes", 10.0)]),
         h: 1e-3,
         t_end: (20.0 + 10.0 + 20.265) / 20.0 + 0.1,
@@ -280,7 +280,7 @@ fn coupled_crossing() -> Result<(f64, f64, f64, usize)> {
         let t0 = Instant::now();
         let h = cosimulate(&truck, &bridge, &case)?;
         let wall = t0.elapsed().as_secs_f64();
-        steps = h.rows.len() - 1;
+        steps = h.steps;
         if wall < best.0 {
             best = (wall, h.fmu_step_seconds);
         }

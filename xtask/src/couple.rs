@@ -1,11 +1,14 @@
 //! `cargo xtask couple --cases FILE --truck-fmu T.fmu --bridge-fmu B.fmu --out DIR [--jobs N]`:
 //! runs coupled cases with the native master, in parallel, and writes each run's history as
-//! `DIR/NAME.bin` (little-endian f64: rows, columns, then the rows of master::COLUMNS).
+//! `DIR/NAME.bin`: little-endian f64, the number of rows, of columns and of trucks, then the
+//! rows (master::COLUMNS, then master::TRUCK_COLUMNS for each truck).
 //!
 //! A case file has one case per line, `NAME | truck settings | bridge settings | run
 //! settings`, each settings part `name=value` pairs separated by spaces, e.g.
 //! `a | Vx=20 load_fraction=1 tyre_liftoff=0 | L=10 EI=2.2e9 | h=0.001 t_end=1.6 scheme=iterated`.
-//! Booleans are 0/1; run settings: h, t_end, scheme, tol (default 1e-10), max_iter (50).
+//! A convoy: the trucks' settings separated by `;` (truck k drives loads 4(k−1)+1..4k; give
+//! each its own x_start). Booleans are 0/1; run settings: h, t_end, scheme, tol (default
+//! 1e-10), max_iter (50).
 
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -14,7 +17,7 @@ use std::sync::Mutex;
 use std::time::Instant;
 
 use crate::import::{scratch_dir, Fmu};
-use crate::master::{cosimulate, Case, Scheme, COLUMNS};
+use crate::master::{cosimulate, Case, History, Scheme};
 use crate::util::Result;
 
 fn pairs(part: &str, line: usize) -> Result<Vec<(String, String)>> {
@@ -48,7 +51,8 @@ pub fn parse_cases(text: &str) -> Result<Vec<Case>> {
             return Err(format!("line {line}: the case name '{name}' must be non-empty and contain no path separator"));
         }
         let values = |p: &str| -> Result<Vec<(String, f64)>> { pairs(p, line)?.into_iter().map(|(k, v)| Ok((k.clone(), number(&k, &v, line)?))).collect() };
-        let mut case = Case { name, truck: values(parts[1])?, bridge: values(parts[2])?, h: 1e-3, t_end: f64::NAN, scheme: Scheme::Iterated, tol: 1e-10, max_iter: 50 };
+        let trucks = parts[1].split(';').map(values).collect::<Result<Vec<_>>>()?;
+        let mut case = Case { name, trucks, bridge: values(parts[2])?, h: 1e-3, t_end: f64::NAN, scheme: Scheme::Iterated, tol: 1e-10, max_iter: 50 };
         for (k, v) in pairs(parts[3], line)? {
             match k.as_str() {
                 "h" => case.h = number(&k, &v, line)?,
@@ -67,14 +71,10 @@ pub fn parse_cases(text: &str) -> Result<Vec<Case>> {
     Ok(cases)
 }
 
-fn write_history(path: &Path, rows: &[[f64; 16]]) -> Result {
-    let mut b = Vec::with_capacity(16 + rows.len() * 16 * 8);
-    b.extend_from_slice(&(rows.len() as f64).to_le_bytes());
-    b.extend_from_slice(&(COLUMNS.len() as f64).to_le_bytes());
-    for r in rows {
-        for v in r {
-            b.extend_from_slice(&v.to_le_bytes());
-        }
+fn write_history(path: &Path, h: &History, trucks: usize) -> Result {
+    let mut b = Vec::with_capacity(24 + h.rows.len() * 8);
+    for v in [(h.rows.len() / h.columns) as f64, h.columns as f64, trucks as f64].iter().chain(&h.rows) {
+        b.extend_from_slice(&v.to_le_bytes());
     }
     fs::write(path, b).map_err(|e| format!("cannot write {}: {e}", path.display()))
 }
@@ -98,7 +98,7 @@ pub fn run_cases(cases: &[Case], truck: &Path, bridge: &Path, out: &Path, jobs: 
                         let k = next.fetch_add(1, Ordering::SeqCst);
                         let Some(case) = cases.get(k) else { break };
                         let h = cosimulate(&tf, &bf, case)?;
-                        write_history(&out.join(format!("{}.bin", case.name)), &h.rows)?;
+                        write_history(&out.join(format!("{}.bin", case.name)), &h, case.trucks.len())?;
                         *in_fmus.lock().expect("not poisoned") += h.fmu_step_seconds;
                         let n = done.fetch_add(1, Ordering::SeqCst) + 1;
                         if !quiet {
@@ -160,7 +160,10 @@ mod tests {
     fn case_lines_are_parsed_and_checked() {
         let c = parse_cases("# comment\na | Vx=20 tyre_liftoff=1 | L=10 n_modes=4 | h=0.002 t_end=1.5 scheme=jacobi\n").unwrap();
         assert_eq!(c.len(), 1);
-        assert_eq!(c[0].truck, vec![("Vx".into(), 20.0), ("tyre_liftoff".into(), 1.0)]);
+        assert_eq!(c[0].trucks, vec![vec![("Vx".into(), 20.0), ("tyre_liftoff".into(), 1.0)]]);
+        let two = parse_cases("b | Vx=20 ; Vx=20 x_start=-30 | | t_end=1").unwrap();
+        assert_eq!(two[0].trucks.len(), 2);
+        assert_eq!(two[0].trucks[1][1], ("x_start".into(), -30.0));
         assert_eq!((c[0].h, c[0].t_end, c[0].scheme), (0.002, 1.5, Scheme::Jacobi));
         for bad in ["a | Vx=x | | t_end=1", "a | | | t_end=1 scheme=euler", "a | | |", "a/b | | | t_end=1", "a | | | t_end=1 foo=2", "a | Vx | | t_end=1"] {
             assert!(parse_cases(bad).is_err(), "{bad}");

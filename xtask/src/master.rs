@@ -36,11 +36,12 @@ impl Scheme {
     }
 }
 
-/// One coupled run.
+/// One coupled run: one or more trucks (a convoy: each with its own settings, e.g. x_start,
+/// load_fraction, tyre_liftoff) on one bridge.
 #[derive(Clone, Debug)]
 pub struct Case {
     pub name: String,
-    pub truck: Vec<(String, f64)>,
+    pub trucks: Vec<Vec<(String, f64)>>,
     pub bridge: Vec<(String, f64)>,
     pub h: f64,
     pub t_end: f64,
@@ -50,21 +51,25 @@ pub struct Case {
     pub max_iter: usize,
 }
 
-/// Columns of a run's history, one row per communication point.
-pub const COLUMNS: [&str; 16] = ["t", "w_mid", "F1", "F2", "F3", "F4", "x1", "x2", "x3", "x4", "contact1", "contact2", "contact3", "contact4", "iterations", "F_static"];
-
-/// The history of a run: rows of COLUMNS (F_static: the static load of axle group 1..4 in the
+/// Columns of a run's history, one row per communication point: these three, then for each
+/// truck k the 13 of [`TRUCK_COLUMNS`] (F_static: the static load of axle group 1..4 in the
 /// first four rows, 0 below).
+pub const COLUMNS: [&str; 3] = ["t", "w_mid", "iterations"];
+pub const TRUCK_COLUMNS: [&str; 13] = ["F1", "F2", "F3", "F4", "x1", "x2", "x3", "x4", "contact1", "contact2", "contact3", "contact4", "F_static"];
+
 pub struct History {
-    pub rows: Vec<[f64; 16]>,
+    pub columns: usize,
+    pub rows: Vec<f64>,
     /// Time spent in the FMUs' fmi2DoStep calls, s (the rest is the master's own share).
     pub fmu_step_seconds: f64,
+    pub steps: usize,
 }
 
-fn names(prefix: &str) -> Vec<String> {
-    (1..=4).map(|i| format!("{prefix}{i}")).collect()
+fn names(prefix: &str, from: usize) -> Vec<String> {
+    (from + 1..=from + 4).map(|i| format!("{prefix}{i}")).collect()
 }
 
+/// The value references of one truck and of its four loads on the bridge.
 struct Wires {
     t_f: Vec<u32>,
     t_x: Vec<u32>,
@@ -73,51 +78,70 @@ struct Wires {
     b_fx: Vec<u32>,
     b_x: Vec<u32>,
     b_w: Vec<u32>,
-    b_mid: [u32; 1],
+}
+
+/// Per truck: its forces, positions, deck displacement and contact flags now.
+#[derive(Clone, Copy, Default)]
+struct Signals {
+    f: [f64; 4],
+    x: [f64; 4],
+    w: [f64; 4],
+    c: [c_int; 4],
 }
 
 pub fn cosimulate(truck: &Fmu, bridge: &Fmu, case: &Case) -> Result<History> {
-    let tr = truck.instantiate("truck")?;
+    let n_trucks = case.trucks.len();
+    if n_trucks == 0 {
+        return Err(format!("{}: no truck", case.name));
+    }
+    let trs: Vec<Instance> = (0..n_trucks).map(|k| truck.instantiate(&format!("truck{}", k + 1))).collect::<Result<_>>()?;
     let br = bridge.instantiate("bridge")?;
-    tr.initialize(&case.truck)?;
+    for (tr, values) in trs.iter().zip(&case.trucks) {
+        tr.initialize(values)?;
+    }
     br.initialize(&case.bridge)?;
-    let mut b_fx = bridge.vrs(&names("F"))?;
-    b_fx.extend(bridge.vrs(&names("x"))?);
-    let w = Wires {
-        t_f: truck.vrs(&names("F"))?,
-        t_x: truck.vrs(&names("x"))?,
-        t_z: truck.vrs(&names("z"))?,
-        t_c: truck.vrs(&names("contact"))?,
-        b_fx,
-        b_x: bridge.vrs(&names("x"))?,
-        b_w: bridge.vrs(&names("w"))?,
-        b_mid: [bridge.vr("w_mid")?],
-    };
-    let mut statics = [0.0; 4];
-    tr.get(&truck.vrs(&names("F").iter().map(|n| format!("{n}_static")).collect::<Vec<_>>())?, &mut statics)?;
+    let mut wires = Vec::new();
+    for k in 0..n_trucks {
+        let mut b_fx = bridge.vrs(&names("F", 4 * k))?;
+        b_fx.extend(bridge.vrs(&names("x", 4 * k))?);
+        wires.push(Wires {
+            t_f: truck.vrs(&names("F", 0))?,
+            t_x: truck.vrs(&names("x", 0))?,
+            t_z: truck.vrs(&names("z", 0))?,
+            t_c: truck.vrs(&names("contact", 0))?,
+            b_fx,
+            b_x: bridge.vrs(&names("x", 4 * k))?,
+            b_w: bridge.vrs(&names("w", 4 * k))?,
+        });
+    }
+    let b_mid = [bridge.vr("w_mid")?];
+    let statics_vr = truck.vrs(&names("F", 0).iter().map(|n| format!("{n}_static")).collect::<Vec<_>>())?;
+    let mut statics = vec![[0.0; 4]; n_trucks];
+    for (tr, st) in trs.iter().zip(statics.iter_mut()) {
+        tr.get(&statics_vr, st)?;
+    }
     let n = (case.t_end / case.h).round() as usize;
-    let (mut f, mut x, mut wd, mut mid) = ([0.0; 4], [0.0; 4], [0.0; 4], [0.0; 1]);
-    let mut c = [0 as c_int; 4];
-    tr.get(&w.t_f, &mut f)?;
-    tr.get(&w.t_x, &mut x)?;
-    br.get(&w.b_mid, &mut mid)?;
-    tr.get_bool(&w.t_c, &mut c)?;
-    br.get(&w.b_w, &mut wd)?;
-    let mut rows = Vec::with_capacity(n + 1);
-    let row = |t: f64, mid: f64, f: &[f64; 4], x: &[f64; 4], c: &[c_int; 4], it: usize, k: usize| {
-        let mut r = [0.0; 16];
-        r[0] = t;
-        r[1] = mid;
-        r[2..6].copy_from_slice(f);
-        r[6..10].copy_from_slice(x);
-        for i in 0..4 {
-            r[10 + i] = c[i] as f64;
+    let mut sig = vec![Signals::default(); n_trucks];
+    for ((tr, w), s) in trs.iter().zip(&wires).zip(sig.iter_mut()) {
+        tr.get(&w.t_f, &mut s.f)?;
+        tr.get(&w.t_x, &mut s.x)?;
+        tr.get_bool(&w.t_c, &mut s.c)?;
+        br.get(&w.b_w, &mut s.w)?;
+    }
+    let mut mid = [0.0];
+    br.get(&b_mid, &mut mid)?;
+    let columns = COLUMNS.len() + TRUCK_COLUMNS.len() * n_trucks;
+    let mut rows = Vec::with_capacity((n + 1) * columns);
+    let push = |rows: &mut Vec<f64>, k: usize, mid: f64, it: usize, sig: &[Signals]| {
+        rows.extend_from_slice(&[k as f64 * case.h, mid, it as f64]);
+        for (s, st) in sig.iter().zip(&statics) {
+            rows.extend_from_slice(&s.f);
+            rows.extend_from_slice(&s.x);
+            rows.extend(s.c.iter().map(|&c| c as f64));
+            rows.push(if k < 4 { st[k] } else { 0.0 });
         }
-        r[14] = it as f64;
-        r[15] = if k < 4 { statics[k] } else { 0.0 };
-        r
     };
-    rows.push(row(0.0, mid[0], &f, &x, &c, 0, 0));
+    push(&mut rows, 0, mid[0], 0, &sig);
     let mut in_fmus = 0.0;
     let mut timed = |inst: &Instance, t: f64, h: f64| -> Result {
         let t0 = std::time::Instant::now();
@@ -125,108 +149,125 @@ pub fn cosimulate(truck: &Fmu, bridge: &Fmu, case: &Case) -> Result<History> {
         in_fmus += t0.elapsed().as_secs_f64();
         r
     };
-    let (mut st_t, mut st_b) = (None, None);
+    let mut states: Option<(Vec<crate::import::State>, crate::import::State)> = None;
+    let h = case.h;
     for k in 0..n {
-        let t = k as f64 * case.h;
-        let (f0, x0) = (f, x);
+        let t = k as f64 * h;
+        let before = sig.clone();
         let mut it = 1;
         match case.scheme {
             Scheme::Jacobi => {
-                tr.set(&w.t_z, &wd)?;
-                br.set(&w.b_fx, &[f0, x0].concat())?;
-                timed(&tr, t, case.h)?;
-                timed(&br, t, case.h)?;
-                tr.get(&w.t_f, &mut f)?;
-                tr.get(&w.t_x, &mut x)?;
-                br.get(&w.b_w, &mut wd)?;
+                for ((tr, w), (s, b)) in trs.iter().zip(&wires).zip(sig.iter().zip(&before)) {
+                    tr.set(&w.t_z, &s.w)?;
+                    br.set(&w.b_fx, &[b.f, b.x].concat())?;
+                }
+                for tr in &trs {
+                    timed(tr, t, h)?;
+                }
+                timed(&br, t, h)?;
+                for ((tr, w), s) in trs.iter().zip(&wires).zip(sig.iter_mut()) {
+                    tr.get(&w.t_f, &mut s.f)?;
+                    tr.get(&w.t_x, &mut s.x)?;
+                    br.get(&w.b_w, &mut s.w)?;
+                }
             }
             Scheme::GaussSeidel => {
-                tr.set(&w.t_z, &wd)?;
-                timed(&tr, t, case.h)?;
-                tr.get(&w.t_f, &mut f)?;
-                tr.get(&w.t_x, &mut x)?;
-                br.set(&w.b_fx, &[f, x].concat())?;
-                timed(&br, t, case.h)?;
-                br.get(&w.b_w, &mut wd)?;
+                for ((tr, w), s) in trs.iter().zip(&wires).zip(sig.iter_mut()) {
+                    tr.set(&w.t_z, &s.w)?;
+                    timed(tr, t, h)?;
+                    tr.get(&w.t_f, &mut s.f)?;
+                    tr.get(&w.t_x, &mut s.x)?;
+                    br.set(&w.b_fx, &[s.f, s.x].concat())?;
+                }
+                timed(&br, t, h)?;
+                for (w, s) in wires.iter().zip(sig.iter_mut()) {
+                    br.get(&w.b_w, &mut s.w)?;
+                }
             }
             Scheme::Iterated => {
                 // States saved once per run and overwritten in place every step.
-                match (&mut st_t, &mut st_b) {
-                    (Some(a), Some(b)) => {
-                        tr.save_into(a)?;
+                match &mut states {
+                    Some((ts, b)) => {
+                        for (tr, st) in trs.iter().zip(ts.iter_mut()) {
+                            tr.save_into(st)?;
+                        }
                         br.save_into(b)?;
                     }
-                    _ => {
-                        st_t = Some(tr.save()?);
-                        st_b = Some(br.save()?);
-                    }
+                    None => states = Some((trs.iter().map(|tr| tr.save()).collect::<Result<_>>()?, br.save()?)),
                 }
-                let (s_t, s_b) = (st_t.as_ref().expect("saved"), st_b.as_ref().expect("saved"));
-                let w0 = wd;
+                let (s_t, s_b) = states.as_ref().expect("saved");
                 // First guess: the deck displacement held (robust where an axle enters the
-                // span and its deck displacement jumps).
-                let mut guess = w0;
-                let (mut r_prev, mut omega): (Option<[f64; 4]>, f64) = (None, 0.5);
+                // span and its deck displacement jumps). The fixed point is over all 4N.
+                let w0: Vec<f64> = before.iter().flat_map(|s| s.w).collect();
+                let mut guess = w0.clone();
+                let (mut r_prev, mut omega): (Option<Vec<f64>>, f64) = (None, 0.5);
                 it = 0;
                 loop {
                     it += 1;
-                    tr.set(&w.t_z, &w0)?;
-                    let rates: Vec<f64> = (0..4).map(|i| (guess[i] - w0[i]) / case.h).collect();
-                    tr.set_input_rates(&w.t_z, &rates)?;
-                    timed(&tr, t, case.h)?;
-                    tr.get(&w.t_f, &mut f)?;
-                    tr.get(&w.t_x, &mut x)?;
-                    let mut mean = [0.0; 8];
-                    for i in 0..4 {
-                        mean[i] = (f0[i] + f[i]) / 2.0;
-                        mean[4 + i] = (x0[i] + x[i]) / 2.0;
+                    for (j, ((tr, w), s)) in trs.iter().zip(&wires).zip(sig.iter_mut()).enumerate() {
+                        tr.set(&w.t_z, &w0[4 * j..4 * j + 4])?;
+                        let rates: Vec<f64> = (0..4).map(|i| (guess[4 * j + i] - w0[4 * j + i]) / h).collect();
+                        tr.set_input_rates(&w.t_z, &rates)?;
+                        timed(tr, t, h)?;
+                        tr.get(&w.t_f, &mut s.f)?;
+                        tr.get(&w.t_x, &mut s.x)?;
+                        let b = &before[j];
+                        let mut mean = [0.0; 8];
+                        for i in 0..4 {
+                            mean[i] = (b.f[i] + s.f[i]) / 2.0;
+                            mean[4 + i] = (b.x[i] + s.x[i]) / 2.0;
+                        }
+                        br.set(&w.b_fx, &mean)?;
                     }
-                    br.set(&w.b_fx, &mean)?;
-                    timed(&br, t, case.h)?;
+                    timed(&br, t, h)?;
                     // w has direct feedthrough from x: read the deck displacement where the
                     // axles are now.
-                    br.set(&w.b_x, &x)?;
-                    let mut w1 = [0.0; 4];
-                    br.get(&w.b_w, &mut w1)?;
-                    let r: [f64; 4] = std::array::from_fn(|i| w1[i] - guess[i]);
-                    if r.iter().fold(0.0f64, |m, v| m.max(v.abs())) < case.tol {
-                        wd = w1;
+                    let mut w1 = vec![0.0; 4 * n_trucks];
+                    for (j, (w, s)) in wires.iter().zip(sig.iter()).enumerate() {
+                        br.set(&w.b_x, &s.x)?;
+                        br.get(&w.b_w, &mut w1[4 * j..4 * j + 4])?;
+                    }
+                    let r: Vec<f64> = w1.iter().zip(&guess).map(|(a, b)| a - b).collect();
+                    let res = r.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                    if res < case.tol {
+                        for (j, s) in sig.iter_mut().enumerate() {
+                            s.w.copy_from_slice(&w1[4 * j..4 * j + 4]);
+                        }
                         break;
                     }
                     if it == case.max_iter {
-                        return Err(format!(
-                            "{}: t = {t:.4} s: the coupling iteration did not converge in {} iterations (residual {:.3e} m)",
-                            case.name,
-                            case.max_iter,
-                            r.iter().fold(0.0f64, |m, v| m.max(v.abs()))
-                        ));
+                        return Err(format!("{}: t = {t:.4} s: the coupling iteration did not converge in {} iterations (residual {res:.3e} m)", case.name, case.max_iter));
                     }
                     // Aitken's dynamic relaxation of the fixed point guess → w1.
-                    if let Some(rp) = r_prev {
-                        let dr: [f64; 4] = std::array::from_fn(|i| r[i] - rp[i]);
+                    if let Some(rp) = &r_prev {
+                        let dr: Vec<f64> = r.iter().zip(rp).map(|(a, b)| a - b).collect();
                         let den: f64 = dr.iter().map(|v| v * v).sum();
                         if den > 0.0 {
                             omega = -omega * rp.iter().zip(&dr).map(|(a, b)| a * b).sum::<f64>() / den;
                         }
                     }
-                    r_prev = Some(r);
-                    for i in 0..4 {
-                        guess[i] += omega * r[i];
+                    for (g, v) in guess.iter_mut().zip(&r) {
+                        *g += omega * v;
                     }
-                    tr.restore(s_t)?;
+                    r_prev = Some(r);
+                    for (tr, st) in trs.iter().zip(s_t) {
+                        tr.restore(st)?;
+                    }
                     br.restore(s_b)?;
                 }
             }
         }
-        br.get(&w.b_mid, &mut mid)?;
-        tr.get_bool(&w.t_c, &mut c)?;
-        rows.push(row((k + 1) as f64 * case.h, mid[0], &f, &x, &c, it, k + 1));
+        br.get(&b_mid, &mut mid)?;
+        for ((tr, w), s) in trs.iter().zip(&wires).zip(sig.iter_mut()) {
+            tr.get_bool(&w.t_c, &mut s.c)?;
+        }
+        push(&mut rows, k + 1, mid[0], it, &sig);
     }
-    if let Some(s) = st_t {
-        tr.free_state(s)?;
+    if let Some((ts, b)) = states {
+        for (tr, st) in trs.iter().zip(ts) {
+            tr.free_state(st)?;
+        }
+        br.free_state(b)?;
     }
-    if let Some(s) = st_b {
-        br.free_state(s)?;
-    }
-    Ok(History { rows, fmu_step_seconds: in_fmus })
+    Ok(History { columns, rows, fmu_step_seconds: in_fmus, steps: n })
 }
