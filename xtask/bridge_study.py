@@ -24,6 +24,9 @@ from fmpy import extract, read_model_description  # noqa: E402
 import coupling as cp  # noqa: E402
 
 LOADS = {"full": 1.0, "half": 0.5, "none": 0.0}
+S1, S4 = cp.ref.TABLE2["s1"], cp.ref.TABLE2["s4"]
+# A follower's front (s1 ahead of its front axle) stays behind the leader's last axle group.
+MIN_HEADWAY = S4 + S1
 DECKS = {"smooth": 0, "joint": 2, "bump": 1}
 
 
@@ -52,6 +55,11 @@ def parse(argv):
     a.add_argument("--zeta", type=float, default=d.zeta, help=f"modal damping ratio (default {d.zeta})")
     a.add_argument("--modes", type=int, default=d.modes, help=f"beam modes (default {d.modes})")
     a.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="parallel processes (default: the CPU count)")
+    a.add_argument("--trucks", type=int, default=1, help="trucks in a convoy, all at one speed (default 1; up to 8)")
+    a.add_argument("--headways", default="30",
+                   help="convoy headways, m, front axle to front axle (default 30; at least the truck's length, 21.7 m)")
+    a.add_argument("--platoon", action="store_true",
+                   help="the platoon study instead: 2 trucks, gaps 5-50 m, 5-25 m/s, full and no load, 10 m and 30 m spans")
     a.add_argument("--no-plots", action="store_true", help="skip the matplotlib figures")
     o = a.parse_args(argv)
 
@@ -93,6 +101,20 @@ def parse(argv):
         fail(f"--modes: {o.modes} must be at least 1")
     if o.jobs < 1:
         fail(f"--jobs: {o.jobs} must be at least 1")
+    if not 1 <= o.trucks <= 8:
+        fail(f"--trucks: {o.trucks} must be 1 to 8 (the bridge FMU carries 32 loads)")
+    headways = []
+    for h in o.headways.split(","):
+        try:
+            hw = float(h)
+        except ValueError:
+            fail(f"--headways: '{h}' is not a number (m)")
+        if not (math.isfinite(hw) and hw >= MIN_HEADWAY):
+            fail(f"--headways: {h} m is shorter than a truck ({MIN_HEADWAY:.3f} m, front axle to front axle)")
+        headways.append(hw)
+    if o.trucks > 1 and o.engine != "native":
+        fail("--trucks > 1 needs the native master (--engine native)")
+    o.headways = headways if o.trucks > 1 else [0.0]
     o.loads, o.speeds, o.decks = loads, speeds, decks
     o.tyres = {"off": [False], "on": [True], "both": [False, True]}[o.liftoff]
     return o
@@ -112,6 +134,21 @@ def deck_truck(beam, load, v, deck, liftoff):
 
 def run_case(truck_fmu, bridge_fmu, beam, load, v, deck, liftoff, h, scheme):
     return summarize(cp.cosimulate(truck_fmu, bridge_fmu, beam, deck_truck(beam, load, v, deck, liftoff), h, scheme), beam, h)
+
+
+def summarize_convoy(results, beam, h):
+    """The figures of one coupled run of several trucks: DAF against the static loads of all
+    trucks passing at the same positions; forces and time off the deck, the worst truck."""
+    static = sum(cp.static_midspan_history(r, beam) for r in results)
+    each = [summarize(r, beam, h) for r in results]
+    return {
+        "max_dynamic_mm": 1e3 * float(np.max(results[0].w_mid)),
+        "max_static_mm": 1e3 * float(np.max(static)),
+        "daf": float(np.max(results[0].w_mid) / np.max(static)),
+        "max_force_on_span_kN": [max(e["max_force_on_span_kN"][i] for e in each) for i in range(4)],
+        "time_off_deck_ms": [max(e["time_off_deck_ms"][i] for e in each) for i in range(4)],
+        "iterations": each[0]["iterations"],
+    }
 
 
 def summarize(r, beam, h):
@@ -140,31 +177,52 @@ def _load(fmu, bridge_fmu):
 def _case(args):
     beam, (ln, lf, v, d, lo), h, scheme = args
     r = run_case(_FMUS["truck"], _FMUS["bridge"], beam, lf, v, d, lo, h, scheme)
-    return dict(load=ln, load_fraction=lf, speed=v, deck=d, tyre="lift-off" if lo else "linear", **r)
+    return dict(load=ln, load_fraction=lf, speed=v, deck=d, tyre="lift-off" if lo else "linear", trucks=1, headway=0.0, **r)
+
+
+def case_line(name, beam, trucks, h, scheme):
+    """One line of a `cargo xtask couple` case file; trucks: [(Truck, x_start)]."""
+    tv = " ; ".join(" ".join(f"{k}={float(x)}" for k, x in t.values().items()) + f" x_start={xs}" for t, xs in trucks)
+    bv = f"L={beam.L} EI={beam.EI} mu={beam.mu} zeta={beam.zeta} x0={beam.x0} n_modes={beam.modes}"
+    t_end = cp.passage_time(beam, trucks[0][0]) - trucks[-1][1] / trucks[0][0].Vx
+    return f"{name} | {tv} | {bv} | h={h} t_end={t_end} scheme={scheme}"
+
+
+def run_native(xtask, fmu, bridge_fmu, jobs, runs):
+    """runs: [(name, beam, [(Truck, x_start)], h, scheme)] in one run of the native master;
+    returns {name: [coupling.Result per truck]}."""
+    import subprocess
+    import tempfile
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = pathlib.Path(tmp)
+        (tmp / "cases.txt").write_text("\n".join(case_line(*r) for r in runs) + "\n")
+        r = subprocess.run([xtask, "couple", "--cases", str(tmp / "cases.txt"), "--truck-fmu", fmu, "--bridge-fmu",
+                            bridge_fmu, "--out", str(tmp / "h"), "--jobs", str(jobs)], stdout=subprocess.PIPE)
+        if r.returncode != 0:
+            sys.exit(f"the native master failed ({r.returncode})")
+        out = {}
+        for name, _, trucks, _, _ in runs:
+            hist = cp.read_history(tmp / "h" / f"{name}.bin")
+            out[name] = [cp.history_result(hist, k) for k in range(len(trucks))]
+        return out
+
+
+def convoy(truck, n, headway):
+    """n copies of `truck`, the k-th starting k·headway behind the first."""
+    return [(truck, -k * headway) for k in range(n)]
 
 
 def native(o, beam, cases, out):
-    """All cases in one run of the native master; the histories back as coupling.Result."""
-    import subprocess
-    import tempfile
-    lines = []
-    for k, (ln, lf, v, d, lo) in enumerate(cases):
-        t = deck_truck(beam, lf, v, d, lo)
-        tv = " ".join(f"{name}={float(x)}" for name, x in t.values().items())
-        bv = f"L={beam.L} EI={beam.EI} mu={beam.mu} zeta={beam.zeta} x0={beam.x0} n_modes={beam.modes}"
-        lines.append(f"c{k:04d} | {tv} | {bv} | h={o.step} t_end={cp.passage_time(beam, t)} scheme={o.scheme}")
-    with tempfile.TemporaryDirectory() as tmp:
-        tmp = pathlib.Path(tmp)
-        (tmp / "cases.txt").write_text("\n".join(lines) + "\n")
-        r = subprocess.run([o.xtask, "couple", "--cases", str(tmp / "cases.txt"), "--truck-fmu", o.fmu, "--bridge-fmu",
-                            o.bridge_fmu, "--out", str(tmp / "h"), "--jobs", str(o.jobs)], stdout=subprocess.PIPE)
-        if r.returncode != 0:
-            sys.exit(f"the native master failed ({r.returncode})")
-        rows = []
-        for k, (ln, lf, v, d, lo) in enumerate(cases):
-            res = cp.history_result(cp.read_history(tmp / "h" / f"c{k:04d}.bin"))
-            rows.append(dict(load=ln, load_fraction=lf, speed=v, deck=d, tyre="lift-off" if lo else "linear",
-                             **summarize(res, beam, o.step)))
+    """All cases in one run of the native master."""
+    runs = [(f"c{k:04d}", beam, convoy(deck_truck(beam, lf, v, d, lo), o.trucks, hw), o.step, o.scheme)
+            for k, (ln, lf, v, d, lo, hw) in enumerate(cases)]
+    res = run_native(o.xtask, o.fmu, o.bridge_fmu, o.jobs, runs)
+    rows = []
+    for (name, *_), (ln, lf, v, d, lo, hw) in zip(runs, cases):
+        rs = res[name]
+        summary = summarize(rs[0], beam, o.step) if len(rs) == 1 else summarize_convoy(rs, beam, o.step)
+        rows.append(dict(load=ln, load_fraction=lf, speed=v, deck=d, tyre="lift-off" if lo else "linear", trucks=len(rs),
+                         headway=hw, **summary))
     return rows
 
 
@@ -175,8 +233,11 @@ def main(argv=None):
     if o.bridge_fmu in (None, "fixture"):
         o.bridge_fmu = cp.build_bridge(out)
     beam = cp.Beam(L=o.span, EI=o.EI, mu=o.mu, zeta=o.zeta, modes=o.modes)
-    cases = [(ln, lf, v, d, lo) for d in o.decks for ln, lf in o.loads for v in o.speeds for lo in o.tyres]
-    work = [(beam, c, o.step, o.scheme) for c in cases]
+    if o.platoon:
+        return platoon(o, out)
+    cases = [(ln, lf, v, d, lo, hw) for d in o.decks for ln, lf in o.loads for v in o.speeds for lo in o.tyres
+             for hw in o.headways]
+    work = [(beam, c[:5], o.step, o.scheme) for c in cases]
     t0 = time.time()
     if o.engine == "native":
         if not o.xtask:
@@ -211,14 +272,115 @@ def progress(k, n, r):
           end="", file=sys.stderr, flush=True)
 
 
+def slab_beam(span):
+    """One wheel line's share of a solid concrete slab bridge of the given span (the rule of the
+    platoon study): 7 m wide, depth 0.06·span (0.6 m at the report's 10 m), E = 35 GPa,
+    2500 kg/m³, half of its EI and mass per length; damping by EN 1991-2's lower bound for
+    reinforced concrete, 1.5 + 0.07·(20 − L) % below 20 m, 1.5 % above; 10 modes."""
+    depth, width = 0.06 * span, 7.0
+    zeta = (1.5 + 0.07 * max(20.0 - span, 0.0)) / 100.0
+    return cp.Beam(L=span, EI=35e9 * width * depth ** 3 / 12 / 2, mu=2500.0 * width * depth / 2, zeta=zeta, modes=10)
+
+
+PLATOON = dict(spans=[10.0, 30.0], gaps=[5.0, 10.0, 20.0, 30.0, 40.0, 50.0], speeds=[5.0, 10.0, 15.0, 20.0, 25.0],
+               loads=[("full", 1.0), ("none", 0.0)])
+
+
+def platoon(o, out):
+    """Two trucks against one: where does a platoon govern the midspan deflection, by how much?
+    Gap = from the leader's last axle group to the follower's front axle group (headway =
+    gap + s4 − s1); smooth deck, linear tyre, iterated master."""
+    if not o.xtask:
+        sys.exit("--platoon needs the native master (--xtask)")
+    g = PLATOON
+    runs, keys = [], []
+    for L in g["spans"]:
+        beam = slab_beam(L)
+        for ln, lf in g["loads"]:
+            for v in g["speeds"]:
+                t = cp.Truck(Vx=v, load_fraction=lf)
+                runs.append((f"s{len(runs):04d}", beam, convoy(t, 1, 0.0), o.step, o.scheme))
+                keys.append((L, ln, v, None))
+                for gap in g["gaps"]:
+                    runs.append((f"p{len(runs):04d}", beam, convoy(t, 2, gap + S4 - S1), o.step, o.scheme))
+                    keys.append((L, ln, v, gap))
+    t0 = time.time()
+    res = run_native(o.xtask, o.fmu, o.bridge_fmu, o.jobs, runs)
+    print(f"\nplatoon study: {len(runs)} coupled runs in {time.time() - t0:.1f} s", file=sys.stderr)
+    single = {}
+    rows = []
+    for (name, beam, trucks, _, _), (L, ln, v, gap) in zip(runs, keys):
+        rs = res[name]
+        summ = summarize(rs[0], beam, o.step) if len(rs) == 1 else summarize_convoy(rs, beam, o.step)
+        if gap is None:
+            single[(L, ln, v)] = summ
+            continue
+        one = single[(L, ln, v)]
+        rows.append(dict(span=L, load=ln, speed=v, gap=gap, headway=gap + S4 - S1, daf=summ["daf"], single_daf=one["daf"],
+                         max_mm=summ["max_dynamic_mm"], single_max_mm=one["max_dynamic_mm"],
+                         ratio=summ["max_dynamic_mm"] / one["max_dynamic_mm"]))
+    with open(out / "platoon.csv", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["span_m", "load", "speed_m_s", "gap_m", "headway_m", "daf_platoon", "daf_single", "max_midspan_platoon_mm",
+                    "max_midspan_single_mm", "platoon_over_single"])
+        for r in rows:
+            w.writerow([r["span"], r["load"], r["speed"], r["gap"], f"{r['headway']:.3f}", f"{r['daf']:.6f}", f"{r['single_daf']:.6f}",
+                        f"{r['max_mm']:.6f}", f"{r['single_max_mm']:.6f}", f"{r['ratio']:.6f}"])
+    lines = ["# Platoons: two trucks against one", "",
+             "Two identical trucks at one speed on a smooth deck (linear tyre, iterated master, "
+             f"{o.step * 1e3:g} ms), the gap from the leader's last axle group to the follower's front axle group "
+             f"(headway = gap + {S4 - S1:.3f} m). Bridges: one wheel line of a solid concrete slab, depth 0.06·L "
+             "(see slab_beam in xtask/bridge_study.py). Cells: largest midspan deflection of the platoon over that of "
+             "one truck (> 1: the platoon governs), and the platoon's DAF.", ""]
+    for L in g["spans"]:
+        b = slab_beam(L)
+        lines += [f"## {L:g} m span (f1 = {b.f1():.2f} Hz, EI {b.EI:.3g} N·m², {b.mu:g} kg/m, ζ {b.zeta:.3f})", ""]
+        for ln, _ in g["loads"]:
+            lines += [f"### {ln} load", "", "| gap | " + " | ".join(f"{v:g} m/s" for v in g["speeds"]) + " |",
+                      "|---|" + "---|" * len(g["speeds"])]
+            for gap in g["gaps"]:
+                cells = []
+                for v in g["speeds"]:
+                    r = next(x for x in rows if x["span"] == L and x["load"] == ln and x["speed"] == v and x["gap"] == gap)
+                    cells.append(f"{r['ratio']:.3f} (DAF {r['daf']:.3f})")
+                lines.append(f"| {gap:g} m | " + " | ".join(cells) + " |")
+            lines += ["", "one truck's DAF: " + ", ".join(
+                f"{v:g} m/s {single[(L, ln, v)]['daf']:.3f}" for v in g["speeds"]), ""]
+        worst = max((r for r in rows if r["span"] == L), key=lambda r: r["ratio"])
+        lines += [f"Largest platoon effect on the {L:g} m span: {worst['ratio']:.3f}× one truck's deflection "
+                  f"({worst['load']} load, {worst['speed']:g} m/s, gap {worst['gap']:g} m).", ""]
+    (out / "platoon.md").write_text("\n".join(lines))
+    if not o.no_plots:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        for L in g["spans"]:
+            fig, axes = plt.subplots(1, len(g["loads"]), figsize=(10, 4), sharey=True)
+            for ax, (ln, _) in zip(axes, g["loads"]):
+                for v in g["speeds"]:
+                    pts = [(r["gap"], r["ratio"]) for r in rows if r["span"] == L and r["load"] == ln and r["speed"] == v]
+                    ax.plot(*zip(*pts), marker="o", label=f"{v:g} m/s")
+                ax.axhline(1.0, color="k", lw=0.8, ls="--")
+                ax.set_xlabel("gap, m")
+                ax.set_title(f"{L:g} m span, {ln} load")
+                ax.grid(True, alpha=0.3)
+            axes[0].set_ylabel("max midspan deflection, platoon / one truck")
+            axes[-1].legend(fontsize=8)
+            fig.tight_layout()
+            fig.savefig(out / f"platoon_{L:g}m.png", dpi=120)
+            plt.close(fig)
+    print(f"wrote {out / 'platoon.md'} and {out / 'platoon.csv'}")
+    return rows
+
+
 def write_csv(path, rows):
     with open(path, "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["deck", "load", "load_fraction", "speed_m_s", "tyre", "max_dynamic_midspan_mm", "max_static_midspan_mm",
+        w.writerow(["deck", "load", "load_fraction", "speed_m_s", "tyre", "trucks", "headway_m", "max_dynamic_midspan_mm", "max_static_midspan_mm",
                     "daf", *[f"max_F{i}_on_span_kN" for i in range(1, 5)], *[f"off_deck_{i}_ms" for i in range(1, 5)],
                     "max_iterations"])
         for r in rows:
-            w.writerow([r["deck"], r["load"], r["load_fraction"], r["speed"], r["tyre"], f"{r['max_dynamic_mm']:.6f}",
+            w.writerow([r["deck"], r["load"], r["load_fraction"], r["speed"], r["tyre"], r["trucks"], r["headway"], f"{r['max_dynamic_mm']:.6f}",
                         f"{r['max_static_mm']:.6f}", f"{r['daf']:.6f}", *[f"{x:.4f}" for x in r["max_force_on_span_kN"]],
                         *[f"{x:.1f}" for x in r["time_off_deck_ms"]], r["iterations"]])
 
@@ -242,12 +404,15 @@ def write_report(path, rows, beam, o):
                   "|---|" + "---|" * len(o.speeds)]
         for ln, _ in o.loads:
             for tyre in (["linear", "lift-off"] if len(o.tyres) == 2 else ["lift-off" if o.tyres[0] else "linear"]):
-                cells = []
-                for v in o.speeds:
-                    r = next(x for x in rows if x["deck"] == d and x["load"] == ln and x["speed"] == v and x["tyre"] == tyre)
-                    off = max(r["time_off_deck_ms"])
-                    cells.append(f"{r['daf']:.4f}" + (f" (off {off:.0f} ms)" if off > 0 else ""))
-                lines.append(f"| {ln}, {tyre} | " + " | ".join(cells) + " |")
+                for hw in o.headways:
+                    cells = []
+                    for v in o.speeds:
+                        r = next(x for x in rows if x["deck"] == d and x["load"] == ln and x["speed"] == v
+                                 and x["tyre"] == tyre and x["headway"] == hw)
+                        off = max(r["time_off_deck_ms"])
+                        cells.append(f"{r['daf']:.4f}" + (f" (off {off:.0f} ms)" if off > 0 else ""))
+                    convoy_text = f", {o.trucks} trucks {hw:g} m apart" if o.trucks > 1 else ""
+                    lines.append(f"| {ln}, {tyre}{convoy_text} | " + " | ".join(cells) + " |")
         lines += ["", "Trafikverket's dynamic amplification for comparison (report eq. 1 with L = the span): "
                   + ", ".join(f"{v:g} m/s: {1 + trafikverket_daf(v, beam.L):.3f}" for v in o.speeds), ""]
     lines += ["\"off N ms\": the most time any axle group spent without contact while on the span (lift-off tyre).", ""]
@@ -262,7 +427,8 @@ def plot(out, rows, o):
         fig, ax = plt.subplots(figsize=(6, 4))
         for ln, _ in o.loads:
             for tyre, style in (("linear", "--"), ("lift-off", "-")):
-                pts = [(r["speed"], r["daf"]) for r in rows if r["deck"] == d and r["load"] == ln and r["tyre"] == tyre]
+                pts = [(r["speed"], r["daf"]) for r in rows if r["deck"] == d and r["load"] == ln and r["tyre"] == tyre
+                       and r["headway"] == o.headways[0]]
                 if pts:
                     ax.plot(*zip(*pts), style, marker="o", label=f"{ln}, {tyre}")
         ax.set_xlabel("speed, m/s")

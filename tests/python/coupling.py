@@ -281,83 +281,106 @@ def monolithic(beam: Beam, truck: Truck, t_eval, rtol=1e-10, road_dx=ROAD_DX):
     road_dx > 0 the step here is that ramp too, so that a comparison sees the coupling alone
     (road_dx = 0: the exact step; the bump's 5 mm chords differ by 0.1 % of its height and are
     not modelled). Returns (midspan deflection, axle forces (n, 4))."""
-    p = ref.params(Vx=truck.Vx, load_fraction=truck.load_fraction)
-    lin = ref.Linear(p)
-    # Unilateral tyre: with no tyre damping (Table 2) the contact force max(0, k·(z − y_i)) is
-    # continuous, so the tyre is simply left out while it would pull: one linear model per
-    # contact pattern, chosen from the sign of the linear tyre force (no events needed).
-    if truck.tyre_liftoff:
-        assert not np.any(lin.tyre_c), "the lift-off reference assumes no tyre damping"
-        patterns = {c: ref.Linear(p, contact=c) for c in itertools.product((True, False), repeat=4)}
+    mid, forces = monolithic_convoy(beam, [truck], [0.0], t_eval, rtol, road_dx)
+    return mid, forces[0]
 
-    def model(xs, z, zd):
-        """The linear model in force and its contact forces."""
-        forces = lin.forces(xs, z, zd)
-        if not truck.tyre_liftoff:
-            return lin, forces
-        c = tuple(bool(f > 0.0) for f in forces)
-        return patterns[c], np.maximum(forces, 0.0)
-    offsets = np.array([p[f"s{i}"] for i in range(1, 5)])
+
+def monolithic_convoy(beam: Beam, trucks, starts, t_eval, rtol=1e-10, road_dx=ROAD_DX):
+    """monolithic() for several trucks on the bridge at once, all at one speed: truck k with
+    its own load and tyre, its front at road coordinate starts[k] at t = 0 (the FMU's x_start).
+    Returns (midspan deflection, [axle forces (n, 4) per truck])."""
+    vx = trucks[0].Vx
+    assert all(t.Vx == vx for t in trucks), "a convoy drives at one speed"
     w = beam.omega()
     jpi = np.arange(1, beam.modes + 1) * math.pi / beam.L
     m = beam.modes
+    dt_node = road_dx / vx
+    parts_of = []
+    for truck, x_start in zip(trucks, starts):
+        p = ref.params(Vx=truck.Vx, load_fraction=truck.load_fraction)
+        lin = ref.Linear(p)
+        patterns = None
+        # Unilateral tyre: with no tyre damping (Table 2) the contact force max(0, k·(z − y_i)) is
+        # continuous, so the tyre is simply left out while it would pull: one linear model per
+        # contact pattern, chosen from the sign of the linear tyre force (no events needed).
+        if truck.tyre_liftoff:
+            assert not np.any(lin.tyre_c), "the lift-off reference assumes no tyre damping"
+            patterns = {c: ref.Linear(p, contact=c) for c in itertools.product((True, False), repeat=4)}
+        offsets = np.array([p[f"s{i}"] for i in range(1, 5)])
+        # the node interval [ta, tb] of each axle in which the FMU's road ramps up the step
+        ta = tb = None
+        if road_dx > 0:
+            tb = np.ceil((truck.step_x - x_start + offsets) / vx / dt_node - 1e-9) * dt_node
+            ta = tb - dt_node
+        parts_of.append(dict(truck=truck, x_start=x_start, lin=lin, patterns=patterns, offsets=offsets, ta=ta, tb=tb))
 
-    # the node interval [ta, tb] of each axle in which the FMU's road ramps up the step
-    dt_node = road_dx / truck.Vx
-    if road_dx > 0:
-        tb = np.ceil((truck.step_x + offsets) / truck.Vx / dt_node - 1e-9) * dt_node
-        ta = tb - dt_node
+    def model(P, xs, z, zd):
+        """The linear model in force and its contact forces."""
+        forces = P["lin"].forces(xs, z, zd)
+        if P["patterns"] is None:
+            return P["lin"], forces
+        c = tuple(bool(f > 0.0) for f in forces)
+        return P["patterns"][c], np.maximum(forces, 0.0)
 
-    def road(t, x):
+    def road(P, t, x):
+        truck = P["truck"]
         if truck.road_profile == 0:
             return np.zeros_like(x)
         if truck.road_profile == 1:
             return ref.bump(x, truck.bump_x, truck.bump_width, truck.bump_height)
         if truck.road_profile == 2:
             if road_dx > 0:
-                return truck.step_height * np.clip((t - ta) / dt_node, 0.0, 1.0)
+                return truck.step_height * np.clip((t - P["ta"]) / dt_node, 0.0, 1.0)
             return ref.step(x, truck.step_x, truck.step_height)
         raise ValueError("monolithic reference: smooth deck, bump or step only")
 
-    def road_rate(t, x):
+    def road_rate(P, t, x):
         """d/dt of road(t, x) along each axle (the tyre damping sees it)."""
+        truck = P["truck"]
         if truck.road_profile == 1:
             u = (x - truck.bump_x) / truck.bump_width
             inside = (u >= 0) & (u <= 1)
             return np.where(inside, truck.bump_height * math.pi / truck.bump_width * np.cos(math.pi * u) * truck.Vx, 0.0)
         if truck.road_profile == 2 and road_dx > 0:
-            return np.where((t >= ta) & (t < tb), truck.step_height / dt_node, 0.0)
+            return np.where((t >= P["ta"]) & (t < P["tb"]), truck.step_height / dt_node, 0.0)
         return np.zeros_like(x)
 
-    def parts(t):
-        x = truck.Vx * t - offsets
+    def parts(P, t):
+        x = P["x_start"] + vx * t - P["offsets"]
         xi = x - beam.x0
         on = (xi >= 0) & (xi <= beam.L)
-        phi = np.where(on, np.sin(np.outer(jpi, xi)), 0.0)                                 # (modes, 4)
-        dphi = np.where(on, (jpi[:, None] * np.cos(np.outer(jpi, xi))) * truck.Vx, 0.0)     # d/dt along the axle
+        phi = np.where(on, np.sin(np.outer(jpi, xi)), 0.0)                           # (modes, 4)
+        dphi = np.where(on, (jpi[:, None] * np.cos(np.outer(jpi, xi))) * vx, 0.0)     # d/dt along the axle
         return x, phi, dphi
 
+    nt = len(trucks)
+
     def f(t, s):
-        xs, q, qd = s[:20], s[20:20 + m], s[20 + m:]
-        x, phi, dphi = parts(t)
-        z = road(t, x) - q @ phi
-        zd = road_rate(t, x) - (qd @ phi + q @ dphi)
-        mdl, forces = model(xs, z, zd)
-        dx = mdl.A @ xs + mdl.B @ z + mdl.E @ zd + mdl.c
-        Q = 2.0 / (beam.mu * beam.L) * (phi @ forces)
+        q, qd = s[20 * nt:20 * nt + m], s[20 * nt + m:]
+        out, Q = [], np.zeros(m)
+        for k, P in enumerate(parts_of):
+            xs = s[20 * k:20 * k + 20]
+            x, phi, dphi = parts(P, t)
+            z = road(P, t, x) - q @ phi
+            zd = road_rate(P, t, x) - (qd @ phi + q @ dphi)
+            mdl, forces = model(P, xs, z, zd)
+            out.append(mdl.A @ xs + mdl.B @ z + mdl.E @ zd + mdl.c)
+            Q += 2.0 / (beam.mu * beam.L) * (phi @ forces)
         qdd = Q - 2 * beam.zeta * w * qd - w ** 2 * q
-        return np.concatenate([dx, qd, qdd])
+        return np.concatenate(out + [qd, qdd])
 
     t_eval = np.asarray(t_eval)
-    marks = [(beam.x0 + offsets) / truck.Vx, (beam.x0 + beam.L + offsets) / truck.Vx]
-    if truck.road_profile == 1:
-        marks += [(truck.bump_x + offsets) / truck.Vx, (truck.bump_x + truck.bump_width + offsets) / truck.Vx]
-    if truck.road_profile == 2:
-        marks += [ta, tb] if road_dx > 0 else [(truck.step_x + offsets) / truck.Vx]
+    marks = []
+    for P in parts_of:
+        truck, off, x_start = P["truck"], P["offsets"], P["x_start"]
+        marks += [(beam.x0 - x_start + off) / vx, (beam.x0 + beam.L - x_start + off) / vx]
+        if truck.road_profile == 1:
+            marks += [(truck.bump_x - x_start + off) / vx, (truck.bump_x + truck.bump_width - x_start + off) / vx]
+        if truck.road_profile == 2:
+            marks += [P["ta"], P["tb"]] if road_dx > 0 else [(truck.step_x - x_start + off) / vx]
     breaks = sorted({float(b) for b in np.concatenate(marks) if 0 < b < t_eval[-1]})
     edges = [0.0] + breaks + [t_eval[-1]]
-    z0 = road(0.0, -offsets)
-    s = np.concatenate([lin.at_rest(z0), np.zeros(2 * m)])
+    s = np.concatenate([P["lin"].at_rest(road(P, 0.0, P["x_start"] - P["offsets"])) for P in parts_of] + [np.zeros(2 * m)])
     ys = np.empty((len(s), len(t_eval)))
     for a, b in zip(edges[:-1], edges[1:]):
         sel = (t_eval >= a) & (t_eval < b) if b < t_eval[-1] else (t_eval >= a)
@@ -366,14 +389,17 @@ def monolithic(beam: Beam, truck: Truck, t_eval, rtol=1e-10, road_dx=ROAD_DX):
         assert sol.success, sol.message
         ys[:, sel] = sol.y[:, :int(sel.sum())]
         s = sol.y[:, -1]
-    mid = np.array([math.sin((j + 1) * math.pi / 2) for j in range(m)]) @ ys[20:20 + m]
+    mid = np.array([math.sin((j + 1) * math.pi / 2) for j in range(m)]) @ ys[20 * nt:20 * nt + m]
     # Forces just after each sample (the right-continuous value, as the FMU reports at t).
-    F = np.empty((len(t_eval), 4))
-    for k, t in enumerate(t_eval):
-        x, phi, dphi = parts(t)
-        q, qd = ys[20:20 + m, k], ys[20 + m:, k]
-        F[k] = model(ys[:20, k], road(t, x) - q @ phi, road_rate(t, x) - (qd @ phi + q @ dphi))[1]
-    return mid, F
+    Fs = []
+    for k, P in enumerate(parts_of):
+        F = np.empty((len(t_eval), 4))
+        for n, t in enumerate(t_eval):
+            x, phi, dphi = parts(P, t)
+            q, qd = ys[20 * nt:20 * nt + m, n], ys[20 * nt + m:, n]
+            F[n] = model(P, ys[20 * k:20 * k + 20, n], road(P, t, x) - q @ phi, road_rate(P, t, x) - (qd @ phi + q @ dphi))[1]
+        Fs.append(F)
+    return mid, Fs
 
 
 def read_history(path) -> np.ndarray:
