@@ -255,9 +255,8 @@ fn me_calls(lib: &Library, api: &Api, n: usize) -> Result<(f64, f64)> {
     }
 }
 
-/// One coupled crossing through the native master: (s per crossing, s per step, the master's
-/// own s per step, steps), best of 5.
-fn coupled_crossing() -> Result<(f64, f64, f64, usize)> {
+/// One coupled crossing through the native master, with one truck and with two; best of 5.
+fn coupled_crossing() -> Result<Crossing> {
     use crate::import::{scratch_dir, Fmu};
     use crate::master::{cosimulate, Case, Scheme};
     let dir = scratch_dir("bench")?;
@@ -274,19 +273,43 @@ fn coupled_crossing() -> Result<(f64, f64, f64, usize)> {
         tol: 1e-10,
         max_iter: 50,
     };
-    let mut best = (f64::INFINITY, 0.0);
-    let mut steps = 0;
-    for _ in 0..5 {
-        let t0 = Instant::now();
-        let h = cosimulate(&truck, &bridge, &case)?;
-        let wall = t0.elapsed().as_secs_f64();
-        steps = h.steps;
-        if wall < best.0 {
-            best = (wall, h.fmu_step_seconds);
+    let time = |case: &Case| -> Result<(f64, f64, usize)> {
+        let mut best = (f64::INFINITY, 0.0, 0);
+        for _ in 0..5 {
+            let t0 = Instant::now();
+            let h = cosimulate(&truck, &bridge, case)?;
+            let wall = t0.elapsed().as_secs_f64();
+            if wall < best.0 {
+                best = (wall, h.fmu_step_seconds, h.steps);
+            }
         }
-    }
+        Ok(best)
+    };
+    let (wall, in_fmus, steps) = time(&case)?;
+    // The same crossing with a second truck 30 m behind (the run as long as the first's).
+    let mut two = case.clone();
+    let mut follower = two.trucks[0].clone();
+    follower.push(("x_start".into(), -30.0));
+    two.trucks.push(follower);
+    let (wall2, in_fmus2, steps2) = time(&two)?;
     std::fs::remove_dir_all(&dir).ok();
-    Ok((best.0, best.0 / steps as f64, (best.0 - best.1) / steps as f64, steps))
+    Ok(Crossing {
+        wall,
+        per_step: wall / steps as f64,
+        master: (wall - in_fmus) / steps as f64,
+        steps,
+        two_per_step: wall2 / steps2 as f64,
+        two_master: (wall2 - in_fmus2) / steps2 as f64,
+    })
+}
+
+struct Crossing {
+    wall: f64,
+    per_step: f64,
+    master: f64,
+    steps: usize,
+    two_per_step: f64,
+    two_master: f64,
 }
 
 /// Truck::step called directly from Rust (no C ABI), with the same input pattern.
@@ -371,9 +394,22 @@ pub fn cmd(args: &[String]) -> Result {
     println!("Model Exchange through the C ABI:");
     println!("  fmi2GetDerivatives                   {:8.1} ns = {:.2}× a plain-C 20×20 mat-vec ({:.1} ns)", t_der * 1e9, t_der / c_matvec, c_matvec * 1e9);
     println!("  fmi2SetTime + SetContinuousStates + GetDerivatives {:8.1} ns", t_rhs * 1e9);
-    let (crossing, per_step, master_share, steps) = coupled_crossing()?;
+    let c = coupled_crossing()?;
     println!("coupled crossing of the report's 10 m bridge (our Bridge.fmu, 10 modes), 20 m/s, full load, h = 1 ms, iterated Gauss-Seidel (native master):");
-    println!("  {:.1} ms per crossing ({steps} steps, {:.2} µs per step); the master's own share {:.2} µs per step, the FMUs' doStep the rest", crossing * 1e3, per_step * 1e6, master_share * 1e6);
+    println!(
+        "  {:.1} ms per crossing ({} steps, {:.2} µs per step); the master's own share (sets, gets, FMU states, convergence) {:.2} µs per step, the FMUs' doStep the rest",
+        c.wall * 1e3,
+        c.steps,
+        c.per_step * 1e6,
+        c.master * 1e6
+    );
+    println!(
+        "  two trucks (30 m headway): {:.2} µs per step = {:.2}× one truck; the master's own share {:.2} µs = {:.2}× one truck's",
+        c.two_per_step * 1e6,
+        c.two_per_step / c.per_step,
+        c.two_master * 1e6,
+        c.two_master / c.master
+    );
     println!("60-case sweep (3 loads × 5 speeds × 4 roads, 8 s at 1 kHz, one core): {:.3} s", t_sweep);
     Ok(())
 }

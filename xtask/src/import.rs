@@ -224,7 +224,14 @@ impl Instance<'_> {
 
     /// First-order input derivatives.
     pub fn set_input_rates(&self, vrs: &[u32], rates: &[f64]) -> Result {
-        let orders = vec![1 as c_int; vrs.len()];
+        const ONES: [c_int; 64] = [1; 64];
+        let orders: Vec<c_int>;
+        let orders: &[c_int] = if vrs.len() <= ONES.len() {
+            &ONES[..vrs.len()]
+        } else {
+            orders = vec![1; vrs.len()];
+            &orders
+        };
         self.ok("fmi2SetRealInputDerivatives", unsafe { (self.fmu.fns.input_derivatives)(self.c, vrs.as_ptr(), vrs.len(), orders.as_ptr(), rates.as_ptr()) })
     }
 

@@ -89,6 +89,10 @@ struct Signals {
     c: [c_int; 4],
 }
 
+fn concat(a: &[f64; 4], b: &[f64; 4]) -> [f64; 8] {
+    std::array::from_fn(|i| if i < 4 { a[i] } else { b[i - 4] })
+}
+
 pub fn cosimulate(truck: &Fmu, bridge: &Fmu, case: &Case) -> Result<History> {
     let n_trucks = case.trucks.len();
     if n_trucks == 0 {
@@ -151,6 +155,9 @@ pub fn cosimulate(truck: &Fmu, bridge: &Fmu, case: &Case) -> Result<History> {
     };
     let mut states: Option<(Vec<crate::import::State>, crate::import::State)> = None;
     let h = case.h;
+    // Buffers of the iteration, over all 4N deck displacements.
+    let (mut w0, mut guess) = (Vec::with_capacity(4 * n_trucks), Vec::with_capacity(4 * n_trucks));
+    let (mut w1, mut r, mut r_prev) = (vec![0.0; 4 * n_trucks], vec![0.0; 4 * n_trucks], vec![0.0; 4 * n_trucks]);
     for k in 0..n {
         let t = k as f64 * h;
         let before = sig.clone();
@@ -159,7 +166,7 @@ pub fn cosimulate(truck: &Fmu, bridge: &Fmu, case: &Case) -> Result<History> {
             Scheme::Jacobi => {
                 for ((tr, w), (s, b)) in trs.iter().zip(&wires).zip(sig.iter().zip(&before)) {
                     tr.set(&w.t_z, &s.w)?;
-                    br.set(&w.b_fx, &[b.f, b.x].concat())?;
+                    br.set(&w.b_fx, &concat(&b.f, &b.x))?;
                 }
                 for tr in &trs {
                     timed(tr, t, h)?;
@@ -177,7 +184,7 @@ pub fn cosimulate(truck: &Fmu, bridge: &Fmu, case: &Case) -> Result<History> {
                     timed(tr, t, h)?;
                     tr.get(&w.t_f, &mut s.f)?;
                     tr.get(&w.t_x, &mut s.x)?;
-                    br.set(&w.b_fx, &[s.f, s.x].concat())?;
+                    br.set(&w.b_fx, &concat(&s.f, &s.x))?;
                 }
                 timed(&br, t, h)?;
                 for (w, s) in wires.iter().zip(sig.iter_mut()) {
@@ -198,15 +205,18 @@ pub fn cosimulate(truck: &Fmu, bridge: &Fmu, case: &Case) -> Result<History> {
                 let (s_t, s_b) = states.as_ref().expect("saved");
                 // First guess: the deck displacement held (robust where an axle enters the
                 // span and its deck displacement jumps). The fixed point is over all 4N.
-                let w0: Vec<f64> = before.iter().flat_map(|s| s.w).collect();
-                let mut guess = w0.clone();
-                let (mut r_prev, mut omega): (Option<Vec<f64>>, f64) = (None, 0.5);
+                w0.clear();
+                w0.extend(before.iter().flat_map(|s| s.w));
+                guess.clear();
+                guess.extend_from_slice(&w0);
+                let mut omega = 0.5;
+                let mut have_prev = false;
                 it = 0;
                 loop {
                     it += 1;
                     for (j, ((tr, w), s)) in trs.iter().zip(&wires).zip(sig.iter_mut()).enumerate() {
                         tr.set(&w.t_z, &w0[4 * j..4 * j + 4])?;
-                        let rates: Vec<f64> = (0..4).map(|i| (guess[4 * j + i] - w0[4 * j + i]) / h).collect();
+                        let rates: [f64; 4] = std::array::from_fn(|i| (guess[4 * j + i] - w0[4 * j + i]) / h);
                         tr.set_input_rates(&w.t_z, &rates)?;
                         timed(tr, t, h)?;
                         tr.get(&w.t_f, &mut s.f)?;
@@ -222,12 +232,13 @@ pub fn cosimulate(truck: &Fmu, bridge: &Fmu, case: &Case) -> Result<History> {
                     timed(&br, t, h)?;
                     // w has direct feedthrough from x: read the deck displacement where the
                     // axles are now.
-                    let mut w1 = vec![0.0; 4 * n_trucks];
                     for (j, (w, s)) in wires.iter().zip(sig.iter()).enumerate() {
                         br.set(&w.b_x, &s.x)?;
                         br.get(&w.b_w, &mut w1[4 * j..4 * j + 4])?;
                     }
-                    let r: Vec<f64> = w1.iter().zip(&guess).map(|(a, b)| a - b).collect();
+                    for ((ri, a), b) in r.iter_mut().zip(&w1).zip(&guess) {
+                        *ri = a - b;
+                    }
                     let res = r.iter().fold(0.0f64, |m, v| m.max(v.abs()));
                     if res < case.tol {
                         for (j, s) in sig.iter_mut().enumerate() {
@@ -239,17 +250,22 @@ pub fn cosimulate(truck: &Fmu, bridge: &Fmu, case: &Case) -> Result<History> {
                         return Err(format!("{}: t = {t:.4} s: the coupling iteration did not converge in {} iterations (residual {res:.3e} m)", case.name, case.max_iter));
                     }
                     // Aitken's dynamic relaxation of the fixed point guess → w1.
-                    if let Some(rp) = &r_prev {
-                        let dr: Vec<f64> = r.iter().zip(rp).map(|(a, b)| a - b).collect();
-                        let den: f64 = dr.iter().map(|v| v * v).sum();
+                    if have_prev {
+                        let (mut den, mut num) = (0.0, 0.0);
+                        for (a, b) in r.iter().zip(&r_prev) {
+                            let d = a - b;
+                            den += d * d;
+                            num += b * d;
+                        }
                         if den > 0.0 {
-                            omega = -omega * rp.iter().zip(&dr).map(|(a, b)| a * b).sum::<f64>() / den;
+                            omega = -omega * num / den;
                         }
                     }
                     for (g, v) in guess.iter_mut().zip(&r) {
                         *g += omega * v;
                     }
-                    r_prev = Some(r);
+                    r_prev.copy_from_slice(&r);
+                    have_prev = true;
                     for (tr, st) in trs.iter().zip(s_t) {
                         tr.restore(st)?;
                     }
