@@ -260,7 +260,11 @@ def main(argv=None):
     write_csv(out / "daf.csv", rows)
     write_report(out / "daf.md", rows, beam, o)
     # the same system as an SSP archive, to open in OMSimulator, libcosim or fmpy
-    cp.build_ssp(o.fmu, o.bridge_fmu, out / "TruckOnBridge.ssp")
+    if o.trucks > 1:
+        # the convoy (first headway) on our 32-load bridge
+        cp.build_ssp(o.fmu, o.bridge_fmu, out / "TruckOnBridge.ssp", ssd=cp.convoy_ssd(o.trucks, o.headways[0], beam))
+    else:
+        cp.build_ssp(o.fmu, o.bridge_fmu, out / "TruckOnBridge.ssp")
     if not o.no_plots:
         plot(out, rows, o)
     print(f"wrote {out / 'daf.md'}, {out / 'daf.csv'} and {out / 'TruckOnBridge.ssp'}")

@@ -96,3 +96,32 @@ def test_the_command_writes_convoy_columns_and_the_platoon_study(fmu_path, our_b
     assert expect > 1.1, "the case where a platoon governs"
     assert ratio[(30.0, "full", 20.0, 5.0)] == pytest.approx(expect, rel=1e-3)
     assert (out / "platoon_30m.png").stat().st_size > 10_000
+
+
+def test_libcosim_runs_the_two_truck_ssp(fmu_path, our_bridge_fmu, tmp_path):
+    """libcosim (a master that is not ours) on the SSP of two trucks on our bridge: equal to our
+    native Jacobi master with the same step."""
+    from libcosimpy.CosimEnums import CosimVariableType
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+    beam, truck, headway = cp.Beam(), cp.Truck(), 24.0
+    ssp = cp.build_ssp(fmu_path, our_bridge_fmu, tmp_path / "Convoy.ssp", ssd=cp.convoy_ssd(2, headway, beam, truck))
+    log_output_level(CosimLogLevel.WARNING)
+    ex = CosimExecution.from_ssp_file(ssp, step_size=1_000_000)
+    b = ex.slave_index_from_instance_name("Bridge")
+    bv = {v.name.decode(): v.reference for v in ex.slave_variables(b)}
+    obs = CosimObserver.create_time_series(buffer_size=100000)
+    ex.add_observer(obs)
+    obs.start_time_series(b, bv["w_mid"], CosimVariableType.REAL)
+    t_end = cp.passage_time(beam, truck) + headway / truck.Vx
+    n = int(round(t_end * 1e3))
+    assert ex.simulate_until(n * 1_000_000)
+    times, _, mid = obs.time_series_real_samples(b, bv["w_mid"], from_step=0, sample_count=n + 10)
+    times, mid = np.array(times) * 1e-9, np.array(mid)
+    ours = run(fmu_path, our_bridge_fmu, beam, [(truck, 0.0), (truck, -headway)], tmp_path, scheme="jacobi")[0]
+    k = np.rint(times / 1e-3).astype(int)
+    assert len(k) >= n - 1
+    peak = np.max(np.abs(ours.w_mid))
+    print(f"\nlibcosim, two trucks: {np.max(np.abs(mid - ours.w_mid[k])) / peak:.1e} of the peak from our Jacobi master")
+    assert np.max(np.abs(mid - ours.w_mid[k])) < 1e-9 * peak
