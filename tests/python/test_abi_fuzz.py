@@ -28,8 +28,9 @@ def drive(unzipped, first, seconds, seeds=()):
 
 def test_regression_seeds(unzipped):
     seeds = regression_seeds()
-    if seeds:
-        drive(unzipped, 0, 0, seeds)
+    assert seeds, "fuzz_regressions.txt holds no seed: the seeds that once failed must keep running"
+    summary = drive(unzipped, 0, 0, seeds)
+    assert summary.startswith(f"sequences {len(seeds)} "), summary
 
 
 def test_random_call_sequences(unzipped):
@@ -38,3 +39,4 @@ def test_random_call_sequences(unzipped):
     summary = drive(unzipped, first, seconds)
     print(f"fuzz: first seed {first}, {summary}")
     assert summary.startswith("sequences ")
+    assert int(summary.split()[1]) > 0, summary

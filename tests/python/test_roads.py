@@ -256,7 +256,16 @@ def test_dlc_table(slave, capsys):
         print("load  km/h class   F1     F2     F3     F4")
         for load, kmh, cls, d in rows:
             print(f"{load:4.1f} {kmh:5d}   {cls}   " + " ".join(f"{v:6.3f}" for v in d))
-    assert all(np.all(np.isfinite(r[3])) for r in rows)
+    table = {(load, kmh, cls): np.asarray(d) for load, kmh, cls, d in rows}
+    for load in (1.0, 0.0):
+        for kmh in (50, 70, 90):
+            # Linear model, same seed: DLC scales with √Gd(n0), a factor 2 per class (design notes).
+            for a, b in zip("ABC", "BCD"):
+                np.testing.assert_allclose(table[(load, kmh, b)] / table[(load, kmh, a)], 2.0, rtol=1e-9)
+            # The unloaded truck's axle loads vary more, relative to their static values.
+            assert np.all(table[(0.0, kmh, "C")] > table[(1.0, kmh, "C")])
+        # Faster is rougher (DLC grows with speed on the same road).
+        assert np.all(table[(load, 90, "C")] > table[(load, 50, "C")])
 
 
 def test_profile_file_errors_name_the_file_and_line(slave, tmp_path):

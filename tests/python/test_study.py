@@ -105,7 +105,10 @@ def test_plots_and_report_page(fmu_path, tmp_path):
         assert p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and p.stat().st_size > 5000
     report = (out / "report.md").read_text()
     assert "![AF_vs_speed_bump_linear.png](plots/AF_vs_speed_bump_linear.png)" in report
-    assert "23.67 %" in report
+    # Trafikverket eq. 8-1 (report eqs. 1-3) at v = 80 km/h, L = 11.267 m, computed here:
+    # D = (180 + 8·(80 − 10)) / (20 + 11.267) per cent.
+    d = (180 + 8 * (80 - 10)) / (20 + 11.267)
+    assert f"D = 740 / 31.267 = {d:.2f} %" in report
 
 
 def test_profile_file_road_from_the_resources(fmu_path, tmp_path):
