@@ -14,7 +14,7 @@ use crate::fmi2::Interface;
 use crate::model::assembly::NQ;
 use crate::model::drive::{self, ContactEvent, Drive, EVENT_DT, FULL};
 use crate::model::elements::coord;
-use crate::model::road::{self as road, Profile};
+use crate::model::road::{self as road, Profile, RoadKind};
 use crate::model::{Params, Settings, Truck, Vec20, Vec4};
 pub use snapshot::TruckSnapshot;
 use variables::{Slot, INT_SETTINGS, MAX_ROAD_HEIGHT, MAX_ROAD_RATE};
@@ -85,13 +85,14 @@ impl TruckFmu {
     fn build_drive(&self, env: &Env) -> Result<Drive, String> {
         let p = &self.params;
         let st = &self.settings;
-        let profile = match st.road_profile {
-            0 => Profile::Flat,
-            1 => Profile::Bump { x: p.bump_x, width: p.bump_width, height: p.bump_height },
-            2 => Profile::Step { x: p.step_x, height: p.step_height },
-            3 => Profile::Plank { x: p.plank_x, width: p.plank_width, height: p.plank_height },
-            4 => Profile::Sine { wavelength: p.sine_wavelength, amplitude: p.sine_amplitude },
-            5 => {
+        let kind = RoadKind::from_code(st.road_profile).ok_or_else(|| format!("road_profile = {} is not a road", st.road_profile))?;
+        let profile = match kind {
+            RoadKind::Flat => Profile::Flat,
+            RoadKind::Bump => Profile::Bump { x: p.bump_x, width: p.bump_width, height: p.bump_height },
+            RoadKind::Step => Profile::Step { x: p.step_x, height: p.step_height },
+            RoadKind::Plank => Profile::Plank { x: p.plank_x, width: p.plank_width, height: p.plank_height },
+            RoadKind::Sine => Profile::Sine { wavelength: p.sine_wavelength, amplitude: p.sine_amplitude },
+            RoadKind::Iso8608 => {
                 // As long as the run: from behind the last axle to ahead of the front at stopTime
                 // (10 minutes if no stopTime is set; beyond that the road is level).
                 let duration = env.stop_time.map(|s| s - env.start_time).unwrap_or(600.0).max(0.0);
@@ -99,7 +100,7 @@ impl TruckFmu {
                 let length = p.Vx * duration + p.s4 + 2.0 * p.contact_length + 2.0;
                 Profile::Table(road::iso8608(st.iso_class as u32, st.road_seed as u32 as u64, from, length))
             }
-            _ => {
+            RoadKind::File => {
                 let path = road::resolve_profile_path(&st.profile_file, env.resource_dir.as_deref());
                 Profile::Table(road::read_profile_file(&path).map_err(|e| e.to_string())?)
             }

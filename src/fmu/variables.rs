@@ -228,8 +228,9 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
             Rule::Finite => {}
         }
     }
+    let roads = format!("Built-in road: {}", crate::model::road::RoadKind::codes_text());
     let int_settings = [
-        (3, "road_profile", 0.0, "Built-in road: 0 flat, 1 speed bump, 2 expansion-joint step, 3 plank, 4 sine, 5 ISO 8608 random road, 6 profile file"),
+        (3, "road_profile", 0.0, roads.as_str()),
         (4, "iso_class", 3.0, "ISO 8608 road class of road_profile 5: 1 = A, 2 = B, ... 8 = H (Gd(0.1 cycles/m) = 16·4^(class-1) × 1e-6 m³)"),
         (5, "road_seed", 1.0, "Seed of the random phases of the ISO 8608 road: the same seed gives the same road"),
     ];

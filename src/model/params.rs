@@ -9,6 +9,8 @@
 
 use std::fmt;
 
+use super::road::RoadKind;
+
 /// What a parameter value must satisfy.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Rule {
@@ -183,7 +185,7 @@ define_params! {
 /// The non-real settings: which road, its randomness, the contact law, a profile file.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Settings {
-    /// 0 flat, 1 bump, 2 step, 3 plank, 4 sine, 5 ISO 8608, 6 profile file.
+    /// The built-in road, a [`RoadKind`] code (the FMU's Integer interface).
     pub road_profile: i32,
     /// ISO 8608 class, 1 = A … 8 = H.
     pub iso_class: i32,
@@ -201,13 +203,12 @@ impl Default for Settings {
     }
 }
 
-pub const ROAD_PROFILES: [&str; 7] = ["flat", "bump", "step", "plank", "sine", "ISO 8608", "file"];
 
 impl Settings {
     pub fn check_int(name: &'static str, v: i32) -> Result<(), ParamError> {
         let bad = |reason: &str| Err(ParamError { name, value: v as f64, reason: reason.into() });
         match name {
-            "road_profile" if !(0..=6).contains(&v) => bad("must be 0 flat, 1 bump, 2 step, 3 plank, 4 sine, 5 ISO 8608 or 6 file"),
+            "road_profile" if RoadKind::from_code(v).is_none() => bad(&format!("must be one of {}", RoadKind::codes_text())),
             "iso_class" if !(1..=8).contains(&v) => bad("must be an ISO 8608 class 1 (A) to 8 (H)"),
             _ => Ok(()),
         }
@@ -216,7 +217,7 @@ impl Settings {
     pub fn validate(&self) -> Result<(), ParamError> {
         Self::check_int("road_profile", self.road_profile)?;
         Self::check_int("iso_class", self.iso_class)?;
-        if self.road_profile == 6 && self.profile_file.trim().is_empty() {
+        if self.road_profile == RoadKind::File.code() && self.profile_file.trim().is_empty() {
             return Err(ParamError { name: "profile_file", value: f64::NAN, reason: "is empty, but road_profile 6 reads the road from a file".into() });
         }
         Ok(())

@@ -122,6 +122,62 @@ impl Tabulated {
     }
 }
 
+/// The built-in roads by the code of the FMU's Integer parameter `road_profile`: the one place
+/// where the codes, the command-line names and the descriptions are written.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RoadKind {
+    Flat = 0,
+    Bump = 1,
+    Step = 2,
+    Plank = 3,
+    Sine = 4,
+    Iso8608 = 5,
+    File = 6,
+}
+
+impl RoadKind {
+    pub const ALL: [RoadKind; 7] = [RoadKind::Flat, RoadKind::Bump, RoadKind::Step, RoadKind::Plank, RoadKind::Sine, RoadKind::Iso8608, RoadKind::File];
+
+    /// The value of `road_profile`.
+    pub const fn code(self) -> i32 {
+        self as i32
+    }
+
+    pub fn from_code(code: i32) -> Option<RoadKind> {
+        RoadKind::ALL.into_iter().find(|k| k.code() == code)
+    }
+
+    /// Short name, as the commands take it (`--roads bump,step`).
+    pub const fn name(self) -> &'static str {
+        match self {
+            RoadKind::Flat => "flat",
+            RoadKind::Bump => "bump",
+            RoadKind::Step => "step",
+            RoadKind::Plank => "plank",
+            RoadKind::Sine => "sine",
+            RoadKind::Iso8608 => "iso",
+            RoadKind::File => "file",
+        }
+    }
+
+    pub const fn description(self) -> &'static str {
+        match self {
+            RoadKind::Flat => "flat",
+            RoadKind::Bump => "speed bump",
+            RoadKind::Step => "expansion-joint step",
+            RoadKind::Plank => "plank",
+            RoadKind::Sine => "sine",
+            RoadKind::Iso8608 => "ISO 8608 random road",
+            RoadKind::File => "profile file",
+        }
+    }
+
+    /// "0 flat, 1 speed bump, …, 6 profile file".
+    pub fn codes_text() -> String {
+        RoadKind::ALL.iter().map(|k| format!("{} {}", k.code(), k.description())).collect::<Vec<_>>().join(", ")
+    }
+}
+
 /// A built-in road.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Profile {
@@ -308,6 +364,18 @@ pub fn read_profile_file(path: &Path) -> Result<Tabulated, ProfileFileError> {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn road_kinds_round_trip_their_codes_and_names() {
+        for (k, kind) in RoadKind::ALL.iter().enumerate() {
+            assert_eq!(kind.code(), k as i32, "codes are 0..7 in order: the FMU's road_profile interface");
+            assert_eq!(RoadKind::from_code(kind.code()), Some(*kind));
+            assert_eq!(RoadKind::ALL.iter().filter(|o| o.name() == kind.name()).count(), 1);
+        }
+        assert_eq!(RoadKind::from_code(7), None);
+        assert_eq!(RoadKind::from_code(-1), None);
+        assert!(RoadKind::codes_text().starts_with("0 flat, 1 speed bump, 2 expansion-joint step"));
+    }
+
     use super::*;
 
     #[test]

@@ -15,7 +15,7 @@ use crate::sim::Fmu;
 use crate::util::Result;
 
 const LOADS: [(&str, f64); 3] = [("FullLoad", 1.0), ("HalfLoad", 0.5), ("NoLoad", 0.0)];
-const ROADS: [(&str, i32); 7] = [("flat", 0), ("bump", 1), ("step", 2), ("plank", 3), ("sine", 4), ("iso", 5), ("file", 6)];
+use timbertruck::model::road::RoadKind;
 const AXLES: [&str; 4] = ["truck front", "truck rear", "trailer front", "trailer rear"];
 /// The script's suspension set (appendix B.2 lines 10-19).
 const SCRIPT_SUSPENSION: [(&str, f64); 8] =
@@ -45,7 +45,7 @@ impl Default for Options {
         Options {
             loads: LOADS.iter().map(|(n, f)| (n.to_string(), *f)).collect(),
             speeds: vec![5.0, 10.0, 15.0, 20.0, 25.0],
-            roads: vec![("bump".into(), 1), ("step".into(), 2)],
+            roads: [RoadKind::Bump, RoadKind::Step].map(|k| (k.name().to_string(), k.code())).to_vec(),
             liftoff: vec![false, true],
             script_params: false,
             contact_length: 0.0,
@@ -108,8 +108,8 @@ pub fn parse(args: &[String]) -> Result<Options> {
             }
             "--speeds" => o.speeds = parse_list(v, "--speeds", |s| s.parse::<f64>().ok().filter(|x| *x > 0.0 && x.is_finite())).map_err(|e| format!("{e} (speeds are m/s, > 0)"))?,
             "--roads" => {
-                o.roads = parse_list(v, "--roads", |s| ROADS.iter().find(|(n, _)| *n == s).map(|(n, k)| (n.to_string(), *k)))
-                    .map_err(|e| format!("{e} (roads: flat, bump, step, plank, sine, iso, file)"))?
+                o.roads = parse_list(v, "--roads", |s| RoadKind::ALL.iter().find(|k| k.name() == s).map(|k| (k.name().to_string(), k.code())))
+                    .map_err(|e| format!("{e} (roads: {})", RoadKind::ALL.map(RoadKind::name).join(", ")))?
             }
             "--liftoff" => {
                 o.liftoff = match v.as_str() {
@@ -136,7 +136,7 @@ pub fn parse(args: &[String]) -> Result<Options> {
             other => return Err(format!("unknown option {other}\n{HELP}")),
         }
     }
-    if o.roads.iter().any(|r| r.1 == 6) && o.profile_file.is_none() {
+    if o.roads.iter().any(|r| r.1 == RoadKind::File.code()) && o.profile_file.is_none() {
         return Err("--roads file needs --profile-file".into());
     }
     Ok(o)
