@@ -268,7 +268,8 @@ fn coupled_crossing() -> Result<Crossing> {
         trucks: vec![v(&[("Vx", 20.0), ("load_fraction", 1.0), ("tyre_liftoff", 0.0)])],
         bridge: v(&[("L", 10.0), ("EI", 2.2e9), ("mu", 5250.0), ("zeta", 0.022), ("x0", 20.0), ("n_modes", 10.0)]),
         h: 1e-3,
-        t_end: (20.0 + 10.0 + 20.265) / 20.0 + 0.1,
+        // the last axle group off the span (x0 + L + s4), then 0.1 s
+        t_end: (20.0 + 10.0 + timbertruck::model::Params::default().s4) / 20.0 + 0.1,
         scheme: Scheme::Iterated,
         tol: 1e-10,
         max_iter: 50,

@@ -30,7 +30,7 @@ pub fn cmd(args: &[String]) -> Result {
     }
     let path = fmu::build(false)?;
     let fmu = Fmu::load(&path)?;
-    let s1 = 1.365;
+    let s1 = timbertruck::model::Params::default().s1;
     // The report's timing: the front axle reaches the bump start at 0.5 s (x_start = 0).
     let bump_x = vx * 0.5 - s1;
     let bump = move |x: f64| road::bump(x, bump_x, 0.5, 0.1);

@@ -17,9 +17,17 @@ use crate::util::Result;
 const LOADS: [(&str, f64); 3] = [("FullLoad", 1.0), ("HalfLoad", 0.5), ("NoLoad", 0.0)];
 use timbertruck::model::road::RoadKind;
 const AXLES: [&str; 4] = ["truck front", "truck rear", "trailer front", "trailer rear"];
-/// The script's suspension set (appendix B.2 lines 10-19).
-const SCRIPT_SUSPENSION: [(&str, f64); 8] =
-    [("Csf", 120e3), ("Dsf", 6e3), ("Csr", 450e3), ("Dsr", 18e3), ("Csft", 240e3), ("Dsft", 13e3), ("Csrt", 450e3), ("Dsrt", 19.5e3)];
+/// The script's suspension set (appendix B.2 lines 10-19), from the model's one definition.
+fn script_suspension() -> Vec<(&'static str, f64)> {
+    use timbertruck::model::ParamId::*;
+    let p = timbertruck::model::Params::report_script();
+    [Csf, Dsf, Csr, Dsr, Csft, Dsft, Csrt, Dsrt].map(|id| (id.name(), p.get(id))).to_vec()
+}
+
+/// Axle group offsets behind the vehicle front, m (the model's defaults).
+fn axle_offsets() -> [f64; 4] {
+    timbertruck::model::Params::default().axle_offsets()
+}
 
 #[derive(Clone, Debug)]
 pub struct Options {
@@ -187,7 +195,7 @@ impl Case {
 fn run_case(fmu: &Fmu, o: &Options, c: &Case) -> Result<(Vec<AxleResult>, String)> {
     let e = |what: &'static str| move |err: fmi::fmi2::Fmi2Error| format!("{what} failed: {err:?}");
     let mut inst = fmu.instantiate(&c.tag())?;
-    let s1 = 1.365;
+    let s1 = axle_offsets()[0];
     inst.setup_experiment(None, 0.0, Some(o.duration)).map_err(e("fmi2SetupExperiment"))?;
     let mut reals: Vec<(&str, f64)> = vec![
         ("load_fraction", c.load.1),
@@ -200,7 +208,7 @@ fn run_case(fmu: &Fmu, o: &Options, c: &Case) -> Result<(Vec<AxleResult>, String
         ("contact_length", o.contact_length),
     ];
     if o.script_params {
-        reals.extend(SCRIPT_SUSPENSION);
+        reals.extend(script_suspension());
     }
     for (n, v) in &reals {
         inst.set_real(&[fmu.vr(n)?], &[*v]).map_err(e("fmi2SetReal"))?;
@@ -258,7 +266,7 @@ fn run_case(fmu: &Fmu, o: &Options, c: &Case) -> Result<(Vec<AxleResult>, String
     for i in 0..4 {
         let peak = f[i].iter().cloned().fold(f64::MIN, f64::max);
         let min = f[i].iter().cloned().fold(f64::MAX, f64::min);
-        let arrive = t.iter().position(|&tk| tk >= (x_dist + [1.365, 6.835, 13.315, 20.265][i] - 0.0) / c.speed - 1e-12).unwrap_or(0);
+        let arrive = t.iter().position(|&tk| tk >= (x_dist + axle_offsets()[i]) / c.speed - 1e-12).unwrap_or(0);
         let window = &f[i][arrive.min(f[i].len() - 1)..];
         let mean = window.iter().sum::<f64>() / window.len() as f64;
         let std = (window.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / window.len() as f64).sqrt();
