@@ -5,8 +5,12 @@ case, and the force along the span. Writes PNG files into OUT/plots and prints t
 usage: python plots.py OUT SPAN"""
 
 import csv
+import os
 import pathlib
 import sys
+from concurrent.futures import ProcessPoolExecutor
+
+import numpy as np
 
 import matplotlib
 
@@ -18,10 +22,33 @@ STYLES = {"FullLoad": "-", "HalfLoad": "--", "NoLoad": ":"}
 
 
 def read_case(path):
+    """The numeric columns of a case's time history (numpy's reader: the csv module took most of
+    the study's time)."""
     with open(path) as f:
-        rows = list(csv.DictReader(f))
-    cols = {k: [float(r[k]) if r[k] not in ("true", "false") else float(r[k] == "true") for r in rows] for k in rows[0]}
-    return cols
+        names = f.readline().strip().split(",")
+    use = [k for k, n in enumerate(names) if not n.startswith("contact")]
+    data = np.loadtxt(path, delimiter=",", skiprows=1, usecols=use, ndmin=2)
+    return {names[k]: data[:, j] for j, k in enumerate(use)}
+
+
+def forces_figure(args):
+    """Forces of one case: tractor (F1, F2) and trailer (F3, F4); returns the file name."""
+    case, plots = args
+    c = read_case(case)
+    fig, ax = plt.subplots(1, 2, figsize=(11, 3.6), sharex=True)
+    for a, (i, j, title) in zip(ax, [(1, 2, "Tractor"), (3, 4, "Trailer")]):
+        a.plot(c["time"], c[f"F{i}"] / 1e3, "r-", label="front")
+        a.plot(c["time"], c[f"F{j}"] / 1e3, "b--", label="rear")
+        a.set_title(f"{title} tyre forces ({case.stem})", fontsize=9)
+        a.set_xlabel("time [s]")
+        a.set_ylabel("contact force [kN]")
+        a.grid(True)
+        a.legend()
+    name = f"{case.stem}_forces.png"
+    fig.tight_layout()
+    fig.savefig(plots / name, dpi=110)
+    plt.close(fig)
+    return name
 
 
 def main():
@@ -38,19 +65,10 @@ def main():
         plt.close(fig)
         written.append(name)
 
-    # Forces per case: tractor (F1, F2) and trailer (F3, F4).
-    for case in sorted((out / "cases").glob("*.csv")):
-        c = read_case(case)
-        fig, ax = plt.subplots(1, 2, figsize=(11, 3.6), sharex=True)
-        for a, (i, j, title) in zip(ax, [(1, 2, "Tractor"), (3, 4, "Trailer")]):
-            a.plot(c["time"], [v / 1e3 for v in c[f"F{i}"]], "r-", label="front")
-            a.plot(c["time"], [v / 1e3 for v in c[f"F{j}"]], "b--", label="rear")
-            a.set_title(f"{title} tyre forces ({case.stem})", fontsize=9)
-            a.set_xlabel("time [s]")
-            a.set_ylabel("contact force [kN]")
-            a.grid(True)
-            a.legend()
-        save(fig, f"{case.stem}_forces.png")
+    # Forces per case, on every core.
+    cases = sorted((out / "cases").glob("*.csv"))
+    with ProcessPoolExecutor(max_workers=min(len(cases), os.cpu_count() or 1) or 1) as pool:
+        written += list(pool.map(forces_figure, [(c, plots) for c in cases]))
 
     # Summary against speed, per road and tyre model.
     groups = sorted({(r["road"], r["tyre"]) for r in summary})

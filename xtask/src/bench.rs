@@ -334,7 +334,7 @@ pub fn cmd(args: &[String]) -> Result {
     fmu::build(false)?;
     // TIMBERTRUCK_LIB points at another build of the library (for example the `profiling` profile).
     let lib_path = std::env::var_os("TIMBERTRUCK_LIB").map(std::path::PathBuf::from).unwrap_or_else(|| {
-        target_dir().join("release").join(format!("{}timbertruck{}", std::env::consts::DLL_PREFIX, std::env::consts::DLL_SUFFIX))
+        fmu::host_library_path()
     });
     // SAFETY: our own library; its initialisers have no preconditions.
     let lib = unsafe { Library::new(&lib_path) }.map_err(|e| format!("cannot load {}: {e}", lib_path.display()))?;

@@ -73,17 +73,30 @@ fn lib_file(dir: &Path, os: &str) -> PathBuf {
     }
 }
 
+/// Where the FMU's library is built: a target directory of its own. Built in the workspace's
+/// target directory, the cdylib+rlib build of the library and the rlib that xtask links share
+/// output files with different fingerprints, and each `cargo xtask` rebuilt the other (a
+/// minute every time).
+fn lib_target_dir() -> PathBuf {
+    target_dir().join("lib")
+}
+
+/// The host library that `cargo xtask fmu` packs (bench loads it directly).
+pub fn host_library_path() -> PathBuf {
+    lib_file(&lib_target_dir().join("release"), std::env::consts::OS)
+}
+
 /// Builds the release library for `target` (None: this host) and returns its path.
 fn build_library(target: Option<&str>) -> Result<PathBuf> {
     let mut cmd = cargo();
-    cmd.args(["build", "--release", "--lib", "-p", "timbertruck"]);
+    cmd.args(["build", "--release", "--lib", "-p", "timbertruck", "--target-dir"]).arg(lib_target_dir());
     if let Some(t) = target {
         cmd.args(["--target", t]);
     }
     run(&mut cmd)?;
     let (dir, os) = match target {
-        Some(t) => (target_dir().join(t).join("release"), if t.contains("windows") { "windows" } else { "linux" }),
-        None => (target_dir().join("release"), std::env::consts::OS),
+        Some(t) => (lib_target_dir().join(t).join("release"), if t.contains("windows") { "windows" } else { "linux" }),
+        None => (lib_target_dir().join("release"), std::env::consts::OS),
     };
     let lib = lib_file(&dir, os);
     if lib.is_file() {
