@@ -176,18 +176,6 @@ impl Model for BridgeFmu {
         Ok(())
     }
 
-    fn get_boolean(&mut self, _: &Env, _: &[u32], _: &mut [bool]) -> ModelResult {
-        unreachable!("the bridge has no Boolean variable: the layer refuses")
-    }
-    fn set_boolean(&mut self, _: &Env, _: &[u32], _: &[bool]) -> ModelResult {
-        unreachable!("the bridge has no Boolean variable: the layer refuses")
-    }
-    fn get_string(&mut self, _: &Env, _: &[u32]) -> ModelResult<Vec<String>> {
-        unreachable!("the bridge has no String variable: the layer refuses")
-    }
-    fn set_string(&mut self, _: &Env, _: &[u32], _: &[&str]) -> ModelResult {
-        unreachable!("the bridge has no String variable: the layer refuses")
-    }
 
     /// Exact per mode for loads and positions held over the step.
     fn do_step(&mut self, _env: &Env, h: f64) -> ModelResult {
@@ -201,12 +189,6 @@ impl Model for BridgeFmu {
         Ok(())
     }
 
-    fn set_input_derivatives(&mut self, _: &Env, _: &[u32], _: &[i32], _: &[f64]) -> ModelResult {
-        unreachable!("canInterpolateInputs is false: the layer refuses")
-    }
-    fn get_output_derivatives(&mut self, _: &Env, _: &[u32], _: &[i32], _: &mut [f64]) -> ModelResult {
-        unreachable!("maxOutputDerivativeOrder is 0: the layer refuses")
-    }
 
     fn get_continuous_states(&mut self, _env: &Env, out: &mut [f64]) -> ModelResult {
         out[..MAX_MODES].copy_from_slice(&self.q);
@@ -240,9 +222,6 @@ impl Model for BridgeFmu {
         Ok(EventInfo::default())
     }
 
-    fn directional_derivative(&mut self, _: &Env, _: &[u32], _: &[u32], _: &[f64], _: &mut [f64]) -> ModelResult {
-        unreachable!("providesDirectionalDerivative is false: the layer refuses")
-    }
 
     fn snapshot(&self) -> BridgeFmu {
         self.clone()

@@ -248,20 +248,39 @@ pub trait Model: Sized {
 
     fn get_real(&mut self, env: &Env, vrs: &[u32], out: &mut [f64]) -> ModelResult;
     fn set_real(&mut self, env: &Env, vrs: &[u32], values: &[f64]) -> ModelResult;
-    fn get_integer(&mut self, env: &Env, vrs: &[u32], out: &mut [i32]) -> ModelResult;
-    fn set_integer(&mut self, env: &Env, vrs: &[u32], values: &[i32]) -> ModelResult;
-    fn get_boolean(&mut self, env: &Env, vrs: &[u32], out: &mut [bool]) -> ModelResult;
-    fn set_boolean(&mut self, env: &Env, vrs: &[u32], values: &[bool]) -> ModelResult;
-    fn get_string(&mut self, env: &Env, vrs: &[u32]) -> ModelResult<Vec<String>>;
-    fn set_string(&mut self, env: &Env, vrs: &[u32], values: &[&str]) -> ModelResult;
+    // A model without variables of a type keeps these defaults: the layer's type check refuses
+    // such calls before they reach the model.
+    fn get_integer(&mut self, _env: &Env, _vrs: &[u32], _out: &mut [i32]) -> ModelResult {
+        Err(Fault::refuse("the model has no Integer variables"))
+    }
+    fn set_integer(&mut self, _env: &Env, _vrs: &[u32], _values: &[i32]) -> ModelResult {
+        Err(Fault::refuse("the model has no settable Integer variables"))
+    }
+    fn get_boolean(&mut self, _env: &Env, _vrs: &[u32], _out: &mut [bool]) -> ModelResult {
+        Err(Fault::refuse("the model has no Boolean variables"))
+    }
+    fn set_boolean(&mut self, _env: &Env, _vrs: &[u32], _values: &[bool]) -> ModelResult {
+        Err(Fault::refuse("the model has no settable Boolean variables"))
+    }
+    fn get_string(&mut self, _env: &Env, _vrs: &[u32]) -> ModelResult<Vec<String>> {
+        Err(Fault::refuse("the model has no String variables"))
+    }
+    fn set_string(&mut self, _env: &Env, _vrs: &[u32], _values: &[&str]) -> ModelResult {
+        Err(Fault::refuse("the model has no settable String variables"))
+    }
 
     // ----- Co-Simulation -------------------------------------------------------------------
 
     /// Advances from `env.time` (= t) by h; the layer has checked t, h and the stop time.
     fn do_step(&mut self, env: &Env, h: f64) -> ModelResult;
-    /// Input derivatives of the given orders (checked: inputs, 1 ≤ order).
-    fn set_input_derivatives(&mut self, env: &Env, vrs: &[u32], orders: &[i32], values: &[f64]) -> ModelResult;
-    fn get_output_derivatives(&mut self, env: &Env, vrs: &[u32], orders: &[i32], out: &mut [f64]) -> ModelResult;
+    /// Input derivatives of the given orders (checked: inputs, 1 ≤ order ≤ the capability; a
+    /// model that does not interpolate inputs keeps the default, which the layer never calls).
+    fn set_input_derivatives(&mut self, _env: &Env, _vrs: &[u32], _orders: &[i32], _values: &[f64]) -> ModelResult {
+        Err(Fault::refuse("input derivatives are not provided"))
+    }
+    fn get_output_derivatives(&mut self, _env: &Env, _vrs: &[u32], _orders: &[i32], _out: &mut [f64]) -> ModelResult {
+        Err(Fault::refuse("output derivatives are not provided"))
+    }
 
     // ----- Model Exchange ------------------------------------------------------------------
 
@@ -276,7 +295,9 @@ pub trait Model: Sized {
 
     /// `out = J·seed` with J = ∂unknowns/∂knowns at the current point (unknowns: outputs and
     /// state derivatives; knowns: inputs and, in ME, states).
-    fn directional_derivative(&mut self, env: &Env, unknowns: &[u32], knowns: &[u32], seed: &[f64], out: &mut [f64]) -> ModelResult;
+    fn directional_derivative(&mut self, _env: &Env, _unknowns: &[u32], _knowns: &[u32], _seed: &[f64], _out: &mut [f64]) -> ModelResult {
+        Err(Fault::refuse("directional derivatives are not provided"))
+    }
 
     fn snapshot(&self) -> Self::Snapshot;
     fn restore(&mut self, env: &Env, s: &Self::Snapshot);

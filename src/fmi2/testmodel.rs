@@ -132,21 +132,6 @@ impl Model for Osc {
         out.fill(self.crossings);
         Ok(())
     }
-    fn set_integer(&mut self, _: &Env, _: &[u32], _: &[i32]) -> ModelResult {
-        unreachable!("no settable Integer")
-    }
-    fn get_boolean(&mut self, _: &Env, _: &[u32], _: &mut [bool]) -> ModelResult {
-        unreachable!("no Boolean")
-    }
-    fn set_boolean(&mut self, _: &Env, _: &[u32], _: &[bool]) -> ModelResult {
-        unreachable!("no Boolean")
-    }
-    fn get_string(&mut self, _: &Env, _: &[u32]) -> ModelResult<Vec<String>> {
-        unreachable!("no String")
-    }
-    fn set_string(&mut self, _: &Env, _: &[u32], _: &[&str]) -> ModelResult {
-        unreachable!("no String")
-    }
     /// RK4 with 100 sub-steps: plenty for the test's tolerance.
     fn do_step(&mut self, _env: &Env, h: f64) -> ModelResult {
         let n = 100;
@@ -164,12 +149,6 @@ impl Model for Osc {
             }
         }
         Ok(())
-    }
-    fn set_input_derivatives(&mut self, _: &Env, _: &[u32], _: &[i32], _: &[f64]) -> ModelResult {
-        unreachable!("canInterpolateInputs is false: the layer refuses")
-    }
-    fn get_output_derivatives(&mut self, _: &Env, _: &[u32], _: &[i32], _: &mut [f64]) -> ModelResult {
-        unreachable!("maxOutputDerivativeOrder is 0: the layer refuses")
     }
     fn get_continuous_states(&mut self, _env: &Env, out: &mut [f64]) -> ModelResult {
         out.copy_from_slice(&self.x);
