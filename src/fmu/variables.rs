@@ -421,9 +421,8 @@ fn structure(v: &[Variable], slots: &[Slot]) -> (Vec<Unknown>, Vec<Unknown>, Vec
     (outputs, derivatives, initial)
 }
 
-fn build_info() -> ModelInfo {
-    let (v, slots) = build();
-    let (outputs, derivatives, initial) = structure(&v, &slots);
+fn build_info(v: Vec<Variable>, slots: &[Slot]) -> ModelInfo {
+    let (outputs, derivatives, initial) = structure(&v, slots);
     ModelInfo::new(
         MODEL_IDENTIFIER,
         "Dynamic tyre contact forces of a timber truck + drawbar + trailer (half vehicle, 20-state linear model of the TME180 2025 report) for bridge studies",
@@ -453,7 +452,10 @@ struct Tables {
 
 fn tables() -> &'static Tables {
     static T: OnceLock<Tables> = OnceLock::new();
-    T.get_or_init(|| Tables { info: build_info(), slots: build().1 })
+    T.get_or_init(|| {
+        let (v, slots) = build();
+        Tables { info: build_info(v, &slots), slots }
+    })
 }
 
 /// The model description's content.
