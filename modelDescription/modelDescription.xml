@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TimberTruck" guid="{9bde8bd6-90bd-5ec2-72da-0127befd32a3}" description="Dynamic tyre contact forces of a timber truck + drawbar + trailer (half vehicle, 20-state linear model of the TME180 2025 report) for bridge studies" version="0.1.0" generationTool="TimberTruck cargo xtask" variableNamingConvention="flat" numberOfEventIndicators="4">
-  <ModelExchange modelIdentifier="TimberTruck" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+<fmiModelDescription fmiVersion="2.0" modelName="TimberTruck" guid="{4c064bf6-8680-6a30-ba74-5aa81826abaf}" description="Dynamic tyre contact forces of a timber truck + drawbar + trailer (half vehicle, 20-state linear model of the TME180 2025 report) for bridge studies" version="0.1.0" generationTool="TimberTruck cargo xtask" variableNamingConvention="flat" numberOfEventIndicators="4">
+  <ModelExchange modelIdentifier="TimberTruck" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="TimberTruck" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="2" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -43,6 +43,9 @@
     </Unit>
     <Unit name="Hz">
       <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
     </Unit>
     <Unit name="1/s">
       <BaseUnit s="-1"/>
@@ -625,6 +628,84 @@
     <ScalarVariable name="der(phi3_dot)" valueReference="186" description="Time derivative of phi3_dot" causality="local" variability="continuous" initial="calculated">
       <Real derivative="167" unit="rad/s2"/>
     </ScalarVariable>
+    <ScalarVariable name="stats_start" valueReference="187" description="Time from which the force statistics (F1_max ... t_off4, stats_time) accumulate, s; before it they hold the current force" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F1_max" valueReference="188" description="Largest contact force of the truck front axle group since stats_start, N. Sampled at every internal step (road nodes 5 mm apart, contact events, at most 1 ms apart; linear in between), not only at communication points" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F2_max" valueReference="189" description="Largest contact force of the truck rear axle group since stats_start, N. Sampled at every internal step (road nodes 5 mm apart, contact events, at most 1 ms apart; linear in between), not only at communication points" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F3_max" valueReference="190" description="Largest contact force of the trailer front axle group since stats_start, N. Sampled at every internal step (road nodes 5 mm apart, contact events, at most 1 ms apart; linear in between), not only at communication points" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F4_max" valueReference="191" description="Largest contact force of the trailer rear axle group since stats_start, N. Sampled at every internal step (road nodes 5 mm apart, contact events, at most 1 ms apart; linear in between), not only at communication points" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F1_min" valueReference="192" description="Smallest contact force of the truck front axle group since stats_start, N (0 after a lift-off; negative: a linear tyre in tension). Sampled at every internal step (road nodes 5 mm apart, contact events, at most 1 ms apart; linear in between), not only at communication points" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F2_min" valueReference="193" description="Smallest contact force of the truck rear axle group since stats_start, N (0 after a lift-off; negative: a linear tyre in tension). Sampled at every internal step (road nodes 5 mm apart, contact events, at most 1 ms apart; linear in between), not only at communication points" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F3_min" valueReference="194" description="Smallest contact force of the trailer front axle group since stats_start, N (0 after a lift-off; negative: a linear tyre in tension). Sampled at every internal step (road nodes 5 mm apart, contact events, at most 1 ms apart; linear in between), not only at communication points" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F4_min" valueReference="195" description="Smallest contact force of the trailer rear axle group since stats_start, N (0 after a lift-off; negative: a linear tyre in tension). Sampled at every internal step (road nodes 5 mm apart, contact events, at most 1 ms apart; linear in between), not only at communication points" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F1_mean" valueReference="196" description="Time-weighted mean contact force of the truck front axle group since stats_start, N. Sampled at every internal step (road nodes 5 mm apart, contact events, at most 1 ms apart; linear in between), not only at communication points" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F2_mean" valueReference="197" description="Time-weighted mean contact force of the truck rear axle group since stats_start, N. Sampled at every internal step (road nodes 5 mm apart, contact events, at most 1 ms apart; linear in between), not only at communication points" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F3_mean" valueReference="198" description="Time-weighted mean contact force of the trailer front axle group since stats_start, N. Sampled at every internal step (road nodes 5 mm apart, contact events, at most 1 ms apart; linear in between), not only at communication points" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F4_mean" valueReference="199" description="Time-weighted mean contact force of the trailer rear axle group since stats_start, N. Sampled at every internal step (road nodes 5 mm apart, contact events, at most 1 ms apart; linear in between), not only at communication points" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F1_std" valueReference="200" description="Time-weighted standard deviation of the contact force of the truck front axle group since stats_start, N. Sampled at every internal step (road nodes 5 mm apart, contact events, at most 1 ms apart; linear in between), not only at communication points" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F2_std" valueReference="201" description="Time-weighted standard deviation of the contact force of the truck rear axle group since stats_start, N. Sampled at every internal step (road nodes 5 mm apart, contact events, at most 1 ms apart; linear in between), not only at communication points" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F3_std" valueReference="202" description="Time-weighted standard deviation of the contact force of the trailer front axle group since stats_start, N. Sampled at every internal step (road nodes 5 mm apart, contact events, at most 1 ms apart; linear in between), not only at communication points" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="F4_std" valueReference="203" description="Time-weighted standard deviation of the contact force of the trailer rear axle group since stats_start, N. Sampled at every internal step (road nodes 5 mm apart, contact events, at most 1 ms apart; linear in between), not only at communication points" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="DLC1" valueReference="204" description="Dynamic load coefficient of the truck front axle group since stats_start: F1_std / F1_static. Sampled at every internal step (road nodes 5 mm apart, contact events, at most 1 ms apart; linear in between), not only at communication points" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="DLC2" valueReference="205" description="Dynamic load coefficient of the truck rear axle group since stats_start: F2_std / F2_static. Sampled at every internal step (road nodes 5 mm apart, contact events, at most 1 ms apart; linear in between), not only at communication points" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="DLC3" valueReference="206" description="Dynamic load coefficient of the trailer front axle group since stats_start: F3_std / F3_static. Sampled at every internal step (road nodes 5 mm apart, contact events, at most 1 ms apart; linear in between), not only at communication points" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="DLC4" valueReference="207" description="Dynamic load coefficient of the trailer rear axle group since stats_start: F4_std / F4_static. Sampled at every internal step (road nodes 5 mm apart, contact events, at most 1 ms apart; linear in between), not only at communication points" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="t_off1" valueReference="208" description="Time since stats_start without contact of the truck front axle group (lifted off, or a linear tyre in tension), s. Sampled at every internal step (road nodes 5 mm apart, contact events, at most 1 ms apart; linear in between), not only at communication points" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="t_off2" valueReference="209" description="Time since stats_start without contact of the truck rear axle group (lifted off, or a linear tyre in tension), s. Sampled at every internal step (road nodes 5 mm apart, contact events, at most 1 ms apart; linear in between), not only at communication points" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="t_off3" valueReference="210" description="Time since stats_start without contact of the trailer front axle group (lifted off, or a linear tyre in tension), s. Sampled at every internal step (road nodes 5 mm apart, contact events, at most 1 ms apart; linear in between), not only at communication points" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="t_off4" valueReference="211" description="Time since stats_start without contact of the trailer rear axle group (lifted off, or a linear tyre in tension), s. Sampled at every internal step (road nodes 5 mm apart, contact events, at most 1 ms apart; linear in between), not only at communication points" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats_time" valueReference="212" description="Time covered by the force statistics, s: max(0, t − max(stats_start, start time))" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -655,6 +736,31 @@
       <Unknown index="29" dependencies=""/>
       <Unknown index="30" dependencies=""/>
       <Unknown index="31" dependencies=""/>
+      <Unknown index="189" dependencies=""/>
+      <Unknown index="190" dependencies=""/>
+      <Unknown index="191" dependencies=""/>
+      <Unknown index="192" dependencies=""/>
+      <Unknown index="193" dependencies=""/>
+      <Unknown index="194" dependencies=""/>
+      <Unknown index="195" dependencies=""/>
+      <Unknown index="196" dependencies=""/>
+      <Unknown index="197" dependencies=""/>
+      <Unknown index="198" dependencies=""/>
+      <Unknown index="199" dependencies=""/>
+      <Unknown index="200" dependencies=""/>
+      <Unknown index="201" dependencies=""/>
+      <Unknown index="202" dependencies=""/>
+      <Unknown index="203" dependencies=""/>
+      <Unknown index="204" dependencies=""/>
+      <Unknown index="205" dependencies=""/>
+      <Unknown index="206" dependencies=""/>
+      <Unknown index="207" dependencies=""/>
+      <Unknown index="208" dependencies=""/>
+      <Unknown index="209" dependencies=""/>
+      <Unknown index="210" dependencies=""/>
+      <Unknown index="211" dependencies=""/>
+      <Unknown index="212" dependencies=""/>
+      <Unknown index="213" dependencies=""/>
     </Outputs>
     <Derivatives>
       <Unknown index="168" dependencies="158" dependenciesKind="constant"/>
@@ -799,6 +905,31 @@
       <Unknown index="185"/>
       <Unknown index="186"/>
       <Unknown index="187"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="203"/>
+      <Unknown index="204"/>
+      <Unknown index="205"/>
+      <Unknown index="206"/>
+      <Unknown index="207"/>
+      <Unknown index="208"/>
+      <Unknown index="209"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+      <Unknown index="212"/>
+      <Unknown index="213"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

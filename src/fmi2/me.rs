@@ -109,10 +109,11 @@ impl<M: Model> Instance<M> {
         Status::Ok
     }
 
-    /// fmi2CompletedIntegratorStep: (enterEventMode, terminateSimulation). The models here
-    /// need no step-end action: their events are state and time events.
+    /// fmi2CompletedIntegratorStep: (enterEventMode, terminateSimulation). The models' events
+    /// are state and time events, never step events; a model may sample its trajectory here.
     pub fn completed_integrator_step(&mut self) -> Result<(bool, bool), Status> {
         self.check(Call::CompletedIntegratorStep)?;
+        self.model.completed_integrator_step(&self.env);
         Ok((false, false))
     }
 

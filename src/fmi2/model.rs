@@ -290,6 +290,10 @@ pub trait Model: Sized {
     fn get_event_indicators(&mut self, env: &Env, out: &mut [f64]) -> ModelResult;
     /// fmi2NewDiscreteStates: handle the event at `env.time`, say when the next time event is.
     fn event_update(&mut self, env: &Env) -> ModelResult<EventInfo>;
+    /// fmi2CompletedIntegratorStep: the importer accepted the state at `env.time` (a model
+    /// that samples its trajectory does it here; declare completedIntegratorStepNotNeeded
+    /// false then).
+    fn completed_integrator_step(&mut self, _env: &Env) {}
 
     // ----- both ----------------------------------------------------------------------------
 

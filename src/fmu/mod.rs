@@ -15,9 +15,10 @@ use crate::model::assembly::NQ;
 use crate::model::drive::{self, ContactEvent, Drive, EVENT_DT, FULL};
 use crate::model::elements::coord;
 use crate::model::road::{self as road, Profile, RoadKind};
+use crate::model::stats::ForceStats;
 use crate::model::{Params, Settings, Truck, Vec20, Vec4};
 pub use snapshot::TruckSnapshot;
-use variables::{Slot, INT_SETTINGS, MAX_ROAD_HEIGHT, MAX_ROAD_RATE};
+use variables::{Slot, Stat, INT_SETTINGS, MAX_ROAD_HEIGHT, MAX_ROAD_RATE};
 
 /// `modelDescription.xml` of the TimberTruck FMU.
 pub fn model_description_xml() -> String {
@@ -48,6 +49,10 @@ pub struct TruckFmu {
     dz_warned: bool,
     scratch: Vec<f64>,
     events: Vec<ContactEvent>,
+    /// The parameter stats_start, s.
+    stats_start: f64,
+    /// Force statistics since `stats.from` = max(stats_start, start time).
+    stats: ForceStats,
 }
 
 fn refuse(msg: impl Into<String>) -> Fault {
@@ -127,6 +132,10 @@ impl TruckFmu {
             self.x = x;
             self.contact = FULL;
             self.at_rest_pending = false;
+            let f0 = self.truck.as_ref().expect("built above").static_forces();
+            self.stats = ForceStats::new(self.stats_start.max(env.start_time), f0);
+            let f = self.forces_now(env);
+            self.stats.restart(env.start_time, f);
         }
         Ok(())
     }
@@ -206,6 +215,19 @@ impl TruckFmu {
             Slot::EigenRe(k) => truck.eigenvalues()[k].re,
             Slot::EigenIm(k) => truck.eigenvalues()[k].im,
             Slot::Road(i) => self.road_now(env).0[i],
+            Slot::StatsStart => self.stats_start,
+            Slot::StatsTime => self.stats.time,
+            Slot::Stat(stat, i) => {
+                let s = &self.stats;
+                match stat {
+                    Stat::Max => s.max(i),
+                    Stat::Min => s.min(i),
+                    Stat::Mean => s.mean(i),
+                    Stat::Std => s.std(i),
+                    Stat::Dlc => s.std(i) / truck.static_forces()[i],
+                    Stat::OffTime => s.off[i],
+                }
+            }
             Slot::Derivative(_) | Slot::Contact(_) | Slot::IntSetting(_) | Slot::Liftoff | Slot::ProfileFile => {
                 unreachable!("not a Real variable, or handled above")
             }
@@ -269,6 +291,8 @@ impl Model for TruckFmu {
             dz_warned: false,
             scratch: Vec::new(),
             events: Vec::new(),
+            stats_start: 0.0,
+            stats: ForceStats::new(0.0, [0.0; 4]),
         }
     }
 
@@ -348,6 +372,7 @@ impl Model for TruckFmu {
                     return Err(refuse(format!("input {name} = {v} refused: must be a finite rate within ±{MAX_ROAD_RATE} m/s")));
                 }
                 Slot::Param(id) => id.rule().check(v).map_err(|why| refuse(format!("parameter {name} = {v} refused: {why}")))?,
+                Slot::StatsStart if !v.is_finite() => return Err(refuse(format!("parameter {name} = {v} refused: must be a finite time in s"))),
                 _ => {}
             }
         }
@@ -367,6 +392,10 @@ impl Model for TruckFmu {
                             table[vr as usize].name
                         ));
                     }
+                }
+                Slot::StatsStart => {
+                    self.stats_start = v;
+                    self.at_rest_pending = true;
                 }
                 Slot::Param(id) => {
                     if self.params.get(id).to_bits() != v.to_bits() {
@@ -456,27 +485,30 @@ impl Model for TruckFmu {
         let (drive, _) = self.drive.as_ref().expect("built above");
         let ramp = self.zdot != Vec4::zeros();
         let failed = |e: crate::model::ModelError| Fault::fail(format!("step from t = {t} s failed: {e}"));
-        // Fast path: no road to follow, all tyres down, no internal step needed.
-        let mut slow = !(drive.profile.is_flat() && self.contact == FULL && (!drive.liftoff || h <= EVENT_DT));
+        // Fast path: no road to follow, all tyres down, no internal step needed (steps longer
+        // than EVENT_DT are divided so that contact events and statistics are resolved).
+        let mut slow = !(drive.profile.is_flat() && self.contact == FULL && h <= EVENT_DT);
         if !slow {
-            let before = if drive.liftoff { Some(self.x) } else { None };
+            let before = self.x;
+            let fa = truck.contact_forces(&before, &self.z, &self.zdot);
             if ramp {
                 truck.step(&mut self.x, &self.z, &self.zdot, h).map_err(failed)?;
             } else {
                 truck.step_held(&mut self.x, &self.z, h).map_err(failed)?;
             }
-            if let Some(before) = before {
-                let u = self.z + self.zdot * h;
-                if (0..4).any(|i| truck.contact_force(&self.x, &u, &self.zdot, i) < 0.0) {
-                    // A tyre leaves the road within this step: redo it with the event located.
-                    self.x = before;
-                    slow = true;
-                }
+            let fb = truck.contact_forces(&self.x, &(self.z + self.zdot * h), &self.zdot);
+            if drive.liftoff && fb.iter().any(|&f| f < 0.0) {
+                // A tyre leaves the road within this step: redo it with the event located.
+                self.x = before;
+                slow = true;
+            } else {
+                self.stats.segment(t, fa, t + h, fb, [false; 4]);
             }
         }
         if slow {
             self.events.clear();
-            drive::advance(truck, drive, &mut self.x, &mut self.contact, t, h, &self.z, &self.zdot, &mut self.scratch, &mut self.events).map_err(failed)?;
+            drive::advance(truck, drive, &mut self.x, &mut self.contact, t, h, &self.z, &self.zdot, &mut self.scratch, &mut self.events, &mut self.stats)
+                .map_err(failed)?;
             for ev in &self.events {
                 env.event(|| format!("t = {:.6} s: axle group {} {}", ev.time, ev.axle + 1, if ev.lands { "lands" } else { "leaves the road" }));
             }
@@ -607,9 +639,19 @@ impl Model for TruckFmu {
                 }
             }
         }
+        let f = self.forces_now(env);
+        self.stats.sample(env.time, f, drive::flying(self.contact));
         let eps = 1e-12 * env.time.abs().max(1.0);
         let next = self.time_events.iter().copied().find(|&te| te > env.time + eps);
         Ok(EventInfo { next_event_time: next, ..EventInfo::default() })
+    }
+
+    /// Model Exchange samples the force statistics at the importer's accepted steps and events.
+    fn completed_integrator_step(&mut self, env: &Env) {
+        if self.built(env) && !self.at_rest_pending {
+            let f = self.forces_now(env);
+            self.stats.sample(env.time, f, drive::flying(self.contact));
+        }
     }
 
     // ----- both ----------------------------------------------------------------------------
@@ -634,6 +676,8 @@ impl Model for TruckFmu {
             z: self.z.into(),
             zdot: self.zdot.into(),
             dz: self.dz.into(),
+            stats_start: self.stats_start,
+            stats: self.stats.clone(),
         }
     }
 
@@ -649,6 +693,8 @@ impl Model for TruckFmu {
         self.z = Vec4::from(s.z);
         self.zdot = Vec4::from(s.zdot);
         self.dz = Vec4::from(s.dz);
+        self.stats_start = s.stats_start;
+        self.stats = s.stats.clone();
         // A state taken before initialization holds no settled vehicle yet.
         self.at_rest_pending = env.before_start();
     }

@@ -200,14 +200,26 @@ fn snapshot_payload_round_trips() {
         z: [0.01, 0.0, -0.02, 0.03],
         zdot: [0.0, 0.5, 0.0, 0.0],
         dz: [0.0, 0.0, 0.1, 0.0],
+        stats_start: 2.5,
+        stats: {
+            let mut st = crate::model::stats::ForceStats::new(2.5, [9e4, 1.2e5, 1.1e5, 1.1e5]);
+            st.sample(2.0, [9.1e4, 1.2e5, 1.0e5, 1.1e5], [false; 4]);
+            st.sample(3.0, [9.3e4, 1.1e5, 0.0, 1.0e5], [false, false, true, false]);
+            st
+        },
     };
     let mut b = Vec::new();
     snapshot::encode(&s, &mut b);
     assert_eq!(snapshot::decode(&b).unwrap(), s);
     let mut bad = b.clone();
-    let o = b.len() - 4 - "roads/E4 km 12.csv".len() - 3 * 4 - 4;
+    let o = b.len() - 32 * 8 - 4 - "roads/E4 km 12.csv".len() - 3 * 4 - 4;
     bad[o] = 0b1_0000;
     assert!(snapshot::decode(&bad).unwrap_err().contains("contact"));
+    // A statistic that cannot be (negative time without contact) is refused.
+    let mut bad = b.clone();
+    let off = b.len() - 8;
+    bad[off..].copy_from_slice(&(-1.0f64).to_le_bytes());
+    assert!(snapshot::decode(&bad).unwrap_err().contains("statistics"));
 }
 
 /// ME right-hand side: ẋ = A x + B u (+ E u̇) of the report, here checked against the
@@ -317,4 +329,89 @@ fn directional_derivatives_are_the_jacobian() {
     assert_eq!(df[0], Params::default().Cwtf);
     assert_eq!(cs.directional_derivative(&[vr("F3")], &[vr("y3")], &[1.0], &mut df), Status::Error, "no states in CS");
     let _ = Slot::ForceTotal;
+}
+
+/// An ISO road case set up for the statistics tests: class C, seed 3, stats from 1 s.
+fn iso_case(liftoff: bool, load: f64) -> Inst {
+    let mut i = new(Interface::CoSimulation);
+    assert_eq!(i.set_integer(&[vr("road_profile"), vr("iso_class"), vr("road_seed")], &[5, 5, 3]), Status::Ok);
+    assert_eq!(i.set_boolean(&[vr("tyre_liftoff")], &[liftoff]), Status::Ok);
+    assert_eq!(i.set_real(&[vr("stats_start"), vr("load_fraction"), vr("Vx")], &[1.0, load, 20.0]), Status::Ok);
+    assert_eq!(i.setup_experiment(None, 0.0, Some(6.0)), Status::Ok);
+    assert_eq!(i.enter_initialization_mode(), Status::Ok);
+    assert_eq!(i.exit_initialization_mode(), Status::Ok);
+    i
+}
+
+const STAT_NAMES: [&str; 25] = [
+    "F1_max", "F2_max", "F3_max", "F4_max", "F1_min", "F2_min", "F3_min", "F4_min", "F1_mean", "F2_mean", "F3_mean", "F4_mean", "F1_std", "F2_std",
+    "F3_std", "F4_std", "DLC1", "DLC2", "DLC3", "DLC4", "t_off1", "t_off2", "t_off3", "t_off4", "stats_time",
+];
+
+/// One 6 s doStep gives the statistics of 6000 steps of 1 ms (the internal steps are the
+/// same road nodes at 20 m/s: 1 ms is four 5 mm nodes), and those bound and match the 1 kHz history of the forces.
+#[test]
+fn force_statistics_do_not_depend_on_the_communication_step() {
+    for liftoff in [false, true] {
+        let mut one = iso_case(liftoff, 0.0);
+        assert_eq!(one.do_step(0.0, 6.0), Status::Ok);
+        let a = get(&mut one, &STAT_NAMES);
+        let mut fine = iso_case(liftoff, 0.0);
+        let mut hist: Vec<[f64; 4]> = Vec::new();
+        for k in 0..6000 {
+            let t = k as f64 * 1e-3;
+            if t >= 1.0 - 1e-12 {
+                let f = get(&mut fine, &["F1", "F2", "F3", "F4"]);
+                hist.push([f[0], f[1], f[2], f[3]]);
+            }
+            assert_eq!(fine.do_step(t, 1e-3), Status::Ok);
+        }
+        let f = get(&mut fine, &["F1", "F2", "F3", "F4"]);
+        hist.push([f[0], f[1], f[2], f[3]]);
+        let b = get(&mut fine, &STAT_NAMES);
+        let f0 = get(&mut fine, &["F1_static", "F2_static", "F3_static", "F4_static"]);
+        for (k, name) in STAT_NAMES.iter().enumerate() {
+            let scale = if name.starts_with("DLC") { 1.0 } else if name.starts_with('t') || name.starts_with('s') { 1e-3 } else { f0[k % 4] };
+            assert!((a[k] - b[k]).abs() <= 1e-9 * scale, "{name} (lift-off {liftoff}): one step {} vs 1 ms steps {}", a[k], b[k]);
+        }
+        assert!((a[24] - 5.0).abs() < 1e-9, "stats_time {}", a[24]);
+        for i in 0..4 {
+            let col: Vec<f64> = hist.iter().map(|r| r[i]).collect();
+            let hmax = col.iter().copied().fold(f64::MIN, f64::max);
+            let hmin = col.iter().copied().fold(f64::MAX, f64::min);
+            // The internal samples include every 1 ms point: peaks at least as large, and only a little larger.
+            assert!(a[i] >= hmax - 1e-9 * f0[i] && a[i] - hmax < 0.02 * (hmax - hmin), "F{}_max {} vs history {hmax}", i + 1, a[i]);
+            assert!(a[4 + i] <= hmin + 1e-9 * f0[i] && hmin - a[4 + i] < 0.02 * (hmax - hmin), "F{}_min {} vs history {hmin}", i + 1, a[4 + i]);
+            // Trapezoidal mean and std of the 1 kHz history.
+            let n = col.len() - 1;
+            let mean = (0..n).map(|k| 0.5 * (col[k] + col[k + 1])).sum::<f64>() / n as f64;
+            let ms = (0..n).map(|k| ((col[k] - mean).powi(2) + (col[k + 1] - mean).powi(2)) * 0.5).sum::<f64>() / n as f64;
+            let std = ms.sqrt();
+            assert!((a[8 + i] - mean).abs() < 1e-3 * std, "F{}_mean {} vs {mean}", i + 1, a[8 + i]);
+            assert!((a[12 + i] - std).abs() < 0.01 * std, "F{}_std {} vs {std}", i + 1, a[12 + i]);
+            assert!((a[16 + i] - a[12 + i] / f0[i]).abs() < 1e-15);
+        }
+        let off: f64 = a[20..24].iter().sum();
+        if liftoff {
+            assert!(off > 0.0, "the unladen truck on class E at 20 m/s should lift off");
+            assert!(a[4..8].iter().all(|&m| m >= 0.0), "a lift-off tyre never pulls");
+        } else {
+            assert!(a[4..8].iter().any(|&m| m < 0.0) && off > 0.0, "the linear tyre goes into tension there");
+        }
+    }
+}
+
+/// Rolling back with an FMU state rolls the statistics back too (the iterated master).
+#[test]
+fn force_statistics_roll_back_with_the_state() {
+    let mut i = iso_case(true, 0.5);
+    for k in 0..1500 {
+        assert_eq!(i.do_step(k as f64 * 1e-3, 1e-3), Status::Ok);
+    }
+    let s = i.get_fmu_state(None).unwrap();
+    let before = get(&mut i, &STAT_NAMES);
+    assert_eq!(i.do_step(1.5, 0.5), Status::Ok);
+    assert_ne!(get(&mut i, &STAT_NAMES), before);
+    assert_eq!(i.set_fmu_state(s), Status::Ok);
+    assert_eq!(get(&mut i, &STAT_NAMES), before);
 }

@@ -30,7 +30,7 @@ pub const DEFAULT_STOP_TIME: f64 = 8.0;
 pub const DEFAULT_STEP_SIZE: f64 = 1e-3;
 
 /// Version of the truck's part of a serialized FMU state.
-pub const STATE_FORMAT: u32 = 3;
+pub const STATE_FORMAT: u32 = 4;
 
 /// Where a variable's value lives.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -72,6 +72,41 @@ pub enum Slot {
     Liftoff,
     /// profile_file (String parameter).
     ProfileFile,
+    /// stats_start: where the force statistics begin, s.
+    StatsStart,
+    /// A force statistic of axle group i.
+    Stat(Stat, usize),
+    /// Time the statistics cover, s.
+    StatsTime,
+}
+
+/// The force statistics kept per axle group (see `model::stats`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Stat {
+    Max,
+    Min,
+    Mean,
+    Std,
+    Dlc,
+    OffTime,
+}
+
+impl Stat {
+    pub const ALL: [Stat; 6] = [Stat::Max, Stat::Min, Stat::Mean, Stat::Std, Stat::Dlc, Stat::OffTime];
+
+    /// (name of axle group i's variable, unit, description).
+    fn variable(self, i: usize) -> (String, &'static str, String) {
+        let n = i + 1;
+        let g = AXLE_NAMES[i];
+        match self {
+            Stat::Max => (format!("F{n}_max"), "N", format!("Largest contact force of the {g} axle group since stats_start, N")),
+            Stat::Min => (format!("F{n}_min"), "N", format!("Smallest contact force of the {g} axle group since stats_start, N (0 after a lift-off; negative: a linear tyre in tension)")),
+            Stat::Mean => (format!("F{n}_mean"), "N", format!("Time-weighted mean contact force of the {g} axle group since stats_start, N")),
+            Stat::Std => (format!("F{n}_std"), "N", format!("Time-weighted standard deviation of the contact force of the {g} axle group since stats_start, N")),
+            Stat::Dlc => (format!("DLC{n}"), "1", format!("Dynamic load coefficient of the {g} axle group since stats_start: F{n}_std / F{n}_static")),
+            Stat::OffTime => (format!("t_off{n}"), "s", format!("Time since stats_start without contact of the {g} axle group (lifted off, or a linear tyre in tension), s")),
+        }
+    }
 }
 
 /// Names of the Integer settings, in `Slot::IntSetting` order.
@@ -89,6 +124,7 @@ pub const UNITS: &[UnitDef] = &[
     UnitDef { name: "m/s", kg: 0, m: 1, s: -1, rad: 0, display: &[("km/h", 3.6)] },
     UnitDef { name: "m/s2", kg: 0, m: 1, s: -2, rad: 0, display: &[] },
     UnitDef { name: "Hz", kg: 0, m: 0, s: -1, rad: 0, display: &[] },
+    UnitDef { name: "s", kg: 0, m: 0, s: 1, rad: 0, display: &[] },
     UnitDef { name: "1/s", kg: 0, m: 0, s: -1, rad: 0, display: &[] },
     UnitDef { name: "rad/s", kg: 0, m: 0, s: -1, rad: 1, display: &[("deg/s", 57.295_779_513_082_32)] },
     UnitDef { name: "rad/s2", kg: 0, m: 0, s: -2, rad: 1, display: &[] },
@@ -356,6 +392,16 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
         push!(format!("der({sname})"), Local, Continuous, Initial::Calculated, None, unit, format!("Time derivative of {sname}"), Slot::Derivative(k));
         v.last_mut().expect("just pushed").derivative_of = Some(state as u32);
     }
+    // Force statistics at the model's internal resolution (one doStep per case is enough).
+    push!("stats_start".into(), Parameter, Fixed, Initial::Exact, Some(0.0), "s",
+        "Time from which the force statistics (F1_max ... t_off4, stats_time) accumulate, s; before it they hold the current force".into(), Slot::StatsStart);
+    for stat in Stat::ALL {
+        for i in 0..4 {
+            let (name, unit, desc) = stat.variable(i);
+            push!(name, Output, Continuous, Initial::Calculated, None, unit, format!("{desc}. Sampled at every internal step (road nodes 5 mm apart, contact events, at most 1 ms apart; linear in between), not only at communication points"), Slot::Stat(stat, i));
+        }
+    }
+    push!("stats_time".into(), Output, Continuous, Initial::Calculated, None, "s", "Time covered by the force statistics, s: max(0, t − max(stats_start, start time))".into(), Slot::StatsTime);
     (v, slots)
 }
 
@@ -440,7 +486,7 @@ fn build_info(v: Vec<Variable>, slots: &[Slot]) -> ModelInfo {
             max_output_derivative_order: MAX_OUTPUT_DERIVATIVE_ORDER,
             can_interpolate_inputs: true,
             provides_directional_derivative: true,
-            completed_integrator_step_not_needed: true,
+            completed_integrator_step_not_needed: false,
         },
     )
 }

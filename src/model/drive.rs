@@ -4,14 +4,15 @@
 
 use super::assembly::{Vec20, Vec4};
 use super::road::Profile;
+use super::stats::ForceStats;
 use super::truck::{Truck, ALL_CONTACT};
 use super::ModelError;
 
 /// Spacing along the road of the nodes between which the built-in road is interpolated
 /// linearly in time, m. 5 mm: the half-sine bump's chord error is 0.1 % of its height.
 pub const ROAD_DX: f64 = 0.005;
-/// Longest internal step with lift-off enabled, s: a contact event shorter than this could be
-/// stepped over.
+/// Longest internal step, s: a contact event shorter than this could be stepped over, and the
+/// force statistics sample at least this often.
 pub const EVENT_DT: f64 = 1e-3;
 /// Most contact events within one internal step before the step is refused (chattering).
 const MAX_EVENTS: usize = 64;
@@ -64,6 +65,13 @@ impl Drive {
             Some(dt) => {
                 let k = ((t - self.t0) / dt).floor();
                 let (ta, tb) = (self.t0 + k * dt, self.t0 + (k + 1.0) * dt);
+                // At a node (every internal step boundary on a road) one evaluation is enough.
+                if t == ta {
+                    return self.road_exact(ta);
+                }
+                if t == tb {
+                    return self.road_exact(tb);
+                }
                 let s = ((t - ta) / dt).clamp(0.0, 1.0);
                 let (ra, rb) = (self.road_exact(ta), self.road_exact(tb));
                 ra + (rb - ra) * s
@@ -128,7 +136,7 @@ impl Drive {
                 }
                 k += 1.0;
             }
-        } else if self.liftoff && h > EVENT_DT {
+        } else if h > EVENT_DT {
             let n = (h / EVENT_DT).ceil();
             for k in 1..n as usize {
                 out.push(t + h * k as f64 / n);
@@ -164,7 +172,8 @@ fn triggered(truck: &Truck, x: &Vec20, u: &Vec4, udot: &Vec4, mask: u8, k: &[f64
 
 /// Advances the state over the communication step [t, t + h]: built-in road plus the inputs
 /// `z + ż·(τ − t)`, internal steps at the road nodes, contact events located in time.
-/// `boundaries` is scratch space. On error `x` and `mask` may hold a partial step.
+/// `boundaries` is scratch space. Every internal step is recorded in `stats`. On error `x`
+/// and `mask` may hold a partial step.
 #[allow(clippy::too_many_arguments)]
 pub fn advance(
     truck: &mut Truck,
@@ -177,14 +186,18 @@ pub fn advance(
     zdot: &Vec4,
     boundaries: &mut Vec<f64>,
     events: &mut Vec<ContactEvent>,
+    stats: &mut ForceStats,
 ) -> Result<(), ModelError> {
     drive.boundaries(t, h, boundaries);
     let k = [truck.params().Cwf, truck.params().Cwr, truck.params().Cwtf, truck.params().Cwtr];
+    // The road at the internal step boundaries: at road nodes exact, so each is computed once.
     let input = |tau: f64| drive.road(tau) + z + zdot * (tau - t);
+    let mut u_next = input(t);
     for w in boundaries.windows(2) {
         let (mut a, b) = (w[0], w[1]);
-        let ua = input(a);
-        let u1 = (input(b) - ua) / (b - a);
+        let ua = u_next;
+        u_next = input(b);
+        let u1 = (u_next - ua) / (b - a);
         let mut ua = ua;
         for _ in 0..MAX_EVENTS {
             let dt = b - a;
@@ -193,6 +206,7 @@ pub fn advance(
             let ub = ua + u1 * dt;
             let hit = if drive.liftoff { triggered(truck, &x_end, &ub, &u1, *mask, &k) } else { 0 };
             if hit == 0 {
+                stats.segment(a, forces(truck, x, &ua, &u1, *mask), b, forces(truck, &x_end, &ub, &u1, *mask), flying(*mask));
                 *x = x_end;
                 a = b;
                 break;
@@ -225,6 +239,15 @@ pub fn advance(
             if !x_hi.iter().all(|v| v.is_finite()) {
                 return Err(ModelError::NonFinite("the state became non-finite while locating a contact event".into()));
             }
+            let u_hi = ua + u1 * hi;
+            let mut f_hi = forces(truck, &x_hi, &u_hi, &u1, *mask);
+            for (i, f) in f_hi.iter_mut().enumerate() {
+                // At its event a tyre's force is zero (located to 1e-10 s, it is a hair below).
+                if hit_hi & (1 << i) != 0 {
+                    *f = 0.0;
+                }
+            }
+            stats.segment(a, forces(truck, x, &ua, &u1, *mask), a + hi, f_hi, flying(*mask));
             *x = x_hi;
             for i in 0..4 {
                 if hit_hi & (1 << i) != 0 {
@@ -244,6 +267,18 @@ pub fn advance(
         }
     }
     Ok(())
+}
+
+/// Contact forces in contact set `mask`, N: zero for a tyre off the road.
+#[inline]
+pub fn forces(truck: &Truck, x: &Vec20, u: &Vec4, udot: &Vec4, mask: u8) -> [f64; 4] {
+    std::array::from_fn(|i| if in_contact(mask, i) { truck.contact_force(x, u, udot, i) } else { 0.0 })
+}
+
+/// The tyres off the road in `mask`.
+#[inline]
+pub fn flying(mask: u8) -> [bool; 4] {
+    std::array::from_fn(|i| !in_contact(mask, i))
 }
 
 /// Whether tyre i is in contact in `mask`.

@@ -12,6 +12,7 @@ pub mod equilibrium;
 pub mod modal;
 pub mod params;
 pub mod road;
+pub mod stats;
 pub mod stepper;
 pub mod truck;
 

@@ -1,0 +1,190 @@
+//! Running statistics of the four contact forces, kept at the model's internal resolution so
+//! that one long communication step gives the same peaks as a fine history: the largest and
+//! smallest force, the time-weighted mean and standard deviation (for the dynamic load
+//! coefficient DLC = std(F)/F_static) and the time without contact, over t ≥ `from`.
+//!
+//! Samples are the ends of every internal step (road nodes every 5 mm of travel, located
+//! contact events, at most 1 ms apart) and the communication points. Between two samples the
+//! force is taken as linear: trapezoidal mean and mean square, and the tension time of a
+//! linear tyre at the interpolated zero crossing.
+
+/// Statistics of the four contact forces since `from`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ForceStats {
+    /// Start of the statistics, s.
+    pub from: f64,
+    /// Static contact forces, N: the mean square is accumulated about them (no cancellation).
+    pub reference: [f64; 4],
+    /// Time of the last sample, s (NaN: none yet).
+    pub last_t: f64,
+    pub last_f: [f64; 4],
+    /// Time covered, s.
+    pub time: f64,
+    pub max: [f64; 4],
+    pub min: [f64; 4],
+    /// ∫(F − reference) dt and ∫(F − reference)² dt.
+    pub s1: [f64; 4],
+    pub s2: [f64; 4],
+    /// Time without contact (lifted off, or a linear tyre in tension), s.
+    pub off: [f64; 4],
+}
+
+impl ForceStats {
+    pub fn new(from: f64, reference: [f64; 4]) -> Self {
+        ForceStats {
+            from,
+            reference,
+            last_t: f64::NAN,
+            last_f: [0.0; 4],
+            time: 0.0,
+            max: [f64::NEG_INFINITY; 4],
+            min: [f64::INFINITY; 4],
+            s1: [0.0; 4],
+            s2: [0.0; 4],
+            off: [0.0; 4],
+        }
+    }
+
+    /// Starts afresh at time t with forces f (the statistics still begin at `from`).
+    pub fn restart(&mut self, t: f64, f: [f64; 4]) {
+        *self = ForceStats::new(self.from, self.reference);
+        self.sample_point(t, f);
+        self.last_t = t;
+        self.last_f = f;
+    }
+
+    /// Counts a single instant (the first sample) in the peaks, if at or after `from`.
+    fn sample_point(&mut self, t: f64, f: [f64; 4]) {
+        if t >= self.from {
+            for i in 0..4 {
+                self.max[i] = self.max[i].max(f[i]);
+                self.min[i] = self.min[i].min(f[i]);
+            }
+        }
+    }
+
+    /// The forces over [ta, tb] go linearly from fa to fb; `flying[i]`: tyre i off the road
+    /// over the whole segment. The segment need not start at the last sample (a force that
+    /// jumps at an event, e.g. a damped tyre landing, starts a new segment at the same time).
+    pub fn segment(&mut self, ta: f64, fa: [f64; 4], tb: f64, fb: [f64; 4], flying: [bool; 4]) {
+        self.last_t = tb;
+        self.last_f = fb;
+        if tb <= self.from || tb <= ta {
+            if tb >= self.from {
+                self.sample_point(tb, fb);
+            }
+            return;
+        }
+        // Clip to t ≥ from.
+        let (ta, fa) = if ta < self.from {
+            let s = (self.from - ta) / (tb - ta);
+            (self.from, std::array::from_fn(|i| fa[i] + s * (fb[i] - fa[i])))
+        } else {
+            (ta, fa)
+        };
+        let dt = tb - ta;
+        self.time += dt;
+        for i in 0..4 {
+            let (a, b) = (fa[i], fb[i]);
+            self.max[i] = self.max[i].max(a).max(b);
+            self.min[i] = self.min[i].min(a).min(b);
+            let (da, db) = (a - self.reference[i], b - self.reference[i]);
+            self.s1[i] += 0.5 * (da + db) * dt;
+            // Exact ∫ of the square of a linear function.
+            self.s2[i] += (da * da + da * db + db * db) * dt / 3.0;
+            self.off[i] += if flying[i] {
+                dt
+            } else if a < 0.0 && b < 0.0 {
+                dt
+            } else if a < 0.0 {
+                dt * a / (a - b)
+            } else if b < 0.0 {
+                dt * b / (b - a)
+            } else {
+                0.0
+            };
+        }
+    }
+
+    /// A sample at tb after the last one, forces linear in between.
+    pub fn sample(&mut self, tb: f64, fb: [f64; 4], flying: [bool; 4]) {
+        if self.last_t.is_nan() {
+            self.restart(tb, fb);
+        } else {
+            self.segment(self.last_t, self.last_f, tb, fb, flying);
+        }
+    }
+
+    /// Time-weighted mean force of tyre i, N (the last sample before any time is covered).
+    pub fn mean(&self, i: usize) -> f64 {
+        if self.time > 0.0 {
+            self.reference[i] + self.s1[i] / self.time
+        } else {
+            self.last_f[i]
+        }
+    }
+
+    /// Time-weighted standard deviation of the force of tyre i, N.
+    pub fn std(&self, i: usize) -> f64 {
+        if self.time > 0.0 {
+            let m = self.s1[i] / self.time;
+            (self.s2[i] / self.time - m * m).max(0.0).sqrt()
+        } else {
+            0.0
+        }
+    }
+
+    /// Largest force of tyre i since `from`, N (the last force before `from` is reached).
+    pub fn max(&self, i: usize) -> f64 {
+        if self.max[i].is_finite() { self.max[i] } else { self.last_f[i] }
+    }
+
+    pub fn min(&self, i: usize) -> f64 {
+        if self.min[i].is_finite() { self.min[i] } else { self.last_f[i] }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_sine_has_its_peaks_mean_and_std() {
+        // F = 100 + 10 sin(2π t) sampled finely over whole periods: mean 100, std 10/√2.
+        let mut s = ForceStats::new(0.0, [100.0; 4]);
+        let n = 100_000;
+        for k in 0..=n {
+            let t = 3.0 * k as f64 / n as f64;
+            let f = 100.0 + 10.0 * (2.0 * std::f64::consts::PI * t).sin();
+            s.sample(t, [f; 4], [false; 4]);
+        }
+        assert!((s.time - 3.0).abs() < 1e-12);
+        assert!((s.mean(0) - 100.0).abs() < 1e-9);
+        assert!((s.std(0) - 10.0 / 2f64.sqrt()).abs() < 1e-6);
+        assert!((s.max(1) - 110.0).abs() < 1e-6 && (s.min(2) - 90.0).abs() < 1e-6);
+        assert_eq!(s.off, [0.0; 4]);
+    }
+
+    #[test]
+    fn statistics_start_at_from_and_count_tension_and_flight() {
+        let mut s = ForceStats::new(1.0, [0.0; 4]);
+        // Before `from`: ignored, except as the start of the segment that crosses it.
+        s.sample(0.0, [50.0, 5.0, 5.0, 5.0], [false; 4]);
+        s.sample(2.0, [-50.0, 5.0, 0.0, 5.0], [false, false, true, false]);
+        // From t = 1 (F1 = 0) to 2 (F1 = -50): one second in tension; tyre 3 flew 1 s.
+        assert!((s.time - 1.0).abs() < 1e-15);
+        assert_eq!(s.max(0), 0.0);
+        assert_eq!(s.min(0), -50.0);
+        assert!((s.off[0] - 1.0).abs() < 1e-15);
+        assert!((s.off[2] - 1.0).abs() < 1e-15);
+        assert_eq!(s.off[1], 0.0);
+        assert!((s.mean(0) + 25.0).abs() < 1e-12);
+        // A linear ramp 0 → −50 over 1 s: std 50/√12.
+        assert!((s.std(0) - 50.0 / 12f64.sqrt()).abs() < 1e-12);
+        // Zero crossing inside a segment.
+        let mut s = ForceStats::new(0.0, [0.0; 4]);
+        s.sample(0.0, [30.0; 4], [false; 4]);
+        s.sample(4.0, [-10.0; 4], [false; 4]);
+        assert!((s.off[0] - 1.0).abs() < 1e-12);
+    }
+}
