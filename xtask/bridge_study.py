@@ -22,6 +22,7 @@ import numpy as np  # noqa: E402
 from fmpy import extract, read_model_description  # noqa: E402
 
 import coupling as cp  # noqa: E402
+import vbi  # noqa: E402
 
 LOADS = {"full": 1.0, "half": 0.5, "none": 0.0}
 S1, S4 = cp.ref.TABLE2["s1"], cp.ref.TABLE2["s4"]
@@ -31,7 +32,7 @@ DECKS = {"smooth": 0, "joint": 2, "bump": 1}
 
 
 def parse(argv):
-    d = cp.Beam()
+    d = vbi.Beam()
     a = argparse.ArgumentParser(prog="cargo xtask bridge", description=__doc__.split("\n\n")[0],
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     a.add_argument("--fmu", required=True, help="TimberTruck.fmu")
@@ -120,10 +121,7 @@ def parse(argv):
     return o
 
 
-def trafikverket_daf(v, L):
-    """Trafikverket's dynamic amplification (report eq. 1), v in m/s, L the determinant length:
-    (180 + 8·(v_kmh − 10)) / (20 + L) per cent."""
-    return (180.0 + 8.0 * (v * 3.6 - 10.0)) / (20.0 + L) / 100.0
+trafikverket_daf = vbi.trafikverket_daf
 
 
 def deck_truck(beam, load, v, deck, liftoff):
@@ -139,7 +137,7 @@ def run_case(truck_fmu, bridge_fmu, beam, load, v, deck, liftoff, h, scheme):
 def summarize_convoy(results, beam, h):
     """The figures of one coupled run of several trucks: DAF against the static loads of all
     trucks passing at the same positions; forces and time off the deck, the worst truck."""
-    static = sum(cp.static_midspan_history(r, beam) for r in results)
+    static = sum(vbi.static_midspan_history(r, beam) for r in results)
     each = [summarize(r, beam, h) for r in results]
     return {
         "max_dynamic_mm": 1e3 * float(np.max(results[0].w_mid)),
@@ -157,8 +155,8 @@ def summarize(r, beam, h):
     off_deck = np.sum(~r.contact & on, axis=0) * h
     return {
         "max_dynamic_mm": 1e3 * float(np.max(r.w_mid)),
-        "max_static_mm": 1e3 * float(np.max(cp.static_midspan_history(r, beam))),
-        "daf": cp.daf(r, beam),
+        "max_static_mm": 1e3 * float(np.max(vbi.static_midspan_history(r, beam))),
+        "daf": vbi.daf(r, beam),
         "max_force_on_span_kN": [1e-3 * float(np.max(np.where(on[:, i], r.F[:, i], 0.0))) for i in range(4)],
         "time_off_deck_ms": [1e3 * float(x) for x in off_deck],
         "iterations": max(r.iterations, default=1),
@@ -202,8 +200,8 @@ def run_native(xtask, fmu, bridge_fmu, jobs, runs):
             sys.exit(f"the native master failed ({r.returncode})")
         out = {}
         for name, _, trucks, _, _ in runs:
-            hist = cp.read_history(tmp / "h" / f"{name}.bin")
-            out[name] = [cp.history_result(hist, k) for k in range(len(trucks))]
+            hist = vbi.read_history(tmp / "h" / f"{name}.bin")
+            out[name] = [vbi.history_result(hist, k) for k in range(len(trucks))]
         return out
 
 
@@ -232,7 +230,7 @@ def main(argv=None):
     out.mkdir(parents=True, exist_ok=True)
     if o.bridge_fmu in (None, "fixture"):
         o.bridge_fmu = cp.build_bridge(out)
-    beam = cp.Beam(L=o.span, EI=o.EI, mu=o.mu, zeta=o.zeta, modes=o.modes)
+    beam = vbi.Beam(L=o.span, EI=o.EI, mu=o.mu, zeta=o.zeta, modes=o.modes)
     if o.platoon:
         return platoon(o, out)
     cases = [(ln, lf, v, d, lo, hw) for d in o.decks for ln, lf in o.loads for v in o.speeds for lo in o.tyres
@@ -276,14 +274,7 @@ def progress(k, n, r):
           end="", file=sys.stderr, flush=True)
 
 
-def slab_beam(span):
-    """One wheel line's share of a solid concrete slab bridge of the given span (the rule of the
-    platoon study): 7 m wide, depth 0.06·span (0.6 m at the report's 10 m), E = 35 GPa,
-    2500 kg/m³, half of its EI and mass per length; damping by EN 1991-2's lower bound for
-    reinforced concrete, 1.5 + 0.07·(20 − L) % below 20 m, 1.5 % above; 10 modes."""
-    depth, width = 0.06 * span, 7.0
-    zeta = (1.5 + 0.07 * max(20.0 - span, 0.0)) / 100.0
-    return cp.Beam(L=span, EI=35e9 * width * depth ** 3 / 12 / 2, mu=2500.0 * width * depth / 2, zeta=zeta, modes=10)
+slab_beam = vbi.slab_beam
 
 
 PLATOON = dict(spans=[10.0, 30.0], gaps=[5.0, 10.0, 20.0, 30.0, 40.0, 50.0], speeds=[5.0, 10.0, 15.0, 20.0, 25.0],

@@ -35,6 +35,10 @@ from scipy.integrate import solve_ivp
 
 import reference as ref
 
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "xtask"))
+# The product's beam, history reader and amplification (xtask/vbi.py).
+from vbi import Beam, Result, daf, history_result, read_history, static_midspan_history  # noqa: E402,F401
+
 SCHEMES = ("jacobi", "gauss-seidel", "iterated")
 BRIDGE_DIR = pathlib.Path(__file__).resolve().parents[1] / "bridge"
 
@@ -129,34 +133,6 @@ def ssp_parameter_set(ssp):
 
 
 @dataclass(frozen=True)
-class Beam:
-    """Simply supported Euler-Bernoulli beam (the bridge fixture's parameters, SI units)."""
-    L: float = 10.0          # span, m (the report's bridge, section 4.5)
-    EI: float = 2.2e9        # N·m²: half of a 7 m wide, 0.6 m thick concrete slab, E = 35 GPa
-    mu: float = 5250.0       # kg/m: the same half slab at 2500 kg/m³
-    zeta: float = 0.022      # EN 1991-2 lower bound for reinforced concrete: 1.5 + 0.07·(20 − L) %
-    x0: float = 20.0         # road coordinate of the left support, m
-    modes: int = 10
-
-    def omega(self) -> np.ndarray:
-        j = np.arange(1, self.modes + 1)
-        return (j * math.pi / self.L) ** 2 * math.sqrt(self.EI / self.mu)
-
-    def f1(self) -> float:
-        return self.omega()[0] / (2 * math.pi)
-
-    def static_midspan(self, loads, positions) -> np.ndarray:
-        """Closed-form midspan deflection (m, downward) of point loads (N) at road coordinates
-        (m), arrays of shape (..., 4): P·a·(3L² − 4a²)/(48·EI), a the distance to the nearer
-        support; zero off the span."""
-        a = np.asarray(positions) - self.x0
-        a = np.where(a > self.L / 2, self.L - a, a)
-        on = (np.asarray(positions) >= self.x0) & (np.asarray(positions) <= self.x0 + self.L)
-        d = np.where(on, a * (3 * self.L ** 2 - 4 * a ** 2) / (48 * self.EI), 0.0)
-        return np.sum(np.asarray(loads) * d, axis=-1)
-
-
-@dataclass(frozen=True)
 class Truck:
     """What the coupled runs set on TimberTruck (FMU variable names)."""
     Vx: float = 20.0
@@ -218,17 +194,6 @@ class Slave:
 
 TF, TX, TZ = [f"F{i}" for i in range(1, 5)], [f"x{i}" for i in range(1, 5)], [f"z{i}" for i in range(1, 5)]
 BF, BX, BW = TF, TX, [f"w{i}" for i in range(1, 5)]
-
-
-@dataclass
-class Result:
-    t: np.ndarray
-    w_mid: np.ndarray        # midspan deflection, m, downward
-    F: np.ndarray            # (n+1, 4) axle forces, N
-    x: np.ndarray            # (n+1, 4) axle positions, m
-    contact: np.ndarray      # (n+1, 4) tyre on the deck (the truck's contact1..4)
-    iterations: list = field(default_factory=list)
-    static_loads: np.ndarray = None
 
 
 def cosimulate(truck_fmu, bridge_fmu, beam: Beam, truck: Truck, h: float, scheme: str, t_end: float | None = None,
@@ -451,32 +416,6 @@ def monolithic_convoy(beam: Beam, trucks, starts, t_eval, rtol=1e-10, road_dx=RO
             F[n] = model(P, ys[20 * k:20 * k + 20, n], road(P, t, x) - q @ phi, road_rate(P, t, x) - (qd @ phi + q @ dphi))[1]
         Fs.append(F)
     return mid, Fs
-
-
-def read_history(path) -> np.ndarray:
-    """A run of the native master (`cargo xtask couple`): rows of t, w_mid, iterations, then
-    per truck F1..F4, x1..x4, contact1..4, F_static (the static loads in the first 4 rows)."""
-    a = np.fromfile(path)
-    n, c = int(a[0]), int(a[1])
-    return a[3:].reshape(n, c)
-
-
-def history_result(h: np.ndarray, truck: int = 0) -> Result:
-    """One truck of a native history as a Result."""
-    k = 3 + 13 * truck
-    return Result(h[:, 0], h[:, 1], h[:, k:k + 4], h[:, k + 4:k + 8], h[:, k + 8:k + 12].astype(bool),
-                  list(h[1:, 2].astype(int)), h[:4, k + 12].copy())
-
-
-def static_midspan_history(result: Result, beam: Beam) -> np.ndarray:
-    """The midspan deflection of the truck's static axle loads at the run's axle positions."""
-    return beam.static_midspan(result.static_loads[None, :], result.x)
-
-
-def daf(result: Result, beam: Beam) -> float:
-    """Midspan dynamic amplification: the largest dynamic midspan deflection over the largest
-    static one, the truck's static axle loads passing at the same positions."""
-    return float(np.max(result.w_mid) / np.max(static_midspan_history(result, beam)))
 
 
 def reference_static_loads(truck: Truck):

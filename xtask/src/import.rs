@@ -189,10 +189,12 @@ impl Instance<'_> {
     }
 
     /// setupExperiment at 0, the given values set, initialization entered and left.
-    pub fn initialize(&self, values: &[(String, f64)]) -> Result {
+    /// Sets up the experiment from t = 0 (to `stop` if given: an FMU may size what it builds,
+    /// e.g. a random road, by it), sets `values` and initializes.
+    pub fn initialize(&self, values: &[(String, f64)], stop: Option<f64>) -> Result {
         // SAFETY (this and every call below): a live instance, arrays of the lengths passed.
         unsafe {
-            self.ok("fmi2SetupExperiment", (self.fmu.fns.setup)(self.c, 0, 0.0, 0.0, 0, 0.0))?;
+            self.ok("fmi2SetupExperiment", (self.fmu.fns.setup)(self.c, 0, 0.0, 0.0, stop.is_some() as c_int, stop.unwrap_or(0.0)))?;
             for (name, v) in values {
                 let (vr, ty) = self.fmu.variables.get(name).ok_or_else(|| format!("{} has no variable {name}", self.fmu.model_identifier))?;
                 let s = match ty.as_str() {

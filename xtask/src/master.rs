@@ -100,10 +100,13 @@ pub fn cosimulate(truck: &Fmu, bridge: &Fmu, case: &Case) -> Result<History> {
     }
     let trs: Vec<Instance> = (0..n_trucks).map(|k| truck.instantiate(&format!("truck{}", k + 1))).collect::<Result<_>>()?;
     let br = bridge.instantiate("bridge")?;
+    let n = (case.t_end / case.h).round() as usize;
+    // The run ends after n steps: that is the FMUs' stop time.
+    let stop = Some(n as f64 * case.h);
     for (tr, values) in trs.iter().zip(&case.trucks) {
-        tr.initialize(values)?;
+        tr.initialize(values, stop)?;
     }
-    br.initialize(&case.bridge)?;
+    br.initialize(&case.bridge, stop)?;
     let mut wires = Vec::new();
     for k in 0..n_trucks {
         let mut b_fx = bridge.vrs(&names("F", 4 * k))?;
@@ -124,7 +127,6 @@ pub fn cosimulate(truck: &Fmu, bridge: &Fmu, case: &Case) -> Result<History> {
     for (tr, st) in trs.iter().zip(statics.iter_mut()) {
         tr.get(&statics_vr, st)?;
     }
-    let n = (case.t_end / case.h).round() as usize;
     let mut sig = vec![Signals::default(); n_trucks];
     for ((tr, w), s) in trs.iter().zip(&wires).zip(sig.iter_mut()) {
         tr.get(&w.t_f, &mut s.f)?;
