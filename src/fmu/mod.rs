@@ -118,6 +118,7 @@ impl TruckFmu {
             t0: env.start_time,
             offsets: p.axle_offsets(),
             liftoff: st.tyre_liftoff,
+            node_dx: if kind == RoadKind::Iso8608 { drive::ISO_NODE_DX } else { drive::ROAD_DX },
         })
     }
 

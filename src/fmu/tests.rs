@@ -336,7 +336,7 @@ fn iso_case(liftoff: bool, load: f64) -> Inst {
     let mut i = new(Interface::CoSimulation);
     assert_eq!(i.set_integer(&[vr("road_profile"), vr("iso_class"), vr("road_seed")], &[5, 5, 3]), Status::Ok);
     assert_eq!(i.set_boolean(&[vr("tyre_liftoff")], &[liftoff]), Status::Ok);
-    assert_eq!(i.set_real(&[vr("stats_start"), vr("load_fraction"), vr("Vx")], &[1.0, load, 20.0]), Status::Ok);
+    assert_eq!(i.set_real(&[vr("stats_start"), vr("load_fraction"), vr("Vx")], &[1.0, load, 25.0]), Status::Ok);
     assert_eq!(i.setup_experiment(None, 0.0, Some(6.0)), Status::Ok);
     assert_eq!(i.enter_initialization_mode(), Status::Ok);
     assert_eq!(i.exit_initialization_mode(), Status::Ok);
@@ -348,14 +348,26 @@ const STAT_NAMES: [&str; 25] = [
     "F3_std", "F4_std", "DLC1", "DLC2", "DLC3", "DLC4", "t_off1", "t_off2", "t_off3", "t_off4", "stats_time",
 ];
 
-/// One 6 s doStep gives the statistics of 6000 steps of 1 ms (the internal steps are the
-/// same road nodes at 20 m/s: 1 ms is four 5 mm nodes), and those bound and match the 1 kHz history of the forces.
+/// One 6 s doStep gives the statistics of 4 ms steps (at 25 m/s the ISO road's 20 mm nodes are
+/// 0.8 ms apart: 4 ms is five of them, the same internal steps), and those agree with the
+/// 1 kHz history of a run with 1 ms steps (the same trajectory sampled elsewhere).
 #[test]
 fn force_statistics_do_not_depend_on_the_communication_step() {
     for liftoff in [false, true] {
         let mut one = iso_case(liftoff, 0.0);
         assert_eq!(one.do_step(0.0, 6.0), Status::Ok);
         let a = get(&mut one, &STAT_NAMES);
+        let mut four = iso_case(liftoff, 0.0);
+        for k in 0..1500 {
+            assert_eq!(four.do_step(k as f64 * 4e-3, 4e-3), Status::Ok);
+        }
+        let b = get(&mut four, &STAT_NAMES);
+        let f0 = get(&mut four, &["F1_static", "F2_static", "F3_static", "F4_static"]);
+        for (k, name) in STAT_NAMES.iter().enumerate() {
+            let scale = if name.starts_with("DLC") { 1.0 } else if name.starts_with('t') || name.starts_with('s') { 1e-3 } else { f0[k % 4] };
+            assert!((a[k] - b[k]).abs() <= 1e-9 * scale, "{name} (lift-off {liftoff}): one step {} vs 4 ms steps {}", a[k], b[k]);
+        }
+        assert!((a[24] - 5.0).abs() < 1e-9, "stats_time {}", a[24]);
         let mut fine = iso_case(liftoff, 0.0);
         let mut hist: Vec<[f64; 4]> = Vec::new();
         for k in 0..6000 {
@@ -368,20 +380,13 @@ fn force_statistics_do_not_depend_on_the_communication_step() {
         }
         let f = get(&mut fine, &["F1", "F2", "F3", "F4"]);
         hist.push([f[0], f[1], f[2], f[3]]);
-        let b = get(&mut fine, &STAT_NAMES);
-        let f0 = get(&mut fine, &["F1_static", "F2_static", "F3_static", "F4_static"]);
-        for (k, name) in STAT_NAMES.iter().enumerate() {
-            let scale = if name.starts_with("DLC") { 1.0 } else if name.starts_with('t') || name.starts_with('s') { 1e-3 } else { f0[k % 4] };
-            assert!((a[k] - b[k]).abs() <= 1e-9 * scale, "{name} (lift-off {liftoff}): one step {} vs 1 ms steps {}", a[k], b[k]);
-        }
-        assert!((a[24] - 5.0).abs() < 1e-9, "stats_time {}", a[24]);
         for i in 0..4 {
             let col: Vec<f64> = hist.iter().map(|r| r[i]).collect();
             let hmax = col.iter().copied().fold(f64::MIN, f64::max);
             let hmin = col.iter().copied().fold(f64::MAX, f64::min);
-            // The internal samples include every 1 ms point: peaks at least as large, and only a little larger.
-            assert!(a[i] >= hmax - 1e-9 * f0[i] && a[i] - hmax < 0.02 * (hmax - hmin), "F{}_max {} vs history {hmax}", i + 1, a[i]);
-            assert!(a[4 + i] <= hmin + 1e-9 * f0[i] && hmin - a[4 + i] < 0.02 * (hmax - hmin), "F{}_min {} vs history {hmin}", i + 1, a[4 + i]);
+            let range = hmax - hmin;
+            assert!((a[i] - hmax).abs() < 0.01 * range, "F{}_max {} vs 1 kHz history {hmax}", i + 1, a[i]);
+            assert!((a[4 + i] - hmin).abs() < 0.01 * range, "F{}_min {} vs 1 kHz history {hmin}", i + 1, a[4 + i]);
             // Trapezoidal mean and std of the 1 kHz history.
             let n = col.len() - 1;
             let mean = (0..n).map(|k| 0.5 * (col[k] + col[k + 1])).sum::<f64>() / n as f64;
@@ -393,7 +398,7 @@ fn force_statistics_do_not_depend_on_the_communication_step() {
         }
         let off: f64 = a[20..24].iter().sum();
         if liftoff {
-            assert!(off > 0.0, "the unladen truck on class E at 20 m/s should lift off");
+            assert!(off > 0.0, "the unladen truck on class E at 25 m/s should lift off");
             assert!(a[4..8].iter().all(|&m| m >= 0.0), "a lift-off tyre never pulls");
         } else {
             assert!(a[4..8].iter().any(|&m| m < 0.0) && off > 0.0, "the linear tyre goes into tension there");

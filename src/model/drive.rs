@@ -11,6 +11,9 @@ use super::ModelError;
 /// Spacing along the road of the nodes between which the built-in road is interpolated
 /// linearly in time, m. 5 mm: the half-sine bump's chord error is 0.1 % of its height.
 pub const ROAD_DX: f64 = 0.005;
+/// Node spacing on an ISO 8608 road: its own grid (`road::ISO_DX`, 20 mm), on which it is
+/// generated and linear between; finer nodes would resolve only that interpolation.
+pub const ISO_NODE_DX: f64 = super::road::ISO_DX;
 /// Longest internal step, s: a contact event shorter than this could be stepped over, and the
 /// force statistics sample at least this often.
 pub const EVENT_DT: f64 = 1e-3;
@@ -31,6 +34,8 @@ pub struct Drive {
     /// Axle group offsets behind the vehicle front, m.
     pub offsets: [f64; 4],
     pub liftoff: bool,
+    /// Spacing of the road nodes, m ([`ROAD_DX`], or [`ISO_NODE_DX`] on an ISO road).
+    pub node_dx: f64,
 }
 
 /// A contact change found while stepping.
@@ -49,7 +54,7 @@ impl Drive {
 
     /// Time between road nodes, if the road varies under the vehicle.
     fn node_dt(&self) -> Option<f64> {
-        (!self.profile.is_flat() && self.vx > 0.0).then(|| ROAD_DX / self.vx)
+        (!self.profile.is_flat() && self.vx > 0.0).then(|| self.node_dx / self.vx)
     }
 
     fn road_exact(&self, t: f64) -> Vec4 {
@@ -57,7 +62,7 @@ impl Drive {
     }
 
     /// The built-in road under each axle group at time t, m: exact at the nodes
-    /// `t0 + k·ROAD_DX/vx`, linear between them. The same function of time whatever the
+    /// `t0 + k·node_dx/vx`, linear between them. The same function of time whatever the
     /// communication steps are.
     pub fn road(&self, t: f64) -> Vec4 {
         match self.node_dt() {

@@ -1,0 +1,623 @@
+"""`cargo xtask montecarlo`: TimberTruck over ISO 8608 road realisations × speeds × loads ×
+spans, on Dask — an embedded local cluster by default, an existing cluster by address, or
+in-process (`--scheduler serial`, the reference).
+
+A case is the truck on one ISO 8608 road realisation (road_seed = realisation, so every speed,
+load and span of a realisation meets the same road). It first drives an approach long enough
+for its free response to die out (the slowest mode decayed to e^-7 of its start), then:
+- span 0 (road only): `--duration` seconds with the FMU's own force statistics (F1_max …
+  t_off4, sampled at every internal step), one fmi2DoStep for the whole case;
+- span L > 0: the bridge (by default a concrete slab of that span, `vbi.slab_beam`) starts at
+  the end of the approach and the truck crosses it coupled through the native iterated
+  master at 1 ms; the per-axle figures are taken while the axle group is on the span, and the
+  midspan DAF is the largest dynamic over the largest static midspan deflection.
+
+The FMUs (and, for spans, the native master) reach the workers as bytes and are unpacked once
+per worker, keyed by their SHA-256. Results are appended to DIR/cases.csv as they arrive; a
+rerun with the same --out resumes; at the end cases.csv is rewritten in case order, so that it
+is the same text whatever the engine, the number of workers or the interruptions.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import hashlib
+import json
+import math
+import os
+import pathlib
+import platform
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+import zipfile
+
+import numpy as np
+
+import vbi
+
+CLASSES = "ABCDEFGH"
+DEFAULTS = dict(classes="A,B,C", speeds="13.89,19.44,25", loads="0,0.5,1", realisations=20, spans="0,10,20,30",
+                duration=30.0, tyre="linear", workers=os.cpu_count() or 1, scheduler="local", out="montecarlo-output")
+H = 1e-3               # communication step of the coupled runs, s
+AXLES = range(1, 5)
+# The columns of cases.csv: the case, then per axle group peak and minimum force (N), DLC and
+# time without contact (s), then the midspan DAF (spans only).
+CASE_COLUMNS = ["case_id", "class", "speed_m_s", "load", "realisation", "span_m"]
+AXLE_COLUMNS = [f"{k}{i}" for i in AXLES for k in ("F_max", "F_min", "DLC", "t_off")]
+COLUMNS = CASE_COLUMNS + AXLE_COLUMNS + ["F_static_max", "daf"]
+# The options that define the results (a resumed run must have the same).
+DEFINING = ("classes", "speeds", "loads", "realisations", "spans", "duration", "tyre")
+
+
+class Refused(Exception):
+    """A bad option or input: reported before any simulation."""
+
+
+def _numbers(text, name, lo=-math.inf, hi=math.inf, lo_open=False):
+    try:
+        vals = [float(x) for x in str(text).split(",") if x.strip()]
+    except ValueError:
+        raise Refused(f"--{name} {text!r}: expected comma-separated numbers")
+    if not vals:
+        raise Refused(f"--{name} is empty")
+    for v in vals:
+        if not math.isfinite(v) or v < lo or v > hi or (lo_open and v <= lo):
+            raise Refused(f"--{name}: {v:g} is out of range ({'>' if lo_open else '≥'} {lo:g}{f', ≤ {hi:g}' if hi < math.inf else ''})")
+    if len(set(vals)) != len(vals):
+        raise Refused(f"--{name} {text!r} repeats a value")
+    return vals
+
+
+def parse(argv):
+    a = argparse.ArgumentParser(prog="cargo xtask montecarlo", description=__doc__.split("\n\n")[0],
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    a.add_argument("--scheduler", default=DEFAULTS["scheduler"],
+                   help="local (an embedded LocalCluster, default), serial (in-process, no Dask) or tcp://HOST:PORT (a running cluster)")
+    a.add_argument("--workers", type=int, default=DEFAULTS["workers"], help="local cluster: worker processes, one thread each (default: cores)")
+    a.add_argument("--classes", default=DEFAULTS["classes"], help="ISO 8608 road classes, e.g. A,B,C")
+    a.add_argument("--speeds", default=DEFAULTS["speeds"], help="speeds, m/s (default 50, 70, 90 km/h)")
+    a.add_argument("--loads", default=DEFAULTS["loads"], help="load fractions 0..1")
+    a.add_argument("--realisations", type=int, default=DEFAULTS["realisations"], help="road realisations per cell (seeds 1..N)")
+    a.add_argument("--spans", default=DEFAULTS["spans"], help="bridge spans, m; 0 = road only (axle loads without a bridge)")
+    a.add_argument("--duration", type=float, default=DEFAULTS["duration"], help="length of a road-only case after the approach, s")
+    a.add_argument("--tyre", default=DEFAULTS["tyre"], choices=["linear", "liftoff"], help="the report's linear tyre or unilateral contact")
+    a.add_argument("--fmu", required=True, help="TimberTruck.fmu")
+    a.add_argument("--bridge-fmu", help="a bridge FMU with the fixture's variable names (default: the project's Bridge.fmu)")
+    a.add_argument("--master", help="the native master (the xtask binary); needed for spans > 0")
+    a.add_argument("--out", default=DEFAULTS["out"], help="output directory (a rerun resumes)")
+    a.add_argument("--no-plots", action="store_true", help="skip the figures")
+    a.add_argument("--quiet", action="store_true", help="no progress bar")
+    o = a.parse_args(argv)
+    validate(o)
+    return o
+
+
+def validate(o):
+    """Every option checked before any simulation."""
+    classes = [c.strip().upper() for c in o.classes.split(",") if c.strip()]
+    bad = [c for c in classes if c not in CLASSES or len(c) != 1]
+    if not classes or bad:
+        raise Refused(f"--classes {o.classes!r}: ISO 8608 classes are A..H")
+    if len(set(classes)) != len(classes):
+        raise Refused(f"--classes {o.classes!r} repeats a class")
+    o.class_list = classes
+    o.speed_list = _numbers(o.speeds, "speeds", 0.0, 60.0, lo_open=True)
+    o.load_list = _numbers(o.loads, "loads", 0.0, 1.0)
+    o.span_list = _numbers(o.spans, "spans", 0.0, 200.0)
+    if o.realisations < 1:
+        raise Refused(f"--realisations {o.realisations}: at least 1")
+    if not (math.isfinite(o.duration) and o.duration > 0):
+        raise Refused(f"--duration {o.duration}: must be > 0 s")
+    if o.workers < 1:
+        raise Refused(f"--workers {o.workers}: at least 1")
+    if o.scheduler not in ("local", "serial") and not o.scheduler.startswith(("tcp://", "tls://")):
+        raise Refused(f"--scheduler {o.scheduler!r}: local, serial or tcp://HOST:PORT")
+    for name in ("fmu", "bridge_fmu", "master"):
+        p = getattr(o, name)
+        if p and not pathlib.Path(p).is_file():
+            raise Refused(f"--{name.replace('_', '-')} {p}: no such file")
+    if any(s > 0 for s in o.span_list):
+        if not o.bridge_fmu:
+            raise Refused("spans > 0 need --bridge-fmu")
+        if not o.master:
+            raise Refused("spans > 0 need the native master (--master)")
+        _check_bridge(o.bridge_fmu)
+
+
+def _variables(fmu_path):
+    from fmpy import read_model_description
+    md = read_model_description(fmu_path)
+    return md, {v.name: v for v in md.modelVariables}
+
+
+def _check_bridge(path):
+    _, v = _variables(path)
+    need = [f"{p}{i}" for p in "Fxw" for i in AXLES] + ["w_mid", "L", "EI", "mu", "zeta", "x0"]
+    missing = [n for n in need if n not in v]
+    if missing:
+        raise Refused(f"--bridge-fmu {path}: no variable {', '.join(missing)} (a bridge FMU needs the fixture's names)")
+
+
+# ----- the grid ------------------------------------------------------------------------------
+
+def approach_time(fmu_path, load):
+    """Seconds until the truck's slowest mode has decayed to e^-7 (≈ 0.1 %) of its start:
+    7/min|Re λ| of the FMU's eigenvalues at this load, rounded up to 0.5 s."""
+    from fmpy import extract
+    from fmpy.fmi2 import FMU2Slave
+    md, v = _variables(fmu_path)
+    d = extract(fmu_path)
+    try:
+        f = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="eig")
+        f.instantiate()
+        f.setupExperiment(startTime=0.0)
+        f.setReal([v["load_fraction"].valueReference], [load])
+        f.enterInitializationMode()
+        f.exitInitializationMode()
+        re = f.getReal([v[f"eig_re{k:02d}"].valueReference for k in range(1, 21)])
+        f.terminate()
+        f.freeInstance()
+    finally:
+        shutil.rmtree(d, ignore_errors=True)
+    slowest = min(-r for r in re)
+    return math.ceil(2.0 * 7.0 / slowest) / 2.0
+
+
+def case_id(cls, speed, load, span, r):
+    return f"{cls}_v{speed:g}_l{load:g}_s{span:g}_r{r}"
+
+
+def make_cases(o, approach):
+    """The grid in its order: class, speed, load, span, realisation."""
+    cases = []
+    for cls in o.class_list:
+        for v in o.speed_list:
+            for load in o.load_list:
+                for span in o.span_list:
+                    for r in range(1, o.realisations + 1):
+                        cases.append(dict(case_id=case_id(cls, v, load, span, r), cls=cls, speed=v, load=load, span=span,
+                                          realisation=r, approach=approach[load], duration=o.duration,
+                                          liftoff=o.tyre == "liftoff"))
+    return cases
+
+
+# ----- on a worker ---------------------------------------------------------------------------
+
+_UNPACKED = {}
+
+
+def _cache_dir():
+    d = pathlib.Path(tempfile.gettempdir()) / f"timbertruck-mc-{os.getuid() if hasattr(os, 'getuid') else 0}"
+    d.mkdir(parents=True, exist_ok=True)
+    return d
+
+
+def unpacked(data: bytes, sha: str, kind: str) -> str:
+    """The FMU (kind 'fmu': its extracted folder; 'file': the bytes as an executable file)
+    from its content, once per worker process and machine (keyed by the SHA-256)."""
+    key = (sha, kind)
+    if key in _UNPACKED:
+        return _UNPACKED[key]
+    if hashlib.sha256(data).hexdigest() != sha:
+        raise RuntimeError(f"{kind} content does not match its hash {sha}")
+    final = _cache_dir() / f"{sha}.{kind}"
+    if not final.exists():
+        tmp = pathlib.Path(tempfile.mkdtemp(dir=_cache_dir()))
+        if kind == "fmu":
+            with zipfile.ZipFile(__import__("io").BytesIO(data)) as z:
+                z.extractall(tmp / "x")
+            src = tmp / "x"
+        else:
+            src = tmp / "x"
+            src.write_bytes(data)
+            src.chmod(0o755)
+        try:
+            os.replace(src, final)  # atomic: another process may have won the race
+        except OSError:
+            if not final.exists():
+                raise
+        shutil.rmtree(tmp, ignore_errors=True)
+    _UNPACKED[key] = str(final)
+    return str(final)
+
+
+def _road_only(fmu, vr, c, statics):
+    """One road-only case on an instantiated FMU2Slave (reset afterwards)."""
+    t_end = c["approach"] + c["duration"]
+    fmu.setupExperiment(startTime=0.0, stopTime=t_end)
+    fmu.setInteger([vr["road_profile"], vr["iso_class"], vr["road_seed"]], [5, CLASSES.index(c["cls"]) + 1, c["realisation"]])
+    fmu.setBoolean([vr["tyre_liftoff"]], [c["liftoff"]])
+    fmu.setReal([vr["Vx"], vr["load_fraction"], vr["stats_start"]], [c["speed"], c["load"], c["approach"]])
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=t_end)
+    vals = fmu.getReal(statics)
+    fmu.terminate()
+    fmu.reset()
+    return vals
+
+
+def _road_only_chunk(truck_path, cases):
+    from fmpy import read_model_description
+    from fmpy.fmi2 import FMU2Slave
+    md = read_model_description(truck_path)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    # cases.csv column ← the FMU's statistics output
+    pairs = [(f"{k}{i}", f) for i in AXLES for k, f in (("F_max", f"F{i}_max"), ("F_min", f"F{i}_min"), ("DLC", f"DLC{i}"), ("t_off", f"t_off{i}"))]
+    names = [p[0] for p in pairs]
+    wanted = [vr[p[1]] for p in pairs] + [vr[f"F{i}_static"] for i in AXLES]
+    fmu = FMU2Slave(guid=md.guid, unzipDirectory=truck_path, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="mc")
+    fmu.instantiate()
+    rows = []
+    try:
+        for c in cases:
+            v = _road_only(fmu, vr, c, wanted)
+            row = dict(zip(names, v[:16]))
+            row["F_static_max"] = max(v[16:])
+            row["daf"] = ""
+            rows.append(_row(c, row))
+    finally:
+        fmu.freeInstance()
+    return rows
+
+
+def _bridge_beam(c, bridge_vars):
+    """The default bridge of a span: the slab rule, its left support where the approach ends."""
+    return vbi.slab_beam(c["span"], x0=c["speed"] * c["approach"])
+
+
+def _coupled_chunk(truck_file, bridge_file, master, cases, s):
+    """Cases with a bridge: one call of the native master for the chunk."""
+    with tempfile.TemporaryDirectory(dir=_cache_dir()) as tmp:
+        tmp = pathlib.Path(tmp)
+        lines = []
+        beams = {}
+        for c in cases:
+            beam = _bridge_beam(c, None)
+            beams[c["case_id"]] = beam
+            t_end = c["approach"] + (beam.L + s[4 - 1]) / c["speed"] + 0.1
+            truck = (f"Vx={c['speed']!r} load_fraction={c['load']!r} tyre_liftoff={int(c['liftoff'])} road_profile=5 "
+                     f"iso_class={CLASSES.index(c['cls']) + 1} road_seed={c['realisation']}")
+            bset = " ".join(f"{k}={v!r}" for k, v in beam.settings().items() if k != "n_modes")
+            lines.append(f"{c['case_id']} | {truck} | {bset} | h={H!r} t_end={t_end!r} scheme=iterated")
+        (tmp / "cases.txt").write_text("\n".join(lines) + "\n")
+        r = subprocess.run([master, "couple", "--cases", str(tmp / "cases.txt"), "--truck-fmu", truck_file, "--bridge-fmu", bridge_file,
+                            "--out", str(tmp / "h"), "--jobs", "1", "--quiet"], capture_output=True, text=True)
+        if r.returncode != 0:
+            raise RuntimeError(f"the native master failed: {r.stderr.strip()[-2000:]}")
+        rows = []
+        for c in cases:
+            beam = beams[c["case_id"]]
+            res = vbi.history_result(vbi.read_history(tmp / "h" / f"{c['case_id']}.bin"))
+            row = {"F_static_max": float(np.max(res.static_loads)), "daf": vbi.daf(res, beam)}
+            for i in range(4):
+                on = (res.x[:, i] >= beam.x0) & (res.x[:, i] <= beam.x0 + beam.L)
+                f = res.F[on, i]
+                row[f"F_max{i + 1}"] = float(f.max())
+                row[f"F_min{i + 1}"] = float(f.min())
+                row[f"DLC{i + 1}"] = float(np.std(f) / res.static_loads[i])
+                row[f"t_off{i + 1}"] = float(np.count_nonzero(~res.contact[on, i]) * H)
+            rows.append(_row(c, row))
+        return rows
+
+
+def _row(c, figures):
+    row = {"case_id": c["case_id"], "class": c["cls"], "speed_m_s": c["speed"], "load": c["load"],
+           "realisation": c["realisation"], "span_m": c["span"]}
+    row.update(figures)
+    return {k: _fmt(row[k]) for k in COLUMNS}
+
+
+def _fmt(v):
+    # repr: the shortest text that reads back to the same double (bit-for-bit comparisons).
+    return repr(float(v)) if isinstance(v, (float, np.floating)) else str(v)
+
+
+def run_chunk(payload, cases):
+    """What a worker runs: a chunk of cases of one kind. `payload` holds the FMUs' and the
+    master's bytes and hashes; they are unpacked once per worker."""
+    if platform.system() != payload["system"] or platform.machine() != payload["machine"]:
+        raise RuntimeError(f"this worker is {platform.system()} {platform.machine()}; the run was prepared on "
+                           f"{payload['system']} {payload['machine']} (the FMU binaries and the native master must match)")
+    truck = unpacked(payload["truck"], payload["truck_sha"], "fmu")
+    road = [c for c in cases if c["span"] == 0]
+    bridge = [c for c in cases if c["span"] > 0]
+    rows = _road_only_chunk(truck, road) if road else []
+    if bridge:
+        tf = unpacked(payload["truck"], payload["truck_sha"], "file")
+        bf = unpacked(payload["bridge"], payload["bridge_sha"], "file")
+        master = unpacked(payload["master"], payload["master_sha"], "file")
+        rows += _coupled_chunk(tf, bf, master, bridge, payload["offsets"])
+    return rows
+
+
+# ----- the client ----------------------------------------------------------------------------
+
+def _payload(o):
+    def blob(p):
+        if not p:
+            return None, None
+        b = pathlib.Path(p).read_bytes()
+        return b, hashlib.sha256(b).hexdigest()
+    p = {"system": platform.system(), "machine": platform.machine()}
+    for k, path in (("truck", o.fmu), ("bridge", o.bridge_fmu), ("master", o.master)):
+        p[k], p[f"{k}_sha"] = blob(path)
+    _, v = _variables(o.fmu)
+    p["offsets"] = [float(v[f"s{i}"].start) for i in AXLES]
+    return p
+
+
+def chunks(cases, road_cost=0.01, bridge_cost=0.1, target=1.0):
+    """Chunks of about `target` seconds of work, one kind each, in case order."""
+    out, cur, cost, kind = [], [], 0.0, None
+    for c in cases:
+        k = c["span"] > 0
+        dc = bridge_cost if k else road_cost
+        if cur and (k != kind or cost + dc > target):
+            out.append(cur)
+            cur, cost = [], 0.0
+        cur.append(c)
+        cost += dc
+        kind = k
+    if cur:
+        out.append(cur)
+    return out
+
+
+def read_done(path):
+    """Rows already in cases.csv (a torn last line from an interrupted run is dropped)."""
+    done = {}
+    if not path.is_file():
+        return done
+    text = path.read_text()
+    lines = text.splitlines(keepends=True)
+    if lines and not lines[-1].endswith("\n"):
+        lines = lines[:-1]
+    rows = list(csv.DictReader(lines))
+    for r in rows:
+        if None not in r and all(r.get(k) is not None for k in COLUMNS):
+            done[r["case_id"]] = r
+    return done
+
+
+class Progress:
+    def __init__(self, total, done, quiet):
+        self.total, self.done, self.quiet = total, done, quiet
+        self.start_done, self.t0, self.last = done, time.monotonic(), 0.0
+
+    def add(self, n):
+        self.done += n
+        now = time.monotonic()
+        if self.quiet or (now - self.last < 0.2 and self.done < self.total):
+            return
+        self.last = now
+        rate = (self.done - self.start_done) / max(now - self.t0, 1e-9)
+        left = (self.total - self.done) / rate if rate > 0 else float("inf")
+        width = 30
+        fill = int(width * self.done / max(self.total, 1))
+        print(f"\r[{'#' * fill}{'.' * (width - fill)}] {self.done}/{self.total} cases, {rate:.1f} cases/s, {left:.0f} s left   ",
+              end="", file=sys.stderr, flush=True)
+
+    def close(self):
+        if not self.quiet:
+            print(file=sys.stderr)
+
+
+def connect(o):
+    """The Dask client of --scheduler (local: an embedded cluster)."""
+    from dask.distributed import Client, LocalCluster
+    if o.scheduler == "local":
+        cluster = LocalCluster(n_workers=o.workers, threads_per_worker=1, processes=True, dashboard_address=None,
+                               silence_logs=40)
+        return Client(cluster), cluster
+    try:
+        return Client(o.scheduler, timeout="20s"), None
+    except (OSError, TimeoutError) as e:
+        raise Refused(f"cannot reach the Dask scheduler at {o.scheduler} within 20 s ({e}); start one with "
+                      f"`target/venv/bin/dask scheduler` and workers with `target/venv/bin/dask worker {o.scheduler}`")
+
+
+def run(o):
+    out = pathlib.Path(o.out)
+    out.mkdir(parents=True, exist_ok=True)
+    signature = {k: getattr(o, k) for k in DEFINING}
+    signature["fmu_sha"] = hashlib.sha256(pathlib.Path(o.fmu).read_bytes()).hexdigest()
+    if any(s > 0 for s in o.span_list):
+        signature["bridge_fmu_sha"] = hashlib.sha256(pathlib.Path(o.bridge_fmu).read_bytes()).hexdigest()
+    sig_path = out / "run.json"
+    csv_path = out / "cases.csv"
+    if sig_path.is_file() and csv_path.is_file():
+        old = json.loads(sig_path.read_text())
+        if old != signature:
+            diff = ", ".join(k for k in signature if old.get(k) != signature[k])
+            raise Refused(f"{out} holds a run with other {diff}: give another --out (or delete it) to start afresh")
+    sig_path.write_text(json.dumps(signature, indent=1) + "\n")
+    approach = {load: approach_time(o.fmu, load) for load in o.load_list}
+    cases = make_cases(o, approach)
+    done = read_done(csv_path)
+    todo = [c for c in cases if c["case_id"] not in done]
+    prog = Progress(len(cases), len(cases) - len(todo), o.quiet)
+    t0 = time.perf_counter()
+    fresh = not csv_path.is_file() or not done
+    with open(csv_path, "w" if fresh else "a", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=COLUMNS, lineterminator="\n")
+        if fresh:
+            w.writeheader()
+        elif not csv_path.read_text().endswith("\n"):
+            fh.write("\n")
+
+        def take(rows):
+            for r in rows:
+                if r["case_id"] not in done:
+                    done[r["case_id"]] = r
+                    w.writerow(r)
+            fh.flush()
+            prog.add(len(rows))
+
+        if todo:
+            payload = _payload(o)
+            parts = chunks(todo)
+            if o.scheduler == "serial":
+                for part in parts:
+                    take(run_chunk(payload, part))
+            else:
+                from dask.distributed import as_completed
+                client, cluster = connect(o)
+                try:
+                    here = pathlib.Path(__file__).resolve().parent
+                    for mod in ("vbi.py", "montecarlo.py"):
+                        client.upload_file(str(here / mod))
+                    data = client.scatter(payload, broadcast=True)
+                    futures = [client.submit(run_chunk, data, part, pure=False, retries=3) for part in parts]
+                    for fut in as_completed(futures):
+                        take(fut.result())
+                finally:
+                    client.close()
+                    if cluster is not None:
+                        cluster.close()
+    prog.close()
+    wall = time.perf_counter() - t0
+    # In case order: the same text whatever the engine and the interruptions.
+    ordered = [done[c["case_id"]] for c in cases]
+    tmp = csv_path.with_suffix(".tmp")
+    with open(tmp, "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=COLUMNS, lineterminator="\n")
+        w.writeheader()
+        w.writerows(ordered)
+    os.replace(tmp, csv_path)
+    stats = statistics(ordered)
+    write_statistics(out / "statistics.csv", stats)
+    figures = [] if o.no_plots else plot(out, ordered, stats)
+    write_report(out / "report.html", o, stats, figures, len(todo), wall, approach)
+    print(f"{len(cases)} cases ({len(todo)} run now in {wall:.1f} s): {csv_path}, {out / 'statistics.csv'}, {out / 'report.html'}")
+    return ordered
+
+
+# ----- statistics, plots, report -------------------------------------------------------------
+
+STAT_COLUMNS = ["class", "speed_m_s", "load", "span_m", "quantity", "n", "mean", "std", "p5", "p50", "p95", "max"]
+
+
+def statistics(rows):
+    """Per cell (class, speed, load, span) over the realisations: n, mean, sample std, the
+    5/50/95 % fractiles (linear interpolation, numpy's default) and the max of the DAF (spans)
+    and of the peak axle load (the largest of the four groups' peaks), N."""
+    cells = {}
+    for r in rows:
+        key = (r["class"], float(r["speed_m_s"]), float(r["load"]), float(r["span_m"]))
+        cells.setdefault(key, []).append(r)
+    out = []
+    for key, rs in cells.items():
+        peak = np.array([max(float(r[f"F_max{i}"]) for i in AXLES) for r in rs])
+        qs = [("peak_axle_load_N", peak)]
+        if key[3] > 0:
+            qs.append(("daf", np.array([float(r["daf"]) for r in rs])))
+        for i in AXLES:
+            qs.append((f"DLC{i}", np.array([float(r[f"DLC{i}"]) for r in rs])))
+        for name, x in qs:
+            p5, p50, p95 = np.percentile(x, [5, 50, 95])
+            out.append(dict(zip(STAT_COLUMNS, [key[0], key[1], key[2], key[3], name, len(x), float(np.mean(x)),
+                                               float(np.std(x, ddof=1)) if len(x) > 1 else 0.0, float(p5), float(p50),
+                                               float(p95), float(np.max(x))])))
+    return out
+
+
+def write_statistics(path, stats):
+    with open(path, "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=STAT_COLUMNS, lineterminator="\n")
+        w.writeheader()
+        for s in stats:
+            w.writerow({k: _fmt(v) if isinstance(v, float) else v for k, v in s.items()})
+
+
+def plot(out, rows, stats):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    figs = []
+    spans = sorted({s["span_m"] for s in stats if s["span_m"] > 0})
+    classes = sorted({s["class"] for s in stats})
+    speeds = sorted({s["speed_m_s"] for s in stats})
+    loads = sorted({s["load"] for s in stats})
+    if spans:
+        fig, axes = plt.subplots(1, len(classes), figsize=(4.5 * len(classes), 3.8), sharey=True, squeeze=False)
+        for ax, cls in zip(axes[0], classes):
+            for v in speeds:
+                for load in loads:
+                    sel = sorted((s for s in stats if s["class"] == cls and s["speed_m_s"] == v and s["load"] == load and s["quantity"] == "daf"),
+                                 key=lambda s: s["span_m"])
+                    if sel:
+                        L = [s["span_m"] for s in sel]
+                        ax.errorbar(L, [s["p50"] for s in sel], yerr=[[s["p50"] - s["p5"] for s in sel], [s["p95"] - s["p50"] for s in sel]],
+                                    marker="o", capsize=3, label=f"{v * 3.6:.0f} km/h, load {load:g}")
+                Lf = np.linspace(min(spans), max(spans), 50)
+                ax.plot(Lf, 1 + vbi.trafikverket_daf(v, Lf), "k--", lw=0.8)
+            ax.set_title(f"class {cls}: DAF (median, 5–95 %); dashed: Trafikverket eq. 1")
+            ax.set_xlabel("span, m")
+            ax.grid(alpha=0.3)
+        axes[0][0].set_ylabel("midspan DAF")
+        axes[0][-1].legend(fontsize=7)
+        fig.tight_layout()
+        figs.append("daf_vs_span.png")
+        fig.savefig(out / figs[-1], dpi=110)
+        plt.close(fig)
+    fig, axes = plt.subplots(1, len(classes), figsize=(4.5 * len(classes), 3.8), sharey=True, squeeze=False)
+    for ax, cls in zip(axes[0], classes):
+        for v in speeds:
+            for load in loads:
+                x = [max(float(r[f"F_max{i}"]) for i in AXLES) / 1e3 for r in rows
+                     if r["class"] == cls and float(r["speed_m_s"]) == v and float(r["load"]) == load and float(r["span_m"]) == 0]
+                if x:
+                    ax.hist(x, bins=15, histtype="step", label=f"{v * 3.6:.0f} km/h, load {load:g}")
+        ax.set_title(f"class {cls}: peak axle-group load, road only")
+        ax.set_xlabel("kN")
+        ax.grid(alpha=0.3)
+    axes[0][-1].legend(fontsize=7)
+    fig.tight_layout()
+    figs.append("peak_load_distribution.png")
+    fig.savefig(out / figs[-1], dpi=110)
+    plt.close(fig)
+    return figs
+
+
+def write_report(path, o, stats, figures, n_run, wall, approach):
+    import html
+    rows = "".join("<tr>" + "".join(f"<td>{html.escape(f'{s[k]:.4g}' if isinstance(s[k], float) else str(s[k]))}</td>" for k in STAT_COLUMNS) + "</tr>\n"
+                   for s in stats)
+    head = "".join(f"<th>{k}</th>" for k in STAT_COLUMNS)
+    imgs = "".join(f'<p><img src="{f}" alt="{f}" style="max-width:100%"></p>\n' for f in figures)
+    ap = ", ".join(f"load {k:g}: {v:g} s" for k, v in approach.items())
+    path.write_text(f"""<!DOCTYPE html><html><head><meta charset="utf-8"><title>TimberTruck Monte Carlo</title>
+<style>body{{font-family:sans-serif;margin:2em}} table{{border-collapse:collapse;font-size:80%}} td,th{{border:1px solid #ccc;padding:2px 6px;text-align:right}}</style>
+</head><body>
+<h1>TimberTruck on ISO 8608 roads: Monte Carlo</h1>
+<p>Classes {html.escape(o.classes)}; speeds {html.escape(o.speeds)} m/s; loads {html.escape(o.loads)}; spans {html.escape(o.spans)} m (0: road only);
+{o.realisations} road realisations per cell; {o.tyre} tyre; road-only cases {o.duration:g} s after an approach ({ap}).
+Bridges: a reinforced-concrete slab per span (7 m wide, depth 0.06·L, E = 35 GPa, one wheel line's half; damping by EN 1991-2).
+{n_run} cases run in this call in {wall:.1f} s.</p>
+<p>DAF: the largest dynamic midspan deflection over the largest static one; DLC: standard deviation of an axle group's force over its static load;
+peak axle load: the largest of the four groups' largest forces (on the span for bridges).</p>
+{imgs}<h2>Statistics per cell</h2><table><tr>{head}</tr>
+{rows}</table><p>Data: cases.csv (one row per case), statistics.csv.</p></body></html>
+""")
+
+
+def main(argv=None):
+    try:
+        o = parse(sys.argv[1:] if argv is None else argv)
+        run(o)
+    except Refused as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    # Import as a module, so that the workers find run_chunk as montecarlo.run_chunk.
+    sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+    import montecarlo
+    sys.exit(montecarlo.main())
