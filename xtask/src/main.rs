@@ -6,6 +6,7 @@ mod couple;
 mod import;
 mod master;
 mod fmu;
+mod montecarlo;
 mod run;
 mod sim;
 mod study;
@@ -23,7 +24,8 @@ const USAGE: &str = "usage: cargo xtask <command>
   test    every test: Rust unit and integration tests, the FMU, the Python (fmpy) tests
   bench   steps per second through the C ABI, against the arithmetic floor
   bridge  the truck coupled with a bridge FMU: midspan dynamic amplification (--help)
-  couple  coupled runs with the native master from a case file (see xtask/src/couple.rs)";
+  couple  coupled runs with the native master from a case file (see xtask/src/couple.rs)
+  montecarlo  ISO road realisations × speeds × loads × spans on Dask: DLC, peak loads, DAF (--help)";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -37,6 +39,7 @@ fn main() -> ExitCode {
         Some("bench") => bench::cmd(rest),
         Some("bridge") => bridge::cmd(rest),
         Some("couple") => couple::cmd(rest),
+        Some("montecarlo") => montecarlo::cmd(rest),
         Some("help") | Some("--help") | None => {
             println!("{USAGE}");
             Ok(())
