@@ -35,9 +35,13 @@ import tempfile
 import time
 import zipfile
 
-import numpy as np
+# One thread per worker process: BLAS threads of numpy would only compete with the workers.
+for _v in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_v, "1")
 
-import vbi
+import numpy as np  # noqa: E402
+
+import vbi  # noqa: E402
 
 CLASSES = "ABCDEFGH"
 DEFAULTS = dict(classes="A,B,C", speeds="13.89,19.44,25", loads="0,0.5,1", realisations=20, spans="0,10,20,30",
@@ -351,17 +355,25 @@ def _payload(o):
     return p
 
 
-def chunks(cases, road_cost=0.01, bridge_cost=0.1, target=1.0):
-    """Chunks of about `target` seconds of work, one kind each, in case order."""
-    out, cur, cost, kind = [], [], 0.0, None
+def cost(c):
+    """Estimated seconds of a case: ~0.2 µs per internal step of the road-only FMU (a node
+    every 20 mm), ~12 µs per coupled 1 ms step (both FMUs, the iterated master)."""
+    t = c["approach"] + c["duration"] if c["span"] == 0 else c["approach"] + (c["span"] + 20.3) / c["speed"]
+    return t * c["speed"] / 0.02 * 2e-7 if c["span"] == 0 else t / H * 12e-6
+
+
+def chunks(cases, target=0.3):
+    """Chunks of about `target` seconds of work (small enough to balance the workers, large
+    enough that Dask's per-task cost, ~1 ms, does not matter), one kind each, in case order."""
+    out, cur, total, kind = [], [], 0.0, None
     for c in cases:
         k = c["span"] > 0
-        dc = bridge_cost if k else road_cost
-        if cur and (k != kind or cost + dc > target):
+        dc = cost(c)
+        if cur and (k != kind or total + dc > target):
             out.append(cur)
-            cur, cost = [], 0.0
+            cur, total = [], 0.0
         cur.append(c)
-        cost += dc
+        total += dc
         kind = k
     if cur:
         out.append(cur)
@@ -606,9 +618,79 @@ peak axle load: the largest of the four groups' largest forces (on the span for 
 """)
 
 
+def bench(argv):
+    """`cargo xtask montecarlo --bench`: road-only 30 s cases (classes A–C × 50/70/90 km/h ×
+    loads 0/0.5/1 × 12 realisations = 324 cases) serial and on a local cluster of 2 workers,
+    each as a fresh process (start-up included), against the floor measured in the same run:
+    the FMU's own fmi2DoStep time for the same cases."""
+    a = argparse.ArgumentParser(prog="cargo xtask montecarlo --bench")
+    a.add_argument("--bench", action="store_true")
+    a.add_argument("--fmu", required=True)
+    a.add_argument("--bridge-fmu")
+    a.add_argument("--master")
+    a.add_argument("--realisations", type=int, default=12)
+    o = a.parse_args(argv)
+    grid = ["--classes", "A,B,C", "--speeds", "13.89,19.44,25", "--loads", "0,0.5,1", "--realisations", str(o.realisations),
+            "--spans", "0", "--duration", "30", "--no-plots", "--quiet"]
+    n = 27 * o.realisations
+    # Floor: the doStep calls alone, in this process.
+    opts = parse(["--fmu", o.fmu] + grid)
+    approach = {load: approach_time(o.fmu, load) for load in opts.load_list}
+    cases = make_cases(opts, approach)
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+    md = read_model_description(o.fmu)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    d = extract(o.fmu)
+    f = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="floor")
+    f.instantiate()
+    floor = 0.0
+    for c in cases:
+        t_end = c["approach"] + c["duration"]
+        f.setupExperiment(startTime=0.0, stopTime=t_end)
+        f.setInteger([vr["road_profile"], vr["iso_class"], vr["road_seed"]], [5, CLASSES.index(c["cls"]) + 1, c["realisation"]])
+        f.setBoolean([vr["tyre_liftoff"]], [c["liftoff"]])
+        f.setReal([vr["Vx"], vr["load_fraction"], vr["stats_start"]], [c["speed"], c["load"], c["approach"]])
+        f.enterInitializationMode()
+        f.exitInitializationMode()
+        t0 = time.perf_counter()
+        f.doStep(currentCommunicationPoint=0.0, communicationStepSize=t_end)
+        floor += time.perf_counter() - t0
+        f.terminate()
+        f.reset()
+    f.freeInstance()
+    shutil.rmtree(d, ignore_errors=True)
+    walls, starts = {}, {}
+    one = ["--classes", "A", "--speeds", "20", "--loads", "1", "--realisations", "1", "--spans", "0", "--duration", "0.01",
+           "--no-plots", "--quiet"]
+    with tempfile.TemporaryDirectory() as tmp:
+        for name, sched in (("serial", ["--scheduler", "serial"]), ("local", ["--scheduler", "local", "--workers", "2"])):
+            for what, g, into in (("start", one, starts), ("grid", grid, walls)):
+                out = pathlib.Path(tmp) / f"{name}-{what}"
+                t0 = time.perf_counter()
+                subprocess.run([sys.executable, __file__, "--fmu", o.fmu, "--out", str(out)] + g + sched, check=True, stdout=subprocess.DEVNULL)
+                into[name] = time.perf_counter() - t0
+    per_case = floor / n
+    print(f"road-only Monte Carlo, {n} cases of 30 s (+ approach {', '.join(f'{v:g} s' for v in approach.values())}), linear tyre, ISO road nodes 20 mm:")
+    print(f"  floor: the FMU's fmi2DoStep alone {per_case * 1e3:.2f} ms per case = {1 / per_case:.0f} cases/s")
+    s = walls["serial"]
+    print(f"  serial, a fresh process: {s:.2f} s = {n / s:.0f} cases/s = {s / floor:.2f}× the floor "
+          f"(start-up, a 1-case run: {starts['serial']:.2f} s)")
+    l2 = walls["local"]
+    work_s, work_l = s - starts["serial"], l2 - starts["local"]
+    print(f"  local cluster, 2 workers, a fresh process: {l2:.2f} s = {n / l2:.0f} cases/s; start-up (a 1-case run) {starts['local']:.2f} s")
+    print(f"  parallel efficiency (serial time / (2 × cluster time)): {s / (2 * l2) * 100:.0f} % with start-up, "
+          f"{work_s / (2 * work_l) * 100:.0f} % without")
+    print(f"  a 100,000-case road-only study: {1e5 * work_s / n / 3600:.2f} core-hours, e.g. {1e5 * work_s / n / 64 / 60:.1f} min on 64 workers")
+
+
 def main(argv=None):
+    argv = sys.argv[1:] if argv is None else argv
+    if "--bench" in argv:
+        bench(argv)
+        return 0
     try:
-        o = parse(sys.argv[1:] if argv is None else argv)
+        o = parse(argv)
         run(o)
     except Refused as e:
         print(f"error: {e}", file=sys.stderr)

@@ -88,6 +88,14 @@ impl Tabulated {
         if x >= self.x[n - 1] {
             return self.h[n - 1];
         }
+        if let Some(dx) = self.dx {
+            // Uniform grid (the ISO road, evaluated at every internal step): no search, and
+            // u > 0 here, so truncation is the floor (no libm call).
+            let u = (x - self.x[0]) / dx;
+            let k = (u as usize).min(n - 2);
+            let s = u - k as f64;
+            return self.h[k] + s * (self.h[k + 1] - self.h[k]);
+        }
         let k = self.segment(x);
         let s = (x - self.x[k]) / (self.x[k + 1] - self.x[k]);
         self.h[k] + s * (self.h[k + 1] - self.h[k])
@@ -292,8 +300,9 @@ pub fn iso8608(class: u32, seed: u64, x_from: f64, length: f64) -> Tabulated {
         // h(x_j) = Σ amp·cos(2π n x_j + φ) = Re Σ amp·e^{iφ}·e^{2πi k j / m}
         *bin = rustfft::num_complex::Complex::from_polar(amp, phase);
     }
-    let mut planner = rustfft::FftPlanner::new();
-    let fft = planner.plan_fft_inverse(m);
+    // One planner per thread: a Monte Carlo run builds thousands of roads of the same length.
+    thread_local!(static PLANNER: std::cell::RefCell<rustfft::FftPlanner<f64>> = std::cell::RefCell::new(rustfft::FftPlanner::new()));
+    let fft = PLANNER.with(|p| p.borrow_mut().plan_fft_inverse(m));
     fft.process(&mut spectrum);
     let x: Vec<f64> = (0..m).map(|j| x_from + j as f64 * ISO_DX).collect();
     let h: Vec<f64> = spectrum.iter().map(|c| c.re).collect();
