@@ -84,25 +84,25 @@ impl ForceStats {
         };
         let dt = tb - ta;
         self.time += dt;
+        let mut rare = false;
         for i in 0..4 {
             let (a, b) = (fa[i], fb[i]);
-            self.max[i] = self.max[i].max(a).max(b);
-            self.min[i] = self.min[i].min(a).min(b);
+            // Plain comparisons (no NaN rules: the forces are finite), so the loop vectorises.
+            let (hi, lo) = if a > b { (a, b) } else { (b, a) };
+            self.max[i] = if hi > self.max[i] { hi } else { self.max[i] };
+            self.min[i] = if lo < self.min[i] { lo } else { self.min[i] };
             let (da, db) = (a - self.reference[i], b - self.reference[i]);
             self.s1[i] += 0.5 * (da + db) * dt;
             // Exact ∫ of the square of a linear function.
-            self.s2[i] += (da * da + da * db + db * db) * dt / 3.0;
-            self.off[i] += if flying[i] {
-                dt
-            } else if a < 0.0 && b < 0.0 {
-                dt
-            } else if a < 0.0 {
-                dt * a / (a - b)
-            } else if b < 0.0 {
-                dt * b / (b - a)
-            } else {
-                0.0
-            };
+            self.s2[i] += (da * da + da * db + db * db) * dt * (1.0 / 3.0);
+            rare |= flying[i] | (lo < 0.0);
+        }
+        if rare {
+            for i in 0..4 {
+                if flying[i] || fa[i] < 0.0 || fb[i] < 0.0 {
+                    self.off[i] += off_time(fa[i], fb[i], dt, flying[i]);
+                }
+            }
         }
     }
 
@@ -141,6 +141,18 @@ impl ForceStats {
 
     pub fn min(&self, i: usize) -> f64 {
         if self.min[i].is_finite() { self.min[i] } else { self.last_f[i] }
+    }
+}
+
+/// Time without contact within a segment of length dt (rare: kept out of the loop above).
+#[cold]
+fn off_time(a: f64, b: f64, dt: f64, flying: bool) -> f64 {
+    if flying || (a < 0.0 && b < 0.0) {
+        dt
+    } else if a < 0.0 {
+        dt * a / (a - b)
+    } else {
+        dt * b / (b - a)
     }
 }
 
