@@ -9,7 +9,7 @@ for its free response to die out (the slowest mode decayed to e^-7 of its start)
   t_off4, sampled at every internal step), one fmi2DoStep for the whole case;
 - span L > 0: the bridge (by default a concrete slab of that span, `vbi.slab_beam`) starts at
   the end of the approach and the truck crosses it coupled through the native iterated
-  master at 1 ms; the per-axle figures are taken while the axle group is on the span, and the
+  master at about 1 ms (`coupling_step`: whole road node intervals); the per-axle figures are taken while the axle group is on the span, and the
   midspan DAF is the largest dynamic over the largest static midspan deflection.
 
 The FMUs (and, for spans, the native master) reach the workers as bytes and are unpacked once
@@ -46,7 +46,16 @@ import vbi  # noqa: E402
 CLASSES = "ABCDEFGH"
 DEFAULTS = dict(classes="A,B,C", speeds="13.89,19.44,25", loads="0,0.5,1", realisations=20, spans="0,10,20,30",
                 duration=30.0, tyre="linear", workers=os.cpu_count() or 1, scheduler="local", out="montecarlo-output")
-H = 1e-3               # communication step of the coupled runs, s
+ISO_NODE = 0.02        # the FMU's road nodes on an ISO road, m (its 20 mm grid)
+
+
+def coupling_step(speed):
+    """Communication step of a coupled case, s: the whole number of the truck's ISO road node
+    intervals (20 mm of travel) nearest to 1 ms, so that every step is the same sequence of
+    internal steps (an FMU step ending between two road nodes would cost a matrix exponential
+    for its fraction of an interval)."""
+    dt = ISO_NODE / speed
+    return dt * max(1, round(1e-3 / dt))
 AXLES = range(1, 5)
 # The columns of cases.csv: the case, then per axle group peak and minimum force (N), DLC and
 # time without contact (s), then the midspan DAF (spans only).
@@ -287,7 +296,7 @@ def _coupled_chunk(truck_file, bridge_file, master, cases, s):
             truck = (f"Vx={c['speed']!r} load_fraction={c['load']!r} tyre_liftoff={int(c['liftoff'])} road_profile=5 "
                      f"iso_class={CLASSES.index(c['cls']) + 1} road_seed={c['realisation']}")
             bset = " ".join(f"{k}={v!r}" for k, v in beam.settings().items() if k != "n_modes")
-            lines.append(f"{c['case_id']} | {truck} | {bset} | h={H!r} t_end={t_end!r} scheme=iterated")
+            lines.append(f"{c['case_id']} | {truck} | {bset} | h={coupling_step(c['speed'])!r} t_end={t_end!r} scheme=iterated")
         (tmp / "cases.txt").write_text("\n".join(lines) + "\n")
         r = subprocess.run([master, "couple", "--cases", str(tmp / "cases.txt"), "--truck-fmu", truck_file, "--bridge-fmu", bridge_file,
                             "--out", str(tmp / "h"), "--jobs", "1", "--quiet"], capture_output=True, text=True)
@@ -304,7 +313,7 @@ def _coupled_chunk(truck_file, bridge_file, master, cases, s):
                 row[f"F_max{i + 1}"] = float(f.max())
                 row[f"F_min{i + 1}"] = float(f.min())
                 row[f"DLC{i + 1}"] = float(np.std(f) / res.static_loads[i])
-                row[f"t_off{i + 1}"] = float(np.count_nonzero(~res.contact[on, i]) * H)
+                row[f"t_off{i + 1}"] = float(np.count_nonzero(~res.contact[on, i]) * coupling_step(c["speed"]))
             rows.append(_row(c, row))
         return rows
 
@@ -359,7 +368,7 @@ def cost(c):
     """Estimated seconds of a case: ~0.2 µs per internal step of the road-only FMU (a node
     every 20 mm), ~12 µs per coupled 1 ms step (both FMUs, the iterated master)."""
     t = c["approach"] + c["duration"] if c["span"] == 0 else c["approach"] + (c["span"] + 20.3) / c["speed"]
-    return t * c["speed"] / 0.02 * 2e-7 if c["span"] == 0 else t / H * 12e-6
+    return t * c["speed"] / ISO_NODE * 2e-7 if c["span"] == 0 else t / coupling_step(c["speed"]) * 12e-6
 
 
 def chunks(cases, target=0.3):
@@ -568,11 +577,12 @@ def plot(out, rows, stats):
                                     marker="o", capsize=3, label=f"{v * 3.6:.0f} km/h, load {load:g}")
                 Lf = np.linspace(min(spans), max(spans), 50)
                 ax.plot(Lf, 1 + vbi.trafikverket_daf(v, Lf), "k--", lw=0.8)
-            ax.set_title(f"class {cls}: DAF (median, 5–95 %); dashed: Trafikverket eq. 1")
+            ax.set_title(f"ISO 8608 class {cls}")
             ax.set_xlabel("span, m")
             ax.grid(alpha=0.3)
         axes[0][0].set_ylabel("midspan DAF")
         axes[0][-1].legend(fontsize=7)
+        fig.suptitle("Midspan DAF over the realisations: median, 5–95 % bars; dashed: Trafikverket eq. 1 at each speed", fontsize=10)
         fig.tight_layout()
         figs.append("daf_vs_span.png")
         fig.savefig(out / figs[-1], dpi=110)
@@ -584,11 +594,15 @@ def plot(out, rows, stats):
                 x = [max(float(r[f"F_max{i}"]) for i in AXLES) / 1e3 for r in rows
                      if r["class"] == cls and float(r["speed_m_s"]) == v and float(r["load"]) == load and float(r["span_m"]) == 0]
                 if x:
-                    ax.hist(x, bins=15, histtype="step", label=f"{v * 3.6:.0f} km/h, load {load:g}")
-        ax.set_title(f"class {cls}: peak axle-group load, road only")
+                    # Empirical distribution: readable for 5 realisations and for 5000.
+                    x = np.sort(x)
+                    ax.step(x, np.arange(1, len(x) + 1) / len(x), where="post", label=f"{v * 3.6:.0f} km/h, load {load:g}")
+        ax.set_title(f"ISO 8608 class {cls}")
         ax.set_xlabel("kN")
         ax.grid(alpha=0.3)
     axes[0][-1].legend(fontsize=7)
+    axes[0][0].set_ylabel("fraction of realisations ≤ x")
+    fig.suptitle("Peak axle-group load (the largest of the four groups' peaks), road only: empirical distribution", fontsize=10)
     fig.tight_layout()
     figs.append("peak_load_distribution.png")
     fig.savefig(out / figs[-1], dpi=110)
