@@ -2,7 +2,7 @@
 case (tractor and trailer), amplification, peak force and settling time against speed per load
 case, and the force along the span. Writes PNG files into OUT/plots and prints their names.
 
-usage: python plots.py OUT SPAN"""
+usage: python plots.py OUT SPAN DATA (DATA: the folder of the cases' binary histories)"""
 
 import csv
 import os
@@ -21,14 +21,18 @@ AXLES = ["truck front", "truck rear", "trailer front", "trailer rear"]
 STYLES = {"FullLoad": "-", "HalfLoad": "--", "NoLoad": ":"}
 
 
+COLUMNS = ["time", "road1", "road2", "road3", "road4", "F1", "F2", "F3", "F4", "x1", "x2", "x3", "x4", "y", "phi1", "Y", "phi2",
+           "w", "phi3", "contact1", "contact2", "contact3", "contact4"]  # study.rs HISTORY_COLUMNS
+
+
 def read_case(path):
-    """The numeric columns of a case's time history (numpy's reader: the csv module took most of
-    the study's time)."""
-    with open(path) as f:
-        names = f.readline().strip().split(",")
-    use = [k for k, n in enumerate(names) if not n.startswith("contact")]
-    data = np.loadtxt(path, delimiter=",", skiprows=1, usecols=use, ndmin=2)
-    return {names[k]: data[:, j] for j, k in enumerate(use)}
+    """A case's time history as written by the study for the plots: rows and columns, then the
+    rows, little-endian f64."""
+    a = np.fromfile(path, dtype="<f8")
+    n, c = int(a[0]), int(a[1])
+    assert c == len(COLUMNS), f"{path}: {c} columns, {len(COLUMNS)} expected"
+    data = a[2:2 + n * c].reshape(n, c)
+    return {name: data[:, k] for k, name in enumerate(COLUMNS)}
 
 
 def forces_figure(args):
@@ -54,6 +58,7 @@ def forces_figure(args):
 def main():
     out = pathlib.Path(sys.argv[1])
     span = float(sys.argv[2])
+    data = pathlib.Path(sys.argv[3])
     plots = out / "plots"
     plots.mkdir(exist_ok=True)
     summary = list(csv.DictReader(open(out / "summary.csv")))
@@ -66,7 +71,7 @@ def main():
         written.append(name)
 
     # Forces per case, on every core.
-    cases = sorted((out / "cases").glob("*.csv"))
+    cases = sorted(data.glob("*.bin"))
     with ProcessPoolExecutor(max_workers=min(len(cases), os.cpu_count() or 1) or 1) as pool:
         written += list(pool.map(forces_figure, [(c, plots) for c in cases]))
 
@@ -92,7 +97,7 @@ def main():
             save(fig, f"{name}_vs_speed_{road}_{tyre}.png")
 
     # Force along the span for the fastest full-load case of each road.
-    for case in sorted((out / "cases").glob("FullLoad_V*_linear.csv"))[-2:]:
+    for case in sorted(data.glob("FullLoad_V*_linear.bin"))[-2:]:
         c = read_case(case)
         fig, ax = plt.subplots(figsize=(7, 3.6))
         for i in range(4):

@@ -26,12 +26,15 @@ def study(fmu_path, out, *args):
 @pytest.fixture(scope="module")
 def sweep(fmu_path, tmp_path_factory):
     out = tmp_path_factory.mktemp("study")
-    r = study(fmu_path, out, "--no-plots")
+    r = study(fmu_path, out, "--no-plots", "--histories", "4")
     assert r.returncode == 0, r.stderr[-3000:]
     rows = list(csv.DictReader(open(out / "summary.csv")))
     assert len(rows) == 3 * 5 * 2 * 2 * 4
     assert (out / "report.md").read_text().count("|") > 100
-    assert len(list((out / "cases").glob("*.csv"))) == 60
+    cases = list((out / "cases").glob("*.csv"))
+    assert len(cases) == 60
+    # Every 4th of the 8001 communication points.
+    assert all(len(c.read_text().splitlines()) == 1 + 2001 for c in cases[:3])
     return rows
 
 
@@ -105,10 +108,33 @@ def test_plots_and_report_page(fmu_path, tmp_path):
         assert p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and p.stat().st_size > 5000
     report = (out / "report.md").read_text()
     assert "![AF_vs_speed_bump_linear.png](plots/AF_vs_speed_bump_linear.png)" in report
+    # The page a browser opens: the same tables and every figure of report.md, which exist.
+    page = (out / "report.html").read_text()
+    assert page.startswith("<!DOCTYPE html>")
+    assert page.count("<table>") == sum(1 for line in report.splitlines() if line.startswith("|---")) >= 2
+    assert page.count("<tr>") == sum(1 for line in report.splitlines() if line.startswith("|") and "---" not in line)
+    srcs = [part.split('"')[0] for part in page.split('<img src="')[1:]]
+    assert srcs and all((out / s).is_file() for s in srcs)
+    assert len(srcs) == report.count("![")
+    # Histories only on request; the plots' binary data is removed.
+    assert not (out / "cases").exists() and not (out / ".plot-data").exists()
     # Trafikverket eq. 8-1 (report eqs. 1-3) at v = 80 km/h, L = 11.267 m, computed here:
     # D = (180 + 8·(80 − 10)) / (20 + 11.267) per cent.
     d = (180 + 8 * (80 - 10)) / (20 + 11.267)
     assert f"D = 740 / 31.267 = {d:.2f} %" in report
+
+
+def test_histories_on_request_decimated(fmu_path, tmp_path):
+    small = ["--loads", "full", "--speeds", "20", "--roads", "bump", "--liftoff", "on", "--no-plots"]
+    assert study(fmu_path, tmp_path / "a", *small, "--histories").returncode == 0
+    assert study(fmu_path, tmp_path / "b", *small, "--histories", "5").returncode == 0
+    full = (tmp_path / "a" / "cases" / "FullLoad_V20_bump_liftoff.csv").read_text().splitlines()
+    every5 = (tmp_path / "b" / "cases" / "FullLoad_V20_bump_liftoff.csv").read_text().splitlines()
+    assert full[0] == every5[0] and full[0].startswith("time,road1") and full[0].endswith("contact4")
+    assert every5[1:] == full[1::5] and len(full) == 8002
+    assert {v for line in full[1:] for v in line.split(",")[-4:]} == {"true", "false"}
+    r = study(fmu_path, tmp_path / "c", *small, "--histories", "0")
+    assert r.returncode != 0 and "at least 1" in r.stderr
 
 
 def test_profile_file_road_from_the_resources(fmu_path, tmp_path):

@@ -44,6 +44,8 @@ pub struct Options {
     pub out: PathBuf,
     pub fmu: Option<PathBuf>,
     pub plots: bool,
+    /// Write each case's time history as CSV, every N-th communication point (`--histories [N]`).
+    pub histories: Option<usize>,
     /// The profile file of the `file` road: a path, or a name in the FMU's resources.
     pub profile_file: Option<String>,
 }
@@ -63,6 +65,7 @@ impl Default for Options {
             out: PathBuf::from("study-output"),
             fmu: None,
             plots: true,
+            histories: None,
             profile_file: None,
         }
     }
@@ -81,7 +84,8 @@ const HELP: &str = "cargo xtask study [options]
   --step S            communication step, s (default 0.001)
   --out DIR           output folder (default study-output)
   --fmu PATH          use this FMU instead of building one
-  --no-plots          skip the PNG plots (they need the Python venv with matplotlib)";
+  --no-plots          skip the PNG plots (they need the Python venv with matplotlib)
+  --histories [N]     also write cases/<case>.csv time histories, every N-th point (default 1)";
 
 fn parse_list<T>(v: &str, what: &str, f: impl Fn(&str) -> Option<T>) -> Result<Vec<T>> {
     let items: Vec<T> = v.split(',').map(str::trim).filter(|s| !s.is_empty()).map(|s| f(s).ok_or_else(|| format!("{what}: '{s}' is not valid"))).collect::<Result<_>>()?;
@@ -93,13 +97,26 @@ fn parse_list<T>(v: &str, what: &str, f: impl Fn(&str) -> Option<T>) -> Result<V
 
 pub fn parse(args: &[String]) -> Result<Options> {
     let mut o = Options::default();
-    let mut it = args.iter();
+    let mut it = args.iter().peekable();
     while let Some(a) = it.next() {
         if a == "--help" || a == "-h" {
             return Err(HELP.into());
         }
         if a == "--no-plots" {
             o.plots = false;
+            continue;
+        }
+        if a == "--histories" {
+            // An optional decimation factor.
+            let n = match it.peek().map(|v| v.parse::<usize>()) {
+                Some(Ok(n)) if n >= 1 => {
+                    it.next();
+                    n
+                }
+                Some(Ok(_)) => return Err("--histories N: N must be at least 1".into()),
+                _ => 1,
+            };
+            o.histories = Some(n);
             continue;
         }
         let v = it.next().ok_or_else(|| format!("{a} needs a value\n{HELP}"))?;
@@ -192,7 +209,42 @@ impl Case {
     }
 }
 
-fn run_case(fmu: &Fmu, o: &Options, c: &Case) -> Result<(Vec<AxleResult>, String)> {
+/// Columns of a case's time history (contact flags as 0/1).
+pub const HISTORY_COLUMNS: [&str; 23] = [
+    "time", "road1", "road2", "road3", "road4", "F1", "F2", "F3", "F4", "x1", "x2", "x3", "x4", "y", "phi1", "Y", "phi2", "w", "phi3", "contact1", "contact2", "contact3",
+    "contact4",
+];
+
+/// The history as CSV, every `every`-th row (contact flags as true/false).
+fn history_csv(rows: &[f64], every: usize) -> String {
+    let mut csv = HISTORY_COLUMNS.join(",");
+    csv.push('\n');
+    for row in rows.chunks_exact(HISTORY_COLUMNS.len()).step_by(every) {
+        for (j, x) in row.iter().enumerate() {
+            if j > 0 {
+                csv.push(',');
+            }
+            if j >= 19 {
+                csv.push_str(if *x != 0.0 { "true" } else { "false" });
+            } else {
+                let _ = write!(csv, "{x}");
+            }
+        }
+        csv.push('\n');
+    }
+    csv
+}
+
+/// The history for the plots: rows and columns (as f64), then the rows, little-endian f64.
+fn history_bin(rows: &[f64]) -> Vec<u8> {
+    let mut b = Vec::with_capacity(16 + 8 * rows.len());
+    for v in [(rows.len() / HISTORY_COLUMNS.len()) as f64, HISTORY_COLUMNS.len() as f64].iter().chain(rows) {
+        b.extend_from_slice(&v.to_le_bytes());
+    }
+    b
+}
+
+fn run_case(fmu: &Fmu, o: &Options, c: &Case) -> Result<(Vec<AxleResult>, Vec<f64>)> {
     let e = |what: &'static str| move |err: fmi::fmi2::Fmi2Error| format!("{what} failed: {err:?}");
     let mut inst = fmu.instantiate(&c.tag())?;
     let s1 = axle_offsets()[0];
@@ -228,7 +280,7 @@ fn run_case(fmu: &Fmu, o: &Options, c: &Case) -> Result<(Vec<AxleResult>, String
     inst.get_real(&fmu.vrs(["F1_static", "F2_static", "F3_static", "F4_static", "F1_static_script", "F2_static_script", "F3_static_script", "F4_static_script"])?, &mut st)
         .map_err(e("fmi2GetReal"))?;
     let n = (o.duration / o.step).round() as usize;
-    let mut csv = String::from("time,road1,road2,road3,road4,F1,F2,F3,F4,x1,x2,x3,x4,y,phi1,Y,phi2,w,phi3,contact1,contact2,contact3,contact4\n");
+    let mut rows: Vec<f64> = Vec::with_capacity((n + 1) * HISTORY_COLUMNS.len());
     let (mut t, mut f, mut xs, mut contact) = (Vec::with_capacity(n + 1), vec![Vec::with_capacity(n + 1); 4], vec![Vec::with_capacity(n + 1); 4], vec![Vec::with_capacity(n + 1); 4]);
     let mut v = vec![0.0; names.len()];
     let mut b = [0; 4];
@@ -236,14 +288,9 @@ fn run_case(fmu: &Fmu, o: &Options, c: &Case) -> Result<(Vec<AxleResult>, String
         let tk = k as f64 * o.step;
         inst.get_real(&vrs, &mut v).map_err(e("fmi2GetReal"))?;
         inst.get_boolean(&cvr, &mut b).map_err(e("fmi2GetBoolean"))?;
-        let _ = write!(csv, "{tk}");
-        for x in &v {
-            let _ = write!(csv, ",{x}");
-        }
-        for x in &b {
-            let _ = write!(csv, ",{}", *x != 0);
-        }
-        csv.push('\n');
+        rows.push(tk);
+        rows.extend_from_slice(&v);
+        rows.extend(b.iter().map(|&x| (x != 0) as i32 as f64));
         t.push(tk);
         for i in 0..4 {
             f[i].push(v[4 + i]);
@@ -283,7 +330,12 @@ fn run_case(fmu: &Fmu, o: &Options, c: &Case) -> Result<(Vec<AxleResult>, String
             peak_on_span: on_span,
         });
     }
-    Ok((out, csv))
+    Ok((out, rows))
+}
+
+/// Where the plots read the histories from (binary, removed after plotting).
+fn plot_data(o: &Options) -> PathBuf {
+    o.out.join(".plot-data")
 }
 
 pub fn run(o: &Options) -> Result<Vec<(String, String, f64, String, bool, Vec<AxleResult>)>> {
@@ -297,15 +349,26 @@ pub fn run(o: &Options) -> Result<Vec<(String, String, f64, String, bool, Vec<Ax
         .iter()
         .flat_map(|l| o.speeds.iter().flat_map(move |&v| o.roads.iter().flat_map(move |r| o.liftoff.iter().map(move |&lo| Case { load: l.clone(), speed: v, road: r.clone(), liftoff: lo }))))
         .collect();
-    fs::create_dir_all(o.out.join("cases")).map_err(|e| format!("cannot create {}: {e}", o.out.display()))?;
+    fs::create_dir_all(&o.out).map_err(|e| format!("cannot create {}: {e}", o.out.display()))?;
+    if o.histories.is_some() {
+        fs::create_dir_all(o.out.join("cases")).map_err(|e| format!("cannot create {}: {e}", o.out.display()))?;
+    }
+    if o.plots {
+        fs::create_dir_all(plot_data(o)).map_err(|e| format!("cannot create {}: {e}", plot_data(o).display()))?;
+    }
     let started = Instant::now();
     let mut results = Vec::new();
     for (k, c) in cases.iter().enumerate() {
         let done = (k * 30) / cases.len().max(1);
         eprint!("\r[{}{}] {:3}/{} {:40}", "#".repeat(done), ".".repeat(30 - done), k + 1, cases.len(), c.tag());
         let _ = std::io::stderr().flush();
-        let (r, csv) = run_case(&fmu, o, c).map_err(|e| format!("case {}: {e}", c.tag()))?;
-        fs::write(o.out.join("cases").join(format!("{}.csv", c.tag())), csv).map_err(|e| e.to_string())?;
+        let (r, rows) = run_case(&fmu, o, c).map_err(|e| format!("case {}: {e}", c.tag()))?;
+        if let Some(every) = o.histories {
+            fs::write(o.out.join("cases").join(format!("{}.csv", c.tag())), history_csv(&rows, every)).map_err(|e| e.to_string())?;
+        }
+        if o.plots {
+            fs::write(plot_data(o).join(format!("{}.bin", c.tag())), history_bin(&rows)).map_err(|e| e.to_string())?;
+        }
         results.push((c.tag(), c.load.0.clone(), c.speed, c.road.0.clone(), c.liftoff, r));
     }
     eprintln!("\r[{}] {} cases in {:.2} s{:40}", "#".repeat(30), cases.len(), started.elapsed().as_secs_f64(), "");
@@ -346,15 +409,24 @@ pub fn cmd(args: &[String]) -> Result {
             .arg(&script)
             .arg(&o.out)
             .arg(o.span.to_string())
+            .arg(plot_data(&o))
             .output()
             .map_err(|e| format!("cannot run {}: {e}", script.display()))?;
+        fs::remove_dir_all(plot_data(&o)).ok();
         if !out.status.success() {
             return Err(format!("plotting failed: {}", String::from_utf8_lossy(&out.stderr)));
         }
         plots = String::from_utf8_lossy(&out.stdout).lines().map(str::to_string).collect();
     }
-    fs::write(o.out.join("report.md"), report(&o, &results, &plots)).map_err(|e| e.to_string())?;
-    println!("wrote {} (summary.csv, report.md, cases/*.csv, {} plots)", o.out.display(), plots.len());
+    let md = report(&o, &results, &plots);
+    fs::write(o.out.join("report.md"), &md).map_err(|e| e.to_string())?;
+    fs::write(o.out.join("report.html"), html_page("TimberTruck study", &md)).map_err(|e| e.to_string())?;
+    println!(
+        "wrote {} (summary.csv, report.md, report.html{}, {} plots)",
+        o.out.display(),
+        if o.histories.is_some() { ", cases/*.csv" } else { "" },
+        plots.len()
+    );
     Ok(())
 }
 
@@ -411,6 +483,70 @@ fn report(o: &Options, results: &[(String, String, f64, String, bool, Vec<AxleRe
         let _ = writeln!(r, "Forces of every case: `plots/<case>_forces.png`.");
     }
     r
+}
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+}
+
+/// Inline markdown of our report: `code`, **bold**.
+fn inline(s: &str) -> String {
+    let mut out = String::new();
+    for (k, part) in escape(s).split('`').enumerate() {
+        if k % 2 == 1 {
+            let _ = write!(out, "<code>{part}</code>");
+        } else {
+            for (j, p) in part.split("**").enumerate() {
+                out.push_str(&if j % 2 == 1 { format!("<b>{p}</b>") } else { p.to_string() });
+            }
+        }
+    }
+    out
+}
+
+/// The report as a page a browser opens: the markdown this module writes (headings,
+/// paragraphs, pipe tables, images) turned into HTML.
+pub fn html_page(title: &str, md: &str) -> String {
+    let mut body = String::new();
+    let mut in_table = false;
+    for line in md.lines() {
+        let l = line.trim();
+        if in_table && !l.starts_with('|') {
+            body.push_str("</table>\n");
+            in_table = false;
+        }
+        if let Some(h) = l.strip_prefix("## ") {
+            let _ = writeln!(body, "<h2>{}</h2>", inline(h));
+        } else if let Some(h) = l.strip_prefix("# ") {
+            let _ = writeln!(body, "<h1>{}</h1>", inline(h));
+        } else if l.starts_with('|') {
+            let cells: Vec<&str> = l.trim_matches('|').split('|').map(str::trim).collect();
+            if cells.iter().all(|c| !c.is_empty() && c.chars().all(|ch| ch == '-' || ch == ':')) {
+                continue;
+            }
+            let tag = if in_table { "td" } else { "th" };
+            if !in_table {
+                body.push_str("<table>\n");
+                in_table = true;
+            }
+            body.push_str("<tr>");
+            for c in cells {
+                let _ = write!(body, "<{tag}>{}</{tag}>", inline(c));
+            }
+            body.push_str("</tr>\n");
+        } else if let Some(img) = l.strip_prefix("![").and_then(|r| r.split_once("](")) {
+            let _ = writeln!(body, "<p><img src=\"{}\" alt=\"{}\"></p>", escape(img.1.trim_end_matches(')')), escape(img.0));
+        } else if !l.is_empty() {
+            let _ = writeln!(body, "<p>{}</p>", inline(l));
+        }
+    }
+    if in_table {
+        body.push_str("</table>\n");
+    }
+    format!(
+        "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{}</title>\n<style>body{{font-family:sans-serif;margin:2em;max-width:1200px}} table{{border-collapse:collapse;font-size:85%}} td,th{{border:1px solid #ccc;padding:2px 6px;text-align:right}} img{{max-width:100%}}</style>\n</head><body>\n{body}</body></html>\n",
+        escape(title)
+    )
 }
 
 #[cfg(test)]
