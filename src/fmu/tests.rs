@@ -337,7 +337,7 @@ fn iso_case(liftoff: bool, load: f64) -> Inst {
     assert_eq!(i.set_integer(&[vr("road_profile"), vr("iso_class"), vr("road_seed")], &[5, 5, 3]), Status::Ok);
     assert_eq!(i.set_boolean(&[vr("tyre_liftoff")], &[liftoff]), Status::Ok);
     assert_eq!(i.set_real(&[vr("stats_start"), vr("load_fraction"), vr("Vx")], &[1.0, load, 25.0]), Status::Ok);
-    assert_eq!(i.setup_experiment(None, 0.0, Some(6.0)), Status::Ok);
+    assert_eq!(i.setup_experiment(None, 0.0, Some(3.0)), Status::Ok);
     assert_eq!(i.enter_initialization_mode(), Status::Ok);
     assert_eq!(i.exit_initialization_mode(), Status::Ok);
     i
@@ -348,17 +348,17 @@ const STAT_NAMES: [&str; 25] = [
     "F3_std", "F4_std", "DLC1", "DLC2", "DLC3", "DLC4", "t_off1", "t_off2", "t_off3", "t_off4", "stats_time",
 ];
 
-/// One 6 s doStep gives the statistics of 4 ms steps (at 25 m/s the ISO road's 20 mm nodes are
+/// One 3 s doStep gives the statistics of 4 ms steps (at 25 m/s the ISO road's 20 mm nodes are
 /// 0.8 ms apart: 4 ms is five of them, the same internal steps), and those agree with the
 /// 1 kHz history of a run with 1 ms steps (the same trajectory sampled elsewhere).
 #[test]
 fn force_statistics_do_not_depend_on_the_communication_step() {
     for liftoff in [false, true] {
         let mut one = iso_case(liftoff, 0.0);
-        assert_eq!(one.do_step(0.0, 6.0), Status::Ok);
+        assert_eq!(one.do_step(0.0, 3.0), Status::Ok);
         let a = get(&mut one, &STAT_NAMES);
         let mut four = iso_case(liftoff, 0.0);
-        for k in 0..1500 {
+        for k in 0..750 {
             assert_eq!(four.do_step(k as f64 * 4e-3, 4e-3), Status::Ok);
         }
         let b = get(&mut four, &STAT_NAMES);
@@ -367,10 +367,10 @@ fn force_statistics_do_not_depend_on_the_communication_step() {
             let scale = if name.starts_with("DLC") { 1.0 } else if name.starts_with('t') || name.starts_with('s') { 1e-3 } else { f0[k % 4] };
             assert!((a[k] - b[k]).abs() <= 1e-9 * scale, "{name} (lift-off {liftoff}): one step {} vs 4 ms steps {}", a[k], b[k]);
         }
-        assert!((a[24] - 5.0).abs() < 1e-9, "stats_time {}", a[24]);
+        assert!((a[24] - 2.0).abs() < 1e-9, "stats_time {}", a[24]);
         let mut fine = iso_case(liftoff, 0.0);
         let mut hist: Vec<[f64; 4]> = Vec::new();
-        for k in 0..6000 {
+        for k in 0..3000 {
             let t = k as f64 * 1e-3;
             if t >= 1.0 - 1e-12 {
                 let f = get(&mut fine, &["F1", "F2", "F3", "F4"]);

@@ -5,8 +5,8 @@ import tempfile
 
 import pytest
 from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
-from fmpy.fmi2 import fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE, calloc, free
+
+from helpers import Slave
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
@@ -31,54 +31,6 @@ def unzipped(fmu_path):
     shutil.rmtree(d, ignore_errors=True)
 
 
-class Slave:
-    """An fmpy FMU2Slave with a logger that records every message."""
-
-    def __init__(self, md, unzipped, name="test"):
-        self.md = md
-        self.vr = {v.name: v.valueReference for v in md.modelVariables}
-        self.messages = []
-
-        def log(env, instance, status, category, message):
-            self.messages.append((status, category.decode(), message.decode()))
-
-        self.callbacks = fmi2CallbackFunctions()
-        self.callbacks.logger = fmi2CallbackLoggerTYPE(log)
-        self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        from fmpy.logging import addLoggerProxy
-        from ctypes import byref
-        addLoggerProxy(byref(self.callbacks))
-        self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipped,
-                             modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
-        self.fmu.instantiate(callbacks=self.callbacks, loggingOn=False)
-
-    def refs(self, names):
-        return [self.vr[n] for n in names]
-
-    def set(self, **values):
-        self.fmu.setReal(self.refs(values), list(values.values()))
-
-    def get(self, *names):
-        return self.fmu.getReal(self.refs(names))
-
-    def linear(self):
-        """The report's linear tyre (no lift-off)."""
-        self.fmu.setBoolean([self.vr["tyre_liftoff"]], [False])
-        return self
-
-    def ready(self, stop=None, **params):
-        self.fmu.setupExperiment(startTime=0.0, stopTime=stop)
-        if params:
-            self.set(**params)
-        self.fmu.enterInitializationMode()
-        self.fmu.exitInitializationMode()
-        return self
-
-    def close(self):
-        self.fmu.freeInstance()
-
-
 @pytest.fixture
 def slave(model_description, unzipped):
     made = []
@@ -98,17 +50,17 @@ def slave(model_description, unzipped):
 
 @pytest.fixture(scope="session")
 def lib(unzipped):
-    import abi
-    return abi.Lib(os.path.join(unzipped, "binaries", "linux64", "TimberTruck.so"))
+    import helpers
+    return helpers.Lib(os.path.join(unzipped, "binaries", "linux64", "TimberTruck.so"))
 
 
 @pytest.fixture
 def inst(lib, model_description):
-    import abi
+    import helpers
     made = []
 
     def make(**kw):
-        i = abi.Instance(lib, model_description, **kw)
+        i = helpers.Instance(lib, model_description, **kw)
         made.append(i)
         return i
 

@@ -30,10 +30,10 @@ import zipfile
 from dataclasses import dataclass, field, replace
 
 import numpy as np
-from fmpy.fmi2 import FMU2Slave
 from scipy.integrate import solve_ivp
 
 import reference as ref
+from helpers import Slave
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "xtask"))
 # The product's beam, history reader and amplification (xtask/vbi.py).
@@ -156,42 +156,6 @@ def passage_time(beam: Beam, truck: Truck, after: float = 0.1) -> float:
     return (beam.x0 + beam.L + ref.TABLE2["s4"]) / truck.Vx + after
 
 
-class Slave:
-    """An FMU2Slave with its variables by name."""
-
-    def __init__(self, md, unzipped, name):
-        self.md = md
-        self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.coSimulation.modelIdentifier,
-                             instanceName=name)
-        self.var = {v.name: v for v in md.modelVariables}
-        self.fmu.instantiate()
-
-    def vr(self, names):
-        return [self.var[n].valueReference for n in names]
-
-    def set(self, values: dict):
-        for name, v in values.items():
-            t = self.var[name].type
-            if t == "Real":
-                self.fmu.setReal(self.vr([name]), [float(v)])
-            elif t == "Integer":
-                self.fmu.setInteger(self.vr([name]), [int(v)])
-            elif t == "Boolean":
-                self.fmu.setBoolean(self.vr([name]), [bool(v)])
-            else:
-                raise TypeError(f"{name}: {t}")
-
-    def init(self, values: dict):
-        self.fmu.setupExperiment(startTime=0.0)
-        self.set(values)
-        self.fmu.enterInitializationMode()
-        self.fmu.exitInitializationMode()
-
-    def close(self):
-        self.fmu.terminate()
-        self.fmu.freeInstance()
-
-
 TF, TX, TZ = [f"F{i}" for i in range(1, 5)], [f"x{i}" for i in range(1, 5)], [f"z{i}" for i in range(1, 5)]
 BF, BX, BW = TF, TX, [f"w{i}" for i in range(1, 5)]
 
@@ -205,11 +169,11 @@ def cosimulate(truck_fmu, bridge_fmu, beam: Beam, truck: Truck, h: float, scheme
     t_end = passage_time(beam, truck) if t_end is None else t_end
     tr, br = Slave(*truck_fmu, "truck"), Slave(*bridge_fmu, "bridge")
     try:
-        tr.init(truck.values())
-        br.init({"L": beam.L, "EI": beam.EI, "mu": beam.mu, "zeta": beam.zeta, "x0": beam.x0, "n_modes": beam.modes})
-        tF, tX, tZ, tC = tr.vr(TF), tr.vr(TX), tr.vr(TZ), tr.vr([f"contact{i}" for i in range(1, 5)])
-        bF, bX, bW, bM = br.vr(BF), br.vr(BX), br.vr(BW), br.vr(["w_mid"])
-        static = np.array(tr.fmu.getReal(tr.vr([f"F{i}_static" for i in range(1, 5)])))
+        tr.init_with(truck.values())
+        br.init_with({"L": beam.L, "EI": beam.EI, "mu": beam.mu, "zeta": beam.zeta, "x0": beam.x0, "n_modes": beam.modes})
+        tF, tX, tZ, tC = tr.refs(TF), tr.refs(TX), tr.refs(TZ), tr.refs([f"contact{i}" for i in range(1, 5)])
+        bF, bX, bW, bM = br.refs(BF), br.refs(BX), br.refs(BW), br.refs(["w_mid"])
+        static = np.array(tr.fmu.getReal(tr.refs([f"F{i}_static" for i in range(1, 5)])))
         n = int(round(t_end / h))
         F, X, mid, iters = [tr.fmu.getReal(tF)], [tr.fmu.getReal(tX)], [br.fmu.getReal(bM)[0]], []
         C = [tr.fmu.getBoolean(tC)]

@@ -15,7 +15,7 @@ from ctypes import byref, c_char_p, c_double, c_int, c_size_t, c_void_p, create_
 
 from fmpy import read_model_description
 
-import abi
+import helpers
 
 VALUES = [0.0, 1e-3, -1e-3, 0.03, 0.1, 1.0, -1.0, 25.0, 1e3, -1e3, 1e4, 1e300, -1e300, 5e-324,
           float("nan"), float("inf"), float("-inf"), 2e5, 6e6, 0.5, 2.0]
@@ -43,7 +43,7 @@ def run_sequence(lib, md, seed, ops=300):
         if not live or rnd.random() < 0.05:
             guid = md.guid if rnd.random() < 0.9 else "{" + "%032x" % rnd.getrandbits(128) + "}"
             uri = rnd.choice(["file:///tmp/r", "file:///C:/a%20b", "http://x", "file:///bad%zz", None])
-            inst = abi.Instance(lib, md, name=rnd.choice(["a", "b c", "%s%n"]), resource=uri,
+            inst = helpers.Instance(lib, md, name=rnd.choice(["a", "b c", "%s%n"]), resource=uri,
                                 logging_on=rnd.random() < 0.5, fmu_type=rnd.choice([1, 1, 1, 0]), guid=guid)
             if inst.c:
                 live.append(inst)
@@ -63,11 +63,11 @@ def run_sequence(lib, md, seed, ops=300):
         elif op in (3, 4):
             v = vrs(n)
             vals = [value() for _ in v]
-            check(i.call("fmi2SetReal", abi.vr_array(v), n, abi.real_array(vals) if rnd.random() < 0.95 else None))
+            check(i.call("fmi2SetReal", helpers.vr_array(v), n, helpers.real_array(vals) if rnd.random() < 0.95 else None))
         elif op in (5, 6):
             v = vrs(n)
             out = (c_double * max(n, 1))()
-            s = check(i.call("fmi2GetReal", abi.vr_array(v), n, out))
+            s = check(i.call("fmi2GetReal", helpers.vr_array(v), n, out))
             if s == 0:
                 assert all(math.isfinite(x) for x in out[:n]), f"seed {seed}: non-finite output {list(out[:n])}"
         elif op in (7, 8, 9):
@@ -78,12 +78,12 @@ def run_sequence(lib, md, seed, ops=300):
         elif op == 10:
             v = vrs(n)
             orders = (c_int * max(n, 1))(*[rnd.choice([1, 1, 1, 0, 2, -1]) for _ in range(n)])
-            check(i.call("fmi2SetRealInputDerivatives", abi.vr_array(v), n, orders, abi.real_array([value() for _ in v])))
+            check(i.call("fmi2SetRealInputDerivatives", helpers.vr_array(v), n, orders, helpers.real_array([value() for _ in v])))
         elif op == 11:
             v = vrs(n)
             orders = (c_int * max(n, 1))(*[rnd.choice([1, 2, 0, 3]) for _ in range(n)])
             out = (c_double * max(n, 1))()
-            check(i.call("fmi2GetRealOutputDerivatives", abi.vr_array(v), n, orders, out))
+            check(i.call("fmi2GetRealOutputDerivatives", helpers.vr_array(v), n, orders, out))
         elif op == 12:
             st = c_void_p(rnd.choice(i.states) if i.states and rnd.random() < 0.3 else None)
             if check(i.call("fmi2GetFMUstate", byref(st))) == 0 and st.value not in i.states:
@@ -142,7 +142,7 @@ def run_sequence(lib, md, seed, ops=300):
                 fname = rnd.choice(["fmi2GetInteger", "fmi2SetBoolean", "fmi2GetString", "fmi2SetTime",
                                     "fmi2EnterEventMode", "fmi2GetDirectionalDerivative"])
                 args = []
-                for t in abi.SIGNATURES[fname][0][1:]:
+                for t in helpers.SIGNATURES[fname][0][1:]:
                     args.append(0 if t in (c_int, c_size_t, c_double, ctypes.c_uint) else None)
                 check(i.call(fname, *args))
     for i in live:
@@ -158,7 +158,7 @@ def time_of(i):
 def main():
     lib_path, md_dir, first, seconds = sys.argv[1], sys.argv[2], int(sys.argv[3]), float(sys.argv[4])
     listed = [int(s) for s in sys.argv[5:]]
-    lib = abi.Lib(lib_path)
+    lib = helpers.Lib(lib_path)
     md = read_model_description(md_dir)
     start = time.monotonic()
     sequences = calls = 0

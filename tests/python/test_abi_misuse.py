@@ -8,7 +8,7 @@ from ctypes import byref, c_char_p, c_double, c_int, c_size_t, c_void_p
 
 import pytest
 
-from abi import COMPONENT_FUNCTIONS, DISCARD, ERROR, OK, SIGNATURES, real_array, vr_array
+from helpers import COMPONENT_FUNCTIONS, DISCARD, ERROR, OK, SIGNATURES, real_array, vr_array
 
 NAN, INF = float("nan"), float("inf")
 

@@ -7,7 +7,7 @@ import struct
 import threading
 from ctypes import byref, c_double, c_int, c_size_t, c_void_p, create_string_buffer
 
-from abi import ERROR, OK, Instance, vr_array
+from helpers import ERROR, OK, Instance, vr_array
 
 
 def case(lib, md, seed):
@@ -87,7 +87,7 @@ def in_threads(seeds, run, serial, repeat=1):
 def me_case(lib, md, seed):
     """A Model Exchange run (Heun's method, lift-off events handled, a state rollback); returns
     every force bit."""
-    import abi
+    import helpers
     from test_abi_misuse import EventInfo
     i = Instance(lib, md, name=f"me{seed}", fmu_type=0)
     assert i.c

@@ -13,7 +13,7 @@ from fmpy.fmi2 import FMU2Slave
 from fmpy.validation import validate_fmu
 
 import coupling as cp
-from abi import ERROR, OK, Instance, Lib, real_array, vr_array
+from helpers import ERROR, OK, Instance, Lib, real_array, vr_array
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 XTASK = ROOT / "target" / "release" / "xtask"

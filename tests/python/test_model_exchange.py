@@ -11,7 +11,7 @@ import pytest
 from fmpy import simulate_fmu
 from scipy.integrate import solve_ivp
 
-from abi import OK, real_array, vr_array
+from helpers import OK, real_array, vr_array
 from test_abi_misuse import EventInfo
 
 F = ["F1", "F2", "F3", "F4"]

@@ -1,7 +1,11 @@
-"""Raw ctypes bindings of the FMU's C ABI, for tests that call every function the way a careless
-or hostile importer could: NULL pointers, wrong states, garbage values. No fmpy wrappers here
-(they refuse some of these calls before the FMU sees them); fmpy's native logger proxy is used
-only to format the variadic log messages."""
+"""The one helper module of the Python tests.
+
+- Raw ctypes bindings of the FMU's C ABI (`Lib`, `Instance`), for tests that call every function
+  the way a careless or hostile importer could: NULL pointers, wrong states, garbage values
+  (fmpy's wrappers refuse some of these calls before the FMU sees them; fmpy's native logger
+  proxy is used only to format the variadic log messages).
+- `Slave`: an fmpy FMU2Slave with its variables by name and a logger that records every
+  message, for the tests that use the FMU as an importer would."""
 
 import ctypes
 from ctypes import (CFUNCTYPE, POINTER, byref, c_char_p, c_double, c_int, c_size_t, c_uint,
@@ -161,3 +165,81 @@ class Instance:
         if self.c:
             self.lib.f.fmi2FreeInstance(self.c)
             self.c = None
+
+
+class Slave:
+    """An fmpy FMU2Slave with its variables by name and a logger that records every message."""
+
+    def __init__(self, md, unzipped, name="test"):
+        from fmpy.fmi2 import (FMU2Slave, calloc, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
+                               fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, free)
+        from fmpy.logging import addLoggerProxy
+        self.md = md
+        self.var = {v.name: v for v in md.modelVariables}
+        self.vr = {n: v.valueReference for n, v in self.var.items()}
+        self.messages = []
+        self.initialized = False
+
+        def log(env, instance, status, category, message):
+            self.messages.append((status, category.decode(), message.decode()))
+
+        self.callbacks = fmi2CallbackFunctions()
+        self.callbacks.logger = fmi2CallbackLoggerTYPE(log)
+        self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        addLoggerProxy(byref(self.callbacks))
+        self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipped,
+                             modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+        self.fmu.instantiate(callbacks=self.callbacks, loggingOn=False)
+
+    def refs(self, names):
+        return [self.vr[n] for n in names]
+
+    def set(self, **values):
+        """Real variables by name."""
+        self.fmu.setReal(self.refs(values), list(values.values()))
+
+    def set_values(self, values: dict):
+        """Variables of any type by name (Real, Integer, Boolean)."""
+        for name, v in values.items():
+            t = self.var[name].type
+            if t == "Real":
+                self.fmu.setReal(self.refs([name]), [float(v)])
+            elif t == "Integer":
+                self.fmu.setInteger(self.refs([name]), [int(v)])
+            elif t == "Boolean":
+                self.fmu.setBoolean(self.refs([name]), [bool(v)])
+            else:
+                raise TypeError(f"{name}: {t}")
+
+    def get(self, *names):
+        return self.fmu.getReal(self.refs(names))
+
+    def linear(self):
+        """The report's linear tyre (no lift-off)."""
+        self.fmu.setBoolean([self.vr["tyre_liftoff"]], [False])
+        return self
+
+    def ready(self, stop=None, **params):
+        """Set up from t = 0, set Real parameters, initialize."""
+        self.fmu.setupExperiment(startTime=0.0, stopTime=stop)
+        if params:
+            self.set(**params)
+        self.fmu.enterInitializationMode()
+        self.fmu.exitInitializationMode()
+        self.initialized = True
+        return self
+
+    def init_with(self, values: dict, stop=None):
+        """Set up from t = 0, set variables of any type, initialize."""
+        self.fmu.setupExperiment(startTime=0.0, stopTime=stop)
+        self.set_values(values)
+        self.fmu.enterInitializationMode()
+        self.fmu.exitInitializationMode()
+        self.initialized = True
+        return self
+
+    def close(self):
+        if self.initialized:
+            self.fmu.terminate()
+        self.fmu.freeInstance()
