@@ -35,9 +35,20 @@ def read_case(path):
     return {name: data[:, k] for k, name in enumerate(COLUMNS)}
 
 
-def forces_figure(args):
-    """Forces of one case: tractor (F1, F2) and trailer (F3, F4); returns the file name."""
-    case, plots = args
+# Fixed margins: tight_layout took 0.1 s of every figure's 0.24 s.
+WIDE = dict(left=0.06, right=0.99, bottom=0.14, top=0.91, wspace=0.2)
+NARROW = dict(left=0.1, right=0.98, bottom=0.14, top=0.9)
+
+
+def save(fig, plots, name, margins):
+    fig.subplots_adjust(**margins)
+    fig.savefig(plots / name, dpi=110)
+    plt.close(fig)
+    return name
+
+
+def forces_figure(case, plots):
+    """Forces of one case: tractor (F1, F2) and trailer (F3, F4)."""
     c = read_case(case)
     fig, ax = plt.subplots(1, 2, figsize=(11, 3.6), sharex=True)
     for a, (i, j, title) in zip(ax, [(1, 2, "Tractor"), (3, 4, "Trailer")]):
@@ -48,11 +59,43 @@ def forces_figure(args):
         a.set_ylabel("contact force [kN]")
         a.grid(True)
         a.legend()
-    name = f"{case.stem}_forces.png"
-    fig.tight_layout()
-    fig.savefig(plots / name, dpi=110)
-    plt.close(fig)
-    return name
+    return save(fig, plots, f"{case.stem}_forces.png", WIDE)
+
+
+def speed_figure(summary, road, tyre, key, label, name, plots):
+    """A summary quantity against speed, per load case: tractor and trailer."""
+    fig, ax = plt.subplots(1, 2, figsize=(11, 3.8))
+    for a, (pair, title) in zip(ax, [((0, 1), "Tractor"), ((2, 3), "Trailer")]):
+        for load in STYLES:
+            for k, color in zip(pair, ("r", "b")):
+                pts = sorted((float(r["speed_m_s"]), float(r[key])) for r in summary
+                             if r["road"] == road and r["tyre"] == tyre and r["load"] == load and r["axle_group"] == AXLES[k])
+                if pts:
+                    ys = [y / 1e3 if key == "peak_N" else y for _, y in pts]
+                    a.plot([x for x, _ in pts], ys, color + STYLES[load] + "o", label=f"{load} {AXLES[k].split()[1]}")
+        a.set_title(f"{title}: {road}, {tyre} tyre", fontsize=9)
+        a.set_xlabel("speed [m/s]")
+        a.set_ylabel(label)
+        a.grid(True)
+        a.legend(fontsize=7)
+    return save(fig, plots, f"{name}_vs_speed_{road}_{tyre}.png", WIDE)
+
+
+def span_figure(case, span, plots):
+    """Force along the span: from where the road feature starts."""
+    c = read_case(case)
+    fig, ax = plt.subplots(figsize=(7, 3.6))
+    for i in range(4):
+        xs = c[f"x{i + 1}"]
+        x0 = min(x for x, f in zip(xs, c[f"road{i + 1}"]) if f != 0.0) if any(c[f"road{i + 1}"]) else 0.0
+        pts = [(x - x0, f / 1e3) for x, f in zip(xs, c[f"F{i + 1}"]) if 0.0 <= x - x0 <= span]
+        ax.plot([p[0] for p in pts], [p[1] for p in pts], label=AXLES[i])
+    ax.set_title(f"Force along the span ({case.stem})", fontsize=9)
+    ax.set_xlabel("distance from the span start [m]")
+    ax.set_ylabel("contact force [kN]")
+    ax.grid(True)
+    ax.legend(fontsize=7)
+    return save(fig, plots, f"{case.stem}_span.png", NARROW)
 
 
 def main():
@@ -62,58 +105,20 @@ def main():
     plots = out / "plots"
     plots.mkdir(exist_ok=True)
     summary = list(csv.DictReader(open(out / "summary.csv")))
-    written = []
-
-    def save(fig, name):
-        fig.tight_layout()
-        fig.savefig(plots / name, dpi=110)
-        plt.close(fig)
-        written.append(name)
-
-    # Forces per case, on every core.
-    cases = sorted(data.glob("*.bin"))
-    with ProcessPoolExecutor(max_workers=min(len(cases), os.cpu_count() or 1) or 1) as pool:
-        written += list(pool.map(forces_figure, [(c, plots) for c in cases]))
-
-    # Summary against speed, per road and tyre model.
-    groups = sorted({(r["road"], r["tyre"]) for r in summary})
-    for road, tyre in groups:
+    # Every figure is a task on every core; the summary figures first (they are listed first).
+    tasks = []
+    for road, tyre in sorted({(r["road"], r["tyre"]) for r in summary}):
         for key, label, name in [("amplification", "amplification factor [-]", "AF"), ("peak_N", "peak force [kN]", "peak"),
                                  ("settling_time_s", "settling time [s]", "settling")]:
-            fig, ax = plt.subplots(1, 2, figsize=(11, 3.8))
-            for a, (pair, title) in zip(ax, [((0, 1), "Tractor"), ((2, 3), "Trailer")]):
-                for load in STYLES:
-                    for k, color in zip(pair, ("r", "b")):
-                        pts = sorted((float(r["speed_m_s"]), float(r[key])) for r in summary
-                                     if r["road"] == road and r["tyre"] == tyre and r["load"] == load and r["axle_group"] == AXLES[k])
-                        if pts:
-                            ys = [y / 1e3 if key == "peak_N" else y for _, y in pts]
-                            a.plot([x for x, _ in pts], ys, color + STYLES[load] + "o", label=f"{load} {AXLES[k].split()[1]}")
-                a.set_title(f"{title}: {road}, {tyre} tyre", fontsize=9)
-                a.set_xlabel("speed [m/s]")
-                a.set_ylabel(label)
-                a.grid(True)
-                a.legend(fontsize=7)
-            save(fig, f"{name}_vs_speed_{road}_{tyre}.png")
-
+            tasks.append((speed_figure, (summary, road, tyre, key, label, name, plots)))
     # Force along the span for the fastest full-load case of each road.
     for case in sorted(data.glob("FullLoad_V*_linear.bin"))[-2:]:
-        c = read_case(case)
-        fig, ax = plt.subplots(figsize=(7, 3.6))
-        for i in range(4):
-            xs = c[f"x{i + 1}"]
-            x0 = min(x for x, f in zip(xs, c[f"road{i + 1}"]) if f != 0.0) if any(c[f"road{i + 1}"]) else 0.0
-            pts = [(x - x0, f / 1e3) for x, f in zip(xs, c[f"F{i + 1}"]) if 0.0 <= x - x0 <= span]
-            ax.plot([p[0] for p in pts], [p[1] for p in pts], label=AXLES[i])
-        ax.set_title(f"Force along the span ({case.stem})", fontsize=9)
-        ax.set_xlabel("distance from the span start [m]")
-        ax.set_ylabel("contact force [kN]")
-        ax.grid(True)
-        ax.legend(fontsize=7)
-        save(fig, f"{case.stem}_span.png")
-
-    for name in written:
-        print(name)
+        tasks.append((span_figure, (case, span, plots)))
+    tasks += [(forces_figure, (c, plots)) for c in sorted(data.glob("*.bin"))]
+    with ProcessPoolExecutor(max_workers=min(len(tasks), os.cpu_count() or 1) or 1) as pool:
+        futures = [pool.submit(f, *args) for f, args in tasks]
+        for fut in futures:
+            print(fut.result())
 
 
 if __name__ == "__main__":
