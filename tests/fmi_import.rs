@@ -4,9 +4,8 @@
 
 use std::path::PathBuf;
 
-use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
-use fmi::traits::{FmiImport, FmiStatus};
+use fmi::traits::FmiStatus;
 
 fn fmu_path() -> PathBuf {
     let p = std::env::var_os("TIMBERTRUCK_FMU")
@@ -16,29 +15,26 @@ fn fmu_path() -> PathBuf {
     p
 }
 
-struct Fmu {
-    import: Fmi2Import,
-}
+// The importer helper shared with xtask (one implementation: the `fmi` crate's import, names
+// to value references from the FMU's own modelDescription.xml).
+#[path = "../xtask/src/sim.rs"]
+#[allow(dead_code)]
+mod sim;
+
+struct Fmu(sim::Fmu);
 
 impl Fmu {
     fn load() -> Fmu {
-        Fmu { import: fmi::import::from_path(fmu_path()).expect("the FMU imports") }
+        Fmu(sim::Fmu::load(&fmu_path()).expect("the FMU imports"))
     }
     fn vr(&self, name: &str) -> u32 {
-        self.import
-            .model_description()
-            .model_variables
-            .variables
-            .iter()
-            .find(|v| v.name == name)
-            .unwrap_or_else(|| panic!("no variable {name}"))
-            .value_reference
+        self.0.vr(name).unwrap_or_else(|e| panic!("{e}"))
     }
     fn vrs<const N: usize>(&self, names: [&str; N]) -> [u32; N] {
-        names.map(|n| self.vr(n))
+        self.0.vrs(names).unwrap_or_else(|e| panic!("{e}"))
     }
     fn ready(&self, params: &[(&str, f64)]) -> InstanceCS {
-        let mut i = self.import.instantiate_cs("test", false, true).expect("instantiates");
+        let mut i = self.0.instantiate("test").expect("instantiates");
         i.setup_experiment(None, 0.0, None).unwrap();
         for (n, v) in params {
             i.set_real(&[self.vr(n)], &[*v]).unwrap();
@@ -142,7 +138,7 @@ fn state_restore_and_serialization_are_bit_identical() {
 #[test]
 fn misuse_is_refused_and_the_instance_survives() {
     let fmu = Fmu::load();
-    let mut i = fmu.import.instantiate_cs("misuse", false, true).unwrap();
+    let mut i = fmu.0.instantiate("misuse").unwrap();
     assert!(i.do_step(0.0, 1e-3, true).is_err(), "doStep before initialization");
     i.setup_experiment(None, 0.0, None).unwrap();
     assert!(i.set_real(&[fmu.vr("m_uf")], &[-250.0]).is_err(), "negative mass");

@@ -420,17 +420,3 @@ fn force_statistics_roll_back_with_the_state() {
     assert_eq!(i.set_fmu_state(s), Status::Ok);
     assert_eq!(get(&mut i, &STAT_NAMES), before);
 }
-
-#[test]
-#[ignore]
-fn profile_iso_case() {
-    for _ in 0..30 {
-        let mut i = new(Interface::CoSimulation);
-        assert_eq!(i.set_integer(&[vr("road_profile"), vr("iso_class"), vr("road_seed")], &[5, 3, 3]), Status::Ok);
-        assert_eq!(i.set_boolean(&[vr("tyre_liftoff")], &[false]), Status::Ok);
-        assert_eq!(i.setup_experiment(None, 0.0, Some(40.0)), Status::Ok);
-        assert_eq!(i.enter_initialization_mode(), Status::Ok);
-        assert_eq!(i.exit_initialization_mode(), Status::Ok);
-        assert_eq!(i.do_step(0.0, 40.0), Status::Ok);
-    }
-}

@@ -1,4 +1,6 @@
 //! Drives the packaged FMU through its C ABI with the `fmi` crate, as an importer would.
+//! Shared with the importer tests (`tests/fmi_import.rs` includes this file), so it depends on
+//! nothing else in xtask.
 
 use std::collections::HashMap;
 use std::path::Path;
@@ -7,7 +9,8 @@ use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::traits::FmiImport;
 
-use crate::util::Result;
+/// The same as xtask's `util::Result`, spelled out so that the tests can include this file.
+pub type Result<T = ()> = std::result::Result<T, String>;
 
 pub struct Fmu {
     import: Fmi2Import,
