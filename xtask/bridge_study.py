@@ -1,8 +1,8 @@
 """`cargo xtask bridge`: TimberTruck crossing a bridge FMU (by default the project's own
 Bridge.fmu), coupled by the native master (`cargo xtask couple`, iterated Gauss-Seidel by
-default; `--engine python` runs the Python master of tests/python/coupling.py instead), for the
-report's load cases and speeds, with the lift-off tyre and the linear one; the bridge's
-midspan dynamic amplification (DAF).
+default), for the report's load cases and speeds, with the lift-off tyre and the linear one;
+the bridge's midspan dynamic amplification (DAF). (The Python master in tests/python/coupling.py
+is the tests' independent check of the native one.)
 
 Usage: bridge_study.py --fmu TimberTruck.fmu --bridge-fmu Bridge.fmu --out DIR [options]
 """
@@ -15,19 +15,13 @@ import pathlib
 import sys
 import time
 
-ROOT = pathlib.Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tests" / "python"))
+import numpy as np
+from fmpy import read_model_description
 
-import numpy as np  # noqa: E402
-from fmpy import extract, read_model_description  # noqa: E402
-
-import coupling as cp  # noqa: E402
-import vbi  # noqa: E402
+import vbi
 
 LOADS = {"full": 1.0, "half": 0.5, "none": 0.0}
-S1, S4 = cp.ref.TABLE2["s1"], cp.ref.TABLE2["s4"]
-# A follower's front (s1 ahead of its front axle) stays behind the leader's last axle group.
-MIN_HEADWAY = S4 + S1
+S1 = S4 = None  # set by parse() from the truck FMU
 DECKS = {"smooth": 0, "joint": 2, "bump": 1}
 
 
@@ -36,11 +30,9 @@ def parse(argv):
     a = argparse.ArgumentParser(prog="cargo xtask bridge", description=__doc__.split("\n\n")[0],
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     a.add_argument("--fmu", required=True, help="TimberTruck.fmu")
-    a.add_argument("--bridge-fmu", help="the bridge FMU: ours (target/fmu/Bridge.fmu, passed by cargo xtask bridge) or any "
-                                        "with its variable names; 'fixture': tests/bridge/Bridge.py built with pythonfmu into OUT")
-    a.add_argument("--engine", default="native", choices=["native", "python"],
-                   help="coupling master: native (cargo xtask couple, default) or python (tests/python/coupling.py)")
-    a.add_argument("--xtask", help="the xtask binary that runs the native master (passed by cargo xtask bridge)")
+    a.add_argument("--bridge-fmu", required=True,
+                   help="the bridge FMU: ours (target/fmu/Bridge.fmu, passed by cargo xtask bridge) or any with its variable names")
+    a.add_argument("--xtask", required=True, help="the xtask binary that runs the native master (passed by cargo xtask bridge)")
     a.add_argument("--out", default="bridge-output", help="output folder (default bridge-output)")
     a.add_argument("--loads", default="full,half,none", help="full,half,none or load fractions in [0, 1]")
     a.add_argument("--speeds", default="5,10,15,20,25", help="m/s, > 0 (default 5,10,15,20,25)")
@@ -49,7 +41,7 @@ def parse(argv):
                         "bump: the report's 100 mm half-sine speed bump on the approach, ending at the entrance")
     a.add_argument("--liftoff", default="both", choices=["off", "on", "both"], help="tyre model (default both)")
     a.add_argument("--step", type=float, default=1e-3, help="communication step, s (default 0.001)")
-    a.add_argument("--scheme", default="iterated", choices=cp.SCHEMES, help="coupling scheme (default iterated)")
+    a.add_argument("--scheme", default="iterated", choices=vbi.SCHEMES, help="coupling scheme (default iterated)")
     a.add_argument("--span", type=float, default=d.L, help=f"m (default {d.L}, the report's bridge)")
     a.add_argument("--EI", type=float, default=d.EI, help=f"N·m² of the beam carrying one wheel line (default {d.EI:g})")
     a.add_argument("--mu", type=float, default=d.mu, help=f"kg/m of that beam (default {d.mu:g})")
@@ -66,6 +58,16 @@ def parse(argv):
 
     def fail(msg):
         a.error(msg)
+
+    # The truck's axle offsets from its own description; a follower's front (s1 ahead of its
+    # front axle) stays behind the leader's last axle group.
+    global S1, S4
+    for name in ("fmu", "bridge_fmu", "xtask"):
+        if not pathlib.Path(getattr(o, name)).is_file():
+            fail(f"--{name.replace('_', '-')} {getattr(o, name)}: no such file")
+    offsets = vbi.axle_offsets(o.fmu)
+    S1, S4 = offsets[0], offsets[3]
+    min_headway = S4 + S1
 
     loads = []
     for s in o.loads.split(","):
@@ -110,11 +112,10 @@ def parse(argv):
             hw = float(h)
         except ValueError:
             fail(f"--headways: '{h}' is not a number (m)")
-        if not (math.isfinite(hw) and hw >= MIN_HEADWAY):
-            fail(f"--headways: {h} m is shorter than a truck ({MIN_HEADWAY:.3f} m, front axle to front axle)")
+        if not (math.isfinite(hw) and hw >= min_headway):
+            fail(f"--headways: {h} m is shorter than a truck ({min_headway:.3f} m, front axle to front axle)")
         headways.append(hw)
-    if o.trucks > 1 and o.engine != "native":
-        fail("--trucks > 1 needs the native master (--engine native)")
+    o.bridge_has_n_modes = "n_modes" in {v.name for v in read_model_description(o.bridge_fmu).modelVariables}
     o.headways = headways if o.trucks > 1 else [0.0]
     o.loads, o.speeds, o.decks = loads, speeds, decks
     o.tyres = {"off": [False], "on": [True], "both": [False, True]}[o.liftoff]
@@ -126,12 +127,8 @@ trafikverket_daf = vbi.trafikverket_daf
 
 def deck_truck(beam, load, v, deck, liftoff):
     """The truck of a case: the joint's step at the entrance, the bump ending there."""
-    return cp.Truck(Vx=v, load_fraction=load, tyre_liftoff=liftoff, road_profile=DECKS[deck], step_x=beam.x0,
+    return vbi.Truck(Vx=v, load_fraction=load, tyre_liftoff=liftoff, road_profile=DECKS[deck], step_x=beam.x0,
                     bump_x=beam.x0 - 0.5, bump_width=0.5)
-
-
-def run_case(truck_fmu, bridge_fmu, beam, load, v, deck, liftoff, h, scheme):
-    return summarize(cp.cosimulate(truck_fmu, bridge_fmu, beam, deck_truck(beam, load, v, deck, liftoff), h, scheme), beam, h)
 
 
 def summarize_convoy(results, beam, h):
@@ -163,26 +160,12 @@ def summarize(r, beam, h):
     }
 
 
-_FMUS = {}
-
-
-def _load(fmu, bridge_fmu):
-    """Per process: both FMUs extracted once."""
-    _FMUS["truck"] = (read_model_description(fmu), extract(fmu))
-    _FMUS["bridge"] = (read_model_description(bridge_fmu), extract(bridge_fmu))
-
-
-def _case(args):
-    beam, (ln, lf, v, d, lo), h, scheme = args
-    r = run_case(_FMUS["truck"], _FMUS["bridge"], beam, lf, v, d, lo, h, scheme)
-    return dict(load=ln, load_fraction=lf, speed=v, deck=d, tyre="lift-off" if lo else "linear", trucks=1, headway=0.0, **r)
-
-
-def case_line(name, beam, trucks, h, scheme):
-    """One line of a `cargo xtask couple` case file; trucks: [(Truck, x_start)]."""
+def case_line(name, beam, trucks, h, scheme, s4):
+    """One line of a `cargo xtask couple` case file; trucks: [(Truck, x_start)]; s4: the
+    truck's last axle group behind its front, m."""
     tv = " ; ".join(" ".join(f"{k}={float(x)}" for k, x in t.values().items()) + f" x_start={xs}" for t, xs in trucks)
     bv = f"L={beam.L} EI={beam.EI} mu={beam.mu} zeta={beam.zeta} x0={beam.x0} n_modes={beam.modes}"
-    t_end = cp.passage_time(beam, trucks[0][0]) - trucks[-1][1] / trucks[0][0].Vx
+    t_end = vbi.passage_time(beam, trucks[0][0], s4) - trucks[-1][1] / trucks[0][0].Vx
     return f"{name} | {tv} | {bv} | h={h} t_end={t_end} scheme={scheme}"
 
 
@@ -193,7 +176,8 @@ def run_native(xtask, fmu, bridge_fmu, jobs, runs):
     import tempfile
     with tempfile.TemporaryDirectory() as tmp:
         tmp = pathlib.Path(tmp)
-        (tmp / "cases.txt").write_text("\n".join(case_line(*r) for r in runs) + "\n")
+        s4 = vbi.axle_offsets(fmu)[3]
+        (tmp / "cases.txt").write_text("\n".join(case_line(*r, s4) for r in runs) + "\n")
         r = subprocess.run([xtask, "couple", "--cases", str(tmp / "cases.txt"), "--truck-fmu", fmu, "--bridge-fmu",
                             bridge_fmu, "--out", str(tmp / "h"), "--jobs", str(jobs)], stdout=subprocess.PIPE)
         if r.returncode != 0:
@@ -228,50 +212,24 @@ def main(argv=None):
     o = parse(sys.argv[1:] if argv is None else argv)
     out = pathlib.Path(o.out)
     out.mkdir(parents=True, exist_ok=True)
-    if o.bridge_fmu in (None, "fixture"):
-        o.bridge_fmu = cp.build_bridge(out)
     beam = vbi.Beam(L=o.span, EI=o.EI, mu=o.mu, zeta=o.zeta, modes=o.modes)
     if o.platoon:
         return platoon(o, out)
     cases = [(ln, lf, v, d, lo, hw) for d in o.decks for ln, lf in o.loads for v in o.speeds for lo in o.tyres
              for hw in o.headways]
-    work = [(beam, c[:5], o.step, o.scheme) for c in cases]
     t0 = time.time()
-    if o.engine == "native":
-        if not o.xtask:
-            sys.exit("--engine native needs --xtask (cargo xtask bridge passes it)")
-        rows = native(o, beam, cases, out)
-    elif o.jobs > 1 and len(cases) > 1:
-        import multiprocessing
-        with multiprocessing.get_context("spawn").Pool(min(o.jobs, len(cases)), _load, (o.fmu, o.bridge_fmu)) as pool:
-            rows = []
-            for k, r in enumerate(pool.imap(_case, work), 1):
-                rows.append(r)
-                progress(k, len(cases), r)
-    else:
-        _load(o.fmu, o.bridge_fmu)
-        rows = []
-        for k, w in enumerate(work, 1):
-            rows.append(_case(w))
-            progress(k, len(cases), rows[-1])
-    print(f"\n{len(cases)} coupled runs in {time.time() - t0:.2f} s ({o.engine} master)", file=sys.stderr)
+    rows = native(o, beam, cases, out)
+    print(f"\n{len(cases)} coupled runs in {time.time() - t0:.2f} s (native master)", file=sys.stderr)
     write_csv(out / "daf.csv", rows)
     write_report(out / "daf.md", rows, beam, o)
     # the same system as an SSP archive, to open in OMSimulator, libcosim or fmpy
-    if o.trucks > 1:
-        # the convoy (first headway) on our 32-load bridge
-        cp.build_ssp(o.fmu, o.bridge_fmu, out / "TruckOnBridge.ssp", ssd=cp.convoy_ssd(o.trucks, o.headways[0], beam))
-    else:
-        cp.build_ssp(o.fmu, o.bridge_fmu, out / "TruckOnBridge.ssp")
+    # (a convoy: its first headway)
+    ssd = vbi.convoy_ssd(o.trucks, o.headways[0], beam, vbi.Truck(), S4, o.bridge_has_n_modes)
+    vbi.build_ssp(o.fmu, o.bridge_fmu, out / "TruckOnBridge.ssp", ssd)
     if not o.no_plots:
         plot(out, rows, o)
     print(f"wrote {out / 'daf.md'}, {out / 'daf.csv'} and {out / 'TruckOnBridge.ssp'}")
     return rows
-
-
-def progress(k, n, r):
-    print(f"\r[{k}/{n}] {r['deck']} deck, {r['load']} load, {r['speed']:g} m/s, {r['tyre']}: DAF {r['daf']:.4f}     ",
-          end="", file=sys.stderr, flush=True)
 
 
 slab_beam = vbi.slab_beam
@@ -285,15 +243,13 @@ def platoon(o, out):
     """Two trucks against one: where does a platoon govern the midspan deflection, by how much?
     Gap = from the leader's last axle group to the follower's front axle group (headway =
     gap + s4 − s1); smooth deck, linear tyre, iterated master."""
-    if not o.xtask:
-        sys.exit("--platoon needs the native master (--xtask)")
     g = PLATOON
     runs, keys = [], []
     for L in g["spans"]:
         beam = slab_beam(L)
         for ln, lf in g["loads"]:
             for v in g["speeds"]:
-                t = cp.Truck(Vx=v, load_fraction=lf)
+                t = vbi.Truck(Vx=v, load_fraction=lf)
                 runs.append((f"s{len(runs):04d}", beam, convoy(t, 1, 0.0), o.step, o.scheme))
                 keys.append((L, ln, v, None))
                 for gap in g["gaps"]:

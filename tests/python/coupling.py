@@ -37,9 +37,8 @@ from helpers import Slave
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "xtask"))
 # The product's beam, history reader and amplification (xtask/vbi.py).
-from vbi import Beam, Result, daf, history_result, read_history, static_midspan_history  # noqa: E402,F401
-
-SCHEMES = ("jacobi", "gauss-seidel", "iterated")
+import vbi  # noqa: E402
+from vbi import SCHEMES, Beam, Result, Truck, daf, history_result, read_history, static_midspan_history  # noqa: E402,F401
 BRIDGE_DIR = pathlib.Path(__file__).resolve().parents[1] / "bridge"
 
 
@@ -55,67 +54,12 @@ def build_bridge(out_dir) -> str:
 
 
 def build_ssp(truck_fmu, bridge_fmu, out, ssd: str | None = None) -> str:
-    """Packs tests/bridge/SystemStructure.ssd (or the given SSD text) with the two FMUs into an
-    SSP archive."""
-    with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as z:
-        if ssd is None:
-            z.write(BRIDGE_DIR / "SystemStructure.ssd", "SystemStructure.ssd")
-        else:
-            z.writestr("SystemStructure.ssd", ssd)
-        z.write(truck_fmu, "resources/TimberTruck.fmu")
-        z.write(bridge_fmu, "resources/Bridge.fmu")
-    return str(out)
+    """The product's SSP writer; by default with the fixture's tests/bridge/SystemStructure.ssd."""
+    return vbi.build_ssp(truck_fmu, bridge_fmu, out, ssd if ssd is not None else (BRIDGE_DIR / "SystemStructure.ssd").read_text())
 
 
-def convoy_ssd(n: int, headway: float, beam: "Beam" = None, truck: "Truck" = None) -> str:
-    """The SSP system of n TimberTruck instances (Truck1..Truckn, truck k starting (k−1)·headway
-    behind the first, x_start) on one bridge with 4n loads (our Bridge.fmu: truck k's axle group
-    i on load 4(k−1)+i, its deck displacement back to z_i)."""
-    beam = beam or Beam()
-    truck = truck or Truck()
-    real = lambda name, kind, unit: f'<ssd:Connector name="{name}" kind="{kind}"><ssc:Real unit="{unit}"/></ssd:Connector>'
-    comps, conns = [], []
-    for k in range(1, n + 1):
-        cons = [real(f"z{i}", "input", "m") for i in range(1, 5)] + [real(f"F{i}", "output", "N") for i in range(1, 5)] \
-            + [real(f"x{i}", "output", "m") for i in range(1, 5)] \
-            + [real("Vx", "parameter", "m/s"), real("load_fraction", "parameter", "1"), real("x_start", "parameter", "m")]
-        params = [("Vx", truck.Vx, "m/s"), ("load_fraction", truck.load_fraction, "1"), ("x_start", -(k - 1) * headway, "m")]
-        pv = "".join(f'<ssv:Parameter name="{a}"><ssv:Real value="{v!r}" unit="{u}"/></ssv:Parameter>' for a, v, u in params)
-        comps.append(f'<ssd:Component name="Truck{k}" type="application/x-fmu-sharedlibrary" source="resources/TimberTruck.fmu">'
-                     f'<ssd:Connectors>{"".join(cons)}</ssd:Connectors><ssd:ParameterBindings><ssd:ParameterBinding>'
-                     f'<ssd:ParameterValues><ssv:ParameterSet version="1.0" name="Truck{k}"><ssv:Parameters>{pv}'
-                     '</ssv:Parameters></ssv:ParameterSet></ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>'
-                     '</ssd:Component>')
-        for i in range(1, 5):
-            j = 4 * (k - 1) + i
-            conns += [f'<ssd:Connection startElement="Truck{k}" startConnector="F{i}" endElement="Bridge" endConnector="F{j}"/>',
-                      f'<ssd:Connection startElement="Truck{k}" startConnector="x{i}" endElement="Bridge" endConnector="x{j}"/>',
-                      f'<ssd:Connection startElement="Bridge" startConnector="w{j}" endElement="Truck{k}" endConnector="z{i}"/>']
-    bcons = [real(f"F{j}", "input", "N") for j in range(1, 4 * n + 1)] + [real(f"x{j}", "input", "m") for j in range(1, 4 * n + 1)] \
-        + [real(f"w{j}", "output", "m") for j in range(1, 4 * n + 1)] + [real("w_mid", "output", "m"), real("M_mid", "output", "N.m")] \
-        + [real("L", "parameter", "m"), real("EI", "parameter", "N.m2"), real("mu", "parameter", "kg/m"),
-           real("zeta", "parameter", "1"), real("x0", "parameter", "m"),
-           '<ssd:Connector name="n_modes" kind="parameter"><ssc:Integer/></ssd:Connector>']
-    bp = [("L", beam.L, "m"), ("EI", beam.EI, "N.m2"), ("mu", beam.mu, "kg/m"), ("zeta", beam.zeta, "1"), ("x0", beam.x0, "m")]
-    bpv = "".join(f'<ssv:Parameter name="{a}"><ssv:Real value="{v!r}" unit="{u}"/></ssv:Parameter>' for a, v, u in bp)
-    bpv += f'<ssv:Parameter name="n_modes"><ssv:Integer value="{beam.modes}"/></ssv:Parameter>'
-    comps.append('<ssd:Component name="Bridge" type="application/x-fmu-sharedlibrary" source="resources/Bridge.fmu">'
-                 f'<ssd:Connectors>{"".join(bcons)}</ssd:Connectors><ssd:ParameterBindings><ssd:ParameterBinding>'
-                 f'<ssd:ParameterValues><ssv:ParameterSet version="1.0" name="Bridge"><ssv:Parameters>{bpv}'
-                 '</ssv:Parameters></ssv:ParameterSet></ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>'
-                 '</ssd:Component>')
-    units = "".join(f'<ssc:Unit name="{u}"><ssc:BaseUnit {b}/></ssc:Unit>' for u, b in
-                    [("m", 'm="1"'), ("N", 'kg="1" m="1" s="-2"'), ("m/s", 'm="1" s="-1"'), ("N.m", 'kg="1" m="2" s="-2"'),
-                     ("N.m2", 'kg="1" m="3" s="-2"'), ("kg/m", 'kg="1" m="-1"'), ("1", "")])
-    t_end = passage_time(beam, truck) + (n - 1) * headway / truck.Vx
-    return ('<?xml version="1.0" encoding="UTF-8"?>\n'
-            '<ssd:SystemStructureDescription xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" '
-            'xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" '
-            'xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="ConvoyOnBridge">'
-            f'<ssd:System name="ConvoyOnBridge" description="{n} TimberTrucks, {headway:g} m apart, on a simply supported beam bridge">'
-            f'<ssd:Elements>{"".join(comps)}</ssd:Elements><ssd:Connections>{"".join(conns)}</ssd:Connections></ssd:System>'
-            f'<ssd:Units>{units}</ssd:Units><ssd:DefaultExperiment startTime="0.0" stopTime="{t_end:.3f}"/>'
-            '</ssd:SystemStructureDescription>\n')
+def convoy_ssd(n: int, headway: float, beam: Beam = None, truck: Truck = None) -> str:
+    return vbi.convoy_ssd(n, headway, beam or Beam(), truck or Truck(), ref.TABLE2["s4"])
 
 
 def ssp_parameter_set(ssp):
@@ -132,28 +76,8 @@ def ssp_parameter_set(ssp):
     return ps
 
 
-@dataclass(frozen=True)
-class Truck:
-    """What the coupled runs set on TimberTruck (FMU variable names)."""
-    Vx: float = 20.0
-    load_fraction: float = 1.0
-    tyre_liftoff: bool = False
-    road_profile: int = 0            # 0 smooth deck, 1 speed bump (at bump_x), 2 step (at step_x)
-    step_x: float = 20.0
-    step_height: float = 0.03
-    bump_x: float = 19.5
-    bump_width: float = 0.5
-    bump_height: float = 0.1
-
-    def values(self):
-        return {"Vx": self.Vx, "load_fraction": self.load_fraction, "tyre_liftoff": self.tyre_liftoff,
-                "road_profile": self.road_profile, "step_x": self.step_x, "step_height": self.step_height,
-                "bump_x": self.bump_x, "bump_width": self.bump_width, "bump_height": self.bump_height}
-
-
 def passage_time(beam: Beam, truck: Truck, after: float = 0.1) -> float:
-    """From the start (front of the truck at x = 0) until the last axle group leaves the span."""
-    return (beam.x0 + beam.L + ref.TABLE2["s4"]) / truck.Vx + after
+    return vbi.passage_time(beam, truck, ref.TABLE2["s4"], after)
 
 
 TF, TX, TZ = [f"F{i}" for i in range(1, 5)], [f"x{i}" for i in range(1, 5)], [f"z{i}" for i in range(1, 5)]

@@ -1,6 +1,7 @@
 """`cargo xtask bridge` (xtask/bridge_study.py): the bridge's midspan DAF from coupled runs,
 against the monolithic truck + beam solution, and the effect of the lift-off tyre."""
 
+import csv
 import pathlib
 import subprocess
 import sys
@@ -17,6 +18,11 @@ import bridge_study as bs  # noqa: E402
 BEAM = cp.Beam()
 
 
+def run_case(fmus, beam, load, v, deck, liftoff, h, scheme):
+    """One case of the product's table through the Python master (the independent check)."""
+    return bs.summarize(cp.cosimulate(*fmus, beam, bs.deck_truck(beam, load, v, deck, liftoff), h, scheme), beam, h)
+
+
 @pytest.fixture(scope="module")
 def fmus(model_description, unzipped, bridge):
     return (model_description, unzipped), bridge
@@ -24,7 +30,7 @@ def fmus(model_description, unzipped, bridge):
 
 @pytest.mark.parametrize("deck,load,speed", [("smooth", 0.5, 15.0), ("joint", 1.0, 25.0), ("bump", 0.0, 25.0)])
 def test_linear_daf_equals_the_monolithic_one(fmus, deck, load, speed):
-    r = bs.run_case(*fmus, BEAM, load, speed, deck, False, 1e-3, "iterated")
+    r = run_case(fmus, BEAM, load, speed, deck, False, 1e-3, "iterated")
     truck = bs.deck_truck(BEAM, load, speed, deck, False)
     t = np.arange(int(round(cp.passage_time(BEAM, truck) / 1e-3)) + 1) * 1e-3
     mid, _ = cp.monolithic(BEAM, truck, t)
@@ -54,32 +60,36 @@ def test_liftoff_coupling_against_the_monolithic_unilateral_tyre(fmus, load, spe
 
 
 def test_liftoff_changes_the_daf_only_where_a_wheel_leaves_the_deck(fmus):
-    smooth = [bs.run_case(*fmus, BEAM, 0.0, 25.0, "smooth", lo, 1e-3, "iterated") for lo in (False, True)]
+    smooth = [run_case(fmus, BEAM, 0.0, 25.0, "smooth", lo, 1e-3, "iterated") for lo in (False, True)]
     assert max(smooth[1]["time_off_deck_ms"]) == 0.0
     assert smooth[0]["daf"] == pytest.approx(smooth[1]["daf"], rel=1e-12)
-    bump = [bs.run_case(*fmus, BEAM, 0.0, 20.0, "bump", lo, 1e-3, "iterated") for lo in (False, True)]
+    bump = [run_case(fmus, BEAM, 0.0, 20.0, "bump", lo, 1e-3, "iterated") for lo in (False, True)]
     assert max(bump[1]["time_off_deck_ms"]) > 10.0
     assert abs(bump[1]["daf"] - bump[0]["daf"]) > 0.01 * bump[0]["daf"], (bump[0]["daf"], bump[1]["daf"])
 
 
-def test_the_command_writes_the_table(fmu_path, our_bridge_fmu, tmp_path):
+def test_the_command_writes_the_table(fmu_path, our_bridge_fmu, model_description, unzipped, our_bridge, tmp_path):
     xtask = ROOT / "target" / "release" / "xtask"
-    tables = {}
-    for engine in ("native", "python"):
-        out = tmp_path / engine
-        r = subprocess.run([sys.executable, str(ROOT / "xtask" / "bridge_study.py"), "--fmu", fmu_path, "--bridge-fmu",
-                            our_bridge_fmu, "--out", str(out), "--loads", "full,none", "--speeds", "20", "--decks", "bump",
-                            "--jobs", "2", "--engine", engine, "--xtask", str(xtask)], capture_output=True, text=True)
-        assert r.returncode == 0, r.stderr
-        tables[engine] = (out / "daf.csv").read_text()
-        rows = tables[engine].splitlines()
-        assert len(rows) == 1 + 4
-        md = (out / "daf.md").read_text()
-        assert "| full, linear |" in md and "| none, lift-off |" in md and "off " in md
-        assert (out / "daf_bump.png").stat().st_size > 10_000
-        from fmpy.ssp.ssd import read_ssd
-        assert len(read_ssd(str(out / "TruckOnBridge.ssp")).system.elements) == 2
-    assert tables["native"] == tables["python"], "the native master gives the Python master's table"
+    out = tmp_path / "native"
+    r = subprocess.run([sys.executable, str(ROOT / "xtask" / "bridge_study.py"), "--fmu", fmu_path, "--bridge-fmu",
+                        our_bridge_fmu, "--out", str(out), "--loads", "full,none", "--speeds", "20", "--decks", "bump",
+                        "--jobs", "2", "--xtask", str(xtask)], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    rows = list(csv.DictReader(open(out / "daf.csv")))
+    assert len(rows) == 4
+    md = (out / "daf.md").read_text()
+    assert "| full, linear |" in md and "| none, lift-off |" in md and "off " in md
+    assert (out / "daf_bump.png").stat().st_size > 10_000
+    from fmpy.ssp.ssd import read_ssd
+    assert len(read_ssd(str(out / "TruckOnBridge.ssp")).system.elements) == 2
+    # The native master's table row by row against the Python master of the tests.
+    for row in rows:
+        ref_row = run_case(((model_description, unzipped), our_bridge), BEAM, float(row["load_fraction"]), 20.0, "bump",
+                           row["tyre"] == "lift-off", 1e-3, "iterated")
+        # (daf.csv has 6 decimals)
+        assert row["daf"] == f"{ref_row['daf']:.6f}", (row, ref_row["daf"])
+        assert row["max_dynamic_midspan_mm"] == f"{ref_row['max_dynamic_mm']:.6f}", row
+        assert [row[f"max_F{i}_on_span_kN"] for i in range(1, 5)] == [f"{x:.4f}" for x in ref_row["max_force_on_span_kN"]]
 
 
 @pytest.mark.parametrize("args,message", [
@@ -91,6 +101,7 @@ def test_the_command_writes_the_table(fmu_path, our_bridge_fmu, tmp_path):
 ])
 def test_bad_options_fail_before_any_simulation(fmu_path, bridge_fmu, tmp_path, args, message):
     r = subprocess.run([sys.executable, str(ROOT / "xtask" / "bridge_study.py"), "--fmu", fmu_path, "--bridge-fmu",
-                        bridge_fmu, "--out", str(tmp_path / "x"), *args], capture_output=True, text=True)
+                        bridge_fmu, "--xtask", str(ROOT / "target" / "release" / "xtask"), "--out", str(tmp_path / "x"), *args],
+                       capture_output=True, text=True)
     assert r.returncode == 2 and message in r.stderr, r.stderr
     assert not (tmp_path / "x").exists()
