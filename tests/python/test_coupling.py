@@ -1,6 +1,10 @@
 """TimberTruck coupled with the separately built bridge FMU by the Python masters of
 coupling.py (Jacobi, Gauss-Seidel, Gauss-Seidel iterated with state rollback), against one
-monolithic scipy solution of the same truck + beam equations."""
+monolithic scipy solution of the same truck + beam equations. The monolithic solution itself is
+pinned by things it shares no code with: its truck is reference.py (the FMU within 2.5e-12 of
+it, test_fmu.py); its beam is matched here, through the iterated scheme to 3e-5 of the peak, by
+the bridge FMUs that meet Frýba's moving-force table within 0.5 % (test_bridge_fixture.py). (A
+former test here only asked the reference's amplification to lie between 1.0 and 1.2.)"""
 
 import numpy as np
 import pytest
@@ -47,17 +51,6 @@ def report_bridge(model_description, unzipped, bridge):
 @pytest.fixture(scope="module")
 def light_deck(model_description, unzipped, bridge):
     return error_table((model_description, unzipped), bridge, LIGHT_DECK)
-
-
-def test_the_monolithic_peak_is_a_plausible_dynamic_amplification(report_bridge):
-    """The reference's peak against the closed-form static deflection of the static axle loads
-    (from reference.py) passing over the span: a smooth deck amplifies a little (Frýba's single
-    force at this α = v/(2·f1·L) = 0.098 gives 1.0965)."""
-    _, peak = report_bridge
-    static_loads, offsets = cp.reference_static_loads(TRUCK)
-    positions = np.linspace(0.0, 60.0, 60001)[:, None] - offsets
-    static = np.max(REPORT_BRIDGE.static_midspan(static_loads[None, :], positions))
-    assert 1.0 < peak / static < 1.2, (peak, static)
 
 
 def test_one_pass_schemes_converge_with_first_order(report_bridge):
