@@ -12,7 +12,7 @@ pub mod variables;
 use crate::fmi2::model::{Env, EventInfo, Fault, Model, ModelInfo, ModelResult};
 use crate::fmi2::Interface;
 use crate::model::assembly::NQ;
-use crate::model::drive::{self, ContactEvent, Drive, EVENT_DT, FULL};
+use crate::model::drive::{self, ContactEvent, ContactLaw, RoadInput, EVENT_DT, FULL};
 use crate::model::elements::coord;
 use crate::model::road::{self as road, Profile, RoadKind};
 use crate::model::stats::ForceStats;
@@ -32,7 +32,7 @@ pub struct TruckFmu {
     /// The built model; `None` after a parameter change until it is needed.
     truck: Option<Truck>,
     /// The road and contact law, and the (start, stop) times it was built for.
-    drive: Option<(Drive, (f64, Option<f64>))>,
+    drive: Option<(RoadInput, (f64, Option<f64>))>,
     /// Model Exchange: the times where the road jumps or kinks under an axle group.
     time_events: Vec<f64>,
     /// Tyres in contact: bit i set while tyre i touches the road.
@@ -81,13 +81,21 @@ impl TruckFmu {
         Ok(())
     }
 
+    fn contact_law(&self) -> ContactLaw {
+        if self.settings.tyre_liftoff {
+            ContactLaw::Unilateral
+        } else {
+            ContactLaw::Linear
+        }
+    }
+
     #[inline]
     fn built(&self, env: &Env) -> bool {
         self.truck.is_some() && self.drive.as_ref().is_some_and(|(_, k)| *k == (env.start_time, env.stop_time))
     }
 
     /// The road from the settings and parameters.
-    fn build_drive(&self, env: &Env) -> Result<Drive, String> {
+    fn build_drive(&self, env: &Env) -> Result<RoadInput, String> {
         let p = &self.params;
         let st = &self.settings;
         let kind = RoadKind::from_code(st.road_profile).ok_or_else(|| format!("road_profile = {} is not a road", st.road_profile))?;
@@ -110,14 +118,13 @@ impl TruckFmu {
                 Profile::Table(road::read_profile_file(&path).map_err(|e| e.to_string())?)
             }
         };
-        Ok(Drive {
+        Ok(RoadInput {
             profile,
             contact_length: p.contact_length,
             vx: p.Vx,
             x_start: p.x_start,
             t0: env.start_time,
             offsets: p.axle_offsets(),
-            liftoff: st.tyre_liftoff,
             node_dx: if kind == RoadKind::Iso8608 { drive::ISO_NODE_DX } else { drive::ROAD_DX },
         })
     }
@@ -482,6 +489,7 @@ impl Model for TruckFmu {
         if !self.built(env) {
             self.build(env).map_err(|e| Fault::fail(format!("the model cannot be built: {e}")))?;
         }
+        let law = self.contact_law();
         let truck = self.truck.as_mut().expect("built above");
         let (drive, _) = self.drive.as_ref().expect("built above");
         let ramp = self.zdot != Vec4::zeros();
@@ -498,7 +506,7 @@ impl Model for TruckFmu {
                 truck.step_held(&mut self.x, &self.z, h).map_err(failed)?;
             }
             let fb = truck.contact_forces(&self.x, &(self.z + self.zdot * h), &self.zdot);
-            if drive.liftoff && fb.iter().any(|&f| f < 0.0) {
+            if self.settings.tyre_liftoff && fb.iter().any(|&f| f < 0.0) {
                 // A tyre leaves the road within this step: redo it with the event located.
                 self.x = before;
                 slow = true;
@@ -508,7 +516,7 @@ impl Model for TruckFmu {
         }
         if slow {
             self.events.clear();
-            drive::advance(truck, drive, &mut self.x, &mut self.contact, t, h, &self.z, &self.zdot, &mut self.scratch, &mut self.events, &mut self.stats)
+            drive::advance(truck, drive, law, &mut self.x, &mut self.contact, t, h, &self.z, &self.zdot, &mut self.scratch, &mut self.events, &mut self.stats)
                 .map_err(failed)?;
             for ev in &self.events {
                 env.event(|| format!("t = {:.6} s: axle group {} {}", ev.time, ev.axle + 1, if ev.lands { "lands" } else { "leaves the road" }));

@@ -1,6 +1,7 @@
-//! Driving along a road: the road under each axle group in time, sub-stepping so that the
-//! result does not depend on the communication step, and unilateral tyre contact with located
-//! lift-off and landing events.
+//! Driving along a road: [`RoadInput`], the road under each axle group as a function of time
+//! (the state space's input u(t)); [`advance`], sub-stepping so that the result does not depend
+//! on the communication step, under a [`ContactLaw`]: the report's linear tyre, or unilateral
+//! contact with located lift-off and landing events.
 
 use super::assembly::{Vec20, Vec4};
 use super::road::Profile;
@@ -20,9 +21,19 @@ pub const EVENT_DT: f64 = 1e-3;
 /// Most contact events within one internal step before the step is refused (chattering).
 const MAX_EVENTS: usize = 64;
 
-/// What a run drives over.
+/// How a tyre meets the road.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ContactLaw {
+    /// The report's linear tyre: the contact force may turn tensile.
+    Linear,
+    /// Unilateral contact: a tyre leaves the road when its force would turn tensile.
+    Unilateral,
+}
+
+/// The road heights under the four axle groups as functions of time: the profile (seen over
+/// the contact length), the forward motion and the axle offsets.
 #[derive(Clone, Debug)]
-pub struct Drive {
+pub struct RoadInput {
     pub profile: Profile,
     /// Tyre contact length for enveloping, m (0: point contact).
     pub contact_length: f64,
@@ -33,7 +44,6 @@ pub struct Drive {
     pub t0: f64,
     /// Axle group offsets behind the vehicle front, m.
     pub offsets: [f64; 4],
-    pub liftoff: bool,
     /// Spacing of the road nodes, m ([`ROAD_DX`], or [`ISO_NODE_DX`] on an ISO road).
     pub node_dx: f64,
 }
@@ -46,7 +56,7 @@ pub struct ContactEvent {
     pub lands: bool,
 }
 
-impl Drive {
+impl RoadInput {
     /// Road coordinate of axle group i at time t, m.
     pub fn position(&self, t: f64, i: usize) -> f64 {
         self.x_start + self.vx * (t - self.t0) - self.offsets[i]
@@ -84,7 +94,7 @@ impl Drive {
         }
     }
 
-    /// Rate of [`Drive::road`] at time t (the slope of the segment that starts at or before t), m/s.
+    /// Rate of [`RoadInput::road`] at time t (the slope of the segment that starts at or before t), m/s.
     pub fn road_rate(&self, t: f64) -> Vec4 {
         match self.node_dt() {
             None => Vec4::zeros(),
@@ -182,7 +192,8 @@ fn triggered(truck: &Truck, x: &Vec20, u: &Vec4, udot: &Vec4, mask: u8, k: &[f64
 #[allow(clippy::too_many_arguments)]
 pub fn advance(
     truck: &mut Truck,
-    drive: &Drive,
+    drive: &RoadInput,
+    law: ContactLaw,
     x: &mut Vec20,
     mask: &mut u8,
     t: f64,
@@ -209,7 +220,7 @@ pub fn advance(
             let mut x_end = *x;
             truck.step_in_mode(&mut x_end, *mask, &ua, &u1, dt)?;
             let ub = ua + u1 * dt;
-            let hit = if drive.liftoff { triggered(truck, &x_end, &ub, &u1, *mask, &k) } else { 0 };
+            let hit = if law == ContactLaw::Unilateral { triggered(truck, &x_end, &ub, &u1, *mask, &k) } else { 0 };
             if hit == 0 {
                 stats.segment(a, forces(truck, x, &ua, &u1, *mask), b, forces(truck, &x_end, &ub, &u1, *mask), flying(*mask));
                 *x = x_end;
