@@ -24,8 +24,13 @@ def study(fmu_path, out, *args):
 
 
 @pytest.fixture(scope="module")
-def sweep(fmu_path, tmp_path_factory):
-    out = tmp_path_factory.mktemp("study")
+def sweep_dir(tmp_path_factory):
+    return tmp_path_factory.mktemp("study")
+
+
+@pytest.fixture(scope="module")
+def sweep(fmu_path, sweep_dir):
+    out = sweep_dir
     r = study(fmu_path, out, "--no-plots", "--histories", "4")
     assert r.returncode == 0, r.stderr[-3000:]
     rows = list(csv.DictReader(open(out / "summary.csv")))
@@ -122,6 +127,21 @@ def test_plots_and_report_page(fmu_path, tmp_path):
     # D = (180 + 8·(80 − 10)) / (20 + 11.267) per cent.
     d = (180 + 8 * (80 - 10)) / (20 + 11.267)
     assert f"D = 740 / 31.267 = {d:.2f} %" in report
+
+
+def test_trafikverket_table_equals_the_product_formula_of_the_python_commands(sweep, sweep_dir):
+    """Eq. 1 is written twice, in the study (Rust) and in xtask/vbi.py (the bridge and Monte
+    Carlo commands): the study's table must equal the Python formula, so they cannot drift."""
+    import sys
+    sys.path.insert(0, str(ROOT / "xtask"))
+    import vbi
+    report = (sweep_dir / "report.md").read_text().splitlines()
+    start = report.index("| V m/s | km/h | D % |")
+    rows = [line.strip("|").split("|") for line in report[start + 2:] if line.startswith("|")]
+    L = 1.3 * (8 + 10 + 8) / 3
+    assert len(rows) == 5
+    for v, _, d in rows:
+        assert float(d) == pytest.approx(100 * vbi.trafikverket_daf(float(v), L), abs=0.005), (v, d)
 
 
 def test_histories_on_request_decimated(fmu_path, tmp_path):
