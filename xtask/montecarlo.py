@@ -254,10 +254,20 @@ def _road_only(fmu, vr, c, statics):
     return vals
 
 
+_DESCRIPTIONS = {}
+
+
+def _description(path):
+    """The model description of an unpacked FMU, parsed once per worker (~30 ms a time)."""
+    if path not in _DESCRIPTIONS:
+        from fmpy import read_model_description
+        _DESCRIPTIONS[path] = read_model_description(path)
+    return _DESCRIPTIONS[path]
+
+
 def _road_only_chunk(truck_path, cases):
-    from fmpy import read_model_description
     from fmpy.fmi2 import FMU2Slave
-    md = read_model_description(truck_path)
+    md = _description(truck_path)
     vr = {v.name: v.valueReference for v in md.modelVariables}
     # cases.csv column ← the FMU's statistics output
     pairs = [(f"{k}{i}", f) for i in AXLES for k, f in (("F_max", f"F{i}_max"), ("F_min", f"F{i}_min"), ("DLC", f"DLC{i}"), ("t_off", f"t_off{i}"))]
