@@ -238,8 +238,8 @@ def unpacked(data: bytes, sha: str, kind: str) -> str:
     return str(final)
 
 
-def _road_only(fmu, vr, c, statics):
-    """One road-only case on an instantiated FMU2Slave (reset afterwards)."""
+def _set_up(fmu, vr, c):
+    """A road-only case on an instantiated FMU2Slave, initialized; returns its end time."""
     t_end = c["approach"] + c["duration"]
     fmu.setupExperiment(startTime=0.0, stopTime=t_end)
     fmu.setInteger([vr["road_profile"], vr["iso_class"], vr["road_seed"]], [5, CLASSES.index(c["cls"]) + 1, c["realisation"]])
@@ -247,6 +247,12 @@ def _road_only(fmu, vr, c, statics):
     fmu.setReal([vr["Vx"], vr["load_fraction"], vr["stats_start"]], [c["speed"], c["load"], c["approach"]])
     fmu.enterInitializationMode()
     fmu.exitInitializationMode()
+    return t_end
+
+
+def _road_only(fmu, vr, c, statics):
+    """One road-only case: one doStep; the statistics outputs `statics` (reset afterwards)."""
+    t_end = _set_up(fmu, vr, c)
     fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=t_end)
     vals = fmu.getReal(statics)
     fmu.terminate()
@@ -670,13 +676,7 @@ def bench(argv):
     f.instantiate()
     floor = 0.0
     for c in cases:
-        t_end = c["approach"] + c["duration"]
-        f.setupExperiment(startTime=0.0, stopTime=t_end)
-        f.setInteger([vr["road_profile"], vr["iso_class"], vr["road_seed"]], [5, CLASSES.index(c["cls"]) + 1, c["realisation"]])
-        f.setBoolean([vr["tyre_liftoff"]], [c["liftoff"]])
-        f.setReal([vr["Vx"], vr["load_fraction"], vr["stats_start"]], [c["speed"], c["load"], c["approach"]])
-        f.enterInitializationMode()
-        f.exitInitializationMode()
+        t_end = _set_up(f, vr, c)
         t0 = time.perf_counter()
         f.doStep(currentCommunicationPoint=0.0, communicationStepSize=t_end)
         floor += time.perf_counter() - t0

@@ -11,7 +11,14 @@ use crate::testcmd::venv_python;
 use crate::util::{root, run, Result};
 
 pub fn cmd(args: &[String]) -> Result {
-    let script = root().join("xtask").join("bridge_study.py");
+    run_product_script("bridge_study.py", "--xtask", args)
+}
+
+/// Runs a Python command of the product (`xtask/<script>`) in the pinned venv with the full
+/// TimberTruck.fmu, our Bridge.fmu unless `--bridge-fmu` is given, and this binary as the
+/// native master (passed as `master_flag`).
+pub fn run_product_script(script: &str, master_flag: &str, args: &[String]) -> Result {
+    let script = root().join("xtask").join(script);
     let python = venv_python()?;
     if args.iter().any(|a| a == "--help" || a == "-h") {
         return run(Command::new(&python).arg(&script).args(["--fmu", "-", "--help"]));
@@ -19,7 +26,7 @@ pub fn cmd(args: &[String]) -> Result {
     let truck = fmu::build(false)?;
     let exe = std::env::current_exe().map_err(|e| format!("cannot find the xtask binary: {e}"))?;
     let mut cmd = Command::new(&python);
-    cmd.arg(&script).arg("--fmu").arg(&truck).arg("--xtask").arg(exe);
+    cmd.arg(&script).arg("--fmu").arg(&truck).arg(master_flag).arg(exe);
     if !args.iter().any(|a| a == "--bridge-fmu" || a.starts_with("--bridge-fmu=")) {
         cmd.arg("--bridge-fmu").arg(fmu::bridge_fmu_path());
     }
