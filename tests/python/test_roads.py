@@ -295,3 +295,55 @@ def test_profile_file_errors_name_the_file_and_line(slave, tmp_path):
             b.fmu.exitInitializationMode()
         msg = [m for st, _, m in b.messages if st == 3][-1]
         assert name in msg and needle in msg, msg
+
+
+STATS = [f"{k}" for i in range(1, 5) for k in (f"F{i}_max", f"F{i}_min", f"F{i}_mean", f"F{i}_std", f"DLC{i}", f"t_off{i}")]
+
+
+@pytest.mark.parametrize("liftoff", [False, True])
+def test_force_statistics_through_the_c_abi_against_a_1_khz_history(slave, liftoff):
+    """The FMU's statistics outputs after one fmi2DoStep of 4 s against the 1 kHz history of
+    F1..F4 and contact1..4 of a second instance (unladen, class E, 20 m/s: wheels leave the road).
+    At 20 m/s the ISO road's 20 mm nodes are 1 ms apart: every history point is one of the
+    FMU's internal samples, so its peaks bound the history's."""
+    case = dict(ints={"iso_class": 5, "road_seed": 4}, stop=4.0, Vx=20.0, load_fraction=0.0, stats_start=0.5)
+    one = setup(slave, 5, liftoff, **case)
+    one.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=4.0)
+    got = dict(zip(STATS, one.get(*STATS)))
+    fine = setup(slave, 5, liftoff, **case)
+    cvr = fine.refs([f"contact{i}" for i in range(1, 5)])
+    F, C = [], []
+    for k in range(4001):
+        if k >= 500:
+            F.append(fine.get("F1", "F2", "F3", "F4"))
+            C.append(fine.fmu.getBoolean(cvr))
+        if k < 4000:
+            fine.fmu.doStep(currentCommunicationPoint=k * 1e-3, communicationStepSize=1e-3)
+    F, C = np.array(F), np.array(C, dtype=bool)
+    static = np.array(fine.get("F1_static", "F2_static", "F3_static", "F4_static"))
+    for i in range(4):
+        f = F[:, i]
+        a, b = f[:-1], f[1:]
+        # The definitions, from the history: linear between samples.
+        mean = np.sum(a + b) / 2 * 1e-3 / 3.5
+        d_a, d_b = a - mean, b - mean
+        std = np.sqrt(np.sum(d_a ** 2 + d_a * d_b + d_b ** 2) / 3 * 1e-3 / 3.5)
+        with np.errstate(invalid="ignore", divide="ignore"):  # np.where evaluates every branch
+            tension = np.sum(np.where((a < 0) & (b < 0), 1e-3, np.where(a < 0, 1e-3 * a / (a - b), np.where(b < 0, 1e-3 * b / (b - a), 0.0))))
+        if not liftoff:
+            # Every 1 ms sample is an internal sample and nothing happens between: equal.
+            assert got[f"F{i + 1}_max"] == pytest.approx(f.max(), abs=1e-9 * static[i])
+            assert got[f"F{i + 1}_min"] == pytest.approx(f.min(), abs=1e-9 * static[i])
+            assert got[f"F{i + 1}_mean"] == pytest.approx(mean, abs=1e-9 * static[i])
+            assert got[f"F{i + 1}_std"] == pytest.approx(std, rel=1e-7)
+            assert got[f"t_off{i + 1}"] == pytest.approx(tension, abs=1e-9), i
+        else:
+            # Lift-off and landing split internal steps between the samples: close, not equal.
+            rng = f.max() - f.min()
+            assert abs(got[f"F{i + 1}_max"] - f.max()) < 0.01 * rng and abs(got[f"F{i + 1}_min"] - f.min()) < 0.01 * rng
+            assert abs(got[f"F{i + 1}_mean"] - mean) < 2e-3 * std and abs(got[f"F{i + 1}_std"] - std) < 0.01 * std
+            flights = np.count_nonzero(np.diff(C[:, i].astype(int)) == -1) + (not C[0, i])
+            assert abs(got[f"t_off{i + 1}"] - np.count_nonzero(~C[:, i]) * 1e-3) <= 1e-3 * max(flights, 1), i
+            assert got[f"F{i + 1}_min"] >= 0.0
+        assert got[f"DLC{i + 1}"] == pytest.approx(got[f"F{i + 1}_std"] / static[i], rel=1e-14)
+    assert sum(got[f"t_off{i}"] for i in range(1, 5)) > 0.01, "the case must leave the road (or pull)"
