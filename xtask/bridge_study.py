@@ -122,9 +122,6 @@ def parse(argv):
     return o
 
 
-trafikverket_daf = vbi.trafikverket_daf
-
-
 def deck_truck(beam, load, v, deck, liftoff):
     """The truck of a case: the joint's step at the entrance, the bump ending there."""
     return vbi.Truck(Vx=v, load_fraction=load, tyre_liftoff=liftoff, road_profile=DECKS[deck], step_x=beam.x0,
@@ -232,9 +229,6 @@ def main(argv=None):
     return rows
 
 
-slab_beam = vbi.slab_beam
-
-
 PLATOON = dict(spans=[10.0, 30.0], gaps=[5.0, 10.0, 20.0, 30.0, 40.0, 50.0], speeds=[5.0, 10.0, 15.0, 20.0, 25.0],
                loads=[("full", 1.0), ("none", 0.0)])
 
@@ -246,7 +240,7 @@ def platoon(o, out):
     g = PLATOON
     runs, keys = [], []
     for L in g["spans"]:
-        beam = slab_beam(L)
+        beam = vbi.slab_beam(L)
         for ln, lf in g["loads"]:
             for v in g["speeds"]:
                 t = vbi.Truck(Vx=v, load_fraction=lf)
@@ -281,10 +275,10 @@ def platoon(o, out):
              "Two identical trucks at one speed on a smooth deck (linear tyre, iterated master, "
              f"{o.step * 1e3:g} ms), the gap from the leader's last axle group to the follower's front axle group "
              f"(headway = gap + {S4 - S1:.3f} m). Bridges: one wheel line of a solid concrete slab, depth 0.06·L "
-             "(see slab_beam in xtask/bridge_study.py). Cells: largest midspan deflection of the platoon over that of "
+             "(see slab_beam in xtask/vbi.py). Cells: largest midspan deflection of the platoon over that of "
              "one truck (> 1: the platoon governs), and the platoon's DAF.", ""]
     for L in g["spans"]:
-        b = slab_beam(L)
+        b = vbi.slab_beam(L)
         lines += [f"## {L:g} m span (f1 = {b.f1():.2f} Hz, EI {b.EI:.3g} N·m², {b.mu:g} kg/m, ζ {b.zeta:.3f})", ""]
         for ln, _ in g["loads"]:
             lines += [f"### {ln} load", "", "| gap | " + " | ".join(f"{v:g} m/s" for v in g["speeds"]) + " |",
@@ -365,7 +359,7 @@ def write_report(path, rows, beam, o):
                     convoy_text = f", {o.trucks} trucks {hw:g} m apart" if o.trucks > 1 else ""
                     lines.append(f"| {ln}, {tyre}{convoy_text} | " + " | ".join(cells) + " |")
         lines += ["", "Trafikverket's dynamic amplification for comparison (report eq. 1 with L = the span): "
-                  + ", ".join(f"{v:g} m/s: {1 + trafikverket_daf(v, beam.L):.3f}" for v in o.speeds), ""]
+                  + ", ".join(f"{v:g} m/s: {1 + vbi.trafikverket_daf(v, beam.L):.3f}" for v in o.speeds), ""]
     lines += ["\"off N ms\": the most time any axle group spent without contact while on the span (lift-off tyre).", ""]
     path.write_text("\n".join(lines))
 

@@ -23,6 +23,7 @@ from __future__ import annotations
 import argparse
 import csv
 import hashlib
+import io
 import json
 import math
 import os
@@ -184,17 +185,23 @@ def case_id(cls, speed, load, span, r):
     return f"{cls}_v{speed:g}_l{load:g}_s{span:g}_r{r}"
 
 
-def make_cases(o, approach):
-    """The grid in its order: class, speed, load, span, realisation."""
+def make_cases(o, approach, s4):
+    """The grid in its order: class, speed, load, span, realisation. A case carries its end
+    time and, with a span, its bridge (the slab rule, its left support where the approach
+    ends: s4 is the truck's last axle group behind its front) and its communication step."""
     cases = []
     for cls in o.class_list:
         for v in o.speed_list:
             for load in o.load_list:
                 for span in o.span_list:
+                    a = approach[load]
+                    c = dict(cls=cls, speed=v, load=load, span=span, approach=a, duration=o.duration, liftoff=o.tyre == "liftoff")
+                    if span > 0:
+                        c.update(beam=vbi.slab_beam(span, x0=v * a), t_end=a + (span + s4) / v + 0.1, h=coupling_step(v))
+                    else:
+                        c.update(t_end=a + o.duration)
                     for r in range(1, o.realisations + 1):
-                        cases.append(dict(case_id=case_id(cls, v, load, span, r), cls=cls, speed=v, load=load, span=span,
-                                          realisation=r, approach=approach[load], duration=o.duration,
-                                          liftoff=o.tyre == "liftoff"))
+                        cases.append(dict(c, case_id=case_id(cls, v, load, span, r), realisation=r))
     return cases
 
 
@@ -221,7 +228,7 @@ def unpacked(data: bytes, sha: str, kind: str) -> str:
     if not final.exists():
         tmp = pathlib.Path(tempfile.mkdtemp(dir=_cache_dir()))
         if kind == "fmu":
-            with zipfile.ZipFile(__import__("io").BytesIO(data)) as z:
+            with zipfile.ZipFile(io.BytesIO(data)) as z:
                 z.extractall(tmp / "x")
             src = tmp / "x"
         else:
@@ -240,7 +247,7 @@ def unpacked(data: bytes, sha: str, kind: str) -> str:
 
 def _set_up(fmu, vr, c):
     """A road-only case on an instantiated FMU2Slave, initialized; returns its end time."""
-    t_end = c["approach"] + c["duration"]
+    t_end = c["t_end"]
     fmu.setupExperiment(startTime=0.0, stopTime=t_end)
     fmu.setInteger([vr["road_profile"], vr["iso_class"], vr["road_seed"]], [5, CLASSES.index(c["cls"]) + 1, c["realisation"]])
     fmu.setBoolean([vr["tyre_liftoff"]], [c["liftoff"]])
@@ -294,25 +301,16 @@ def _road_only_chunk(truck_path, cases):
     return rows
 
 
-def _bridge_beam(c, bridge_vars):
-    """The default bridge of a span: the slab rule, its left support where the approach ends."""
-    return vbi.slab_beam(c["span"], x0=c["speed"] * c["approach"])
-
-
-def _coupled_chunk(truck_file, bridge_file, master, cases, s):
+def _coupled_chunk(truck_file, bridge_file, master, cases):
     """Cases with a bridge: one call of the native master for the chunk."""
     with tempfile.TemporaryDirectory(dir=_cache_dir()) as tmp:
         tmp = pathlib.Path(tmp)
         lines = []
-        beams = {}
         for c in cases:
-            beam = _bridge_beam(c, None)
-            beams[c["case_id"]] = beam
-            t_end = c["approach"] + (beam.L + s[4 - 1]) / c["speed"] + 0.1
             truck = (f"Vx={c['speed']!r} load_fraction={c['load']!r} tyre_liftoff={int(c['liftoff'])} road_profile=5 "
                      f"iso_class={CLASSES.index(c['cls']) + 1} road_seed={c['realisation']}")
-            bset = " ".join(f"{k}={v!r}" for k, v in beam.settings().items() if k != "n_modes")
-            lines.append(f"{c['case_id']} | {truck} | {bset} | h={coupling_step(c['speed'])!r} t_end={t_end!r} scheme=iterated")
+            bset = " ".join(f"{k}={v!r}" for k, v in c["beam"].settings().items() if k != "n_modes")
+            lines.append(f"{c['case_id']} | {truck} | {bset} | h={c['h']!r} t_end={c['t_end']!r} scheme=iterated")
         (tmp / "cases.txt").write_text("\n".join(lines) + "\n")
         r = subprocess.run([master, "couple", "--cases", str(tmp / "cases.txt"), "--truck-fmu", truck_file, "--bridge-fmu", bridge_file,
                             "--out", str(tmp / "h"), "--jobs", "1", "--quiet"], capture_output=True, text=True)
@@ -320,7 +318,7 @@ def _coupled_chunk(truck_file, bridge_file, master, cases, s):
             raise RuntimeError(f"the native master failed: {r.stderr.strip()[-2000:]}")
         rows = []
         for c in cases:
-            beam = beams[c["case_id"]]
+            beam = c["beam"]
             res = vbi.history_result(vbi.read_history(tmp / "h" / f"{c['case_id']}.bin"))
             row = {"F_static_max": float(np.max(res.static_loads)), "daf": vbi.daf(res, beam)}
             for i in range(4):
@@ -329,7 +327,7 @@ def _coupled_chunk(truck_file, bridge_file, master, cases, s):
                 row[f"F_max{i + 1}"] = float(f.max())
                 row[f"F_min{i + 1}"] = float(f.min())
                 row[f"DLC{i + 1}"] = float(np.std(f) / res.static_loads[i])
-                row[f"t_off{i + 1}"] = float(np.count_nonzero(~res.contact[on, i]) * coupling_step(c["speed"]))
+                row[f"t_off{i + 1}"] = float(np.count_nonzero(~res.contact[on, i]) * c["h"])
             rows.append(_row(c, row))
         return rows
 
@@ -360,7 +358,7 @@ def run_chunk(payload, cases):
         tf = unpacked(payload["truck"], payload["truck_sha"], "file")
         bf = unpacked(payload["bridge"], payload["bridge_sha"], "file")
         master = unpacked(payload["master"], payload["master_sha"], "file")
-        rows += _coupled_chunk(tf, bf, master, bridge, payload["offsets"])
+        rows += _coupled_chunk(tf, bf, master, bridge)
     return rows
 
 
@@ -375,16 +373,13 @@ def _payload(o):
     p = {"system": platform.system(), "machine": platform.machine()}
     for k, path in (("truck", o.fmu), ("bridge", o.bridge_fmu), ("master", o.master)):
         p[k], p[f"{k}_sha"] = blob(path)
-    _, v = _variables(o.fmu)
-    p["offsets"] = [float(v[f"s{i}"].start) for i in AXLES]
     return p
 
 
 def cost(c):
     """Estimated seconds of a case: ~0.2 µs per internal step of the road-only FMU (a node
     every 20 mm), ~12 µs per coupled 1 ms step (both FMUs, the iterated master)."""
-    t = c["approach"] + c["duration"] if c["span"] == 0 else c["approach"] + (c["span"] + 20.3) / c["speed"]
-    return t * c["speed"] / ISO_NODE * 2e-7 if c["span"] == 0 else t / coupling_step(c["speed"]) * 12e-6
+    return c["t_end"] * c["speed"] / ISO_NODE * 2e-7 if c["span"] == 0 else c["t_end"] / c["h"] * 12e-6
 
 
 def chunks(cases, target=0.3):
@@ -474,7 +469,7 @@ def run(o):
             raise Refused(f"{out} holds a run with other {diff}: give another --out (or delete it) to start afresh")
     sig_path.write_text(json.dumps(signature, indent=1) + "\n")
     approach = {load: approach_time(o.fmu, load) for load in o.load_list}
-    cases = make_cases(o, approach)
+    cases = make_cases(o, approach, vbi.axle_offsets(o.fmu)[3])
     done = read_done(csv_path)
     todo = [c for c in cases if c["case_id"] not in done]
     prog = Progress(len(cases), len(cases) - len(todo), o.quiet)
@@ -666,7 +661,7 @@ def bench(argv):
     # Floor: the doStep calls alone, in this process.
     opts = parse(["--fmu", o.fmu] + grid)
     approach = {load: approach_time(o.fmu, load) for load in opts.load_list}
-    cases = make_cases(opts, approach)
+    cases = make_cases(opts, approach, vbi.axle_offsets(o.fmu)[3])
     from fmpy import extract, read_model_description
     from fmpy.fmi2 import FMU2Slave
     md = read_model_description(o.fmu)

@@ -21,18 +21,15 @@ AXLES = ["truck front", "truck rear", "trailer front", "trailer rear"]
 STYLES = {"FullLoad": "-", "HalfLoad": "--", "NoLoad": ":"}
 
 
-COLUMNS = ["time", "road1", "road2", "road3", "road4", "F1", "F2", "F3", "F4", "x1", "x2", "x3", "x4", "y", "phi1", "Y", "phi2",
-           "w", "phi3", "contact1", "contact2", "contact3", "contact4"]  # study.rs HISTORY_COLUMNS
-
-
 def read_case(path):
     """A case's time history as written by the study for the plots: rows and columns, then the
-    rows, little-endian f64."""
+    rows, little-endian f64; the column names in columns.txt beside it."""
+    names = (path.parent / "columns.txt").read_text().split()
     a = np.fromfile(path, dtype="<f8")
     n, c = int(a[0]), int(a[1])
-    assert c == len(COLUMNS), f"{path}: {c} columns, {len(COLUMNS)} expected"
+    assert c == len(names), f"{path}: {c} columns, {len(names)} named"
     data = a[2:2 + n * c].reshape(n, c)
-    return {name: data[:, k] for k, name in enumerate(COLUMNS)}
+    return {name: data[:, k] for k, name in enumerate(names)}
 
 
 # Fixed margins: tight_layout took 0.1 s of every figure's 0.24 s.

@@ -184,7 +184,13 @@ impl TruckFmu {
             return truck.contact_forces(&self.x, &self.z, &self.external_rate(env));
         }
         let (u, ud) = self.road_now(env);
-        std::array::from_fn(|i| if drive::in_contact(self.contact, i) { truck.contact_force(&self.x, &u, &ud, i) } else { 0.0 })
+        drive::forces(truck, &self.x, &u, &ud, self.contact)
+    }
+
+    /// Model Exchange: the force statistics sampled at the current point.
+    fn sample_stats(&mut self, env: &Env) {
+        let f = self.forces_now(env);
+        self.stats.sample(env.time, f, drive::flying(self.contact));
     }
 
     /// ẋ now, in the current contact set.
@@ -648,8 +654,7 @@ impl Model for TruckFmu {
                 }
             }
         }
-        let f = self.forces_now(env);
-        self.stats.sample(env.time, f, drive::flying(self.contact));
+        self.sample_stats(env);
         let eps = 1e-12 * env.time.abs().max(1.0);
         let next = self.time_events.iter().copied().find(|&te| te > env.time + eps);
         Ok(EventInfo { next_event_time: next, ..EventInfo::default() })
@@ -658,8 +663,7 @@ impl Model for TruckFmu {
     /// Model Exchange samples the force statistics at the importer's accepted steps and events.
     fn completed_integrator_step(&mut self, env: &Env) {
         if self.built(env) && !self.at_rest_pending {
-            let f = self.forces_now(env);
-            self.stats.sample(env.time, f, drive::flying(self.contact));
+            self.sample_stats(env);
         }
     }
 

@@ -85,7 +85,7 @@ def test_the_command_writes_convoy_columns_and_the_platoon_study(fmu_path, our_b
     assert ratio[(10.0, "full", 25.0, 50.0)] == pytest.approx(1.0, abs=2e-3)
     # One cell against the monolithic solutions of one truck and of the platoon (30 m span,
     # 20 m/s, gap 5 m): the ratio of their largest midspan deflections.
-    beam, truck = bs.slab_beam(30.0), cp.Truck(Vx=20.0)
+    beam, truck = bs.vbi.slab_beam(30.0), cp.Truck(Vx=20.0)
     headway = 5.0 + cp.ref.TABLE2["s4"] - cp.ref.TABLE2["s1"]
     t1 = np.arange(0.0, cp.passage_time(beam, truck), 1e-3)
     t2 = np.arange(0.0, cp.passage_time(beam, truck) + headway / 20.0, 1e-3)

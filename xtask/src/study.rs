@@ -224,7 +224,7 @@ fn history_csv(rows: &[f64], every: usize) -> String {
             if j > 0 {
                 csv.push(',');
             }
-            if j >= 19 {
+            if HISTORY_COLUMNS[j].starts_with("contact") {
                 csv.push_str(if *x != 0.0 { "true" } else { "false" });
             } else {
                 let _ = write!(csv, "{x}");
@@ -235,7 +235,8 @@ fn history_csv(rows: &[f64], every: usize) -> String {
     csv
 }
 
-/// The history for the plots: rows and columns (as f64), then the rows, little-endian f64.
+/// The history for the plots: rows and columns (as f64), then the rows, little-endian f64
+/// (the column names are in `columns.txt` beside it).
 fn history_bin(rows: &[f64]) -> Vec<u8> {
     let mut b = Vec::with_capacity(16 + 8 * rows.len());
     for v in [(rows.len() / HISTORY_COLUMNS.len()) as f64, HISTORY_COLUMNS.len() as f64].iter().chain(rows) {
@@ -355,6 +356,7 @@ pub fn run(o: &Options) -> Result<Vec<(String, String, f64, String, bool, Vec<Ax
     }
     if o.plots {
         fs::create_dir_all(plot_data(o)).map_err(|e| format!("cannot create {}: {e}", plot_data(o).display()))?;
+        fs::write(plot_data(o).join("columns.txt"), HISTORY_COLUMNS.join("\n")).map_err(|e| e.to_string())?;
     }
     let started = Instant::now();
     let mut results = Vec::new();
