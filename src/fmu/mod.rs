@@ -35,6 +35,10 @@ pub struct TruckFmu {
     drive: Option<(RoadInput, (f64, Option<f64>))>,
     /// Model Exchange: the times where the road jumps or kinks under an axle group.
     time_events: Vec<f64>,
+    /// Model Exchange: the time event set for a predicted contact change.
+    predicted: Option<f64>,
+    /// Model Exchange: the time of the last event update.
+    last_event_update: f64,
     /// Tyres in contact: bit i set while tyre i touches the road.
     contact: u8,
     /// Before the first step: the state must be recomputed at rest for the current inputs.
@@ -54,6 +58,11 @@ pub struct TruckFmu {
     /// Force statistics since `stats.from` = max(stats_start, start time).
     stats: ForceStats,
 }
+
+/// How long after a predicted contact change its time event comes, s: late enough that the
+/// importer's state shows the crossed event indicator (not one that is zero, which CVODE
+/// would mask at the restart), early enough that the force misses nothing (≲ 1 N).
+const PREDICTION_MARGIN: f64 = 1e-6;
 
 fn refuse(msg: impl Into<String>) -> Fault {
     Fault::refuse(msg)
@@ -187,6 +196,24 @@ impl TruckFmu {
         drive::forces(truck, &self.x, &u, &ud, self.contact)
     }
 
+    /// Model Exchange with lift-off: the next time event for the contact, from the exact
+    /// solution ahead of the importer's current state (inputs held at their values and rates):
+    /// just after the first contact change within [`drive::LOOKAHEAD`], or the end of that
+    /// look-ahead, where it is renewed. A solver that steps over a brief crossing of an event
+    /// indicator, or that integrates past it, stops there all the same; `predicted` records it
+    /// so that the solver is restarted there.
+    fn predict_contact_change(&mut self, env: &Env) -> ModelResult<f64> {
+        let t = env.time;
+        let end = env.stop_time.unwrap_or(f64::INFINITY).min(t + drive::LOOKAHEAD);
+        let (z, dz) = (self.z, self.dz);
+        let truck = self.truck.as_mut().expect("settled");
+        let (d, _) = self.drive.as_ref().expect("settled");
+        let change = drive::next_contact_change(truck, d, &self.x, self.contact, t, end - t, &z, &dz, &mut self.scratch, &mut self.events)
+            .map_err(|e| Fault::fail(format!("predicting the next contact change from t = {t} s failed: {e}")))?;
+        self.predicted = change.map(|tc| tc + PREDICTION_MARGIN);
+        Ok(self.predicted.unwrap_or(end))
+    }
+
     /// Model Exchange: the force statistics sampled at the current point.
     fn sample_stats(&mut self, env: &Env) {
         let f = self.forces_now(env);
@@ -296,6 +323,8 @@ impl Model for TruckFmu {
             truck: None,
             drive: None,
             time_events: Vec::new(),
+            predicted: None,
+            last_event_update: f64::NEG_INFINITY,
             contact: FULL,
             at_rest_pending: true,
             x: Vec20::zeros(),
@@ -641,6 +670,8 @@ impl Model for TruckFmu {
 
     fn event_update(&mut self, env: &Env) -> ModelResult<EventInfo> {
         self.ready(env, "the model cannot be built")?;
+        let eps = 1e-12 * env.time.abs().max(1.0);
+        let contact_before = self.contact;
         if self.settings.tyre_liftoff {
             let (u, ud) = self.road_now(env);
             let truck = self.truck.as_ref().expect("settled");
@@ -655,9 +686,20 @@ impl Model for TruckFmu {
             }
         }
         self.sample_stats(env);
-        let eps = 1e-12 * env.time.abs().max(1.0);
-        let next = self.time_events.iter().copied().find(|&te| te > env.time + eps);
-        Ok(EventInfo { next_event_time: next, ..EventInfo::default() })
+        // An event passed since the last event update counts too: an importer may handle a time
+        // event a little late (fmusim takes an output point within 1e-5·t after it instead).
+        let since = self.last_event_update.min(env.time - eps);
+        let at = |te: f64| te > since && te <= env.time + eps;
+        // A restart is due where the right-hand side changes abruptly: at a road kink or jump, a
+        // contact change, and where one was predicted (see `predict_contact_change`).
+        let restart = self.time_events.iter().any(|&te| at(te)) || self.contact != contact_before || self.predicted.is_some_and(at);
+        let mut next = self.time_events.iter().copied().find(|&te| te > env.time + eps);
+        if self.settings.tyre_liftoff {
+            let te = self.predict_contact_change(env)?;
+            next = Some(next.map_or(te, |n| n.min(te)));
+        }
+        self.last_event_update = env.time;
+        Ok(EventInfo { next_event_time: next, values_changed: restart, ..EventInfo::default() })
     }
 
     /// Model Exchange samples the force statistics at the importer's accepted steps and events.
@@ -708,6 +750,9 @@ impl Model for TruckFmu {
         self.dz = Vec4::from(s.dz);
         self.stats_start = s.stats_start;
         self.stats = s.stats.clone();
+        // Model Exchange: the event bookkeeping starts afresh (a rewind may revisit events).
+        self.predicted = None;
+        self.last_event_update = f64::NEG_INFINITY;
         // A state taken before initialization holds no settled vehicle yet.
         self.at_rest_pending = env.before_start();
     }

@@ -118,12 +118,18 @@ impl RoadInput {
             let seen: &[f64] = if half > 0.0 { &[b - half, b + half] } else { &[b] };
             for &xb in seen {
                 for &s in &self.offsets {
-                    let tau = self.t0 + (xb - self.x_start + s) / self.vx;
-                    let ta = self.t0 + ((tau - self.t0) / dt).floor() * dt;
-                    for te in [ta, ta + dt] {
+                    // The node interval that holds the breakpoint; a breakpoint on a node (to
+                    // rounding: the road's own node times and positions round differently) may
+                    // have its jump in the interval on either side, so both are taken.
+                    let k = (xb - self.x_start + s) / self.vx / dt;
+                    let (lo, hi) = ((k - 1e-6).floor(), (k + 1e-6).ceil());
+                    let mut j = lo;
+                    while j <= hi {
+                        let te = self.t0 + j * dt;
                         if te > self.t0 && te <= until {
                             out.push(te);
                         }
+                        j += 1.0;
                     }
                 }
             }
@@ -283,6 +289,37 @@ pub fn advance(
         }
     }
     Ok(())
+}
+
+/// Model Exchange: how far ahead [`next_contact_change`] looks, s. The prediction holds the
+/// inputs z at their current values and rates, so it is renewed at least this often.
+pub const LOOKAHEAD: f64 = 0.02;
+
+/// The time of the first contact change after t on the exact solution from (x, mask) under the
+/// built-in road plus `z + ż·(τ − t)`, if there is one within [t, t + horizon]: located as in
+/// [`advance`] (to 1e-10 s, on its late side, so the tyre's event function has changed sign).
+#[allow(clippy::too_many_arguments)]
+pub fn next_contact_change(
+    truck: &mut Truck,
+    drive: &RoadInput,
+    x: &Vec20,
+    mask: u8,
+    t: f64,
+    horizon: f64,
+    z: &Vec4,
+    zdot: &Vec4,
+    boundaries: &mut Vec<f64>,
+    events: &mut Vec<ContactEvent>,
+) -> Result<Option<f64>, ModelError> {
+    if horizon <= 0.0 {
+        return Ok(None);
+    }
+    let (mut x, mut mask) = (*x, mask);
+    // The prediction is not part of the trajectory: its samples go nowhere.
+    let mut stats = ForceStats::new(f64::INFINITY, [0.0; 4]);
+    events.clear();
+    advance(truck, drive, ContactLaw::Unilateral, &mut x, &mut mask, t, horizon, z, zdot, boundaries, events, &mut stats)?;
+    Ok(events.first().map(|e| e.time))
 }
 
 /// Contact forces in contact set `mask`, N: zero for a tyre off the road.

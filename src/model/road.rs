@@ -60,7 +60,35 @@ pub struct Tabulated {
     dx: Option<f64>,
 }
 
+/// A table's kink counts as a breakpoint where a straight stretch of at least this length
+/// begins or ends, m: over such a stretch a solver's step can grow past a short feature that
+/// follows. Between the short segments of a rough table (an ISO road's 20 mm) the solver's
+/// steps stay short by themselves, and a restart at every point would only cost accuracy.
+pub const STRAIGHT_RUN: f64 = 0.25;
+
 impl Tabulated {
+    /// The points where the slope changes and one of the two segments there (the level road
+    /// beyond the table's ends counts as endless) is at least `min_run` long, m.
+    pub fn kinks(&self, min_run: f64) -> Vec<f64> {
+        let n = self.x.len();
+        let seg = |k: usize| -> (f64, f64) {
+            // Segment k runs from point k-1 to point k; 0 and n are the level road outside.
+            if k == 0 || k == n {
+                (f64::INFINITY, 0.0)
+            } else {
+                let dx = self.x[k] - self.x[k - 1];
+                (dx, (self.h[k] - self.h[k - 1]) / dx)
+            }
+        };
+        (0..n)
+            .filter(|&i| {
+                let ((la, sa), (lb, sb)) = (seg(i), seg(i + 1));
+                (sa - sb).abs() > 1e-12 * sa.abs().max(sb.abs()).max(1e-9) && la.max(lb) >= min_run
+            })
+            .map(|i| self.x[i])
+            .collect()
+    }
+
     /// Points must be strictly increasing in x, at least two, all finite (callers check).
     pub fn new(x: Vec<f64>, h: Vec<f64>, uniform: bool) -> Self {
         let mut cum = Vec::with_capacity(x.len());
@@ -230,7 +258,8 @@ impl Profile {
             Profile::Bump { x, width, .. } => vec![*x, x + width],
             Profile::Step { x, .. } => vec![*x],
             Profile::Plank { x, width, .. } => vec![*x, x + width],
-            Profile::Flat | Profile::Sine { .. } | Profile::Table(_) => Vec::new(),
+            Profile::Table(t) => t.kinks(STRAIGHT_RUN),
+            Profile::Flat | Profile::Sine { .. } => Vec::new(),
         }
     }
 
