@@ -108,7 +108,7 @@ def fmucheck(fmu, workdir, kind, stop, step, input_csv=None, outputs=2000):
     """The FMU Compliance Checker: kind 'me' (its forward Euler with event handling, step
     `step`) or 'cs' (communication step `step`), its own start values, inputs from a CSV."""
     out = pathlib.Path(workdir) / f"fmucheck-{kind}.csv"
-    cmd = [binary("fmucheck"), "-k", kind, "-h", repr(step), "-s", repr(stop), "-n", str(outputs),
+    cmd = [binary("fmucheck"), "-k", kind, "-h", repr(float(step)), "-s", repr(float(stop)), "-n", str(outputs),
            "-o", str(out), "-t", str(workdir), "-l", "3"]
     if input_csv is not None:
         cmd += ["-i", str(input_csv)]
@@ -127,6 +127,7 @@ oms_setResultFile("m", "{result}", 1)
 oms_setStopTime("m", {stop!r})
 {settings}
 oms_instantiate("m")
+{late_sets}
 oms_initialize("m")
 oms_simulate("m")
 oms_terminate("m")
@@ -136,22 +137,26 @@ oms_delete("m")
 
 def omsimulator(fmu, workdir, interface, start_values, stop, tolerance=1e-8, step=1e-3):
     """OMSimulator from a Lua script: ME in a strongly coupled system (its CVODE, `tolerance`),
-    CS in a weakly coupled one (communication step `step`). Results every `step`."""
+    CS in a weakly coupled one (communication step `step`). Results every 1 ms."""
     workdir = pathlib.Path(workdir)
     tmp = workdir / f"oms-{interface}"
     shutil.rmtree(tmp, ignore_errors=True)
     tmp.mkdir(parents=True)
     result = tmp / "result.csv"
-    sets = []
+    sets, late_sets = [], []
     for k, v in start_values.items():
-        kind = "Boolean" if isinstance(v, bool) else "Integer" if isinstance(v, int) else "String" if isinstance(v, str) else "Real"
-        value = f'"{v}"' if isinstance(v, str) else _text(v)
-        sets.append(f'oms_set{kind}("m.root.tt.{k}", {value})')
-    settings = [f"oms_setTolerance(\"m\", {tolerance!r})"] if interface == "me" else []
-    settings.append(f'oms_setFixedStepSize("m.root", {step!r})')
+        if isinstance(v, str):
+            # OMSimulator applies a String start value only once the FMU is instantiated.
+            late_sets.append(f'oms_setString("m.root.tt.{k}", "{v}")')
+            continue
+        kind = "Boolean" if isinstance(v, bool) else "Integer" if isinstance(v, int) else "Real"
+        sets.append(f'oms_set{kind}("m.root.tt.{k}", {_text(v)})')
+    # ME: OMSimulator's CVODE with its own step control (a fixed step size would pin CVODE's
+    # step and make it fail at the first road event); CS: the communication step.
+    settings = [f"oms_setTolerance(\"m\", {tolerance!r})" if interface == "me" else f'oms_setFixedStepSize("m.root", {step!r})']
     script = OMS_SCRIPT.format(tmp=tmp.as_posix(), fmu=pathlib.Path(fmu).resolve().as_posix(),
                                system="oms_system_sc" if interface == "me" else "oms_system_wc",
-                               sets="\n".join(sets), result=result.as_posix(), stop=float(stop),
+                               sets="\n".join(sets), late_sets="\n".join(late_sets), result=result.as_posix(), stop=float(stop),
                                settings="\n".join(settings))
     lua = tmp / "run.lua"
     lua.write_text(script)
@@ -184,6 +189,8 @@ FORCE_TOL, PEAK_TOL, OFF_ABS, OFF_REL, NEAR_CHANGE = 0.01, 0.01, 5e-3, 0.05, 3e-
 def agreement(reference: Run, run: Run, f_static, t=None):
     """Compares `run` with `reference` on the reference's time grid (or `t`)."""
     t = reference.time if t is None else t
+    # Within the run (an importer may stop one step short of a stop time it accumulates).
+    t = t[t <= run.time[-1] + 1e-9]
     fr, cr = reference.at(t)
     fg, cg = run.at(t)
     changes = [t[np.nonzero(np.diff(cr[i]))[0] + 1] for i in range(4)]

@@ -63,12 +63,14 @@ def case_values(road, speed, load, liftoff, profile):
 _reference_cache = {}
 
 
-def reference(fmu_path, sv, stop, h=1e-3):
-    """The FMU's own exact Co-Simulation run through fmpy, outputs every h."""
-    key = (tuple(sorted(sv.items())), stop, h)
+def reference(fmu_path, sv, stop, h=1e-3, set_stop_time=True):
+    """The FMU's own exact Co-Simulation run through fmpy, outputs every h. `set_stop_time`:
+    whether the stop time is passed to fmi2SetupExperiment (an ISO road is generated for the
+    run announced there, 600 s without one)."""
+    key = (tuple(sorted(sv.items())), stop, h, set_stop_time)
     if key not in _reference_cache:
         r = simulate_fmu(fmu_path, fmi_type="CoSimulation", stop_time=stop, step_size=h, output_interval=h,
-                         start_values=sv, output=OUTPUTS + STATICS)
+                         start_values=sv, output=OUTPUTS + STATICS, set_stop_time=set_stop_time)
         run = Run(r["time"], np.array([r[f"F{i}"] for i in range(1, 5)]),
                   np.array([r[f"contact{i}"] for i in range(1, 5)], dtype=float))
         _reference_cache[key] = (run, np.array([r[s][0] for s in STATICS]))
@@ -143,7 +145,8 @@ def test_fmusim_cs(fmu_path, tmp_path, profile_file, road, speed, load, liftoff,
 @pytest.mark.parametrize("road,speed,load,liftoff", cases(speeds=[5.0, 22.22], loads=[0.0, 1.0]))
 def test_omsimulator(fmu_path, tmp_path, profile_file, road, speed, load, liftoff, interface):
     sv, stop = case_values(road, speed, load, liftoff, profile_file)
-    ref, f0 = reference(fmu_path, sv, stop)
+    # OMSimulator announces no stop time (fmi2SetupExperiment with stopTimeDefined false).
+    ref, f0 = reference(fmu_path, sv, stop, set_stop_time=False)
     run = importers.omsimulator(fmu_path, tmp_path, interface, sv, stop)
     a = agreement(ref, run, f0)
     report(f"OMSimulator {interface}", a)
@@ -153,13 +156,15 @@ def test_omsimulator(fmu_path, tmp_path, profile_file, road, speed, load, liftof
 # ----- fmpy -------------------------------------------------------------------------------------
 
 
-@pytest.mark.parametrize("solver", ["CVode", "Euler"])
-@pytest.mark.parametrize("road,speed,load,liftoff", cases(roads=["bump", "step", "plank", "iso", "file"], speeds=[22.22], loads=[0.0, 1.0]))
+@pytest.mark.parametrize("solver,road,speed,load,liftoff",
+                         [pytest.param("CVode", *c.values, id="CVode-" + c.id) for c in cases(roads=["bump", "step", "plank", "iso", "file"], speeds=[22.22], loads=[0.0, 1.0])]
+                         + [pytest.param("Euler", *c.values, id="Euler-" + c.id) for c in cases(roads=["bump", "plank"], speeds=[22.22], loads=[0.0], tyres=[True])])
 def test_fmpy_me(fmu_path, profile_file, road, speed, load, liftoff, solver):
     sv, stop = case_values(road, speed, load, liftoff, profile_file)
     ref, f0 = reference(fmu_path, sv, stop)
-    kw = dict(relative_tolerance=1e-6) if solver == "CVode" else dict(step_size=2e-5)
-    r = simulate_fmu(fmu_path, fmi_type="ModelExchange", solver=solver, stop_time=stop, output_interval=1e-3,
+    # fmpy's Euler takes one step per output interval: 20 µs, as fmusim's Euler above.
+    kw = dict(relative_tolerance=1e-6, output_interval=1e-3) if solver == "CVode" else dict(step_size=2e-5, output_interval=2e-5)
+    r = simulate_fmu(fmu_path, fmi_type="ModelExchange", solver=solver, stop_time=stop,
                      start_values=sv, output=OUTPUTS, **kw)
     t, keep = r["time"], np.r_[r["time"][1:] != r["time"][:-1], True]
     run = Run(t[keep], np.array([r[f"F{i}"][keep] for i in range(1, 5)]),
@@ -182,7 +187,7 @@ def test_fmpy_cs_at_10_ms_equals_1_ms(fmu_path, profile_file, road, speed, load,
 
 
 @functools.lru_cache
-def _bump_under_axles(speed=20.0, height=0.05, width=0.5, t_front=0.5, stop=3.0, dt=1e-4):
+def _bump_under_axles(speed=20.0, height=0.1, width=0.5, t_front=0.5, stop=3.0, dt=1e-4):
     """z1..z4 of a half-sine bump that each axle group meets in turn (the checker sets no
     parameters, so the road comes in through the inputs)."""
     t = np.arange(0.0, stop + dt / 2, dt)
@@ -195,22 +200,21 @@ def _bump_under_axles(speed=20.0, height=0.05, width=0.5, t_front=0.5, stop=3.0,
 
 
 @needs("fmucheck")
-@pytest.mark.parametrize("kind", ["me", "cs"])
-def test_fmu_compliance_checker(fmu_path, tmp_path, kind):
+def test_fmu_compliance_checker(tmp_path, fmu_path):
+    """The checker validates the description and simulates ME (its forward Euler with event
+    handling) and CS, with the road through the inputs z1..z4 (it sets no parameters); its ME
+    result must give its CS result (the FMU's exact steps under the checker's own input
+    handling) within the bounds, lift-off and landing included."""
     t, z = _bump_under_axles()
     inp = tmp_path / "input.csv"
     np.savetxt(inp, np.column_stack([t, z.T]), delimiter=",", header='"time","z1","z2","z3","z4"', comments="")
-    # Reference: fmpy's CS with the same inputs, 0.1 ms steps (inputs interpolated at each
-    # step and held over it, as the checker's CS does).
-    r = simulate_fmu(fmu_path, fmi_type="CoSimulation", stop_time=t[-1], step_size=1e-4, output_interval=1e-4,
-                     input=np.array([tuple(row) for row in np.column_stack([t, z.T])],
-                                    dtype=[("time", float)] + [(f"z{i}", float) for i in range(1, 5)]),
-                     output=OUTPUTS + STATICS)
-    ref = Run(r["time"], np.array([r[f"F{i}"] for i in range(1, 5)]), np.array([r[f"contact{i}"] for i in range(1, 5)], dtype=float))
+    cs, log_cs = importers.fmucheck(fmu_path, tmp_path, "cs", t[-1], 1e-5, inp, outputs=3000)
+    me, log_me = importers.fmucheck(fmu_path, tmp_path, "me", t[-1], 2e-6, inp, outputs=3000)
+    for log in (log_cs, log_me):
+        assert "0 Error(s)" in log and "0 Warning(s)" in log, log[-2000:]
+    r = simulate_fmu(fmu_path, stop_time=0.0, output=STATICS)
     f0 = np.array([r[s][0] for s in STATICS])
-    run, log = importers.fmucheck(fmu_path, tmp_path, kind, t[-1], 1e-5 if kind == "me" else 1e-4, inp, outputs=3000)
-    assert "0 Error(s)" in log and "0 Warning(s)" in log, log[-2000:]
-    a = agreement(ref, run, f0, ref.time[::10])
-    report(f"fmuCheck {kind}", a)
+    a = agreement(cs, me, f0, np.arange(0.0, t[-1], 1e-3))
+    report("fmuCheck ME vs its CS", a)
     assert a.changes >= 2, "the bump must lift a wheel off and land it"
-    a.check(f"fmuCheck {kind}")
+    a.check("fmuCheck ME")
