@@ -181,7 +181,9 @@ fn tables() -> &'static Tables {
                 max_output_derivative_order: 0,
                 can_interpolate_inputs: false,
                 provides_directional_derivative: false,
-                completed_integrator_step_not_needed: true,
+                // Needed: the layer's input watch asks for a solver restart there when an
+                // importer changes the loads behind its solver (fmi2::instance::InputWatch).
+                completed_integrator_step_not_needed: false,
             },
         );
         Tables { info, slots }

@@ -7,7 +7,7 @@ use super::instance::{done, Call, Instance, Outcome};
 use super::logger::to_cstring;
 use super::model::Model;
 use super::variables::{Causality, VarType, Variability};
-use super::Status;
+use super::{Interface, Mode, Status};
 
 impl<M: Model> Instance<M> {
     #[cold]
@@ -81,8 +81,31 @@ impl<M: Model> Instance<M> {
         if let Err(s) = self.check_settable(C, vrs, VarType::Real) {
             return s;
         }
+        let watch = self.env.interface == Interface::ModelExchange && self.env.mode == Mode::ContinuousTimeMode && !self.inputs.changed_since_rhs;
+        let changed = watch && self.inputs_change(vrs, values);
         let r = self.model.set_real(&self.env, vrs, values);
-        done(self.apply(C, r))
+        let status = done(self.apply(C, r));
+        if changed && status == Status::Ok {
+            self.inputs.changed_since_rhs = true;
+        }
+        status
+    }
+
+    /// Whether setting `values` changes an input's value (Model Exchange's input watch).
+    fn inputs_change(&mut self, vrs: &[u32], values: &[f64]) -> bool {
+        let info = M::info();
+        let inputs: Vec<(u32, f64)> = vrs
+            .iter()
+            .zip(values)
+            .filter(|(&vr, _)| info.variable(vr).is_some_and(|v| v.causality == Causality::Input))
+            .map(|(&vr, &v)| (vr, v))
+            .collect();
+        if inputs.is_empty() {
+            return false;
+        }
+        let vr: Vec<u32> = inputs.iter().map(|p| p.0).collect();
+        let mut now = vec![0.0; vr.len()];
+        self.model.get_real(&self.env, &vr, &mut now).is_err() || inputs.iter().zip(&now).any(|((_, v), n)| v.to_bits() != n.to_bits())
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {

@@ -157,6 +157,33 @@ pub struct Instance<M: Model> {
     pub(crate) states: Store<M>,
     /// Strings handed out by fmi2GetString, valid until the next call.
     pub(crate) strings: Vec<CString>,
+    /// Model Exchange: inputs changed behind the importer's solver (see [`InputWatch`]).
+    pub(crate) inputs: InputWatch,
+}
+
+/// Model Exchange: inputs that an importer changes behind its own solver. Some importers
+/// (fmusim, fmpy) set continuous inputs only at their output points, after the solver has
+/// already integrated past that point (CVODE in CV_NORMAL mode, interpolating back) with the
+/// old inputs; they never re-evaluate the right-hand side with the new ones before going on
+/// from the solver's internal time. The layer sees it — an input changed at a time behind the
+/// latest right-hand side, and no right-hand side evaluated since — and asks for an event at
+/// fmi2CompletedIntegratorStep, whose fmi2NewDiscreteStates reports
+/// valuesOfContinuousStatesChanged so that the solver restarts with the new inputs. An importer
+/// that sets inputs before each right-hand side (a Modelica tool) never meets the condition.
+#[derive(Clone, Copy, Debug)]
+pub struct InputWatch {
+    /// Latest time of a right-hand side (fmi2GetDerivatives) since the last event, s.
+    pub rhs_horizon: f64,
+    /// An input changed value since the last right-hand side.
+    pub changed_since_rhs: bool,
+    /// An event was requested for it; the next event update restarts the solver.
+    pub restart: bool,
+}
+
+impl Default for InputWatch {
+    fn default() -> Self {
+        InputWatch { rhs_horizon: f64::NEG_INFINITY, changed_since_rhs: false, restart: false }
+    }
 }
 
 impl<M: Model> Instance<M> {
@@ -199,7 +226,7 @@ impl<M: Model> Instance<M> {
         let model = M::new(&env);
         let res = env.resource_dir.as_ref().map(|p| p.display().to_string()).unwrap_or_else(|| "none".into());
         env.event(|| format!("instantiated '{name}' for {} (GUID {}), resources: {res}", interface.name(), info.guid));
-        Some(Instance { env, model, states: Store::default(), strings: Vec::new() })
+        Some(Instance { env, model, states: Store::default(), strings: Vec::new(), inputs: InputWatch::default() })
     }
 
     pub fn name(&self) -> &str {
@@ -368,6 +395,7 @@ impl<M: Model> Instance<M> {
         self.env.time = 0.0;
         self.env.stop_time = None;
         self.model = M::new(&self.env);
+        self.inputs = InputWatch::default();
         Status::Ok
     }
 

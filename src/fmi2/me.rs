@@ -1,7 +1,7 @@
 //! The Model Exchange calls (standard section 3.2), and the directional derivatives that both
 //! interface types provide.
 
-use super::instance::{Call, Instance};
+use super::instance::{Call, Instance, InputWatch};
 use super::model::{EventInfo, Model};
 use super::variables::{Causality, VarType};
 use super::{Interface, Mode, Status};
@@ -55,7 +55,11 @@ impl<M: Model> Instance<M> {
             return s;
         }
         match self.model.get_derivatives(&self.env, out) {
-            Ok(()) => Status::Ok,
+            Ok(()) => {
+                self.inputs.changed_since_rhs = false;
+                self.inputs.rhs_horizon = self.inputs.rhs_horizon.max(self.env.time);
+                Status::Ok
+            }
             Err(f) => self.fault(C, f),
         }
     }
@@ -96,7 +100,12 @@ impl<M: Model> Instance<M> {
         const C: Call = Call::NewDiscreteStates;
         self.check(C)?;
         match self.model.event_update(&self.env) {
-            Ok(info) => Ok(info),
+            Ok(mut info) => {
+                // Inputs changed behind the solver: it must restart with them (see InputWatch).
+                info.values_changed |= self.inputs.restart;
+                self.inputs = InputWatch::default();
+                Ok(info)
+            }
             Err(f) => Err(self.fault(C, f)),
         }
     }
@@ -114,7 +123,13 @@ impl<M: Model> Instance<M> {
     pub fn completed_integrator_step(&mut self) -> Result<(bool, bool), Status> {
         self.check(Call::CompletedIntegratorStep)?;
         self.model.completed_integrator_step(&self.env);
-        Ok((false, false))
+        // A step event where the inputs changed behind the solver (see InputWatch).
+        let w = &mut self.inputs;
+        let behind = w.rhs_horizon > self.env.time + 1e-12 * self.env.time.abs().max(1.0);
+        if w.changed_since_rhs && behind {
+            w.restart = true;
+        }
+        Ok((w.restart, false))
     }
 
     /// fmi2GetDirectionalDerivative: unknowns are outputs (and, in Model Exchange, state

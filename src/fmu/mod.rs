@@ -202,16 +202,21 @@ impl TruckFmu {
     /// look-ahead, where it is renewed. A solver that steps over a brief crossing of an event
     /// indicator, or that integrates past it, stops there all the same; `predicted` records it
     /// so that the solver is restarted there.
-    fn predict_contact_change(&mut self, env: &Env) -> ModelResult<f64> {
+    fn predict_contact_change(&mut self, env: &Env) -> ModelResult<Option<f64>> {
         let t = env.time;
         let end = env.stop_time.unwrap_or(f64::INFINITY).min(t + drive::LOOKAHEAD);
+        if end <= t + 1e-12 * t.abs().max(1.0) {
+            // At the stop time: nothing ahead.
+            self.predicted = None;
+            return Ok(None);
+        }
         let (z, dz) = (self.z, self.dz);
         let truck = self.truck.as_mut().expect("settled");
         let (d, _) = self.drive.as_ref().expect("settled");
         let change = drive::next_contact_change(truck, d, &self.x, self.contact, t, end - t, &z, &dz, &mut self.scratch, &mut self.events)
             .map_err(|e| Fault::fail(format!("predicting the next contact change from t = {t} s failed: {e}")))?;
         self.predicted = change.map(|tc| tc + PREDICTION_MARGIN);
-        Ok(self.predicted.unwrap_or(end))
+        Ok(Some(self.predicted.unwrap_or(end)))
     }
 
     /// Model Exchange: the force statistics sampled at the current point.
@@ -695,8 +700,9 @@ impl Model for TruckFmu {
         let restart = self.time_events.iter().any(|&te| at(te)) || self.contact != contact_before || self.predicted.is_some_and(at);
         let mut next = self.time_events.iter().copied().find(|&te| te > env.time + eps);
         if self.settings.tyre_liftoff {
-            let te = self.predict_contact_change(env)?;
-            next = Some(next.map_or(te, |n| n.min(te)));
+            if let Some(te) = self.predict_contact_change(env)? {
+                next = Some(next.map_or(te, |n| n.min(te)));
+            }
         }
         self.last_event_update = env.time;
         Ok(EventInfo { next_event_time: next, values_changed: restart, ..EventInfo::default() })

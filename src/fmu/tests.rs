@@ -277,6 +277,9 @@ fn time_events_bracket_the_step_under_every_axle() {
     let mut m = new(Interface::ModelExchange);
     assert_eq!(m.setup_experiment(None, 0.0, Some(3.0)), Status::Ok);
     assert_eq!(m.set_integer(&[vr("road_profile")], &[2]), Status::Ok);
+    // The road's own events only (with lift-off, predicted contact changes come in between:
+    // `predicted_contact_changes_are_time_events_with_a_restart`).
+    assert_eq!(m.set_boolean(&[vr("tyre_liftoff")], &[false]), Status::Ok);
     assert_eq!(m.enter_initialization_mode(), Status::Ok);
     assert_eq!(m.exit_initialization_mode(), Status::Ok);
     let p = Params::default();
@@ -286,6 +289,8 @@ fn time_events_bracket_the_step_under_every_axle() {
     loop {
         assert_eq!(m.set_time(t), Status::Ok);
         let e = m.new_discrete_states().unwrap();
+        // The road kinks at each of its events: the importer's solver must restart there.
+        assert_eq!(e.values_changed, t > 0.0, "restart at t = {t}");
         match e.next_event_time {
             Some(te) => {
                 assert!(te > t);
@@ -295,12 +300,52 @@ fn time_events_bracket_the_step_under_every_axle() {
             None => break,
         }
     }
-    assert_eq!(events.len(), 8, "{events:?}");
-    for (i, s) in p.axle_offsets().iter().enumerate() {
-        let tau = (p.step_x + s) / p.Vx;
-        let (a, b) = (events[2 * i], events[2 * i + 1]);
-        assert!(a <= tau + 1e-12 && tau <= b + 1e-12 && (b - a - dt).abs() < 1e-12, "axle {i}: {tau} not in [{a}, {b}]");
+    // Per axle group, the nodes around the step: two, or three where the step lies on a node
+    // (the default step_x does at 20 m/s: either neighbouring interval may hold the jump).
+    let mut groups: Vec<Vec<f64>> = Vec::new();
+    for &te in &events {
+        match groups.last_mut() {
+            Some(g) if te - g[g.len() - 1] < 1.5 * dt => g.push(te),
+            _ => groups.push(vec![te]),
+        }
     }
+    assert_eq!(groups.len(), 4, "{events:?}");
+    for (i, (s, g)) in p.axle_offsets().iter().zip(&groups).enumerate() {
+        let tau = (p.step_x + s) / p.Vx;
+        let (a, b) = (g[0], g[g.len() - 1]);
+        let on_node = ((tau / dt) - (tau / dt).round()).abs() < 1e-6;
+        assert_eq!(g.len(), if on_node { 3 } else { 2 }, "axle {i}: {g:?}");
+        assert!(a < tau - 0.5 * dt && tau + 0.5 * dt < b + 1e-12 || !on_node && a <= tau && tau <= b, "axle {i}: {tau} not inside {g:?}");
+        assert!((b - a - (g.len() - 1) as f64 * dt).abs() < 1e-9, "axle {i}: node spacing {g:?}");
+    }
+}
+
+/// The layer's input watch: an input changed behind the solver (set at a time before the
+/// latest right-hand side, none evaluated since) asks for a step event and a restart; set before
+/// a right-hand side, as a Modelica tool does, it does not.
+#[test]
+fn inputs_changed_behind_the_solver_restart_it() {
+    let mut m = ready(Interface::ModelExchange);
+    assert!(!m.new_discrete_states().unwrap().values_changed);
+    assert_eq!(m.enter_continuous_time_mode(), Status::Ok);
+    let mut d = [0.0; 20];
+    // A solver that sets the input before its right-hand side: no event.
+    assert_eq!(m.set_time(0.002), Status::Ok);
+    assert_eq!(m.set_real(&[vr("z1")], &[0.01]), Status::Ok);
+    assert_eq!(m.get_derivatives(&mut d), Status::Ok);
+    assert_eq!(m.completed_integrator_step().unwrap(), (false, false));
+    // An importer that integrated ahead (to 0.01 s) and then sets a new input at 0.005 s.
+    assert_eq!(m.set_time(0.01), Status::Ok);
+    assert_eq!(m.get_derivatives(&mut d), Status::Ok);
+    assert_eq!(m.set_time(0.005), Status::Ok);
+    assert_eq!(m.set_real(&[vr("z1")], &[0.01]), Status::Ok, "the same value is no change");
+    assert_eq!(m.completed_integrator_step().unwrap(), (false, false));
+    assert_eq!(m.set_real(&[vr("z1")], &[0.02]), Status::Ok);
+    assert_eq!(m.completed_integrator_step().unwrap(), (true, false), "a step event for the restart");
+    assert_eq!(m.enter_event_mode(), Status::Ok);
+    assert!(m.new_discrete_states().unwrap().values_changed);
+    assert_eq!(m.enter_continuous_time_mode(), Status::Ok);
+    assert_eq!(m.completed_integrator_step().unwrap(), (false, false), "once");
 }
 
 #[test]

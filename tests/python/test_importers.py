@@ -218,3 +218,43 @@ def test_fmu_compliance_checker(tmp_path, fmu_path):
     report("fmuCheck ME vs its CS", a)
     assert a.changes >= 2, "the bump must lift a wheel off and land it"
     a.check("fmuCheck ME")
+
+
+# ----- Bridge.fmu -------------------------------------------------------------------------------
+
+
+@needs("fmusim")
+@pytest.mark.parametrize("tol", FMUSIM_ME)
+@pytest.mark.parametrize("speed", [5.0, 22.22])
+def test_fmusim_bridge_moving_loads(our_bridge_fmu, tmp_path, tol, speed):
+    """Our Bridge.fmu in fmusim's ME (CVODE) under two moving loads given through an input file
+    (positions linear in time, loads that enter, cross and leave the span), against fmusim's CS
+    of the same FMU at 0.1 ms (exact per-mode steps, loads held over each step): midspan
+    deflection within 1 % of its peak. Measured 0.13–0.54 %: fmusim's ME holds the inputs over
+    each 1 ms output interval. Without the layer's input watch (fmi2::instance::InputWatch)
+    CVODE ran past the loads' entry with the loads off the span: 28–97 %."""
+    stop = (10.0 + 6.0 + 2.0) / speed
+    t = np.linspace(0.0, stop, 2001)
+    x1, x2 = 19.0 + speed * t, 13.0 + speed * t   # the default span: x0 = 20 m to 30 m
+    rows = np.column_stack([t, np.full_like(t, 1.2e5), x1, np.full_like(t, 0.9e5), x2])
+    inp = tmp_path / "loads.csv"
+    np.savetxt(inp, rows, delimiter=",", header='"time","F1","x1","F2","x2"', comments="")
+    out = {}
+    for kind, extra in [("cs", ["--output-interval", "1e-4"]), ("me", ["--output-interval", "1e-3", "--solver", "cvode"]
+                                                                 + ([] if tol is None else ["--tolerance", repr(tol)]))]:
+        path = tmp_path / f"bridge-{kind}.csv"
+        importers._run([importers.binary("fmusim"), "--interface-type", kind, "--stop-time", repr(stop), "--set-stop-time",
+                        "--input-file", str(inp), "--output-file", str(path), *extra, our_bridge_fmu], tmp_path)
+        with open(path) as f:
+            header = [h.strip('"') for h in f.readline().strip().split(",")]
+        data = np.loadtxt(path, delimiter=",", skiprows=1)
+        keep = np.r_[data[1:, 0] != data[:-1, 0], True]
+        out[kind] = (data[keep, 0], data[keep, header.index("w_mid")])
+    grid = np.arange(0.0, stop, 1e-3)
+    w_cs = np.interp(grid, *out["cs"])
+    w_me = np.interp(grid, *out["me"])
+    peak = np.abs(w_cs).max()
+    err = np.abs(w_me - w_cs) / peak
+    print(f"\nBridge ME (CVODE {tol}) vs CS, {speed} m/s: {err.max():.2e} of the peak {peak * 1e3:.3f} mm")
+    assert peak > 1e-4, "the loads must bend the deck"
+    assert err.max() <= 0.01
