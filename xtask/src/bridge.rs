@@ -24,7 +24,8 @@ pub fn run_product_script(script: &str, master_flag: &str, args: &[String]) -> R
         return run(Command::new(&python).arg(&script).args(["--fmu", "-", "--help"]));
     }
     let truck = fmu::build(false)?;
-    let exe = std::env::current_exe().map_err(|e| format!("cannot find the xtask binary: {e}"))?;
+    // The master the scripts run (and the Monte Carlo ships to its workers): portable to glibc 2.17.
+    let exe = crate::portable::master()?;
     let mut cmd = Command::new(&python);
     cmd.arg(&script).arg("--fmu").arg(&truck).arg(master_flag).arg(exe);
     if !args.iter().any(|a| a == "--bridge-fmu" || a.starts_with("--bridge-fmu=")) {

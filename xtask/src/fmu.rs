@@ -12,6 +12,7 @@ use timbertruck::{bridge, fmu};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
+use crate::portable;
 use crate::util::{cargo, root, run, target_dir, Result};
 
 pub fn fmu_path() -> PathBuf {
@@ -83,19 +84,28 @@ fn lib_target_dir() -> PathBuf {
 
 /// The host library that `cargo xtask fmu` packs (bench loads it directly).
 pub fn host_library_path() -> PathBuf {
+    if portable::applies() {
+        return portable::output(&lib_target_dir(), "libtimbertruck.so");
+    }
     lib_file(&lib_target_dir().join("release"), std::env::consts::OS)
 }
 
-/// Builds the release library for `target` (None: this host) and returns its path.
+/// Builds the release library for `target` (None: this host; on Linux x86-64 linked against
+/// glibc 2.17, see `portable`) and returns its path.
 fn build_library(target: Option<&str>) -> Result<PathBuf> {
-    let mut cmd = cargo();
-    cmd.args(["build", "--release", "--lib", "-p", "timbertruck", "--target-dir"]).arg(lib_target_dir());
+    let portable = target.is_none() && portable::applies();
+    let mut cmd = if portable { portable::zigbuild()? } else { cargo() };
+    if !portable {
+        cmd.arg("build");
+    }
+    cmd.args(["--release", "--lib", "-p", "timbertruck", "--target-dir"]).arg(lib_target_dir());
     if let Some(t) = target {
         cmd.args(["--target", t]);
     }
     run(&mut cmd)?;
     let (dir, os) = match target {
         Some(t) => (lib_target_dir().join(t).join("release"), if t.contains("windows") { "windows" } else { "linux" }),
+        None if portable => (lib_target_dir().join(portable::LINUX_TARGET).join("release"), "linux"),
         None => (lib_target_dir().join("release"), std::env::consts::OS),
     };
     let lib = lib_file(&dir, os);

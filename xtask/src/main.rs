@@ -7,6 +7,7 @@ mod import;
 mod master;
 mod fmu;
 mod montecarlo;
+mod portable;
 mod run;
 mod sim;
 mod study;

@@ -32,11 +32,14 @@ pub fn cmd(args: &[String]) -> Result {
     let fmu = fmu::build(false)?;
     run(cargo().args(["test", "--workspace"]).env("TIMBERTRUCK_FMU", &fmu))?;
     let python = venv_python()?;
+    // The master the product ships, for the test that reads its glibc symbol versions.
+    let master = crate::portable::master()?;
     run(Command::new(python)
         .current_dir(root().join("tests/python"))
         .args(["-m", "pytest", "-q", "-p", "no:cacheprovider"])
         .args(pytest_args)
-        .env("TIMBERTRUCK_FMU", &fmu))?;
+        .env("TIMBERTRUCK_FMU", &fmu)
+        .env("TIMBERTRUCK_MASTER", &master))?;
     eprintln!("all tests passed");
     Ok(())
 }

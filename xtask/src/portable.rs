@@ -1,0 +1,78 @@
+//! Portable linux64 binaries. Linked on this machine, a binary asks for the symbol versions of
+//! this machine's glibc (2.35+: `hypot`, `pthread_key_create`, `stat64`, `exp`…), and then does
+//! not load on RHEL 8/9, SLES 15, Ubuntu 20.04 or Debian 11 — the systems MATLAB/Simulink
+//! supports and most clusters run. cargo-zigbuild links against glibc 2.17 instead
+//! (manylinux2014: RHEL/CentOS 7 and everything newer), with zig as the linker; the tools are
+//! pinned in `xtask/zig-requirements.txt` and installed from PyPI into `target/zig-venv`.
+
+use std::ffi::OsString;
+use std::fs;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use crate::util::{cargo, root, run, target_dir, Result};
+
+/// The oldest glibc the linux64 binaries load with.
+pub const GLIBC: &str = "2.17";
+/// The Rust target of the linux64 binaries.
+pub const LINUX_TARGET: &str = "x86_64-unknown-linux-gnu";
+
+/// Whether this host builds the portable linux64 binaries (Linux x86-64).
+pub fn applies() -> bool {
+    std::env::consts::OS == "linux" && std::env::consts::ARCH == "x86_64"
+}
+
+/// The bin folder of the venv with zig and cargo-zigbuild, created when the pins change.
+fn tools() -> Result<PathBuf> {
+    let venv = target_dir().join("zig-venv");
+    let bin = venv.join("bin");
+    let req_path = root().join("xtask/zig-requirements.txt");
+    let req = fs::read_to_string(&req_path).map_err(|e| format!("cannot read {}: {e}", req_path.display()))?;
+    let stamp = venv.join("requirements.installed");
+    if bin.join("cargo-zigbuild").is_file() && fs::read_to_string(&stamp).ok().as_deref() == Some(req.as_str()) {
+        return Ok(bin);
+    }
+    let py = std::env::var("PYTHON").unwrap_or_else(|_| "python3".into());
+    eprintln!("installing zig and cargo-zigbuild (the glibc {GLIBC} linker of the linux64 binaries) into {}", venv.display());
+    run(Command::new(&py).args(["-m", "venv"]).arg(&venv))
+        .map_err(|e| format!("{e}: the portable linux64 build needs Python 3 with venv (Debian: python3-venv)"))?;
+    run(Command::new(bin.join("python")).args(["-m", "pip", "install", "--quiet", "--disable-pip-version-check", "-r"]).arg(&req_path))?;
+    fs::write(&stamp, req).map_err(|e| e.to_string())?;
+    Ok(bin)
+}
+
+/// `cargo zigbuild` for `LINUX_TARGET` at glibc `GLIBC`: a cargo command with the tools first
+/// on PATH (cargo finds its `cargo-zigbuild` subcommand there, and that finds zig as the
+/// venv's `python -m ziglang`).
+pub fn zigbuild() -> Result<Command> {
+    let bin = tools()?;
+    let mut path = OsString::from(bin.as_os_str());
+    if let Some(p) = std::env::var_os("PATH") {
+        path.push(":");
+        path.push(p);
+    }
+    let mut cmd = cargo();
+    cmd.env("PATH", path).args(["zigbuild", "--target", &format!("{LINUX_TARGET}.{GLIBC}")]);
+    Ok(cmd)
+}
+
+/// Where `zigbuild` puts a release artefact named `file`.
+pub fn output(target_dir: &Path, file: &str) -> PathBuf {
+    target_dir.join(LINUX_TARGET).join("release").join(file)
+}
+
+/// The co-simulation master (this xtask binary's `couple` command), built portable, as the
+/// Monte Carlo ships it to Dask workers and the bridge study runs it; elsewhere this binary.
+pub fn master() -> Result<PathBuf> {
+    if !applies() {
+        return std::env::current_exe().map_err(|e| format!("cannot find the xtask binary: {e}"));
+    }
+    let dir = target_dir().join("master");
+    run(zigbuild()?.args(["--release", "-p", "xtask", "--target-dir"]).arg(&dir))?;
+    let exe = output(&dir, "xtask");
+    if exe.is_file() {
+        Ok(exe)
+    } else {
+        Err(format!("cargo zigbuild did not produce {}", exe.display()))
+    }
+}
