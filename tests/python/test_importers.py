@@ -10,7 +10,6 @@ Run with `-s` to print the figures of each case."""
 
 import functools
 import itertools
-import math
 
 import numpy as np
 import pytest

@@ -52,7 +52,12 @@ pub fn zigbuild() -> Result<Command> {
         path.push(p);
     }
     let mut cmd = cargo();
-    cmd.env("PATH", path).args(["zigbuild", "--target", &format!("{LINUX_TARGET}.{GLIBC}")]);
+    // Run from the tools' own folder: zig reports its library folder relative to the current
+    // directory when that lies inside the working directory (here: target/zig-venv below the
+    // repository), and a build script in another directory (bindgen's, for the master) then
+    // cannot find zig's C headers (`stddef.h`).
+    cmd.current_dir(&bin).env("PATH", path).args(["zigbuild", "--manifest-path"]).arg(root().join("Cargo.toml"));
+    cmd.args(["--target", &format!("{LINUX_TARGET}.{GLIBC}")]);
     Ok(cmd)
 }
 
