@@ -6,11 +6,10 @@
 //! pinned in `xtask/zig-requirements.txt` and installed from PyPI into `target/zig-venv`.
 
 use std::ffi::OsString;
-use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use crate::util::{cargo, root, run, target_dir, Result};
+use crate::util::{cargo, pinned_venv, root, run, target_dir, Result};
 
 /// The oldest glibc the linux64 binaries load with.
 pub const GLIBC: &str = "2.17";
@@ -22,23 +21,14 @@ pub fn applies() -> bool {
     std::env::consts::OS == "linux" && std::env::consts::ARCH == "x86_64"
 }
 
-/// The bin folder of the venv with zig and cargo-zigbuild, created when the pins change.
+/// The bin folder of the venv with zig and cargo-zigbuild.
 fn tools() -> Result<PathBuf> {
-    let venv = target_dir().join("zig-venv");
-    let bin = venv.join("bin");
-    let req_path = root().join("xtask/zig-requirements.txt");
-    let req = fs::read_to_string(&req_path).map_err(|e| format!("cannot read {}: {e}", req_path.display()))?;
-    let stamp = venv.join("requirements.installed");
-    if bin.join("cargo-zigbuild").is_file() && fs::read_to_string(&stamp).ok().as_deref() == Some(req.as_str()) {
-        return Ok(bin);
+    let bin = pinned_venv("zig-venv", "xtask/zig-requirements.txt", &format!("zig and cargo-zigbuild (the glibc {GLIBC} linker of the linux64 binaries)"))?;
+    if bin.join("cargo-zigbuild").is_file() {
+        Ok(bin)
+    } else {
+        Err(format!("{} has no cargo-zigbuild: remove target/zig-venv and run again", bin.display()))
     }
-    let py = std::env::var("PYTHON").unwrap_or_else(|_| "python3".into());
-    eprintln!("installing zig and cargo-zigbuild (the glibc {GLIBC} linker of the linux64 binaries) into {}", venv.display());
-    run(Command::new(&py).args(["-m", "venv"]).arg(&venv))
-        .map_err(|e| format!("{e}: the portable linux64 build needs Python 3 with venv (Debian: python3-venv)"))?;
-    run(Command::new(bin.join("python")).args(["-m", "pip", "install", "--quiet", "--disable-pip-version-check", "-r"]).arg(&req_path))?;
-    fs::write(&stamp, req).map_err(|e| e.to_string())?;
-    Ok(bin)
 }
 
 /// `cargo zigbuild` for `LINUX_TARGET` at glibc `GLIBC`: a cargo command with the tools first
