@@ -171,6 +171,54 @@ fn state_round_trip_is_bit_identical() {
     assert_eq!(i.set_fmu_state(12345), Status::Error);
 }
 
+/// On the report's bump at 13.89 m/s with 0.7 ms steps nearly every step ends between two road
+/// nodes (0.36 ms apart): a state taken there and set again replays the same bits, serialized
+/// too, with lift-off (the unladen truck leaves the road on the bump).
+#[test]
+fn state_round_trip_across_fractional_steps_is_bit_identical() {
+    let mut i = new(Interface::CoSimulation);
+    assert_eq!(i.set_integer(&[vr("road_profile")], &[1]), Status::Ok);
+    assert_eq!(i.set_real(&[vr("Vx"), vr("load_fraction"), vr("bump_x")], &[13.89, 0.0, 13.89 * 0.5 - 1.365]), Status::Ok);
+    assert_eq!(i.setup_experiment(None, 0.0, Some(3.0)), Status::Ok);
+    assert_eq!(i.enter_initialization_mode(), Status::Ok);
+    assert_eq!(i.exit_initialization_mode(), Status::Ok);
+    let f = [vr("F1"), vr("F2"), vr("F3"), vr("F4"), vr("F1_max"), vr("t_off1"), vr("t_off2")];
+    let h = 7e-4;
+    let mut t = 0.0;
+    for _ in 0..700 {
+        assert_eq!(i.do_step(t, h), Status::Ok);
+        t += h;
+    }
+    // 0.49 s: the front axle group is on the bump, between two nodes.
+    let node = (t * 13.89 / crate::model::drive::ROAD_DX).fract();
+    assert!(node > 0.01 && node < 0.99, "the state is taken between two nodes ({node})");
+    let s = i.get_fmu_state(None).unwrap();
+    let t_saved = t;
+    let mut a = Vec::new();
+    for _ in 0..600 {
+        assert_eq!(i.do_step(t, h), Status::Ok);
+        t += h;
+        let mut out = [0.0; 7];
+        assert_eq!(i.get_real(&f, &mut out), Status::Ok);
+        a.push(out);
+    }
+    assert!(a.last().unwrap()[5] + a.last().unwrap()[6] > 0.0, "the unladen truck should lift off on the bump");
+    let mut bytes = vec![0u8; i.serialized_size(s).unwrap()];
+    assert_eq!(i.serialize(s, &mut bytes), Status::Ok);
+    let s2 = i.deserialize(&bytes, None).unwrap();
+    for round in [s, s2] {
+        assert_eq!(i.set_fmu_state(round), Status::Ok);
+        let mut t = t_saved;
+        for expect in &a {
+            assert_eq!(i.do_step(t, h), Status::Ok);
+            t += h;
+            let mut out = [0.0; 7];
+            assert_eq!(i.get_real(&f, &mut out), Status::Ok);
+            assert_eq!(out.map(f64::to_bits), expect.map(f64::to_bits), "t = {t}");
+        }
+    }
+}
+
 #[test]
 fn every_single_byte_corruption_of_a_state_is_refused() {
     let mut i = ready(Interface::CoSimulation);

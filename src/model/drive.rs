@@ -4,6 +4,7 @@
 //! contact with located lift-off and landing events.
 
 use super::assembly::{Vec20, Vec4};
+use super::modal_step::Modal;
 use super::road::Profile;
 use super::stats::ForceStats;
 use super::truck::{Truck, ALL_CONTACT};
@@ -18,6 +19,8 @@ pub const ISO_NODE_DX: f64 = super::road::ISO_DX;
 /// Longest internal step, s: a contact event shorter than this could be stepped over, and the
 /// force statistics sample at least this often.
 pub const EVENT_DT: f64 = 1e-3;
+/// How closely a contact event is located in time, s.
+pub const EVENT_RESOLUTION: f64 = 1e-13;
 /// Most contact events within one internal step before the step is refused (chattering).
 const MAX_EVENTS: usize = 64;
 
@@ -191,6 +194,70 @@ fn triggered(truck: &Truck, x: &Vec20, u: &Vec4, udot: &Vec4, mask: u8, k: &[f64
     hit
 }
 
+/// The state within a communication step: in the contact mode's modal coordinates where it
+/// has a modal form (a step of any length costs a few scalar exponentials), else physical
+/// (a matrix exponential per new step length).
+#[derive(Clone, Copy)]
+enum Walk {
+    Modal(Modal),
+    Physical(Vec20),
+}
+
+impl Walk {
+    fn enter(truck: &mut Truck, mask: u8, x: &Vec20) -> Walk {
+        match truck.modal(mask) {
+            Some(m) => Walk::Modal(m.to_modal(x)),
+            None => Walk::Physical(*x),
+        }
+    }
+
+    fn physical(&self, truck: &mut Truck, mask: u8) -> Vec20 {
+        match self {
+            Walk::Modal(eta) => truck.modal(mask).expect("modal state of a modal mode").to_physical(eta),
+            Walk::Physical(x) => *x,
+        }
+    }
+
+    /// A state whose tyre entries (axle displacements and rates) are this state's.
+    fn tyres(&self, truck: &mut Truck, mask: u8) -> Vec20 {
+        match self {
+            Walk::Modal(eta) => truck.tyre_view(mask, eta),
+            Walk::Physical(x) => *x,
+        }
+    }
+
+    /// The state after τ under `u0 + u1·τ`. `keep`: τ is a step length worth keeping the
+    /// coefficients (or discretisation) of; a bisection's trial lengths are not.
+    fn after(&self, truck: &mut Truck, mask: u8, tau: f64, u0: &Vec4, u1: &Vec4, keep: bool) -> Result<Walk, ModelError> {
+        let non_finite = || ModelError::NonFinite(format!("the state became non-finite over a step of {tau} s"));
+        match self {
+            Walk::Modal(eta) => {
+                let m = truck.modal(mask).expect("modal state of a modal mode");
+                let end = if keep { m.step(eta, tau, u0, u1) } else { m.step_once(eta, tau, u0, u1) };
+                if end.is_finite() {
+                    Ok(Walk::Modal(end))
+                } else {
+                    Err(non_finite())
+                }
+            }
+            Walk::Physical(x) => {
+                let out = if keep {
+                    let mut y = *x;
+                    truck.step_in_mode(&mut y, mask, u0, u1, tau)?;
+                    y
+                } else {
+                    truck.state_after(x, mask, u0, u1, tau)
+                };
+                if out.iter().all(|v| v.is_finite()) {
+                    Ok(Walk::Physical(out))
+                } else {
+                    Err(non_finite())
+                }
+            }
+        }
+    }
+}
+
 /// Advances the state over the communication step [t, t + h]: built-in road plus the inputs
 /// `z + ż·(τ − t)`, internal steps at the road nodes, contact events located in time.
 /// `boundaries` is scratch space. Every internal step is recorded in `stats`. On error `x`
@@ -215,6 +282,8 @@ pub fn advance(
     // The road at the internal step boundaries: at road nodes exact, so each is computed once.
     let input = |tau: f64| drive.road(tau) + z + zdot * (tau - t);
     let mut u_next = input(t);
+    let mut walk = Walk::enter(truck, *mask, x);
+    let mut view_a = walk.tyres(truck, *mask);
     for w in boundaries.windows(2) {
         let (mut a, b) = (w[0], w[1]);
         let ua = u_next;
@@ -223,60 +292,61 @@ pub fn advance(
         let mut ua = ua;
         for _ in 0..MAX_EVENTS {
             let dt = b - a;
-            let mut x_end = *x;
-            truck.step_in_mode(&mut x_end, *mask, &ua, &u1, dt)?;
+            let end = walk.after(truck, *mask, dt, &ua, &u1, true)?;
+            let view_b = end.tyres(truck, *mask);
             let ub = ua + u1 * dt;
-            let hit = if law == ContactLaw::Unilateral { triggered(truck, &x_end, &ub, &u1, *mask, &k) } else { 0 };
+            let hit = if law == ContactLaw::Unilateral { triggered(truck, &view_b, &ub, &u1, *mask, &k) } else { 0 };
             if hit == 0 {
-                stats.segment(a, forces(truck, x, &ua, &u1, *mask), b, forces(truck, &x_end, &ub, &u1, *mask), flying(*mask));
-                *x = x_end;
+                stats.segment(a, forces(truck, &view_a, &ua, &u1, *mask), b, forces(truck, &view_b, &ub, &u1, *mask), flying(*mask));
+                walk = end;
+                view_a = view_b;
                 a = b;
                 break;
             }
-            // Bisection on the exact solution: [lo, hi] brackets the first event.
+            // Bisection on the exact solution: [lo, hi] brackets the first event. It runs down to
+            // EVENT_RESOLUTION, where a landing's force rate (up to ~1e7 N/s) moves the force by
+            // a few 1e-6 N: a trajectory does not depend on which internal step held its event.
             let (mut lo, mut hi) = (0.0, dt);
-            let mut x_hi = x_end;
             let mut hit_hi = hit;
-            for _ in 0..48 {
+            let (mut s_hi, mut v_hi) = (end, view_b);
+            for _ in 0..64 {
                 let mid = 0.5 * (lo + hi);
                 if mid <= lo || mid >= hi {
                     break;
                 }
-                let xm = truck.state_after(x, *mask, &ua, &u1, mid);
-                let hm = triggered(truck, &xm, &(ua + u1 * mid), &u1, *mask, &k);
+                let sm = walk.after(truck, *mask, mid, &ua, &u1, false)?;
+                let vm = sm.tyres(truck, *mask);
+                let hm = triggered(truck, &vm, &(ua + u1 * mid), &u1, *mask, &k);
                 if hm == 0 {
                     lo = mid;
                 } else {
                     hi = mid;
-                    x_hi = xm;
+                    (s_hi, v_hi) = (sm, vm);
                     hit_hi = hm;
                 }
-                if hi - lo <= 1e-10 {
+                if hi - lo <= EVENT_RESOLUTION {
                     break;
                 }
             }
-            if hi < dt {
-                x_hi = truck.state_after(x, *mask, &ua, &u1, hi);
-            }
-            if !x_hi.iter().all(|v| v.is_finite()) {
-                return Err(ModelError::NonFinite("the state became non-finite while locating a contact event".into()));
-            }
             let u_hi = ua + u1 * hi;
-            let mut f_hi = forces(truck, &x_hi, &u_hi, &u1, *mask);
+            let mut f_hi = forces(truck, &v_hi, &u_hi, &u1, *mask);
             for (i, f) in f_hi.iter_mut().enumerate() {
-                // At its event a tyre's force is zero (located to 1e-10 s, it is a hair below).
+                // At its event a tyre's force is zero (located to EVENT_RESOLUTION, it is a hair below).
                 if hit_hi & (1 << i) != 0 {
                     *f = 0.0;
                 }
             }
-            stats.segment(a, forces(truck, x, &ua, &u1, *mask), a + hi, f_hi, flying(*mask));
-            *x = x_hi;
+            stats.segment(a, forces(truck, &view_a, &ua, &u1, *mask), a + hi, f_hi, flying(*mask));
             for i in 0..4 {
                 if hit_hi & (1 << i) != 0 {
                     events.push(ContactEvent { time: a + hi, axle: i, lands: *mask & (1 << i) == 0 });
                 }
             }
+            // The new contact mode has its own coordinates: through the physical state.
+            let x_hi = s_hi.physical(truck, *mask);
             *mask ^= hit_hi;
+            walk = Walk::enter(truck, *mask, &x_hi);
+            view_a = walk.tyres(truck, *mask);
             ua += u1 * hi;
             a += hi;
             if b - a <= 1e-12 * h.max(1e-300) {
@@ -285,9 +355,11 @@ pub fn advance(
         }
         if a < b - 1e-12 * h {
             // MAX_EVENTS reached without finishing the internal step.
+            *x = walk.physical(truck, *mask);
             return Err(ModelError::NonFinite(format!("more than {MAX_EVENTS} contact changes within one internal step at t = {a} s (chattering)")));
         }
     }
+    *x = walk.physical(truck, *mask);
     Ok(())
 }
 
@@ -297,7 +369,7 @@ pub const LOOKAHEAD: f64 = 0.02;
 
 /// The time of the first contact change after t on the exact solution from (x, mask) under the
 /// built-in road plus `z + ż·(τ − t)`, if there is one within [t, t + horizon]: located as in
-/// [`advance`] (to 1e-10 s, on its late side, so the tyre's event function has changed sign).
+/// [`advance`] (to [`EVENT_RESOLUTION`], on its late side, so the tyre's event function has changed sign).
 #[allow(clippy::too_many_arguments)]
 pub fn next_contact_change(
     truck: &mut Truck,
@@ -340,3 +412,126 @@ pub fn in_contact(mask: u8, i: usize) -> bool {
 }
 
 pub const FULL: u8 = ALL_CONTACT;
+
+#[cfg(test)]
+mod tests {
+    //! The modal path against the matrix exponential (kept as the reference) and misaligned
+    //! communication steps against aligned ones: the same trajectory, every road kind.
+
+    use super::*;
+    use crate::model::road::{self, Tabulated};
+    use crate::model::Params;
+
+    /// xorshift64*: reproducible step sizes without a dependency.
+    struct Rng(u64);
+    impl Rng {
+        fn next(&mut self) -> f64 {
+            self.0 ^= self.0 >> 12;
+            self.0 ^= self.0 << 25;
+            self.0 ^= self.0 >> 27;
+            (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
+    fn profiles() -> Vec<(&'static str, Profile, f64)> {
+        let p = Params::default();
+        // A profile file's shape: level, a 25 mm ramp over 0.3 m, level, a 20 mm drop.
+        let file = Tabulated::new(vec![0.0, 8.6, 8.9, 9.5, 9.52, 40.0], vec![0.0, 0.0, 0.025, 0.025, 0.005, 0.005], false);
+        vec![
+            ("flat", Profile::Flat, ROAD_DX),
+            ("bump", Profile::Bump { x: p.bump_x, width: p.bump_width, height: p.bump_height }, ROAD_DX),
+            ("step", Profile::Step { x: p.step_x - 10.0, height: p.step_height }, ROAD_DX),
+            ("plank", Profile::Plank { x: p.plank_x, width: p.plank_width, height: p.plank_height }, ROAD_DX),
+            ("sine", Profile::Sine { wavelength: p.sine_wavelength, amplitude: p.sine_amplitude }, ROAD_DX),
+            ("iso", Profile::Table(road::iso8608(6, 11, -30.0, 120.0)), ISO_NODE_DX),
+            ("file", Profile::Table(file), ROAD_DX),
+        ]
+    }
+
+    struct Run {
+        /// Contact forces and contact set at every checkpoint.
+        at: Vec<([f64; 4], u8)>,
+        events: Vec<ContactEvent>,
+    }
+
+    /// Drives `truck` over `drive` for `windows` checkpoint intervals of `span` seconds, each
+    /// covered by communication steps from `steps` (which sum to `span`).
+    fn run(truck: &mut Truck, drive: &RoadInput, law: ContactLaw, span: f64, windows: usize, mut steps: impl FnMut() -> Vec<f64>) -> Run {
+        let mut x = truck.at_rest(&drive.road(0.0)).unwrap();
+        let mut mask = FULL;
+        let (mut bounds, mut events) = (Vec::new(), Vec::new());
+        let mut stats = ForceStats::new(0.0, truck.static_forces());
+        let mut out = Run { at: Vec::new(), events: Vec::new() };
+        let zero = Vec4::zeros();
+        for w in 0..windows {
+            let mut t = w as f64 * span;
+            let hs = steps();
+            for (k, h) in hs.iter().enumerate() {
+                // The window's last step ends exactly on the checkpoint.
+                let h = if k + 1 == hs.len() { (w + 1) as f64 * span - t } else { *h };
+                advance(truck, drive, law, &mut x, &mut mask, t, h, &zero, &zero, &mut bounds, &mut events, &mut stats).unwrap();
+                out.events.append(&mut events);
+                t += h;
+            }
+            let te = (w + 1) as f64 * span;
+            let u = drive.road(te);
+            out.at.push((forces(truck, &x, &u, &drive.road_rate(te), mask), mask));
+        }
+        out
+    }
+
+    /// Every road kind, linear and unilateral tyre, laden and unladen, at speeds whose nodes do
+    /// not fall on the millisecond: the modal path with random communication steps (nearly
+    /// every one ending between two road nodes) against the matrix exponential on steps that
+    /// end on nodes, compared at the checkpoints, to 1e-10 of the static load; the largest
+    /// difference measured is printed.
+    #[test]
+    fn random_misaligned_steps_follow_the_exponential_on_aligned_steps() {
+        let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+        let mut worst: f64 = 0.0;
+        let mut lifted_in_a_fraction = 0;
+        for (name, profile, node_dx) in profiles() {
+            for (load, vx) in [(1.0, 13.89), (0.0, 22.22), (0.0, 10.0)] {
+                for law in [ContactLaw::Linear, ContactLaw::Unilateral] {
+                    let p = Params { load_fraction: load, Vx: vx, Dwr: if load == 0.0 { 800.0 } else { 0.0 }, ..Params::default() };
+                    let drive = RoadInput { profile: profile.clone(), contact_length: if name == "step" { 0.2 } else { 0.0 }, vx, x_start: 0.0, t0: 0.0, offsets: p.axle_offsets(), node_dx };
+                    // Checkpoints 8 node intervals apart: the reference's steps end on nodes.
+                    let span = 8.0 * node_dx / vx;
+                    let windows = (1.6 / span) as usize;
+                    let mut reference = Truck::new(p.clone()).unwrap();
+                    reference.set_reference_stepping(true);
+                    let want = run(&mut reference, &drive, law, span, windows, || vec![span]);
+                    let mut modal = Truck::new(p.clone()).unwrap();
+                    let got = run(&mut modal, &drive, law, span, windows, || {
+                        // One to four steps of random length per window.
+                        let n = 1 + (rng.next() * 4.0) as usize;
+                        let cuts: Vec<f64> = (0..n).map(|_| 0.05 + rng.next()).collect();
+                        let sum: f64 = cuts.iter().sum();
+                        cuts.iter().map(|c| c / sum * span).collect()
+                    });
+                    let f0 = modal.static_forces();
+                    for (k, ((fw, mw), (fg, mg))) in want.at.iter().zip(&got.at).enumerate() {
+                        assert_eq!(mw, mg, "{name}, load {load}, {vx} m/s, {law:?}: contact set at checkpoint {k}");
+                        for i in 0..4 {
+                            let d = (fw[i] - fg[i]).abs() / f0[i];
+                            worst = worst.max(d);
+                            assert!(d <= 1e-10, "{name}, load {load}, {vx} m/s, {law:?}: F{} at checkpoint {k} differs by {d:e} of the static load", i + 1);
+                        }
+                    }
+                    assert_eq!(want.events.len(), got.events.len(), "{name}, load {load}, {vx} m/s, {law:?}: contact events");
+                    for (a, b) in want.events.iter().zip(&got.events) {
+                        assert_eq!((a.axle, a.lands), (b.axle, b.lands));
+                        assert!((a.time - b.time).abs() <= 1e-9, "{name}: event at {} vs {}", a.time, b.time);
+                        // An event strictly inside a node interval: located in a fraction.
+                        let phase = (b.time * vx / node_dx).fract();
+                        if phase > 1e-6 && phase < 1.0 - 1e-6 {
+                            lifted_in_a_fraction += 1;
+                        }
+                    }
+                }
+            }
+        }
+        eprintln!("largest difference: {worst:e} of the static load; {lifted_in_a_fraction} contact events inside node intervals");
+        assert!(lifted_in_a_fraction > 10, "the cases must include lift-offs and landings inside fractions");
+    }
+}

@@ -10,6 +10,7 @@ pub mod drive;
 pub mod elements;
 pub mod equilibrium;
 pub mod modal;
+pub mod modal_step;
 pub mod params;
 pub mod road;
 pub mod stats;
