@@ -51,7 +51,7 @@ pub struct TruckFmu {
     /// Model Exchange: their rates as inputs dz1..dz4, m/s.
     dz: Vec4,
     dz_warned: bool,
-    scratch: Vec<f64>,
+    scratch: drive::Scratch,
     events: Vec<ContactEvent>,
     /// The parameter stats_start, s.
     stats_start: f64,
@@ -337,7 +337,7 @@ impl Model for TruckFmu {
             zdot: Vec4::zeros(),
             dz: Vec4::zeros(),
             dz_warned: false,
-            scratch: Vec::new(),
+            scratch: drive::Scratch::default(),
             events: Vec::new(),
             stats_start: 0.0,
             stats: ForceStats::new(0.0, [0.0; 4]),
@@ -534,18 +534,22 @@ impl Model for TruckFmu {
         let (drive, _) = self.drive.as_ref().expect("built above");
         let ramp = self.zdot != Vec4::zeros();
         let failed = |e: crate::model::ModelError| Fault::fail(format!("step from t = {t} s failed: {e}"));
-        // Fast path: no road to follow, all tyres down, no internal step needed (steps longer
-        // than EVENT_DT are divided so that contact events and statistics are resolved).
-        let mut slow = !(drive.profile.is_flat() && self.contact == FULL && h <= EVENT_DT);
-        if !slow {
+        // Fast path: no road to follow (a flat road, or one level under every axle group over
+        // the step: a bump road away from the bump), all tyres down, no internal step needed
+        // (steps longer than EVENT_DT are divided so that contact events and statistics are
+        // resolved).
+        let level = if self.contact == FULL && h <= EVENT_DT { drive.level_over(t, h) } else { None };
+        let mut slow = level.is_none();
+        if let Some(road) = level {
             let before = self.x;
-            let fa = truck.contact_forces(&before, &self.z, &self.zdot);
+            let u = self.z + road;
+            let fa = truck.contact_forces(&before, &u, &self.zdot);
             if ramp {
-                truck.step(&mut self.x, &self.z, &self.zdot, h).map_err(failed)?;
+                truck.step(&mut self.x, &u, &self.zdot, h).map_err(failed)?;
             } else {
-                truck.step_held(&mut self.x, &self.z, h).map_err(failed)?;
+                truck.step_held(&mut self.x, &u, h).map_err(failed)?;
             }
-            let fb = truck.contact_forces(&self.x, &(self.z + self.zdot * h), &self.zdot);
+            let fb = truck.contact_forces(&self.x, &(u + self.zdot * h), &self.zdot);
             if self.settings.tyre_liftoff && fb.iter().any(|&f| f < 0.0) {
                 // A tyre leaves the road within this step: redo it with the event located.
                 self.x = before;

@@ -219,6 +219,47 @@ fn state_round_trip_across_fractional_steps_is_bit_identical() {
     }
 }
 
+/// Away from the bump, the step and the plank edges the road is level under every axle group
+/// and a step of at most 1 ms takes the flat road's fast path with the road's height as input;
+/// steps longer than 1 ms never do. The two agree at common times to 1e-10 of the static load
+/// on each of those roads, laden and unladen (the unladen truck lifts off on the bump), at a
+/// speed whose road nodes fall between the steps.
+#[test]
+fn level_stretches_of_a_road_step_like_a_raised_flat_road() {
+    let run = |road: i32, load: f64, h: f64, every: usize| -> Vec<[f64; 4]> {
+        let mut i = new(Interface::CoSimulation);
+        assert_eq!(i.set_integer(&[vr("road_profile")], &[road]), Status::Ok);
+        let x = 13.89 * 0.5 - 1.365;
+        assert_eq!(i.set_real(&[vr("Vx"), vr("load_fraction"), vr("bump_x"), vr("step_x"), vr("plank_x")], &[13.89, load, x, x, x]), Status::Ok);
+        assert_eq!(i.setup_experiment(None, 0.0, Some(2.1)), Status::Ok);
+        assert_eq!(i.enter_initialization_mode(), Status::Ok);
+        assert_eq!(i.exit_initialization_mode(), Status::Ok);
+        let mut out = Vec::new();
+        for k in 0..(2.1 / h).round() as usize {
+            assert_eq!(i.do_step(k as f64 * h, h), Status::Ok);
+            if (k + 1) % every == 0 {
+                let f = get(&mut i, &["F1", "F2", "F3", "F4"]);
+                out.push([f[0], f[1], f[2], f[3]]);
+            }
+        }
+        out
+    };
+    for road in [1, 2, 3] {
+        for load in [1.0, 0.0] {
+            let f0 = Truck::new(crate::model::Params { load_fraction: load, ..Default::default() }).unwrap().static_forces();
+            let fine = run(road, load, 0.7e-3, 10);
+            let long = run(road, load, 7e-3, 1);
+            assert_eq!(fine.len(), long.len());
+            for (k, (a, b)) in fine.iter().zip(&long).enumerate() {
+                for j in 0..4 {
+                    let d = (a[j] - b[j]).abs() / f0[j];
+                    assert!(d < 1e-10, "road {road}, load {load}: F{} at t = {} s differs by {d:e} of the static load", j + 1, (k + 1) as f64 * 7e-3);
+                }
+            }
+        }
+    }
+}
+
 #[test]
 fn every_single_byte_corruption_of_a_state_is_refused() {
     let mut i = ready(Interface::CoSimulation);

@@ -142,31 +142,77 @@ impl RoadInput {
         out
     }
 
-    /// The internal step boundaries of [t, t + h].
-    fn boundaries(&self, t: f64, h: f64, out: &mut Vec<f64>) {
+    /// The internal step boundaries of [t, t + h]. Where the road under some axle group is not
+    /// straight within the step: the road nodes, except those where the road under every axle
+    /// group is straight on both sides (no kink there, so a step across the node follows the
+    /// same input), kept at most [`EVENT_DT`] apart. Where it is straight under all of them
+    /// throughout (a flat road; a bump road away from the bump): equal steps of at most
+    /// [`EVENT_DT`]. Returns whether the boundaries are road nodes.
+    fn boundaries(&self, t: f64, h: f64, out: &mut Vec<f64>) -> bool {
         out.clear();
         out.push(t);
         let end = t + h;
+        let mut on_nodes = false;
         if let Some(dt) = self.node_dt() {
-            let mut k = ((t - self.t0) / dt).floor() + 1.0;
+            let first = ((t - self.t0) / dt).floor() + 1.0;
+            let mut k = first;
+            let mut last = t;
             loop {
                 let tk = self.t0 + k * dt;
                 // Skip nodes within rounding of an end point (no sliver steps).
                 if tk >= end - 1e-12 * dt {
                     break;
                 }
-                if tk > t + 1e-12 * dt {
+                if tk > t + 1e-12 * dt && (self.kinked(tk) || (on_nodes && (tk + dt).min(end) - last > EVENT_DT * (1.0 + 1e-9))) {
+                    if !on_nodes {
+                        // The first kink: from here on the step follows the nodes; start again
+                        // from the step's beginning so that the nodes before it keep the
+                        // internal steps within EVENT_DT.
+                        on_nodes = true;
+                        out.truncate(1);
+                        last = t;
+                        k = first;
+                        continue;
+                    }
                     out.push(tk);
+                    last = tk;
                 }
                 k += 1.0;
             }
-        } else if h > EVENT_DT {
+        }
+        if !on_nodes && h > EVENT_DT {
             let n = (h / EVENT_DT).ceil();
             for k in 1..n as usize {
                 out.push(t + h * k as f64 / n);
             }
         }
         out.push(end);
+        on_nodes
+    }
+
+    /// The road heights under the four axle groups if each is level over [t, t + h] and one
+    /// node interval either side: then the step is that of a flat road raised by them.
+    pub fn level_over(&self, t: f64, h: f64) -> Option<Vec4> {
+        let mut out = Vec4::zeros();
+        if self.node_dt().is_none() {
+            // No road to follow (flat, or standing still): the heights at t hold.
+            return Some(if self.profile.is_flat() { out } else { self.road(t) });
+        }
+        for i in 0..4 {
+            let (a, b) = (self.position(t, i), self.position(t + h, i));
+            out[i] = self.profile.level(a.min(b) - self.node_dx, a.max(b) + self.node_dx, self.contact_length)?;
+        }
+        Some(out)
+    }
+
+    /// Whether the input may kink at node time `tk`: the road under some axle group is not
+    /// straight over the node intervals on both sides.
+    #[inline]
+    fn kinked(&self, tk: f64) -> bool {
+        (0..4).any(|i| {
+            let x = self.position(tk, i);
+            !self.profile.straight(x - self.node_dx, x + self.node_dx, self.contact_length)
+        })
     }
 }
 
@@ -194,65 +240,124 @@ fn triggered(truck: &Truck, x: &Vec20, u: &Vec4, udot: &Vec4, mask: u8, k: &[f64
     hit
 }
 
-/// The state within a communication step: in the contact mode's modal coordinates where it
-/// has a modal form (a step of any length costs a few scalar exponentials), else physical
-/// (a matrix exponential per new step length).
-#[derive(Clone, Copy)]
-enum Walk {
-    Modal(Modal),
-    Physical(Vec20),
+/// Scratch space of [`advance`], kept by its caller so that a step allocates nothing: the
+/// internal step boundaries and the states within the step.
+#[derive(Clone, Debug, Default)]
+pub struct Scratch {
+    boundaries: Vec<f64>,
+    walk: Box<Walk>,
+    /// The previous communication step's length (a flat road's recurring size).
+    last_h: f64,
 }
 
+/// How a communication step is walked (see [`advance`]).
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+enum Path {
+    /// Physical coordinates with the kept exponentials of recurring lengths.
+    Recurring,
+    /// Modal coordinates where the mode has them, else physical.
+    Modal,
+}
+
+/// The states within a communication step, three at a time (the current one, the end of the
+/// internal step tried, a bisection's trial), in place: in the contact mode's modal
+/// coordinates where it has a modal form (a step of any length costs a few scalar
+/// exponentials), else physical (a matrix exponential per new step length).
+#[derive(Clone, Debug)]
+struct Walk {
+    modal: bool,
+    eta: [Modal; 3],
+    x: [Vec20; 3],
+}
+
+impl Default for Walk {
+    fn default() -> Self {
+        Walk { modal: false, eta: [Modal::ZERO; 3], x: [Vec20::zeros(); 3] }
+    }
+}
+
+/// Which of the three states.
+#[derive(Clone, Copy, PartialEq, Eq)]
+struct Slot(usize);
+
 impl Walk {
-    fn enter(truck: &mut Truck, mask: u8, x: &Vec20) -> Walk {
-        match truck.modal(mask) {
-            Some(m) => Walk::Modal(m.to_modal(x)),
-            None => Walk::Physical(*x),
-        }
-    }
-
-    fn physical(&self, truck: &mut Truck, mask: u8) -> Vec20 {
-        match self {
-            Walk::Modal(eta) => truck.modal(mask).expect("modal state of a modal mode").to_physical(eta),
-            Walk::Physical(x) => *x,
-        }
-    }
-
-    /// A state whose tyre entries (axle displacements and rates) are this state's.
-    fn tyres(&self, truck: &mut Truck, mask: u8) -> Vec20 {
-        match self {
-            Walk::Modal(eta) => truck.tyre_view(mask, eta),
-            Walk::Physical(x) => *x,
-        }
-    }
-
-    /// The state after τ under `u0 + u1·τ`. `keep`: τ is a step length worth keeping the
-    /// coefficients (or discretisation) of; a bisection's trial lengths are not.
-    fn after(&self, truck: &mut Truck, mask: u8, tau: f64, u0: &Vec4, u1: &Vec4, keep: bool) -> Result<Walk, ModelError> {
-        let non_finite = || ModelError::NonFinite(format!("the state became non-finite over a step of {tau} s"));
-        match self {
-            Walk::Modal(eta) => {
-                let m = truck.modal(mask).expect("modal state of a modal mode");
-                let end = if keep { m.step(eta, tau, u0, u1) } else { m.step_once(eta, tau, u0, u1) };
-                if end.is_finite() {
-                    Ok(Walk::Modal(end))
-                } else {
-                    Err(non_finite())
-                }
+    /// Starts from the physical state `x` in mode `mask`, into slot `at`.
+    fn enter(&mut self, truck: &mut Truck, mask: u8, x: &Vec20, at: Slot, path: Path) {
+        let modal = if path == Path::Modal { truck.modal(mask) } else { None };
+        match modal {
+            Some(m) => {
+                self.modal = true;
+                m.to_modal_into(x, &mut self.eta[at.0]);
             }
-            Walk::Physical(x) => {
-                let out = if keep {
-                    let mut y = *x;
+            None => {
+                self.modal = false;
+                self.x[at.0] = *x;
+            }
+        }
+    }
+
+    fn physical(&self, truck: &mut Truck, mask: u8, at: Slot) -> Vec20 {
+        if self.modal {
+            truck.modal(mask).expect("modal state of a modal mode").to_physical(&self.eta[at.0])
+        } else {
+            self.x[at.0]
+        }
+    }
+
+    /// A state whose tyre entries (axle displacements and rates) are slot `at`'s.
+    fn tyres(&self, truck: &mut Truck, mask: u8, at: Slot) -> Vec20 {
+        if self.modal {
+            truck.tyre_view(mask, &self.eta[at.0])
+        } else {
+            self.x[at.0]
+        }
+    }
+
+    /// Slot `to` ← the state of slot `from` after τ under `u0 + u1·τ`. `keep`: τ is a step
+    /// length worth keeping the coefficients (or discretisation) of; a bisection's trial
+    /// lengths are not.
+    #[allow(clippy::too_many_arguments)]
+    fn after(&mut self, truck: &mut Truck, mask: u8, from: Slot, to: Slot, tau: f64, u0: &Vec4, u1: &Vec4, keep: bool, path: Path) -> Result<(), ModelError> {
+        let non_finite = || ModelError::NonFinite(format!("the state became non-finite over a step of {tau} s"));
+        if self.modal {
+            let m = truck.modal(mask).expect("modal state of a modal mode");
+            let [a, b, c] = &mut self.eta;
+            let (src, dst): (&Modal, &mut Modal) = match (from.0, to.0) {
+                (0, 1) => (a, b),
+                (0, 2) => (a, c),
+                (1, 0) => (b, a),
+                (1, 2) => (b, c),
+                (2, 0) => (c, a),
+                (2, 1) => (c, b),
+                _ => unreachable!("distinct slots"),
+            };
+            if keep {
+                m.step_into(src, tau, u0, u1, dst);
+            } else {
+                m.step_once_into(src, tau, u0, u1, dst);
+            }
+            if dst.is_finite_in(m.slots()) {
+                Ok(())
+            } else {
+                Err(non_finite())
+            }
+        } else {
+            let out = if keep {
+                let mut y = self.x[from.0];
+                if mask == FULL && path == Path::Recurring {
+                    truck.step_recurring(&mut y, u0, u1, tau)?;
+                } else {
                     truck.step_in_mode(&mut y, mask, u0, u1, tau)?;
-                    y
-                } else {
-                    truck.state_after(x, mask, u0, u1, tau)
-                };
-                if out.iter().all(|v| v.is_finite()) {
-                    Ok(Walk::Physical(out))
-                } else {
-                    Err(non_finite())
                 }
+                y
+            } else {
+                truck.state_after(&self.x[from.0], mask, u0, u1, tau)
+            };
+            if out.iter().all(|v| v.is_finite()) {
+                self.x[to.0] = out;
+                Ok(())
+            } else {
+                Err(non_finite())
             }
         }
     }
@@ -260,8 +365,7 @@ impl Walk {
 
 /// Advances the state over the communication step [t, t + h]: built-in road plus the inputs
 /// `z + ż·(τ − t)`, internal steps at the road nodes, contact events located in time.
-/// `boundaries` is scratch space. Every internal step is recorded in `stats`. On error `x`
-/// and `mask` may hold a partial step.
+/// Every internal step is recorded in `stats`. On error `x` and `mask` may hold a partial step.
 #[allow(clippy::too_many_arguments)]
 pub fn advance(
     truck: &mut Truck,
@@ -273,17 +377,47 @@ pub fn advance(
     h: f64,
     z: &Vec4,
     zdot: &Vec4,
-    boundaries: &mut Vec<f64>,
+    scratch: &mut Scratch,
     events: &mut Vec<ContactEvent>,
     stats: &mut ForceStats,
 ) -> Result<(), ModelError> {
-    drive.boundaries(t, h, boundaries);
+    let Scratch { boundaries, walk, last_h } = scratch;
+    let on_nodes = drive.boundaries(t, h, boundaries);
     let k = [truck.params().Cwf, truck.params().Cwr, truck.params().Cwtf, truck.params().Cwtr];
     // The road at the internal step boundaries: at road nodes exact, so each is computed once.
     let input = |tau: f64| drive.road(tau) + z + zdot * (tau - t);
     let mut u_next = input(t);
-    let mut walk = Walk::enter(truck, *mask, x);
-    let mut view_a = walk.tyres(truck, *mask);
+    // A step whose internal steps are all whole node intervals (or, on a flat road, the equal
+    // parts of a step of the size kept) walks in physical coordinates with the kept
+    // exponentials: one matrix-vector product per internal step. A step with a fraction of a
+    // node interval at either end walks in modal coordinates, where a length of its own costs
+    // a few scalar exponentials instead of a matrix exponential.
+    let mut path = match drive.node_dt() {
+        Some(d) if on_nodes => {
+            let whole = |len: f64| {
+                let r = len / d;
+                r.round() >= 1.0 && (r - r.round()).abs() <= 1e-9
+            };
+            if boundaries.windows(2).all(|w| whole(w[1] - w[0])) {
+                Path::Recurring
+            } else {
+                Path::Modal
+            }
+        }
+        _ => {
+            let part = boundaries[1] - boundaries[0];
+            if truck.holds_step(part) || h == *last_h {
+                Path::Recurring
+            } else {
+                Path::Modal
+            }
+        }
+    };
+    *last_h = h;
+    // Slots: the current state, the end of the internal step tried, a bisection's trial.
+    let (mut cur, mut end, mut trial) = (Slot(0), Slot(1), Slot(2));
+    walk.enter(truck, *mask, x, cur, path);
+    let mut view_a = walk.tyres(truck, *mask, cur);
     for w in boundaries.windows(2) {
         let (mut a, b) = (w[0], w[1]);
         let ua = u_next;
@@ -292,36 +426,46 @@ pub fn advance(
         let mut ua = ua;
         for _ in 0..MAX_EVENTS {
             let dt = b - a;
-            let end = walk.after(truck, *mask, dt, &ua, &u1, true)?;
-            let view_b = end.tyres(truck, *mask);
+            walk.after(truck, *mask, cur, end, dt, &ua, &u1, true, path)?;
+            let view_b = walk.tyres(truck, *mask, end);
             let ub = ua + u1 * dt;
             let hit = if law == ContactLaw::Unilateral { triggered(truck, &view_b, &ub, &u1, *mask, &k) } else { 0 };
             if hit == 0 {
                 stats.segment(a, forces(truck, &view_a, &ua, &u1, *mask), b, forces(truck, &view_b, &ub, &u1, *mask), flying(*mask));
-                walk = end;
+                std::mem::swap(&mut cur, &mut end);
                 view_a = view_b;
                 a = b;
                 break;
             }
-            // Bisection on the exact solution: [lo, hi] brackets the first event. It runs down to
-            // EVENT_RESOLUTION, where a landing's force rate (up to ~1e7 N/s) moves the force by
-            // a few 1e-6 N: a trajectory does not depend on which internal step held its event.
+            if path == Path::Recurring && !walk.modal && truck.modal(*mask).is_some() {
+                // An event: its bisection and what follows it in the step are lengths of their
+                // own, for the modal coordinates. Redo this internal step there.
+                let x_a = walk.physical(truck, *mask, cur);
+                path = Path::Modal;
+                walk.enter(truck, *mask, &x_a, cur, path);
+                continue;
+            }
+            // Bisection on the exact solution: [lo, hi] brackets the first event, whose state
+            // is kept in slot `end`. It runs down to EVENT_RESOLUTION, where a landing's force
+            // rate (up to ~1e7 N/s) moves the force by a few 1e-6 N: a trajectory does not
+            // depend on which internal step held its event.
             let (mut lo, mut hi) = (0.0, dt);
             let mut hit_hi = hit;
-            let (mut s_hi, mut v_hi) = (end, view_b);
+            let mut v_hi = view_b;
             for _ in 0..64 {
                 let mid = 0.5 * (lo + hi);
                 if mid <= lo || mid >= hi {
                     break;
                 }
-                let sm = walk.after(truck, *mask, mid, &ua, &u1, false)?;
-                let vm = sm.tyres(truck, *mask);
+                walk.after(truck, *mask, cur, trial, mid, &ua, &u1, false, path)?;
+                let vm = walk.tyres(truck, *mask, trial);
                 let hm = triggered(truck, &vm, &(ua + u1 * mid), &u1, *mask, &k);
                 if hm == 0 {
                     lo = mid;
                 } else {
                     hi = mid;
-                    (s_hi, v_hi) = (sm, vm);
+                    std::mem::swap(&mut end, &mut trial);
+                    v_hi = vm;
                     hit_hi = hm;
                 }
                 if hi - lo <= EVENT_RESOLUTION {
@@ -343,10 +487,10 @@ pub fn advance(
                 }
             }
             // The new contact mode has its own coordinates: through the physical state.
-            let x_hi = s_hi.physical(truck, *mask);
+            let x_hi = walk.physical(truck, *mask, end);
             *mask ^= hit_hi;
-            walk = Walk::enter(truck, *mask, &x_hi);
-            view_a = walk.tyres(truck, *mask);
+            walk.enter(truck, *mask, &x_hi, cur, path);
+            view_a = walk.tyres(truck, *mask, cur);
             ua += u1 * hi;
             a += hi;
             if b - a <= 1e-12 * h.max(1e-300) {
@@ -355,11 +499,11 @@ pub fn advance(
         }
         if a < b - 1e-12 * h {
             // MAX_EVENTS reached without finishing the internal step.
-            *x = walk.physical(truck, *mask);
+            *x = walk.physical(truck, *mask, cur);
             return Err(ModelError::NonFinite(format!("more than {MAX_EVENTS} contact changes within one internal step at t = {a} s (chattering)")));
         }
     }
-    *x = walk.physical(truck, *mask);
+    *x = walk.physical(truck, *mask, cur);
     Ok(())
 }
 
@@ -380,7 +524,7 @@ pub fn next_contact_change(
     horizon: f64,
     z: &Vec4,
     zdot: &Vec4,
-    boundaries: &mut Vec<f64>,
+    scratch: &mut Scratch,
     events: &mut Vec<ContactEvent>,
 ) -> Result<Option<f64>, ModelError> {
     if horizon <= 0.0 {
@@ -390,7 +534,7 @@ pub fn next_contact_change(
     // The prediction is not part of the trajectory: its samples go nowhere.
     let mut stats = ForceStats::new(f64::INFINITY, [0.0; 4]);
     events.clear();
-    advance(truck, drive, ContactLaw::Unilateral, &mut x, &mut mask, t, horizon, z, zdot, boundaries, events, &mut stats)?;
+    advance(truck, drive, ContactLaw::Unilateral, &mut x, &mut mask, t, horizon, z, zdot, scratch, events, &mut stats)?;
     Ok(events.first().map(|e| e.time))
 }
 
@@ -457,9 +601,10 @@ mod tests {
     /// Drives `truck` over `drive` for `windows` checkpoint intervals of `span` seconds, each
     /// covered by communication steps from `steps` (which sum to `span`).
     fn run(truck: &mut Truck, drive: &RoadInput, law: ContactLaw, span: f64, windows: usize, mut steps: impl FnMut() -> Vec<f64>) -> Run {
-        let mut x = truck.at_rest(&drive.road(0.0)).unwrap();
+        // Released 10 mm above its rest on the road: a flat road has dynamics to follow too.
+        let mut x = truck.at_rest(&(drive.road(0.0) + Vec4::repeat(0.01))).unwrap();
         let mut mask = FULL;
-        let (mut bounds, mut events) = (Vec::new(), Vec::new());
+        let (mut bounds, mut events) = (Scratch::default(), Vec::new());
         let mut stats = ForceStats::new(0.0, truck.static_forces());
         let mut out = Run { at: Vec::new(), events: Vec::new() };
         let zero = Vec4::zeros();
@@ -483,8 +628,9 @@ mod tests {
     /// Every road kind, linear and unilateral tyre, laden and unladen, at speeds whose nodes do
     /// not fall on the millisecond: the modal path with random communication steps (nearly
     /// every one ending between two road nodes) against the matrix exponential on steps that
-    /// end on nodes, compared at the checkpoints, to 1e-10 of the static load; the largest
-    /// difference measured is printed.
+    /// end on nodes, compared at the checkpoints, to 1e-10 of the static load. Measured: at most
+    /// 1e-11 without contact events, 6.6e-11 with them (ISO class E, unladen, lift-off); the
+    /// largest difference is printed.
     #[test]
     fn random_misaligned_steps_follow_the_exponential_on_aligned_steps() {
         let mut rng = Rng(0x9e37_79b9_7f4a_7c15);

@@ -2,7 +2,8 @@
 //!
 //! The modules follow the report's structure: parameters ([`params`], appendix A), elements
 //! ([`elements`], equations 7–17), assembly ([`assembly`]), equilibrium ([`equilibrium`]),
-//! simulation ([`stepper`], [`truck`]) and the road cases ([`road`], appendix D).
+//! simulation ([`stepper`] and [`modal_step`], two forms of the same exact step; [`truck`];
+//! [`drive`]) and the road cases ([`road`], appendix D).
 #![forbid(unsafe_code)]
 
 pub mod assembly;

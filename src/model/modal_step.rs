@@ -51,6 +51,11 @@ impl Modal {
     pub fn is_finite(&self) -> bool {
         self.re.iter().chain(&self.im).chain(&self.alpha).chain(&self.beta).all(|v| v.is_finite())
     }
+
+    /// Whether the first `n` slots and the free motions are finite (the rest is unused).
+    pub fn is_finite_in(&self, n: usize) -> bool {
+        self.re[..n].iter().chain(&self.im[..n]).chain(&self.alpha).chain(&self.beta).all(|v| v.is_finite())
+    }
 }
 
 /// `e^{λτ}`, `τφ₁(λτ)` and `τ²φ₂(λτ)` of every slot for one step length τ.
@@ -69,8 +74,9 @@ struct Coefficients {
 /// communication step and two fractions, so four cover the pattern of a constant-step master.
 const KEPT: usize = 4;
 
-/// Below this |λτ| the φ functions are summed as series (their closed forms cancel there).
-const SERIES_BELOW: f64 = 0.5;
+/// Below this |λτ| the φ functions are summed as series (their closed forms cancel there:
+/// the relative error of φ₂'s is about ε/|λτ|², 6e-15 here).
+const SERIES_BELOW: f64 = 0.2;
 
 /// Largest admissible condition number of the eigenvector matrix: the modal step's rounding
 /// error is about this times the machine epsilon relative to the state.
@@ -176,10 +182,41 @@ impl ModalStepper {
             col += 2;
         }
         debug_assert_eq!(col, NX);
-        let vinv = v.try_inverse()?;
-        let cond = norm_inf(&v) * norm_inf(&vinv);
+        // Balance before inverting: with the rates scaled by 1/s (s the geometric mean of the
+        // eigenvalue moduli, ~40 1/s here) positions and rates are of one size in every
+        // eigenvector, and V's condition number drops from 8.5e3 to 2e2; the inverse and the
+        // transformations are computed in that scaling and mapped back exactly (s is rounded
+        // to a power of two).
+        let moduli: Vec<f64> = slots.iter().map(|(l, _)| l.norm()).filter(|&m| m > 0.0).collect();
+        let s_rate = if moduli.is_empty() {
+            1.0
+        } else {
+            let (lo, hi) = moduli.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), &m| (lo.min(m), hi.max(m)));
+            (lo * hi).sqrt().log2().round().exp2()
+        };
+        for c in 0..NX {
+            for r in NQ..NX {
+                v[(r, c)] /= s_rate;
+            }
+            // Eigenvectors to unit length; the free motions' columns [r; 0], [0; r] keep theirs
+            // (their Jordan chain fixes the relative scale).
+            if c < NX - m2 {
+                let nrm = v.column(c).norm();
+                v.column_mut(c).unscale_mut(nrm);
+            }
+        }
+        let vinv_b = v.try_inverse()?;
+        let cond = norm_inf(&v) * norm_inf(&vinv_b);
         if !(cond <= MAX_CONDITION) {
             return None;
+        }
+        // Back to physical rows and columns: V = D V_b, V⁻¹ = V_b⁻¹ D⁻¹ with D = diag(1, s).
+        let mut vinv = vinv_b;
+        for r in NQ..NX {
+            for c in 0..NX {
+                v[(r, c)] *= s_rate;
+                vinv[(c, r)] /= s_rate;
+            }
         }
         // The decomposition must reproduce A: the residual of A V − V Λ, relative.
         let mut lam_full = CVec20::zeros();
@@ -305,19 +342,28 @@ impl ModalStepper {
     /// η = V⁻¹ x.
     pub fn to_modal(&self, x: &Vec20) -> Modal {
         let mut out = Modal::ZERO;
+        self.to_modal_into(x, &mut out);
+        out
+    }
+
+    /// [`ModalStepper::to_modal`] into `out` (whose slots beyond this mode's are left as they
+    /// are: nothing reads them).
+    pub fn to_modal_into(&self, x: &Vec20, out: &mut Modal) {
+        let n = self.n;
+        out.re[..n].fill(0.0);
+        out.im[..n].fill(0.0);
         for j in 0..NX {
             let xj = x[j];
-            let (tr, ti) = (&self.t_re[j], &self.t_im[j]);
-            for s in 0..NX {
-                out.re[s] += tr[s] * xj;
-                out.im[s] += ti[s] * xj;
+            let (tr, ti) = (&self.t_re[j][..n], &self.t_im[j][..n]);
+            for ((o, t), (p, u)) in out.re[..n].iter_mut().zip(tr).zip(out.im[..n].iter_mut().zip(ti)) {
+                *o += t * xj;
+                *p += u * xj;
             }
         }
         for (k, g) in self.rigid.iter().enumerate() {
             out.alpha[k] = (0..NX).map(|j| g.t_alpha[j] * x[j]).sum();
             out.beta[k] = (0..NX).map(|j| g.t_beta[j] * x[j]).sum();
         }
-        out
     }
 
     /// x = Σ wₛ Re(vₛ ηₛ).
@@ -355,33 +401,54 @@ impl ModalStepper {
     /// η after τ seconds from `eta` under the input `u0 + u1·t` (and `u̇ = u1`), exactly. The
     /// coefficients for τ are kept for the next steps of the same length.
     pub fn step(&mut self, eta: &Modal, tau: f64, u0: &Vec4, u1: &Vec4) -> Modal {
-        let k = self.coefficients(tau);
-        self.apply(&self.kept[k], eta, tau, u0, u1)
+        let mut out = Modal::ZERO;
+        self.step_into(eta, tau, u0, u1, &mut out);
+        out
     }
 
-    /// [`ModalStepper::step`] for a length used once (a bisection's trial), leaving the kept
-    /// coefficients alone.
-    pub fn step_once(&self, eta: &Modal, tau: f64, u0: &Vec4, u1: &Vec4) -> Modal {
+    /// [`ModalStepper::step`] into `out`.
+    pub fn step_into(&mut self, eta: &Modal, tau: f64, u0: &Vec4, u1: &Vec4, out: &mut Modal) {
+        let k = self.coefficients(tau);
+        self.apply(&self.kept[k], eta, tau, u0, u1, out);
+    }
+
+    /// [`ModalStepper::step_into`] for a length used once (a bisection's trial), leaving the
+    /// kept coefficients alone.
+    pub fn step_once_into(&self, eta: &Modal, tau: f64, u0: &Vec4, u1: &Vec4, out: &mut Modal) {
         let c = self.compute(tau);
-        self.apply(&c, eta, tau, u0, u1)
+        self.apply(&c, eta, tau, u0, u1, out);
     }
 
     #[inline]
-    fn apply(&self, c: &Coefficients, eta: &Modal, tau: f64, u0: &Vec4, u1: &Vec4) -> Modal {
-        let mut out = Modal::ZERO;
-        let (g0r, g0i, g1r, g1i) = self.forcing(u0, u1);
-        for s in 0..NX {
+    fn apply(&self, c: &Coefficients, eta: &Modal, tau: f64, u0: &Vec4, u1: &Vec4, out: &mut Modal) {
+        // Per slot: the forcing g0 = V⁻¹(B u0 + E u1 + b), g1 = V⁻¹B u1, then
+        // η' = e η + a1 g0 + a2 g1 — fused in one pass (no forcing arrays to copy).
+        let (pbr, pbi, per, pei) = (&self.pb_re, &self.pb_im, &self.pe_re, &self.pe_im);
+        for s in 0..self.n {
+            let (mut g0r, mut g0i) = (self.bias_re[s], self.bias_im[s]);
+            let (mut g1r, mut g1i) = (0.0, 0.0);
+            for i in 0..NU {
+                g0r += pbr[i][s] * u0[i];
+                g0i += pbi[i][s] * u0[i];
+                g1r += pbr[i][s] * u1[i];
+                g1i += pbi[i][s] * u1[i];
+            }
+            if self.has_e {
+                for i in 0..NU {
+                    g0r += per[i][s] * u1[i];
+                    g0i += pei[i][s] * u1[i];
+                }
+            }
             let (er, ei) = (c.e_re[s], c.e_im[s]);
             let (a1r, a1i) = (c.a1_re[s], c.a1_im[s]);
             let (a2r, a2i) = (c.a2_re[s], c.a2_im[s]);
             let (yr, yi) = (eta.re[s], eta.im[s]);
-            out.re[s] = er * yr - ei * yi + a1r * g0r[s] - a1i * g0i[s] + a2r * g1r[s] - a2i * g1i[s];
-            out.im[s] = er * yi + ei * yr + a1r * g0i[s] + a1i * g0r[s] + a2r * g1i[s] + a2i * g1r[s];
+            out.re[s] = er * yr - ei * yi + a1r * g0r - a1i * g0i + a2r * g1r - a2i * g1i;
+            out.im[s] = er * yi + ei * yr + a1r * g0i + a1i * g0r + a2r * g1i + a2i * g1r;
         }
         if !self.rigid.is_empty() {
-            self.step_rigid(eta, tau, u0, u1, &mut out);
+            self.step_rigid(eta, tau, u0, u1, out);
         }
-        out
     }
 
     /// The free motions over τ: β̇ = g_β, α̇ = β + g_α with g = g0 + g1·t, integrated exactly.
@@ -398,43 +465,17 @@ impl ModalStepper {
         }
     }
 
-    /// The forcing g0 = V⁻¹(B u0 + E u1 + b) and g1 = V⁻¹B u1 of every slot.
-    #[inline]
-    #[allow(clippy::type_complexity)]
-    fn forcing(&self, u0: &Vec4, u1: &Vec4) -> ([f64; NX], [f64; NX], [f64; NX], [f64; NX]) {
-        let (mut g0r, mut g0i) = (self.bias_re, self.bias_im);
-        let (mut g1r, mut g1i) = ([0.0; NX], [0.0; NX]);
-        for i in 0..NU {
-            let (a, b) = (u0[i], u1[i]);
-            let (pr, pi) = (&self.pb_re[i], &self.pb_im[i]);
-            for s in 0..NX {
-                g0r[s] += pr[s] * a;
-                g0i[s] += pi[s] * a;
-                g1r[s] += pr[s] * b;
-                g1i[s] += pi[s] * b;
-            }
-        }
-        if self.has_e {
-            for i in 0..NU {
-                let b = u1[i];
-                let (pr, pi) = (&self.pe_re[i], &self.pe_im[i]);
-                for s in 0..NX {
-                    g0r[s] += pr[s] * b;
-                    g0i[s] += pi[s] * b;
-                }
-            }
-        }
-        (g0r, g0i, g1r, g1i)
-    }
-
     /// The index in `kept` of the coefficients for τ, computed if they are not kept.
     fn coefficients(&mut self, tau: f64) -> usize {
         self.clock += 1;
-        if let Some(k) = self.kept.iter().position(|c| c.tau == tau) {
+        // Lengths that agree to a relative 1e-13 share coefficients, as the exponential's cache
+        // does: a node interval computed as t_{k+1} − t_k differs from the next in its last
+        // bits, and the resulting error (1e-13 of the step) is far below anything measurable.
+        if let Some(k) = self.kept.iter().position(|c| (c.tau - tau).abs() <= 1e-13 * tau) {
             self.age[k] = self.clock;
             return k;
         }
-        let c = self.compute(tau);
+        let c = self.derived(tau).unwrap_or_else(|| self.compute(tau));
         let k = if self.kept.len() < KEPT {
             self.kept.push(c);
             self.kept.len() - 1
@@ -447,6 +488,39 @@ impl ModalStepper {
         k
     }
 
+    /// The coefficients for τ from two kept ones, L and f with L − f = τ, if there are such: a
+    /// step that ends between two nodes a fraction f after the last one starts the next step
+    /// with the rest of that node interval, τ = L − f. Stepping τ then f is stepping L, so
+    ///
+    /// ```text
+    /// e(τ) = e(L)/e(f),  a1(τ) = (a1(L) − a1(f))/e(f),  a2(τ) = (a2(L) − a2(f) − τ·a1(f))/e(f)
+    /// ```
+    ///
+    /// — a complex reciprocal and a few products per slot instead of the exponentials. The
+    /// division by e(f) (|e(f)| ≥ e^{−|Re λ| f}, above 0.05 for a 4 ms node interval) costs at
+    /// most a few bits; the subtractions lose only digits that the state never had.
+    fn derived(&self, tau: f64) -> Option<Coefficients> {
+        let (big, part) = self.kept.iter().flat_map(|l| self.kept.iter().map(move |f| (l, f))).find(|(l, f)| {
+            l.tau > f.tau && ((l.tau - f.tau) - tau).abs() <= 1e-12 * l.tau
+        })?;
+        let mut c = Coefficients { tau, ..big.clone() };
+        for s in 0..self.n {
+            let ef = C64::new(part.e_re[s], part.e_im[s]);
+            let inv = ef.inv();
+            let e = C64::new(big.e_re[s], big.e_im[s]) * inv;
+            let a1f = C64::new(part.a1_re[s], part.a1_im[s]);
+            let a1 = (C64::new(big.a1_re[s], big.a1_im[s]) - a1f) * inv;
+            let a2 = (C64::new(big.a2_re[s], big.a2_im[s]) - C64::new(part.a2_re[s], part.a2_im[s]) - a1f * tau) * inv;
+            c.e_re[s] = e.re;
+            c.e_im[s] = e.im;
+            c.a1_re[s] = a1.re;
+            c.a1_im[s] = a1.im;
+            c.a2_re[s] = a2.re;
+            c.a2_im[s] = a2.im;
+        }
+        Some(c)
+    }
+
     fn compute(&self, tau: f64) -> Coefficients {
         let mut c = Coefficients {
             tau,
@@ -457,10 +531,30 @@ impl ModalStepper {
             a2_re: [0.0; NX],
             a2_im: [0.0; NX],
         };
-        for s in 0..self.n {
-            let z = C64::new(self.lam_re[s] * tau, self.lam_im[s] * tau);
-            let (e, a1, a2) = if z.norm() < SERIES_BELOW {
-                let (p1, p2) = phi_series(z);
+        let n = self.n;
+        let zr: [f64; NX] = std::array::from_fn(|s| self.lam_re[s] * tau);
+        let zi: [f64; NX] = std::array::from_fn(|s| self.lam_im[s] * tau);
+        // |z|² against the bound (the modulus, hypot, is dear). The series of the slots below it
+        // run side by side, one Horner term for every slot at a time: a single slot's Horner
+        // chain is latency-bound, the slots are independent.
+        let small: [bool; NX] = std::array::from_fn(|s| s < n && zr[s] * zr[s] + zi[s] * zi[s] < SERIES_BELOW * SERIES_BELOW);
+        let r_max = (0..n).filter(|&s| small[s]).map(|s| zr[s] * zr[s] + zi[s] * zi[s]).fold(0.0, f64::max).sqrt();
+        let terms = series_terms(r_max);
+        let (mut pr, mut pi) = ([0.0; NX], [0.0; NX]);
+        for k in (0..=terms).rev() {
+            let ck = INV_FACTORIAL[k + 2];
+            for s in 0..n {
+                let (a, b) = (pr[s], pi[s]);
+                pr[s] = a * zr[s] - b * zi[s] + ck;
+                pi[s] = a * zi[s] + b * zr[s];
+            }
+        }
+        for s in 0..n {
+            let z = C64::new(zr[s], zi[s]);
+            let (e, a1, a2) = if small[s] {
+                // φ₂ from the series, φ₁ = 1 + z φ₂, e^z = 1 + z φ₁.
+                let p2 = C64::new(pr[s], pi[s]);
+                let p1 = C64::new(1.0, 0.0) + z * p2;
                 (C64::new(1.0, 0.0) + z * p1, p1 * tau, p2 * (tau * tau))
             } else {
                 let e = z.exp();
@@ -479,30 +573,41 @@ impl ModalStepper {
     }
 }
 
-/// φ₁(z) and φ₂(z) by their Taylor series, for |z| < [`SERIES_BELOW`]: Σ zᵏ/(k+1)! and
-/// Σ zᵏ/(k+2)!, with as many terms as bring the remainder below 1e-17.
-fn phi_series(z: C64) -> (C64, C64) {
-    let r = z.norm();
-    // The k-th term of φ₂ is below r^k/(k+2)!; stop when that falls under 1e-17.
+/// How many terms of φ₂ = Σ zᵏ/(k+2)! bring the remainder below 1e-17 for |z| ≤ r (< 1).
+fn series_terms(r: f64) -> usize {
+    // The k-th term is below r^k/(k+2)!.
     let mut terms = 1;
     let mut bound = 0.5;
     while bound > 1e-17 && terms < 30 {
         bound *= r / (terms as f64 + 2.0);
         terms += 1;
     }
-    // Horner from the highest term: φ₁ = Σ zᵏ/(k+1)!, φ₂ = Σ zᵏ/(k+2)!.
-    let mut p1 = C64::new(0.0, 0.0);
-    let mut p2 = C64::new(0.0, 0.0);
-    for k in (0..=terms).rev() {
-        p1 = p1 * z + 1.0 / factorial(k + 1);
-        p2 = p2 * z + 1.0 / factorial(k + 2);
-    }
-    (p1, p2)
+    terms
 }
 
-fn factorial(n: usize) -> f64 {
-    (1..=n).map(|k| k as f64).product()
+/// φ₁(z) and φ₂(z) for |z| < [`SERIES_BELOW`]: φ₂ by its Taylor series, φ₁ = 1 + z φ₂ (an
+/// identity of the two, with no cancellation for small z). The scalar form of the loop in
+/// [`ModalStepper::compute`], for its test.
+#[cfg(test)]
+fn phi_series(z: C64) -> (C64, C64) {
+    let terms = series_terms(z.norm());
+    let mut p2 = C64::new(0.0, 0.0);
+    for k in (0..=terms).rev() {
+        p2 = p2 * z + INV_FACTORIAL[k + 2];
+    }
+    (C64::new(1.0, 0.0) + z * p2, p2)
 }
+
+/// 1/k! for k = 0..=32 (the series above use up to k = 32).
+const INV_FACTORIAL: [f64; 33] = {
+    let mut t = [1.0; 33];
+    let mut k = 1;
+    while k < 33 {
+        t[k] = t[k - 1] / k as f64;
+        k += 1;
+    }
+    t
+};
 
 /// Right eigenvector for eigenvalue `l` by inverse iteration on `A − μI` with μ a hair off `l`
 /// (so that the matrix is invertible): two solves converge to rounding for a simple eigenvalue.

@@ -263,6 +263,38 @@ impl Profile {
         }
     }
 
+    /// Whether the road a tyre of contact length `lc` sees is straight (affine in x) over the
+    /// whole of [a, b]: there the road nodes carry no kink and a step may run across them.
+    /// Conservative: a sine or a table (an ISO road, a profile file) is never straight.
+    pub fn straight(&self, a: f64, b: f64, lc: f64) -> bool {
+        // Closed, with a margin: a node sampled exactly at a jump already has the new level
+        // (and a road position is computed with rounding), so an interval that only touches
+        // a feature counts as touching it.
+        let margin = 1e-9 * (1.0 + a.abs().max(b.abs()));
+        let (a, b) = (a - 0.5 * lc - margin, b + 0.5 * lc + margin);
+        match self {
+            Profile::Flat => true,
+            Profile::Bump { x, width, .. } => b < *x || a > x + width,
+            Profile::Step { x, .. } => b < *x || a > *x,
+            Profile::Plank { x, width, .. } => b < *x || a > x + width || (a > *x && b < x + width),
+            Profile::Sine { .. } | Profile::Table(_) => false,
+        }
+    }
+
+    /// The height of the road a tyre of contact length `lc` sees, if it is level (constant)
+    /// over the whole of [a, b] (with the margin of [`Profile::straight`]), m.
+    pub fn level(&self, a: f64, b: f64, lc: f64) -> Option<f64> {
+        let margin = 1e-9 * (1.0 + a.abs().max(b.abs()));
+        let (a, b) = (a - 0.5 * lc - margin, b + 0.5 * lc + margin);
+        match self {
+            Profile::Flat => Some(0.0),
+            Profile::Bump { x, width, .. } => (b < *x || a > x + width).then_some(0.0),
+            Profile::Step { x, height } => (b < *x).then_some(0.0).or((a > *x).then_some(*height)),
+            Profile::Plank { x, width, height } => (b < *x || a > x + width).then_some(0.0).or((a > *x && b < x + width).then_some(*height)),
+            Profile::Sine { .. } | Profile::Table(_) => None,
+        }
+    }
+
     /// An antiderivative of the height, m².
     pub fn integral(&self, x: f64) -> f64 {
         match self {

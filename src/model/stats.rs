@@ -3,8 +3,9 @@
 //! smallest force, the time-weighted mean and standard deviation (for the dynamic load
 //! coefficient DLC = std(F)/F_static) and the time without contact, over t ≥ `from`.
 //!
-//! Samples are the ends of every internal step (road nodes every 5 mm of travel, located
-//! contact events, at most 1 ms apart) and the communication points. Between two samples the
+//! Samples are the ends of every internal step (the road nodes, every 5 mm of travel, where the
+//! road under some axle group is not straight; located contact events; at most 1 ms apart)
+//! and the communication points. Between two samples the
 //! force is taken as linear: trapezoidal mean and mean square, and the tension time of a
 //! linear tyre at the interpolated zero crossing.
 

@@ -10,6 +10,11 @@
 //!     [ 0    0    0    0 ]   1
 //! ```
 //! Held inputs are the case u1 = 0. There is no step-size limit and no truncation error.
+//!
+//! This form costs a 29×29 matrix exponential per step length and then one matrix–vector
+//! product per step: it serves the lengths that recur (the communication step, a road's node
+//! interval). A length of its own goes to [`super::modal_step`], the same solution in modal
+//! coordinates, and this form is the tests' reference for that one.
 
 use nalgebra::DMatrix;
 

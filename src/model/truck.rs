@@ -161,6 +161,26 @@ impl Truck {
         self.advance(x, z, zdot, ramp, h)
     }
 
+    /// [`Truck::step`] for a step length that recurs (a road's node interval): its matrix
+    /// exponential is computed on first use and kept, whatever came before.
+    pub fn step_recurring(&mut self, x: &mut Vec20, z: &Vec4, zdot: &Vec4, h: f64) -> Result<(), ModelError> {
+        if !(h > 0.0 && h.is_finite()) {
+            return Err(ModelError::NonFinite(format!("step size {h} s must be positive and finite")));
+        }
+        let ramp = zdot.iter().any(|&v| v != 0.0);
+        let d = self.cache.get(&self.ss, &self.bias, h);
+        if d.step(x, z, zdot, ramp) {
+            Ok(())
+        } else {
+            Err(ModelError::NonFinite(format!("the state became non-finite over a step of {h} s")))
+        }
+    }
+
+    /// Whether the all-contact exponential for a step of h is kept.
+    pub fn holds_step(&self, h: f64) -> bool {
+        self.cache.holds(h)
+    }
+
     /// [`Truck::step`] for inputs held constant over the step (ż = 0).
     pub fn step_held(&mut self, x: &mut Vec20, z: &Vec4, h: f64) -> Result<(), ModelError> {
         self.advance(x, z, &Vec4::zeros(), false, h)
@@ -246,15 +266,18 @@ impl Truck {
     }
 
     /// The tyre rows of the state in modal coordinates `eta` of mode `mask`: a state whose
-    /// axle displacements and rates (the entries the contact forces and compressions read) are
-    /// those of `eta`, the rest zero.
+    /// axle displacements, and the rates of damped tyres (the entries the contact forces and
+    /// compressions read), are those of `eta`, the rest zero.
     #[inline]
     pub fn tyre_view(&mut self, mask: u8, eta: &Modal) -> Vec20 {
+        let damped = self.tyre_c.map(|c| c != 0.0);
         let m = self.modal(mask).expect("a modal state exists only for a mode with a modal form");
         let mut v = Vec20::zeros();
-        for j in coord::AXLE {
+        for (i, j) in coord::AXLE.into_iter().enumerate() {
             v[j] = m.component(eta, j);
-            v[NQ + j] = m.component(eta, NQ + j);
+            if damped[i] {
+                v[NQ + j] = m.component(eta, NQ + j);
+            }
         }
         v
     }

@@ -26,6 +26,7 @@ type Real = unsafe extern "C" fn(*mut c_void, *const u32, usize, *mut f64) -> c_
 type SetRealFn = unsafe extern "C" fn(*mut c_void, *const u32, usize, *const f64) -> c_int;
 type DoStep = unsafe extern "C" fn(*mut c_void, f64, f64, c_int) -> c_int;
 type SetBool = unsafe extern "C" fn(*mut c_void, *const u32, usize, *const c_int) -> c_int;
+type SetInt = unsafe extern "C" fn(*mut c_void, *const u32, usize, *const c_int) -> c_int;
 
 struct Api<'l> {
     instantiate: Symbol<'l, Instantiate>,
@@ -38,6 +39,7 @@ struct Api<'l> {
     set_real: Symbol<'l, SetRealFn>,
     do_step: Symbol<'l, DoStep>,
     set_boolean: Symbol<'l, SetBool>,
+    set_integer: Symbol<'l, SetInt>,
 }
 
 fn api(lib: &Library) -> Result<Api<'_>> {
@@ -55,6 +57,7 @@ fn api(lib: &Library) -> Result<Api<'_>> {
             set_real: lib.get(b"fmi2SetReal").map_err(s)?,
             do_step: lib.get(b"fmi2DoStep").map_err(s)?,
             set_boolean: lib.get(b"fmi2SetBoolean").map_err(s)?,
+            set_integer: lib.get(b"fmi2SetInteger").map_err(s)?,
         })
     }
 }
@@ -65,6 +68,12 @@ fn vr(name: &str) -> u32 {
 
 /// Runs one case through the C ABI: returns the number of steps taken.
 fn run_case(api: &Api, params: &[(u32, f64)], liftoff: bool, steps: usize, h: f64, road: impl Fn(f64) -> f64) -> Result<usize> {
+    run_road_case(api, params, &[], liftoff, steps, h, road).map(|_| steps)
+}
+
+/// [`run_case`] with integer settings (the built-in road) as well: returns the time spent in
+/// the stepping loop alone (instantiation and initialization apart), s.
+fn run_road_case(api: &Api, params: &[(u32, f64)], ints: &[(u32, i32)], liftoff: bool, steps: usize, h: f64, road: impl Fn(f64) -> f64) -> Result<f64> {
     let callbacks = fmi2CallbackFunctions { logger: None, allocateMemory: None, freeMemory: None, stepFinished: None, componentEnvironment: std::ptr::null_mut() };
     let name = CString::new("bench").expect("no NUL");
     let g = CString::new(guid()).expect("no NUL");
@@ -76,9 +85,12 @@ fn run_case(api: &Api, params: &[(u32, f64)], liftoff: bool, steps: usize, h: f6
         if c.is_null() {
             return Err("fmi2Instantiate returned NULL".into());
         }
-        (api.setup)(c, 0, 0.0, 0.0, 0, 0.0);
+        (api.setup)(c, 0, 0.0, 0.0, 1, steps as f64 * h);
         for (v, x) in params {
             (api.set_real)(c, v, 1, x);
+        }
+        for (v, x) in ints {
+            (api.set_integer)(c, v, 1, x);
         }
         let lo = vr("tyre_liftoff");
         (api.set_boolean)(c, &lo, 1, &(liftoff as c_int));
@@ -88,6 +100,7 @@ fn run_case(api: &Api, params: &[(u32, f64)], liftoff: bool, steps: usize, h: f6
         }
         let mut forces = [0.0; 4];
         let mut sum = 0.0;
+        let start = Instant::now();
         for k in 0..steps {
             let t = k as f64 * h;
             let u = road(t);
@@ -99,11 +112,12 @@ fn run_case(api: &Api, params: &[(u32, f64)], liftoff: bool, steps: usize, h: f6
             (api.get_real)(c, f.as_ptr(), 4, forces.as_mut_ptr());
             sum += forces[0];
         }
+        let looped = start.elapsed().as_secs_f64();
         black_box(sum);
         (api.terminate)(c);
         (api.free)(c);
+        Ok(looped)
     }
-    Ok(steps)
 }
 
 /// Best of `reps` timings of `f`, in seconds. On a shared, noisy host the fastest run is the
@@ -256,7 +270,8 @@ fn me_calls(lib: &Library, api: &Api, n: usize) -> Result<(f64, f64)> {
 }
 
 /// One coupled crossing through the native master, with one truck and with two; best of 5.
-fn coupled_crossing() -> Result<Crossing> {
+/// `truck`: the truck's settings beyond speed, load and tyre (e.g. a built-in road).
+fn coupled_crossing(vx: f64, truck_extra: &[(&str, f64)]) -> Result<Crossing> {
     use crate::import::{scratch_dir, Fmu};
     use crate::master::{cosimulate, Case, Scheme};
     let dir = scratch_dir("bench")?;
@@ -265,11 +280,15 @@ fn coupled_crossing() -> Result<Crossing> {
     let v = |pairs: &[(&str, f64)]| pairs.iter().map(|(k, x)| (k.to_string(), *x)).collect::<Vec<_>>();
     let case = Case {
         name: "bench".into(),
-        trucks: vec![v(&[("Vx", 20.0), ("load_fraction", 1.0), ("tyre_liftoff", 0.0)])],
+        trucks: vec![{
+            let mut t = v(&[("Vx", vx), ("load_fraction", 1.0), ("tyre_liftoff", 0.0)]);
+            t.extend(v(truck_extra));
+            t
+        }],
         bridge: v(&[("L", 10.0), ("EI", 2.2e9), ("mu", 5250.0), ("zeta", 0.022), ("x0", 20.0), ("n_modes", 10.0)]),
         h: 1e-3,
         // the last axle group off the span (x0 + L + s4), then 0.1 s
-        t_end: (20.0 + 10.0 + timbertruck::model::Params::default().s4) / 20.0 + 0.1,
+        t_end: (20.0 + 10.0 + timbertruck::model::Params::default().s4) / vx + 0.1,
         scheme: Scheme::Iterated,
         tol: 1e-10,
         max_iter: 50,
@@ -327,10 +346,91 @@ fn direct_step(n: usize) -> f64 {
     }) / n as f64
 }
 
-pub fn cmd(args: &[String]) -> Result {
-    if let Some(a) = args.first() {
-        return Err(format!("cargo xtask bench takes no arguments (got {a})"));
+/// The communication step on the built-in roads, as a user's master takes it: ns per
+/// fmi2SetReal + fmi2DoStep + fmi2GetReal over a 2 s run in which the axle groups cross the
+/// feature (the bump's and the step's positions set so that the front axle group meets it at
+/// 0.5 s), linear tyre. Rows: road × speed; columns: communication step.
+struct RoadBench {
+    steps: [f64; 3],
+    speeds: [f64; 5],
+    /// `[road][speed][step]`, seconds per communication step.
+    cost: Vec<Vec<[f64; 3]>>,
+}
+
+const ROADS: [(&str, i32); 4] = [("flat", 0), ("bump", 1), ("step", 2), ("ISO 8608 C", 5)];
+
+fn road_steps(api: &Api) -> Result<RoadBench> {
+    let steps: [f64; 3] = [1e-4, 1e-3, 1e-2];
+    // 13.89 and 22.22 m/s (50 and 80 km/h) put the 5 mm road nodes between the steps; 5, 20 and
+    // 25 m/s put them on the 1 ms and 10 ms grids.
+    let speeds = [5.0, 13.89, 20.0, 22.22, 25.0];
+    let s1 = timbertruck::model::Params::default().s1;
+    let (vx, bump_x, step_x) = (vr("Vx"), vr("bump_x"), vr("step_x"));
+    let (profile, class) = (vr("road_profile"), vr("iso_class"));
+    let mut cost = Vec::new();
+    let mut err = None;
+    for (_, code) in ROADS {
+        let mut rows = Vec::new();
+        for &v in &speeds {
+            let mut row = [0.0; 3];
+            for (k, &h) in steps.iter().enumerate() {
+                let n = (2.0 / h).round() as usize;
+                // Repeat short runs so that every figure sums at least 2·10⁵ steps' time.
+                let reps = (200_000 / n).max(1);
+                let params = [(vx, v), (bump_x, 0.5 * v - s1), (step_x, 0.5 * v - s1)];
+                let ints = [(profile, code), (class, 3)];
+                row[k] = (0..3)
+                    .map(|_| {
+                        let mut looped = 0.0;
+                        for _ in 0..reps {
+                            match run_road_case(api, &params, &ints, false, n, h, |_| 0.0) {
+                                Ok(t) => looped += t,
+                                Err(e) => err = Some(e),
+                            }
+                        }
+                        looped
+                    })
+                    .fold(f64::INFINITY, f64::min)
+                    / (reps * n) as f64;
+            }
+            rows.push(row);
+        }
+        cost.push(rows);
     }
+    if let Some(e) = err {
+        return Err(e);
+    }
+    Ok(RoadBench { steps, speeds, cost })
+}
+
+fn print_roads(rb: &RoadBench, c_step: f64) {
+    println!("the communication step on the built-in roads through the C ABI (2 s runs crossing the feature, linear tyre), ns per step and × the flat road at the same step:");
+    println!("  {:22} {}", "road, speed", rb.steps.iter().map(|h| format!("{:>22}", format!("h = {} ms", h * 1e3))).collect::<String>());
+    let mut worst: f64 = 0.0;
+    for (r, (name, _)) in ROADS.iter().enumerate() {
+        for (s, v) in rb.speeds.iter().enumerate() {
+            let cells: String = (0..3)
+                .map(|k| {
+                    let ratio = rb.cost[r][s][k] / rb.cost[0][s][k];
+                    if r > 0 {
+                        worst = worst.max(ratio);
+                    }
+                    format!("{:>22}", format!("{:.0} ns = {:.2}×", rb.cost[r][s][k] * 1e9, ratio))
+                })
+                .collect();
+            println!("  {:22} {cells}", format!("{name}, {v} m/s"));
+        }
+    }
+    println!("  largest ratio to the flat road: {worst:.2}×; the flat road at 1 ms = {:.2}× the plain-C step", rb.cost[0][2][1] / c_step);
+}
+
+pub fn cmd(args: &[String]) -> Result {
+    // `cargo xtask bench roads`: the road table alone (with the plain-C floor).
+    let roads_only = match args.first().map(String::as_str) {
+        None => false,
+        Some("roads") => true,
+        Some(a) => return Err(format!("cargo xtask bench takes no arguments but `roads` (got {a})")),
+    };
     fmu::build(false)?;
     // TIMBERTRUCK_LIB points at another build of the library (for example the `profiling` profile).
     let lib_path = std::env::var_os("TIMBERTRUCK_LIB").map(std::path::PathBuf::from).unwrap_or_else(|| {
@@ -344,6 +444,11 @@ pub fn cmd(args: &[String]) -> Result {
     let (floor_nalgebra, floor_plain, floor_kernel) = floor_per_step(n);
     let floor = floor_nalgebra.min(floor_plain);
     let (c_step, c_matvec) = c_floor(n)?;
+    if roads_only {
+        let rb = road_steps(&api)?;
+        print_roads(&rb, c_step);
+        return Ok(());
+    }
     let t_direct = direct_step(n);
     let (t_der, t_rhs) = me_calls(&lib, &api, n)?;
     let mut err = None;
@@ -395,7 +500,9 @@ pub fn cmd(args: &[String]) -> Result {
     println!("Model Exchange through the C ABI:");
     println!("  fmi2GetDerivatives                   {:8.1} ns = {:.2}× a plain-C 20×20 mat-vec ({:.1} ns)", t_der * 1e9, t_der / c_matvec, c_matvec * 1e9);
     println!("  fmi2SetTime + SetContinuousStates + GetDerivatives {:8.1} ns", t_rhs * 1e9);
-    let c = coupled_crossing()?;
+    let rb = road_steps(&api)?;
+    print_roads(&rb, c_step);
+    let c = coupled_crossing(20.0, &[])?;
     println!("coupled crossing of the report's 10 m bridge (our Bridge.fmu, 10 modes), 20 m/s, full load, h = 1 ms, iterated Gauss-Seidel (native master):");
     println!(
         "  {:.1} ms per crossing ({} steps, {:.2} µs per step); the master's own share (sets, gets, FMU states, convergence) {:.2} µs per step, the FMUs' doStep the rest",
@@ -410,6 +517,17 @@ pub fn cmd(args: &[String]) -> Result {
         c.two_per_step / c.per_step,
         c.two_master * 1e6,
         c.two_master / c.master
+    );
+    // 13.89 m/s: the 5 mm road nodes 0.36 ms apart, between the 1 ms steps; the report's bump
+    // at midspan (x0 + L/2), so that every step of the crossing follows road nodes.
+    let m = coupled_crossing(13.89, &[("road_profile", 1.0), ("bump_x", 25.0 - 0.25)])?;
+    println!(
+        "  the same at 13.89 m/s with the report's bump at midspan (road nodes between the steps): {:.1} ms per crossing ({} steps, {:.2} µs per step = {:.2}× the 20 m/s flat crossing's); the master's own share {:.2} µs",
+        m.wall * 1e3,
+        m.steps,
+        m.per_step * 1e6,
+        m.per_step / c.per_step,
+        m.master * 1e6
     );
     println!("60-case sweep (3 loads × 5 speeds × 4 roads, 8 s at 1 kHz, one core): {:.3} s", t_sweep);
     Ok(())
