@@ -206,7 +206,15 @@ fn state_round_trip_across_fractional_steps_is_bit_identical() {
     let mut bytes = vec![0u8; i.serialized_size(s).unwrap()];
     assert_eq!(i.serialize(s, &mut bytes), Status::Ok);
     let s2 = i.deserialize(&bytes, None).unwrap();
+    let mut now = t;
     for round in [s, s2] {
+        // A detour with other step sizes first: what the stepper keeps between calls (step
+        // lengths' exponentials and coefficients) is then different, the result must not be.
+        for k in 0..40 {
+            let hk = 3.7e-4 + k as f64 * 1e-5;
+            assert_eq!(i.do_step(now, hk), Status::Ok);
+            now += hk;
+        }
         assert_eq!(i.set_fmu_state(round), Status::Ok);
         let mut t = t_saved;
         for expect in &a {
@@ -216,6 +224,7 @@ fn state_round_trip_across_fractional_steps_is_bit_identical() {
             assert_eq!(i.get_real(&f, &mut out), Status::Ok);
             assert_eq!(out.map(f64::to_bits), expect.map(f64::to_bits), "t = {t}");
         }
+        now = t;
     }
 }
 

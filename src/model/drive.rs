@@ -19,6 +19,10 @@ pub const ISO_NODE_DX: f64 = super::road::ISO_DX;
 /// Longest internal step, s: a contact event shorter than this could be stepped over, and the
 /// force statistics sample at least this often.
 pub const EVENT_DT: f64 = 1e-3;
+/// A communication step with more whole node intervals than this and a fraction walks the
+/// whole intervals on kept exponentials and only the fractions in modal coordinates (each
+/// switch costs a change of coordinates, about two matrix–vector products).
+const SWITCH_ABOVE: usize = 8;
 /// How closely a contact event is located in time, s.
 pub const EVENT_RESOLUTION: f64 = 1e-13;
 /// Most contact events within one internal step before the step is refused (chattering).
@@ -246,8 +250,6 @@ fn triggered(truck: &Truck, x: &Vec20, u: &Vec4, udot: &Vec4, mask: u8, k: &[f64
 pub struct Scratch {
     boundaries: Vec<f64>,
     walk: Box<Walk>,
-    /// The previous communication step's length (a flat road's recurring size).
-    last_h: f64,
 }
 
 /// How a communication step is walked (see [`advance`]).
@@ -381,7 +383,7 @@ pub fn advance(
     events: &mut Vec<ContactEvent>,
     stats: &mut ForceStats,
 ) -> Result<(), ModelError> {
-    let Scratch { boundaries, walk, last_h } = scratch;
+    let Scratch { boundaries, walk } = scratch;
     let on_nodes = drive.boundaries(t, h, boundaries);
     let k = [truck.params().Cwf, truck.params().Cwr, truck.params().Cwtf, truck.params().Cwtr];
     // The road at the internal step boundaries: at road nodes exact, so each is computed once.
@@ -392,41 +394,69 @@ pub fn advance(
     // exponentials: one matrix-vector product per internal step. A step with a fraction of a
     // node interval at either end walks in modal coordinates, where a length of its own costs
     // a few scalar exponentials instead of a matrix exponential.
+    let whole = |len: f64| {
+        drive.node_dt().is_some_and(|d| {
+            let r = len / d;
+            r.round() >= 1.0 && (r - r.round()).abs() <= 1e-9
+        })
+    };
+    // A long step (one doStep over a whole road-only case) with fractions at its ends switches
+    // between the two: modal for the fractions, kept exponentials for the many whole intervals.
+    let mut switching = false;
     let mut path = match drive.node_dt() {
-        Some(d) if on_nodes => {
-            let whole = |len: f64| {
-                let r = len / d;
-                r.round() >= 1.0 && (r - r.round()).abs() <= 1e-9
-            };
-            if boundaries.windows(2).all(|w| whole(w[1] - w[0])) {
+        Some(_) if on_nodes => {
+            let n_whole = boundaries.windows(2).filter(|w| whole(w[1] - w[0])).count();
+            if n_whole + 1 == boundaries.len() {
                 Path::Recurring
             } else {
+                switching = n_whole >= SWITCH_ABOVE;
                 Path::Modal
             }
         }
-        _ => {
-            let part = boundaries[1] - boundaries[0];
-            if truck.holds_step(part) || h == *last_h {
-                Path::Recurring
-            } else {
-                Path::Modal
+        // Equal parts of the communication step (a flat or straight road).
+        _ => Path::Recurring,
+    };
+    // The length an internal step is stepped with: a whole number of node intervals, or an
+    // equal part of the communication step, as its nominal value (b − a differs from it in the
+    // last bits), so that the kept exponentials and coefficients are those of one length and
+    // a function of it alone; any other length as it is.
+    let parts = boundaries.len() - 1;
+    let nominal = |len: f64| -> f64 {
+        match drive.node_dt() {
+            Some(d) if on_nodes => {
+                let r = (len / d).round();
+                if r >= 1.0 && (len / d - r).abs() <= 1e-9 {
+                    r * d
+                } else {
+                    len
+                }
             }
+            _ => h / parts as f64,
         }
     };
-    *last_h = h;
     // Slots: the current state, the end of the internal step tried, a bisection's trial.
     let (mut cur, mut end, mut trial) = (Slot(0), Slot(1), Slot(2));
     walk.enter(truck, *mask, x, cur, path);
     let mut view_a = walk.tyres(truck, *mask, cur);
     for w in boundaries.windows(2) {
         let (mut a, b) = (w[0], w[1]);
+        if switching && *mask == FULL {
+            let want = if whole(b - a) { Path::Recurring } else { Path::Modal };
+            if want != path {
+                let x_a = walk.physical(truck, *mask, cur);
+                path = want;
+                walk.enter(truck, *mask, &x_a, cur, path);
+            }
+        }
         let ua = u_next;
         u_next = input(b);
         let u1 = (u_next - ua) / (b - a);
         let mut ua = ua;
         for _ in 0..MAX_EVENTS {
             let dt = b - a;
-            walk.after(truck, *mask, cur, end, dt, &ua, &u1, true, path)?;
+            // A whole internal step at its nominal length; the rest of one after an event as is.
+            let len = if a == w[0] { nominal(dt) } else { dt };
+            walk.after(truck, *mask, cur, end, len, &ua, &u1, true, path)?;
             let view_b = walk.tyres(truck, *mask, end);
             let ub = ua + u1 * dt;
             let hit = if law == ContactLaw::Unilateral { triggered(truck, &view_b, &ub, &u1, *mask, &k) } else { 0 };
@@ -641,8 +671,10 @@ mod tests {
                 for law in [ContactLaw::Linear, ContactLaw::Unilateral] {
                     let p = Params { load_fraction: load, Vx: vx, Dwr: if load == 0.0 { 800.0 } else { 0.0 }, ..Params::default() };
                     let drive = RoadInput { profile: profile.clone(), contact_length: if name == "step" { 0.2 } else { 0.0 }, vx, x_start: 0.0, t0: 0.0, offsets: p.axle_offsets(), node_dx };
-                    // Checkpoints 8 node intervals apart: the reference's steps end on nodes.
-                    let span = 8.0 * node_dx / vx;
+                    // Checkpoints 16 node intervals apart: the reference's steps end on nodes; a
+                    // window covered by one or two random steps has a step with fractions at its
+                    // ends and more whole intervals than SWITCH_ABOVE between (the switching walk).
+                    let span = 16.0 * node_dx / vx;
                     let windows = (1.6 / span) as usize;
                     let mut reference = Truck::new(p.clone()).unwrap();
                     reference.set_reference_stepping(true);
@@ -679,5 +711,35 @@ mod tests {
         }
         eprintln!("largest difference: {worst:e} of the static load; {lifted_in_a_fraction} contact events inside node intervals");
         assert!(lifted_in_a_fraction > 10, "the cases must include lift-offs and landings inside fractions");
+    }
+
+    /// A minute of ISO road at 25 m/s in 2 ms steps (2.5 node intervals each: a fraction at
+    /// both ends of every step) stays on the exponential's trajectory: rounding must not build
+    /// up over 30 000 steps (coefficients derived from derived ones once did, growing by 1.4×
+    /// per generation).
+    #[test]
+    fn a_long_run_of_fractional_steps_does_not_drift() {
+        let (vx, h) = (25.0, 2e-3);
+        let p = Params { Vx: vx, ..Params::default() };
+        let drive = RoadInput { profile: Profile::Table(road::iso8608(3, 3, -30.0, 1600.0)), contact_length: 0.0, vx, x_start: 0.0, t0: 0.0, offsets: p.axle_offsets(), node_dx: ISO_NODE_DX };
+        let mut out = Vec::new();
+        for reference in [true, false] {
+            let mut truck = Truck::new(p.clone()).unwrap();
+            truck.set_reference_stepping(reference);
+            let mut x = truck.at_rest(&drive.road(0.0)).unwrap();
+            let mut mask = FULL;
+            let (mut scratch, mut events) = (Scratch::default(), Vec::new());
+            let mut stats = ForceStats::new(0.0, truck.static_forces());
+            let zero = Vec4::zeros();
+            for k in 0..30_000 {
+                advance(&mut truck, &drive, ContactLaw::Linear, &mut x, &mut mask, k as f64 * h, h, &zero, &zero, &mut scratch, &mut events, &mut stats).unwrap();
+            }
+            let t = 30_000.0 * h;
+            out.push((forces(&truck, &x, &drive.road(t), &drive.road_rate(t), mask), truck.static_forces()));
+        }
+        for i in 0..4 {
+            let d = (out[0].0[i] - out[1].0[i]).abs() / out[0].1[i];
+            assert!(d < 1e-10, "F{} after 60 s differs by {d:e} of the static load", i + 1);
+        }
     }
 }

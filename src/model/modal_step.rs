@@ -468,14 +468,14 @@ impl ModalStepper {
     /// The index in `kept` of the coefficients for τ, computed if they are not kept.
     fn coefficients(&mut self, tau: f64) -> usize {
         self.clock += 1;
-        // Lengths that agree to a relative 1e-13 share coefficients, as the exponential's cache
-        // does: a node interval computed as t_{k+1} − t_k differs from the next in its last
-        // bits, and the resulting error (1e-13 of the step) is far below anything measurable.
-        if let Some(k) = self.kept.iter().position(|c| (c.tau - tau).abs() <= 1e-13 * tau) {
+        // Exact lengths only: the coefficients are then a function of τ alone, whatever was
+        // kept before, so that a step redone after an FMU state was set again gives the same
+        // bits. The caller passes a node interval as its nominal length.
+        if let Some(k) = self.kept.iter().position(|c| c.tau == tau) {
             self.age[k] = self.clock;
             return k;
         }
-        let c = self.derived(tau).unwrap_or_else(|| self.compute(tau));
+        let c = self.compute(tau);
         let k = if self.kept.len() < KEPT {
             self.kept.push(c);
             self.kept.len() - 1
@@ -486,39 +486,6 @@ impl ModalStepper {
         };
         self.age[k] = self.clock;
         k
-    }
-
-    /// The coefficients for τ from two kept ones, L and f with L − f = τ, if there are such: a
-    /// step that ends between two nodes a fraction f after the last one starts the next step
-    /// with the rest of that node interval, τ = L − f. Stepping τ then f is stepping L, so
-    ///
-    /// ```text
-    /// e(τ) = e(L)/e(f),  a1(τ) = (a1(L) − a1(f))/e(f),  a2(τ) = (a2(L) − a2(f) − τ·a1(f))/e(f)
-    /// ```
-    ///
-    /// — a complex reciprocal and a few products per slot instead of the exponentials. The
-    /// division by e(f) (|e(f)| ≥ e^{−|Re λ| f}, above 0.05 for a 4 ms node interval) costs at
-    /// most a few bits; the subtractions lose only digits that the state never had.
-    fn derived(&self, tau: f64) -> Option<Coefficients> {
-        let (big, part) = self.kept.iter().flat_map(|l| self.kept.iter().map(move |f| (l, f))).find(|(l, f)| {
-            l.tau > f.tau && ((l.tau - f.tau) - tau).abs() <= 1e-12 * l.tau
-        })?;
-        let mut c = Coefficients { tau, ..big.clone() };
-        for s in 0..self.n {
-            let ef = C64::new(part.e_re[s], part.e_im[s]);
-            let inv = ef.inv();
-            let e = C64::new(big.e_re[s], big.e_im[s]) * inv;
-            let a1f = C64::new(part.a1_re[s], part.a1_im[s]);
-            let a1 = (C64::new(big.a1_re[s], big.a1_im[s]) - a1f) * inv;
-            let a2 = (C64::new(big.a2_re[s], big.a2_im[s]) - C64::new(part.a2_re[s], part.a2_im[s]) - a1f * tau) * inv;
-            c.e_re[s] = e.re;
-            c.e_im[s] = e.im;
-            c.a1_re[s] = a1.re;
-            c.a1_im[s] = a1.im;
-            c.a2_re[s] = a2.re;
-            c.a2_im[s] = a2.im;
-        }
-        Some(c)
     }
 
     fn compute(&self, tau: f64) -> Coefficients {

@@ -39,9 +39,6 @@ pub struct Truck {
     modal: Vec<ModalSlot>,
     /// Step only with the matrix exponential (the tests' reference for the modal path).
     reference: bool,
-    /// The last all-contact step size that missed the cache: a size asked for twice running
-    /// is worth a matrix exponential, a one-off size (a fraction, a variable-step master) is not.
-    last_miss: f64,
 }
 
 #[derive(Clone, Debug)]
@@ -100,7 +97,6 @@ impl Truck {
             lifted: vec![None; ALL_CONTACT as usize],
             modal: vec![ModalSlot::Untried; ALL_CONTACT as usize + 1],
             reference: false,
-            last_miss: f64::NAN,
         };
         // Absurd magnitudes (say masses of 1e-300 kg) pass every check above and still overflow
         // the matrix exponential: refuse them now, with the reason, rather than at the first step.
@@ -191,21 +187,6 @@ impl Truck {
         if !(h > 0.0 && h.is_finite()) {
             return Err(ModelError::NonFinite(format!("step size {h} s must be positive and finite")));
         }
-        if !self.cache.holds(h) && h != self.last_miss {
-            // A size not seen before: one modal step (a few scalar exponentials) rather than a
-            // matrix exponential that may never be used again.
-            self.last_miss = h;
-            if let Some(m) = self.modal(ALL_CONTACT) {
-                let eta = m.to_modal(x);
-                let end = m.step(&eta, h, z, zdot);
-                let out = m.to_physical(&end);
-                if !out.iter().all(|v| v.is_finite()) {
-                    return Err(ModelError::NonFinite(format!("the state became non-finite over a step of {h} s")));
-                }
-                *x = out;
-                return Ok(());
-            }
-        }
         let d = self.cache.get(&self.ss, &self.bias, h);
         if d.step(x, z, zdot, ramp) {
             Ok(())
@@ -237,7 +218,6 @@ impl Truck {
     /// modal path, or the modal form where a mode has one (`false`, the default).
     pub fn set_reference_stepping(&mut self, on: bool) {
         self.reference = on;
-        self.last_miss = f64::NAN;
     }
 
     /// The modal form of contact mode `mask` (bit i: tyre i on the road), built when first
@@ -460,38 +440,6 @@ mod tests {
         let rest = t.at_rest(&z).unwrap();
         let dev = (rest - x).abs().max();
         assert!(dev < 1e-9, "deviation from rest {dev}");
-    }
-
-    /// A variable-step master on a flat road: every step size new. The one-off sizes take the
-    /// modal step, a size asked for twice running gets a cached exponential; either way the
-    /// contact forces equal the matrix exponential's to 3e-12 of the static load (measured
-    /// 1.4e-12: the eigenvector matrix's condition number, 8.6e3, times the rounding).
-    #[test]
-    fn one_off_step_sizes_take_the_modal_step_and_agree_with_the_exponential() {
-        let mut p = Params::default();
-        p.Dwf = 1200.0;
-        let mut reference = Truck::new(p.clone()).unwrap();
-        reference.set_reference_stepping(true);
-        let mut t = Truck::new(p).unwrap();
-        let (mut xa, mut xb) = (Vec20::zeros(), Vec20::zeros());
-        let mut h = 3.1e-4;
-        for k in 0..400 {
-            // New sizes, and every 50th step the same size twice (the cache path).
-            if k % 50 != 1 {
-                h = 1e-4 + 1.9e-3 * ((k as f64 * 0.618).fract());
-            }
-            let z = Vec4::repeat(if k > 100 { 0.02 } else { 0.0 });
-            let zd = Vec4::new(0.1, 0.0, -0.05, 0.0) * ((k % 7) as f64 - 3.0);
-            reference.step(&mut xa, &z, &zd, h).unwrap();
-            t.step(&mut xb, &z, &zd, h).unwrap();
-            let (fa, fb) = (reference.contact_forces(&xa, &z, &zd), t.contact_forces(&xb, &z, &zd));
-            let f0 = t.static_forces();
-            for i in 0..4 {
-                let err = (fa[i] - fb[i]).abs() / f0[i];
-                assert!(err < 3e-12, "step {k} (h = {h}): F{} differs by {err:e} of the static load", i + 1);
-            }
-        }
-        assert!(t.cached_step_sizes() <= 1 + 400 / 50, "one-off sizes must not be cached: {}", t.cached_step_sizes());
     }
 
     #[test]
