@@ -394,16 +394,19 @@ pub fn advance(
     // exponentials: one matrix-vector product per internal step. A step with a fraction of a
     // node interval at either end walks in modal coordinates, where a length of its own costs
     // a few scalar exponentials instead of a matrix exponential.
-    let whole = |len: f64| {
-        drive.node_dt().is_some_and(|d| {
-            let r = len / d;
-            r.round() >= 1.0 && (r - r.round()).abs() <= 1e-9
-        })
+    let node_dt = drive.node_dt();
+    let per_node = node_dt.map_or(0.0, |d| 1.0 / d);
+    // The number of node intervals in a length, if it is a whole number of them.
+    let intervals = |len: f64| -> Option<f64> {
+        let r = len * per_node;
+        let k = r.round();
+        (node_dt.is_some() && k >= 1.0 && (r - k).abs() <= 1e-9).then_some(k)
     };
+    let whole = |len: f64| intervals(len).is_some();
     // A long step (one doStep over a whole road-only case) with fractions at its ends switches
     // between the two: modal for the fractions, kept exponentials for the many whole intervals.
     let mut switching = false;
-    let mut path = match drive.node_dt() {
+    let mut path = match node_dt {
         Some(_) if on_nodes => {
             let n_whole = boundaries.windows(2).filter(|w| whole(w[1] - w[0])).count();
             if n_whole + 1 == boundaries.len() {
@@ -421,17 +424,11 @@ pub fn advance(
     // last bits), so that the kept exponentials and coefficients are those of one length and
     // a function of it alone; any other length as it is.
     let parts = boundaries.len() - 1;
+    let part = h / parts as f64;
     let nominal = |len: f64| -> f64 {
-        match drive.node_dt() {
-            Some(d) if on_nodes => {
-                let r = (len / d).round();
-                if r >= 1.0 && (len / d - r).abs() <= 1e-9 {
-                    r * d
-                } else {
-                    len
-                }
-            }
-            _ => h / parts as f64,
+        match node_dt {
+            Some(d) if on_nodes => intervals(len).map_or(len, |k| k * d),
+            _ => part,
         }
     };
     // Slots: the current state, the end of the internal step tried, a bisection's trial.
