@@ -686,9 +686,9 @@ mod tests {
                 let end = m.step(&eta, tau, &u0, &u1);
                 let got = m.to_physical(&end);
                 let err = relative(&got, &want);
-                // Measured: 2e-13 at 1 µs, 1e-13 up to 10 ms, 2.5e-12 at 50 ms (where the
+                // Measured: 3e-13 at 1 µs and up to 10 ms, 2.9e-12 at 50 ms (where the
                 // exponential's own scaling and squaring loses digits); the condition number of
-                // V (8.6e3) times the rounding of one step bounds it.
+                // the balanced V (2e2) times the rounding of one step bounds it.
                 assert!(err < 5e-12, "τ = {tau}: relative error {err}");
             }
         }
@@ -721,7 +721,8 @@ mod tests {
         let mut m = ModalStepper::new(&ss, &Vec20::zeros()).unwrap();
         let x = Vec20::from_fn(|i, _| (i as f64 * 1.3).cos());
         let back = m.to_physical(&m.to_modal(&x));
-        // cond(V) = 8.6e3: a round trip loses up to that times the machine epsilon (measured 4.4e-13).
+        // A round trip loses about cond(V) times the machine epsilon, relative to the largest
+        // entry of x (measured 2.3e-13 with every entry of order 1).
         assert!(relative(&back, &x) < 1e-12, "{}", relative(&back, &x));
         for r in 0..NX {
             assert!((m.component(&m.to_modal(&x), r) - back[r]).abs() < 1e-15, "{r}");
