@@ -48,10 +48,6 @@ pub struct Modal {
 impl Modal {
     pub const ZERO: Modal = Modal { re: [0.0; NX], im: [0.0; NX], alpha: [0.0; NQ], beta: [0.0; NQ] };
 
-    pub fn is_finite(&self) -> bool {
-        self.re.iter().chain(&self.im).chain(&self.alpha).chain(&self.beta).all(|v| v.is_finite())
-    }
-
     /// Whether the first `n` slots and the free motions are finite (the rest is unused).
     pub fn is_finite_in(&self, n: usize) -> bool {
         self.re[..n].iter().chain(&self.im[..n]).chain(&self.alpha).chain(&self.beta).all(|v| v.is_finite())

@@ -137,12 +137,6 @@ impl StepCache {
         self.get_slow(ss, bias, h)
     }
 
-    /// Whether a discretisation for h is kept.
-    #[inline]
-    pub fn holds(&self, h: f64) -> bool {
-        self.entries.iter().any(|d| (d.h - h).abs() <= SAME_H * h)
-    }
-
     #[inline(never)]
     fn get_slow(&mut self, ss: &StateSpace, bias: &Vec20, h: f64) -> &Discretisation {
         if let Some(i) = self.entries.iter().position(|d| (d.h - h).abs() <= SAME_H * h) {

@@ -172,11 +172,6 @@ impl Truck {
         }
     }
 
-    /// Whether the all-contact exponential for a step of h is kept.
-    pub fn holds_step(&self, h: f64) -> bool {
-        self.cache.holds(h)
-    }
-
     /// [`Truck::step`] for inputs held constant over the step (ż = 0).
     pub fn step_held(&mut self, x: &mut Vec20, z: &Vec4, h: f64) -> Result<(), ModelError> {
         self.advance(x, z, &Vec4::zeros(), false, h)
