@@ -319,7 +319,7 @@ impl Walk {
     /// length worth keeping the coefficients (or discretisation) of; a bisection's trial
     /// lengths are not.
     #[allow(clippy::too_many_arguments)]
-    fn after(&mut self, truck: &mut Truck, mask: u8, from: Slot, to: Slot, tau: f64, u0: &Vec4, u1: &Vec4, keep: bool, path: Path) -> Result<(), ModelError> {
+    fn after(&mut self, truck: &mut Truck, mask: u8, from: Slot, to: Slot, tau: f64, u0: &Vec4, u1: &Vec4, keep: bool) -> Result<(), ModelError> {
         let non_finite = || ModelError::NonFinite(format!("the state became non-finite over a step of {tau} s"));
         if self.modal {
             let m = truck.modal(mask).expect("modal state of a modal mode");
@@ -346,11 +346,7 @@ impl Walk {
         } else {
             let out = if keep {
                 let mut y = self.x[from.0];
-                if mask == FULL && path == Path::Recurring {
-                    truck.step_recurring(&mut y, u0, u1, tau)?;
-                } else {
-                    truck.step_in_mode(&mut y, mask, u0, u1, tau)?;
-                }
+                truck.step_in_mode(&mut y, mask, u0, u1, tau)?;
                 y
             } else {
                 truck.state_after(&self.x[from.0], mask, u0, u1, tau)
@@ -453,7 +449,7 @@ pub fn advance(
             let dt = b - a;
             // A whole internal step at its nominal length; the rest of one after an event as is.
             let len = if a == w[0] { nominal(dt) } else { dt };
-            walk.after(truck, *mask, cur, end, len, &ua, &u1, true, path)?;
+            walk.after(truck, *mask, cur, end, len, &ua, &u1, true)?;
             let view_b = walk.tyres(truck, *mask, end);
             let ub = ua + u1 * dt;
             let hit = if law == ContactLaw::Unilateral { triggered(truck, &view_b, &ub, &u1, *mask, &k) } else { 0 };
@@ -484,7 +480,7 @@ pub fn advance(
                 if mid <= lo || mid >= hi {
                     break;
                 }
-                walk.after(truck, *mask, cur, trial, mid, &ua, &u1, false, path)?;
+                walk.after(truck, *mask, cur, trial, mid, &ua, &u1, false)?;
                 let vm = walk.tyres(truck, *mask, trial);
                 let hm = triggered(truck, &vm, &(ua + u1 * mid), &u1, *mask, &k);
                 if hm == 0 {

@@ -157,21 +157,6 @@ impl Truck {
         self.advance(x, z, zdot, ramp, h)
     }
 
-    /// [`Truck::step`] for a step length that recurs (a road's node interval): its matrix
-    /// exponential is computed on first use and kept, whatever came before.
-    pub fn step_recurring(&mut self, x: &mut Vec20, z: &Vec4, zdot: &Vec4, h: f64) -> Result<(), ModelError> {
-        if !(h > 0.0 && h.is_finite()) {
-            return Err(ModelError::NonFinite(format!("step size {h} s must be positive and finite")));
-        }
-        let ramp = zdot.iter().any(|&v| v != 0.0);
-        let d = self.cache.get(&self.ss, &self.bias, h);
-        if d.step(x, z, zdot, ramp) {
-            Ok(())
-        } else {
-            Err(ModelError::NonFinite(format!("the state became non-finite over a step of {h} s")))
-        }
-    }
-
     /// [`Truck::step`] for inputs held constant over the step (ż = 0).
     pub fn step_held(&mut self, x: &mut Vec20, z: &Vec4, h: f64) -> Result<(), ModelError> {
         self.advance(x, z, &Vec4::zeros(), false, h)
