@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TimberTruck" guid="{4c064bf6-8680-6a30-ba74-5aa81826abaf}" description="Dynamic tyre contact forces of a timber truck + drawbar + trailer (half vehicle, 20-state linear model of the TME180 2025 report) for bridge studies" version="0.1.0" generationTool="TimberTruck cargo xtask" variableNamingConvention="flat" numberOfEventIndicators="4">
+<fmiModelDescription fmiVersion="2.0" modelName="TimberTruck" guid="{97f482a7-3bf3-46c8-154e-a7b7a9ee02c9}" description="Dynamic tyre contact forces of a timber truck + drawbar + trailer (half vehicle, 20-state linear model of the TME180 2025 report) for bridge studies" version="0.1.0" generationTool="TimberTruck cargo xtask" variableNamingConvention="flat" numberOfEventIndicators="4">
   <ModelExchange modelIdentifier="TimberTruck" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="TimberTruck" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="2" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -706,6 +706,9 @@
     <ScalarVariable name="stats_time" valueReference="212" description="Time covered by the force statistics, s: max(0, t − max(stats_start, start time))" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <ScalarVariable name="iso_dx" valueReference="213" description="Node spacing of the ISO 8608 road (road_profile 5), m: its heights are linear between nodes, so a communication step of whole node intervals (iso_dx/Vx) is the cheapest" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -930,6 +933,7 @@
       <Unknown index="211"/>
       <Unknown index="212"/>
       <Unknown index="213"/>
+      <Unknown index="214"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -12,6 +12,8 @@ pub mod bridge;
 pub mod fmi2;
 pub mod fmu;
 pub mod model;
+#[cfg(feature = "sim")]
+pub mod sim;
 
 use fmi2::api::Api;
 use fmi2::instance::Instance;

@@ -15,9 +15,8 @@ fn fmu_path() -> PathBuf {
     p
 }
 
-// The importer helper shared with xtask (one implementation: the `fmi` crate's import, names
-// to value references from the FMU's own modelDescription.xml).
-#[path = "../xtask/src/sim.rs"]
+// The `fmi` crate's import, names to value references from the FMU's own modelDescription.xml.
+#[path = "common/fmi_crate.rs"]
 #[allow(dead_code)]
 mod sim;
 

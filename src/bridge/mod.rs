@@ -38,6 +38,15 @@ pub struct BridgeFmu {
 /// The defaults: one wheel line's share of the report's 10 m bridge (half of a 7 m × 0.6 m
 /// concrete slab: EI 2.2e9 N·m², 5250 kg/m; ζ 2.2 %, EN 1991-2's lower bound for L = 10 m).
 pub const DEFAULT_BEAM: Beam = Beam { span: 10.0, ei: 2.2e9, mu: 5250.0, zeta: 0.022, x0: 20.0, modes: 10 };
+/// Trafikverket's dynamic amplification for road bridges (TRVFS 2011:12 eq. 8-1, the report's
+/// eqs. 1-3) as a fraction: (180 + 8·(v_kmh − 10)) / (20 + L) %, with the speed `v` in m/s
+/// and the determinant length `l` in m (for a continuous bridge 1.3 × the mean span). The one
+/// definition: the study's table, and the bridge and Monte Carlo reports (through
+/// `timbertruck trafikverket`), use it.
+pub fn trafikverket_amplification(v: f64, l: f64) -> f64 {
+    (180.0 + 8.0 * (v * 3.6 - 10.0)) / (20.0 + l) / 100.0
+}
+
 /// Start value of the load positions: far from the span.
 pub const OFF_SPAN: f64 = -1e9;
 

@@ -112,3 +112,14 @@ fn bad_values_are_refused_and_states_round_trip() {
     bytes[60] ^= 4;
     assert!(i.deserialize(&bytes, None).is_err());
 }
+
+#[test]
+fn trafikverket_eq_1_as_the_report_prints_it() {
+    // The report's bridge: l_m = (8 + 10 + 8) / 3, L = 1.3 l_m; at 80 km/h D = 740 / (20 + L) %
+    // = 23.667 % (the report prints the denominator, 31.267).
+    let l = 1.3 * (8.0 + 10.0 + 8.0) / 3.0;
+    assert!((100.0 * trafikverket_amplification(80.0 / 3.6, l) - 740.0 / (20.0 + l)).abs() < 1e-12);
+    assert!((100.0 * trafikverket_amplification(80.0 / 3.6, l) - 23.667).abs() < 1e-3);
+    // 10 km/h over a 10 m span: 180 / 30 %.
+    assert!((trafikverket_amplification(10.0 / 3.6, 10.0) - 0.06).abs() < 1e-15);
+}

@@ -256,6 +256,7 @@ impl TruckFmu {
                 [d.m_c, d.m_ct, d.Iy, d.Iyt, d.Iyd][k]
             }
             Slot::StaticForce(i) => truck.static_forces()[i],
+            Slot::IsoNodeSpacing => crate::model::road::ISO_DX,
             Slot::ScriptStaticForce(i) => truck.script_static_forces()[i],
             Slot::NaturalFrequency(k) => truck.natural_frequencies()[k],
             Slot::EigenRe(k) => truck.eigenvalues()[k].re,

@@ -56,6 +56,8 @@ pub enum Slot {
     Derived(usize),
     /// Static contact force from the equilibrium solution.
     StaticForce(usize),
+    /// The ISO road's node spacing (`road::ISO_DX`).
+    IsoNodeSpacing,
     /// Static axle load by the report script's formula.
     ScriptStaticForce(usize),
     /// Undamped natural frequency k (ascending).
@@ -402,6 +404,8 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
         }
     }
     push!("stats_time".into(), Output, Continuous, Initial::Calculated, None, "s", "Time covered by the force statistics, s: max(0, t − max(stats_start, start time))".into(), Slot::StatsTime);
+    push!("iso_dx".into(), CalculatedParameter, Fixed, Initial::Calculated, None, "m",
+        "Node spacing of the ISO 8608 road (road_profile 5), m: its heights are linear between nodes, so a communication step of whole node intervals (iso_dx/Vx) is the cheapest".into(), Slot::IsoNodeSpacing);
     (v, slots)
 }
 

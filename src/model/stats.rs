@@ -145,6 +145,38 @@ impl ForceStats {
     }
 }
 
+/// One force history's statistics over a window, by the definition of [`ForceStats`] (time
+/// weighted, the force linear between samples, DLC = std / static). The study and the
+/// coupling master apply it to their communication-point histories, so that every DLC and
+/// time without contact the project reports is this one.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Summary {
+    pub max: f64,
+    pub min: f64,
+    pub mean: f64,
+    pub std: f64,
+    /// std / the static force.
+    pub dlc: f64,
+    /// Time without contact (a lifted-off tyre between two samples without contact, or a
+    /// linear tyre in tension), s.
+    pub t_off: f64,
+}
+
+/// The statistics of samples `f` (N) at times `t` (s, increasing) with contact flags `contact`
+/// and static force `f_static` (N); NaN figures for no samples.
+pub fn summarise(t: &[f64], f: &[f64], contact: &[bool], f_static: f64) -> Summary {
+    assert!(t.len() == f.len() && t.len() == contact.len(), "summarise: {} times, {} forces, {} contact flags", t.len(), f.len(), contact.len());
+    let Some(&t0) = t.first() else {
+        return Summary { max: f64::NAN, min: f64::NAN, mean: f64::NAN, std: f64::NAN, dlc: f64::NAN, t_off: f64::NAN };
+    };
+    let mut s = ForceStats::new(t0, [f_static; 4]);
+    for k in 0..t.len() {
+        let flying = k > 0 && !contact[k - 1] && !contact[k];
+        s.sample(t[k], [f[k]; 4], [flying; 4]);
+    }
+    Summary { max: s.max(0), min: s.min(0), mean: s.mean(0), std: s.std(0), dlc: s.std(0) / f_static, t_off: s.off[0] }
+}
+
 /// Time without contact within a segment of length dt (rare: kept out of the loop above).
 #[cold]
 fn off_time(a: f64, b: f64, dt: f64, flying: bool) -> f64 {
@@ -160,6 +192,22 @@ fn off_time(a: f64, b: f64, dt: f64, flying: bool) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn summarise_a_ramp_and_a_flight() {
+        // F = 1000 + 300 t on [0, 2], a linear function sampled at 5 points: the trapezoid
+        // estimator is exact for it, mean 1300, std 300·2/√12 (the uniform distribution).
+        let t = [0.0, 0.5, 1.0, 1.5, 2.0];
+        let f = t.map(|t| 1000.0 + 300.0 * t);
+        let s = summarise(&t, &f, &[true; 5], 1000.0);
+        assert!((s.mean - 1300.0).abs() < 1e-9, "{s:?}");
+        assert!((s.std - 600.0 / 12f64.sqrt()).abs() < 1e-9, "{s:?}");
+        assert!((s.dlc - s.std / 1000.0).abs() < 1e-15 && s.max == 1600.0 && s.min == 1000.0);
+        // Without contact from the 2nd to the 4th sample: the two segments between them, 1 s.
+        let s = summarise(&t, &[900.0, 0.0, 0.0, 0.0, 900.0], &[true, false, false, false, true], 1000.0);
+        assert!((s.t_off - 1.0).abs() < 1e-15, "{s:?}");
+        assert!(summarise(&[], &[], &[], 1.0).dlc.is_nan());
+    }
 
     #[test]
     fn a_sine_has_its_peaks_mean_and_std() {

@@ -35,10 +35,29 @@ from scipy.integrate import solve_ivp
 import reference as ref
 from helpers import Slave
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "xtask"))
-# The product's beam, history reader and amplification (xtask/vbi.py).
-import vbi  # noqa: E402
-from vbi import SCHEMES, Beam, Result, Truck, daf, history_result, read_history, static_midspan_history  # noqa: E402,F401
+# The product's beam, history reader and truck settings (the installed timbertruck package).
+from timbertruck import vbi  # noqa: E402
+from timbertruck.vbi import SCHEMES, Result, Truck, history_result, read_history, read_window_stats  # noqa: E402,F401
+
+# The report's bridge (section 4.5): one wheel line's half of a 7 m × 0.6 m concrete slab,
+# E = 35 GPa, 2500 kg/m³, ζ 2.2 %; the tests' own statement of it (Bridge.fmu's defaults are
+# checked against it in test_bridge_fmu.py).
+REPORT_BEAM = dict(L=10.0, EI=2.2e9, mu=5250.0, zeta=0.022, x0=20.0, modes=10)
+
+
+def Beam(**overrides) -> vbi.Beam:
+    return vbi.Beam(**{**REPORT_BEAM, **overrides})
+
+
+def static_midspan(beam: vbi.Beam, loads, positions) -> np.ndarray:
+    """The tests' closed form of the midspan deflection (m, downward) of point loads (N) at
+    road coordinates (m), arrays of shape (..., 4): P·a·(3L² − 4a²)/(48·EI), a the distance to
+    the nearer support; zero off the span."""
+    a = np.asarray(positions) - beam.x0
+    a = np.where(a > beam.L / 2, beam.L - a, a)
+    on = (np.asarray(positions) >= beam.x0) & (np.asarray(positions) <= beam.x0 + beam.L)
+    d = np.where(on, a * (3 * beam.L ** 2 - 4 * a ** 2) / (48 * beam.EI), 0.0)
+    return np.sum(np.asarray(loads) * d, axis=-1)
 BRIDGE_DIR = pathlib.Path(__file__).resolve().parents[1] / "bridge"
 
 
@@ -74,6 +93,17 @@ def ssp_parameter_set(ssp):
                 for p in values.parameters:
                     ps.parameters.append(Parameter(name=f"{c.name}.{p.name}", type=p.type, value=p.value))
     return ps
+
+
+def summary(r: Result, beam: vbi.Beam, h: float) -> dict:
+    """The tests' own figures of a coupled run (one truck): the midspan DAF against the closed
+    form above with the run's static loads, the largest force and the time without contact of
+    each axle group while on the span."""
+    on = (r.x >= beam.x0) & (r.x <= beam.x0 + beam.L)
+    return {"daf": float(np.max(r.w_mid) / np.max(static_midspan(beam, r.static_loads[None, :], r.x))),
+            "max_dynamic_mm": 1e3 * float(np.max(r.w_mid)),
+            "max_force_on_span_kN": [1e-3 * float(np.max(r.F[on[:, i], i])) for i in range(4)],
+            "time_off_deck_ms": [1e3 * h * float(np.count_nonzero(~r.contact[on[:, i], i])) for i in range(4)]}
 
 
 def passage_time(beam: Beam, truck: Truck, after: float = 0.1) -> float:

@@ -1,6 +1,6 @@
 """Our Bridge.fmu (src/bridge, the same generic FMI layer as the truck) against the pythonfmu
 fixture built with another tool chain, the static beam formulas, and through the native
-coupling master (`cargo xtask couple`) against the Python master of coupling.py."""
+coupling master (`timbertruck couple`) against the Python master of coupling.py."""
 
 import os
 import pathlib
@@ -16,7 +16,6 @@ import coupling as cp
 from helpers import ERROR, OK, Instance, Lib, real_array, vr_array
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-XTASK = ROOT / "target" / "release" / "xtask"
 
 
 def test_validates(our_bridge_fmu):
@@ -74,30 +73,26 @@ def test_model_exchange_and_co_simulation_agree(our_bridge_fmu):
     assert np.max(np.abs(np.interp(cs["time"], me["time"], me["w_mid"]) - cs["w_mid"])) < 1e-5 * peak
 
 
-def couple(tmp_path, cases, jobs=2, truck=None, bridge=None):
+def couple(master, tmp_path, cases, jobs=2, truck=None, bridge=None):
     tmp_path.mkdir(parents=True, exist_ok=True)
     text = "\n".join(cases) + "\n"
     (tmp_path / "cases.txt").write_text(text)
     out = tmp_path / "out"
-    env = dict(os.environ)
-    r = subprocess.run([str(XTASK), "couple", "--cases", str(tmp_path / "cases.txt"), "--truck-fmu", truck, "--bridge-fmu", bridge,
-                        "--out", str(out), "--jobs", str(jobs), "--quiet"], capture_output=True, text=True, env=env, timeout=600)
+    r = subprocess.run([master, "couple", "--cases", str(tmp_path / "cases.txt"), "--truck-fmu", truck, "--bridge-fmu", bridge,
+                        "--out", str(out), "--jobs", str(jobs), "--quiet"], capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stderr
     return out, r.stderr
 
 
-def load(path, truck=0):
-    """A history of `cargo xtask couple` in the single-truck column order of coupling.Result:
-    t, w_mid, F1..F4, x1..x4, contact1..4, iterations, F_static."""
-    h = cp.read_history(path)
-    k = 3 + 13 * truck
-    return np.column_stack([h[:, 0], h[:, 1], h[:, k:k + 12], h[:, 2], h[:, k + 12]])
+def load(path, truck=0) -> cp.Result:
+    """A history of `timbertruck couple` as a coupling.Result."""
+    return cp.history_result(cp.read_history(path), truck)
 
 
 def case_line(name, truck: cp.Truck, beam: cp.Beam, h, scheme):
     t = " ".join(f"{k}={float(v)}" for k, v in truck.values().items())
     b = f"L={beam.L} EI={beam.EI} mu={beam.mu} zeta={beam.zeta} x0={beam.x0} n_modes={beam.modes}"
-    return f"{name} | {t} | {b} | h={h} t_end={cp.passage_time(beam, truck)} scheme={scheme}"
+    return f"{name} | {t} | {b} | h={h} t_end={cp.passage_time(beam, truck)} scheme={scheme} stats_from={beam.x0} stats_to={beam.x0 + beam.L}"
 
 
 CASES = {
@@ -108,50 +103,63 @@ CASES = {
 }
 
 
-def test_native_master_equals_the_python_master(fmu_path, our_bridge_fmu, our_bridge, tmp_path):
+def test_bridge_fmus_defaults_are_the_reports_bridge(our_bridge_fmu):
+    assert cp.vbi.Beam.from_fmu(our_bridge_fmu) == cp.Beam()
+
+
+def test_native_master_equals_the_python_master(master, fmu_path, our_bridge_fmu, our_bridge, tmp_path):
     from fmpy import extract, read_model_description
-    assert XTASK.is_file(), "target/release/xtask is built by `cargo xtask`"
     beam, h = cp.Beam(), 1e-3
-    out, log = couple(tmp_path, [case_line(n, t, beam, h, s) for n, (t, s) in CASES.items()], truck=fmu_path, bridge=our_bridge_fmu)
+    out, log = couple(master, tmp_path, [case_line(n, t, beam, h, s) for n, (t, s) in CASES.items()], truck=fmu_path, bridge=our_bridge_fmu)
     truck = (read_model_description(fmu_path), extract(fmu_path))
     for name, (t, scheme) in CASES.items():
         ref = cp.cosimulate(truck, our_bridge, beam, t, h, scheme)
         nat = load(out / f"{name}.bin")
         peak = np.max(np.abs(ref.w_mid))
-        assert nat.shape[0] == len(ref.t)
-        err = np.max(np.abs(nat[:, 1] - ref.w_mid)) / peak
-        ferr = np.max(np.abs(nat[:, 2:6] - ref.F)) / np.max(ref.static_loads)
+        assert len(nat.t) == len(ref.t)
+        err = np.max(np.abs(nat.w_mid - ref.w_mid)) / peak
+        ferr = np.max(np.abs(nat.F - ref.F)) / np.max(ref.static_loads)
         print(f"\n{name}: native vs Python master: midspan {err:.1e} of peak, forces {ferr:.1e} of static")
         assert err <= 1e-9 and ferr <= 1e-9
-        np.testing.assert_array_equal(nat[:, 10:14].astype(bool), ref.contact)
+        np.testing.assert_array_equal(nat.contact, ref.contact)
         if scheme == "iterated":
-            assert list(nat[1:, 14].astype(int)) == ref.iterations
-        np.testing.assert_allclose(nat[:4, 15], ref.static_loads, rtol=1e-15)
+            assert nat.iterations == ref.iterations
+        np.testing.assert_allclose(nat.static_loads, ref.static_loads, rtol=1e-15)
+        # The master's static reference against the tests' closed form at the same positions
+        # (one formula each, rounding apart).
+        st = cp.static_midspan(beam, ref.static_loads[None, :], nat.x)
+        assert np.max(np.abs(nat.w_mid_static - st)) <= 1e-12 * np.max(st), name
+        # Its window statistics on the span against the history: the largest force on the span.
+        ws = cp.read_window_stats(out / f"{name}.stats.csv")
+        for i in range(4):
+            on = (nat.x[:, i] >= beam.x0) & (nat.x[:, i] <= beam.x0 + beam.L)
+            assert ws[(1, i + 1)]["F_max"] == np.max(nat.F[on, i]), (name, i)
+            assert ws[(1, i + 1)]["F_min"] == np.min(nat.F[on, i]), (name, i)
 
 
-def test_native_master_against_the_monolithic_solution(fmu_path, our_bridge_fmu, tmp_path):
+def test_native_master_against_the_monolithic_solution(master, fmu_path, our_bridge_fmu, tmp_path):
     beam, h = cp.Beam(), 1e-3
     truck = cp.Truck(road_profile=2, step_x=20.0)
-    out, _ = couple(tmp_path, [case_line("m", truck, beam, h, "iterated")], truck=fmu_path, bridge=our_bridge_fmu)
+    out, _ = couple(master, tmp_path, [case_line("m", truck, beam, h, "iterated")], truck=fmu_path, bridge=our_bridge_fmu)
     nat = load(out / "m.bin")
-    mid, _ = cp.monolithic(beam, truck, nat[:, 0])
-    err = np.max(np.abs(nat[:, 1] - mid)) / np.max(np.abs(mid))
+    mid, _ = cp.monolithic(beam, truck, nat.t)
+    err = np.max(np.abs(nat.w_mid - mid)) / np.max(np.abs(mid))
     print(f"\nnative iterated master vs monolithic, joint at the entrance: {err:.2e} of the peak")
     assert err < 1e-3
 
 
-def test_parallel_runs_equal_serial_ones(fmu_path, our_bridge_fmu, tmp_path):
+def test_parallel_runs_equal_serial_ones(master, fmu_path, our_bridge_fmu, tmp_path):
     beam = cp.Beam()
     lines = [case_line(n, t, beam, 2e-3, s) for n, (t, s) in CASES.items()]
-    a, _ = couple(tmp_path / "serial", lines, jobs=1, truck=fmu_path, bridge=our_bridge_fmu)
-    b, _ = couple(tmp_path / "parallel", lines, jobs=4, truck=fmu_path, bridge=our_bridge_fmu)
+    a, _ = couple(master, tmp_path / "serial", lines, jobs=1, truck=fmu_path, bridge=our_bridge_fmu)
+    b, _ = couple(master, tmp_path / "parallel", lines, jobs=4, truck=fmu_path, bridge=our_bridge_fmu)
     for n in CASES:
         assert (a / f"{n}.bin").read_bytes() == (b / f"{n}.bin").read_bytes(), n
 
 
-def test_bad_case_files_fail_before_any_run(fmu_path, our_bridge_fmu, tmp_path):
+def test_bad_case_files_fail_before_any_run(master, fmu_path, our_bridge_fmu, tmp_path):
     (tmp_path / "c.txt").write_text("a | Vx=20 | | h=0.001 t_end=1 scheme=euler\n")
-    r = subprocess.run([str(XTASK), "couple", "--cases", str(tmp_path / "c.txt"), "--truck-fmu", fmu_path, "--bridge-fmu",
+    r = subprocess.run([master, "couple", "--cases", str(tmp_path / "c.txt"), "--truck-fmu", fmu_path, "--bridge-fmu",
                         our_bridge_fmu, "--out", str(tmp_path / "o")], capture_output=True, text=True, timeout=60)
     assert r.returncode != 0 and "unknown scheme 'euler'" in r.stderr
     assert not (tmp_path / "o").exists()

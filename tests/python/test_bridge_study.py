@@ -1,7 +1,8 @@
-"""`cargo xtask bridge` (xtask/bridge_study.py): the bridge's midspan DAF from coupled runs,
+"""`timbertruck bridge` (timbertruck.bridge_study): the bridge's midspan DAF from coupled runs,
 against the monolithic truck + beam solution, and the effect of the lift-off tyre."""
 
 import csv
+import os
 import pathlib
 import subprocess
 import sys
@@ -11,16 +12,24 @@ import pytest
 
 import coupling as cp
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "xtask"))
-import bridge_study as bs  # noqa: E402
+from timbertruck import bridge_study as bs
 
+ROOT = pathlib.Path(__file__).resolve().parents[2]
 BEAM = cp.Beam()
+COMMAND = [sys.executable, "-m", "timbertruck.bridge_study"]
 
 
 def run_case(fmus, beam, load, v, deck, liftoff, h, scheme):
-    """One case of the product's table through the Python master (the independent check)."""
-    return bs.summarize(cp.cosimulate(*fmus, beam, bs.deck_truck(beam, load, v, deck, liftoff), h, scheme), beam, h)
+    """One case of the product's table through the Python master (the independent check),
+    with the tests' own figures."""
+    return cp.summary(cp.cosimulate(*fmus, beam, bs.deck_truck(beam, load, v, deck, liftoff), h, scheme), beam, h)
+
+
+def product_case(master, fmu_path, bridge_fmu, beam, load, v, deck, liftoff, h=1e-3):
+    """One case through the product: the native master and the study's summary."""
+    res = bs.run_native(master, fmu_path, bridge_fmu, 1, [("c", beam, bs.convoy(bs.deck_truck(beam, load, v, deck, liftoff), 1, 0.0), h, "iterated")])
+    rs, st = res["c"]
+    return bs.summarize(rs[0], st[0], h)
 
 
 @pytest.fixture(scope="module")
@@ -29,15 +38,15 @@ def fmus(model_description, unzipped, bridge):
 
 
 @pytest.mark.parametrize("deck,load,speed", [("smooth", 0.5, 15.0), ("joint", 1.0, 25.0), ("bump", 0.0, 25.0)])
-def test_linear_daf_equals_the_monolithic_one(fmus, deck, load, speed):
-    r = run_case(fmus, BEAM, load, speed, deck, False, 1e-3, "iterated")
+def test_linear_daf_equals_the_monolithic_one(master, fmu_path, our_bridge_fmu, deck, load, speed):
+    r = product_case(master, fmu_path, our_bridge_fmu, BEAM, load, speed, deck, False)
     truck = bs.deck_truck(BEAM, load, speed, deck, False)
     t = np.arange(int(round(cp.passage_time(BEAM, truck) / 1e-3)) + 1) * 1e-3
     mid, _ = cp.monolithic(BEAM, truck, t)
     # the static reference from reference.py's equilibrium, not from the FMU
     loads, offsets = cp.reference_static_loads(truck)
     x = speed * t[:, None] - offsets
-    daf = np.max(mid) / np.max(BEAM.static_midspan(loads[None, :], x))
+    daf = np.max(mid) / np.max(cp.static_midspan(BEAM, loads[None, :], x))
     print(f"{deck} deck, load {load}, {speed} m/s: coupled DAF {r['daf']:.6f}, monolithic {daf:.6f}")
     assert abs(r["daf"] - daf) < 1e-3 * daf, (r["daf"], daf)
     assert r["daf"] > 1.0
@@ -59,26 +68,30 @@ def test_liftoff_coupling_against_the_monolithic_unilateral_tyre(fmus, load, spe
     assert same_contact > 0.995
 
 
-def test_liftoff_changes_the_daf_only_where_a_wheel_leaves_the_deck(fmus):
-    smooth = [run_case(fmus, BEAM, 0.0, 25.0, "smooth", lo, 1e-3, "iterated") for lo in (False, True)]
+def test_liftoff_changes_the_daf_only_where_a_wheel_leaves_the_deck(master, fmu_path, our_bridge_fmu):
+    run = lambda *a: product_case(master, fmu_path, our_bridge_fmu, BEAM, *a)
+    smooth = [run(0.0, 25.0, "smooth", lo) for lo in (False, True)]
     assert max(smooth[1]["time_off_deck_ms"]) == 0.0
     assert smooth[0]["daf"] == pytest.approx(smooth[1]["daf"], rel=1e-12)
-    bump = [run_case(fmus, BEAM, 0.0, 20.0, "bump", lo, 1e-3, "iterated") for lo in (False, True)]
+    bump = [run(0.0, 20.0, "bump", lo) for lo in (False, True)]
     assert max(bump[1]["time_off_deck_ms"]) > 10.0
     assert abs(bump[1]["daf"] - bump[0]["daf"]) > 0.01 * bump[0]["daf"], (bump[0]["daf"], bump[1]["daf"])
 
 
-def test_the_command_writes_the_table(fmu_path, our_bridge_fmu, model_description, unzipped, our_bridge, tmp_path):
-    xtask = ROOT / "target" / "release" / "xtask"
+def test_the_command_writes_the_table(master, fmu_path, our_bridge_fmu, model_description, unzipped, our_bridge, tmp_path):
     out = tmp_path / "native"
-    r = subprocess.run([sys.executable, str(ROOT / "xtask" / "bridge_study.py"), "--fmu", fmu_path, "--bridge-fmu",
+    r = subprocess.run([master, "bridge", "--fmu", fmu_path, "--bridge-fmu",
                         our_bridge_fmu, "--out", str(out), "--loads", "full,none", "--speeds", "20", "--decks", "bump",
-                        "--jobs", "2", "--xtask", str(xtask)], capture_output=True, text=True)
+                        "--jobs", "2"], capture_output=True, text=True, env={**os.environ, "TIMBERTRUCK_PYTHON": sys.executable})
     assert r.returncode == 0, r.stderr
     rows = list(csv.DictReader(open(out / "daf.csv")))
     assert len(rows) == 4
     md = (out / "daf.md").read_text()
     assert "| full, linear |" in md and "| none, lift-off |" in md and "off " in md
+    # The page opens with the largest amplification per deck and load, then its figure.
+    assert md.index("## Largest midspan amplification") < md.index("![DAF against speed, bump deck](daf_bump.png)") < md.index("## The runs")
+    worst = max(rows, key=lambda x: float(x["daf"]))
+    assert f"| bump | {worst['load']} | **{float(worst['daf']):.3f}** |" in md, md[:600]
     assert (out / "daf_bump.png").stat().st_size > 10_000
     from fmpy.ssp.ssd import read_ssd
     assert len(read_ssd(str(out / "TruckOnBridge.ssp")).system.elements) == 2
@@ -86,7 +99,8 @@ def test_the_command_writes_the_table(fmu_path, our_bridge_fmu, model_descriptio
     for row in rows:
         ref_row = run_case(((model_description, unzipped), our_bridge), BEAM, float(row["load_fraction"]), 20.0, "bump",
                            row["tyre"] == "lift-off", 1e-3, "iterated")
-        # (daf.csv has 6 decimals)
+        # (daf.csv has 6 decimals; the static reference is the master's closed form against the
+        # tests' own, equal to rounding)
         assert row["daf"] == f"{ref_row['daf']:.6f}", (row, ref_row["daf"])
         assert row["max_dynamic_midspan_mm"] == f"{ref_row['max_dynamic_mm']:.6f}", row
         assert [row[f"max_F{i}_on_span_kN"] for i in range(1, 5)] == [f"{x:.4f}" for x in ref_row["max_force_on_span_kN"]]
@@ -99,9 +113,8 @@ def test_the_command_writes_the_table(fmu_path, our_bridge_fmu, model_descriptio
     (["--EI", "0"], "--EI: 0.0 must be > 0"),
     (["--liftoff", "maybe"], "invalid choice"),
 ])
-def test_bad_options_fail_before_any_simulation(fmu_path, bridge_fmu, tmp_path, args, message):
-    r = subprocess.run([sys.executable, str(ROOT / "xtask" / "bridge_study.py"), "--fmu", fmu_path, "--bridge-fmu",
-                        bridge_fmu, "--xtask", str(ROOT / "target" / "release" / "xtask"), "--out", str(tmp_path / "x"), *args],
+def test_bad_options_fail_before_any_simulation(master, fmu_path, bridge_fmu, tmp_path, args, message):
+    r = subprocess.run([*COMMAND, "--fmu", fmu_path, "--bridge-fmu", bridge_fmu, "--master", master, "--out", str(tmp_path / "x"), *args],
                        capture_output=True, text=True)
     assert r.returncode == 2 and message in r.stderr, r.stderr
     assert not (tmp_path / "x").exists()

@@ -1,6 +1,6 @@
-"""Several trucks on one bridge: the native master (`cargo xtask couple`, truck k on the bridge's
+"""Several trucks on one bridge: the native master (`timbertruck couple`, truck k on the bridge's
 loads 4(k−1)+1..4k) against the monolithic solution of all trucks and the beam as one ODE
-(coupling.monolithic_convoy), and `cargo xtask bridge --trucks/--headways/--platoon`."""
+(coupling.monolithic_convoy), and `timbertruck bridge --trucks/--headways/--platoon`."""
 
 import pathlib
 import subprocess
@@ -11,18 +11,21 @@ import pytest
 
 import coupling as cp
 
+from timbertruck import bridge_study as bs
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-XTASK = ROOT / "target" / "release" / "xtask"
-sys.path.insert(0, str(ROOT / "xtask"))
-import bridge_study as bs  # noqa: E402
 
 
-def run(fmu_path, bridge, beam, trucks, tmp_path, h=1e-3, scheme="iterated"):
-    return bs.run_native(str(XTASK), fmu_path, bridge, 2, [("c", beam, trucks, h, scheme)])["c"]
+@pytest.fixture
+def run(master):
+    def go(fmu_path, bridge, beam, trucks, tmp_path, h=1e-3, scheme="iterated", stats=False):
+        rs, st = bs.run_native(master, fmu_path, bridge, 2, [("c", beam, trucks, h, scheme)])["c"]
+        return (rs, st) if stats else rs
+    return go
 
 
 @pytest.mark.parametrize("n,headway", [(2, 24.0), (3, 23.0)])
-def test_convoy_matches_the_monolithic_solution(fmu_path, our_bridge_fmu, tmp_path, n, headway):
+def test_convoy_matches_the_monolithic_solution(run, fmu_path, our_bridge_fmu, tmp_path, n, headway):
     beam = cp.Beam()
     loads = [1.0, 0.0, 0.5]
     trucks = [(cp.Truck(load_fraction=loads[k], road_profile=2, step_x=beam.x0), -k * headway) for k in range(n)]
@@ -34,6 +37,10 @@ def test_convoy_matches_the_monolithic_solution(fmu_path, our_bridge_fmu, tmp_pa
     # Two trucks on the span at once (the follower's front axle enters before the leader's rear leaves).
     on = [(r.x >= beam.x0) & (r.x <= beam.x0 + beam.L) for r in rs]
     assert np.any(on[0].any(axis=1) & on[1].any(axis=1)), "the trucks must share the span for the test to mean something"
+    # The master's static reference: every truck's static loads at its positions, summed (the
+    # tests' closed form).
+    static = sum(cp.static_midspan(beam, r.static_loads[None, :], r.x) for r in rs)
+    assert np.max(np.abs(rs[0].w_mid_static - static)) <= 1e-12 * np.max(static)
     print(f"\n{n} trucks, headway {headway} m: midspan {err:.1e} of the peak, forces {ferr:.1e} of static")
     assert err < 1e-3
     # Forces: the largest difference (3.7e-3 of static for 3 trucks) is the 1 ms sample at which
@@ -42,16 +49,17 @@ def test_convoy_matches_the_monolithic_solution(fmu_path, our_bridge_fmu, tmp_pa
     assert ferr < 5e-3
 
 
-def test_a_long_headway_gives_the_single_trucks_daf(fmu_path, our_bridge_fmu, tmp_path):
+def test_a_long_headway_gives_the_single_trucks_daf(run, fmu_path, our_bridge_fmu, tmp_path):
     beam, truck = cp.Beam(), cp.Truck(road_profile=2, step_x=20.0)
-    one = bs.summarize(run(fmu_path, our_bridge_fmu, beam, [(truck, 0.0)], tmp_path)[0], beam, 1e-3)
+    rs, st = run(fmu_path, our_bridge_fmu, beam, [(truck, 0.0)], tmp_path, stats=True)
+    one = bs.summarize(rs[0], st[0], 1e-3)
     # 200 m at 20 m/s: the follower arrives 10 s after the leader, when its vibration has died out.
-    two = bs.summarize_convoy(run(fmu_path, our_bridge_fmu, beam, [(truck, 0.0), (truck, -200.0)], tmp_path), beam, 1e-3)
+    two = bs.summarize_convoy(*run(fmu_path, our_bridge_fmu, beam, [(truck, 0.0), (truck, -200.0)], tmp_path, stats=True), 1e-3)
     assert two["daf"] == pytest.approx(one["daf"], rel=1e-4)
     assert two["max_static_mm"] == pytest.approx(one["max_static_mm"], rel=1e-12)
 
 
-def test_one_truck_through_the_convoy_code_is_todays_result(fmu_path, our_bridge_fmu, our_bridge, tmp_path):
+def test_one_truck_through_the_convoy_code_is_todays_result(run, fmu_path, our_bridge_fmu, our_bridge, tmp_path):
     from fmpy import extract, read_model_description
     beam, truck = cp.Beam(), cp.Truck(load_fraction=0.0, tyre_liftoff=True, road_profile=1, bump_x=19.5)
     native = run(fmu_path, our_bridge_fmu, beam, [(truck, 0.0)], tmp_path)[0]
@@ -63,10 +71,10 @@ def test_one_truck_through_the_convoy_code_is_todays_result(fmu_path, our_bridge
     np.testing.assert_array_equal(mid, mid2)
 
 
-def test_the_command_writes_convoy_columns_and_the_platoon_study(fmu_path, our_bridge_fmu, tmp_path):
+def test_the_command_writes_convoy_columns_and_the_platoon_study(master, fmu_path, our_bridge_fmu, tmp_path):
     out = tmp_path / "c"
-    base = [sys.executable, str(ROOT / "xtask" / "bridge_study.py"), "--fmu", fmu_path, "--bridge-fmu", our_bridge_fmu,
-            "--xtask", str(XTASK), "--out", str(out)]
+    base = [sys.executable, "-m", "timbertruck.bridge_study", "--fmu", fmu_path, "--bridge-fmu", our_bridge_fmu,
+            "--master", master, "--out", str(out)]
     r = subprocess.run(base + ["--trucks", "2", "--headways", "25,40", "--speeds", "20", "--decks", "smooth",
                                "--liftoff", "off", "--no-plots"], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
@@ -98,7 +106,7 @@ def test_the_command_writes_convoy_columns_and_the_platoon_study(fmu_path, our_b
     assert (out / "platoon_30m.png").stat().st_size > 10_000
 
 
-def test_libcosim_runs_the_two_truck_ssp(fmu_path, our_bridge_fmu, tmp_path):
+def test_libcosim_runs_the_two_truck_ssp(run, fmu_path, our_bridge_fmu, tmp_path):
     """libcosim (a master that is not ours) on the SSP of two trucks on our bridge: equal to our
     native Jacobi master with the same step."""
     from libcosimpy.CosimEnums import CosimVariableType

@@ -1,4 +1,4 @@
-"""`cargo xtask montecarlo` (xtask/montecarlo.py): the serial reference, a real Dask cluster on
+"""`timbertruck montecarlo` (timbertruck.montecarlo): the serial reference, a real Dask cluster on
 127.0.0.1 (scheduler and two worker processes started here) with a worker killed mid-run, an
 interrupted run resumed, an unreachable scheduler, bad options, the statistics against numpy
 and the road-only DLC against the spectral prediction of an independent linear model."""
@@ -18,28 +18,29 @@ import time
 import numpy as np
 import pytest
 
+import coupling as cp
 import reference as ref
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "xtask"))
-import montecarlo as mc  # noqa: E402
+from timbertruck import montecarlo as mc
 
+ROOT = pathlib.Path(__file__).resolve().parents[2]
 PY = sys.executable
 DASK = str(pathlib.Path(PY).parent / "dask")
-SCRIPT = str(ROOT / "xtask" / "montecarlo.py")
 # Road only (one doStep per case) and one span (coupled, native master).
 GRID = ["--classes", "A,C", "--speeds", "15,25", "--loads", "0,1", "--realisations", "6", "--spans", "0,8", "--duration", "10"]
 
 
-def master():
-    exe = ROOT / "target" / "release" / "xtask"
-    if not exe.is_file():
-        pytest.skip("the native master (target/release/xtask) is not built: run through `cargo xtask test`")
-    return str(exe)
+MASTER = None
+
+
+@pytest.fixture(scope="module", autouse=True)
+def _master(master):
+    global MASTER
+    MASTER = master
 
 
 def cli(fmu_path, bridge, out, *extra, grid=GRID):
-    return [PY, SCRIPT, "--fmu", fmu_path, "--bridge-fmu", bridge, "--master", master(), "--out", str(out), "--no-plots",
+    return [PY, "-m", "timbertruck.montecarlo", "--fmu", fmu_path, "--bridge-fmu", bridge, "--master", MASTER, "--out", str(out), "--no-plots",
             "--quiet", *grid, *extra]
 
 
@@ -103,11 +104,41 @@ def test_serial_run_has_one_row_per_case(serial):
     assert len(rows) == 2 * 2 * 2 * 2 * 6
     assert len({r["case_id"] for r in rows}) == len(rows)
     for r in rows:
-        assert float(r["F_max1"]) >= float(r["F_min1"])
-        if float(r["span_m"]) > 0:
-            assert math.isfinite(float(r["daf"])) and float(r["daf"]) > 0, r
-        else:
+        if float(r["span_m"]) == 0:
             assert r["daf"] == ""
+
+
+def test_a_span_row_against_its_history(fmu_path, our_bridge_fmu, serial, tmp_path):
+    """One coupled row of cases.csv against the same case run here through `timbertruck
+    couple`, its figures computed in numpy from the history: the DAF against the tests'
+    closed-form static deflection, the on-span peak, trough, DLC (time weighted, linear
+    between points) and time without contact."""
+    row = next(r for r in read(serial / "cases.csv") if r["case_id"] == "C_v25_l0_s8_r3")
+    o = mc.parse(["--fmu", fmu_path, "--bridge-fmu", our_bridge_fmu, "--master", MASTER, *GRID])
+    approach = {load: mc.approach_time(fmu_path, load) for load in o.load_list}
+    o.iso_dx = approach[0.0][1]
+    assert o.iso_dx == 0.02
+    case = next(c for c in mc.make_cases(o, {k: a for k, (a, _) in approach.items()}, cp.ref.TABLE2["s4"]) if c["case_id"] == row["case_id"])
+    b = case["beam"]
+    line = (f"c | Vx=25.0 load_fraction=0.0 tyre_liftoff=0 road_profile=5 iso_class=3 road_seed=3 | L={b.L!r} EI={b.EI!r} mu={b.mu!r} "
+            f"zeta={b.zeta!r} x0={b.x0!r} | h={case['h']!r} t_end={case['t_end']!r} scheme=iterated\n")
+    (tmp_path / "c.txt").write_text(line)
+    subprocess.run([MASTER, "couple", "--cases", str(tmp_path / "c.txt"), "--truck-fmu", fmu_path, "--bridge-fmu", our_bridge_fmu,
+                    "--out", str(tmp_path / "h"), "--quiet"], check=True)
+    r = cp.history_result(cp.read_history(tmp_path / "h" / "c.bin"))
+    static = cp.static_midspan(b, r.static_loads[None, :], r.x)
+    assert float(row["daf"]) == pytest.approx(np.max(r.w_mid) / np.max(static), rel=1e-12)
+    for i in range(4):
+        on = (r.x[:, i] >= b.x0) & (r.x[:, i] <= b.x0 + b.L)
+        t, f = r.t[on], r.F[on, i]
+        dt, T = np.diff(t), t[-1] - t[0]
+        mean = np.sum((f[1:] + f[:-1]) / 2 * dt) / T
+        d0, d1 = f[:-1] - mean, f[1:] - mean
+        dlc = np.sqrt(np.sum((d0 * d0 + d0 * d1 + d1 * d1) / 3 * dt) / T) / r.static_loads[i]
+        assert float(row[f"F_max{i + 1}"]) == np.max(f) and float(row[f"F_min{i + 1}"]) == np.min(f)
+        # the estimator's sums about the static load against numpy's about the mean: rounding apart
+        assert float(row[f"DLC{i + 1}"]) == pytest.approx(dlc, rel=1e-9), i
+        assert float(row[f"t_off{i + 1}"]) == 0.0
 
 
 def test_real_cluster_with_a_worker_killed_equals_serial(fmu_path, our_bridge_fmu, serial, cluster, tmp_path):

@@ -272,8 +272,8 @@ fn me_calls(lib: &Library, api: &Api, n: usize) -> Result<(f64, f64)> {
 /// One coupled crossing through the native master, with one truck and with two; best of 5.
 /// `truck`: the truck's settings beyond speed, load and tyre (e.g. a built-in road).
 fn coupled_crossing(vx: f64, truck_extra: &[(&str, f64)]) -> Result<Crossing> {
-    use crate::import::{scratch_dir, Fmu};
-    use crate::master::{cosimulate, Case, Scheme};
+    use timbertruck::sim::import::{scratch_dir, Fmu};
+    use timbertruck::sim::master::{cosimulate, Case, Scheme};
     let dir = scratch_dir("bench")?;
     let truck = Fmu::load(&fmu::fmu_path(), &dir.join("t"))?;
     let bridge = Fmu::load(&fmu::bridge_fmu_path(), &dir.join("b"))?;
@@ -290,6 +290,7 @@ fn coupled_crossing(vx: f64, truck_extra: &[(&str, f64)]) -> Result<Crossing> {
         // the last axle group off the span (x0 + L + s4), then 0.1 s
         t_end: (20.0 + 10.0 + timbertruck::model::Params::default().s4) / vx + 0.1,
         scheme: Scheme::Iterated,
+        window: None,
         tol: 1e-10,
         max_iter: 50,
     };

@@ -56,18 +56,21 @@ pub fn output(target_dir: &Path, file: &str) -> PathBuf {
     target_dir.join(LINUX_TARGET).join("release").join(file)
 }
 
-/// The co-simulation master (this xtask binary's `couple` command), built portable, as the
-/// Monte Carlo ships it to Dask workers and the bridge study runs it; elsewhere this binary.
-pub fn master() -> Result<PathBuf> {
-    if !applies() {
-        return std::env::current_exe().map_err(|e| format!("cannot find the xtask binary: {e}"));
-    }
-    let dir = target_dir().join("master");
-    run(zigbuild()?.args(["--release", "-p", "xtask", "--target-dir"]).arg(&dir))?;
-    let exe = output(&dir, "xtask");
+/// The `timbertruck` command (the co-simulation master, the study), built portable on Linux
+/// x86-64, as the Monte Carlo ships it to Dask workers; elsewhere a plain release build.
+pub fn cli() -> Result<PathBuf> {
+    let dir = target_dir().join("cli");
+    let args = ["--release", "-p", "timbertruck", "--bin", "timbertruck", "--features", "sim", "--target-dir"];
+    let exe = if applies() {
+        run(zigbuild()?.args(args).arg(&dir))?;
+        output(&dir, "timbertruck")
+    } else {
+        run(cargo().arg("build").args(args).arg(&dir))?;
+        dir.join("release").join(if cfg!(windows) { "timbertruck.exe" } else { "timbertruck" })
+    };
     if exe.is_file() {
         Ok(exe)
     } else {
-        Err(format!("cargo zigbuild did not produce {}", exe.display()))
+        Err(format!("the build did not produce {}", exe.display()))
     }
 }

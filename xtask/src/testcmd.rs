@@ -10,8 +10,19 @@ use crate::util::{cargo, pinned_venv, root, run, Result};
 
 /// The venv of the Python tests and product scripts, with the pins of
 /// tests/python/requirements.txt.
+/// The product's Python package (`python/`) is installed into it editable, as a user's
+/// `pip install -e ./python` would; the tests import it from there.
 pub fn venv_python() -> Result<PathBuf> {
-    Ok(pinned_venv("venv", "tests/python/requirements.txt", "the pinned Python packages")?.join("python"))
+    let python = pinned_venv("venv", "tests/python/requirements.txt", "the pinned Python packages")?.join("python");
+    let project = root().join("python/pyproject.toml");
+    let text = std::fs::read_to_string(&project).map_err(|e| format!("cannot read {}: {e}", project.display()))?;
+    let stamp = python.parent().and_then(|b| b.parent()).expect("venv/bin/python").join("timbertruck-package.installed");
+    if std::fs::read_to_string(&stamp).ok().as_deref() != Some(text.as_str()) {
+        // No build isolation: the venv's pinned setuptools builds it, nothing is downloaded.
+        run(Command::new(&python).args(["-m", "pip", "install", "--quiet", "--disable-pip-version-check", "--no-deps", "--no-build-isolation", "-e"]).arg(root().join("python")))?;
+        std::fs::write(&stamp, text).map_err(|e| e.to_string())?;
+    }
+    Ok(python)
 }
 
 pub fn cmd(args: &[String]) -> Result {
@@ -20,7 +31,7 @@ pub fn cmd(args: &[String]) -> Result {
     run(cargo().args(["test", "--workspace"]).env("TIMBERTRUCK_FMU", &fmu))?;
     let python = venv_python()?;
     // The master the product ships, for the test that reads its glibc symbol versions.
-    let master = crate::portable::master()?;
+    let master = crate::portable::cli()?;
     run(Command::new(python)
         .current_dir(root().join("tests/python"))
         .args(["-m", "pytest", "-q", "-p", "no:cacheprovider"])

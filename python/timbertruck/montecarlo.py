@@ -1,4 +1,4 @@
-"""`cargo xtask montecarlo`: TimberTruck over ISO 8608 road realisations × speeds × loads ×
+"""`timbertruck montecarlo`: TimberTruck over ISO 8608 road realisations × speeds × loads ×
 spans, on Dask — an embedded local cluster by default, an existing cluster by address, or
 in-process (`--scheduler serial`, the reference).
 
@@ -42,20 +42,17 @@ for _v in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
 
 import numpy as np  # noqa: E402
 
-import vbi  # noqa: E402
+from . import _cli, vbi  # noqa: E402
 
 CLASSES = "ABCDEFGH"
 DEFAULTS = dict(classes="A,B,C", speeds="13.89,19.44,25", loads="0,0.5,1", realisations=20, spans="0,10,20,30",
                 duration=30.0, tyre="linear", workers=os.cpu_count() or 1, scheduler="local", out="montecarlo-output")
-ISO_NODE = 0.02        # the FMU's road nodes on an ISO road, m (its 20 mm grid)
-
-
-def coupling_step(speed):
+def coupling_step(speed, node):
     """Communication step of a coupled case, s: the whole number of the truck's ISO road node
-    intervals (20 mm of travel) nearest to 1 ms, so that every step is the same sequence of
-    internal steps (an FMU step ending between two road nodes would cost a matrix exponential
-    for its fraction of an interval)."""
-    dt = ISO_NODE / speed
+    intervals (`node`, the FMU's iso_dx, of travel) nearest to 1 ms, so that every step is the
+    same sequence of internal steps (a step ending between two road nodes costs the modal
+    solution of its fractions: 1.3-13x a whole-interval step, `cargo xtask bench roads`)."""
+    dt = node / speed
     return dt * max(1, round(1e-3 / dt))
 AXLES = range(1, 5)
 # The columns of cases.csv: the case, then per axle group peak and minimum force (N), DLC and
@@ -87,8 +84,7 @@ def _numbers(text, name, lo=-math.inf, hi=math.inf, lo_open=False):
 
 
 def parse(argv):
-    a = argparse.ArgumentParser(prog="cargo xtask montecarlo", description=__doc__.split("\n\n")[0],
-                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    a = _cli.parser("timbertruck montecarlo", __doc__)
     a.add_argument("--scheduler", default=DEFAULTS["scheduler"],
                    help="local (an embedded LocalCluster, default), serial (in-process, no Dask) or tcp://HOST:PORT (a running cluster)")
     a.add_argument("--workers", type=int, default=DEFAULTS["workers"], help="local cluster: worker processes, one thread each (default: cores)")
@@ -99,13 +95,14 @@ def parse(argv):
     a.add_argument("--spans", default=DEFAULTS["spans"], help="bridge spans, m; 0 = road only (axle loads without a bridge)")
     a.add_argument("--duration", type=float, default=DEFAULTS["duration"], help="length of a road-only case after the approach, s")
     a.add_argument("--tyre", default=DEFAULTS["tyre"], choices=["linear", "liftoff"], help="the report's linear tyre or unilateral contact")
-    a.add_argument("--fmu", required=True, help="TimberTruck.fmu")
-    a.add_argument("--bridge-fmu", help="a bridge FMU with the fixture's variable names (default: the project's Bridge.fmu)")
-    a.add_argument("--master", help="the native master (the xtask binary); needed for spans > 0")
+    _cli.add_inputs(a, "TimberTruck.fmu", "a bridge FMU with the fixture's variable names (ours: Bridge.fmu); needed for spans > 0",
+                    "the `timbertruck` command, the native master (default: the one on PATH); needed for spans > 0")
     a.add_argument("--out", default=DEFAULTS["out"], help="output directory (a rerun resumes)")
     a.add_argument("--no-plots", action="store_true", help="skip the figures")
     a.add_argument("--quiet", action="store_true", help="no progress bar")
     o = a.parse_args(argv)
+    if o.fmu is None:
+        a.error("--fmu is required")
     validate(o)
     return o
 
@@ -160,7 +157,8 @@ def _check_bridge(path):
 
 def approach_time(fmu_path, load):
     """Seconds until the truck's slowest mode has decayed to e^-7 (≈ 0.1 %) of its start:
-    7/min|Re λ| of the FMU's eigenvalues at this load, rounded up to 0.5 s."""
+    7/min|Re λ| of the FMU's eigenvalues at this load, rounded up to 0.5 s; and the FMU's ISO
+    road node spacing (iso_dx), m."""
     from fmpy import extract
     from fmpy.fmi2 import FMU2Slave
     md, v = _variables(fmu_path)
@@ -173,12 +171,13 @@ def approach_time(fmu_path, load):
         f.enterInitializationMode()
         f.exitInitializationMode()
         re = f.getReal([v[f"eig_re{k:02d}"].valueReference for k in range(1, 21)])
+        iso_dx = f.getReal([v["iso_dx"].valueReference])[0]
         f.terminate()
         f.freeInstance()
     finally:
         shutil.rmtree(d, ignore_errors=True)
     slowest = min(-r for r in re)
-    return math.ceil(2.0 * 7.0 / slowest) / 2.0
+    return math.ceil(2.0 * 7.0 / slowest) / 2.0, iso_dx
 
 
 def case_id(cls, speed, load, span, r):
@@ -197,7 +196,7 @@ def make_cases(o, approach, s4):
                     a = approach[load]
                     c = dict(cls=cls, speed=v, load=load, span=span, approach=a, duration=o.duration, liftoff=o.tyre == "liftoff")
                     if span > 0:
-                        c.update(beam=vbi.slab_beam(span, x0=v * a), t_end=a + (span + s4) / v + 0.1, h=coupling_step(v))
+                        c.update(beam=vbi.slab_beam(span, x0=v * a), t_end=a + (span + s4) / v + 0.1, h=coupling_step(v, o.iso_dx))
                     else:
                         c.update(t_end=a + o.duration)
                     for r in range(1, o.realisations + 1):
@@ -310,7 +309,8 @@ def _coupled_chunk(truck_file, bridge_file, master, cases):
             truck = (f"Vx={c['speed']!r} load_fraction={c['load']!r} tyre_liftoff={int(c['liftoff'])} road_profile=5 "
                      f"iso_class={CLASSES.index(c['cls']) + 1} road_seed={c['realisation']}")
             bset = " ".join(f"{k}={v!r}" for k, v in c["beam"].settings().items() if k != "n_modes")
-            lines.append(f"{c['case_id']} | {truck} | {bset} | h={c['h']!r} t_end={c['t_end']!r} scheme=iterated")
+            b = c["beam"]
+            lines.append(f"{c['case_id']} | {truck} | {bset} | h={c['h']!r} t_end={c['t_end']!r} scheme=iterated stats_from={b.x0!r} stats_to={b.x0 + b.L!r}")
         (tmp / "cases.txt").write_text("\n".join(lines) + "\n")
         r = subprocess.run([master, "couple", "--cases", str(tmp / "cases.txt"), "--truck-fmu", truck_file, "--bridge-fmu", bridge_file,
                             "--out", str(tmp / "h"), "--jobs", "1", "--quiet"], capture_output=True, text=True)
@@ -318,16 +318,14 @@ def _coupled_chunk(truck_file, bridge_file, master, cases):
             raise RuntimeError(f"the native master failed: {r.stderr.strip()[-2000:]}")
         rows = []
         for c in cases:
-            beam = c["beam"]
             res = vbi.history_result(vbi.read_history(tmp / "h" / f"{c['case_id']}.bin"))
-            row = {"F_static_max": float(np.max(res.static_loads)), "daf": vbi.daf(res, beam)}
-            for i in range(4):
-                on = (res.x[:, i] >= beam.x0) & (res.x[:, i] <= beam.x0 + beam.L)
-                f = res.F[on, i]
-                row[f"F_max{i + 1}"] = float(f.max())
-                row[f"F_min{i + 1}"] = float(f.min())
-                row[f"DLC{i + 1}"] = float(np.std(f) / res.static_loads[i])
-                row[f"t_off{i + 1}"] = float(np.count_nonzero(~res.contact[on, i]) * c["h"])
+            # The per-axle figures on the span: the master's window statistics (the FMU's
+            # definition of DLC and time without contact, at the communication points).
+            st = vbi.read_window_stats(tmp / "h" / f"{c['case_id']}.stats.csv")
+            row = {"F_static_max": float(np.max(res.static_loads)), "daf": vbi.daf(res)}
+            for i in AXLES:
+                s = st[(1, i)]
+                row.update({f"F_max{i}": s["F_max"], f"F_min{i}": s["F_min"], f"DLC{i}": s["DLC"], f"t_off{i}": s["t_off"]})
             rows.append(_row(c, row))
         return rows
 
@@ -376,10 +374,21 @@ def _payload(o):
     return p
 
 
+def _package_zip(folder):
+    """This package as a zip that a Dask worker puts on its sys.path."""
+    here = pathlib.Path(__file__).resolve().parent
+    z = folder / "timbertruck.zip"
+    with zipfile.ZipFile(z, "w") as f:
+        for p in sorted(here.glob("*.py")):
+            f.write(p, f"timbertruck/{p.name}")
+    return str(z)
+
+
 def cost(c):
-    """Estimated seconds of a case: ~0.2 µs per internal step of the road-only FMU (a node
-    every 20 mm), ~12 µs per coupled 1 ms step (both FMUs, the iterated master)."""
-    return c["t_end"] * c["speed"] / ISO_NODE * 2e-7 if c["span"] == 0 else c["t_end"] / c["h"] * 12e-6
+    """Estimated seconds of a case, to balance the chunks (a rough figure; only ratios
+    matter): ~0.2 µs per internal step of the road-only FMU (a node every 20 mm), ~12 µs per
+    coupled 1 ms step (both FMUs, the iterated master)."""
+    return c["t_end"] * c["speed"] / 0.02 * 2e-7 if c["span"] == 0 else c["t_end"] / c["h"] * 12e-6
 
 
 def chunks(cases, target=0.3):
@@ -469,6 +478,8 @@ def run(o):
             raise Refused(f"{out} holds a run with other {diff}: give another --out (or delete it) to start afresh")
     sig_path.write_text(json.dumps(signature, indent=1) + "\n")
     approach = {load: approach_time(o.fmu, load) for load in o.load_list}
+    o.iso_dx = next(iter(approach.values()))[1]
+    approach = {k: a for k, (a, _) in approach.items()}
     cases = make_cases(o, approach, vbi.axle_offsets(o.fmu)[3])
     done = read_done(csv_path)
     todo = [c for c in cases if c["case_id"] not in done]
@@ -500,9 +511,9 @@ def run(o):
                 from dask.distributed import as_completed
                 client, cluster = connect(o)
                 try:
-                    here = pathlib.Path(__file__).resolve().parent
-                    for mod in ("vbi.py", "montecarlo.py"):
-                        client.upload_file(str(here / mod))
+                    # The workers get this package as a zip (a cluster's workers need not have it).
+                    with tempfile.TemporaryDirectory() as ztmp:
+                        client.upload_file(_package_zip(pathlib.Path(ztmp)))
                     data = client.scatter(payload, broadcast=True)
                     futures = [client.submit(run_chunk, data, part, pure=False, retries=3) for part in parts]
                     for fut in as_completed(futures):
@@ -523,7 +534,7 @@ def run(o):
     os.replace(tmp, csv_path)
     stats = statistics(ordered)
     write_statistics(out / "statistics.csv", stats)
-    figures = [] if o.no_plots else plot(out, ordered, stats)
+    figures = [] if o.no_plots else plot(out, ordered, stats, o.master)
     write_report(out / "report.html", o, stats, figures, len(todo), wall, approach)
     print(f"{len(cases)} cases ({len(todo)} run now in {wall:.1f} s): {csv_path}, {out / 'statistics.csv'}, {out / 'report.html'}")
     return ordered
@@ -566,7 +577,7 @@ def write_statistics(path, stats):
             w.writerow({k: _fmt(v) if isinstance(v, float) else v for k, v in s.items()})
 
 
-def plot(out, rows, stats):
+def plot(out, rows, stats, master=None):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -586,8 +597,9 @@ def plot(out, rows, stats):
                         L = [s["span_m"] for s in sel]
                         ax.errorbar(L, [s["p50"] for s in sel], yerr=[[s["p50"] - s["p5"] for s in sel], [s["p95"] - s["p50"] for s in sel]],
                                     marker="o", capsize=3, label=f"{v * 3.6:.0f} km/h, load {load:g}")
-                Lf = np.linspace(min(spans), max(spans), 50)
-                ax.plot(Lf, 1 + vbi.trafikverket_daf(v, Lf), "k--", lw=0.8)
+                if master:
+                    Lf = np.linspace(min(spans), max(spans), 50)
+                    ax.plot(Lf, 1 + vbi.trafikverket_daf(master, v, Lf)[0], "k--", lw=0.8)
             ax.set_title(f"ISO 8608 class {cls}")
             ax.set_xlabel("span, m")
             ax.grid(alpha=0.3)
@@ -621,6 +633,23 @@ def plot(out, rows, stats):
     return figs
 
 
+def headline(stats):
+    """What an engineer asks first, as HTML: per class the largest 95 % fractile of the
+    midspan DAF (over speeds, loads and spans) and of the DLC (over the axle groups too)."""
+    import html
+    lines = []
+    for cls in sorted({s["class"] for s in stats}):
+        parts = []
+        for what, pick in (("midspan DAF", lambda s: s["quantity"] == "daf"), ("DLC", lambda s: s["quantity"].startswith("DLC"))):
+            sel = [s for s in stats if s["class"] == cls and pick(s)]
+            if sel:
+                w = max(sel, key=lambda s: s["p95"])
+                where = f"{w['speed_m_s'] * 3.6:.0f} km/h, load {w['load']:g}" + (f", {w['span_m']:g} m span" if w["span_m"] > 0 else ", road only")
+                parts.append(f"{what} <b>{w['p95']:.3f}</b> (95 % fractile; {html.escape(where)}{', ' + w['quantity'] if what == 'DLC' else ''})")
+        lines.append(f"<li>Class {html.escape(cls)}: " + "; ".join(parts) + "</li>")
+    return "<h2>Largest figures</h2><ul>" + "".join(lines) + "</ul>\n"
+
+
 def write_report(path, o, stats, figures, n_run, wall, approach):
     import html
     rows = "".join("<tr>" + "".join(f"<td>{html.escape(f'{s[k]:.4g}' if isinstance(s[k], float) else str(s[k]))}</td>" for k in STAT_COLUMNS) + "</tr>\n"
@@ -632,13 +661,14 @@ def write_report(path, o, stats, figures, n_run, wall, approach):
 <style>body{{font-family:sans-serif;margin:2em}} table{{border-collapse:collapse;font-size:80%}} td,th{{border:1px solid #ccc;padding:2px 6px;text-align:right}}</style>
 </head><body>
 <h1>TimberTruck on ISO 8608 roads: Monte Carlo</h1>
+{headline(stats)}{imgs}<h2>The runs</h2>
 <p>Classes {html.escape(o.classes)}; speeds {html.escape(o.speeds)} m/s; loads {html.escape(o.loads)}; spans {html.escape(o.spans)} m (0: road only);
 {o.realisations} road realisations per cell; {o.tyre} tyre; road-only cases {o.duration:g} s after an approach ({ap}).
 Bridges: a reinforced-concrete slab per span (7 m wide, depth 0.06·L, E = 35 GPa, one wheel line's half; damping by EN 1991-2).
 {n_run} cases run in this call in {wall:.1f} s.</p>
 <p>DAF: the largest dynamic midspan deflection over the largest static one; DLC: standard deviation of an axle group's force over its static load;
 peak axle load: the largest of the four groups' largest forces (on the span for bridges).</p>
-{imgs}<h2>Statistics per cell</h2><table><tr>{head}</tr>
+<h2>Statistics per cell</h2><table><tr>{head}</tr>
 {rows}</table><p>Data: cases.csv (one row per case), statistics.csv.</p></body></html>
 """)
 
@@ -648,7 +678,7 @@ def bench(argv):
     loads 0/0.5/1 × 12 realisations = 324 cases) serial and on a local cluster of 2 workers,
     each as a fresh process (start-up included), against the floor measured in the same run:
     the FMU's own fmi2DoStep time for the same cases."""
-    a = argparse.ArgumentParser(prog="cargo xtask montecarlo --bench")
+    a = argparse.ArgumentParser(prog="timbertruck montecarlo --bench")
     a.add_argument("--bench", action="store_true")
     a.add_argument("--fmu", required=True)
     a.add_argument("--bridge-fmu")
@@ -661,6 +691,8 @@ def bench(argv):
     # Floor: the doStep calls alone, in this process.
     opts = parse(["--fmu", o.fmu] + grid)
     approach = {load: approach_time(o.fmu, load) for load in opts.load_list}
+    opts.iso_dx = next(iter(approach.values()))[1]
+    approach = {k: a for k, (a, _) in approach.items()}
     cases = make_cases(opts, approach, vbi.axle_offsets(o.fmu)[3])
     from fmpy import extract, read_model_description
     from fmpy.fmi2 import FMU2Slave
@@ -687,7 +719,7 @@ def bench(argv):
             for what, g, into in (("start", one, starts), ("grid", grid, walls)):
                 out = pathlib.Path(tmp) / f"{name}-{what}"
                 t0 = time.perf_counter()
-                subprocess.run([sys.executable, __file__, "--fmu", o.fmu, "--out", str(out)] + g + sched, check=True, stdout=subprocess.DEVNULL)
+                subprocess.run([sys.executable, "-m", "timbertruck.montecarlo", "--fmu", o.fmu, "--out", str(out)] + g + sched, check=True, stdout=subprocess.DEVNULL)
                 into[name] = time.perf_counter() - t0
     per_case = floor / n
     print(f"road-only Monte Carlo, {n} cases of 30 s (+ approach {', '.join(f'{v:g} s' for v in approach.values())}), linear tyre, ISO road nodes 20 mm:")
@@ -718,7 +750,7 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    # Import as a module, so that the workers find run_chunk as montecarlo.run_chunk.
-    sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-    import montecarlo
+    # Run as the package's module, so that the workers find run_chunk as
+    # timbertruck.montecarlo.run_chunk (not as __main__'s).
+    from timbertruck import montecarlo
     sys.exit(montecarlo.main())

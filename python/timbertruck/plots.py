@@ -1,8 +1,8 @@
-"""Plots of a `cargo xtask study` folder, like the report's figures 6-17 and 19-51: forces per
+"""Plots of a `timbertruck study` folder, like the report's figures 6-17 and 19-51: forces per
 case (tractor and trailer), amplification, peak force and settling time against speed per load
 case, and the force along the span. Writes PNG files into OUT/plots and prints their names.
 
-usage: python plots.py OUT SPAN DATA (DATA: the folder of the cases' binary histories)"""
+usage: python -m timbertruck.plots OUT SPAN DATA (DATA: the folder of the cases' binary histories)"""
 
 import csv
 import os

@@ -1,6 +1,5 @@
-//! Drives the packaged FMU through its C ABI with the `fmi` crate, as an importer would.
-//! Shared with the importer tests (`tests/fmi_import.rs` includes this file), so it depends on
-//! nothing else in xtask.
+//! Drives the packaged FMU through its C ABI with the `fmi` crate, an importer we did not
+//! write (`tests/fmi_import.rs` includes this file).
 
 use std::collections::HashMap;
 use std::path::Path;
@@ -9,7 +8,6 @@ use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::traits::FmiImport;
 
-/// The same as xtask's `util::Result`, spelled out so that the tests can include this file.
 pub type Result<T = ()> = std::result::Result<T, String>;
 
 pub struct Fmu {

@@ -1,7 +1,12 @@
-//! `cargo xtask couple --cases FILE --truck-fmu T.fmu --bridge-fmu B.fmu --out DIR [--jobs N]`:
+//! `timbertruck couple --cases FILE --truck-fmu T.fmu --bridge-fmu B.fmu --out DIR [--jobs N]`:
 //! runs coupled cases with the native master, in parallel, and writes each run's history as
-//! `DIR/NAME.bin`: little-endian f64, the number of rows, of columns and of trucks, then the
-//! rows (master::COLUMNS, then master::TRUCK_COLUMNS for each truck).
+//! `DIR/NAME.bin`: a line of column names (master::column_names), then the rows as
+//! little-endian f64.
+//!
+//! With run settings `stats_from=A stats_to=B` (road coordinates, m) it also writes
+//! `DIR/NAME.stats.csv`: per truck and axle group the force statistics while the axle group
+//! is between A and B (master::window_stats: the FMU's definition of DLC and time without
+//! contact, on the communication points).
 //!
 //! A case file has one case per line, `NAME | truck settings | bridge settings | run
 //! settings`, each settings part `name=value` pairs separated by spaces, e.g.
@@ -16,9 +21,8 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 use std::time::Instant;
 
-use crate::import::{scratch_dir, Fmu};
-use crate::master::{cosimulate, Case, History, Scheme};
-use crate::util::Result;
+use super::import::{scratch_dir, Fmu, Result};
+use super::master::{cosimulate, Case, History, Scheme};
 
 fn pairs(part: &str, line: usize) -> Result<Vec<(String, String)>> {
     part.split_whitespace()
@@ -52,7 +56,8 @@ pub fn parse_cases(text: &str) -> Result<Vec<Case>> {
         }
         let values = |p: &str| -> Result<Vec<(String, f64)>> { pairs(p, line)?.into_iter().map(|(k, v)| Ok((k.clone(), number(&k, &v, line)?))).collect() };
         let trucks = parts[1].split(';').map(values).collect::<Result<Vec<_>>>()?;
-        let mut case = Case { name, trucks, bridge: values(parts[2])?, h: 1e-3, t_end: f64::NAN, scheme: Scheme::Iterated, tol: 1e-10, max_iter: 50 };
+        let mut case = Case { name, trucks, bridge: values(parts[2])?, h: 1e-3, t_end: f64::NAN, scheme: Scheme::Iterated, window: None, tol: 1e-10, max_iter: 50 };
+        let (mut from, mut to) = (None, None);
         for (k, v) in pairs(parts[3], line)? {
             match k.as_str() {
                 "h" => case.h = number(&k, &v, line)?,
@@ -60,9 +65,16 @@ pub fn parse_cases(text: &str) -> Result<Vec<Case>> {
                 "tol" => case.tol = number(&k, &v, line)?,
                 "max_iter" => case.max_iter = number(&k, &v, line)? as usize,
                 "scheme" => case.scheme = Scheme::parse(&v).map_err(|e| format!("line {line}: {e}"))?,
-                o => return Err(format!("line {line}: unknown run setting '{o}' (h, t_end, scheme, tol, max_iter)")),
+                "stats_from" => from = Some(number(&k, &v, line)?),
+                "stats_to" => to = Some(number(&k, &v, line)?),
+                o => return Err(format!("line {line}: unknown run setting '{o}' (h, t_end, scheme, tol, max_iter, stats_from, stats_to)")),
             }
         }
+        case.window = match (from, to) {
+            (Some(a), Some(b)) if a < b => Some((a, b)),
+            (None, None) => None,
+            _ => return Err(format!("line {line}: stats_from and stats_to go together, stats_from < stats_to")),
+        };
         if !(case.h > 0.0) || !(case.t_end > 0.0) || case.max_iter == 0 {
             return Err(format!("line {line}: h and t_end must be > 0 and max_iter ≥ 1"));
         }
@@ -71,12 +83,31 @@ pub fn parse_cases(text: &str) -> Result<Vec<Case>> {
     Ok(cases)
 }
 
-fn write_history(path: &Path, h: &History, trucks: usize) -> Result {
-    let mut b = Vec::with_capacity(24 + h.rows.len() * 8);
-    for v in [(h.rows.len() / h.columns) as f64, h.columns as f64, trucks as f64].iter().chain(&h.rows) {
+/// A run's history: one text line with the column names (comma-separated, see
+/// [`super::master::column_names`]), then the rows as little-endian f64.
+fn write_history(path: &Path, h: &History) -> Result {
+    let header = h.names.join(",") + "\n";
+    let mut b = Vec::with_capacity(header.len() + h.rows.len() * 8);
+    b.extend_from_slice(header.as_bytes());
+    for v in &h.rows {
         b.extend_from_slice(&v.to_le_bytes());
     }
     fs::write(path, b).map_err(|e| format!("cannot write {}: {e}", path.display()))
+}
+
+/// The window statistics of every truck's axle groups (empty figures for an axle group that
+/// never is in the window).
+fn write_stats(path: &Path, h: &History, trucks: usize, (from, to): (f64, f64)) -> Result {
+    let mut csv = String::from("truck,axle,F_max,F_min,DLC,t_off\n");
+    for k in 0..trucks {
+        for i in 0..4 {
+            csv += &match super::master::window_stats(h, k, i, from, to) {
+                Some(s) => format!("{},{},{:?},{:?},{:?},{:?}\n", k + 1, i + 1, s.max, s.min, s.dlc, s.t_off),
+                None => format!("{},{},,,,\n", k + 1, i + 1),
+            };
+        }
+    }
+    fs::write(path, csv).map_err(|e| format!("cannot write {}: {e}", path.display()))
 }
 
 /// Runs `cases` on `jobs` threads; each thread loads the two FMUs once.
@@ -98,7 +129,10 @@ pub fn run_cases(cases: &[Case], truck: &Path, bridge: &Path, out: &Path, jobs: 
                         let k = next.fetch_add(1, Ordering::SeqCst);
                         let Some(case) = cases.get(k) else { break };
                         let h = cosimulate(&tf, &bf, case)?;
-                        write_history(&out.join(format!("{}.bin", case.name)), &h, case.trucks.len())?;
+                        write_history(&out.join(format!("{}.bin", case.name)), &h)?;
+                        if let Some(w) = case.window {
+                            write_stats(&out.join(format!("{}.stats.csv", case.name)), &h, case.trucks.len(), w)?;
+                        }
                         *in_fmus.lock().expect("not poisoned") += h.fmu_step_seconds;
                         let n = done.fetch_add(1, Ordering::SeqCst) + 1;
                         if !quiet {
@@ -124,6 +158,10 @@ pub fn run_cases(cases: &[Case], truck: &Path, bridge: &Path, out: &Path, jobs: 
     Ok((t0.elapsed().as_secs_f64(), in_fmus.into_inner().expect("not poisoned")))
 }
 
+pub const HELP: &str = "timbertruck couple --cases FILE --truck-fmu T.fmu --bridge-fmu B.fmu --out DIR [--jobs N] [--quiet]
+  FILE: one case per line, NAME | truck settings | bridge settings | run settings (see the
+  README, \"Coupling with a bridge\"); writes DIR/NAME.bin (and NAME.stats.csv)";
+
 pub fn cmd(args: &[String]) -> Result {
     let (mut cases, mut truck, mut bridge, mut out, mut jobs, mut quiet) = (None, None, None, None, std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1), false);
     let mut it = args.iter();
@@ -136,7 +174,7 @@ pub fn cmd(args: &[String]) -> Result {
             "--out" => out = Some(PathBuf::from(val()?)),
             "--jobs" => jobs = val()?.parse().map_err(|_| "--jobs takes a whole number".to_string())?,
             "--quiet" => quiet = true,
-            o => return Err(format!("unknown option {o}\nusage: cargo xtask couple --cases FILE --truck-fmu T.fmu --bridge-fmu B.fmu --out DIR [--jobs N] [--quiet]")),
+            o => return Err(format!("unknown option {o}\n{HELP}")),
         }
     }
     let need = |o: Option<PathBuf>, what: &str| o.ok_or_else(|| format!("{what} is required"));
@@ -165,7 +203,9 @@ mod tests {
         assert_eq!(two[0].trucks.len(), 2);
         assert_eq!(two[0].trucks[1][1], ("x_start".into(), -30.0));
         assert_eq!((c[0].h, c[0].t_end, c[0].scheme), (0.002, 1.5, Scheme::Jacobi));
-        for bad in ["a | Vx=x | | t_end=1", "a | | | t_end=1 scheme=euler", "a | | |", "a/b | | | t_end=1", "a | | | t_end=1 foo=2", "a | Vx | | t_end=1"] {
+        let w = parse_cases("c | | | t_end=1 stats_from=20 stats_to=30").unwrap();
+        assert_eq!(w[0].window, Some((20.0, 30.0)));
+        for bad in ["a | | | t_end=1 stats_from=2", "a | | | t_end=1 stats_from=3 stats_to=2", "a | Vx=x | | t_end=1", "a | | | t_end=1 scheme=euler", "a | | |", "a/b | | | t_end=1", "a | | | t_end=1 foo=2", "a | Vx | | t_end=1"] {
             assert!(parse_cases(bad).is_err(), "{bad}");
         }
     }

@@ -1,7 +1,12 @@
-"""Vehicle–bridge helpers of the product commands (`cargo xtask bridge`, `cargo xtask
-montecarlo`): the simply supported beam the bridge FMUs model, the span rule for a family of
-concrete slab bridges, Trafikverket's dynamic amplification (report eq. 1), the native
-master's history files and the midspan dynamic amplification of a run.
+"""Vehicle–bridge helpers of the bridge study and the Monte Carlo: the simply supported beam
+the bridge FMUs model (its defaults read from the Bridge FMU), the span rule for a family of
+concrete slab bridges, Trafikverket's dynamic amplification (report eq. 1, from the
+`timbertruck` command), the native master's history files and the midspan dynamic
+amplification of a run.
+
+What is defined in Rust stays there: the beam's defaults (Bridge.fmu's start values), the
+static midspan deflection (the master's `w_mid_static` column), eq. 1 (`timbertruck
+trafikverket`) and the force statistics (the master's window statistics).
 
 SI units; deflections downward positive, forces positive in compression.
 """
@@ -9,6 +14,8 @@ SI units; deflections downward positive, forces positive in compression.
 from __future__ import annotations
 
 import math
+import pathlib
+import subprocess
 import zipfile
 from dataclasses import dataclass, field
 
@@ -26,13 +33,25 @@ def axle_offsets(fmu_path) -> list:
 
 @dataclass(frozen=True)
 class Beam:
-    """Simply supported Euler–Bernoulli beam (the bridge FMUs' parameters, SI units)."""
-    L: float = 10.0          # span, m (the report's bridge, section 4.5)
-    EI: float = 2.2e9        # N·m²: half of a 7 m wide, 0.6 m thick concrete slab, E = 35 GPa
-    mu: float = 5250.0       # kg/m: the same half slab at 2500 kg/m³
-    zeta: float = 0.022      # EN 1991-2 lower bound for reinforced concrete: 1.5 + 0.07·(20 − L) %
+    """Simply supported Euler–Bernoulli beam (the bridge FMUs' parameters, SI units); the
+    defaults of our Bridge FMU by `Beam.from_fmu`."""
+    L: float                 # span, m
+    EI: float                # bending stiffness, N·m²
+    mu: float                # mass per length, kg/m
+    zeta: float              # modal damping ratio
     x0: float = 20.0         # road coordinate of the left support, m
     modes: int = 10
+
+    @classmethod
+    def from_fmu(cls, bridge_fmu, **overrides) -> "Beam":
+        """The bridge FMU's start values (our Bridge.fmu: the report's 10 m bridge), with
+        `overrides`."""
+        from fmpy import read_model_description
+        v = {x.name: x for x in read_model_description(bridge_fmu).modelVariables}
+        start = {k: float(v[k].start) for k in ("L", "EI", "mu", "zeta", "x0")}
+        if "n_modes" in v:
+            start["modes"] = int(v["n_modes"].start)
+        return cls(**{**start, **overrides})
 
     def omega(self) -> np.ndarray:
         j = np.arange(1, self.modes + 1)
@@ -40,16 +59,6 @@ class Beam:
 
     def f1(self) -> float:
         return self.omega()[0] / (2 * math.pi)
-
-    def static_midspan(self, loads, positions) -> np.ndarray:
-        """Closed-form midspan deflection (m, downward) of point loads (N) at road coordinates
-        (m), arrays of shape (..., 4): P·a·(3L² − 4a²)/(48·EI), a the distance to the nearer
-        support; zero off the span."""
-        a = np.asarray(positions) - self.x0
-        a = np.where(a > self.L / 2, self.L - a, a)
-        on = (np.asarray(positions) >= self.x0) & (np.asarray(positions) <= self.x0 + self.L)
-        d = np.where(on, a * (3 * self.L ** 2 - 4 * a ** 2) / (48 * self.EI), 0.0)
-        return np.sum(np.asarray(loads) * d, axis=-1)
 
     def settings(self) -> dict:
         """The beam as bridge FMU parameter values (the fixture's names)."""
@@ -67,10 +76,16 @@ def slab_beam(span: float, x0: float = 20.0) -> Beam:
     return Beam(L=span, EI=35e9 * width * depth ** 3 / 12 / 2, mu=2500.0 * width * depth / 2, zeta=zeta, x0=x0, modes=10)
 
 
-def trafikverket_daf(v, L):
-    """Trafikverket's dynamic amplification (report eq. 1) as a fraction, v in m/s, L the
-    determinant length in m: (180 + 8·(v_kmh − 10)) / (20 + L) per cent."""
-    return (180.0 + 8.0 * (np.asarray(v) * 3.6 - 10.0)) / (20.0 + np.asarray(L)) / 100.0
+def trafikverket_daf(master, v, L):
+    """Trafikverket's dynamic amplification (report eq. 1) as a fraction, for speeds `v` (m/s)
+    and determinant lengths `L` (m), scalars or 1-D arrays: an array of shape (len(v), len(L))
+    (scalars for scalars), computed by the `timbertruck` command `master` (the one definition:
+    `bridge::trafikverket_amplification`)."""
+    vs, ls = np.atleast_1d(np.asarray(v, float)), np.atleast_1d(np.asarray(L, float))
+    out = subprocess.run([str(master), "trafikverket", "--speeds", ",".join(map(repr, vs.tolist())), "--lengths", ",".join(map(repr, ls.tolist()))],
+                         capture_output=True, text=True, check=True).stdout
+    d = np.array([float(line.split(",")[2]) for line in out.strip().splitlines()[1:]]).reshape(len(vs), len(ls))
+    return float(d[0, 0]) if np.ndim(v) == 0 and np.ndim(L) == 0 else d
 
 
 @dataclass(frozen=True)
@@ -168,29 +183,42 @@ class Result:
     contact: np.ndarray      # (n+1, 4) tyre on the deck (the truck's contact1..4)
     iterations: list = field(default_factory=list)
     static_loads: np.ndarray = None
+    # midspan deflection of all trucks' static loads at their positions, m (the master's
+    # closed form; NaN for a bridge without the beam's parameters)
+    w_mid_static: np.ndarray = None
 
 
-def read_history(path) -> np.ndarray:
-    """A run of the native master (`cargo xtask couple`): rows of t, w_mid, iterations, then
-    per truck F1..F4, x1..x4, contact1..4, F_static (the static loads in the first 4 rows)."""
-    a = np.fromfile(path)
-    n, c = int(a[0]), int(a[1])
-    return a[3:3 + n * c].reshape(n, c)
+def read_history(path) -> dict:
+    """A run of the native master (`timbertruck couple`): column name → values. The file is a
+    line of column names, then the rows as little-endian f64 (truck k's columns are named
+    `<name>@k`, e.g. `F1@2`)."""
+    data = pathlib.Path(path).read_bytes()
+    cut = data.index(b"\n")
+    names = data[:cut].decode().split(",")
+    a = np.frombuffer(data[cut + 1:], dtype="<f8").reshape(-1, len(names))
+    return {n: a[:, k] for k, n in enumerate(names)}
 
 
-def history_result(h: np.ndarray, truck: int = 0) -> Result:
-    """One truck of a native history as a Result."""
-    k = 3 + 13 * truck
-    return Result(h[:, 0], h[:, 1], h[:, k:k + 4], h[:, k + 4:k + 8], h[:, k + 8:k + 12].astype(bool),
-                  list(h[1:, 2].astype(int)), h[:4, k + 12].copy())
+def history_result(h: dict, truck: int = 0) -> Result:
+    """One truck (0-based) of a native history as a Result."""
+    k = truck + 1
+    col = lambda name: np.stack([h[f"{name}{i}@{k}"] for i in range(1, 5)], axis=1)
+    return Result(h["t"], h["w_mid"], col("F"), col("x"), col("contact").astype(bool), list(h["iterations"][1:].astype(int)),
+                  np.array([h[f"F{i}_static@{k}"][0] for i in range(1, 5)]), h["w_mid_static"])
 
 
-def static_midspan_history(result: Result, beam: Beam) -> np.ndarray:
-    """The midspan deflection of the truck's static axle loads at the run's axle positions."""
-    return beam.static_midspan(result.static_loads[None, :], result.x)
+def read_window_stats(path) -> dict:
+    """The master's window statistics (`NAME.stats.csv`): (truck, axle) (1-based) → dict of
+    F_max, F_min, DLC, t_off (None where the axle never was in the window)."""
+    import csv
+    out = {}
+    with open(path, newline="") as f:
+        for r in csv.DictReader(f):
+            out[(int(r["truck"]), int(r["axle"]))] = None if r["F_max"] == "" else {k: float(r[k]) for k in ("F_max", "F_min", "DLC", "t_off")}
+    return out
 
 
-def daf(result: Result, beam: Beam) -> float:
+def daf(result: Result) -> float:
     """Midspan dynamic amplification: the largest dynamic midspan deflection over the largest
-    static one, the truck's static axle loads passing at the same positions."""
-    return float(np.max(result.w_mid) / np.max(static_midspan_history(result, beam)))
+    static one, the trucks' static axle loads passing at the same positions."""
+    return float(np.max(result.w_mid) / np.max(result.w_mid_static))

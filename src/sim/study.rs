@@ -1,6 +1,6 @@
-//! `cargo xtask study`: the report's load × speed × road sweep (appendix B.2, D) through the
-//! FMU, loaded through its C ABI with the `fmi` crate. Writes time histories, a summary and a
-//! report page into one folder.
+//! `timbertruck study`: the report's load × speed × road sweep (appendix B.2, D) through the
+//! FMU, loaded through its C ABI. Writes time histories, a summary and a report page into one
+//! folder.
 
 use std::fmt::Write as _;
 use std::fs;
@@ -8,32 +8,30 @@ use std::io::Write as _;
 use std::path::PathBuf;
 use std::time::Instant;
 
-use fmi::fmi2::instance::{CoSimulation, Common};
-
-use crate::fmu;
-use crate::sim::Fmu;
-use crate::util::Result;
+use super::import::{scratch_dir, Fmu, Instance, Result};
+use crate::bridge::trafikverket_amplification;
+use crate::model::road::RoadKind;
+use crate::model::stats::summarise;
 
 const LOADS: [(&str, f64); 3] = [("FullLoad", 1.0), ("HalfLoad", 0.5), ("NoLoad", 0.0)];
-use timbertruck::model::road::RoadKind;
 const AXLES: [&str; 4] = ["truck front", "truck rear", "trailer front", "trailer rear"];
 /// The script's suspension set (appendix B.2 lines 10-19), from the model's one definition.
 fn script_suspension() -> Vec<(&'static str, f64)> {
-    use timbertruck::model::ParamId::*;
-    let p = timbertruck::model::Params::report_script();
+    use crate::model::ParamId::*;
+    let p = crate::model::Params::report_script();
     [Csf, Dsf, Csr, Dsr, Csft, Dsft, Csrt, Dsrt].map(|id| (id.name(), p.get(id))).to_vec()
 }
 
 /// Axle group offsets behind the vehicle front, m (the model's defaults).
 fn axle_offsets() -> [f64; 4] {
-    timbertruck::model::Params::default().axle_offsets()
+    crate::model::Params::default().axle_offsets()
 }
 
 #[derive(Clone, Debug)]
 pub struct Options {
     pub loads: Vec<(String, f64)>,
     pub speeds: Vec<f64>,
-    pub roads: Vec<(String, i32)>,
+    pub roads: Vec<(String, RoadKind)>,
     /// Tyre models to run: false = the report's linear tyre, true = lift-off.
     pub liftoff: Vec<bool>,
     pub script_params: bool,
@@ -43,6 +41,8 @@ pub struct Options {
     pub step: f64,
     pub out: PathBuf,
     pub fmu: Option<PathBuf>,
+    /// The Python that draws the plots (with the `timbertruck` package and matplotlib).
+    pub python: PathBuf,
     pub plots: bool,
     /// Write each case's time history as CSV, every N-th communication point (`--histories [N]`).
     pub histories: Option<usize>,
@@ -55,7 +55,7 @@ impl Default for Options {
         Options {
             loads: LOADS.iter().map(|(n, f)| (n.to_string(), *f)).collect(),
             speeds: vec![5.0, 10.0, 15.0, 20.0, 25.0],
-            roads: [RoadKind::Bump, RoadKind::Step].map(|k| (k.name().to_string(), k.code())).to_vec(),
+            roads: [RoadKind::Bump, RoadKind::Step].map(|k| (k.name().to_string(), k)).to_vec(),
             liftoff: vec![false, true],
             script_params: false,
             contact_length: 0.0,
@@ -64,6 +64,7 @@ impl Default for Options {
             step: 1e-3,
             out: PathBuf::from("study-output"),
             fmu: None,
+            python: PathBuf::from("python3"),
             plots: true,
             histories: None,
             profile_file: None,
@@ -71,7 +72,7 @@ impl Default for Options {
     }
 }
 
-const HELP: &str = "cargo xtask study [options]
+pub const HELP: &str = "timbertruck study --fmu TimberTruck.fmu [options]
   --loads LIST        full,half,none or load fractions in [0, 1] (default full,half,none)
   --speeds LIST       m/s, > 0 (default 5,10,15,20,25)
   --roads LIST        flat,bump,step,plank,sine,iso,file (default bump,step)
@@ -83,8 +84,9 @@ const HELP: &str = "cargo xtask study [options]
   --duration S        simulated time per case, s (default 8)
   --step S            communication step, s (default 0.001)
   --out DIR           output folder (default study-output)
-  --fmu PATH          use this FMU instead of building one
-  --no-plots          skip the PNG plots (they need the Python venv with matplotlib)
+  --fmu PATH          the TimberTruck FMU (`cargo xtask study` builds and passes it)
+  --python PATH       the Python of the plots, with the timbertruck package (default python3)
+  --no-plots          skip the PNG plots
   --histories [N]     also write cases/<case>.csv time histories, every N-th point (default 1)";
 
 fn parse_list<T>(v: &str, what: &str, f: impl Fn(&str) -> Option<T>) -> Result<Vec<T>> {
@@ -133,7 +135,7 @@ pub fn parse(args: &[String]) -> Result<Options> {
             }
             "--speeds" => o.speeds = parse_list(v, "--speeds", |s| s.parse::<f64>().ok().filter(|x| *x > 0.0 && x.is_finite())).map_err(|e| format!("{e} (speeds are m/s, > 0)"))?,
             "--roads" => {
-                o.roads = parse_list(v, "--roads", |s| RoadKind::ALL.iter().find(|k| k.name() == s).map(|k| (k.name().to_string(), k.code())))
+                o.roads = parse_list(v, "--roads", |s| RoadKind::ALL.into_iter().find(|k| k.name() == s).map(|k| (k.name().to_string(), k)))
                     .map_err(|e| format!("{e} (roads: {})", RoadKind::ALL.map(RoadKind::name).join(", ")))?
             }
             "--liftoff" => {
@@ -158,10 +160,11 @@ pub fn parse(args: &[String]) -> Result<Options> {
             "--out" => o.out = PathBuf::from(v),
             "--profile-file" => o.profile_file = Some(v.clone()),
             "--fmu" => o.fmu = Some(PathBuf::from(v)),
+            "--python" => o.python = PathBuf::from(v),
             other => return Err(format!("unknown option {other}\n{HELP}")),
         }
     }
-    if o.roads.iter().any(|r| r.1 == RoadKind::File.code()) && o.profile_file.is_none() {
+    if o.roads.iter().any(|r| r.1 == RoadKind::File) && o.profile_file.is_none() {
         return Err("--roads file needs --profile-file".into());
     }
     Ok(o)
@@ -190,16 +193,10 @@ pub fn settling_time(t: &[f64], f: &[f64]) -> f64 {
     t.iter().zip(f).filter(|(_, &v)| v < lo || v > hi).map(|(&t, _)| t).last().unwrap_or(0.0)
 }
 
-/// Dynamic amplification for bridges, Trafikverket eq. 8-1 (report eqs. 1-3): D = (180 +
-/// 8(v − 10)) / (20 + L) %, v in km/h, L = 1.3 · mean span length.
-pub fn trafikverket_daf(v_kmh: f64, dynamic_length: f64) -> f64 {
-    (180.0 + 8.0 * (v_kmh - 10.0)) / (20.0 + dynamic_length)
-}
-
 struct Case {
     load: (String, f64),
     speed: f64,
-    road: (String, i32),
+    road: (String, RoadKind),
     liftoff: bool,
 }
 
@@ -245,41 +242,53 @@ fn history_bin(rows: &[f64]) -> Vec<u8> {
     b
 }
 
-fn run_case(fmu: &Fmu, o: &Options, c: &Case) -> Result<(Vec<AxleResult>, Vec<f64>)> {
-    let e = |what: &'static str| move |err: fmi::fmi2::Fmi2Error| format!("{what} failed: {err:?}");
-    let mut inst = fmu.instantiate(&c.tag())?;
+/// Sets a case's parameters on a fresh instance and initializes it.
+fn initialize(fmu: &Fmu, inst: &Instance, o: &Options, c: &Case) -> Result {
     let s1 = axle_offsets()[0];
-    inst.setup_experiment(None, 0.0, Some(o.duration)).map_err(e("fmi2SetupExperiment"))?;
-    let mut reals: Vec<(&str, f64)> = vec![
-        ("load_fraction", c.load.1),
-        ("Vx", c.speed),
+    inst.setup(Some(o.duration))?;
+    let mut values: Vec<(String, f64)> = vec![
+        ("load_fraction".into(), c.load.1),
+        ("Vx".into(), c.speed),
         // The report's timing: the front axle reaches the bump (and the plank) at 0.5 s, the
         // step at 1.0 s.
-        ("bump_x", c.speed * 0.5 - s1),
-        ("plank_x", c.speed * 0.5 - s1),
-        ("step_x", c.speed * 1.0 - s1),
-        ("contact_length", o.contact_length),
+        ("bump_x".into(), c.speed * 0.5 - s1),
+        ("plank_x".into(), c.speed * 0.5 - s1),
+        ("step_x".into(), c.speed * 1.0 - s1),
+        ("contact_length".into(), o.contact_length),
+        ("road_profile".into(), c.road.1.code() as f64),
+        ("tyre_liftoff".into(), c.liftoff as i32 as f64),
     ];
     if o.script_params {
-        reals.extend(script_suspension());
+        values.extend(script_suspension().into_iter().map(|(n, v)| (n.to_string(), v)));
     }
-    for (n, v) in &reals {
-        inst.set_real(&[fmu.vr(n)?], &[*v]).map_err(e("fmi2SetReal"))?;
+    inst.set_values(&values)?;
+    if let (RoadKind::File, Some(f)) = (c.road.1, &o.profile_file) {
+        inst.set_string("profile_file", f)?;
     }
-    inst.set_integer(&[fmu.vr("road_profile")?], &[c.road.1]).map_err(e("fmi2SetInteger"))?;
-    if let (6, Some(f)) = (c.road.1, &o.profile_file) {
-        let name = std::ffi::CString::new(f.as_str()).map_err(|_| "--profile-file contains a NUL byte".to_string())?;
-        inst.set_string(&[fmu.vr("profile_file")?], &[name]).map_err(e("fmi2SetString"))?;
+    let _ = fmu;
+    inst.enter_initialization()?;
+    inst.exit_initialization()
+}
+
+/// Where the case's disturbance (and the bridge, for the force along the span) starts, m: the
+/// bump or plank, the step; for the other roads the front axle's start position.
+fn disturbance_x(c: &Case) -> f64 {
+    let s1 = axle_offsets()[0];
+    match c.road.1 {
+        RoadKind::Bump | RoadKind::Plank => c.speed * 0.5 - s1,
+        RoadKind::Step => c.speed * 1.0 - s1,
+        RoadKind::Flat | RoadKind::Sine | RoadKind::Iso8608 | RoadKind::File => -s1,
     }
-    inst.set_boolean(&[fmu.vr("tyre_liftoff")?], &[c.liftoff as i32]).map_err(e("fmi2SetBoolean"))?;
-    inst.enter_initialization_mode().map_err(e("fmi2EnterInitializationMode"))?;
-    inst.exit_initialization_mode().map_err(e("fmi2ExitInitializationMode"))?;
+}
+
+fn run_case(fmu: &Fmu, o: &Options, c: &Case) -> Result<(Vec<AxleResult>, Vec<f64>)> {
+    let inst = fmu.instantiate(&c.tag())?;
+    initialize(fmu, &inst, o, c)?;
     let names = ["road1", "road2", "road3", "road4", "F1", "F2", "F3", "F4", "x1", "x2", "x3", "x4", "y", "phi1", "Y", "phi2", "w", "phi3"];
-    let vrs: Vec<u32> = names.iter().map(|n| fmu.vr(n)).collect::<Result<_>>()?;
-    let cvr = fmu.vrs(["contact1", "contact2", "contact3", "contact4"])?;
+    let vrs = fmu.vrs(&names)?;
+    let cvr = fmu.vrs(&["contact1", "contact2", "contact3", "contact4"])?;
     let mut st = [0.0; 8];
-    inst.get_real(&fmu.vrs(["F1_static", "F2_static", "F3_static", "F4_static", "F1_static_script", "F2_static_script", "F3_static_script", "F4_static_script"])?, &mut st)
-        .map_err(e("fmi2GetReal"))?;
+    inst.get(&fmu.vrs(&["F1_static", "F2_static", "F3_static", "F4_static", "F1_static_script", "F2_static_script", "F3_static_script", "F4_static_script"])?, &mut st)?;
     let n = (o.duration / o.step).round() as usize;
     let mut rows: Vec<f64> = Vec::with_capacity((n + 1) * HISTORY_COLUMNS.len());
     let (mut t, mut f, mut xs, mut contact) = (Vec::with_capacity(n + 1), vec![Vec::with_capacity(n + 1); 4], vec![Vec::with_capacity(n + 1); 4], vec![Vec::with_capacity(n + 1); 4]);
@@ -287,8 +296,8 @@ fn run_case(fmu: &Fmu, o: &Options, c: &Case) -> Result<(Vec<AxleResult>, Vec<f6
     let mut b = [0; 4];
     for k in 0..=n {
         let tk = k as f64 * o.step;
-        inst.get_real(&vrs, &mut v).map_err(e("fmi2GetReal"))?;
-        inst.get_boolean(&cvr, &mut b).map_err(e("fmi2GetBoolean"))?;
+        inst.get(&vrs, &mut v)?;
+        inst.get_bool(&cvr, &mut b)?;
         rows.push(tk);
         rows.extend_from_slice(&v);
         rows.extend(b.iter().map(|&x| (x != 0) as i32 as f64));
@@ -299,35 +308,28 @@ fn run_case(fmu: &Fmu, o: &Options, c: &Case) -> Result<(Vec<AxleResult>, Vec<f6
             contact[i].push(b[i] != 0);
         }
         if k < n {
-            inst.do_step(tk, o.step, true).map_err(e("fmi2DoStep"))?;
+            inst.step(tk, o.step)?;
         }
     }
-    inst.terminate().map_err(e("fmi2Terminate"))?;
-    // The disturbance (and the bridge, for the force along the span) starts where the road
-    // feature starts; for flat, sine and ISO roads at the front axle's start position.
-    let x_dist = match c.road.1 {
-        1 | 3 => c.speed * 0.5 - s1,
-        2 => c.speed * 1.0 - s1,
-        _ => -s1,
-    };
+    inst.terminate()?;
+    let x_dist = disturbance_x(c);
     let mut out = Vec::new();
     for i in 0..4 {
-        let peak = f[i].iter().cloned().fold(f64::MIN, f64::max);
-        let min = f[i].iter().cloned().fold(f64::MAX, f64::min);
-        let arrive = t.iter().position(|&tk| tk >= (x_dist + axle_offsets()[i]) / c.speed - 1e-12).unwrap_or(0);
-        let window = &f[i][arrive.min(f[i].len() - 1)..];
-        let mean = window.iter().sum::<f64>() / window.len() as f64;
-        let std = (window.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / window.len() as f64).sqrt();
+        let whole = summarise(&t, &f[i], &contact[i], st[i]);
+        // DLC and time without contact once the axle has reached the disturbance: the
+        // FMU's statistics (model::stats) over that window of the history.
+        let arrive = t.iter().position(|&tk| tk >= (x_dist + axle_offsets()[i]) / c.speed - 1e-12).unwrap_or(0).min(t.len() - 1);
+        let after = summarise(&t[arrive..], &f[i][arrive..], &contact[i][arrive..], st[i]);
         let on_span = f[i].iter().zip(&xs[i]).filter(|(_, &x)| x >= x_dist && x <= x_dist + o.span).map(|(&v, _)| v).fold(f64::MIN, f64::max);
         out.push(AxleResult {
             static_eq: st[i],
             static_script: st[4 + i],
-            peak,
-            min,
-            amplification: peak / st[i],
+            peak: whole.max,
+            min: whole.min,
+            amplification: whole.max / st[i],
             settling: settling_time(&t, &f[i]),
-            dlc: std / st[i],
-            airborne: contact[i].iter().filter(|&&c| !c).count() as f64 * o.step,
+            dlc: after.dlc,
+            airborne: whole.t_off,
             peak_on_span: on_span,
         });
     }
@@ -340,11 +342,9 @@ fn plot_data(o: &Options) -> PathBuf {
 }
 
 pub fn run(o: &Options) -> Result<Vec<(String, String, f64, String, bool, Vec<AxleResult>)>> {
-    let path = match &o.fmu {
-        Some(p) => p.clone(),
-        None => fmu::build(false)?,
-    };
-    let fmu = Fmu::load(&path)?;
+    let path = o.fmu.clone().ok_or("--fmu is required: the TimberTruck FMU to run")?;
+    let dir = scratch_dir("study")?;
+    let fmu = Fmu::load(&path, &dir)?;
     let cases: Vec<Case> = o
         .loads
         .iter()
@@ -405,15 +405,13 @@ pub fn cmd(args: &[String]) -> Result {
     fs::write(o.out.join("summary.csv"), &summary).map_err(|e| e.to_string())?;
     let mut plots = Vec::new();
     if o.plots {
-        let python = crate::testcmd::venv_python()?;
-        let script = crate::util::root().join("xtask").join("plots.py");
-        let out = std::process::Command::new(python)
-            .arg(&script)
+        let out = std::process::Command::new(&o.python)
+            .args(["-m", "timbertruck.plots"])
             .arg(&o.out)
             .arg(o.span.to_string())
             .arg(plot_data(&o))
             .output()
-            .map_err(|e| format!("cannot run {}: {e}", script.display()))?;
+            .map_err(|e| format!("cannot run {} -m timbertruck.plots: {e}", o.python.display()))?;
         fs::remove_dir_all(plot_data(&o)).ok();
         if !out.status.success() {
             return Err(format!("plotting failed: {}", String::from_utf8_lossy(&out.stderr)));
@@ -422,7 +420,7 @@ pub fn cmd(args: &[String]) -> Result {
     }
     let md = report(&o, &results, &plots);
     fs::write(o.out.join("report.md"), &md).map_err(|e| e.to_string())?;
-    fs::write(o.out.join("report.html"), html_page("TimberTruck study", &md)).map_err(|e| e.to_string())?;
+    fs::write(o.out.join("report.html"), super::report::html_page("TimberTruck study", &md)).map_err(|e| e.to_string())?;
     println!(
         "wrote {} (summary.csv, report.md, report.html{}, {} plots)",
         o.out.display(),
@@ -435,11 +433,35 @@ pub fn cmd(args: &[String]) -> Result {
 fn report(o: &Options, results: &[(String, String, f64, String, bool, Vec<AxleResult>)], plots: &[String]) -> String {
     let mut r = String::new();
     let _ = writeln!(r, "# TimberTruck study: load × speed × road through the FMU\n");
+    // What an engineer asks first: the largest amplification per load and road, and where.
+    let _ = writeln!(r, "## Largest amplification (peak / static contact force)\n");
+    let _ = writeln!(r, "| load | road | tyre | largest amplification | axle group | speed m/s | peak kN |");
+    let _ = writeln!(r, "|---|---|---|---|---|---|---|");
+    for (load, _) in &o.loads {
+        for (road, _) in &o.roads {
+            for &lo in &o.liftoff {
+                let worst = results
+                    .iter()
+                    .filter(|x| &x.1 == load && &x.3 == road && x.4 == lo)
+                    .flat_map(|x| x.5.iter().enumerate().map(move |(i, a)| (x.2, i, a)))
+                    .max_by(|a, b| a.2.amplification.total_cmp(&b.2.amplification));
+                if let Some((v, i, a)) = worst {
+                    let tyre = if lo { "lift-off" } else { "linear" };
+                    let _ = writeln!(r, "| {load} | {road} | {tyre} | **{:.3}** | {} | {v} | {:.1} |", a.amplification, AXLES[i], a.peak / 1e3);
+                }
+            }
+        }
+    }
+    let _ = writeln!(r);
+    let shown: Vec<&String> = plots.iter().filter(|p| p.contains("AF_vs_speed_")).collect();
+    for p in &shown {
+        let _ = writeln!(r, "![{p}](plots/{p})\n");
+    }
     let _ = writeln!(
         r,
-        "Parameters: {} suspension set, loads {:?}, speeds {:?} m/s, roads {:?}, {} s at a {} s communication step, contact length {} m, span {} m. \
+        "## The runs\n\nParameters: {} suspension set, loads {:?}, speeds {:?} m/s, roads {:?}, {} s at a {} s communication step, contact length {} m, span {} m. \
          Peak = largest contact force (compression), amplification = peak / static (equilibrium), settling = last time outside ±5 % of the final force (the script's definition), \
-         DLC = std(F)/static after the axle reaches the disturbance.\n",
+         DLC = std(F)/static after the axle reaches the disturbance and airborne = time without contact, both by the FMU's statistics (model::stats) on the 1 ms history.\n",
         if o.script_params { "the script's (appendix B.2)" } else { "Table 2" },
         o.loads.iter().map(|l| &l.0).collect::<Vec<_>>(),
         o.speeds,
@@ -449,14 +471,29 @@ fn report(o: &Options, results: &[(String, String, f64, String, bool, Vec<AxleRe
         o.contact_length,
         o.span
     );
-    let _ = writeln!(r, "## Amplification (peak / static), linear tyre vs lift-off\n");
+    let _ = writeln!(r, "\n## Dynamic amplification for bridges (Trafikverket eq. 8-1, report eqs. 1-3)\n");
+    let lm = (8.0 + 10.0 + 8.0) / 3.0;
+    let l = 1.3 * lm;
+    let _ = writeln!(r, "D = (180 + 8(v − 10)) / (20 + L) %, v in km/h; the report's bridge: l_m = (8 + 10 + 8)/3 = {lm:.3} m, L = 1.3·l_m = {l:.3} m.");
+    let _ = writeln!(r, "For v = 80 km/h: D = 740 / {:.3} = {:.2} % (the report prints the denominator, 31.267, as the result).\n", 20.0 + l, 100.0 * trafikverket_amplification(80.0 / 3.6, l));
+    let _ = writeln!(r, "| V m/s | km/h | D % |\n|---|---|---|");
+    for v in &o.speeds {
+        let _ = writeln!(r, "| {v} | {:.0} | {:.2} |", v * 3.6, 100.0 * trafikverket_amplification(*v, l));
+    }
+    if !plots.is_empty() {
+        let _ = writeln!(r, "\n## More plots\n");
+        for p in plots.iter().filter(|p| p.contains("_vs_speed_") && !p.contains("AF_vs_speed_") || p.ends_with("_span.png")) {
+            let _ = writeln!(r, "![{p}](plots/{p})\n");
+        }
+        let _ = writeln!(r, "Forces of every case: `plots/<case>_forces.png`.");
+    }
+    let _ = writeln!(r, "\n## Every case: amplification (peak / static), linear tyre vs lift-off\n");
     let _ = writeln!(r, "| load | road | V m/s | axle group | static kN | peak kN (linear) | AF linear | peak kN (lift-off) | AF lift-off | min kN linear | airborne s |");
     let _ = writeln!(r, "|---|---|---|---|---|---|---|---|---|---|---|");
-    for (_, load, v, road, lo, axles) in results.iter().filter(|x| !x.4) {
+    for (_, load, v, road, _, axles) in results.iter().filter(|x| !x.4) {
         let other = results.iter().find(|y| y.4 && &y.1 == load && y.2 == *v && &y.3 == road);
         for (i, a) in axles.iter().enumerate() {
             let (p2, af2, air) = other.map(|y| (format!("{:.1}", y.5[i].peak / 1e3), format!("{:.3}", y.5[i].amplification), format!("{:.3}", y.5[i].airborne))).unwrap_or_default();
-            let _ = lo;
             let _ = writeln!(
                 r,
                 "| {load} | {road} | {v} | {} | {:.1} | {:.1} | {:.3} | {p2} | {af2} | {:.1} | {air} |",
@@ -468,98 +505,12 @@ fn report(o: &Options, results: &[(String, String, f64, String, bool, Vec<AxleRe
             );
         }
     }
-    let _ = writeln!(r, "\n## Dynamic amplification for bridges (Trafikverket eq. 8-1, report eqs. 1-3)\n");
-    let lm = (8.0 + 10.0 + 8.0) / 3.0;
-    let l = 1.3 * lm;
-    let _ = writeln!(r, "D = (180 + 8(v − 10)) / (20 + L) %, v in km/h; the report's bridge: l_m = (8 + 10 + 8)/3 = {lm:.3} m, L = 1.3·l_m = {l:.3} m.");
-    let _ = writeln!(r, "For v = 80 km/h: D = 740 / {:.3} = {:.2} % (the report prints the denominator, 31.267, as the result).\n", 20.0 + l, trafikverket_daf(80.0, l));
-    let _ = writeln!(r, "| V m/s | km/h | D % |\n|---|---|---|");
-    for v in &o.speeds {
-        let _ = writeln!(r, "| {v} | {:.0} | {:.2} |", v * 3.6, trafikverket_daf(v * 3.6, l));
-    }
-    if !plots.is_empty() {
-        let _ = writeln!(r, "\n## Plots\n");
-        for p in plots.iter().filter(|p| p.contains("_vs_speed_") || p.ends_with("_span.png")) {
-            let _ = writeln!(r, "![{p}](plots/{p})\n");
-        }
-        let _ = writeln!(r, "Forces of every case: `plots/<case>_forces.png`.");
-    }
     r
-}
-
-fn escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
-}
-
-/// Inline markdown of our report: `code`, **bold**.
-fn inline(s: &str) -> String {
-    let mut out = String::new();
-    for (k, part) in escape(s).split('`').enumerate() {
-        if k % 2 == 1 {
-            let _ = write!(out, "<code>{part}</code>");
-        } else {
-            for (j, p) in part.split("**").enumerate() {
-                out.push_str(&if j % 2 == 1 { format!("<b>{p}</b>") } else { p.to_string() });
-            }
-        }
-    }
-    out
-}
-
-/// The report as a page a browser opens: the markdown this module writes (headings,
-/// paragraphs, pipe tables, images) turned into HTML.
-pub fn html_page(title: &str, md: &str) -> String {
-    let mut body = String::new();
-    let mut in_table = false;
-    for line in md.lines() {
-        let l = line.trim();
-        if in_table && !l.starts_with('|') {
-            body.push_str("</table>\n");
-            in_table = false;
-        }
-        if let Some(h) = l.strip_prefix("## ") {
-            let _ = writeln!(body, "<h2>{}</h2>", inline(h));
-        } else if let Some(h) = l.strip_prefix("# ") {
-            let _ = writeln!(body, "<h1>{}</h1>", inline(h));
-        } else if l.starts_with('|') {
-            let cells: Vec<&str> = l.trim_matches('|').split('|').map(str::trim).collect();
-            if cells.iter().all(|c| !c.is_empty() && c.chars().all(|ch| ch == '-' || ch == ':')) {
-                continue;
-            }
-            let tag = if in_table { "td" } else { "th" };
-            if !in_table {
-                body.push_str("<table>\n");
-                in_table = true;
-            }
-            body.push_str("<tr>");
-            for c in cells {
-                let _ = write!(body, "<{tag}>{}</{tag}>", inline(c));
-            }
-            body.push_str("</tr>\n");
-        } else if let Some(img) = l.strip_prefix("![").and_then(|r| r.split_once("](")) {
-            let _ = writeln!(body, "<p><img src=\"{}\" alt=\"{}\"></p>", escape(img.1.trim_end_matches(')')), escape(img.0));
-        } else if !l.is_empty() {
-            let _ = writeln!(body, "<p>{}</p>", inline(l));
-        }
-    }
-    if in_table {
-        body.push_str("</table>\n");
-    }
-    format!(
-        "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{}</title>\n<style>body{{font-family:sans-serif;margin:2em;max-width:1200px}} table{{border-collapse:collapse;font-size:85%}} td,th{{border:1px solid #ccc;padding:2px 6px;text-align:right}} img{{max-width:100%}}</style>\n</head><body>\n{body}</body></html>\n",
-        escape(title)
-    )
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn daf_arithmetic() {
-        let l = 1.3 * (8.0 + 10.0 + 8.0) / 3.0;
-        assert!((trafikverket_daf(80.0, l) - 23.667).abs() < 1e-3);
-    }
 
     #[test]
     fn settling_time_is_the_last_time_outside_the_band() {

@@ -1,10 +1,9 @@
-"""`cargo xtask bridge`: TimberTruck crossing a bridge FMU (by default the project's own
-Bridge.fmu), coupled by the native master (`cargo xtask couple`, iterated Gauss-Seidel by
+"""`timbertruck bridge`: TimberTruck crossing a bridge FMU (by default the project's own
+Bridge.fmu), coupled by the native master (`timbertruck couple`, iterated Gauss-Seidel by
 default), for the report's load cases and speeds, with the lift-off tyre and the linear one;
-the bridge's midspan dynamic amplification (DAF). (The Python master in tests/python/coupling.py
-is the tests' independent check of the native one.)
+the bridge's midspan dynamic amplification (DAF).
 
-Usage: bridge_study.py --fmu TimberTruck.fmu --bridge-fmu Bridge.fmu --out DIR [options]
+Usage: timbertruck-bridge --fmu TimberTruck.fmu --bridge-fmu Bridge.fmu --out DIR [options]
 """
 
 import argparse
@@ -18,7 +17,7 @@ import time
 import numpy as np
 from fmpy import read_model_description
 
-import vbi
+from . import _cli, vbi
 
 LOADS = {"full": 1.0, "half": 0.5, "none": 0.0}
 S1 = S4 = None  # set by parse() from the truck FMU
@@ -26,13 +25,9 @@ DECKS = {"smooth": 0, "joint": 2, "bump": 1}
 
 
 def parse(argv):
-    d = vbi.Beam()
-    a = argparse.ArgumentParser(prog="cargo xtask bridge", description=__doc__.split("\n\n")[0],
-                                formatter_class=argparse.RawDescriptionHelpFormatter)
-    a.add_argument("--fmu", required=True, help="TimberTruck.fmu")
-    a.add_argument("--bridge-fmu", required=True,
-                   help="the bridge FMU: ours (target/fmu/Bridge.fmu, passed by cargo xtask bridge) or any with its variable names")
-    a.add_argument("--xtask", required=True, help="the xtask binary that runs the native master (passed by cargo xtask bridge)")
+    a = _cli.parser("timbertruck bridge", __doc__)
+    _cli.add_inputs(a, "TimberTruck.fmu", "the bridge FMU: ours (Bridge.fmu) or any with its variable names",
+                    "the `timbertruck` command, the native master (default: the one on PATH)")
     a.add_argument("--out", default="bridge-output", help="output folder (default bridge-output)")
     a.add_argument("--loads", default="full,half,none", help="full,half,none or load fractions in [0, 1]")
     a.add_argument("--speeds", default="5,10,15,20,25", help="m/s, > 0 (default 5,10,15,20,25)")
@@ -42,11 +37,11 @@ def parse(argv):
     a.add_argument("--liftoff", default="both", choices=["off", "on", "both"], help="tyre model (default both)")
     a.add_argument("--step", type=float, default=1e-3, help="communication step, s (default 0.001)")
     a.add_argument("--scheme", default="iterated", choices=vbi.SCHEMES, help="coupling scheme (default iterated)")
-    a.add_argument("--span", type=float, default=d.L, help=f"m (default {d.L}, the report's bridge)")
-    a.add_argument("--EI", type=float, default=d.EI, help=f"N·m² of the beam carrying one wheel line (default {d.EI:g})")
-    a.add_argument("--mu", type=float, default=d.mu, help=f"kg/m of that beam (default {d.mu:g})")
-    a.add_argument("--zeta", type=float, default=d.zeta, help=f"modal damping ratio (default {d.zeta})")
-    a.add_argument("--modes", type=int, default=d.modes, help=f"beam modes (default {d.modes})")
+    a.add_argument("--span", type=float, help="m (default: the bridge FMU's, for ours the report's 10 m bridge)")
+    a.add_argument("--EI", type=float, help="N·m² of the beam carrying one wheel line (default: the bridge FMU's)")
+    a.add_argument("--mu", type=float, help="kg/m of that beam (default: the bridge FMU's)")
+    a.add_argument("--zeta", type=float, help="modal damping ratio (default: the bridge FMU's)")
+    a.add_argument("--modes", type=int, help="beam modes (default: the bridge FMU's)")
     a.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="parallel processes (default: the CPU count)")
     a.add_argument("--trucks", type=int, default=1, help="trucks in a convoy, all at one speed (default 1; up to 8)")
     a.add_argument("--headways", default="30",
@@ -62,9 +57,11 @@ def parse(argv):
     # The truck's axle offsets from its own description; a follower's front (s1 ahead of its
     # front axle) stays behind the leader's last axle group.
     global S1, S4
-    for name in ("fmu", "bridge_fmu", "xtask"):
-        if not pathlib.Path(getattr(o, name)).is_file():
-            fail(f"--{name.replace('_', '-')} {getattr(o, name)}: no such file")
+    _cli.check_inputs(a, o, need_bridge=True, need_master=True)
+    d = vbi.Beam.from_fmu(o.bridge_fmu)
+    for name, field in (("span", "L"), ("EI", "EI"), ("mu", "mu"), ("zeta", "zeta"), ("modes", "modes")):
+        if getattr(o, name) is None:
+            setattr(o, name, getattr(d, field))
     offsets = vbi.axle_offsets(o.fmu)
     S1, S4 = offsets[0], offsets[3]
     min_headway = S4 + S1
@@ -128,61 +125,58 @@ def deck_truck(beam, load, v, deck, liftoff):
                     bump_x=beam.x0 - 0.5, bump_width=0.5)
 
 
-def summarize_convoy(results, beam, h):
+def summarize_convoy(results, stats, h):
     """The figures of one coupled run of several trucks: DAF against the static loads of all
     trucks passing at the same positions; forces and time off the deck, the worst truck."""
-    static = sum(vbi.static_midspan_history(r, beam) for r in results)
-    each = [summarize(r, beam, h) for r in results]
-    return {
-        "max_dynamic_mm": 1e3 * float(np.max(results[0].w_mid)),
-        "max_static_mm": 1e3 * float(np.max(static)),
-        "daf": float(np.max(results[0].w_mid) / np.max(static)),
-        "max_force_on_span_kN": [max(e["max_force_on_span_kN"][i] for e in each) for i in range(4)],
-        "time_off_deck_ms": [max(e["time_off_deck_ms"][i] for e in each) for i in range(4)],
-        "iterations": each[0]["iterations"],
-    }
+    each = [summarize(r, st, h) for r, st in zip(results, stats)]
+    return {**each[0],
+            "max_force_on_span_kN": [max(e["max_force_on_span_kN"][i] for e in each) for i in range(4)],
+            "time_off_deck_ms": [max(e["time_off_deck_ms"][i] for e in each) for i in range(4)]}
 
 
-def summarize(r, beam, h):
-    """The figures of one coupled run."""
-    on = (r.x >= beam.x0) & (r.x <= beam.x0 + beam.L)
-    off_deck = np.sum(~r.contact & on, axis=0) * h
+def summarize(r, stats, h):
+    """The figures of one coupled run: the midspan deflections and DAF (the static reference
+    is the master's, of all trucks on the bridge), and per axle group the master's statistics
+    while it is on the span (the FMU's definition of the time without contact)."""
+    on = [stats.get(i) for i in range(1, 5)]
     return {
         "max_dynamic_mm": 1e3 * float(np.max(r.w_mid)),
-        "max_static_mm": 1e3 * float(np.max(vbi.static_midspan_history(r, beam))),
-        "daf": vbi.daf(r, beam),
-        "max_force_on_span_kN": [1e-3 * float(np.max(np.where(on[:, i], r.F[:, i], 0.0))) for i in range(4)],
-        "time_off_deck_ms": [1e3 * float(x) for x in off_deck],
+        "max_static_mm": 1e3 * float(np.max(r.w_mid_static)),
+        "daf": vbi.daf(r),
+        "max_force_on_span_kN": [1e-3 * s["F_max"] if s else 0.0 for s in on],
+        "time_off_deck_ms": [1e3 * s["t_off"] if s else 0.0 for s in on],
         "iterations": max(r.iterations, default=1),
     }
 
 
 def case_line(name, beam, trucks, h, scheme, s4):
-    """One line of a `cargo xtask couple` case file; trucks: [(Truck, x_start)]; s4: the
-    truck's last axle group behind its front, m."""
+    """One line of a `timbertruck couple` case file; trucks: [(Truck, x_start)]; s4: the
+    truck's last axle group behind its front, m. The force statistics are taken on the span."""
     tv = " ; ".join(" ".join(f"{k}={float(x)}" for k, x in t.values().items()) + f" x_start={xs}" for t, xs in trucks)
     bv = f"L={beam.L} EI={beam.EI} mu={beam.mu} zeta={beam.zeta} x0={beam.x0} n_modes={beam.modes}"
     t_end = vbi.passage_time(beam, trucks[0][0], s4) - trucks[-1][1] / trucks[0][0].Vx
-    return f"{name} | {tv} | {bv} | h={h} t_end={t_end} scheme={scheme}"
+    return f"{name} | {tv} | {bv} | h={h} t_end={t_end} scheme={scheme} stats_from={beam.x0} stats_to={beam.x0 + beam.L}"
 
 
-def run_native(xtask, fmu, bridge_fmu, jobs, runs):
+def run_native(master, fmu, bridge_fmu, jobs, runs):
     """runs: [(name, beam, [(Truck, x_start)], h, scheme)] in one run of the native master;
-    returns {name: [coupling.Result per truck]}."""
+    returns {name: ([Result per truck], [{axle: window statistics} per truck])}."""
     import subprocess
     import tempfile
     with tempfile.TemporaryDirectory() as tmp:
         tmp = pathlib.Path(tmp)
         s4 = vbi.axle_offsets(fmu)[3]
         (tmp / "cases.txt").write_text("\n".join(case_line(*r, s4) for r in runs) + "\n")
-        r = subprocess.run([xtask, "couple", "--cases", str(tmp / "cases.txt"), "--truck-fmu", fmu, "--bridge-fmu",
+        r = subprocess.run([master, "couple", "--cases", str(tmp / "cases.txt"), "--truck-fmu", fmu, "--bridge-fmu",
                             bridge_fmu, "--out", str(tmp / "h"), "--jobs", str(jobs)], stdout=subprocess.PIPE)
         if r.returncode != 0:
             sys.exit(f"the native master failed ({r.returncode})")
         out = {}
         for name, _, trucks, _, _ in runs:
             hist = vbi.read_history(tmp / "h" / f"{name}.bin")
-            out[name] = [vbi.history_result(hist, k) for k in range(len(trucks))]
+            st = vbi.read_window_stats(tmp / "h" / f"{name}.stats.csv")
+            out[name] = ([vbi.history_result(hist, k) for k in range(len(trucks))],
+                         [{i: st[(k + 1, i)] for i in range(1, 5)} for k in range(len(trucks))])
         return out
 
 
@@ -195,11 +189,11 @@ def native(o, beam, cases, out):
     """All cases in one run of the native master."""
     runs = [(f"c{k:04d}", beam, convoy(deck_truck(beam, lf, v, d, lo), o.trucks, hw), o.step, o.scheme)
             for k, (ln, lf, v, d, lo, hw) in enumerate(cases)]
-    res = run_native(o.xtask, o.fmu, o.bridge_fmu, o.jobs, runs)
+    res = run_native(o.master, o.fmu, o.bridge_fmu, o.jobs, runs)
     rows = []
     for (name, *_), (ln, lf, v, d, lo, hw) in zip(runs, cases):
-        rs = res[name]
-        summary = summarize(rs[0], beam, o.step) if len(rs) == 1 else summarize_convoy(rs, beam, o.step)
+        rs, st = res[name]
+        summary = summarize(rs[0], st[0], o.step) if len(rs) == 1 else summarize_convoy(rs, st, o.step)
         rows.append(dict(load=ln, load_fraction=lf, speed=v, deck=d, tyre="lift-off" if lo else "linear", trucks=len(rs),
                          headway=hw, **summary))
     return rows
@@ -250,13 +244,13 @@ def platoon(o, out):
                     runs.append((f"p{len(runs):04d}", beam, convoy(t, 2, gap + S4 - S1), o.step, o.scheme))
                     keys.append((L, ln, v, gap))
     t0 = time.time()
-    res = run_native(o.xtask, o.fmu, o.bridge_fmu, o.jobs, runs)
+    res = run_native(o.master, o.fmu, o.bridge_fmu, o.jobs, runs)
     print(f"\nplatoon study: {len(runs)} coupled runs in {time.time() - t0:.1f} s", file=sys.stderr)
     single = {}
     rows = []
     for (name, beam, trucks, _, _), (L, ln, v, gap) in zip(runs, keys):
-        rs = res[name]
-        summ = summarize(rs[0], beam, o.step) if len(rs) == 1 else summarize_convoy(rs, beam, o.step)
+        rs, st = res[name]
+        summ = summarize(rs[0], st[0], o.step) if len(rs) == 1 else summarize_convoy(rs, st, o.step)
         if gap is None:
             single[(L, ln, v)] = summ
             continue
@@ -275,7 +269,7 @@ def platoon(o, out):
              "Two identical trucks at one speed on a smooth deck (linear tyre, iterated master, "
              f"{o.step * 1e3:g} ms), the gap from the leader's last axle group to the follower's front axle group "
              f"(headway = gap + {S4 - S1:.3f} m). Bridges: one wheel line of a solid concrete slab, depth 0.06·L "
-             "(see slab_beam in xtask/vbi.py). Cells: largest midspan deflection of the platoon over that of "
+             "(see slab_beam in timbertruck.vbi). Cells: largest midspan deflection of the platoon over that of "
              "one truck (> 1: the platoon governs), and the platoon's DAF.", ""]
     for L in g["spans"]:
         b = vbi.slab_beam(L)
@@ -330,9 +324,29 @@ def write_csv(path, rows):
                         *[f"{x:.1f}" for x in r["time_off_deck_ms"]], r["iterations"]])
 
 
+def headline(rows, o):
+    """What an engineer asks first: the largest DAF per deck and load, where it occurs."""
+    lines = ["## Largest midspan amplification", "", "| deck | load | largest DAF | at | Trafikverket eq. 1 there |", "|---|---|---|---|---|"]
+    for d in o.decks:
+        for ln, _ in o.loads:
+            r = max((x for x in rows if x["deck"] == d and x["load"] == ln), key=lambda x: x["daf"])
+            convoy_text = f", {r['trucks']} trucks {r['headway']:g} m apart" if r["trucks"] > 1 else ""
+            lines.append(f"| {d} | {ln} | **{r['daf']:.3f}** | {r['speed']:g} m/s, {r['tyre']} tyre{convoy_text} | {1 + r['trafikverket']:.3f} |")
+    lines.append("")
+    if not o.no_plots:
+        lines += [f"![DAF against speed, {d} deck](daf_{d}.png)" for d in o.decks] + [""]
+    return lines
+
+
 def write_report(path, rows, beam, o):
+    tv = dict(zip(o.speeds, vbi.trafikverket_daf(o.master, o.speeds, beam.L)[:, 0]))
+    for r in rows:
+        r["trafikverket"] = tv[r["speed"]]
     lines = [
         "# TimberTruck on a bridge: midspan dynamic amplification",
+        "",
+        *headline(rows, o),
+        "## The runs",
         "",
         f"Bridge: simply supported Euler-Bernoulli beam, span {beam.L:g} m, EI {beam.EI:.4g} N·m², "
         f"{beam.mu:g} kg/m, modal damping {beam.zeta:g}, {beam.modes} modes, first frequency {beam.f1():.2f} Hz. "
@@ -359,7 +373,7 @@ def write_report(path, rows, beam, o):
                     convoy_text = f", {o.trucks} trucks {hw:g} m apart" if o.trucks > 1 else ""
                     lines.append(f"| {ln}, {tyre}{convoy_text} | " + " | ".join(cells) + " |")
         lines += ["", "Trafikverket's dynamic amplification for comparison (report eq. 1 with L = the span): "
-                  + ", ".join(f"{v:g} m/s: {1 + vbi.trafikverket_daf(v, beam.L):.3f}" for v in o.speeds), ""]
+                  + ", ".join(f"{v:g} m/s: {1 + tv[v]:.3f}" for v in o.speeds), ""]
     lines += ["\"off N ms\": the most time any axle group spent without contact while on the span (lift-off tyre).", ""]
     path.write_text("\n".join(lines))
 
