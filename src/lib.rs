@@ -15,24 +15,8 @@ pub mod model;
 #[cfg(feature = "sim")]
 pub mod sim;
 
-use fmi2::api::Api;
-use fmi2::instance::Instance;
-use fmi2::logger::Logger;
-use fmi2::model::Model;
-use fmi2::Interface;
-
 /// The models this library serves, by model identifier.
 pub const MODELS: [&str; 2] = [fmu::variables::MODEL_IDENTIFIER, bridge::variables::MODEL_IDENTIFIER];
 
-/// fmi2Instantiate: the model whose GUID the importer passed.
-pub fn instantiate(name: Option<&str>, interface: Interface, guid: Option<&str>, resources: Option<&str>, logger: Logger, logging_on: bool) -> Option<Box<dyn Api>> {
-    fn make<M: Model + 'static>(name: Option<&str>, i: Interface, guid: Option<&str>, r: Option<&str>, l: Logger, on: bool) -> Option<Box<dyn Api>> {
-        Instance::<M>::instantiate(name, i, guid, r, l, on).map(|x| Box::new(x) as Box<dyn Api>)
-    }
-    if guid == Some(bridge::BridgeFmu::info().guid.as_str()) {
-        make::<bridge::BridgeFmu>(name, interface, guid, resources, logger, logging_on)
-    } else {
-        // The truck's instantiate also reports a GUID that matches no model.
-        make::<fmu::TruckFmu>(name, interface, guid, resources, logger, logging_on)
-    }
-}
+// The fmi2 C symbols of the two FMUs (one binary, packed into each).
+export_fmi2!(crate::fmu::TruckFmu, crate::bridge::BridgeFmu);

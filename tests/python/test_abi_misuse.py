@@ -57,7 +57,9 @@ def test_instantiate_refuses_bad_arguments(lib, model_description, inst):
     assert "fmuType = 2 is neither" in i.last_error()
     assert inst(fmu_type=0).c is not None  # Model Exchange
     i = inst(guid="{bad}")
-    assert "does not match" in i.last_error()
+    # Refused with the GUIDs this binary serves listed (a stale description is told which).
+    assert "fmuGUID {bad} is none of this binary's FMUs" in i.last_error()
+    assert f"TimberTruck {model_description.guid}" in i.last_error() and "Bridge {" in i.last_error()
     assert lib.f.fmi2Instantiate(b"x", 1, model_description.guid.encode(), b"file:///tmp", None, 0, 0) is None
 
 

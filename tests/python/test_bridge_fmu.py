@@ -195,4 +195,5 @@ def test_misuse_is_refused_with_a_reason(bridge_lib):
     i.free()
     # The truck's GUID gives a truck, the bridge's a bridge; any other is refused.
     bad = Instance(lib, md, name="x", guid="{00000000-0000-0000-0000-000000000000}")
-    assert bad.c is None and "does not match" in bad.last_error()
+    assert bad.c is None and "is none of this binary's FMUs" in bad.last_error()
+    assert f"Bridge {md.guid}" in bad.last_error()
