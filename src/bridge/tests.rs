@@ -45,41 +45,46 @@ fn parked_load_gives_the_static_solution() {
     assert!((out[2] + out[0]).abs() < 1e-15, "w3 is the upward deck displacement under load 3");
 }
 
-/// ME right-hand side and CS exact steps describe the same beam: an explicit integration of
-/// the ME derivatives follows the CS result.
+/// ME right-hand side and CS exact steps describe the same beam: under a load parked off
+/// midspan (a held input, for which CS is exact), a classical RK4 integration of the ME
+/// derivatives at 10 µs follows the CS result (0.2 s, 1 ms steps) to its truncation error,
+/// measured 4.4e-13 of w_mid (the fastest of the 10 modes has h·ω = 0.064).
 #[test]
 fn model_exchange_follows_co_simulation() {
     let (mut cs, mut me) = (ready(Interface::CoSimulation), ready(Interface::ModelExchange));
     assert!(me.new_discrete_states().is_ok());
     assert_eq!(me.enter_continuous_time_mode(), Status::Ok);
     let n = info().n_states();
-    let (mut x, mut d) = (vec![0.0; n], vec![0.0; n]);
+    let mut x = vec![0.0; n];
     let h = 1e-5;
-    for k in 0..20_000 {
-        let t = k as f64 * h;
-        let xs = DEFAULT_BEAM.x0 + 20.0 * t;
-        for inst in [&mut cs, &mut me] {
-            assert_eq!(inst.set_real(&[vr("F1"), vr("x1")], &[8e4, xs]), Status::Ok);
-        }
-        if k % 100 == 0 {
-            assert_eq!(cs.do_step(t, 100.0 * h), Status::Ok);
-        }
-        // RK2 (midpoint) on the ME derivatives.
-        assert_eq!(me.get_derivatives(&mut d), Status::Ok);
-        let xm: Vec<f64> = x.iter().zip(&d).map(|(a, b)| a + 0.5 * h * b).collect();
-        assert_eq!(me.set_continuous_states(&xm), Status::Ok);
-        assert_eq!(me.set_real(&[vr("x1")], &[xs + 10.0 * h]), Status::Ok);
-        assert_eq!(me.get_derivatives(&mut d), Status::Ok);
-        for (a, b) in x.iter_mut().zip(&d) {
-            *a += h * b;
-        }
-        assert_eq!(me.set_continuous_states(&x), Status::Ok);
+    let xs = DEFAULT_BEAM.x0 + 3.0;
+    for inst in [&mut cs, &mut me] {
+        assert_eq!(inst.set_real(&[vr("F1"), vr("x1")], &[8e4, xs]), Status::Ok);
     }
+    let mut deriv = |me: &mut Inst, x: &[f64]| -> Vec<f64> {
+        let mut d = vec![0.0; x.len()];
+        assert_eq!(me.set_continuous_states(x), Status::Ok);
+        assert_eq!(me.get_derivatives(&mut d), Status::Ok);
+        d
+    };
+    for k in 0..20_000 {
+        if k % 100 == 0 {
+            assert_eq!(cs.do_step(k as f64 * h, 100.0 * h), Status::Ok);
+        }
+        let k1 = deriv(&mut me, &x);
+        let k2 = deriv(&mut me, &x.iter().zip(&k1).map(|(a, b)| a + 0.5 * h * b).collect::<Vec<_>>());
+        let k3 = deriv(&mut me, &x.iter().zip(&k2).map(|(a, b)| a + 0.5 * h * b).collect::<Vec<_>>());
+        let k4 = deriv(&mut me, &x.iter().zip(&k3).map(|(a, b)| a + h * b).collect::<Vec<_>>());
+        for i in 0..n {
+            x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        }
+    }
+    assert_eq!(me.set_continuous_states(&x), Status::Ok);
     let (mut a, mut b) = ([0.0], [0.0]);
     assert_eq!(cs.get_real(&[vr("w_mid")], &mut a), Status::Ok);
     assert_eq!(me.get_real(&[vr("w_mid")], &mut b), Status::Ok);
-    // CS holds the load's position over each 1 ms step; the error of that is O(h).
-    assert!((a[0] - b[0]).abs() < 2e-2 * a[0].abs(), "{} vs {}", a[0], b[0]);
+    eprintln!("ME (RK4, 10 µs) vs CS: {:.2e} of w_mid", (a[0] - b[0]).abs() / a[0].abs());
+    assert!((a[0] - b[0]).abs() < 1e-11 * a[0].abs(), "{} vs {}", a[0], b[0]);
     assert_eq!(cs.directional_derivative(&[vr("w1")], &[vr("x1")], &[1.0], &mut a), Status::Error, "not provided");
     assert_eq!(cs.set_real_input_derivatives(&[vr("F1")], &[1], &[1.0]), Status::Error);
 }

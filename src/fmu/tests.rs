@@ -446,20 +446,47 @@ fn inputs_changed_behind_the_solver_restart_it() {
     assert_eq!(m.completed_integrator_step().unwrap(), (false, false), "once");
 }
 
+/// fmi2GetDirectionalDerivative against the Jacobian's definition: central differences of
+/// the FMU's own derivatives and outputs (fmi2GetDerivatives, fmi2GetReal), a code path that
+/// does not use the directional-derivative code. The model is linear, so the difference
+/// quotient is exact but for rounding: 1e-6 steps of states of order 1e-3 leave ~1e-9.
 #[test]
 fn directional_derivatives_are_the_jacobian() {
     let mut m = ready(Interface::ModelExchange);
     let info = Inst::info_of();
-    let truck = Truck::new(Params::default()).unwrap();
-    let ss = truck.state_space();
-    // One column of ∂ẋ/∂x and ∂F/∂x at a time.
-    for c in [0usize, 1, 5, 13] {
-        let mut out = vec![0.0; 20];
+    let mut fd = ready(Interface::ModelExchange);
+    assert!(fd.new_discrete_states().is_ok());
+    assert_eq!(fd.enter_continuous_time_mode(), Status::Ok);
+    let mut x0 = vec![0.0; 20];
+    assert_eq!(fd.get_continuous_states(&mut x0), Status::Ok);
+    let forces = [vr("F1"), vr("F2"), vr("F3"), vr("F4"), vr("F_total")];
+    // ẋ and F at x0 + s·e_c.
+    let mut at = |c: usize, s: f64| -> (Vec<f64>, Vec<f64>) {
+        let mut x = x0.clone();
+        x[c] += s;
+        assert_eq!(fd.set_continuous_states(&x), Status::Ok);
+        let (mut d, mut f) = (vec![0.0; 20], vec![0.0; forces.len()]);
+        assert_eq!(fd.get_derivatives(&mut d), Status::Ok);
+        assert_eq!(fd.get_real(&forces, &mut f), Status::Ok);
+        (d, f)
+    };
+    let e = 1e-6;
+    for c in 0..20 {
+        let (mut out, mut fout) = (vec![0.0; 20], vec![0.0; forces.len()]);
         assert_eq!(m.directional_derivative(&info.derivatives, &[info.states[c]], &[1.0], &mut out), Status::Ok);
+        assert_eq!(m.directional_derivative(&forces, &[info.states[c]], &[1.0], &mut fout), Status::Ok);
+        let ((dp, fp), (dm, fm)) = (at(c, e), at(c, -e));
+        let scale = out.iter().chain(&fout).fold(1.0f64, |a, v| a.max(v.abs()));
         for r in 0..20 {
-            assert_eq!(out[r], ss.a[(r, c)], "A[{r},{c}]");
+            let q = (dp[r] - dm[r]) / (2.0 * e);
+            assert!((out[r] - q).abs() <= 1e-8 * scale, "∂ẋ{r}/∂x{c}: {} vs the difference quotient {q}", out[r]);
+        }
+        for r in 0..forces.len() {
+            let q = (fp[r] - fm[r]) / (2.0 * e);
+            assert!((fout[r] - q).abs() <= 1e-8 * scale, "∂F/∂x{c} ({r}): {} vs {q}", fout[r]);
         }
     }
+    // Inputs: ∂F2/∂z2 is the tyre stiffness (report eq. A: F = k_w (z − y)), and seeds scale.
     let mut df = [0.0; 1];
     assert_eq!(m.directional_derivative(&[vr("F2")], &[vr("z2")], &[1.0], &mut df), Status::Ok);
     assert_eq!(df[0], Params::default().Cwr);
@@ -471,7 +498,6 @@ fn directional_derivatives_are_the_jacobian() {
     assert_eq!(cs.directional_derivative(&[vr("F3")], &[vr("z3")], &[1.0], &mut df), Status::Ok);
     assert_eq!(df[0], Params::default().Cwtf);
     assert_eq!(cs.directional_derivative(&[vr("F3")], &[vr("y3")], &[1.0], &mut df), Status::Error, "no states in CS");
-    let _ = Slot::ForceTotal;
 }
 
 /// An ISO road case set up for the statistics tests: class C, seed 3, stats from 1 s.

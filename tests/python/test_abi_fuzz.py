@@ -1,6 +1,8 @@
 """Bounded random testing of the C ABI (fuzz_driver.py) in a child process, so that a crash is
 seen as a failure with the seed that caused it. Seeds that once failed are kept in
-fuzz_regressions.txt and run every time. FUZZ_SECONDS sets the time budget (default 20 s)."""
+fuzz_regressions.txt and run every time. FUZZ_SECONDS sets the time budget (default 20 s);
+the sequences start at seed FUZZ_FIRST_SEED (default 1000, the same in every run, so that a
+failure in CI is the same failure here; `random` picks a start from the clock)."""
 
 import os
 import pathlib
@@ -34,8 +36,11 @@ def test_regression_seeds(unzipped):
 
 
 def test_random_call_sequences(unzipped):
+    # Fixed seeds by default, so that a failure in CI is reproduced by running the same test;
+    # FUZZ_FIRST_SEED=random (or a number) explores new sequences on request.
     seconds = float(os.environ.get("FUZZ_SECONDS", "20"))
-    first = int(os.environ.get("FUZZ_FIRST_SEED", str(int(time.time()) % 1_000_000 * 1000)))
+    wanted = os.environ.get("FUZZ_FIRST_SEED", "1000")
+    first = int(time.time()) % 1_000_000 * 1000 if wanted == "random" else int(wanted)
     summary = drive(unzipped, first, seconds)
     print(f"fuzz: first seed {first}, {summary}")
     assert summary.startswith("sequences ")

@@ -145,7 +145,10 @@ def test_forces_match_scipy_for_held_inputs(slave, kind, load, vx, t_end, h):
     lin = ref.Linear(ref.params(load_fraction=load, Vx=vx))
     s = slave().linear().ready(load_fraction=load, Vx=vx)
     worst = drive(s, lin, road(kind, vx, lin.p["s1"]), vx, h, t_end)
-    assert np.all(worst < 1e-4), f"largest difference {worst} of the static load"
+    print(f"\n{kind} load {load} {vx} m/s h {h}: {worst.max():.2e} of the static load")
+    # Both sides are exact for held inputs (matrix exponentials, the reference's by scipy's
+    # expm): what differs is rounding, 7e-14 to 2.5e-12 of the static load measured.
+    assert np.all(worst < 1e-11), f"largest difference {worst} of the static load"
 
 
 def test_linearly_varying_inputs_are_integrated_exactly(slave):
@@ -156,7 +159,9 @@ def test_linearly_varying_inputs_are_integrated_exactly(slave):
     lin = ref.Linear(ref.params(**over))
     s = slave().linear().ready(**over)
     worst = drive(s, lin, road("bump", vx, lin.p["s1"]), vx, h, 1.5, interpolate=True)
-    assert np.all(worst < 1e-4), worst
+    print(f"\nramp inputs: {worst.max():.2e} of the static load")
+    # exact on both sides for ramps as well: rounding, 8e-13 measured
+    assert np.all(worst < 1e-11), worst
 
 
 def test_direct_feedthrough(slave):

@@ -51,7 +51,9 @@ def test_cvode_matches_exact_co_simulation_linear_tyre(fmu_path, road, load):
     dyn = max(np.max(np.abs(cs[f] - f0[i])) / f0[i] for i, f in enumerate(F))
     print(f"\n{road} load {load}: ME (CVode 1e-8) vs CS: {worst:.2e} of the static load (dynamic part {dyn:.2f})")
     assert dyn > 0.05, "the road must excite the truck for the comparison to mean something"
-    assert worst < 1e-3
+    # CVode's global error at rtol 1e-8 on forces whose dynamic part reaches 6× the static
+    # load: 1.3e-7 to 2.7e-6 of the static load measured.
+    assert worst < 1e-5
 
 
 def transitions(t, flags):

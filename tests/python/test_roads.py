@@ -217,8 +217,20 @@ def test_iso_road_rms_and_reproducibility(slave):
     vx, h, t_end = 25.0, 5e-3, 40.0
     a = setup(slave, 5, ints={"iso_class": 1, "road_seed": 11}, stop=t_end, Vx=vx)
     _, ra = run_fmu(a, h, t_end, names=["road1"])
-    # ISO 8608 class A over 0.011-2.83 cycles/m: 3.81 mm rms (1 km of road here).
-    assert np.std(ra) == pytest.approx(3.81e-3, rel=0.25)
+    # ISO 8608 class A, Gd(n) = 16e-6 m³·(n/0.1)^-2 over 0.011-2.83 cycles/m: the mean square
+    # is ∫Gd dn. A realisation's cosines have fixed amplitudes and random phases, so the
+    # mean square of 1 km of road has that expectation for any window. One seed's mean square
+    # scatters by 8 % (measured), the mean of 16 by 2 %: 5 % is 2.5 σ (the seeds are fixed,
+    # so the test is deterministic; measured −2.3 %). A spectrum off by a factor √2 in
+    # amplitude would be off by 50 %.
+    ms = [np.mean(ra ** 2)]
+    for seed in range(12, 27):
+        r = setup(slave, 5, ints={"iso_class": 1, "road_seed": seed}, stop=t_end, Vx=vx)
+        ms.append(np.mean(run_fmu(r, h, t_end, names=["road1"])[1] ** 2))
+    expected = 16e-6 * 0.1 ** 2 * (1 / 0.011 - 1 / 2.83)
+    print(f"\nISO class A, 16 seeds: rms {np.sqrt(np.mean(ms)) * 1e3:.4f} mm, ∫Gd dn gives {np.sqrt(expected) * 1e3:.4f} mm; "
+          f"per seed {np.std(np.sqrt(ms)) / np.sqrt(expected):.3f} scatter")
+    assert np.mean(ms) == pytest.approx(expected, rel=0.05)
     b = setup(slave, 5, ints={"iso_class": 1, "road_seed": 11}, stop=t_end, Vx=vx)
     _, rb = run_fmu(b, h, t_end, names=["road1"])
     assert np.array_equal(ra, rb), "the same seed must give the same road"
