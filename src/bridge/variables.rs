@@ -5,7 +5,7 @@ use std::sync::OnceLock;
 
 use super::{DEFAULT_BEAM, OFF_SPAN};
 use crate::fmi2::model::{Capabilities, ModelInfo};
-use crate::fmi2::variables::{Causality, DependencyKind, Initial, UnitDef, Unknown, VarType, Variability, Variable};
+use crate::fmi2::variables::{Causality, DependencyKind, Initial, TableBuilder, UnitDef, Unknown, Variability, Variable};
 
 /// Trucks the bridge carries at once, and their loads (four axle groups each).
 pub const N_TRUCKS: usize = 8;
@@ -50,57 +50,45 @@ const UNITS: &[UnitDef] = &[
 fn build() -> (Vec<Variable>, Vec<Slot>) {
     use Causality::*;
     use Variability::*;
-    let mut v: Vec<Variable> = Vec::new();
-    let mut slots = Vec::new();
-    #[allow(clippy::too_many_arguments)]
-    fn push(v: &mut Vec<Variable>, slots: &mut Vec<Slot>, name: String, c: Causality, var: Variability, init: Initial, start: Option<f64>, unit: &'static str, desc: String, slot: Slot) {
-        let mut x = Variable::real(v.len() as u32, name, c, var, init, unit, desc);
-        x.start = start;
-        v.push(x);
-        slots.push(slot);
-    }
-    macro_rules! add {
-        ($($a:expr),* $(,)?) => { push(&mut v, &mut slots, $($a),*) };
-    }
+    // The bridge's table shows no display units (its description predates them).
+    let mut t = TableBuilder::new(|_| None);
     for i in 0..N_LOADS {
         let (k, a) = (i / 4 + 1, i % 4 + 1);
-        add!(format!("F{}", i + 1), Input, Continuous, Initial::None, Some(0.0), "N",
+        t.real(format!("F{}", i + 1), Input, Continuous, Initial::None, Some(0.0), "N",
             format!("Load {} on the deck, N, pressing down (truck {k}, axle group {a}: its F{a})", i + 1), Slot::Load(i));
     }
     for i in 0..N_LOADS {
-        add!(format!("x{}", i + 1), Input, Continuous, Initial::None, Some(OFF_SPAN), "m",
+        t.real(format!("x{}", i + 1), Input, Continuous, Initial::None, Some(OFF_SPAN), "m",
             format!("Road coordinate of load {}, m (off the span: no effect)", i + 1), Slot::Position(i));
     }
     for i in 0..N_LOADS {
-        add!(format!("w{}", i + 1), Output, Continuous, Initial::Calculated, None, "m",
+        t.real(format!("w{}", i + 1), Output, Continuous, Initial::Calculated, None, "m",
             format!("Deck displacement under load {}, m, upward positive (for the truck's z; 0 off the span)", i + 1), Slot::Deck(i));
     }
-    add!("w_mid".into(), Output, Continuous, Initial::Calculated, None, "m", "Midspan deflection, m, downward positive".into(), Slot::MidDeflection);
-    add!("M_mid".into(), Output, Continuous, Initial::Calculated, None, "N.m",
-        "Midspan bending moment, N·m, sagging positive: the exact static moment of the current loads plus the modal dynamic part (mode-acceleration method)".into(), Slot::MidMoment);
+    t.real("w_mid", Output, Continuous, Initial::Calculated, None, "m", "Midspan deflection, m, downward positive", Slot::MidDeflection);
+    t.real("M_mid", Output, Continuous, Initial::Calculated, None, "N.m",
+        "Midspan bending moment, N·m, sagging positive: the exact static moment of the current loads plus the modal dynamic part (mode-acceleration method)", Slot::MidMoment);
     let b = DEFAULT_BEAM;
-    add!("L".into(), Parameter, Fixed, Initial::Exact, Some(b.span), "m", "Span, m".into(), Slot::Span);
-    add!("EI".into(), Parameter, Fixed, Initial::Exact, Some(b.ei), "N.m2", "Bending stiffness of the beam that carries one wheel line, N·m²".into(), Slot::Ei);
-    add!("mu".into(), Parameter, Fixed, Initial::Exact, Some(b.mu), "kg/m", "Mass per length of that beam, kg/m".into(), Slot::Mu);
-    add!("zeta".into(), Parameter, Fixed, Initial::Exact, Some(b.zeta), "1", "Modal damping ratio of every mode".into(), Slot::Zeta);
-    add!("x0".into(), Parameter, Fixed, Initial::Exact, Some(b.x0), "m", "Road coordinate of the left support, m".into(), Slot::X0);
-    add!("n_modes".into(), Parameter, Fixed, Initial::Exact, Some(b.modes as f64), "1", format!("Number of modes, 1 to {MAX_MODES}"), Slot::Modes);
-    v.last_mut().expect("just pushed").ty = VarType::Integer;
-    add!("f1".into(), CalculatedParameter, Fixed, Initial::Calculated, None, "Hz", "First natural frequency, Hz".into(), Slot::F1);
+    t.real("L", Parameter, Fixed, Initial::Exact, Some(b.span), "m", "Span, m", Slot::Span);
+    t.real("EI", Parameter, Fixed, Initial::Exact, Some(b.ei), "N.m2", "Bending stiffness of the beam that carries one wheel line, N·m²", Slot::Ei);
+    t.real("mu", Parameter, Fixed, Initial::Exact, Some(b.mu), "kg/m", "Mass per length of that beam, kg/m", Slot::Mu);
+    t.real("zeta", Parameter, Fixed, Initial::Exact, Some(b.zeta), "1", "Modal damping ratio of every mode", Slot::Zeta);
+    t.real("x0", Parameter, Fixed, Initial::Exact, Some(b.x0), "m", "Road coordinate of the left support, m", Slot::X0);
+    t.integer("n_modes", Parameter, Fixed, Initial::Exact, Some(b.modes as i32), format!("Number of modes, 1 to {MAX_MODES}"), Slot::Modes);
+    t.real("f1", CalculatedParameter, Fixed, Initial::Calculated, None, "Hz", "First natural frequency, Hz", Slot::F1);
     for k in 0..MAX_MODES {
-        add!(format!("q{}", k + 1), Local, Continuous, Initial::Calculated, None, "m", format!("Modal coordinate {} (midspan-scaled deflection of mode {}), m, downward", k + 1, k + 1), Slot::Q(k));
-        v.last_mut().expect("just pushed").nominal = Some(1e-3);
+        t.real(format!("q{}", k + 1), Local, Continuous, Initial::Calculated, None, "m", format!("Modal coordinate {} (midspan-scaled deflection of mode {}), m, downward", k + 1, k + 1), Slot::Q(k)).nominal = Some(1e-3);
     }
     for k in 0..MAX_MODES {
-        add!(format!("q{}_dot", k + 1), Local, Continuous, Initial::Calculated, None, "m/s", format!("Rate of modal coordinate {}", k + 1), Slot::Qd(k));
-        v.last_mut().expect("just pushed").nominal = Some(1e-2);
+        t.real(format!("q{}_dot", k + 1), Local, Continuous, Initial::Calculated, None, "m/s", format!("Rate of modal coordinate {}", k + 1), Slot::Qd(k)).nominal = Some(1e-2);
     }
     for k in 0..2 * MAX_MODES {
         let state = if k < MAX_MODES { format!("q{}", k + 1) } else { format!("q{}_dot", k - MAX_MODES + 1) };
-        let svr = v.iter().position(|x| x.name == state).expect("states first") as u32;
-        add!(format!("der({state})"), Local, Continuous, Initial::Calculated, None, if k < MAX_MODES { "m/s" } else { "m/s2" }, format!("Time derivative of {state}"), Slot::Der(k));
-        v.last_mut().expect("just pushed").derivative_of = Some(svr);
+        let svr = t.variables().iter().position(|x| x.name == state).expect("states first") as u32;
+        t.real(format!("der({state})"), Local, Continuous, Initial::Calculated, None, if k < MAX_MODES { "m/s" } else { "m/s2" }, format!("Time derivative of {state}"), Slot::Der(k))
+            .derivative_of = Some(svr);
     }
+    let (mut v, slots) = t.finish();
     for x in v.iter_mut() {
         match x.name.as_str() {
             "L" | "EI" | "mu" => x.min = Some(0.0),

@@ -8,7 +8,7 @@ use quick_xml::Writer;
 
 use super::logger::CATEGORIES;
 use super::model::ModelInfo;
-use super::variables::{DependencyKind, Initial, Unknown, VarType, Variable};
+use super::variables::{DependencyKind, Initial, Start, Unknown, VarType, Variable};
 
 fn num(v: f64) -> String {
     // Shortest text that reads back to the same f64.
@@ -152,7 +152,7 @@ fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
         Initial::Exact => attrs.push(("initial", "exact")),
         Initial::Calculated => attrs.push(("initial", "calculated")),
     }
-    let start = v.start.map(num);
+    let start = v.start.as_ref().and_then(Start::number).map(num);
     let min = v.min.map(num);
     let max = v.max.map(num);
     let nominal = v.nominal.map(num);
@@ -161,7 +161,10 @@ fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
         match v.ty {
             VarType::Real => {}
             VarType::Integer => {
-                let start = v.start.map(|s| (s as i64).to_string());
+                let start = match v.start {
+                    Some(Start::Integer(i)) => Some(i.to_string()),
+                    _ => None,
+                };
                 let mut e = w.create_element("Integer");
                 if let Some(s) = &start {
                     e = e.with_attribute(("start", s.as_str()));
@@ -171,16 +174,16 @@ fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
             }
             VarType::Boolean => {
                 let mut e = w.create_element("Boolean");
-                if let Some(s) = v.start {
-                    e = e.with_attribute(("start", flag(s != 0.0)));
+                if let Some(Start::Boolean(b)) = v.start {
+                    e = e.with_attribute(("start", flag(b)));
                 }
                 e.write_empty()?;
                 return Ok(());
             }
             VarType::String => {
                 let mut e = w.create_element("String");
-                if v.start.is_some() {
-                    e = e.with_attribute(("start", ""));
+                if let Some(Start::String(s)) = v.start {
+                    e = e.with_attribute(("start", s));
                 }
                 e.write_empty()?;
                 return Ok(());

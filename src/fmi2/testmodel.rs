@@ -52,7 +52,7 @@ fn build() -> ModelInfo {
     v[DV as usize].derivative_of = Some(V);
     v[CROSSINGS as usize].ty = VarType::Integer;
     for (vr, s) in [(F, 0.0), (M, 1.0), (C, 0.0), (K, 1.0), (X0, 1.0)] {
-        v[vr as usize].start = Some(s);
+        v[vr as usize].start = Some(super::variables::Start::Real(s));
     }
     let outputs = vec![Unknown { vr: X, deps: Some(vec![(X, super::variables::DependencyKind::Constant)]) }, Unknown { vr: CROSSINGS, deps: Some(vec![]) }];
     let der = vec![Unknown { vr: DX, deps: None }, Unknown { vr: DV, deps: None }];

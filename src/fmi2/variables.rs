@@ -88,7 +88,8 @@ pub struct Variable {
     pub causality: Causality,
     pub variability: Variability,
     pub initial: Initial,
-    pub start: Option<f64>,
+    /// The start value, of the variable's type (see [`TableBuilder`]).
+    pub start: Option<Start>,
     pub min: Option<f64>,
     pub max: Option<f64>,
     /// Nominal value (continuous states: the solver's error scale).
@@ -119,6 +120,122 @@ impl Variable {
             description: description.into(),
             derivative_of: None,
         }
+    }
+}
+
+/// A start value, of its variable's type.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Start {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(&'static str),
+}
+
+impl Start {
+    pub fn ty(&self) -> VarType {
+        match self {
+            Start::Real(_) => VarType::Real,
+            Start::Integer(_) => VarType::Integer,
+            Start::Boolean(_) => VarType::Boolean,
+            Start::String(_) => VarType::String,
+        }
+    }
+
+    /// The value as a number (Real, Integer, Boolean as 0/1), None for a String.
+    pub fn number(&self) -> Option<f64> {
+        match *self {
+            Start::Real(x) => Some(x),
+            Start::Integer(i) => Some(i as f64),
+            Start::Boolean(b) => Some(b as i32 as f64),
+            Start::String(_) => None,
+        }
+    }
+
+    /// What the fingerprint hashes: the bits of the number (a String: of its hash), so that a
+    /// numeric start keeps the GUID it had when starts were all f64.
+    fn bits(&self) -> u64 {
+        match self {
+            Start::String(s) if s.is_empty() => 0,
+            Start::String(s) => fnv1a(0xcbf2_9ce4_8422_2325, s.as_bytes()),
+            x => x.number().expect("numeric").to_bits(),
+        }
+    }
+}
+
+impl std::fmt::Display for Start {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Start::Real(x) => write!(f, "{x}"),
+            Start::Integer(i) => write!(f, "{i}"),
+            Start::Boolean(b) => write!(f, "{b}"),
+            Start::String(s) => write!(f, "{s:?}"),
+        }
+    }
+}
+
+/// A model's variable table under construction. The value reference of a variable is its
+/// position; beside each variable the builder keeps the model's `S` (where its value lives),
+/// so that the table, the value references and the model's get/set code cannot drift apart.
+/// One method per type, with a start value of that type.
+pub struct TableBuilder<S> {
+    vars: Vec<Variable>,
+    slots: Vec<S>,
+    display_for: fn(&str) -> Option<&'static str>,
+}
+
+impl<S> TableBuilder<S> {
+    /// `display_for`: the display unit of a unit, if any.
+    pub fn new(display_for: fn(&str) -> Option<&'static str>) -> Self {
+        TableBuilder { vars: Vec::new(), slots: Vec::new(), display_for }
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn push(&mut self, ty: VarType, name: String, causality: Causality, variability: Variability, initial: Initial, start: Option<Start>, unit: &'static str, description: String, slot: S) -> &mut Variable {
+        let mut v = Variable::real(self.vars.len() as u32, name, causality, variability, initial, unit, description);
+        v.ty = ty;
+        v.start = start;
+        if ty == VarType::Real {
+            v.display_unit = (self.display_for)(unit);
+        }
+        self.vars.push(v);
+        self.slots.push(slot);
+        self.vars.last_mut().expect("just pushed")
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    pub fn real(&mut self, name: impl Into<String>, c: Causality, var: Variability, init: Initial, start: Option<f64>, unit: &'static str, desc: impl Into<String>, slot: S) -> &mut Variable {
+        self.push(VarType::Real, name.into(), c, var, init, start.map(Start::Real), unit, desc.into(), slot)
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    pub fn integer(&mut self, name: impl Into<String>, c: Causality, var: Variability, init: Initial, start: Option<i32>, desc: impl Into<String>, slot: S) -> &mut Variable {
+        self.push(VarType::Integer, name.into(), c, var, init, start.map(Start::Integer), "1", desc.into(), slot)
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    pub fn boolean(&mut self, name: impl Into<String>, c: Causality, var: Variability, init: Initial, start: Option<bool>, desc: impl Into<String>, slot: S) -> &mut Variable {
+        self.push(VarType::Boolean, name.into(), c, var, init, start.map(Start::Boolean), "1", desc.into(), slot)
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    pub fn string(&mut self, name: impl Into<String>, c: Causality, var: Variability, init: Initial, start: Option<&'static str>, desc: impl Into<String>, slot: S) -> &mut Variable {
+        self.push(VarType::String, name.into(), c, var, init, start.map(Start::String), "1", desc.into(), slot)
+    }
+
+    /// The variables so far.
+    pub fn variables(&self) -> &[Variable] {
+        &self.vars
+    }
+
+    /// Their slots, `slots()[vr]` beside `variables()[vr]`.
+    pub fn slots(&self) -> &[S] {
+        &self.slots
+    }
+
+    /// The table and the slots, `slots[vr]` beside `table[vr]`.
+    pub fn finish(self) -> (Vec<Variable>, Vec<S>) {
+        (self.vars, self.slots)
     }
 }
 
@@ -171,7 +288,7 @@ pub fn fingerprint(tag: &str, table: &[Variable]) -> [u64; 2] {
             v.causality,
             v.variability,
             v.initial,
-            v.start.map(f64::to_bits),
+            v.start.as_ref().map(Start::bits),
             v.unit,
             v.min,
             v.max,

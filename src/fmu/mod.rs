@@ -12,13 +12,13 @@ pub mod variables;
 use crate::fmi2::model::{Env, EventInfo, Fault, Model, ModelInfo, ModelResult};
 use crate::fmi2::Interface;
 use crate::model::assembly::NQ;
-use crate::model::drive::{self, ContactEvent, ContactLaw, RoadInput, EVENT_DT, FULL};
+use crate::model::drive::{self, ContactEvent, ContactLaw, RoadInput, EVENT_DT};
+use crate::model::truck::ALL_CONTACT;
 use crate::model::elements::coord;
-use crate::model::road::{self as road, Profile, RoadKind};
 use crate::model::stats::ForceStats;
 use crate::model::{Params, Settings, Truck, Vec20, Vec4};
 pub use snapshot::TruckSnapshot;
-use variables::{Slot, Stat, INT_SETTINGS, MAX_ROAD_HEIGHT, MAX_ROAD_RATE};
+use variables::{Derived, Slot, Stat, MAX_ROAD_HEIGHT, MAX_ROAD_RATE};
 
 /// `modelDescription.xml` of the TimberTruck FMU.
 pub fn model_description_xml() -> String {
@@ -32,7 +32,8 @@ pub struct TruckFmu {
     /// The built model; `None` after a parameter change until it is needed.
     truck: Option<Truck>,
     /// The road and contact law, and the (start, stop) times it was built for.
-    drive: Option<(RoadInput, (f64, Option<f64>))>,
+    /// The road under the axles, built for the experiment (start, stop time) it is kept with.
+    road: Option<(RoadInput, (f64, Option<f64>))>,
     /// Model Exchange: the times where the road jumps or kinks under an axle group.
     time_events: Vec<f64>,
     /// Model Exchange: the time event set for a predicted contact change.
@@ -64,10 +65,6 @@ pub struct TruckFmu {
 /// would mask at the restart), early enough that the force misses nothing (≲ 1 N).
 const PREDICTION_MARGIN: f64 = 1e-6;
 
-fn refuse(msg: impl Into<String>) -> Fault {
-    Fault::refuse(msg)
-}
-
 impl TruckFmu {
     /// Builds what the parameters, settings and experiment define (the vehicle, the road),
     /// if not built yet.
@@ -75,17 +72,17 @@ impl TruckFmu {
         if self.truck.is_none() {
             self.settings.validate().map_err(|e| e.to_string())?;
             self.truck = Some(Truck::new(self.params.clone()).map_err(|e| e.to_string())?);
-            self.drive = None;
+            self.road = None;
         }
         let key = (env.start_time, env.stop_time);
-        if self.drive.as_ref().is_none_or(|(_, k)| *k != key) {
-            let d = self.build_drive(env)?;
+        if self.road.as_ref().is_none_or(|(_, k)| *k != key) {
+            let d = RoadInput::from_settings(&self.params, &self.settings, env.start_time, env.stop_time, env.resource_dir.as_deref())?;
             self.time_events = if env.interface == Interface::ModelExchange {
-                d.time_events(env.stop_time.unwrap_or(env.start_time + 600.0))
+                d.time_events(env.stop_time.unwrap_or(env.start_time + drive::HORIZON))
             } else {
                 Vec::new()
             };
-            self.drive = Some((d, key));
+            self.road = Some((d, key));
         }
         Ok(())
     }
@@ -100,42 +97,7 @@ impl TruckFmu {
 
     #[inline]
     fn built(&self, env: &Env) -> bool {
-        self.truck.is_some() && self.drive.as_ref().is_some_and(|(_, k)| *k == (env.start_time, env.stop_time))
-    }
-
-    /// The road from the settings and parameters.
-    fn build_drive(&self, env: &Env) -> Result<RoadInput, String> {
-        let p = &self.params;
-        let st = &self.settings;
-        let kind = RoadKind::from_code(st.road_profile).ok_or_else(|| format!("road_profile = {} is not a road", st.road_profile))?;
-        let profile = match kind {
-            RoadKind::Flat => Profile::Flat,
-            RoadKind::Bump => Profile::Bump { x: p.bump_x, width: p.bump_width, height: p.bump_height },
-            RoadKind::Step => Profile::Step { x: p.step_x, height: p.step_height },
-            RoadKind::Plank => Profile::Plank { x: p.plank_x, width: p.plank_width, height: p.plank_height },
-            RoadKind::Sine => Profile::Sine { wavelength: p.sine_wavelength, amplitude: p.sine_amplitude },
-            RoadKind::Iso8608 => {
-                // As long as the run: from behind the last axle to ahead of the front at stopTime
-                // (10 minutes if no stopTime is set; beyond that the road is level).
-                let duration = env.stop_time.map(|s| s - env.start_time).unwrap_or(600.0).max(0.0);
-                let from = p.x_start - p.s4 - p.contact_length - 1.0;
-                let length = p.Vx * duration + p.s4 + 2.0 * p.contact_length + 2.0;
-                Profile::Table(road::iso8608(st.iso_class as u32, st.road_seed as u32 as u64, from, length))
-            }
-            RoadKind::File => {
-                let path = road::resolve_profile_path(&st.profile_file, env.resource_dir.as_deref());
-                Profile::Table(road::read_profile_file(&path).map_err(|e| e.to_string())?)
-            }
-        };
-        Ok(RoadInput {
-            profile,
-            contact_length: p.contact_length,
-            vx: p.Vx,
-            x_start: p.x_start,
-            t0: env.start_time,
-            offsets: p.axle_offsets(),
-            node_dx: if kind == RoadKind::Iso8608 { drive::ISO_NODE_DX } else { drive::ROAD_DX },
-        })
+        self.truck.is_some() && self.road.as_ref().is_some_and(|(_, k)| *k == (env.start_time, env.stop_time))
     }
 
     /// Builds the model if needed and, before the first step, places it at rest on the road
@@ -143,11 +105,11 @@ impl TruckFmu {
     fn settle(&mut self, env: &Env) -> Result<(), String> {
         self.build(env)?;
         if env.before_start() && self.at_rest_pending {
-            let (d, _) = self.drive.as_ref().expect("built above");
+            let (d, _) = self.road.as_ref().expect("built above");
             let road0 = d.road(env.start_time);
             let x = self.truck.as_ref().expect("built above").at_rest(&(road0 + self.z)).map_err(|e| e.to_string())?;
             self.x = x;
-            self.contact = FULL;
+            self.contact = ALL_CONTACT;
             self.at_rest_pending = false;
             let f0 = self.truck.as_ref().expect("built above").static_forces();
             self.stats = ForceStats::new(self.stats_start.max(env.start_time), f0);
@@ -159,7 +121,7 @@ impl TruckFmu {
 
     fn ready(&mut self, env: &Env, what: &str) -> ModelResult {
         if !self.built(env) || self.at_rest_pending {
-            self.settle(env).map_err(|e| refuse(format!("{what}: {e}")))?;
+            self.settle(env).map_err(|e| Fault::refuse(format!("{what}: {e}")))?;
         }
         Ok(())
     }
@@ -176,20 +138,20 @@ impl TruckFmu {
     /// Road heights under the axle groups now (built-in road + z) and their rates.
     fn road_now(&self, env: &Env) -> (Vec4, Vec4) {
         let rate = self.external_rate(env);
-        match &self.drive {
+        match &self.road {
             Some((d, _)) if !d.profile.is_flat() => (d.road(env.time) + self.z, d.road_rate(env.time) + rate),
             _ => (self.z, rate),
         }
     }
 
     fn flat_road(&self) -> bool {
-        self.drive.as_ref().is_none_or(|(d, _)| d.profile.is_flat())
+        self.road.as_ref().is_none_or(|(d, _)| d.profile.is_flat())
     }
 
     /// Contact forces now, N: zero for a tyre off the road.
     fn forces_now(&self, env: &Env) -> [f64; 4] {
         let truck = self.truck.as_ref().expect("callers build the model first");
-        if self.contact == FULL && self.flat_road() {
+        if self.contact == ALL_CONTACT && self.flat_road() {
             return truck.contact_forces(&self.x, &self.z, &self.external_rate(env));
         }
         let (u, ud) = self.road_now(env);
@@ -212,7 +174,7 @@ impl TruckFmu {
         }
         let (z, dz) = (self.z, self.dz);
         let truck = self.truck.as_mut().expect("settled");
-        let (d, _) = self.drive.as_ref().expect("settled");
+        let (d, _) = self.road.as_ref().expect("settled");
         let change = drive::next_contact_change(truck, d, &self.x, self.contact, t, end - t, &z, &dz, &mut self.scratch, &mut self.events)
             .map_err(|e| Fault::fail(format!("predicting the next contact change from t = {t} s failed: {e}")))?;
         self.predicted = change.map(|tc| tc + PREDICTION_MARGIN);
@@ -253,7 +215,13 @@ impl TruckFmu {
             Slot::Param(id) => p.get(id),
             Slot::Derived(k) => {
                 let d = truck.derived();
-                [d.m_c, d.m_ct, d.Iy, d.Iyt, d.Iyd][k]
+                match k {
+                    Derived::Mc => d.m_c,
+                    Derived::Mct => d.m_ct,
+                    Derived::Iy => d.Iy,
+                    Derived::Iyt => d.Iyt,
+                    Derived::Iyd => d.Iyd,
+                }
             }
             Slot::StaticForce(i) => truck.static_forces()[i],
             Slot::IsoNodeSpacing => crate::model::road::ISO_DX,
@@ -275,7 +243,7 @@ impl TruckFmu {
                     Stat::OffTime => s.off[i],
                 }
             }
-            Slot::Derivative(_) | Slot::Contact(_) | Slot::IntSetting(_) | Slot::Liftoff | Slot::ProfileFile => {
+            Slot::Derivative(_) | Slot::Contact(_) | Slot::Int(_) | Slot::Liftoff | Slot::ProfileFile => {
                 unreachable!("not a Real variable, or handled above")
             }
         }
@@ -283,7 +251,7 @@ impl TruckFmu {
 
     fn settings_changed(&mut self) {
         self.truck = None;
-        self.drive = None;
+        self.road = None;
         self.at_rest_pending = true;
     }
 
@@ -327,11 +295,11 @@ impl Model for TruckFmu {
             params: Params::default(),
             settings: Settings::default(),
             truck: None,
-            drive: None,
+            road: None,
             time_events: Vec::new(),
             predicted: None,
             last_event_update: f64::NEG_INFINITY,
-            contact: FULL,
+            contact: ALL_CONTACT,
             at_rest_pending: true,
             x: Vec20::zeros(),
             z: Vec4::zeros(),
@@ -353,7 +321,7 @@ impl Model for TruckFmu {
     }
 
     fn exit_initialization(&mut self, env: &Env) -> ModelResult {
-        self.settle(env).map_err(refuse)?;
+        self.settle(env).map_err(Fault::refuse)?;
         let t = self.truck.as_ref().expect("settled");
         env.event(|| {
             let f = t.static_forces();
@@ -415,13 +383,13 @@ impl Model for TruckFmu {
             let name = &table[vr as usize].name;
             match slots[vr as usize] {
                 Slot::Input(_) if !(v.abs() <= MAX_ROAD_HEIGHT) => {
-                    return Err(refuse(format!("input {name} = {v} refused: must be a finite road height within ±{MAX_ROAD_HEIGHT} m")));
+                    return Err(Fault::refuse(format!("input {name} = {v} refused: must be a finite road height within ±{MAX_ROAD_HEIGHT} m")));
                 }
                 Slot::InputRate(_) if !(v.abs() <= MAX_ROAD_RATE) => {
-                    return Err(refuse(format!("input {name} = {v} refused: must be a finite rate within ±{MAX_ROAD_RATE} m/s")));
+                    return Err(Fault::refuse(format!("input {name} = {v} refused: must be a finite rate within ±{MAX_ROAD_RATE} m/s")));
                 }
-                Slot::Param(id) => id.rule().check(v).map_err(|why| refuse(format!("parameter {name} = {v} refused: {why}")))?,
-                Slot::StatsStart if !v.is_finite() => return Err(refuse(format!("parameter {name} = {v} refused: must be a finite time in s"))),
+                Slot::Param(id) => id.rule().check(v).map_err(|why| Fault::refuse(format!("parameter {name} = {v} refused: {why}")))?,
+                Slot::StatsStart if !v.is_finite() => return Err(Fault::refuse(format!("parameter {name} = {v} refused: must be a finite time in s"))),
                 _ => {}
             }
         }
@@ -460,10 +428,9 @@ impl Model for TruckFmu {
     }
 
     fn get_integer(&mut self, _env: &Env, vrs: &[u32], out: &mut [i32]) -> ModelResult {
-        let s = &self.settings;
         for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
-            if let Slot::IntSetting(k) = variables::slots()[vr as usize] {
-                *o = [s.road_profile, s.iso_class, s.road_seed][k];
+            if let Slot::Int(k) = variables::slots()[vr as usize] {
+                *o = *k.of(&mut self.settings);
             }
         }
         Ok(())
@@ -471,15 +438,14 @@ impl Model for TruckFmu {
 
     fn set_integer(&mut self, _env: &Env, vrs: &[u32], values: &[i32]) -> ModelResult {
         let k_of = |vr: u32| match variables::slots()[vr as usize] {
-            Slot::IntSetting(k) => k,
+            Slot::Int(k) => k,
             s => unreachable!("Integer variable in slot {s:?}"),
         };
         for (&vr, &x) in vrs.iter().zip(values) {
-            Settings::check_int(INT_SETTINGS[k_of(vr)], x).map_err(|e| refuse(format!("parameter {} = {x} refused: {}", e.name, e.reason)))?;
+            Settings::check_int(k_of(vr).name(), x).map_err(|e| Fault::refuse(format!("parameter {} = {x} refused: {}", e.name, e.reason)))?;
         }
         for (&vr, &x) in vrs.iter().zip(values) {
-            let s = &mut self.settings;
-            *[&mut s.road_profile, &mut s.iso_class, &mut s.road_seed][k_of(vr)] = x;
+            *k_of(vr).of(&mut self.settings) = x;
         }
         if !vrs.is_empty() {
             self.settings_changed();
@@ -532,14 +498,14 @@ impl Model for TruckFmu {
         }
         let law = self.contact_law();
         let truck = self.truck.as_mut().expect("built above");
-        let (drive, _) = self.drive.as_ref().expect("built above");
+        let (road, _) = self.road.as_ref().expect("built above");
         let ramp = self.zdot != Vec4::zeros();
         let failed = |e: crate::model::ModelError| Fault::fail(format!("step from t = {t} s failed: {e}"));
         // Fast path: no road to follow (a flat road, or one level under every axle group over
         // the step: a bump road away from the bump), all tyres down, no internal step needed
         // (steps longer than EVENT_DT are divided so that contact events and statistics are
         // resolved).
-        let level = if self.contact == FULL && h <= EVENT_DT { drive.level_over(t, h) } else { None };
+        let level = if self.contact == ALL_CONTACT && h <= EVENT_DT { road.level_over(t, h) } else { None };
         let mut slow = level.is_none();
         if let Some(road) = level {
             let before = self.x;
@@ -561,7 +527,7 @@ impl Model for TruckFmu {
         }
         if slow {
             self.events.clear();
-            drive::advance(truck, drive, law, &mut self.x, &mut self.contact, t, h, &self.z, &self.zdot, &mut self.scratch, &mut self.events, &mut self.stats)
+            drive::advance(truck, road, law, &mut self.x, &mut self.contact, t, h, &self.z, &self.zdot, &mut self.scratch, &mut self.events, &mut self.stats)
                 .map_err(failed)?;
             for ev in &self.events {
                 env.event(|| format!("t = {:.6} s: axle group {} {}", ev.time, ev.axle + 1, if ev.lands { "lands" } else { "leaves the road" }));
@@ -578,10 +544,10 @@ impl Model for TruckFmu {
         for (&vr, &v) in vrs.iter().zip(values) {
             let name = &variables::table()[vr as usize].name;
             if !matches!(slots[vr as usize], Slot::Input(_)) {
-                return Err(refuse(format!("{name} takes no input derivatives: they are for the road heights z1..z4")));
+                return Err(Fault::refuse(format!("{name} takes no input derivatives: they are for the road heights z1..z4")));
             }
             if !(v.abs() <= MAX_ROAD_RATE) {
-                return Err(refuse(format!("derivative of {name} = {v} refused: must be finite and within ±{MAX_ROAD_RATE} m/s")));
+                return Err(Fault::refuse(format!("derivative of {name} = {v} refused: must be finite and within ±{MAX_ROAD_RATE} m/s")));
             }
         }
         for (&vr, &v) in vrs.iter().zip(values) {
@@ -646,7 +612,7 @@ impl Model for TruckFmu {
     fn set_continuous_states(&mut self, _env: &Env, x: &[f64]) -> ModelResult {
         if let Some(k) = x.iter().position(|v| !v.is_finite()) {
             let name = &variables::table()[Self::info().states[k] as usize].name;
-            return Err(refuse(format!("x[{k}] ({name}) = {} refused: continuous states must be finite", x[k])));
+            return Err(Fault::refuse(format!("x[{k}] ({name}) = {} refused: continuous states must be finite", x[k])));
         }
         self.x.as_mut_slice().copy_from_slice(x);
         Ok(())
@@ -750,7 +716,7 @@ impl Model for TruckFmu {
     fn restore(&mut self, env: &Env, s: &TruckSnapshot) {
         if self.truck.as_ref().is_some_and(|t| *t.params() != s.params) || self.settings != s.settings {
             self.truck = None;
-            self.drive = None;
+            self.road = None;
         }
         self.params = s.params.clone();
         self.settings = s.settings.clone();

@@ -9,10 +9,10 @@
 use std::sync::OnceLock;
 
 use crate::fmi2::model::{Capabilities, ModelInfo};
-use crate::fmi2::variables::{Causality, DependencyKind, Initial, UnitDef, Unknown, VarType, Variability, Variable};
+use crate::fmi2::variables::{Causality, DependencyKind, Initial, TableBuilder, UnitDef, Unknown, Variability, Variable};
 use crate::model::assembly::{assemble, NQ};
 use crate::model::elements::coord;
-use crate::model::params::{ParamId, Params, Rule};
+use crate::model::params::{ParamId, Params, Rule, Settings};
 
 /// Road heights beyond ±1 km, or rates beyond ±10 km/s, are unit errors, not roads; refusing
 /// them also keeps every state finite (an overflow would need inputs near 1e308).
@@ -52,8 +52,8 @@ pub enum Slot {
     /// Derivative of state k of x = [q; q̇].
     Derivative(usize),
     Param(ParamId),
-    /// m_c, m_ct, Iy, Iyt, Iyd.
-    Derived(usize),
+    /// A mass or inertia derived from the parameters.
+    Derived(Derived),
     /// Static contact force from the equilibrium solution.
     StaticForce(usize),
     /// The ISO road's node spacing (`road::ISO_DX`).
@@ -68,8 +68,8 @@ pub enum Slot {
     Road(usize),
     /// Whether axle group i is in contact with the road (Boolean).
     Contact(usize),
-    /// road_profile, iso_class, road_seed (Integer parameters).
-    IntSetting(usize),
+    /// An Integer parameter.
+    Int(IntSetting),
     /// tyre_liftoff (Boolean parameter).
     Liftoff,
     /// profile_file (String parameter).
@@ -111,8 +111,72 @@ impl Stat {
     }
 }
 
-/// Names of the Integer settings, in `Slot::IntSetting` order.
-pub const INT_SETTINGS: [&str; 3] = ["road_profile", "iso_class", "road_seed"];
+/// The Integer parameters: each one's name, default and description in one place (the table,
+/// the get/set code and the settings' checks read them here).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum IntSetting {
+    RoadProfile,
+    IsoClass,
+    RoadSeed,
+}
+
+impl IntSetting {
+    pub const ALL: [IntSetting; 3] = [IntSetting::RoadProfile, IntSetting::IsoClass, IntSetting::RoadSeed];
+
+    pub const fn name(self) -> &'static str {
+        match self {
+            IntSetting::RoadProfile => "road_profile",
+            IntSetting::IsoClass => "iso_class",
+            IntSetting::RoadSeed => "road_seed",
+        }
+    }
+
+    pub fn default_value(self) -> i32 {
+        *self.of(&mut Settings::default())
+    }
+
+    /// Its field of the settings.
+    pub fn of(self, s: &mut Settings) -> &mut i32 {
+        match self {
+            IntSetting::RoadProfile => &mut s.road_profile,
+            IntSetting::IsoClass => &mut s.iso_class,
+            IntSetting::RoadSeed => &mut s.road_seed,
+        }
+    }
+
+    fn description(self) -> String {
+        match self {
+            IntSetting::RoadProfile => format!("Built-in road: {}", crate::model::road::RoadKind::codes_text()),
+            IntSetting::IsoClass => "ISO 8608 road class of road_profile 5: 1 = A, 2 = B, ... 8 = H (Gd(0.1 cycles/m) = 16·4^(class-1) × 1e-6 m³)".into(),
+            IntSetting::RoadSeed => "Seed of the random phases of the ISO 8608 road: the same seed gives the same road".into(),
+        }
+    }
+}
+
+/// The masses and inertias derived from the parameters (calculated parameters).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Derived {
+    Mc,
+    Mct,
+    Iy,
+    Iyt,
+    Iyd,
+}
+
+impl Derived {
+    pub const ALL: [Derived; 5] = [Derived::Mc, Derived::Mct, Derived::Iy, Derived::Iyt, Derived::Iyd];
+
+    /// (name, unit, description).
+    fn variable(self) -> (&'static str, &'static str, &'static str) {
+        match self {
+            Derived::Mc => ("m_c", "kg", "Truck sprung half-mass (kerb_truck + load_fraction·payload_truck)/2"),
+            Derived::Mct => ("m_ct", "kg", "Trailer sprung half-mass (kerb_trailer + load_fraction·payload_trailer)/2"),
+            Derived::Iy => ("Iy", "kg.m2", "Truck pitch inertia m_c(lf² + lr²)/2"),
+            Derived::Iyt => ("Iyt", "kg.m2", "Trailer pitch inertia m_ct(lft² + lrt²)/2"),
+            Derived::Iyd => ("Iyd", "kg.m2", "Drawbar pitch inertia m_d(lfd² + lrd²)/2"),
+        }
+    }
+}
 
 pub const UNITS: &[UnitDef] = &[
     UnitDef { name: "1", kg: 0, m: 0, s: 0, rad: 0, display: &[("%", 100.0)] },
@@ -165,23 +229,11 @@ fn coord_by_index(j: usize) -> (&'static str, usize, &'static str, &'static str)
 }
 
 fn build() -> (Vec<Variable>, Vec<Slot>) {
-    let mut v: Vec<Variable> = Vec::new();
-    let mut slots: Vec<Slot> = Vec::new();
-    #[allow(clippy::too_many_arguments)]
-    fn add(v: &mut Vec<Variable>, slots: &mut Vec<Slot>, name: String, causality: Causality, variability: Variability, initial: Initial, start: Option<f64>, unit: &'static str, description: String, slot: Slot) {
-        let mut var = Variable::real(v.len() as u32, name, causality, variability, initial, unit, description);
-        var.start = start;
-        var.display_unit = display_for(unit);
-        v.push(var);
-        slots.push(slot);
-    }
-    macro_rules! push {
-        ($($a:expr),* $(,)?) => { add(&mut v, &mut slots, $($a),*) };
-    }
+    let mut t = TableBuilder::new(display_for);
     use Causality::*;
     use Variability::*;
     for i in 0..4 {
-        push!(
+        let z = t.real(
             format!("z{}", i + 1),
             Input,
             Continuous,
@@ -194,12 +246,11 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
             ),
             Slot::Input(i),
         );
-        let z = v.last_mut().expect("just pushed");
         z.min = Some(-MAX_ROAD_HEIGHT);
         z.max = Some(MAX_ROAD_HEIGHT);
     }
     for i in 0..4 {
-        push!(
+        t.real(
             format!("F{}", i + 1),
             Output,
             Continuous,
@@ -210,9 +261,9 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
             Slot::Force(i),
         );
     }
-    push!("F_total".into(), Output, Continuous, Initial::Calculated, None, "N", "Sum of the four contact forces, positive in compression".into(), Slot::ForceTotal);
+    t.real("F_total", Output, Continuous, Initial::Calculated, None, "N", "Sum of the four contact forces, positive in compression", Slot::ForceTotal);
     for i in 0..4 {
-        push!(
+        t.real(
             format!("x{}", i + 1),
             Output,
             Continuous,
@@ -224,11 +275,10 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
         );
     }
     for (name, j, unit, desc) in COORDS {
-        push!(name.into(), Output, Continuous, Initial::Calculated, None, unit, format!("{desc}, from static equilibrium on a flat road"), Slot::Coord(j));
-        v.last_mut().expect("just pushed").nominal = Some(if unit == "rad" { 1e-3 } else { 1e-2 });
+        t.real(name, Output, Continuous, Initial::Calculated, None, unit, format!("{desc}, from static equilibrium on a flat road"), Slot::Coord(j)).nominal = Some(if unit == "rad" { 1e-3 } else { 1e-2 });
     }
     for i in 0..4 {
-        push!(
+        t.real(
             format!("road{}", i + 1),
             Output,
             Continuous,
@@ -240,23 +290,18 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
         );
     }
     for i in 0..4 {
-        push!(
+        t.boolean(
             format!("contact{}", i + 1),
             Output,
-            Continuous,
+            Discrete,
             Initial::Calculated,
             None,
-            "1",
             format!("Whether the {} axle group's tyres touch the road (false while it flies after a lift-off)", AXLE_NAMES[i]),
             Slot::Contact(i),
         );
-        let c = v.last_mut().expect("just pushed");
-        c.ty = VarType::Boolean;
-        c.variability = Variability::Discrete;
     }
     for &id in ParamId::ALL {
-        push!(id.name().into(), Parameter, Fixed, Initial::Exact, Some(id.default_value()), id.unit(), id.description().into(), Slot::Param(id));
-        let var = v.last_mut().expect("just pushed");
+        let var = t.real(id.name(), Parameter, Fixed, Initial::Exact, Some(id.default_value()), id.unit(), id.description(), Slot::Param(id));
         match id.rule() {
             Rule::Positive | Rule::NonNegative => var.min = Some(0.0),
             Rule::Fraction => {
@@ -266,34 +311,19 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
             Rule::Finite => {}
         }
     }
-    let roads = format!("Built-in road: {}", crate::model::road::RoadKind::codes_text());
-    let int_settings = [
-        (3, "road_profile", 0.0, roads.as_str()),
-        (4, "iso_class", 3.0, "ISO 8608 road class of road_profile 5: 1 = A, 2 = B, ... 8 = H (Gd(0.1 cycles/m) = 16·4^(class-1) × 1e-6 m³)"),
-        (5, "road_seed", 1.0, "Seed of the random phases of the ISO 8608 road: the same seed gives the same road"),
-    ];
-    for (k, (_, name, start, desc)) in int_settings.into_iter().enumerate() {
-        push!(name.into(), Parameter, Fixed, Initial::Exact, Some(start), "1", desc.into(), Slot::IntSetting(k));
-        v.last_mut().expect("just pushed").ty = VarType::Integer;
+    for k in IntSetting::ALL {
+        t.integer(k.name(), Parameter, Fixed, Initial::Exact, Some(k.default_value()), k.description(), Slot::Int(k));
     }
-    push!("tyre_liftoff".into(), Parameter, Fixed, Initial::Exact, Some(1.0), "1",
-        "Unilateral tyre contact: a tyre whose contact force would turn tensile leaves the road and lands again (false: the report's linear tyre)".into(), Slot::Liftoff);
-    v.last_mut().expect("just pushed").ty = VarType::Boolean;
-    push!("profile_file".into(), Parameter, Fixed, Initial::Exact, Some(0.0), "1",
-        "Road profile file of road_profile 6: CSV of road coordinate (m) and height (m); an absolute path or a name in the FMU's resources folder".into(), Slot::ProfileFile);
-    v.last_mut().expect("just pushed").ty = VarType::String;
-    let derived = [
-        ("m_c", "kg", "Truck sprung half-mass (kerb_truck + load_fraction·payload_truck)/2"),
-        ("m_ct", "kg", "Trailer sprung half-mass (kerb_trailer + load_fraction·payload_trailer)/2"),
-        ("Iy", "kg.m2", "Truck pitch inertia m_c(lf² + lr²)/2"),
-        ("Iyt", "kg.m2", "Trailer pitch inertia m_ct(lft² + lrt²)/2"),
-        ("Iyd", "kg.m2", "Drawbar pitch inertia m_d(lfd² + lrd²)/2"),
-    ];
-    for (k, (name, unit, desc)) in derived.into_iter().enumerate() {
-        push!(name.into(), CalculatedParameter, Fixed, Initial::Calculated, None, unit, desc.into(), Slot::Derived(k));
+    t.boolean("tyre_liftoff", Parameter, Fixed, Initial::Exact, Some(true),
+        "Unilateral tyre contact: a tyre whose contact force would turn tensile leaves the road and lands again (false: the report's linear tyre)", Slot::Liftoff);
+    t.string("profile_file", Parameter, Fixed, Initial::Exact, Some(""),
+        "Road profile file of road_profile 6: CSV of road coordinate (m) and height (m); an absolute path or a name in the FMU's resources folder", Slot::ProfileFile);
+    for d in Derived::ALL {
+        let (name, unit, desc) = d.variable();
+        t.real(name, CalculatedParameter, Fixed, Initial::Calculated, None, unit, desc, Slot::Derived(d));
     }
     for i in 0..4 {
-        push!(
+        t.real(
             format!("F{}_static", i + 1),
             CalculatedParameter,
             Fixed,
@@ -305,7 +335,7 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
         );
     }
     for i in 0..4 {
-        push!(
+        t.real(
             format!("F{}_static_script", i + 1),
             CalculatedParameter,
             Fixed,
@@ -320,7 +350,7 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
         );
     }
     for k in 0..10 {
-        push!(
+        t.real(
             format!("f_n{}", k + 1),
             CalculatedParameter,
             Fixed,
@@ -332,7 +362,7 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
         );
     }
     for k in 0..20 {
-        push!(
+        t.real(
             format!("eig_re{:02}", k + 1),
             CalculatedParameter,
             Fixed,
@@ -342,7 +372,7 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
             format!("Real part of eigenvalue {} of 20 of the state matrix A (sorted by modulus, then imaginary part)", k + 1),
             Slot::EigenRe(k),
         );
-        push!(
+        t.real(
             format!("eig_im{:02}", k + 1),
             CalculatedParameter,
             Fixed,
@@ -355,7 +385,7 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
     }
     // Appended after the variables of the first release, so that their value references stay.
     for i in 0..4 {
-        push!(
+        let d = t.real(
             format!("dz{}", i + 1),
             Input,
             Continuous,
@@ -369,7 +399,6 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
             ),
             Slot::InputRate(i),
         );
-        let d = v.last_mut().expect("just pushed");
         d.min = Some(-MAX_ROAD_RATE);
         d.max = Some(MAX_ROAD_RATE);
     }
@@ -377,36 +406,34 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
     for j in 0..NQ {
         let (name, _, unit, desc) = coord_by_index(j);
         let vunit = if unit == "rad" { "rad/s" } else { "m/s" };
-        push!(format!("{name}_dot"), Local, Continuous, Initial::Calculated, None, vunit, format!("Rate of {name} ({desc})"), Slot::Velocity(j));
-        v.last_mut().expect("just pushed").nominal = Some(if unit == "rad" { 1e-2 } else { 1e-1 });
+        t.real(format!("{name}_dot"), Local, Continuous, Initial::Calculated, None, vunit, format!("Rate of {name} ({desc})"), Slot::Velocity(j)).nominal = Some(if unit == "rad" { 1e-2 } else { 1e-1 });
     }
     // State derivatives in state-vector order x = [q; q̇]: this order is the ME state vector.
     for k in 0..2 * NQ {
         let want = if k < NQ { Slot::Coord(k) } else { Slot::Velocity(k - NQ) };
-        let state = slots.iter().position(|s| *s == want).expect("states are in the table");
-        let (sname, sunit) = (v[state].name.clone(), v[state].unit);
+        let state = t.slots().iter().position(|s| *s == want).expect("states are in the table");
+        let (sname, sunit) = (t.variables()[state].name.clone(), t.variables()[state].unit);
         let unit = match sunit {
             "m" => "m/s",
             "rad" => "rad/s",
             "m/s" => "m/s2",
             _ => "rad/s2",
         };
-        push!(format!("der({sname})"), Local, Continuous, Initial::Calculated, None, unit, format!("Time derivative of {sname}"), Slot::Derivative(k));
-        v.last_mut().expect("just pushed").derivative_of = Some(state as u32);
+        t.real(format!("der({sname})"), Local, Continuous, Initial::Calculated, None, unit, format!("Time derivative of {sname}"), Slot::Derivative(k)).derivative_of = Some(state as u32);
     }
     // Force statistics at the model's internal resolution (one doStep per case is enough).
-    push!("stats_start".into(), Parameter, Fixed, Initial::Exact, Some(0.0), "s",
-        "Time from which the force statistics (F1_max ... t_off4, stats_time) accumulate, s; before it they hold the current force".into(), Slot::StatsStart);
+    t.real("stats_start", Parameter, Fixed, Initial::Exact, Some(0.0), "s",
+        "Time from which the force statistics (F1_max ... t_off4, stats_time) accumulate, s; before it they hold the current force", Slot::StatsStart);
     for stat in Stat::ALL {
         for i in 0..4 {
             let (name, unit, desc) = stat.variable(i);
-            push!(name, Output, Continuous, Initial::Calculated, None, unit, format!("{desc}. Sampled at every internal step (road nodes 5 mm apart, contact events, at most 1 ms apart; linear in between), not only at communication points"), Slot::Stat(stat, i));
+            t.real(name, Output, Continuous, Initial::Calculated, None, unit, format!("{desc}. Sampled at every internal step (road nodes 5 mm apart, contact events, at most 1 ms apart; linear in between), not only at communication points"), Slot::Stat(stat, i));
         }
     }
-    push!("stats_time".into(), Output, Continuous, Initial::Calculated, None, "s", "Time covered by the force statistics, s: max(0, t − max(stats_start, start time))".into(), Slot::StatsTime);
-    push!("iso_dx".into(), CalculatedParameter, Fixed, Initial::Calculated, None, "m",
-        "Node spacing of the ISO 8608 road (road_profile 5), m: its heights are linear between nodes, so a communication step of whole node intervals (iso_dx/Vx) is the cheapest".into(), Slot::IsoNodeSpacing);
-    (v, slots)
+    t.real("stats_time", Output, Continuous, Initial::Calculated, None, "s", "Time covered by the force statistics, s: max(0, t − max(stats_start, start time))", Slot::StatsTime);
+    t.real("iso_dx", CalculatedParameter, Fixed, Initial::Calculated, None, "m",
+        "Node spacing of the ISO 8608 road (road_profile 5), m: its heights are linear between nodes, so a communication step of whole node intervals (iso_dx/Vx) is the cheapest", Slot::IsoNodeSpacing);
+    t.finish()
 }
 
 fn vr_of(slots: &[Slot], s: Slot) -> u32 {

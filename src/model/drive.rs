@@ -5,7 +5,8 @@
 
 use super::assembly::{Vec20, Vec4};
 use super::modal_step::Modal;
-use super::road::Profile;
+use super::params::{Params, Settings};
+use super::road::{self, Profile, RoadKind};
 use super::stats::ForceStats;
 use super::truck::{Truck, ALL_CONTACT};
 use super::ModelError;
@@ -63,7 +64,45 @@ pub struct ContactEvent {
     pub lands: bool,
 }
 
+/// Without a stop time, a road that must be built ahead (ISO 8608) and the time events of
+/// Model Exchange cover this long, s (10 minutes; beyond it the road is level).
+pub const HORIZON: f64 = 600.0;
+
 impl RoadInput {
+    /// The road of the parameters and settings, for an experiment from `start_time` (to
+    /// `stop_time`, if given); `resource_dir`: where a profile file's name is looked up.
+    pub fn from_settings(p: &Params, st: &Settings, start_time: f64, stop_time: Option<f64>, resource_dir: Option<&std::path::Path>) -> Result<RoadInput, String> {
+        let kind = RoadKind::from_code(st.road_profile).ok_or_else(|| format!("road_profile = {} is not a road", st.road_profile))?;
+        let profile = match kind {
+            RoadKind::Flat => Profile::Flat,
+            RoadKind::Bump => Profile::Bump { x: p.bump_x, width: p.bump_width, height: p.bump_height },
+            RoadKind::Step => Profile::Step { x: p.step_x, height: p.step_height },
+            RoadKind::Plank => Profile::Plank { x: p.plank_x, width: p.plank_width, height: p.plank_height },
+            RoadKind::Sine => Profile::Sine { wavelength: p.sine_wavelength, amplitude: p.sine_amplitude },
+            RoadKind::Iso8608 => {
+                // As long as the run: from behind the last axle to ahead of the front at the
+                // stop time (HORIZON without one).
+                let duration = stop_time.map(|s| s - start_time).unwrap_or(HORIZON).max(0.0);
+                let from = p.x_start - p.s4 - p.contact_length - 1.0;
+                let length = p.Vx * duration + p.s4 + 2.0 * p.contact_length + 2.0;
+                Profile::Table(road::iso8608(st.iso_class as u32, st.road_seed as u32 as u64, from, length))
+            }
+            RoadKind::File => {
+                let path = road::resolve_profile_path(&st.profile_file, resource_dir);
+                Profile::Table(road::read_profile_file(&path).map_err(|e| e.to_string())?)
+            }
+        };
+        Ok(RoadInput {
+            profile,
+            contact_length: p.contact_length,
+            vx: p.Vx,
+            x_start: p.x_start,
+            t0: start_time,
+            offsets: p.axle_offsets(),
+            node_dx: if kind == RoadKind::Iso8608 { ISO_NODE_DX } else { ROAD_DX },
+        })
+    }
+
     /// Road coordinate of axle group i at time t, m.
     pub fn position(&self, t: f64, i: usize) -> f64 {
         self.x_start + self.vx * (t - self.t0) - self.offsets[i]
@@ -433,7 +472,7 @@ pub fn advance(
     let mut view_a = walk.tyres(truck, *mask, cur);
     for w in boundaries.windows(2) {
         let (mut a, b) = (w[0], w[1]);
-        if switching && *mask == FULL {
+        if switching && *mask == ALL_CONTACT {
             let want = if whole(b - a) { Path::Recurring } else { Path::Modal };
             if want != path {
                 let x_a = walk.physical(truck, *mask, cur);
@@ -578,7 +617,6 @@ pub fn in_contact(mask: u8, i: usize) -> bool {
     mask & (1 << i) != 0
 }
 
-pub const FULL: u8 = ALL_CONTACT;
 
 #[cfg(test)]
 mod tests {
@@ -626,7 +664,7 @@ mod tests {
     fn run(truck: &mut Truck, drive: &RoadInput, law: ContactLaw, span: f64, windows: usize, mut steps: impl FnMut() -> Vec<f64>) -> Run {
         // Released 10 mm above its rest on the road: a flat road has dynamics to follow too.
         let mut x = truck.at_rest(&(drive.road(0.0) + Vec4::repeat(0.01))).unwrap();
-        let mut mask = FULL;
+        let mut mask = ALL_CONTACT;
         let (mut bounds, mut events) = (Scratch::default(), Vec::new());
         let mut stats = ForceStats::new(0.0, truck.static_forces());
         let mut out = Run { at: Vec::new(), events: Vec::new() };
@@ -720,7 +758,7 @@ mod tests {
             let mut truck = Truck::new(p.clone()).unwrap();
             truck.set_reference_stepping(reference);
             let mut x = truck.at_rest(&drive.road(0.0)).unwrap();
-            let mut mask = FULL;
+            let mut mask = ALL_CONTACT;
             let (mut scratch, mut events) = (Scratch::default(), Vec::new());
             let mut stats = ForceStats::new(0.0, truck.static_forces());
             let zero = Vec4::zeros();

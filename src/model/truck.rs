@@ -57,7 +57,8 @@ struct ModeModel {
     cache: StepCache,
 }
 
-/// All four tyres on the road.
+/// All four tyres on the road. A contact set is a `u8` whose bit i is set while axle group i
+/// is on the road (`drive::in_contact`); this is its one "all" constant.
 pub const ALL_CONTACT: u8 = 0b1111;
 
 impl Truck {

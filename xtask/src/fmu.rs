@@ -149,7 +149,7 @@ fn doc_page(p: &Product) -> Result<String> {
     let mut rows = String::new();
     for v in &p.info.variables {
         let causality = v.causality.xml();
-        let start = v.start.map(|s| s.to_string()).unwrap_or_default();
+        let start = v.start.as_ref().map(|s| html_escape(&s.to_string())).unwrap_or_default();
         rows.push_str(&format!(
             "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
             html_escape(&v.name),
