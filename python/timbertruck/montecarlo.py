@@ -194,7 +194,8 @@ def make_cases(o, approach, s4):
             for load in o.load_list:
                 for span in o.span_list:
                     a = approach[load]
-                    c = dict(cls=cls, speed=v, load=load, span=span, approach=a, duration=o.duration, liftoff=o.tyre == "liftoff")
+                    c = dict(cls=cls, speed=v, load=load, span=span, approach=a, duration=o.duration, liftoff=o.tyre == "liftoff",
+                             node=o.iso_dx)
                     if span > 0:
                         c.update(beam=vbi.slab_beam(span, x0=v * a), t_end=a + (span + s4) / v + 0.1, h=coupling_step(v, o.iso_dx))
                     else:
@@ -386,9 +387,9 @@ def _package_zip(folder):
 
 def cost(c):
     """Estimated seconds of a case, to balance the chunks (a rough figure; only ratios
-    matter): ~0.2 µs per internal step of the road-only FMU (a node every 20 mm), ~12 µs per
-    coupled 1 ms step (both FMUs, the iterated master)."""
-    return c["t_end"] * c["speed"] / 0.02 * 2e-7 if c["span"] == 0 else c["t_end"] / c["h"] * 12e-6
+    matter): ~0.2 µs per internal step of the road-only FMU (one per ISO road node, the FMU's
+    iso_dx), ~12 µs per coupled 1 ms step (both FMUs, the iterated master)."""
+    return c["t_end"] * c["speed"] / c["node"] * 2e-7 if c["span"] == 0 else c["t_end"] / c["h"] * 12e-6
 
 
 def chunks(cases, target=0.3):

@@ -61,7 +61,7 @@ fn model_exchange_follows_co_simulation() {
     for inst in [&mut cs, &mut me] {
         assert_eq!(inst.set_real(&[vr("F1"), vr("x1")], &[8e4, xs]), Status::Ok);
     }
-    let mut deriv = |me: &mut Inst, x: &[f64]| -> Vec<f64> {
+    let deriv = |me: &mut Inst, x: &[f64]| -> Vec<f64> {
         let mut d = vec![0.0; x.len()];
         assert_eq!(me.set_continuous_states(x), Status::Ok);
         assert_eq!(me.get_derivatives(&mut d), Status::Ok);

@@ -5,7 +5,7 @@ use std::sync::OnceLock;
 
 use super::{DEFAULT_BEAM, OFF_SPAN};
 use crate::fmi2::model::{Capabilities, ModelInfo};
-use crate::fmi2::variables::{Causality, DependencyKind, Initial, TableBuilder, UnitDef, Unknown, Variability, Variable};
+use crate::fmi2::variables::{Causality, DependencyKind, Initial, ModelTables, TableBuilder, UnitDef, Unknown, Variability, Variable};
 
 /// Trucks the bridge carries at once, and their loads (four axle groups each).
 pub const N_TRUCKS: usize = 8;
@@ -142,13 +142,8 @@ fn structure(v: &[Variable], slots: &[Slot]) -> (Vec<Unknown>, Vec<Unknown>, Vec
     (outputs, derivatives, initial)
 }
 
-struct Tables {
-    info: ModelInfo,
-    slots: Vec<Slot>,
-}
-
-fn tables() -> &'static Tables {
-    static T: OnceLock<Tables> = OnceLock::new();
+fn tables() -> &'static ModelTables<Slot> {
+    static T: OnceLock<ModelTables<Slot>> = OnceLock::new();
     T.get_or_init(|| {
         let (v, slots) = build();
         let (outputs, derivatives, initial) = structure(&v, &slots);
@@ -174,7 +169,7 @@ fn tables() -> &'static Tables {
                 completed_integrator_step_not_needed: false,
             },
         );
-        Tables { info, slots }
+        ModelTables { info, slots }
     })
 }
 
@@ -191,5 +186,5 @@ pub fn slots() -> &'static [Slot] {
 }
 
 pub fn by_name(name: &str) -> Option<&'static Variable> {
-    table().iter().find(|v| v.name == name)
+    tables().by_name(name)
 }

@@ -239,6 +239,29 @@ impl<S> TableBuilder<S> {
     }
 }
 
+/// A model's finished table: the content of its model description and, beside each variable
+/// (`slots[vr]` beside `info.variables[vr]`), where the model keeps its value.
+pub struct ModelTables<S> {
+    pub info: super::model::ModelInfo,
+    pub slots: Vec<S>,
+}
+
+impl<S: Copy + PartialEq> ModelTables<S> {
+    /// All variables; `table()[vr]` is the variable with value reference `vr`.
+    pub fn table(&self) -> &[Variable] {
+        &self.info.variables
+    }
+
+    pub fn by_name(&self, name: &str) -> Option<&Variable> {
+        self.table().iter().find(|v| v.name == name)
+    }
+
+    /// The value reference of the variable in `slot` (a slot the table has).
+    pub fn vr(&self, slot: S) -> u32 {
+        self.slots.iter().position(|x| *x == slot).expect("the slot is in the table") as u32
+    }
+}
+
 /// A unit of the model description: name, SI base-unit exponents (kg, m, s, rad), and display
 /// units as (name, factor) with display = factor · value.
 pub struct UnitDef {

@@ -13,7 +13,7 @@ use crate::fmi2::model::{Env, EventInfo, Fault, Model, ModelInfo, ModelResult};
 use crate::fmi2::Interface;
 use crate::model::assembly::NQ;
 use crate::model::drive::{self, ContactEvent, ContactLaw, RoadInput, EVENT_DT};
-use crate::model::truck::ALL_CONTACT;
+use crate::model::contact::ContactSet;
 use crate::model::elements::coord;
 use crate::model::stats::ForceStats;
 use crate::model::{Params, Settings, Truck, Vec20, Vec4};
@@ -40,8 +40,8 @@ pub struct TruckFmu {
     predicted: Option<f64>,
     /// Model Exchange: the time of the last event update.
     last_event_update: f64,
-    /// Tyres in contact: bit i set while tyre i touches the road.
-    contact: u8,
+    /// The axle groups whose tyres touch the road.
+    contact: ContactSet,
     /// Before the first step: the state must be recomputed at rest for the current inputs.
     at_rest_pending: bool,
     x: Vec20,
@@ -109,7 +109,7 @@ impl TruckFmu {
             let road0 = d.road(env.start_time);
             let x = self.truck.as_ref().expect("built above").at_rest(&(road0 + self.z)).map_err(|e| e.to_string())?;
             self.x = x;
-            self.contact = ALL_CONTACT;
+            self.contact = ContactSet::ALL;
             self.at_rest_pending = false;
             let f0 = self.truck.as_ref().expect("built above").static_forces();
             self.stats = ForceStats::new(self.stats_start.max(env.start_time), f0);
@@ -151,7 +151,7 @@ impl TruckFmu {
     /// Contact forces now, N: zero for a tyre off the road.
     fn forces_now(&self, env: &Env) -> [f64; 4] {
         let truck = self.truck.as_ref().expect("callers build the model first");
-        if self.contact == ALL_CONTACT && self.flat_road() {
+        if self.contact == ContactSet::ALL && self.flat_road() {
             return truck.contact_forces(&self.x, &self.z, &self.external_rate(env));
         }
         let (u, ud) = self.road_now(env);
@@ -299,7 +299,7 @@ impl Model for TruckFmu {
             time_events: Vec::new(),
             predicted: None,
             last_event_update: f64::NEG_INFINITY,
-            contact: ALL_CONTACT,
+            contact: ContactSet::ALL,
             at_rest_pending: true,
             x: Vec20::zeros(),
             z: Vec4::zeros(),
@@ -505,7 +505,7 @@ impl Model for TruckFmu {
         // the step: a bump road away from the bump), all tyres down, no internal step needed
         // (steps longer than EVENT_DT are divided so that contact events and statistics are
         // resolved).
-        let level = if self.contact == ALL_CONTACT && h <= EVENT_DT { road.level_over(t, h) } else { None };
+        let level = if self.contact == ContactSet::ALL && h <= EVENT_DT { road.level_over(t, h) } else { None };
         let mut slow = level.is_none();
         if let Some(road) = level {
             let before = self.x;
@@ -656,7 +656,7 @@ impl Model for TruckFmu {
                 let (k, _) = truck.tyre(i);
                 let e = drive::event_value(truck, &self.x, &u, &ud, i, on, k);
                 if (on && e < 0.0) || (!on && e > 0.0) {
-                    self.contact ^= 1 << i;
+                    self.contact = self.contact.toggled(ContactSet::only(i));
                     env.event(|| format!("t = {:.6} s: axle group {} {}", env.time, i + 1, if on { "leaves the road" } else { "lands" }));
                 }
             }

@@ -8,6 +8,7 @@
 //! (32 f64: the parameter stats_start, the effective start, reference ×4, last sample time and forces ×4, time, max, min, ∫dF, ∫dF²,
 //! time off contact ×4 each).
 
+use crate::model::contact::ContactSet;
 use crate::model::stats::ForceStats;
 use crate::model::{ParamId, Params, Settings};
 
@@ -16,8 +17,8 @@ use crate::model::{ParamId, Params, Settings};
 pub struct TruckSnapshot {
     pub params: Params,
     pub settings: Settings,
-    /// Tyres in contact, bit i: tyre i on the road.
-    pub contact: u8,
+    /// The axle groups in contact with the road.
+    pub contact: ContactSet,
     pub x: [f64; 20],
     pub z: [f64; 4],
     pub zdot: [f64; 4],
@@ -62,7 +63,7 @@ pub fn encode(s: &TruckSnapshot, b: &mut Vec<u8>) {
     for v in s.x.iter().chain(&s.z).chain(&s.zdot).chain(&s.dz) {
         b.extend_from_slice(&v.to_le_bytes());
     }
-    b.extend_from_slice(&[s.contact, s.settings.tyre_liftoff as u8, 0, 0]);
+    b.extend_from_slice(&[s.contact.bits(), s.settings.tyre_liftoff as u8, 0, 0]);
     for v in [s.settings.road_profile, s.settings.iso_class, s.settings.road_seed] {
         b.extend_from_slice(&v.to_le_bytes());
     }
@@ -100,10 +101,9 @@ pub fn decode(bytes: &[u8]) -> Result<TruckSnapshot, String> {
     let zdot: [f64; 4] = std::array::from_fn(|_| f());
     let dz: [f64; 4] = std::array::from_fn(|_| f());
     let o = FIXED - 4 - 3 * 4 - 4;
-    let contact = bytes[o];
-    if contact > 0b1111 {
-        return Err(format!("invalid contact set {contact}"));
-    }
+    let Some(contact) = ContactSet::from_bits(bytes[o]) else {
+        return Err(format!("invalid contact set {}", bytes[o]));
+    };
     let liftoff = match bytes[o + 1] {
         0 => false,
         1 => true,

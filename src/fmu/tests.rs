@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use super::variables::{by_name, guid, table, Slot};
+use super::variables::{by_name, guid, table};
 use super::*;
 use crate::fmi2::instance::Instance;
 use crate::fmi2::logger::Logger;
@@ -293,7 +293,7 @@ fn snapshot_payload_round_trips() {
     let s = TruckSnapshot {
         params: Params { load_fraction: 0.5, Vx: 12.5, ..Params::default() },
         settings: Settings { road_profile: 6, profile_file: "roads/E4 km 12.csv".into(), ..Settings::default() },
-        contact: 0b1011,
+        contact: crate::model::contact::ContactSet::from_bits(0b1011).unwrap(),
         x: std::array::from_fn(|i| i as f64 * 1e-3 - 0.004),
         z: [0.01, 0.0, -0.02, 0.03],
         zdot: [0.0, 0.5, 0.0, 0.0],

@@ -9,7 +9,7 @@
 use std::sync::OnceLock;
 
 use crate::fmi2::model::{Capabilities, ModelInfo};
-use crate::fmi2::variables::{Causality, DependencyKind, Initial, TableBuilder, UnitDef, Unknown, Variability, Variable};
+use crate::fmi2::variables::{Causality, DependencyKind, Initial, ModelTables, TableBuilder, UnitDef, Unknown, Variability, Variable};
 use crate::model::assembly::{assemble, NQ};
 use crate::model::elements::coord;
 use crate::model::params::{ParamId, Params, Rule, Settings};
@@ -522,16 +522,11 @@ fn build_info(v: Vec<Variable>, slots: &[Slot]) -> ModelInfo {
     )
 }
 
-struct Tables {
-    info: ModelInfo,
-    slots: Vec<Slot>,
-}
-
-fn tables() -> &'static Tables {
-    static T: OnceLock<Tables> = OnceLock::new();
+fn tables() -> &'static ModelTables<Slot> {
+    static T: OnceLock<ModelTables<Slot>> = OnceLock::new();
     T.get_or_init(|| {
         let (v, slots) = build();
-        Tables { info: build_info(v, &slots), slots }
+        ModelTables { info: build_info(v, &slots), slots }
     })
 }
 
@@ -557,12 +552,12 @@ pub fn lookup(vr: u32) -> Option<&'static Variable> {
 }
 
 pub fn by_name(name: &str) -> Option<&'static Variable> {
-    table().iter().find(|v| v.name == name)
+    tables().by_name(name)
 }
 
 /// The value reference of the variable in `slot`.
 pub fn vr(slot: Slot) -> u32 {
-    vr_of(slots(), slot)
+    tables().vr(slot)
 }
 
 pub fn guid() -> &'static str {

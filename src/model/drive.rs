@@ -8,7 +8,8 @@ use super::modal_step::Modal;
 use super::params::{Params, Settings};
 use super::road::{self, Profile, RoadKind};
 use super::stats::ForceStats;
-use super::truck::{Truck, ALL_CONTACT};
+use super::contact::ContactSet;
+use super::truck::Truck;
 use super::ModelError;
 
 /// Spacing along the road of the nodes between which the built-in road is interpolated
@@ -271,13 +272,15 @@ pub fn event_value(truck: &Truck, x: &Vec20, u: &Vec4, udot: &Vec4, i: usize, in
     }
 }
 
-fn triggered(truck: &Truck, x: &Vec20, u: &Vec4, udot: &Vec4, mask: u8, k: &[f64; 4]) -> u8 {
-    let mut hit = 0;
+/// The tyres whose event function has changed sign in `mask`: on the road with a tensile force
+/// (lift-off), or off it with the road above the tyre (landing).
+fn triggered(truck: &Truck, x: &Vec20, u: &Vec4, udot: &Vec4, mask: ContactSet, k: &[f64; 4]) -> ContactSet {
+    let mut hit = ContactSet::NONE;
     for i in 0..4 {
-        let on = mask & (1 << i) != 0;
+        let on = mask.contains(i);
         let e = event_value(truck, x, u, udot, i, on, k[i]);
         if (on && e < 0.0) || (!on && e > 0.0) {
-            hit |= 1 << i;
+            hit = hit.union(ContactSet::only(i));
         }
     }
     hit
@@ -323,7 +326,7 @@ struct Slot(usize);
 
 impl Walk {
     /// Starts from the physical state `x` in mode `mask`, into slot `at`.
-    fn enter(&mut self, truck: &mut Truck, mask: u8, x: &Vec20, at: Slot, path: Path) {
+    fn enter(&mut self, truck: &mut Truck, mask: ContactSet, x: &Vec20, at: Slot, path: Path) {
         let modal = if path == Path::Modal { truck.modal(mask) } else { None };
         match modal {
             Some(m) => {
@@ -337,7 +340,7 @@ impl Walk {
         }
     }
 
-    fn physical(&self, truck: &mut Truck, mask: u8, at: Slot) -> Vec20 {
+    fn physical(&self, truck: &mut Truck, mask: ContactSet, at: Slot) -> Vec20 {
         if self.modal {
             truck.modal(mask).expect("modal state of a modal mode").to_physical(&self.eta[at.0])
         } else {
@@ -346,7 +349,7 @@ impl Walk {
     }
 
     /// A state whose tyre entries (axle displacements and rates) are slot `at`'s.
-    fn tyres(&self, truck: &mut Truck, mask: u8, at: Slot) -> Vec20 {
+    fn tyres(&self, truck: &mut Truck, mask: ContactSet, at: Slot) -> Vec20 {
         if self.modal {
             truck.tyre_view(mask, &self.eta[at.0])
         } else {
@@ -358,7 +361,7 @@ impl Walk {
     /// length worth keeping the coefficients (or discretisation) of; a bisection's trial
     /// lengths are not.
     #[allow(clippy::too_many_arguments)]
-    fn after(&mut self, truck: &mut Truck, mask: u8, from: Slot, to: Slot, tau: f64, u0: &Vec4, u1: &Vec4, keep: bool) -> Result<(), ModelError> {
+    fn after(&mut self, truck: &mut Truck, mask: ContactSet, from: Slot, to: Slot, tau: f64, u0: &Vec4, u1: &Vec4, keep: bool) -> Result<(), ModelError> {
         let non_finite = || ModelError::NonFinite(format!("the state became non-finite over a step of {tau} s"));
         if self.modal {
             let m = truck.modal(mask).expect("modal state of a modal mode");
@@ -409,7 +412,7 @@ pub fn advance(
     drive: &RoadInput,
     law: ContactLaw,
     x: &mut Vec20,
-    mask: &mut u8,
+    mask: &mut ContactSet,
     t: f64,
     h: f64,
     z: &Vec4,
@@ -472,7 +475,7 @@ pub fn advance(
     let mut view_a = walk.tyres(truck, *mask, cur);
     for w in boundaries.windows(2) {
         let (mut a, b) = (w[0], w[1]);
-        if switching && *mask == ALL_CONTACT {
+        if switching && *mask == ContactSet::ALL {
             let want = if whole(b - a) { Path::Recurring } else { Path::Modal };
             if want != path {
                 let x_a = walk.physical(truck, *mask, cur);
@@ -491,8 +494,8 @@ pub fn advance(
             walk.after(truck, *mask, cur, end, len, &ua, &u1, true)?;
             let view_b = walk.tyres(truck, *mask, end);
             let ub = ua + u1 * dt;
-            let hit = if law == ContactLaw::Unilateral { triggered(truck, &view_b, &ub, &u1, *mask, &k) } else { 0 };
-            if hit == 0 {
+            let hit = if law == ContactLaw::Unilateral { triggered(truck, &view_b, &ub, &u1, *mask, &k) } else { ContactSet::NONE };
+            if hit.is_empty() {
                 stats.segment(a, forces(truck, &view_a, &ua, &u1, *mask), b, forces(truck, &view_b, &ub, &u1, *mask), flying(*mask));
                 std::mem::swap(&mut cur, &mut end);
                 view_a = view_b;
@@ -522,7 +525,7 @@ pub fn advance(
                 walk.after(truck, *mask, cur, trial, mid, &ua, &u1, false)?;
                 let vm = walk.tyres(truck, *mask, trial);
                 let hm = triggered(truck, &vm, &(ua + u1 * mid), &u1, *mask, &k);
-                if hm == 0 {
+                if hm.is_empty() {
                     lo = mid;
                 } else {
                     hi = mid;
@@ -538,19 +541,19 @@ pub fn advance(
             let mut f_hi = forces(truck, &v_hi, &u_hi, &u1, *mask);
             for (i, f) in f_hi.iter_mut().enumerate() {
                 // At its event a tyre's force is zero (located to EVENT_RESOLUTION, it is a hair below).
-                if hit_hi & (1 << i) != 0 {
+                if hit_hi.contains(i) {
                     *f = 0.0;
                 }
             }
             stats.segment(a, forces(truck, &view_a, &ua, &u1, *mask), a + hi, f_hi, flying(*mask));
             for i in 0..4 {
-                if hit_hi & (1 << i) != 0 {
-                    events.push(ContactEvent { time: a + hi, axle: i, lands: *mask & (1 << i) == 0 });
+                if hit_hi.contains(i) {
+                    events.push(ContactEvent { time: a + hi, axle: i, lands: !mask.contains(i) });
                 }
             }
             // The new contact mode has its own coordinates: through the physical state.
             let x_hi = walk.physical(truck, *mask, end);
-            *mask ^= hit_hi;
+            *mask = mask.toggled(hit_hi);
             walk.enter(truck, *mask, &x_hi, cur, path);
             view_a = walk.tyres(truck, *mask, cur);
             ua += u1 * hi;
@@ -581,7 +584,7 @@ pub fn next_contact_change(
     truck: &mut Truck,
     drive: &RoadInput,
     x: &Vec20,
-    mask: u8,
+    mask: ContactSet,
     t: f64,
     horizon: f64,
     z: &Vec4,
@@ -602,19 +605,19 @@ pub fn next_contact_change(
 
 /// Contact forces in contact set `mask`, N: zero for a tyre off the road.
 #[inline]
-pub fn forces(truck: &Truck, x: &Vec20, u: &Vec4, udot: &Vec4, mask: u8) -> [f64; 4] {
+pub fn forces(truck: &Truck, x: &Vec20, u: &Vec4, udot: &Vec4, mask: ContactSet) -> [f64; 4] {
     std::array::from_fn(|i| if in_contact(mask, i) { truck.contact_force(x, u, udot, i) } else { 0.0 })
 }
 
 /// The tyres off the road in `mask`.
 #[inline]
-pub fn flying(mask: u8) -> [bool; 4] {
-    std::array::from_fn(|i| !in_contact(mask, i))
+pub fn flying(mask: ContactSet) -> [bool; 4] {
+    mask.flying()
 }
 
 /// Whether tyre i is in contact in `mask`.
-pub fn in_contact(mask: u8, i: usize) -> bool {
-    mask & (1 << i) != 0
+pub fn in_contact(mask: ContactSet, i: usize) -> bool {
+    mask.contains(i)
 }
 
 
@@ -655,7 +658,7 @@ mod tests {
 
     struct Run {
         /// Contact forces and contact set at every checkpoint.
-        at: Vec<([f64; 4], u8)>,
+        at: Vec<([f64; 4], ContactSet)>,
         events: Vec<ContactEvent>,
     }
 
@@ -664,7 +667,7 @@ mod tests {
     fn run(truck: &mut Truck, drive: &RoadInput, law: ContactLaw, span: f64, windows: usize, mut steps: impl FnMut() -> Vec<f64>) -> Run {
         // Released 10 mm above its rest on the road: a flat road has dynamics to follow too.
         let mut x = truck.at_rest(&(drive.road(0.0) + Vec4::repeat(0.01))).unwrap();
-        let mut mask = ALL_CONTACT;
+        let mut mask = ContactSet::ALL;
         let (mut bounds, mut events) = (Scratch::default(), Vec::new());
         let mut stats = ForceStats::new(0.0, truck.static_forces());
         let mut out = Run { at: Vec::new(), events: Vec::new() };
@@ -758,7 +761,7 @@ mod tests {
             let mut truck = Truck::new(p.clone()).unwrap();
             truck.set_reference_stepping(reference);
             let mut x = truck.at_rest(&drive.road(0.0)).unwrap();
-            let mut mask = ALL_CONTACT;
+            let mut mask = ContactSet::ALL;
             let (mut scratch, mut events) = (Scratch::default(), Vec::new());
             let mut stats = ForceStats::new(0.0, truck.static_forces());
             let zero = Vec4::zeros();

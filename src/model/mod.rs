@@ -7,6 +7,7 @@
 #![forbid(unsafe_code)]
 
 pub mod assembly;
+pub mod contact;
 pub mod drive;
 pub mod elements;
 pub mod equilibrium;

@@ -57,9 +57,7 @@ struct ModeModel {
     cache: StepCache,
 }
 
-/// All four tyres on the road. A contact set is a `u8` whose bit i is set while axle group i
-/// is on the road (`drive::in_contact`); this is its one "all" constant.
-pub const ALL_CONTACT: u8 = 0b1111;
+pub use super::contact::ContactSet;
 
 impl Truck {
     /// Validates the parameters and builds the model; refuses a singular or unstable system.
@@ -95,8 +93,8 @@ impl Truck {
             frequencies,
             eigenvalues,
             cache: StepCache::default(),
-            lifted: vec![None; ALL_CONTACT as usize],
-            modal: vec![ModalSlot::Untried; ALL_CONTACT as usize + 1],
+            lifted: vec![None; ContactSet::ALL.index()],
+            modal: vec![ModalSlot::Untried; ContactSet::COUNT],
             reference: false,
         };
         // Absurd magnitudes (say masses of 1e-300 kg) pass every check above and still overflow
@@ -178,10 +176,10 @@ impl Truck {
         }
     }
 
-    fn mode_model(&mut self, mask: u8) -> &mut ModeModel {
-        let k = mask as usize;
+    fn mode_model(&mut self, mask: ContactSet) -> &mut ModeModel {
+        let k = mask.index();
         if self.lifted[k].is_none() {
-            let contact = std::array::from_fn(|i| mask & (1 << i) != 0);
+            let contact = mask.on_road();
             let asm = assemble(&self.params, contact);
             let mut bias = Vec20::zeros();
             for i in 0..4 {
@@ -205,11 +203,11 @@ impl Truck {
     /// needed; `None` where the mode has none to working accuracy (the caller keeps the matrix
     /// exponential) or the reference stepping is selected.
     #[inline]
-    pub fn modal(&mut self, mask: u8) -> Option<&mut ModalStepper> {
+    pub fn modal(&mut self, mask: ContactSet) -> Option<&mut ModalStepper> {
         if self.reference {
             return None;
         }
-        let k = mask as usize;
+        let k = mask.index();
         if matches!(self.modal[k], ModalSlot::Untried) {
             let (ss, bias) = {
                 let (ss, bias) = self.mode_state_space(mask);
@@ -230,7 +228,7 @@ impl Truck {
     /// axle displacements, and the rates of damped tyres (the entries the contact forces and
     /// compressions read), are those of `eta`, the rest zero.
     #[inline]
-    pub fn tyre_view(&mut self, mask: u8, eta: &Modal) -> Vec20 {
+    pub fn tyre_view(&mut self, mask: ContactSet, eta: &Modal) -> Vec20 {
         let damped = self.tyre_c.map(|c| c != 0.0);
         let m = self.modal(mask).expect("a modal state exists only for a mode with a modal form");
         let mut v = Vec20::zeros();
@@ -245,8 +243,8 @@ impl Truck {
 
     /// Advances `x` by `h` in contact mode `mask` (bit i: tyre i on the road) with road heights
     /// `u0 + u1·τ`, exactly. `x` is unchanged on error.
-    pub fn step_in_mode(&mut self, x: &mut Vec20, mask: u8, u0: &Vec4, u1: &Vec4, h: f64) -> Result<(), ModelError> {
-        if mask == ALL_CONTACT {
+    pub fn step_in_mode(&mut self, x: &mut Vec20, mask: ContactSet, u0: &Vec4, u1: &Vec4, h: f64) -> Result<(), ModelError> {
+        if mask == ContactSet::ALL {
             return self.step(x, u0, u1, h);
         }
         if !(h > 0.0 && h.is_finite()) {
@@ -263,8 +261,8 @@ impl Truck {
 
     /// The state after `tau` seconds in mode `mask` from `x`, without caching the
     /// discretisation (for locating contact events).
-    pub fn state_after(&mut self, x: &Vec20, mask: u8, u0: &Vec4, u1: &Vec4, tau: f64) -> Vec20 {
-        let (ss, bias) = if mask == ALL_CONTACT {
+    pub fn state_after(&mut self, x: &Vec20, mask: ContactSet, u0: &Vec4, u1: &Vec4, tau: f64) -> Vec20 {
+        let (ss, bias) = if mask == ContactSet::ALL {
             (self.ss.clone(), self.bias)
         } else {
             let m = self.mode_model(mask);
@@ -278,8 +276,8 @@ impl Truck {
 
     /// The state-space matrices of contact mode `mask` (bit i: tyre i on the road) and the
     /// constant term b of `ẋ = A x + B u + E u̇ + b`.
-    pub fn mode_state_space(&mut self, mask: u8) -> (&StateSpace, &Vec20) {
-        if mask == ALL_CONTACT {
+    pub fn mode_state_space(&mut self, mask: ContactSet) -> (&StateSpace, &Vec20) {
+        if mask == ContactSet::ALL {
             return (&self.ss, &self.bias);
         }
         let m = self.mode_model(mask);
@@ -292,8 +290,8 @@ impl Truck {
     }
 
     /// `ẋ` in contact mode `mask`.
-    pub fn derivative_in_mode(&mut self, x: &Vec20, mask: u8, u: &Vec4, udot: &Vec4) -> Vec20 {
-        if mask == ALL_CONTACT {
+    pub fn derivative_in_mode(&mut self, x: &Vec20, mask: ContactSet, u: &Vec4, udot: &Vec4) -> Vec20 {
+        if mask == ContactSet::ALL {
             return self.derivative(x, u, udot);
         }
         let m = self.mode_model(mask);
@@ -302,8 +300,8 @@ impl Truck {
 
     /// d^k F_i / dt^k (k = 1, 2) in contact mode `mask`, for inputs linear in time; the value
     /// for a tyre off the road is meaningless (its force is zero).
-    pub fn force_derivatives_in_mode(&mut self, x: &Vec20, mask: u8, u: &Vec4, udot: &Vec4, order: u32) -> [f64; 4] {
-        if mask == ALL_CONTACT {
+    pub fn force_derivatives_in_mode(&mut self, x: &Vec20, mask: ContactSet, u: &Vec4, udot: &Vec4, order: u32) -> [f64; 4] {
+        if mask == ContactSet::ALL {
             return self.force_derivatives(x, u, udot, order);
         }
         let d1 = self.derivative_in_mode(x, mask, u, udot);

@@ -243,7 +243,7 @@ fn history_bin(rows: &[f64]) -> Vec<u8> {
 }
 
 /// Sets a case's parameters on a fresh instance and initializes it.
-fn initialize(fmu: &Fmu, inst: &Instance, o: &Options, c: &Case) -> Result {
+fn initialize(inst: &Instance, o: &Options, c: &Case) -> Result {
     let s1 = axle_offsets()[0];
     inst.setup(Some(o.duration))?;
     let mut values: Vec<(String, f64)> = vec![
@@ -265,7 +265,6 @@ fn initialize(fmu: &Fmu, inst: &Instance, o: &Options, c: &Case) -> Result {
     if let (RoadKind::File, Some(f)) = (c.road.1, &o.profile_file) {
         inst.set_string("profile_file", f)?;
     }
-    let _ = fmu;
     inst.enter_initialization()?;
     inst.exit_initialization()
 }
@@ -283,7 +282,7 @@ fn disturbance_x(c: &Case) -> f64 {
 
 fn run_case(fmu: &Fmu, o: &Options, c: &Case) -> Result<(Vec<AxleResult>, Vec<f64>)> {
     let inst = fmu.instantiate(&c.tag())?;
-    initialize(fmu, &inst, o, c)?;
+    initialize(&inst, o, c)?;
     let names = ["road1", "road2", "road3", "road4", "F1", "F2", "F3", "F4", "x1", "x2", "x3", "x4", "y", "phi1", "Y", "phi2", "w", "phi3"];
     let vrs = fmu.vrs(&names)?;
     let cvr = fmu.vrs(&["contact1", "contact2", "contact3", "contact4"])?;
