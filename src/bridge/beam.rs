@@ -96,28 +96,32 @@ impl Beam {
 
     /// Advances mode j over h for a modal force held over the step, exactly.
     pub fn step_mode(&self, j: usize, q: &mut f64, qd: &mut f64, force: f64, h: f64) {
-        let w = self.omega(j);
-        let z = self.zeta;
-        let qp = force / (w * w);
-        let (e0, ed0) = (*q - qp, *qd);
-        let s = (-z * w * h).exp();
-        if z < 1.0 {
-            let wd = w * (1.0 - z * z).sqrt();
-            let (co, sn) = ((wd * h).cos(), (wd * h).sin());
-            *q = qp + s * (e0 * (co + z * w / wd * sn) + ed0 * sn / wd);
-            *qd = s * (-e0 * w * w / wd * sn + ed0 * (co - z * w / wd * sn));
+        step_mode(self.omega(j), self.zeta, q, qd, force, h)
+    }
+}
+
+/// One exact step of a modal oscillator q̈ + 2ζωq̇ + ω²q = force (held over h): underdamped,
+/// critically damped or overdamped.
+pub fn step_mode(w: f64, z: f64, q: &mut f64, qd: &mut f64, force: f64, h: f64) {
+    let qp = force / (w * w);
+    let (e0, ed0) = (*q - qp, *qd);
+    let s = (-z * w * h).exp();
+    if z < 1.0 {
+        let wd = w * (1.0 - z * z).sqrt();
+        let (co, sn) = ((wd * h).cos(), (wd * h).sin());
+        *q = qp + s * (e0 * (co + z * w / wd * sn) + ed0 * sn / wd);
+        *qd = s * (-e0 * w * w / wd * sn + ed0 * (co - z * w / wd * sn));
+    } else {
+        // Critically or over-damped (ζ ≥ 1): the critically damped form at ζ = 1, and
+        // hyperbolic functions above.
+        if z == 1.0 {
+            *q = qp + s * (e0 * (1.0 + w * h) + ed0 * h);
+            *qd = s * (ed0 * (1.0 - w * h) - e0 * w * w * h);
         } else {
-            // Critically or over-damped (ζ ≥ 1): the critically damped form at ζ = 1, and
-            // hyperbolic functions above.
-            if z == 1.0 {
-                *q = qp + s * (e0 * (1.0 + w * h) + ed0 * h);
-                *qd = s * (ed0 * (1.0 - w * h) - e0 * w * w * h);
-            } else {
-                let wd = w * (z * z - 1.0).sqrt();
-                let (ch, sh) = ((wd * h).cosh(), (wd * h).sinh());
-                *q = qp + s * (e0 * (ch + z * w / wd * sh) + ed0 * sh / wd);
-                *qd = s * (e0 * w * w / wd * -sh + ed0 * (ch - z * w / wd * sh));
-            }
+            let wd = w * (z * z - 1.0).sqrt();
+            let (ch, sh) = ((wd * h).cosh(), (wd * h).sinh());
+            *q = qp + s * (e0 * (ch + z * w / wd * sh) + ed0 * sh / wd);
+            *qd = s * (e0 * w * w / wd * -sh + ed0 * (ch - z * w / wd * sh));
         }
     }
 }

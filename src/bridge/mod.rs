@@ -1,6 +1,6 @@
-//! The bridge FMU: a simply supported Euler–Bernoulli beam by modal superposition ([`beam`])
-//! behind the same generic FMI layer as the truck, for users without a bridge model of their
-//! own and for fast coupled studies.
+//! The bridge FMU: a simply supported Euler–Bernoulli beam by modal superposition ([`beam`]),
+//! or the user's own bridge given by the modes of its finite-element model ([`modes`],
+//! parameter `modes_file`), behind the same generic FMI layer as the truck.
 //!
 //! Interface (the coupling contract of the design, for up to [`N_TRUCKS`] trucks): loads
 //! `F1..F{4N}` (N, pressing down) at road coordinates `x1..x{4N}` (m) in; the deck
@@ -11,10 +11,14 @@
 //! are those of the pythonfmu bridge in the tests, so either bridge plugs into the same master.
 
 pub mod beam;
+pub mod modes;
 pub mod variables;
 
 use crate::fmi2::model::{Env, EventInfo, Fault, Model, ModelInfo, ModelResult};
+use std::sync::Arc;
+
 use beam::Beam;
+use modes::ModalBridge;
 use variables::{Slot, MAX_MODES, N_LOADS};
 
 pub use variables::N_TRUCKS;
@@ -24,13 +28,19 @@ pub fn model_description_xml() -> String {
     crate::fmi2::description::model_description_xml(variables::info())
 }
 
-/// The beam as an FMU model.
+/// The bridge as an FMU model.
 #[derive(Clone, Debug, PartialEq)]
 pub struct BridgeFmu {
     beam: Beam,
+    /// `modes_file` as set, and the bridge read from it at initialization (None: the beam).
+    modes_file: String,
+    by_modes: Option<Arc<ModalBridge>>,
+    /// Where `w_out` is read: distance along the path from its start, m (negative: the middle).
+    x_out: f64,
     loads: [f64; N_LOADS],
     positions: [f64; N_LOADS],
-    /// Modal coordinates (m) and their rates; modes above `beam.modes` stay at zero.
+    /// Modal coordinates and their rates; modes above `n_modes()` stay at zero. The beam's are
+    /// midspan-scaled deflections (m, downward), a modes file's mass-normalised (m·√kg).
     q: [f64; MAX_MODES],
     qd: [f64; MAX_MODES],
 }
@@ -51,12 +61,92 @@ pub fn trafikverket_amplification(v: f64, l: f64) -> f64 {
 pub const OFF_SPAN: f64 = -1e9;
 
 impl BridgeFmu {
-    fn modal_forces(&self) -> [f64; MAX_MODES] {
-        std::array::from_fn(|k| if k < self.beam.modes { self.beam.modal_force(k + 1, &self.loads, &self.positions) } else { 0.0 })
+    fn n_modes(&self) -> usize {
+        self.by_modes.as_ref().map_or(self.beam.modes, |m| m.modes.len())
     }
 
+    /// Circular frequency (rad/s) and damping ratio of mode k (0-based).
+    fn mode(&self, k: usize) -> (f64, f64) {
+        match &self.by_modes {
+            Some(m) => (m.modes[k].omega, m.modes[k].zeta),
+            None => (self.beam.omega(k + 1), self.beam.zeta),
+        }
+    }
+
+    /// Mode k's shape at road coordinate x, in the unit its coordinate multiplies to give the
+    /// deck's displacement: the beam's downward (sin), a modes file's upward (the FE frame).
+    fn shape(&self, k: usize, x: f64) -> f64 {
+        match &self.by_modes {
+            Some(m) => m.shape(k, self.path_position(x)),
+            None => self.beam.shape(k + 1, x),
+        }
+    }
+
+    /// A modes file's path coordinate (x_m) of road coordinate x: its x_m[0] lies at x0.
+    fn path_position(&self, x: f64) -> f64 {
+        let start = self.by_modes.as_ref().map_or(0.0, |m| m.x[0]);
+        x - self.beam.x0 + start
+    }
+
+    /// The path's length, m: the beam's span, or x_m[-1] − x_m[0].
+    fn path_length(&self) -> f64 {
+        self.by_modes.as_ref().map_or(self.beam.span, |m| m.x[m.x.len() - 1] - m.x[0])
+    }
+
+    /// Road coordinate of the section of w_out.
+    fn out_position(&self) -> f64 {
+        self.beam.x0 + if self.x_out < 0.0 { self.path_length() / 2.0 } else { self.x_out }
+    }
+
+    /// The generalised force of every mode: the beam's per unit midspan deflection
+    /// (2/(μL)·Σ F sin), a modes file's Σ −φ(x_i)·F_i (its upward shapes, loads pressing down).
+    fn modal_forces(&self) -> [f64; MAX_MODES] {
+        let n = self.n_modes();
+        match &self.by_modes {
+            None => std::array::from_fn(|k| if k < n { self.beam.modal_force(k + 1, &self.loads, &self.positions) } else { 0.0 }),
+            Some(m) => {
+                let mut f = [0.0; MAX_MODES];
+                for (load, &x) in self.loads.iter().zip(&self.positions) {
+                    if *load == 0.0 {
+                        continue;
+                    }
+                    if let Some(p) = m.locate(self.path_position(x)) {
+                        for (k, fk) in f.iter_mut().enumerate().take(n) {
+                            *fk -= load * m.shape_at(k, &p);
+                        }
+                    }
+                }
+                f
+            }
+        }
+    }
+
+    /// Deck displacement at road coordinate x, m, upward.
     fn deck(&self, x: f64) -> f64 {
-        -(0..self.beam.modes).map(|k| self.q[k] * self.beam.shape(k + 1, x)).sum::<f64>()
+        let w: f64 = (0..self.n_modes()).map(|k| self.q[k] * self.shape(k, x)).sum();
+        if self.by_modes.is_some() {
+            w
+        } else {
+            -w
+        }
+    }
+
+    /// Reads `modes_file` (relative: in the FMU's resources), or drops it when empty.
+    fn load_modes(&mut self, env: &Env) -> ModelResult {
+        if self.modes_file.trim().is_empty() {
+            self.by_modes = None;
+            return Ok(());
+        }
+        let path = crate::model::road::resolve_profile_path(&self.modes_file, env.resource_dir.as_deref());
+        let m = ModalBridge::read(&path).map_err(|e| Fault::refuse(format!("modes_file {:?} refused: {e}", self.modes_file)))?;
+        if m.modes.len() > MAX_MODES {
+            return Err(Fault::refuse(format!("modes_file {:?} refused: {} modes, at most {MAX_MODES}", self.modes_file, m.modes.len())));
+        }
+        if self.x_out > m.x[m.x.len() - 1] - m.x[0] {
+            return Err(Fault::refuse(format!("x_out = {} refused: beyond the path of modes_file ({} m long)", self.x_out, m.x[m.x.len() - 1] - m.x[0])));
+        }
+        self.by_modes = Some(Arc::new(m));
+        Ok(())
     }
 
     fn value(&self, slot: Slot, forces: &mut Option<[f64; MAX_MODES]>) -> f64 {
@@ -66,7 +156,10 @@ impl BridgeFmu {
             Slot::Load(i) => self.loads[i],
             Slot::Position(i) => self.positions[i],
             Slot::Deck(i) => self.deck(self.positions[i]),
-            Slot::MidDeflection => (0..b.modes).map(|k| self.q[k] * b.shape(k + 1, mid)).sum(),
+            Slot::MidDeflection => -self.deck(b.x0 + self.path_length() / 2.0),
+            Slot::OutDeflection => -self.deck(self.out_position()),
+            Slot::XOut => self.x_out,
+            Slot::MidMoment if self.by_modes.is_some() => 0.0,
             Slot::MidMoment => {
                 let f = forces.get_or_insert_with(|| self.modal_forces());
                 let dynamic: f64 = (0..b.modes)
@@ -83,26 +176,27 @@ impl BridgeFmu {
             Slot::Mu => b.mu,
             Slot::Zeta => b.zeta,
             Slot::X0 => b.x0,
-            Slot::F1 => b.omega(1) / (2.0 * std::f64::consts::PI),
+            Slot::F1 => self.mode(0).0 / (2.0 * std::f64::consts::PI),
             Slot::Q(k) => self.q[k],
             Slot::Qd(k) => self.qd[k],
             Slot::Der(k) => self.derivative(k, forces),
-            Slot::Modes => b.modes as f64,
+            Slot::Modes => self.n_modes() as f64,
+            Slot::ModesFile => 0.0,
         }
     }
 
     /// Derivative k of the state [q; q̇].
     fn derivative(&self, k: usize, forces: &mut Option<[f64; MAX_MODES]>) -> f64 {
         let m = k % MAX_MODES;
-        if m >= self.beam.modes {
+        if m >= self.n_modes() {
             return 0.0;
         }
         if k < MAX_MODES {
             return self.qd[m];
         }
         let f = forces.get_or_insert_with(|| self.modal_forces());
-        let w = self.beam.omega(m + 1);
-        f[m] - 2.0 * self.beam.zeta * w * self.qd[m] - w * w * self.q[m]
+        let (w, zeta) = self.mode(m);
+        f[m] - 2.0 * zeta * w * self.qd[m] - w * w * self.q[m]
     }
 }
 
@@ -122,11 +216,22 @@ impl Model for BridgeFmu {
     }
 
     fn new(_env: &Env) -> Self {
-        BridgeFmu { beam: DEFAULT_BEAM, loads: [0.0; N_LOADS], positions: [OFF_SPAN; N_LOADS], q: [0.0; MAX_MODES], qd: [0.0; MAX_MODES] }
+        BridgeFmu {
+            beam: DEFAULT_BEAM,
+            modes_file: String::new(),
+            by_modes: None,
+            x_out: -1.0,
+            loads: [0.0; N_LOADS],
+            positions: [OFF_SPAN; N_LOADS],
+            q: [0.0; MAX_MODES],
+            qd: [0.0; MAX_MODES],
+        }
     }
 
-    /// The beam starts at rest and unloaded (the loads come from the truck's first outputs).
-    fn exit_initialization(&mut self, _env: &Env) -> ModelResult {
+    /// The bridge starts at rest and unloaded (the loads come from the truck's first outputs);
+    /// a modes file is read and checked here.
+    fn exit_initialization(&mut self, env: &Env) -> ModelResult {
+        self.load_modes(env)?;
         self.q = [0.0; MAX_MODES];
         self.qd = [0.0; MAX_MODES];
         Ok(())
@@ -152,6 +257,7 @@ impl Model for BridgeFmu {
                 Slot::Position(_) | Slot::X0 => check(name, v, finite && v.abs() <= 1e12, "must be a finite road coordinate")?,
                 Slot::Span | Slot::Ei | Slot::Mu => check(name, v, finite && v > 0.0, "must be finite and > 0")?,
                 Slot::Zeta => check(name, v, finite && (0.0..=10.0).contains(&v), "must lie in [0, 10]")?,
+                Slot::XOut => check(name, v, finite && v.abs() <= 1e6, "must be a finite distance along the path, m (negative: the middle)")?,
                 s => unreachable!("the layer lets only inputs and parameters be set, not {s:?}"),
             }
         }
@@ -164,6 +270,7 @@ impl Model for BridgeFmu {
                 Slot::Mu => self.beam.mu = v,
                 Slot::Zeta => self.beam.zeta = v,
                 Slot::X0 => self.beam.x0 = v,
+                Slot::XOut => self.x_out = v,
                 _ => unreachable!("checked above"),
             }
         }
@@ -171,7 +278,19 @@ impl Model for BridgeFmu {
     }
 
     fn get_integer(&mut self, _env: &Env, _vrs: &[u32], out: &mut [i32]) -> ModelResult {
-        out.fill(self.beam.modes as i32);
+        out.fill(self.n_modes() as i32);
+        Ok(())
+    }
+
+    fn get_string(&mut self, _env: &Env, vrs: &[u32]) -> ModelResult<Vec<String>> {
+        Ok(vrs.iter().map(|_| self.modes_file.clone()).collect())
+    }
+
+    fn set_string(&mut self, _env: &Env, vrs: &[u32], values: &[&str]) -> ModelResult {
+        // modes_file is the only String; it is read at exitInitializationMode.
+        if let Some(x) = values.iter().take(vrs.len()).last() {
+            self.modes_file = x.to_string();
+        }
         Ok(())
     }
 
@@ -189,8 +308,9 @@ impl Model for BridgeFmu {
     /// Exact per mode for loads and positions held over the step.
     fn do_step(&mut self, _env: &Env, h: f64) -> ModelResult {
         let f = self.modal_forces();
-        for k in 0..self.beam.modes {
-            self.beam.step_mode(k + 1, &mut self.q[k], &mut self.qd[k], f[k], h);
+        for k in 0..self.n_modes() {
+            let (w, zeta) = self.mode(k);
+            beam::step_mode(w, zeta, &mut self.q[k], &mut self.qd[k], f[k], h);
         }
         if self.q.iter().chain(&self.qd).any(|v| !v.is_finite()) {
             return Err(Fault::fail("the modal state became non-finite"));
@@ -240,7 +360,9 @@ impl Model for BridgeFmu {
         *self = s.clone();
     }
 
-    /// Span, EI, μ, ζ, x0 (f64), modes (u32), then loads, positions, q, q̇ (f64 each).
+    /// Span, EI, μ, ζ, x0 (f64), modes (u32), then loads, positions, q, q̇ (f64 each), x_out
+    /// (f64), then modes_file and the modes file's JSON (each a u32 length and UTF-8 bytes; the
+    /// JSON empty for the beam), so that a state restores without the file.
     fn encode(s: &BridgeFmu, out: &mut Vec<u8>) {
         let b = &s.beam;
         for v in [b.span, b.ei, b.mu, b.zeta, b.x0] {
@@ -250,13 +372,34 @@ impl Model for BridgeFmu {
         for v in s.loads.iter().chain(&s.positions).chain(&s.q).chain(&s.qd) {
             out.extend_from_slice(&v.to_le_bytes());
         }
+        out.extend_from_slice(&s.x_out.to_le_bytes());
+        for text in [s.modes_file.as_str(), s.by_modes.as_ref().map_or("", |m| m.text.as_str())] {
+            out.extend_from_slice(&(text.len() as u32).to_le_bytes());
+            out.extend_from_slice(text.as_bytes());
+        }
     }
 
     fn decode(bytes: &[u8]) -> Result<BridgeFmu, String> {
-        let need = 5 * 8 + 4 + 8 * (2 * N_LOADS + 2 * MAX_MODES);
-        if bytes.len() != need {
-            return Err(format!("the bridge's part has {} bytes, {need} expected", bytes.len()));
+        let fixed = 5 * 8 + 4 + 8 * (2 * N_LOADS + 2 * MAX_MODES);
+        if bytes.len() < fixed + 8 + 8 {
+            return Err(format!("the bridge's part has {} bytes, at least {} expected", bytes.len(), fixed + 16));
         }
+        let x_out = f64::from_le_bytes(bytes[fixed..fixed + 8].try_into().expect("8 bytes"));
+        let mut at = fixed + 8;
+        let mut text = || -> Result<String, String> {
+            let n = bytes.get(at..at + 4).map(|b| u32::from_le_bytes(b.try_into().expect("4 bytes")) as usize).ok_or("the bridge's part ends early")?;
+            let t = bytes.get(at + 4..at + 4 + n).ok_or("the bridge's part ends early")?;
+            at += 4 + n;
+            String::from_utf8(t.to_vec()).map_err(|_| "a text of the bridge's part is not UTF-8".to_string())
+        };
+        let (modes_file, json) = (text()?, text()?);
+        if at != bytes.len() {
+            return Err(format!("the bridge's part has {} bytes, {at} expected", bytes.len()));
+        }
+        if !x_out.is_finite() {
+            return Err(format!("invalid x_out {x_out}"));
+        }
+        let by_modes = if json.is_empty() { None } else { Some(Arc::new(ModalBridge::parse(&json).map_err(|e| format!("the modes in the state: {e}"))?)) };
         let f = |k: usize| f64::from_le_bytes(bytes[8 * k..8 * k + 8].try_into().expect("8 bytes"));
         let modes = u32::from_le_bytes(bytes[40..44].try_into().expect("4 bytes")) as usize;
         let g = |k: usize| f64::from_le_bytes(bytes[44 + 8 * k..52 + 8 * k].try_into().expect("8 bytes"));
@@ -266,6 +409,9 @@ impl Model for BridgeFmu {
         }
         let s = BridgeFmu {
             beam,
+            modes_file,
+            by_modes,
+            x_out,
             loads: std::array::from_fn(|i| g(i)),
             positions: std::array::from_fn(|i| g(N_LOADS + i)),
             q: std::array::from_fn(|i| g(2 * N_LOADS + i)),

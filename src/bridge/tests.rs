@@ -23,7 +23,7 @@ fn ready(interface: Interface) -> Inst {
 fn checked_in_model_description_is_current() {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription/Bridge.xml");
     assert!(std::fs::read_to_string(path).unwrap_or_default() == model_description_xml(), "modelDescription/Bridge.xml is out of date: run `cargo xtask md`");
-    assert_eq!(table().len(), 3 * N_LOADS + 2 + 7 + 4 * MAX_MODES);
+    assert_eq!(table().len(), 3 * N_LOADS + 2 + 7 + 3 + 4 * MAX_MODES);
 }
 
 /// A load parked at midspan: the beam settles to the closed-form static deflection and
@@ -127,4 +127,106 @@ fn trafikverket_eq_1_as_the_report_prints_it() {
     assert!((100.0 * trafikverket_amplification(80.0 / 3.6, l) - 23.667).abs() < 1e-3);
     // 10 km/h over a 10 m span: 180 / 30 %.
     assert!((trafikverket_amplification(10.0 / 3.6, 10.0) - 0.06).abs() < 1e-15);
+}
+
+/// The beam's modes written as a modes file: positions every `dx` over the span, mass-normalised
+/// upward shapes √(2/(μL))·sin(jπx/L) (∫μφ² dx = 1), the beam's frequencies and damping.
+fn beam_as_modes_file(b: &Beam, dx: f64, path: &std::path::Path) {
+    let n = (b.span / dx).round() as usize;
+    let x: Vec<f64> = (0..=n).map(|i| i as f64 * b.span / n as f64).collect();
+    let amp = (2.0 / (b.mu * b.span)).sqrt();
+    let modes: Vec<String> = (1..=b.modes)
+        .map(|j| {
+            let shape: Vec<f64> = x.iter().map(|x| amp * (j as f64 * std::f64::consts::PI * x / b.span).sin()).collect();
+            format!("{{\"f_hz\": {:?}, \"zeta\": {:?}, \"shape\": {shape:?}}}", b.omega(j) / (2.0 * std::f64::consts::PI), b.zeta)
+        })
+        .collect();
+    std::fs::write(path, format!("{{\"x_m\": {x:?}, \"modes\": [{}], \"source\": \"the analytic beam\"}}", modes.join(","))).unwrap();
+}
+
+fn with_modes(file: &str, x_out: f64) -> (Inst, Status) {
+    let mut i = Inst::instantiate(Some("m"), Interface::CoSimulation, Some(&info().guid), None, Logger::silent(), false).unwrap();
+    assert_eq!(i.set_string(&[vr("modes_file")], &[Some(file)]), Status::Ok);
+    assert_eq!(i.set_real(&[vr("x_out")], &[x_out]), Status::Ok);
+    assert_eq!(i.enter_initialization_mode(), Status::Ok);
+    let s = i.exit_initialization_mode();
+    (i, s)
+}
+
+/// The report's beam written as a modes file (1 cm grid, the same 10 modes) carries two
+/// moving loads like the analytic Bridge.fmu: deck displacements under the loads, the
+/// deflection at the middle and at x_out within 1e-12 of the peak (measured 9.5e-16: the
+/// spline's error between the nodes is 2e-9 of the tenth mode's amplitude, and that mode
+/// carries ~1e-4 of the deflection).
+#[test]
+fn a_simply_supported_span_by_modes_equals_the_analytic_beam() {
+    let dir = std::env::temp_dir().join(format!("tt-modes-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("ss10.json");
+    beam_as_modes_file(&DEFAULT_BEAM, 0.01, &file);
+    let (mut m, st) = with_modes(file.to_str().unwrap(), 3.3);
+    assert_eq!(st, Status::Ok);
+    let (mut b, st) = with_modes("", 3.3);
+    assert_eq!(st, Status::Ok, "an empty modes_file: the beam");
+    let names = ["w1", "w2", "w_mid", "w_out"];
+    let outs: Vec<u32> = names.iter().map(|n| vr(n)).collect();
+    let (mut worst, mut peak) = (0.0f64, 0.0f64);
+    let (v, h) = (20.0, 1e-3);
+    for k in 0..1200 {
+        let t = k as f64 * h;
+        let x = [DEFAULT_BEAM.x0 - 2.0 + v * t, DEFAULT_BEAM.x0 - 6.0 + v * t];
+        for inst in [&mut m, &mut b] {
+            assert_eq!(inst.set_real(&[vr("F1"), vr("F2"), vr("x1"), vr("x2")], &[1.2e5, 8e4, x[0], x[1]]), Status::Ok);
+            assert_eq!(inst.do_step(t, h), Status::Ok);
+        }
+        let (mut a, mut c) = ([0.0; 4], [0.0; 4]);
+        assert_eq!(m.get_real(&outs, &mut a), Status::Ok);
+        assert_eq!(b.get_real(&outs, &mut c), Status::Ok);
+        for i in 0..4 {
+            worst = worst.max((a[i] - c[i]).abs());
+            peak = peak.max(c[i].abs());
+        }
+    }
+    eprintln!("modes file vs analytic beam: {:.2e} of the peak deflection {peak:.3e} m", worst / peak);
+    assert!(peak > 1e-3, "the loads must bend the span");
+    assert!(worst <= 1e-12 * peak, "{worst:e} of {peak:e}");
+    let mut f1 = [0.0; 2];
+    assert_eq!(m.get_real(&[vr("f1"), vr("M_mid")], &mut f1), Status::Ok);
+    assert!((f1[0] - DEFAULT_BEAM.omega(1) / (2.0 * std::f64::consts::PI)).abs() < 1e-12 && f1[1] == 0.0);
+    // An FMU state carries the modes: restored into an instance that never read the file.
+    let s = m.get_fmu_state(None).unwrap();
+    let mut bytes = vec![0; m.serialized_size(s).unwrap()];
+    assert_eq!(m.serialize(s, &mut bytes), Status::Ok);
+    std::fs::remove_file(&file).unwrap();
+    let mut fresh = ready(Interface::CoSimulation);
+    let s2 = fresh.deserialize(&bytes, None).unwrap();
+    assert_eq!(fresh.set_fmu_state(s2), Status::Ok);
+    for inst in [&mut m, &mut fresh] {
+        assert_eq!(inst.do_step(1.2, h), Status::Ok);
+    }
+    let (mut a, mut c) = ([0.0; 4], [0.0; 4]);
+    assert_eq!(m.get_real(&outs, &mut a), Status::Ok);
+    assert_eq!(fresh.get_real(&outs, &mut c), Status::Ok);
+    assert_eq!(a.map(f64::to_bits), c.map(f64::to_bits));
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// A bad modes file is refused at initialization (exitInitializationMode), and nothing
+/// crashes; the reasons themselves are tested in `modes`.
+#[test]
+fn a_bad_modes_file_is_refused_at_initialization() {
+    let dir = std::env::temp_dir().join(format!("tt-badmodes-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let bad = dir.join("bad.json");
+    std::fs::write(&bad, "{\"x_m\": [0, 1, 1], \"modes\": [{\"f_hz\": 2, \"zeta\": 0.02, \"shape\": [0, 1, 0]}]}").unwrap();
+    for file in [bad.to_str().unwrap(), "/nonexistent/bridge.json"] {
+        let (mut i, st) = with_modes(file, -1.0);
+        assert_eq!(st, Status::Error, "{file}");
+        assert_eq!(i.do_step(0.0, 1e-3), Status::Error, "no stepping after a refused initialization");
+    }
+    let good = dir.join("good.json");
+    std::fs::write(&good, "{\"x_m\": [0, 5, 10], \"modes\": [{\"f_hz\": 2, \"zeta\": 0.02, \"shape\": [0, 0.01, 0]}]}").unwrap();
+    assert_eq!(with_modes(good.to_str().unwrap(), 11.0).1, Status::Error, "x_out beyond the 10 m path");
+    assert_eq!(with_modes(good.to_str().unwrap(), 10.0).1, Status::Ok);
+    std::fs::remove_dir_all(&dir).ok();
 }

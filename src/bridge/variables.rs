@@ -10,8 +10,9 @@ use crate::fmi2::variables::{Causality, DependencyKind, Initial, ModelTables, Ta
 /// Trucks the bridge carries at once, and their loads (four axle groups each).
 pub const N_TRUCKS: usize = 8;
 pub const N_LOADS: usize = 4 * N_TRUCKS;
-/// Modes the bridge can use (n_modes ≤ this); the Model Exchange state has 2·MAX_MODES entries.
-pub const MAX_MODES: usize = 20;
+/// Modes the bridge can use (n_modes, or the modes of a modes file, ≤ this); the Model
+/// Exchange state has 2·MAX_MODES entries (those above the bridge's modes stay zero).
+pub const MAX_MODES: usize = super::modes::MAX_FILE_MODES;
 
 pub const MODEL_IDENTIFIER: &str = "Bridge";
 
@@ -28,6 +29,12 @@ pub enum Slot {
     Zeta,
     X0,
     Modes,
+    /// modes_file (String parameter).
+    ModesFile,
+    /// x_out: where w_out is read.
+    XOut,
+    /// w_out: the deflection there.
+    OutDeflection,
     F1,
     Q(usize),
     Qd(usize),
@@ -65,9 +72,9 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
         t.real(format!("w{}", i + 1), Output, Continuous, Initial::Calculated, None, "m",
             format!("Deck displacement under load {}, m, upward positive (for the truck's z; 0 off the span)", i + 1), Slot::Deck(i));
     }
-    t.real("w_mid", Output, Continuous, Initial::Calculated, None, "m", "Midspan deflection, m, downward positive", Slot::MidDeflection);
+    t.real("w_mid", Output, Continuous, Initial::Calculated, None, "m", "Deflection at the middle of the bridge (the beam's midspan, a modes file's middle of x_m), m, downward positive", Slot::MidDeflection);
     t.real("M_mid", Output, Continuous, Initial::Calculated, None, "N.m",
-        "Midspan bending moment, N·m, sagging positive: the exact static moment of the current loads plus the modal dynamic part (mode-acceleration method)", Slot::MidMoment);
+        "Midspan bending moment, N·m, sagging positive: the exact static moment of the current loads plus the modal dynamic part (mode-acceleration method); the beam only (0 for a bridge by modes, whose file gives no curvature)", Slot::MidMoment);
     let b = DEFAULT_BEAM;
     t.real("L", Parameter, Fixed, Initial::Exact, Some(b.span), "m", "Span, m", Slot::Span);
     t.real("EI", Parameter, Fixed, Initial::Exact, Some(b.ei), "N.m2", "Bending stiffness of the beam that carries one wheel line, N·m²", Slot::Ei);
@@ -76,6 +83,12 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
     t.real("x0", Parameter, Fixed, Initial::Exact, Some(b.x0), "m", "Road coordinate of the left support, m", Slot::X0);
     t.integer("n_modes", Parameter, Fixed, Initial::Exact, Some(b.modes as i32), format!("Number of modes, 1 to {MAX_MODES}"), Slot::Modes);
     t.real("f1", CalculatedParameter, Fixed, Initial::Calculated, None, "Hz", "First natural frequency, Hz", Slot::F1);
+    t.string("modes_file", Parameter, Fixed, Initial::Exact, Some(""),
+        "The bridge given by its modes instead of the beam: a JSON file of positions x_m along the wheel path and per mode f_hz, zeta and a mass-normalised vertical shape (upward) there (see the documentation); an absolute path or a name in the FMU's resources; x0 is the road coordinate of x_m[0]. Empty: the beam of L, EI, mu, zeta, n_modes",
+        Slot::ModesFile);
+    t.real("x_out", Parameter, Fixed, Initial::Exact, Some(-1.0), "m",
+        "Where w_out is read: distance along the bridge from its start (the beam's left support, a modes file's x_m[0]), m; negative: the middle", Slot::XOut);
+    t.real("w_out", Output, Continuous, Initial::Calculated, None, "m", "Deflection at x_out, m, downward positive", Slot::OutDeflection);
     for k in 0..MAX_MODES {
         t.real(format!("q{}", k + 1), Local, Continuous, Initial::Calculated, None, "m", format!("Modal coordinate {} (midspan-scaled deflection of mode {}), m, downward", k + 1, k + 1), Slot::Q(k)).nominal = Some(1e-3);
     }
@@ -152,7 +165,8 @@ fn tables() -> &'static ModelTables<Slot> {
             "Simply supported Euler-Bernoulli beam by modal superposition under up to 32 moving loads (8 trucks), for coupling with TimberTruck",
             env!("CARGO_PKG_VERSION"),
             *b"TTBRIDGE",
-            1,
+            // 2: x_out, modes_file and its JSON text added.
+            2,
             v,
             UNITS,
             0,

@@ -177,8 +177,8 @@ int main(int argc, char **argv) {
     const char *bridge = getenv("LIFECYCLE_BRIDGE");
     if (bridge) {
         char bguid[64];
-        unsigned bf, bx, bw;
-        if (sscanf(bridge, "%63s %u %u %u", bguid, &bf, &bx, &bw) != 4) { printf("FAILED: LIFECYCLE_BRIDGE\n"); return 3; }
+        unsigned bf, bx, bw, nx;
+        if (sscanf(bridge, "%63s %u %u %u %u", bguid, &bf, &bx, &bw, &nx) != 5 || nx == 0) { printf("FAILED: LIFECYCLE_BRIDGE\n"); return 3; }
         for (int k = 0; k < cycles; k++) {
             C b = fmi2Instantiate("leak-bridge", k % 2, bguid, "file:///tmp/x", &cb, 0, k % 2);
             if (!b) { printf("FAILED: instantiate bridge (cycle %d)\n", k); return 3; }
@@ -200,20 +200,22 @@ int main(int argc, char **argv) {
                 }
             } else { /* Model Exchange */
                 EventInfo info;
-                double xs[40], dx[40];
+                double *xs = calloc(nx, sizeof(double)), *dx = calloc(nx, sizeof(double));
                 MUST(fmi2NewDiscreteStates(b, &info));
                 MUST(fmi2EnterContinuousTimeMode(b));
-                MUST(fmi2GetContinuousStates(b, xs, 40));
+                MUST(fmi2GetContinuousStates(b, xs, nx));
                 for (int n = 0; n < 200; n++) {
                     load[1] = 20.0 + 0.002 * n;
                     MUST(fmi2SetReal(b, fx, 2, load));
-                    MUST(fmi2GetDerivatives(b, dx, 40));
-                    for (int i = 0; i < 40; i++) xs[i] += 1e-4 * dx[i];
+                    MUST(fmi2GetDerivatives(b, dx, nx));
+                    for (unsigned i = 0; i < nx; i++) xs[i] += 1e-4 * dx[i];
                     MUST(fmi2SetTime(b, (n + 1) * 1e-4));
-                    MUST(fmi2SetContinuousStates(b, xs, 40));
+                    MUST(fmi2SetContinuousStates(b, xs, nx));
                     MUST(fmi2GetReal(b, &bw, 1, &w));
                     if (n == 100) MUST(fmi2GetFMUstate(b, &bs));
                 }
+                free(xs);
+                free(dx);
             }
             MUST(fmi2SetFMUstate(b, bs));
             if (k % 3) MUST(fmi2FreeFMUstate(b, &bs)); /* else left for fmi2FreeInstance */

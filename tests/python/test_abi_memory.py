@@ -33,7 +33,7 @@ def memcheck(lifecycle, unzipped, md, cycles, unload=False, bridge_md=None):
     if bridge_md is not None:
         # The same library serves the bridge, chosen by its GUID.
         b = {v.name: v.valueReference for v in bridge_md.modelVariables}
-        env["LIFECYCLE_BRIDGE"] = f"{bridge_md.guid} {b['F1']} {b['x1']} {b['w1']}"
+        env["LIFECYCLE_BRIDGE"] = f"{bridge_md.guid} {b['F1']} {b['x1']} {b['w1']} {bridge_md.numberOfContinuousStates}"
     r = subprocess.run(cmd, capture_output=True, text=True, timeout=900, env=env)
     assert r.returncode == 0, f"exit {r.returncode}\n{r.stdout}\n{r.stderr[-4000:]}"
     assert f"cycles {cycles}" in r.stdout

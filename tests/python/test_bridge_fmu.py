@@ -178,8 +178,8 @@ def test_misuse_is_refused_with_a_reason(bridge_lib):
     i = Instance(lib, md, name="b")
     assert i.c
     assert i.set(EI=-1.0) == ERROR and "EI = -1 refused" in i.last_error()
-    assert i.call("fmi2SetInteger", vr_array([i.vr["n_modes"]]), 1, (__import__("ctypes").c_int * 1)(99)) == ERROR
-    assert "n_modes = 99 refused" in i.last_error()
+    assert i.call("fmi2SetInteger", vr_array([i.vr["n_modes"]]), 1, (__import__("ctypes").c_int * 1)(101)) == ERROR
+    assert "n_modes = 101 refused" in i.last_error()
     assert i.step(0.0, 1e-3) == ERROR and "in state Instantiated" in i.last_error()
     i.ready()
     assert i.set(F1=float("nan")) == ERROR and "F1 = NaN refused" in i.last_error()
