@@ -230,3 +230,25 @@ fn a_bad_modes_file_is_refused_at_initialization() {
     assert_eq!(with_modes(good.to_str().unwrap(), 10.0).1, Status::Ok);
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// The modal static sum of a modes file against the beam's closed-form deflection: the
+/// report's beam with 40 modes, two loads, at midspan: the terms fall as 1/j⁴, and what the
+/// truncation after 40 modes leaves is 3.4e-8 of the deflection (measured).
+#[test]
+fn the_modal_static_sum_converges_to_the_beams_closed_form() {
+    let dir = std::env::temp_dir().join(format!("tt-static-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("ss40.json");
+    let b = Beam { modes: 40, ..DEFAULT_BEAM };
+    beam_as_modes_file(&b, 0.01, &file);
+    let m = ModalBridge::read(&file).unwrap();
+    let (f, x) = ([1.2e5, 8e4], [2.0, 7.5]);
+    // the closed form needs road coordinates: the path starts at the beam's x0
+    let road = x.map(|p| b.x0 + p);
+    let mid = m.static_deflection(5.0, &f, &x);
+    let exact = b.static_midspan_deflection(&f, &road);
+    eprintln!("modal static sum, 40 modes: {:.2e} of the closed form", (mid - exact).abs() / exact);
+    assert!((mid - exact).abs() < 1e-7 * exact, "{mid} vs {exact}");
+    assert_eq!(m.static_deflection(5.0, &f, &[-1.0, 10.5]), 0.0, "loads off the path");
+    std::fs::remove_dir_all(&dir).ok();
+}
