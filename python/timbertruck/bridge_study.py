@@ -42,6 +42,10 @@ def parse(argv):
     a.add_argument("--mu", type=float, help="kg/m of that beam (default: the bridge FMU's)")
     a.add_argument("--zeta", type=float, help="modal damping ratio (default: the bridge FMU's)")
     a.add_argument("--modes", type=int, help="beam modes (default: the bridge FMU's)")
+    a.add_argument("--bridge-modes", metavar="FILE",
+                   help="your bridge by its modes (the JSON of `timbertruck modes` or any FE program) instead of the beam, on our Bridge.fmu")
+    a.add_argument("--section", type=float, metavar="X",
+                   help="where the deflections and the DAF are taken, m along x_m (default: the middle of the bridge)")
     a.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="parallel processes (default: the CPU count)")
     a.add_argument("--trucks", type=int, default=1, help="trucks in a convoy, all at one speed (default 1; up to 8)")
     a.add_argument("--headways", default="30",
@@ -91,6 +95,8 @@ def parse(argv):
     for s in decks:
         if s not in DECKS:
             fail(f"--decks: '{s}' is not one of {', '.join(DECKS)}")
+    if o.bridge_modes and not pathlib.Path(o.bridge_modes).is_file():
+        fail(f"--bridge-modes {o.bridge_modes}: no such file")
     for name in ("step", "span", "EI", "mu"):
         v = getattr(o, name)
         if not (v > 0 and math.isfinite(v)):
@@ -139,9 +145,10 @@ def summarize(r, stats, h):
     is the master's, of all trucks on the bridge), and per axle group the master's statistics
     while it is on the span (the FMU's definition of the time without contact)."""
     on = [stats.get(i) for i in range(1, 5)]
+    dyn, stat = vbi.section(r)
     return {
-        "max_dynamic_mm": 1e3 * float(np.max(r.w_mid)),
-        "max_static_mm": 1e3 * float(np.max(r.w_mid_static)),
+        "max_dynamic_mm": 1e3 * float(np.max(dyn)),
+        "max_static_mm": 1e3 * float(np.max(stat)),
         "daf": vbi.daf(r),
         "max_force_on_span_kN": [1e-3 * s["F_max"] if s else 0.0 for s in on],
         "time_off_deck_ms": [1e3 * s["t_off"] if s else 0.0 for s in on],
@@ -153,7 +160,7 @@ def case_line(name, beam, trucks, h, scheme, s4):
     """One line of a `timbertruck couple` case file; trucks: [(Truck, x_start)]; s4: the
     truck's last axle group behind its front, m. The force statistics are taken on the span."""
     tv = " ; ".join(" ".join(f"{k}={float(x)}" for k, x in t.values().items()) + f" x_start={xs}" for t, xs in trucks)
-    bv = f"L={beam.L} EI={beam.EI} mu={beam.mu} zeta={beam.zeta} x0={beam.x0} n_modes={beam.modes}"
+    bv = beam.case_settings()
     t_end = vbi.passage_time(beam, trucks[0][0], s4) - trucks[-1][1] / trucks[0][0].Vx
     return f"{name} | {tv} | {bv} | h={h} t_end={t_end} scheme={scheme} stats_from={beam.x0} stats_to={beam.x0 + beam.L}"
 
@@ -203,7 +210,10 @@ def main(argv=None):
     o = parse(sys.argv[1:] if argv is None else argv)
     out = pathlib.Path(o.out)
     out.mkdir(parents=True, exist_ok=True)
-    beam = vbi.Beam(L=o.span, EI=o.EI, mu=o.mu, zeta=o.zeta, modes=o.modes)
+    if o.bridge_modes:
+        beam = vbi.Beam.from_modes(o.bridge_fmu, o.bridge_modes, section=o.section)
+    else:
+        beam = vbi.Beam(L=o.span, EI=o.EI, mu=o.mu, zeta=o.zeta, modes=o.modes, section=o.section)
     if o.platoon:
         return platoon(o, out)
     cases = [(ln, lf, v, d, lo, hw) for d in o.decks for ln, lf in o.loads for v in o.speeds for lo in o.tyres
@@ -211,15 +221,19 @@ def main(argv=None):
     t0 = time.time()
     rows = native(o, beam, cases, out)
     print(f"\n{len(cases)} coupled runs in {time.time() - t0:.2f} s (native master)", file=sys.stderr)
-    write_csv(out / "daf.csv", rows)
+    write_csv(out / "daf.csv", rows, beam)
     write_report(out / "daf.md", rows, beam, o)
     # the same system as an SSP archive, to open in OMSimulator, libcosim or fmpy
     # (a convoy: its first headway)
-    ssd = vbi.convoy_ssd(o.trucks, o.headways[0], beam, vbi.Truck(), S4, o.bridge_has_n_modes)
-    vbi.build_ssp(o.fmu, o.bridge_fmu, out / "TruckOnBridge.ssp", ssd)
+    if beam.modes_file:
+        # (the SSP's parameter set has the beam's numbers only, not the modes file)
+        print("no TruckOnBridge.ssp for a bridge by modes", file=sys.stderr)
+    else:
+        ssd = vbi.convoy_ssd(o.trucks, o.headways[0], beam, vbi.Truck(), S4, o.bridge_has_n_modes)
+        vbi.build_ssp(o.fmu, o.bridge_fmu, out / "TruckOnBridge.ssp", ssd)
     if not o.no_plots:
         plot(out, rows, o)
-    print(f"wrote {out / 'daf.md'}, {out / 'daf.csv'} and {out / 'TruckOnBridge.ssp'}")
+    print(f"wrote {out / 'daf.md'}, {out / 'daf.csv'}" + ("" if beam.modes_file else f" and {out / 'TruckOnBridge.ssp'}"))
     return rows
 
 
@@ -312,15 +326,26 @@ def platoon(o, out):
     return rows
 
 
-def write_csv(path, rows):
+def section_m(beam):
+    """The section of the deflection columns, m along the bridge (x_m for a bridge by modes)."""
+    start = 0.0
+    if beam.modes_file:
+        import json
+        start = json.loads(open(beam.modes_file).read())["x_m"][0]
+    return start + (beam.L / 2 if beam.section is None else beam.section)
+
+
+def write_csv(path, rows, beam=None):
+    """daf.csv; the deflection columns (named midspan for the beam) are at section_m."""
+    sec = section_m(beam) if beam is not None else float("nan")
     with open(path, "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["deck", "load", "load_fraction", "speed_m_s", "tyre", "trucks", "headway_m", "max_dynamic_midspan_mm", "max_static_midspan_mm",
-                    "daf", *[f"max_F{i}_on_span_kN" for i in range(1, 5)], *[f"off_deck_{i}_ms" for i in range(1, 5)],
+                    "daf", "section_m", *[f"max_F{i}_on_span_kN" for i in range(1, 5)], *[f"off_deck_{i}_ms" for i in range(1, 5)],
                     "max_iterations"])
         for r in rows:
             w.writerow([r["deck"], r["load"], r["load_fraction"], r["speed"], r["tyre"], r["trucks"], r["headway"], f"{r['max_dynamic_mm']:.6f}",
-                        f"{r['max_static_mm']:.6f}", f"{r['daf']:.6f}", *[f"{x:.4f}" for x in r["max_force_on_span_kN"]],
+                        f"{r['max_static_mm']:.6f}", f"{r['daf']:.6f}", f"{sec:g}", *[f"{x:.4f}" for x in r["max_force_on_span_kN"]],
                         *[f"{x:.1f}" for x in r["time_off_deck_ms"]], r["iterations"]])
 
 
@@ -348,9 +373,12 @@ def write_report(path, rows, beam, o):
         *headline(rows, o),
         "## The runs",
         "",
-        f"Bridge: simply supported Euler-Bernoulli beam, span {beam.L:g} m, EI {beam.EI:.4g} N·m², "
-        f"{beam.mu:g} kg/m, modal damping {beam.zeta:g}, {beam.modes} modes, first frequency {beam.f1():.2f} Hz. "
-        "It carries one wheel line (half of the deck), the truck's half-vehicle forces unscaled.",
+        (f"Bridge: the modes of `{beam.modes_file}` ({beam.modes} modes, first frequency {beam.f1():.2f} Hz), a {beam.L:g} m path; "
+         f"deflections and DAF at {section_m(beam):g} m along x_m. It carries the truck's half-vehicle forces unscaled."
+         if beam.modes_file else
+         f"Bridge: simply supported Euler-Bernoulli beam, span {beam.L:g} m, EI {beam.EI:.4g} N·m², "
+         f"{beam.mu:g} kg/m, modal damping {beam.zeta:g}, {beam.modes} modes, first frequency {beam.f1():.2f} Hz; deflections and DAF at "
+         f"{section_m(beam):g} m. It carries one wheel line (half of the deck), the truck's half-vehicle forces unscaled."),
         f"Coupling: {o.scheme} scheme, communication step {o.step * 1e3:g} ms. "
         "DAF = largest dynamic midspan deflection / largest static one (the static axle loads at the same "
         "positions, closed-form beam deflection).",

@@ -39,8 +39,14 @@ class Beam:
     EI: float                # bending stiffness, N·m²
     mu: float                # mass per length, kg/m
     zeta: float              # modal damping ratio
-    x0: float = 20.0         # road coordinate of the left support, m
+    x0: float = 20.0         # road coordinate of the left support (a modes file's x_m[0]), m
     modes: int = 10
+    # A bridge by modes: Bridge.fmu's modes_file (then L is the path's length, modes and f1
+    # the file's) and the section where the DAF is taken, m from the path's start (None: the
+    # middle).
+    modes_file: str = ""
+    f1_hz: float | None = None
+    section: float | None = None
 
     @classmethod
     def from_fmu(cls, bridge_fmu, **overrides) -> "Beam":
@@ -53,16 +59,38 @@ class Beam:
             start["modes"] = int(v["n_modes"].start)
         return cls(**{**start, **overrides})
 
+    @classmethod
+    def from_modes(cls, bridge_fmu, modes_file, x0: float = 20.0, section: float | None = None) -> "Beam":
+        """A bridge given by a modes file (the design's JSON) on Bridge.fmu: L the path's length,
+        `section` in m along x_m (None: the middle)."""
+        import json
+        import os
+        d = json.loads(open(modes_file).read())
+        x = d["x_m"]
+        at = None if section is None else section - x[0]
+        return cls.from_fmu(bridge_fmu, L=x[-1] - x[0], x0=x0, modes=len(d["modes"]), modes_file=os.path.abspath(modes_file),
+                            f1_hz=float(d["modes"][0]["f_hz"]), section=at)
+
     def omega(self) -> np.ndarray:
         j = np.arange(1, self.modes + 1)
         return (j * math.pi / self.L) ** 2 * math.sqrt(self.EI / self.mu)
 
     def f1(self) -> float:
-        return self.omega()[0] / (2 * math.pi)
+        return self.f1_hz if self.f1_hz is not None else self.omega()[0] / (2 * math.pi)
 
     def settings(self) -> dict:
-        """The beam as bridge FMU parameter values (the fixture's names)."""
-        return {"L": self.L, "EI": self.EI, "mu": self.mu, "zeta": self.zeta, "x0": self.x0, "n_modes": self.modes}
+        """The beam as bridge FMU parameter values (the fixture's names; a bridge by modes adds
+        modes_file, a section x_out)."""
+        s = {"L": self.L, "EI": self.EI, "mu": self.mu, "zeta": self.zeta, "x0": self.x0, "n_modes": self.modes}
+        if self.modes_file:
+            s["modes_file"] = self.modes_file
+        if self.section is not None:
+            s["x_out"] = self.section
+        return s
+
+    def case_settings(self) -> str:
+        """The bridge part of a `timbertruck couple` case line (texts in double quotes)."""
+        return " ".join(f'{k}="{v}"' if isinstance(v, str) else f"{k}={v!r}" for k, v in self.settings().items())
 
 
 def slab_beam(span: float, x0: float = 20.0) -> Beam:
@@ -184,8 +212,12 @@ class Result:
     iterations: list = field(default_factory=list)
     static_loads: np.ndarray = None
     # midspan deflection of all trucks' static loads at their positions, m (the master's
-    # closed form; NaN for a bridge without the beam's parameters)
+    # closed form or modal static sum; NaN for a bridge without the beam's parameters)
     w_mid_static: np.ndarray = None
+    # the same at the bridge's section x_out, and the dynamic deflection there (NaN for a
+    # bridge without w_out)
+    w_out: np.ndarray = None
+    w_out_static: np.ndarray = None
 
 
 def read_history(path) -> dict:
@@ -204,7 +236,7 @@ def history_result(h: dict, truck: int = 0) -> Result:
     k = truck + 1
     col = lambda name: np.stack([h[f"{name}{i}@{k}"] for i in range(1, 5)], axis=1)
     return Result(h["t"], h["w_mid"], col("F"), col("x"), col("contact").astype(bool), list(h["iterations"][1:].astype(int)),
-                  np.array([h[f"F{i}_static@{k}"][0] for i in range(1, 5)]), h["w_mid_static"])
+                  np.array([h[f"F{i}_static@{k}"][0] for i in range(1, 5)]), h["w_mid_static"], h["w_out"], h["w_out_static"])
 
 
 def read_window_stats(path) -> dict:
@@ -218,7 +250,16 @@ def read_window_stats(path) -> dict:
     return out
 
 
+def section(result: Result):
+    """The dynamic and static deflections at the bridge's section (x_out; for a bridge without
+    w_out the middle)."""
+    if result.w_out is not None and np.all(np.isfinite(result.w_out)) and np.all(np.isfinite(result.w_out_static)):
+        return result.w_out, result.w_out_static
+    return result.w_mid, result.w_mid_static
+
+
 def daf(result: Result) -> float:
-    """Midspan dynamic amplification: the largest dynamic midspan deflection over the largest
+    """Dynamic amplification at the section: the largest dynamic deflection over the largest
     static one, the trucks' static axle loads passing at the same positions."""
-    return float(np.max(result.w_mid) / np.max(result.w_mid_static))
+    dyn, stat = section(result)
+    return float(np.max(dyn) / np.max(stat))

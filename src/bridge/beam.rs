@@ -77,6 +77,33 @@ impl Beam {
             .sum()
     }
 
+    /// Exact static deflection at road coordinate `at` of the loads, m, downward (zero off
+    /// the span): a load P at a from the left support, b = L − a, deflects x ≤ a by
+    /// P·b·x·(L² − b² − x²)/(6·L·EI), and x > a by the mirror image.
+    pub fn static_deflection(&self, at: f64, loads: &[f64], positions: &[f64]) -> f64 {
+        let (l, x) = (self.span, at - self.x0);
+        if !(0.0..=l).contains(&x) {
+            return 0.0;
+        }
+        loads
+            .iter()
+            .zip(positions)
+            .map(|(p, pos)| {
+                let a = pos - self.x0;
+                if !(0.0..=l).contains(&a) {
+                    return 0.0;
+                }
+                let b = l - a;
+                if x <= a {
+                    p * b * x * (l * l - b * b - x * x) / (6.0 * l * self.ei)
+                } else {
+                    let xr = l - x;
+                    p * a * xr * (l * l - a * a - xr * xr) / (6.0 * l * self.ei)
+                }
+            })
+            .sum()
+    }
+
     /// Exact static midspan deflection of the loads, m, downward.
     pub fn static_midspan_deflection(&self, loads: &[f64], positions: &[f64]) -> f64 {
         loads
@@ -157,6 +184,19 @@ mod tests {
             b.step_mode(j, &mut q, &mut qd, force, h);
             assert!((q - y).abs() < 1e-12 && (qd - yd).abs() < 1e-9, "ζ = {zeta}: {q} {qd} vs {y} {yd}");
         }
+    }
+
+    /// The deflection anywhere: at midspan the midspan formula, and Maxwell–Betti symmetry
+    /// (the deflection at x from a load at a equals that at a from the load at x).
+    #[test]
+    fn static_deflection_anywhere() {
+        let b = beam();
+        let (f, x) = ([1e5, 5e4], [23.0, 27.5]);
+        let mid = b.x0 + b.span / 2.0;
+        assert!((b.static_deflection(mid, &f, &x) - b.static_midspan_deflection(&f, &x)).abs() < 1e-15);
+        let (u, v) = (b.static_deflection(26.1, &[1.0], &[21.3]), b.static_deflection(21.3, &[1.0], &[26.1]));
+        assert!((u - v).abs() < 1e-22 && u > 0.0, "{u} {v}");
+        assert_eq!(b.static_deflection(19.0, &f, &x), 0.0);
     }
 
     /// The static modal series converges to the closed-form deflection and moment.

@@ -8,6 +8,10 @@
 //! is between A and B (master::window_stats: the FMU's definition of DLC and time without
 //! contact, on the communication points).
 //!
+//! A bridge's String parameter is given in double quotes without spaces, e.g.
+//! `modes_file="/data/bridge.json"` (relative names are looked up in the bridge FMU's
+//! resources, as the FMU does).
+//!
 //! A case file has one case per line, `NAME | truck settings | bridge settings | run
 //! settings`, each settings part `name=value` pairs separated by spaces, e.g.
 //! `a | Vx=20 load_fraction=1 tyre_liftoff=0 | L=10 EI=2.2e9 | h=0.001 t_end=1.6 scheme=iterated`.
@@ -54,9 +58,22 @@ pub fn parse_cases(text: &str) -> Result<Vec<Case>> {
         if name.is_empty() || name.contains(['/', '\\']) {
             return Err(format!("line {line}: the case name '{name}' must be non-empty and contain no path separator"));
         }
-        let values = |p: &str| -> Result<Vec<(String, f64)>> { pairs(p, line)?.into_iter().map(|(k, v)| Ok((k.clone(), number(&k, &v, line)?))).collect() };
+        let values = |p: &str| -> Result<Vec<(String, f64)>> {
+            pairs(p, line)?
+                .into_iter()
+                .map(|(k, v)| if v.starts_with('"') { Err(format!("line {line}: {k} = {v}: text values are for the bridge's String parameters")) } else { Ok((k.clone(), number(&k, &v, line)?)) })
+                .collect()
+        };
         let trucks = parts[1].split(';').map(values).collect::<Result<Vec<_>>>()?;
-        let mut case = Case { name, trucks, bridge: values(parts[2])?, h: 1e-3, t_end: f64::NAN, scheme: Scheme::Iterated, window: None, tol: 1e-10, max_iter: 50 };
+        // The bridge's settings: numbers, and texts in double quotes (no spaces, | or ;).
+        let (mut bridge, mut bridge_texts) = (Vec::new(), Vec::new());
+        for (k, v) in pairs(parts[2], line)? {
+            match v.strip_prefix('"').and_then(|t| t.strip_suffix('"')) {
+                Some(text) => bridge_texts.push((k, text.to_string())),
+                None => bridge.push((k.clone(), number(&k, &v, line)?)),
+            }
+        }
+        let mut case = Case { name, trucks, bridge, bridge_texts, h: 1e-3, t_end: f64::NAN, scheme: Scheme::Iterated, window: None, tol: 1e-10, max_iter: 50 };
         let (mut from, mut to) = (None, None);
         for (k, v) in pairs(parts[3], line)? {
             match k.as_str() {
@@ -203,6 +220,9 @@ mod tests {
         assert_eq!(two[0].trucks.len(), 2);
         assert_eq!(two[0].trucks[1][1], ("x_start".into(), -30.0));
         assert_eq!((c[0].h, c[0].t_end, c[0].scheme), (0.002, 1.5, Scheme::Jacobi));
+        let m = parse_cases("m | Vx=20 | modes_file=\"/data/bridge.json\" x0=15 | t_end=1").unwrap();
+        assert_eq!((m[0].bridge_texts.clone(), m[0].bridge.clone()), (vec![("modes_file".into(), "/data/bridge.json".into())], vec![("x0".into(), 15.0)]));
+        assert!(parse_cases("m | road=\"x\" | | t_end=1").is_err(), "a text for the truck");
         let w = parse_cases("c | | | t_end=1 stats_from=20 stats_to=30").unwrap();
         assert_eq!(w[0].window, Some((20.0, 30.0)));
         for bad in ["a | | | t_end=1 stats_from=2", "a | | | t_end=1 stats_from=3 stats_to=2", "a | Vx=x | | t_end=1", "a | | | t_end=1 scheme=euler", "a | | |", "a/b | | | t_end=1", "a | | | t_end=1 foo=2", "a | Vx | | t_end=1"] {

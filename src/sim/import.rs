@@ -191,6 +191,12 @@ impl Fmu {
         Ok(Fmu { _lib: lib, fns, guid, model_identifier: id, resources, variables })
     }
 
+    /// The folder of the FMU's resources (extracted).
+    pub fn resource_dir(&self) -> PathBuf {
+        let s = self.resources.to_string_lossy();
+        PathBuf::from(s.trim_start_matches("file://").replace("%20", " "))
+    }
+
     pub fn vr(&self, name: &str) -> Result<u32> {
         self.variables.get(name).map(|v| v.0).ok_or_else(|| format!("{} has no variable {name}", self.model_identifier))
     }

@@ -43,6 +43,8 @@ pub struct Case {
     pub name: String,
     pub trucks: Vec<Vec<(String, f64)>>,
     pub bridge: Vec<(String, f64)>,
+    /// The bridge's String parameters (e.g. modes_file).
+    pub bridge_texts: Vec<(String, String)>,
     pub h: f64,
     pub t_end: f64,
     pub scheme: Scheme,
@@ -58,11 +60,14 @@ pub struct Case {
 /// truck k (1-based) the [`TRUCK_COLUMNS`] named `<column>@k`, e.g. `F1@2` (the static loads
 /// are constant columns: one value per row, not packed into rows).
 ///
-/// `w_mid_static`: the midspan deflection (m, downward) of the trucks' static axle loads at
-/// the same positions, the reference of the dynamic amplification, by the closed form of
-/// [`crate::bridge::beam`] for a bridge with the beam's parameters (L, EI, x0); NaN for a
-/// bridge without them.
-pub const COLUMNS: [&str; 4] = ["t", "w_mid", "w_mid_static", "iterations"];
+/// `w_mid_static` and `w_out_static`: the deflection (m, downward) of the trucks' static axle
+/// loads at the same positions, at the middle and at the bridge's section `x_out` (`w_out`
+/// its dynamic deflection there), the references of the dynamic amplification. For a bridge
+/// by modes (`modes_file`) by the modal static sum of its modes
+/// ([`crate::bridge::modes::ModalBridge::static_deflection`]), for a bridge with the beam's
+/// parameters (L, EI, x0) by the beam's closed form; NaN for any other bridge (and `w_out`
+/// NaN for a bridge without it).
+pub const COLUMNS: [&str; 6] = ["t", "w_mid", "w_mid_static", "w_out", "w_out_static", "iterations"];
 pub const TRUCK_COLUMNS: [&str; 16] =
     ["F1", "F2", "F3", "F4", "x1", "x2", "x3", "x4", "contact1", "contact2", "contact3", "contact4", "F1_static", "F2_static", "F3_static", "F4_static"];
 
@@ -291,13 +296,54 @@ impl<'i> Iteration<'i> {
     }
 }
 
-/// The bridge as the closed-form beam, for the static reference: from its parameters L, EI
-/// and x0 after initialization, if it has them.
-fn static_beam(bridge: &Fmu, inst: &Instance) -> Result<Option<crate::bridge::beam::Beam>> {
-    let Ok(vrs) = bridge.vr_array(["L", "EI", "x0"]) else { return Ok(None) };
-    let mut v = [0.0; 3];
-    inst.get(&vrs, &mut v)?;
-    Ok(Some(crate::bridge::beam::Beam { span: v[0], ei: v[1], x0: v[2], ..crate::bridge::DEFAULT_BEAM }))
+/// What the static references are computed from.
+enum StaticBridge {
+    Beam(crate::bridge::beam::Beam),
+    /// The modes, the road coordinate of x_m[0].
+    Modes(crate::bridge::modes::ModalBridge, f64),
+}
+
+impl StaticBridge {
+    /// The bridge from its parameters after initialization: its modes file if one is set
+    /// (relative names in the bridge FMU's resources, as the FMU reads them), else the beam of
+    /// L, EI and x0 if it has them. Also the road coordinates of its middle and of x_out.
+    fn of(bridge: &Fmu, inst: &Instance, texts: &[(String, String)]) -> Result<Option<(StaticBridge, f64, f64)>> {
+        let Ok(vrs) = bridge.vr_array(["L", "EI", "x0"]) else { return Ok(None) };
+        let mut v = [0.0; 3];
+        inst.get(&vrs, &mut v)?;
+        let x_out = match bridge.vr("x_out") {
+            Ok(vr) => {
+                let mut x = [0.0];
+                inst.get(&[vr], &mut x)?;
+                x[0]
+            }
+            Err(_) => -1.0,
+        };
+        let file = texts.iter().rev().find(|(k, _)| k == "modes_file").map(|(_, v)| v.as_str()).filter(|f| !f.trim().is_empty());
+        let (sb, length) = match file {
+            Some(f) => {
+                let path = crate::model::road::resolve_profile_path(f, Some(&bridge.resource_dir()));
+                let m = crate::bridge::modes::ModalBridge::read(&path)?;
+                let length = m.x[m.x.len() - 1] - m.x[0];
+                (StaticBridge::Modes(m, v[2]), length)
+            }
+            None => (StaticBridge::Beam(crate::bridge::beam::Beam { span: v[0], ei: v[1], x0: v[2], ..crate::bridge::DEFAULT_BEAM }), v[0]),
+        };
+        let mid = v[2] + length / 2.0;
+        let out = v[2] + if x_out < 0.0 { length / 2.0 } else { x_out };
+        Ok(Some((sb, mid, out)))
+    }
+
+    /// The static deflection at road coordinate `at` of loads `f` at road coordinates `x`.
+    fn deflection(&self, at: f64, f: &[f64], x: &[f64]) -> f64 {
+        match self {
+            StaticBridge::Beam(b) => b.static_deflection(at, f, x),
+            StaticBridge::Modes(m, x0) => {
+                let path: Vec<f64> = x.iter().map(|p| p - x0 + m.x[0]).collect();
+                m.static_deflection(at - x0 + m.x[0], f, &path)
+            }
+        }
+    }
 }
 
 /// Axle group `axle` (0..4) of truck `truck` (0-based): its force statistics (the FMU's
@@ -352,24 +398,36 @@ pub fn cosimulate(truck: &Fmu, bridge: &Fmu, case: &Case) -> Result<History> {
     for (tr, values) in f.trucks.iter().zip(&case.trucks) {
         tr.initialize(values, stop)?;
     }
-    f.bridge.initialize(&case.bridge, stop)?;
+    f.bridge.setup(stop)?;
+    f.bridge.set_values(&case.bridge)?;
+    for (k, v) in &case.bridge_texts {
+        f.bridge.set_string(k, v)?;
+    }
+    f.bridge.enter_initialization()?;
+    f.bridge.exit_initialization()?;
     let mut statics = vec![[0.0; 4]; n_trucks];
     for (tr, st) in f.trucks.iter().zip(statics.iter_mut()) {
         tr.get(&statics_vr, st)?;
     }
-    let beam = static_beam(bridge, &f.bridge)?;
-    let static_mid = |sig: &[Signals]| -> f64 {
-        let Some(b) = &beam else { return f64::NAN };
-        sig.iter().zip(&statics).map(|(s, st)| b.static_midspan_deflection(st, &s.x)).sum()
+    let reference = StaticBridge::of(bridge, &f.bridge, &case.bridge_texts)?;
+    // The static deflections at the middle and at x_out of every truck's static loads.
+    let statics_at = |sig: &[Signals]| -> [f64; 2] {
+        let Some((b, mid, out)) = &reference else { return [f64::NAN; 2] };
+        [*mid, *out].map(|at| sig.iter().zip(&statics).map(|(s, st)| b.deflection(at, st, &s.x)).sum())
     };
+    let b_out = bridge.vr("w_out").ok();
     let mut sig = vec![Signals::default(); n_trucks];
     f.read(&mut sig, true)?;
     let names = column_names(n_trucks);
     let mut rows = Vec::with_capacity((n + 1) * names.len());
-    let mut mid = [0.0];
+    let (mut mid, mut out) = ([0.0], [f64::NAN]);
     let mut push = |rows: &mut Vec<f64>, k: usize, it: usize, sig: &mut [Signals]| -> Result {
         f.bridge.get(&b_mid, &mut mid)?;
-        rows.extend_from_slice(&[k as f64 * case.h, mid[0], static_mid(sig), it as f64]);
+        if let Some(vr) = b_out {
+            f.bridge.get(&[vr], &mut out)?;
+        }
+        let [sm, so] = statics_at(sig);
+        rows.extend_from_slice(&[k as f64 * case.h, mid[0], sm, out[0], so, it as f64]);
         for ((s, st), (tr, w)) in sig.iter_mut().zip(&statics).zip(f.trucks.iter().zip(&f.wires)) {
             tr.get_bool(&w.t_c, &mut s.c)?;
             rows.extend_from_slice(&s.f);

@@ -72,3 +72,35 @@ def test_a_bad_file_is_refused_with_the_problem_named(our_bridge_fmu, tmp_path, 
         simulate_fmu(our_bridge_fmu, stop_time=0.01, start_values={"modes_file": str(path)},
                      logger=lambda env, name, status, category, message: messages.append(message.decode()))
     assert any("modes_file" in m and needle in m for m in messages), messages
+
+
+def test_the_bridge_command_on_modes_equals_the_beam(master, fmu_path, our_bridge_fmu, tmp_path):
+    """`timbertruck bridge --bridge-modes FILE [--section X]` on the report's beam written as a
+    modes file (40 modes) against the same command on the beam with 40 modes: the dynamics are
+    the same modes (equal to rounding), the static references the closed form against the
+    modal static sum, whose terms fall as 1/j⁴: after 40 modes Σ_{j>40} 1/j⁴ ≈ 5e-6 of the
+    first term is missing (2.8e-6 measured on the DAF), so 1e-5."""
+    import csv
+    import os
+    import subprocess
+    import sys
+    f = beam_modes_file(tmp_path / "ss40.json", cp.Beam(modes=40))
+    common = ["--loads", "full", "--speeds", "20", "--decks", "joint", "--liftoff", "off", "--no-plots", "--jobs", "1",
+              "--fmu", fmu_path, "--bridge-fmu", our_bridge_fmu]
+    env = {**os.environ, "TIMBERTRUCK_PYTHON": sys.executable}
+
+    def run(name, *extra):
+        r = subprocess.run([master, "bridge", "--out", str(tmp_path / name), *common, *extra], capture_output=True, text=True, env=env)
+        assert r.returncode == 0, r.stderr[-3000:]
+        return next(csv.DictReader(open(tmp_path / name / "daf.csv")))
+
+    for section in (None, 3.3):
+        extra = [] if section is None else ["--section", str(section)]
+        beam = run(f"beam{section}", "--modes", "40", *extra)
+        modes = run(f"modes{section}", "--bridge-modes", f, *extra)
+        assert beam["section_m"] == modes["section_m"] == ("5" if section is None else "3.3")
+        for col in ("daf", "max_dynamic_midspan_mm", "max_static_midspan_mm"):
+            assert abs(float(beam[col]) - float(modes[col])) <= 1e-5 * abs(float(beam[col])), (section, col, beam[col], modes[col])
+        assert float(modes["daf"]) > 1.0
+    md = (tmp_path / "modes3.3" / "daf.md").read_text()
+    assert "the modes of" in md and "at 3.3 m along x_m" in md

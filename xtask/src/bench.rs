@@ -286,6 +286,7 @@ fn coupled_crossing(vx: f64, truck_extra: &[(&str, f64)]) -> Result<Crossing> {
             t
         }],
         bridge: v(&[("L", 10.0), ("EI", 2.2e9), ("mu", 5250.0), ("zeta", 0.022), ("x0", 20.0), ("n_modes", 10.0)]),
+        bridge_texts: Vec::new(),
         h: 1e-3,
         // the last axle group off the span (x0 + L + s4), then 0.1 s
         t_end: (20.0 + 10.0 + timbertruck::model::Params::default().s4) / vx + 0.1,
