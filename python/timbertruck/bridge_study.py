@@ -328,11 +328,7 @@ def platoon(o, out):
 
 def section_m(beam):
     """The section of the deflection columns, m along the bridge (x_m for a bridge by modes)."""
-    start = 0.0
-    if beam.modes_file:
-        import json
-        start = json.loads(open(beam.modes_file).read())["x_m"][0]
-    return start + (beam.L / 2 if beam.section is None else beam.section)
+    return beam.path_start + (beam.L / 2 if beam.section is None else beam.section)
 
 
 def write_csv(path, rows, beam=None):

@@ -47,6 +47,7 @@ class Beam:
     modes_file: str = ""
     f1_hz: float | None = None
     section: float | None = None
+    path_start: float = 0.0  # x_m[0] of a modes file (its coordinates along the path), m
 
     @classmethod
     def from_fmu(cls, bridge_fmu, **overrides) -> "Beam":
@@ -69,7 +70,7 @@ class Beam:
         x = d["x_m"]
         at = None if section is None else section - x[0]
         return cls.from_fmu(bridge_fmu, L=x[-1] - x[0], x0=x0, modes=len(d["modes"]), modes_file=os.path.abspath(modes_file),
-                            f1_hz=float(d["modes"][0]["f_hz"]), section=at)
+                            f1_hz=float(d["modes"][0]["f_hz"]), section=at, path_start=float(x[0]))
 
     def omega(self) -> np.ndarray:
         j = np.arange(1, self.modes + 1)
@@ -82,6 +83,7 @@ class Beam:
         """The beam as bridge FMU parameter values (the fixture's names; a bridge by modes adds
         modes_file, a section x_out)."""
         s = {"L": self.L, "EI": self.EI, "mu": self.mu, "zeta": self.zeta, "x0": self.x0, "n_modes": self.modes}
+        # (path_start and f1_hz are read from the file; they are not settings of the FMU)
         if self.modes_file:
             s["modes_file"] = self.modes_file
         if self.section is not None:

@@ -57,6 +57,13 @@ pub fn trafikverket_amplification(v: f64, l: f64) -> f64 {
     (180.0 + 8.0 * (v * 3.6 - 10.0)) / (20.0 + l) / 100.0
 }
 
+/// The road coordinate of the section `x_out` (distance from the start of a path of `length`
+/// m that starts at road coordinate `x0`; negative: the middle): where Bridge.fmu reads
+/// `w_out`, and where the master takes its static reference.
+pub fn section_position(x0: f64, length: f64, x_out: f64) -> f64 {
+    x0 + if x_out < 0.0 { length / 2.0 } else { x_out }
+}
+
 /// Start value of the load positions: far from the span.
 pub const OFF_SPAN: f64 = -1e9;
 
@@ -84,18 +91,17 @@ impl BridgeFmu {
 
     /// A modes file's path coordinate (x_m) of road coordinate x: its x_m[0] lies at x0.
     fn path_position(&self, x: f64) -> f64 {
-        let start = self.by_modes.as_ref().map_or(0.0, |m| m.x[0]);
-        x - self.beam.x0 + start
+        self.by_modes.as_ref().map_or(x - self.beam.x0, |m| m.path_coordinate(self.beam.x0, x))
     }
 
     /// The path's length, m: the beam's span, or x_m[-1] − x_m[0].
     fn path_length(&self) -> f64 {
-        self.by_modes.as_ref().map_or(self.beam.span, |m| m.x[m.x.len() - 1] - m.x[0])
+        self.by_modes.as_ref().map_or(self.beam.span, |m| m.length())
     }
 
     /// Road coordinate of the section of w_out.
     fn out_position(&self) -> f64 {
-        self.beam.x0 + if self.x_out < 0.0 { self.path_length() / 2.0 } else { self.x_out }
+        section_position(self.beam.x0, self.path_length(), self.x_out)
     }
 
     /// The generalised force of every mode: the beam's per unit midspan deflection
@@ -142,8 +148,8 @@ impl BridgeFmu {
         if m.modes.len() > MAX_MODES {
             return Err(Fault::refuse(format!("modes_file {:?} refused: {} modes, at most {MAX_MODES}", self.modes_file, m.modes.len())));
         }
-        if self.x_out > m.x[m.x.len() - 1] - m.x[0] {
-            return Err(Fault::refuse(format!("x_out = {} refused: beyond the path of modes_file ({} m long)", self.x_out, m.x[m.x.len() - 1] - m.x[0])));
+        if self.x_out > m.length() {
+            return Err(Fault::refuse(format!("x_out = {} refused: beyond the path of modes_file ({} m long)", self.x_out, m.length())));
         }
         self.by_modes = Some(Arc::new(m));
         Ok(())

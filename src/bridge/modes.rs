@@ -122,6 +122,17 @@ impl ModalBridge {
         Ok(ModalBridge { x, modes, source, text: text.to_string() })
     }
 
+    /// The path's length, m: x_m[-1] − x_m[0].
+    pub fn length(&self) -> f64 {
+        self.x[self.x.len() - 1] - self.x[0]
+    }
+
+    /// The path coordinate (x_m) of road coordinate `road_x`, the path's start x_m[0] lying at
+    /// road coordinate `x0`.
+    pub fn path_coordinate(&self, x0: f64, road_x: f64) -> f64 {
+        road_x - x0 + self.x[0]
+    }
+
     /// Where a load at `pos` sits: the interval index and the spline's weights, or None off
     /// the bridge.
     #[inline]

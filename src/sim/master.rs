@@ -324,13 +324,12 @@ impl StaticBridge {
             Some(f) => {
                 let path = crate::model::road::resolve_profile_path(f, Some(&bridge.resource_dir()));
                 let m = crate::bridge::modes::ModalBridge::read(&path)?;
-                let length = m.x[m.x.len() - 1] - m.x[0];
+                let length = m.length();
                 (StaticBridge::Modes(m, v[2]), length)
             }
             None => (StaticBridge::Beam(crate::bridge::beam::Beam { span: v[0], ei: v[1], x0: v[2], ..crate::bridge::DEFAULT_BEAM }), v[0]),
         };
-        let mid = v[2] + length / 2.0;
-        let out = v[2] + if x_out < 0.0 { length / 2.0 } else { x_out };
+        let (mid, out) = (crate::bridge::section_position(v[2], length, -1.0), crate::bridge::section_position(v[2], length, x_out));
         Ok(Some((sb, mid, out)))
     }
 
@@ -339,8 +338,8 @@ impl StaticBridge {
         match self {
             StaticBridge::Beam(b) => b.static_deflection(at, f, x),
             StaticBridge::Modes(m, x0) => {
-                let path: Vec<f64> = x.iter().map(|p| p - x0 + m.x[0]).collect();
-                m.static_deflection(at - x0 + m.x[0], f, &path)
+                let path: Vec<f64> = x.iter().map(|&p| m.path_coordinate(*x0, p)).collect();
+                m.static_deflection(m.path_coordinate(*x0, at), f, &path)
             }
         }
     }
