@@ -5,7 +5,8 @@
 //! - `run`: one default run through the FMU;
 //! - `trafikverket`: Trafikverket's dynamic amplification (report eq. 1);
 //! - `bridge`, `montecarlo`: the Python studies of the `timbertruck` package (`pip install
-//!   ./python`), run with this binary as their co-simulation master.
+//!   ./python`), run with this binary as their co-simulation master;
+//! - `modes`: a bridge's modes file from the user's OpenSees model (the package, openseespy).
 
 use std::process::{Command, ExitCode};
 
@@ -17,7 +18,8 @@ const USAGE: &str = "usage: timbertruck <command> [options]   (timbertruck <comm
   run           one run through the FMU: the full-load truck at 20 m/s over the speed bump
   trafikverket  Trafikverket's dynamic amplification (report eq. 1) for speeds and lengths
   bridge        the truck on a bridge FMU: midspan dynamic amplification (Python package)
-  montecarlo    ISO road realisations × speeds × loads × spans on Dask (Python package)";
+  montecarlo    ISO road realisations × speeds × loads × spans on Dask (Python package)
+  modes         a bridge's modes file for Bridge.fmu from an OpenSees model (Python package, openseespy)";
 
 const TRAFIKVERKET: &str = "timbertruck trafikverket --speeds LIST --lengths LIST
   prints CSV speed_m_s,length_m,amplification: (180 + 8·(v_kmh − 10)) / (20 + L) % as a
@@ -53,16 +55,26 @@ fn trafikverket(args: &[String]) -> Result {
 /// this command and leaves out --master (TIMBERTRUCK_PROG, TIMBERTRUCK_PASSED: see the
 /// package's `_cli`); a launcher that passes more options (`cargo xtask bridge`) has set them.
 fn python(command: &str, module: &str, args: &[String]) -> Result {
+    python_with(command, module, args, true)
+}
+
+/// A command of the Python package; `master`: it couples FMUs, with this binary as the master.
+fn python_with(command: &str, module: &str, args: &[String], master: bool) -> Result {
     let python = std::env::var_os("TIMBERTRUCK_PYTHON").unwrap_or_else(|| "python3".into());
     let me = std::env::current_exe().map_err(|e| format!("cannot find this binary: {e}"))?;
-    let passed = match std::env::var("TIMBERTRUCK_PASSED") {
-        Ok(p) if !p.is_empty() => format!("{p},--master"),
-        _ => "--master".into(),
+    let passed = match (std::env::var("TIMBERTRUCK_PASSED"), master) {
+        (Ok(p), true) if !p.is_empty() => format!("{p},--master"),
+        (Ok(p), false) => p,
+        (_, true) => "--master".into(),
+        (_, false) => String::new(),
     };
     let prog = std::env::var("TIMBERTRUCK_PROG").unwrap_or_else(|_| format!("timbertruck {command}"));
-    let status = Command::new(&python)
-        .args(["-m", module, "--master"])
-        .arg(me)
+    let mut c = Command::new(&python);
+    c.args(["-m", module]);
+    if master {
+        c.arg("--master").arg(me);
+    }
+    let status = c
         .args(args)
         .env("TIMBERTRUCK_PASSED", passed)
         .env("TIMBERTRUCK_PROG", prog)
@@ -96,6 +108,7 @@ fn main() -> ExitCode {
         Some("trafikverket") => trafikverket(rest),
         Some("bridge") => python("bridge", "timbertruck.bridge_study", rest),
         Some("montecarlo") => python("montecarlo", "timbertruck.montecarlo", rest),
+        Some("modes") => python_with("modes", "timbertruck.modes", rest, false),
         Some("help" | "--help" | "-h") | None => {
             println!("{USAGE}");
             Ok(())

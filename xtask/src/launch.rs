@@ -1,4 +1,4 @@
-//! Thin launchers of the product: `cargo xtask study|run|bridge|montecarlo` build the FMUs and
+//! Thin launchers of the product: `cargo xtask study|run|bridge|montecarlo|modes` build the FMUs and
 //! the `timbertruck` command, and run that command with them (and, for the Python studies and
 //! the plots, the pinned venv with the `timbertruck` package installed).
 
@@ -30,6 +30,10 @@ pub fn cmd(command: &str, args: &[String]) -> Result {
             }
             return Ok(());
         }
+        return run(c.args(args));
+    }
+    if command == "modes" {
+        // the user's model in, a modes file out: no FMU needed
         return run(c.args(args));
     }
     let given = |flag: &str| args.iter().any(|a| a == flag || a.starts_with(&format!("{flag}=")));

@@ -20,7 +20,8 @@ The product, built and run with the FMUs (`timbertruck <command> --help` lists t
   study   the report's load × speed × road sweep through the FMU
   run     default simulation through the FMU (full load, 20 m/s, the report's bump)
   bridge  the truck coupled with a bridge FMU: midspan dynamic amplification
-  montecarlo  ISO road realisations × speeds × loads × spans on Dask: DLC, peak loads, DAF";
+  montecarlo  ISO road realisations × speeds × loads × spans on Dask: DLC, peak loads, DAF
+  modes   a bridge's modes file for Bridge.fmu from the user's OpenSees (openseespy) model";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -28,7 +29,7 @@ fn main() -> ExitCode {
     let result = match args.first().map(String::as_str) {
         Some("fmu") => fmu::cmd(rest),
         Some("md") => fmu::write_model_description().map(|_| ()),
-        Some(c @ ("run" | "study" | "bridge" | "montecarlo")) => launch::cmd(c, rest),
+        Some(c @ ("run" | "study" | "bridge" | "montecarlo" | "modes")) => launch::cmd(c, rest),
         Some("cli") => launch::cli_path().map(|p| println!("{}", p.display())),
         Some("test") => testcmd::cmd(rest),
         Some("bench") => bench::cmd(rest),

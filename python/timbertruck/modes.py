@@ -1,0 +1,291 @@
+"""`timbertruck modes`: a bridge's modes along the wheel path from the user's own OpenSees
+model, as the JSON file Bridge.fmu's `modes_file` takes (the design's "Bridges given by modes").
+
+    timbertruck modes --opensees bridge.py --nodes 1:141 --modes 20 --zeta 0.02 --out bridge.json
+
+The script (openseespy) builds the model: nodes, elements with their masses, supports. It
+analyses nothing; it runs under the module name `__timbertruck_modes__`, so that code under
+`if __name__ == "__main__":` (an analysis of the user's own) does not run. This command then
+runs OpenSees' eigen analysis and writes, for the first N modes that move the wheel path
+vertically, f (Hz), ζ and the vertical displacement of the path's nodes.
+
+- The path: `--nodes` lists node tags in order along the wheel path, as ranges `A:B` (A to B,
+  both included, by step 1 or −1) and single tags, comma-separated (`1:40,101,41:80`).
+  x_m is the distance along them from the first node (the sum of the straight-line distances
+  between consecutive nodes), m.
+- Vertical: DOF 2 (y) of a 2D model (ndm 2), DOF 3 (z) of a 3D one, upward positive;
+  `--vertical-dof` overrides it (a 3D model with y up: `--vertical-dof 2`).
+- Which modes move the path vertically: a mode's largest vertical displacement on the path
+  against its largest translation of the path in any direction. A mode below `--min-vertical`
+  (default 0.05) is skipped and listed with its dominant motion: along the path (axial,
+  longitudinal sway), across it (lateral), or none of the path's nodes translating (torsion of
+  a spine model, a pier's own mode). In a straight bridge the ratio is 1 or ~1e-12; a
+  coupled mode of a curved or skewed deck between those is kept where it reaches the bound.
+- Mass normalisation: OpenSees' eigenvectors are normalised to φᵀMφ = 1. This is checked on
+  the model's own mass matrix (OpenSees' GimmeMCK integrator, models of up to 6000 DOFs), each
+  kept mode to 1e-6; a mode off by more is rescaled with that matrix and reported.
+- Wheel lines: the truck is a half vehicle, one wheel line. A model of one wheel line's share
+  of the deck takes its forces as they are (the default, `--wheel-lines 1`); a 2D model of the
+  whole deck carries both wheel lines: `--wheel-lines 2` scales the shapes by √2, which is
+  the same as the whole deck's modes under twice the forces (each mode's force and its
+  displacement both scale by √2) and equals the half-deck model (half the mass and stiffness:
+  the same frequencies, shapes √2 larger). A 3D model loaded along one wheel line's nodes
+  carries that line only.
+- Units: the file is SI (m, kg, s). A model in other units must be converted first (its
+  shapes are 1/√(mass unit) and its frequencies follow its own time unit).
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import datetime
+import json
+import math
+import os
+import runpy
+import sys
+
+import numpy as np
+
+from . import _cli
+
+MAX_MODES = 100  # Bridge.fmu's MAX_FILE_MODES
+MASS_CHECK_MAX_DOFS = 6000  # the dense mass matrix of the check: 6000² doubles = 288 MB
+NORM_TOL = 1e-6
+
+
+def parse_nodes(spec: str) -> list[int]:
+    """`1:5,9,12:10` → [1, 2, 3, 4, 5, 9, 12, 11, 10]."""
+    tags = []
+    for part in spec.split(","):
+        part = part.strip()
+        try:
+            if ":" in part:
+                a, b = (int(s) for s in part.split(":"))
+                tags += list(range(a, b + 1)) if b >= a else list(range(a, b - 1, -1))
+            else:
+                tags.append(int(part))
+        except ValueError:
+            raise ValueError(f"--nodes: '{part}' is neither a node tag nor a range A:B") from None
+    if len(tags) < 2:
+        raise ValueError(f"--nodes {spec}: the path needs at least 2 nodes")
+    if len(set(tags)) != len(tags):
+        dup = sorted({t for t in tags if tags.count(t) > 1})
+        raise ValueError(f"--nodes {spec}: node(s) {dup} listed more than once")
+    return tags
+
+
+def path_positions(ops, tags) -> np.ndarray:
+    """Distance along the path from its first node, m."""
+    c = np.array([ops.nodeCoord(t) for t in tags], dtype=float)
+    d = np.linalg.norm(np.diff(c, axis=0), axis=1)
+    for i, di in enumerate(d):
+        if not di > 0.0:
+            raise ValueError(f"--nodes: nodes {tags[i]} and {tags[i + 1]} are at the same place {c[i].tolist()}")
+    return np.concatenate([[0.0], np.cumsum(d)])
+
+
+@contextlib.contextmanager
+def _quiet_stderr():
+    """OpenSees' own messages (C++, file descriptor 2) silenced."""
+    sys.stderr.flush()
+    saved = os.dup(2)
+    try:
+        with open(os.devnull, "w") as null:
+            os.dup2(null.fileno(), 2)
+        yield
+    finally:
+        os.dup2(saved, 2)
+        os.close(saved)
+
+
+def mass_matrix(ops):
+    """The model's mass matrix (dense), its size and the equation numbers {node: [eq per dof]}
+    (−1: a constrained DOF); the matrix is None when the model is too large for the dense
+    check."""
+    # the dense matrix of every DOF (constrained ones included) bounds the check's memory
+    dofs = sum(ops.getNDF(t)[0] for t in ops.getNodeTags())
+    if dofs > MASS_CHECK_MAX_DOFS:
+        return None, dofs, {}
+    ops.wipeAnalysis()
+    ops.system("FullGeneral")
+    ops.numberer("Plain")
+    ops.constraints("Transformation")
+    ops.algorithm("Linear")
+    ops.integrator("GimmeMCK", 1.0, 0.0, 0.0)
+    ops.analysis("Transient")
+    # The step forms A = M and solves with it, which fails where M is singular (DOFs without
+    # mass); the matrix is formed all the same, and nothing moves (no load). OpenSees' warning
+    # of that failure would only confuse.
+    with _quiet_stderr():
+        ops.analyze(1, 0.0)
+    n = ops.systemSize()
+    m = np.array(ops.printA("-ret")).reshape(n, n)
+    eqs = {t: ops.nodeDOFs(t) for t in ops.getNodeTags()}
+    ops.wipeAnalysis()
+    return m, n, eqs
+
+
+def eigenvector(ops, mode: int, size: int, eqs) -> np.ndarray:
+    phi = np.zeros(size)
+    for t, dofs in eqs.items():
+        for d, eq in enumerate(dofs):
+            if eq >= 0:
+                phi[eq] = ops.nodeEigenvector(t, mode, d + 1)
+    return phi
+
+
+def classify(ops, tags, mode, vertical, ndm, direction):
+    """(vertical share, what the mode does to the path): the largest vertical displacement of
+    the path against its largest translation; the dominant motion when it is not vertical."""
+    u = np.array([[ops.nodeEigenvector(t, mode, d + 1) for d in range(ndm)] for t in tags])
+    total = float(np.max(np.linalg.norm(u, axis=1)))
+    if not total > 0.0:
+        return 0.0, "no translation of the path's nodes (torsion, or a mode elsewhere in the model)"
+    share = float(np.max(np.abs(u[:, vertical - 1]))) / total
+    along = float(np.max(np.abs(u @ direction))) / total
+    what = "along the path (axial, longitudinal)" if along >= 0.5 else "across the path (lateral)"
+    return share, what
+
+
+def extract(script, nodes, n_modes, zeta, vertical_dof=None, min_vertical=0.05, wheel_lines=1, log=print):
+    """Runs `script`, OpenSees' eigen analysis, and returns the design's JSON document (a dict)
+    and a list of the skipped modes [(number, f_hz, share, what)]."""
+    import openseespy.opensees as ops
+
+    if not 1 <= n_modes <= MAX_MODES:
+        raise ValueError(f"--modes {n_modes}: 1 to {MAX_MODES} modes (Bridge.fmu's limit)")
+    zetas = list(zeta) if isinstance(zeta, (list, tuple)) else [zeta] * n_modes
+    if len(zetas) != n_modes:
+        raise ValueError(f"--zeta: {len(zetas)} values for {n_modes} modes (give one, or one per mode)")
+    for z in zetas:
+        if not 0.0 <= z < 1.0:
+            raise ValueError(f"--zeta {z}: a damping ratio lies in [0, 1)")
+    if not wheel_lines >= 1:
+        raise ValueError(f"--wheel-lines {wheel_lines}: 1 (a wheel line's share of the deck) or more")
+    tags = parse_nodes(nodes) if isinstance(nodes, str) else list(nodes)
+
+    ops.wipe()
+    argv = sys.argv
+    sys.argv = [str(script)]
+    try:
+        runpy.run_path(str(script), run_name="__timbertruck_modes__")
+    finally:
+        sys.argv = argv
+    known = set(ops.getNodeTags())
+    if not known:
+        raise ValueError(f"{script} built no nodes (it must build the model with openseespy)")
+    missing = [t for t in tags if t not in known]
+    if missing:
+        raise ValueError(f"--nodes: {len(missing)} node(s) not in the model, the first {missing[:5]}")
+    ndm = len(ops.nodeCoord(tags[0]))
+    ndf = ops.getNDF(tags[0])[0]
+    vertical = vertical_dof or (2 if ndm == 2 else 3)
+    if not 1 <= vertical <= ndm:
+        raise ValueError(f"--vertical-dof {vertical}: a translational DOF of this {ndm}D model is 1 to {ndm}")
+    x = path_positions(ops, tags)
+    c = np.array([ops.nodeCoord(t) for t in tags], dtype=float)
+    direction = (c[-1] - c[0]) / np.linalg.norm(c[-1] - c[0])
+
+    # an upper bound of the free DOFs (ARPACK finds fewer modes than that; LAPACK all)
+    free = sum(ops.getNDF(t)[0] for t in ops.getNodeTags())
+    kept, skipped, asked = [], [], 0
+    lam = []
+    # Ask for more modes until N vertical ones are found (an ARPACK run for k modes costs about
+    # k times one for a single mode, so doubling wastes at most half).
+    want = min(n_modes + 4, free - 1)
+    while True:
+        ops.wipeAnalysis()  # an eigen analysis leaves its analysis behind, which a second one refuses
+        lam = ops.eigen(want) if want < free - 1 else ops.eigen("-fullGenLapack", want)
+        if not lam or len(lam) < want:
+            raise ValueError(f"OpenSees' eigen analysis of {want} modes failed (does the model have mass, "
+                             f"and supports that stop it moving as a rigid body?)")
+        kept, skipped = [], []
+        for k in range(1, want + 1):
+            share, what = classify(ops, tags, k, vertical, ndm, direction)
+            f = math.sqrt(max(lam[k - 1], 0.0)) / (2 * math.pi)
+            if share >= min_vertical and len(kept) < n_modes:
+                kept.append(k)
+            elif share < min_vertical:
+                skipped.append((k, f, share, what))
+        asked = want
+        if len(kept) == n_modes or want >= free - 1:
+            break
+        want = min(2 * want, free - 1)
+    if len(kept) < n_modes:
+        raise ValueError(f"the model has {len(kept)} modes that move the path vertically among its {asked}; "
+                         f"--modes {n_modes} asks for more")
+    last = kept[-1]
+    skipped = [s for s in skipped if s[0] < last]
+
+    # after the eigen analysis: the eigenvectors stay with the nodes, and a later eigen
+    # analysis would find the check's transient analysis in its way
+    m, size, eqs = mass_matrix(ops)
+    modes, worst = [], 0.0
+    for k, z in zip(kept, zetas):
+        f = math.sqrt(lam[k - 1]) / (2 * math.pi)
+        shape = np.array([ops.nodeEigenvector(t, k, vertical) for t in tags])
+        if m is not None:
+            phi = eigenvector(ops, k, size, eqs)
+            gm = float(phi @ m @ phi)
+            worst = max(worst, abs(gm - 1.0))
+            if abs(gm - 1.0) > NORM_TOL:
+                log(f"mode {k} ({f:.4g} Hz): φᵀMφ = {gm:.9g}, not 1: rescaled by 1/√{gm:.9g}")
+                shape = shape / math.sqrt(gm)
+        # A mode's sign is arbitrary: make its largest path value positive, so that files of
+        # the same model compare.
+        if shape[np.argmax(np.abs(shape))] < 0:
+            shape = -shape
+        modes.append({"f_hz": f, "zeta": z, "shape": (math.sqrt(wheel_lines) * shape).tolist()})
+    check = (f"mass normalisation checked on the {size}-DOF mass matrix: largest |φᵀMφ − 1| {worst:.1e}" if m is not None
+             else f"mass normalisation not checked: {size} free DOFs exceed the dense check's {MASS_CHECK_MAX_DOFS}")
+    doc = {
+        "x_m": x.tolist(),
+        "modes": modes,
+        "source": (f"OpenSees (openseespy) eigen analysis of {os.path.basename(str(script))}, {ndm}D, ndf {ndf}; "
+                   f"path nodes {nodes if isinstance(nodes, str) else ','.join(map(str, tags))}; vertical DOF {vertical}; "
+                   f"modes {', '.join(map(str, kept))} of {asked}; {check}; "
+                   f"{wheel_lines} wheel line(s) of the model: shapes × √{wheel_lines}; "
+                   f"written by timbertruck modes on {datetime.date.today().isoformat()}"),
+    }
+    return doc, skipped, check
+
+
+def main(argv=None):
+    a = _cli.parser("timbertruck modes", __doc__)
+    a.epilog = __doc__.split("\n\n", 2)[2]
+    a.add_argument("--opensees", required=True, metavar="SCRIPT", help="the openseespy script that builds the model")
+    a.add_argument("--nodes", required=True, help="the wheel path's node tags in order: A:B ranges and tags, comma-separated")
+    a.add_argument("--modes", type=int, required=True, help=f"how many vertical modes to keep (1 to {MAX_MODES})")
+    a.add_argument("--zeta", required=True, help="damping ratio of every mode, or one per mode, comma-separated")
+    a.add_argument("--out", required=True, help="the JSON file to write")
+    a.add_argument("--vertical-dof", type=int, help="the vertical DOF (default: 2 in 2D, 3 in 3D)")
+    a.add_argument("--wheel-lines", type=float, default=1,
+                   help="wheel lines the model carries: 1, a wheel line's share of the deck (default); 2, a 2D model of the whole deck")
+    a.add_argument("--min-vertical", type=float, default=0.05,
+                   help="keep a mode whose vertical displacement on the path reaches this share of its largest translation there (default 0.05)")
+    o = a.parse_args(argv)
+    if not os.path.isfile(o.opensees):
+        a.error(f"--opensees {o.opensees}: no such file")
+    try:
+        zeta = [float(z) for z in o.zeta.split(",")]
+    except ValueError:
+        a.error(f"--zeta {o.zeta}: not a number, or a list of numbers")
+    try:
+        doc, skipped, check = extract(o.opensees, o.nodes, o.modes, zeta[0] if len(zeta) == 1 else zeta, o.vertical_dof,
+                                      o.min_vertical, o.wheel_lines, log=lambda s: print(s, file=sys.stderr))
+    except ValueError as e:
+        a.exit(2, f"{a.prog}: error: {e}\n")
+    with open(o.out, "w") as f:
+        json.dump(doc, f)
+    print(f"{o.out}: {len(doc['modes'])} modes along {doc['x_m'][-1]:.3f} m ({len(doc['x_m'])} nodes); {check}")
+    for k, m in enumerate(doc["modes"]):
+        print(f"  kept    {k + 1:3d}: {m['f_hz']:10.4f} Hz  ζ {m['zeta']:.4f}")
+    for k, f, share, what in skipped:
+        print(f"  skipped mode {k}: {f:10.4f} Hz, vertical share {share:.1e}: {what}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
