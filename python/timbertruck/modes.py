@@ -136,12 +136,19 @@ def eigenvector(ops, mode: int, size: int, eqs) -> np.ndarray:
     return phi
 
 
-def classify(ops, tags, mode, vertical, ndm, direction):
-    """(vertical share, what the mode does to the path): the largest vertical displacement of
-    the path against its largest translation; the dominant motion when it is not vertical."""
-    u = np.array([[ops.nodeEigenvector(t, mode, d + 1) for d in range(ndm)] for t in tags])
+def path_translations(ops, tags, mode, ndm) -> np.ndarray:
+    """The mode's translation of the path's nodes, (nodes, ndm)."""
+    return np.array([[ops.nodeEigenvector(t, mode, d + 1) for d in range(ndm)] for t in tags])
+
+
+def classify(u, vertical, direction, reference):
+    """(vertical share, what the mode does to the path) of the path's translations u: the
+    largest vertical displacement against the largest translation; a mode that translates the
+    path by less than 1e-6 of `reference` (the largest translation of any mode computed;
+    mass-normalised modes compare) does not move it at all (rounding noise would give its
+    share any value)."""
     total = float(np.max(np.linalg.norm(u, axis=1)))
-    if not total > 0.0:
+    if not total > 1e-6 * reference:
         return 0.0, "no translation of the path's nodes (torsion, or a mode elsewhere in the model)"
     share = float(np.max(np.abs(u[:, vertical - 1]))) / total
     along = float(np.max(np.abs(u @ direction))) / total
@@ -171,6 +178,10 @@ def extract(script, nodes, n_modes, zeta, vertical_dof=None, min_vertical=0.05, 
     sys.argv = [str(script)]
     try:
         runpy.run_path(str(script), run_name="__timbertruck_modes__")
+    except SystemExit as e:
+        raise ValueError(f"{script} exited ({e}) while building the model") from None
+    except Exception as e:
+        raise ValueError(f"{script} failed while building the model: {type(e).__name__}: {e}") from None
     finally:
         sys.argv = argv
     known = set(ops.getNodeTags())
@@ -197,13 +208,18 @@ def extract(script, nodes, n_modes, zeta, vertical_dof=None, min_vertical=0.05, 
     want = min(n_modes + 4, free - 1)
     while True:
         ops.wipeAnalysis()  # an eigen analysis leaves its analysis behind, which a second one refuses
-        lam = ops.eigen(want) if want < free - 1 else ops.eigen("-fullGenLapack", want)
+        try:
+            lam = ops.eigen(want) if want < free - 1 else ops.eigen("-fullGenLapack", want)
+        except Exception:  # openseespy's OpenSeesError: its message went to stderr
+            lam = None
         if not lam or len(lam) < want:
             raise ValueError(f"OpenSees' eigen analysis of {want} modes failed (does the model have mass, "
                              f"and supports that stop it moving as a rigid body?)")
         kept, skipped = [], []
+        u = [path_translations(ops, tags, k, ndm) for k in range(1, want + 1)]
+        reference = max(float(np.max(np.abs(uk))) for uk in u)
         for k in range(1, want + 1):
-            share, what = classify(ops, tags, k, vertical, ndm, direction)
+            share, what = classify(u[k - 1], vertical, direction, reference)
             f = math.sqrt(max(lam[k - 1], 0.0)) / (2 * math.pi)
             if share >= min_vertical and len(kept) < n_modes:
                 kept.append(k)
