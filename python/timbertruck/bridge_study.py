@@ -46,6 +46,9 @@ def parse(argv):
                    help="your bridge by its modes (the JSON of `timbertruck modes` or any FE program) instead of the beam, on our Bridge.fmu")
     a.add_argument("--section", type=float, metavar="X",
                    help="where the deflections and the DAF are taken, m along x_m (default: the middle of the bridge)")
+    a.add_argument("--determinant-length", type=float, metavar="L",
+                   help="m, the L of Trafikverket's eq. 1 in the report's comparison (default: the span; for a bridge by "
+                        "modes its path length, which is no determinant length of a continuous bridge: give yours)")
     a.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="parallel processes (default: the CPU count)")
     a.add_argument("--trucks", type=int, default=1, help="trucks in a convoy, all at one speed (default 1; up to 8)")
     a.add_argument("--headways", default="30",
@@ -107,6 +110,8 @@ def parse(argv):
         fail(f"--modes: {o.modes} must be at least 1")
     if o.jobs < 1:
         fail(f"--jobs: {o.jobs} must be at least 1")
+    if o.determinant_length is not None and not (o.determinant_length > 0 and math.isfinite(o.determinant_length)):
+        fail(f"--determinant-length: {o.determinant_length} must be > 0 m")
     if not 1 <= o.trucks <= 8:
         fail(f"--trucks: {o.trucks} must be 1 to 8 (the bridge FMU carries 32 loads)")
     headways = []
@@ -345,9 +350,9 @@ def write_csv(path, rows, beam=None):
                         *[f"{x:.1f}" for x in r["time_off_deck_ms"]], r["iterations"]])
 
 
-def headline(rows, o):
+def headline(rows, o, where="midspan"):
     """What an engineer asks first: the largest DAF per deck and load, where it occurs."""
-    lines = ["## Largest midspan amplification", "", "| deck | load | largest DAF | at | Trafikverket eq. 1 there |", "|---|---|---|---|---|"]
+    lines = ["## Largest amplification " + ("at the section" if where == "section" else "at midspan"), "", "| deck | load | largest DAF | at | Trafikverket eq. 1 there |", "|---|---|---|---|---|"]
     for d in o.decks:
         for ln, _ in o.loads:
             r = max((x for x in rows if x["deck"] == d and x["load"] == ln), key=lambda x: x["daf"])
@@ -360,13 +365,22 @@ def headline(rows, o):
 
 
 def write_report(path, rows, beam, o):
-    tv = dict(zip(o.speeds, vbi.trafikverket_daf(o.master, o.speeds, beam.L)[:, 0]))
+    length = o.determinant_length if o.determinant_length is not None else beam.L
+    tv = dict(zip(o.speeds, vbi.trafikverket_daf(o.master, o.speeds, length)[:, 0]))
     for r in rows:
         r["trafikverket"] = tv[r["speed"]]
+    where = "section" if beam.modes_file else "midspan"
+    if o.determinant_length is not None:
+        l_text = f"L = {length:g} m, as given"
+    elif beam.modes_file:
+        l_text = (f"L = {length:g} m, the path's length: a continuous bridge's determinant length is shorter, "
+                  "give it with --determinant-length")
+    else:
+        l_text = f"L = the span, {length:g} m"
     lines = [
-        "# TimberTruck on a bridge: midspan dynamic amplification",
+        "# TimberTruck on a bridge: " + ("dynamic amplification at the section" if beam.modes_file else "midspan dynamic amplification"),
         "",
-        *headline(rows, o),
+        *headline(rows, o, where),
         "## The runs",
         "",
         (f"Bridge: the modes of `{beam.modes_file}` ({beam.modes} modes, first frequency {beam.f1():.2f} Hz), a {beam.L:g} m path; "
@@ -376,8 +390,10 @@ def write_report(path, rows, beam, o):
          f"{beam.mu:g} kg/m, modal damping {beam.zeta:g}, {beam.modes} modes, first frequency {beam.f1():.2f} Hz; deflections and DAF at "
          f"{section_m(beam):g} m. It carries one wheel line (half of the deck), the truck's half-vehicle forces unscaled."),
         f"Coupling: {o.scheme} scheme, communication step {o.step * 1e3:g} ms. "
-        "DAF = largest dynamic midspan deflection / largest static one (the static axle loads at the same "
-        "positions, closed-form beam deflection).",
+        + (f"DAF = largest dynamic deflection at the section / largest static one there (the static axle loads at the same "
+           f"positions, the modal static sum of the file's {beam.modes} modes)." if beam.modes_file else
+           "DAF = largest dynamic midspan deflection / largest static one (the static axle loads at the same "
+           "positions, closed-form beam deflection)."),
         "Decks: smooth = level; joint = the report's 30 mm expansion-joint step at the bridge entrance; "
         "bump = the report's 100 mm × 0.5 m half-sine speed bump on the approach, ending at the entrance.",
         "",
@@ -396,7 +412,7 @@ def write_report(path, rows, beam, o):
                         cells.append(f"{r['daf']:.4f}" + (f" (off {off:.0f} ms)" if off > 0 else ""))
                     convoy_text = f", {o.trucks} trucks {hw:g} m apart" if o.trucks > 1 else ""
                     lines.append(f"| {ln}, {tyre}{convoy_text} | " + " | ".join(cells) + " |")
-        lines += ["", "Trafikverket's dynamic amplification for comparison (report eq. 1 with L = the span): "
+        lines += ["", f"Trafikverket's dynamic amplification for comparison (report eq. 1, {l_text}): "
                   + ", ".join(f"{v:g} m/s: {1 + tv[v]:.3f}" for v in o.speeds), ""]
     lines += ["\"off N ms\": the most time any axle group spent without contact while on the span (lift-off tyre).", ""]
     path.write_text("\n".join(lines))
@@ -415,7 +431,7 @@ def plot(out, rows, o):
                 if pts:
                     ax.plot(*zip(*pts), style, marker="o", label=f"{ln}, {tyre}")
         ax.set_xlabel("speed, m/s")
-        ax.set_ylabel("midspan DAF")
+        ax.set_ylabel("DAF at the section" if o.bridge_modes else "midspan DAF")
         ax.set_title(f"{d} deck")
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=8)

@@ -7,10 +7,12 @@ load and span of a realisation meets the same road). It first drives an approach
 for its free response to die out (the slowest mode decayed to e^-7 of its start), then:
 - span 0 (road only): `--duration` seconds with the FMU's own force statistics (F1_max …
   t_off4, sampled at every internal step), one fmi2DoStep for the whole case;
-- span L > 0: the bridge (by default a concrete slab of that span, `vbi.slab_beam`) starts at
-  the end of the approach and the truck crosses it coupled through the native iterated
+- span L > 0: the bridge (a concrete slab of that span, `vbi.slab_beam`, or with
+  `--bridge-modes FILE` the user's bridge given by its modes, with the DAF at `--section`)
+  starts at the end of the approach and the truck crosses it coupled through the native iterated
   master at about 1 ms (`coupling_step`: whole road node intervals); the per-axle figures are taken while the axle group is on the span, and the
-  midspan DAF is the largest dynamic over the largest static midspan deflection.
+  DAF is the largest dynamic over the largest static deflection at midspan (a bridge by
+  modes: at its section).
 
 The FMUs (and, for spans, the native master) reach the workers as bytes and are unpacked once
 per worker, keyed by their SHA-256. Results are appended to DIR/cases.csv as they arrive; a
@@ -45,7 +47,7 @@ import numpy as np  # noqa: E402
 from . import _cli, vbi  # noqa: E402
 
 CLASSES = "ABCDEFGH"
-DEFAULTS = dict(classes="A,B,C", speeds="13.89,19.44,25", loads="0,0.5,1", realisations=20, spans="0,10,20,30",
+DEFAULTS = dict(classes="A,B,C", speeds="13.89,19.44,25", loads="0,0.5,1", realisations=20, spans="0,10,20,30", modes_spans="0",
                 duration=30.0, tyre="linear", workers=os.cpu_count() or 1, scheduler="local", out="montecarlo-output")
 def coupling_step(speed, node):
     """Communication step of a coupled case, s: the whole number of the truck's ISO road node
@@ -61,7 +63,7 @@ CASE_COLUMNS = ["case_id", "class", "speed_m_s", "load", "realisation", "span_m"
 AXLE_COLUMNS = [f"{k}{i}" for i in AXLES for k in ("F_max", "F_min", "DLC", "t_off")]
 COLUMNS = CASE_COLUMNS + AXLE_COLUMNS + ["F_static_max", "daf"]
 # The options that define the results (a resumed run must have the same).
-DEFINING = ("classes", "speeds", "loads", "realisations", "spans", "duration", "tyre")
+DEFINING = ("classes", "speeds", "loads", "realisations", "spans", "duration", "tyre", "section")
 
 
 class Refused(Exception):
@@ -92,7 +94,11 @@ def parse(argv):
     a.add_argument("--speeds", default=DEFAULTS["speeds"], help="speeds, m/s (default 50, 70, 90 km/h)")
     a.add_argument("--loads", default=DEFAULTS["loads"], help="load fractions 0..1")
     a.add_argument("--realisations", type=int, default=DEFAULTS["realisations"], help="road realisations per cell (seeds 1..N)")
-    a.add_argument("--spans", default=DEFAULTS["spans"], help="bridge spans, m; 0 = road only (axle loads without a bridge)")
+    a.add_argument("--spans", help="bridge spans, m; 0 = road only (axle loads without a bridge); default 0,10,20,30, "
+                   "with --bridge-modes 0 (0 only: the modes file is the bridge)")
+    a.add_argument("--bridge-modes", metavar="FILE", help="the bridge by its modes (the design's JSON; `timbertruck modes` writes it "
+                   "from an OpenSees model) instead of the slab spans")
+    a.add_argument("--section", type=float, help="with --bridge-modes: where the DAF is taken, m along the file's x_m (default: the middle)")
     a.add_argument("--duration", type=float, default=DEFAULTS["duration"], help="length of a road-only case after the approach, s")
     a.add_argument("--tyre", default=DEFAULTS["tyre"], choices=["linear", "liftoff"], help="the report's linear tyre or unilateral contact")
     _cli.add_inputs(a, "TimberTruck.fmu", "a bridge FMU with the fixture's variable names (ours: Bridge.fmu); needed for spans > 0",
@@ -118,7 +124,17 @@ def validate(o):
     o.class_list = classes
     o.speed_list = _numbers(o.speeds, "speeds", 0.0, 60.0, lo_open=True)
     o.load_list = _numbers(o.loads, "loads", 0.0, 1.0)
+    if o.spans is None:
+        o.spans = DEFAULTS["modes_spans" if o.bridge_modes else "spans"]
     o.span_list = _numbers(o.spans, "spans", 0.0, 200.0)
+    o.modes_doc = None
+    if o.bridge_modes:
+        if any(s > 0 for s in o.span_list):
+            raise Refused(f"--spans {o.spans} with --bridge-modes: the modes file is the bridge; --spans may add road-only cases (0) only")
+        o.modes_doc = _check_modes(o)
+        o.span_list = sorted(set(o.span_list) | {o.modes_doc["x_m"][-1] - o.modes_doc["x_m"][0]})
+    elif o.section is not None:
+        raise Refused("--section needs --bridge-modes (a slab's DAF is taken at its middle)")
     if o.realisations < 1:
         raise Refused(f"--realisations {o.realisations}: at least 1")
     if not (math.isfinite(o.duration) and o.duration > 0):
@@ -151,6 +167,34 @@ def _check_bridge(path):
     missing = [n for n in need if n not in v]
     if missing:
         raise Refused(f"--bridge-fmu {path}: no variable {', '.join(missing)} (a bridge FMU needs the fixture's names)")
+
+
+def _check_modes(o):
+    """The modes file and the section, checked before any simulation by the bridge FMU itself
+    (the one validator; its message names the problem); the file's JSON."""
+    from fmpy import simulate_fmu
+    _, v = _variables(o.bridge_fmu)
+    if "modes_file" not in v or "x_out" not in v:
+        raise Refused(f"--bridge-modes needs a bridge FMU with modes_file and x_out (ours: Bridge.fmu); {o.bridge_fmu} has not")
+    if not pathlib.Path(o.bridge_modes).is_file():
+        raise Refused(f"--bridge-modes {o.bridge_modes}: no such file")
+    said = []
+    start = {"modes_file": str(pathlib.Path(o.bridge_modes).resolve())}
+    try:
+        doc = json.loads(pathlib.Path(o.bridge_modes).read_text())
+        length = doc["x_m"][-1] - doc["x_m"][0]
+    except (ValueError, KeyError, IndexError, TypeError):
+        doc, length = None, None
+    if o.section is not None:
+        if length is not None and not doc["x_m"][0] <= o.section <= doc["x_m"][-1]:
+            raise Refused(f"--section {o.section:g}: outside the bridge's path, {doc['x_m'][0]:g} to {doc['x_m'][-1]:g} m along x_m")
+        start["x_out"] = o.section - (doc["x_m"][0] if doc else 0.0)
+    try:
+        simulate_fmu(o.bridge_fmu, stop_time=1e-3, start_values=start, output=["w_out"],
+                     logger=lambda env, name, status, category, message: said.append(message.decode()))
+    except Exception:
+        raise Refused(f"--bridge-modes {o.bridge_modes}: " + ("; ".join(m for m in said if "modes_file" in m) or "refused by the bridge FMU"))
+    return doc
 
 
 # ----- the grid ------------------------------------------------------------------------------
@@ -197,7 +241,9 @@ def make_cases(o, approach, s4):
                     c = dict(cls=cls, speed=v, load=load, span=span, approach=a, duration=o.duration, liftoff=o.tyre == "liftoff",
                              node=o.iso_dx)
                     if span > 0:
-                        c.update(beam=vbi.slab_beam(span, x0=v * a), t_end=a + (span + s4) / v + 0.1, h=coupling_step(v, o.iso_dx))
+                        beam = (vbi.Beam.from_modes(o.bridge_fmu, o.bridge_modes, x0=v * a, section=o.section) if o.bridge_modes
+                                else vbi.slab_beam(span, x0=v * a))
+                        c.update(beam=beam, t_end=a + (span + s4) / v + 0.1, h=coupling_step(v, o.iso_dx))
                     else:
                         c.update(t_end=a + o.duration)
                     for r in range(1, o.realisations + 1):
@@ -301,16 +347,20 @@ def _road_only_chunk(truck_path, cases):
     return rows
 
 
-def _coupled_chunk(truck_file, bridge_file, master, cases):
-    """Cases with a bridge: one call of the native master for the chunk."""
+def _coupled_chunk(truck_file, bridge_file, master, cases, modes_file=None):
+    """Cases with a bridge: one call of the native master for the chunk (a bridge by modes
+    reads the worker's copy of the file)."""
     with tempfile.TemporaryDirectory(dir=_cache_dir()) as tmp:
         tmp = pathlib.Path(tmp)
         lines = []
         for c in cases:
             truck = (f"Vx={c['speed']!r} load_fraction={c['load']!r} tyre_liftoff={int(c['liftoff'])} road_profile=5 "
                      f"iso_class={CLASSES.index(c['cls']) + 1} road_seed={c['realisation']}")
-            bset = " ".join(f"{k}={v!r}" for k, v in c["beam"].settings().items() if k != "n_modes")
             b = c["beam"]
+            settings = {k: v for k, v in b.settings().items() if k != "n_modes"}
+            if "modes_file" in settings:
+                settings["modes_file"] = modes_file
+            bset = " ".join(f'{k}="{v}"' if isinstance(v, str) else f"{k}={v!r}" for k, v in settings.items())
             lines.append(f"{c['case_id']} | {truck} | {bset} | h={c['h']!r} t_end={c['t_end']!r} scheme=iterated stats_from={b.x0!r} stats_to={b.x0 + b.L!r}")
         (tmp / "cases.txt").write_text("\n".join(lines) + "\n")
         r = subprocess.run([master, "couple", "--cases", str(tmp / "cases.txt"), "--truck-fmu", truck_file, "--bridge-fmu", bridge_file,
@@ -357,7 +407,8 @@ def run_chunk(payload, cases):
         tf = unpacked(payload["truck"], payload["truck_sha"], "file")
         bf = unpacked(payload["bridge"], payload["bridge_sha"], "file")
         master = unpacked(payload["master"], payload["master_sha"], "file")
-        rows += _coupled_chunk(tf, bf, master, bridge)
+        modes = unpacked(payload["modes"], payload["modes_sha"], "file") if payload["modes"] else None
+        rows += _coupled_chunk(tf, bf, master, bridge, modes)
     return rows
 
 
@@ -370,7 +421,7 @@ def _payload(o):
         b = pathlib.Path(p).read_bytes()
         return b, hashlib.sha256(b).hexdigest()
     p = {"system": platform.system(), "machine": platform.machine()}
-    for k, path in (("truck", o.fmu), ("bridge", o.bridge_fmu), ("master", o.master)):
+    for k, path in (("truck", o.fmu), ("bridge", o.bridge_fmu), ("master", o.master), ("modes", o.bridge_modes)):
         p[k], p[f"{k}_sha"] = blob(path)
     return p
 
@@ -470,6 +521,8 @@ def run(o):
     signature["fmu_sha"] = hashlib.sha256(pathlib.Path(o.fmu).read_bytes()).hexdigest()
     if any(s > 0 for s in o.span_list):
         signature["bridge_fmu_sha"] = hashlib.sha256(pathlib.Path(o.bridge_fmu).read_bytes()).hexdigest()
+    if o.bridge_modes:
+        signature["bridge_modes_sha"] = hashlib.sha256(pathlib.Path(o.bridge_modes).read_bytes()).hexdigest()
     sig_path = out / "run.json"
     csv_path = out / "cases.csv"
     if sig_path.is_file() and csv_path.is_file():
@@ -535,7 +588,7 @@ def run(o):
     os.replace(tmp, csv_path)
     stats = statistics(ordered)
     write_statistics(out / "statistics.csv", stats)
-    figures = [] if o.no_plots else plot(out, ordered, stats, o.master)
+    figures = [] if o.no_plots else plot(out, ordered, stats, o.master, by_modes=bool(o.bridge_modes))
     write_report(out / "report.html", o, stats, figures, len(todo), wall, approach)
     print(f"{len(cases)} cases ({len(todo)} run now in {wall:.1f} s): {csv_path}, {out / 'statistics.csv'}, {out / 'report.html'}")
     return ordered
@@ -578,7 +631,7 @@ def write_statistics(path, stats):
             w.writerow({k: _fmt(v) if isinstance(v, float) else v for k, v in s.items()})
 
 
-def plot(out, rows, stats, master=None):
+def plot(out, rows, stats, master=None, by_modes=False):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -587,7 +640,28 @@ def plot(out, rows, stats, master=None):
     classes = sorted({s["class"] for s in stats})
     speeds = sorted({s["speed_m_s"] for s in stats})
     loads = sorted({s["load"] for s in stats})
-    if spans:
+    if spans and by_modes:
+        # One bridge: the DAF at its section against speed. No eq. 1 line: a continuous
+        # bridge's determinant length is the engineer's choice, not its length.
+        fig, axes = plt.subplots(1, len(classes), figsize=(4.5 * len(classes), 3.8), sharey=True, squeeze=False)
+        for ax, cls in zip(axes[0], classes):
+            for load in loads:
+                sel = sorted((s for s in stats if s["class"] == cls and s["load"] == load and s["quantity"] == "daf"), key=lambda s: s["speed_m_s"])
+                if sel:
+                    v = [3.6 * s["speed_m_s"] for s in sel]
+                    ax.errorbar(v, [s["p50"] for s in sel], yerr=[[s["p50"] - s["p5"] for s in sel], [s["p95"] - s["p50"] for s in sel]],
+                                marker="o", capsize=3, label=f"load {load:g}")
+            ax.set_title(f"ISO 8608 class {cls}")
+            ax.set_xlabel("speed, km/h")
+            ax.grid(alpha=0.3)
+        axes[0][0].set_ylabel("DAF at the section")
+        axes[0][-1].legend(fontsize=7)
+        fig.suptitle("DAF at the bridge's section over the realisations: median, 5–95 % bars", fontsize=10)
+        fig.tight_layout()
+        figs.append("daf_vs_speed.png")
+        fig.savefig(out / figs[-1], dpi=110)
+        plt.close(fig)
+    elif spans:
         fig, axes = plt.subplots(1, len(classes), figsize=(4.5 * len(classes), 3.8), sharey=True, squeeze=False)
         for ax, cls in zip(axes[0], classes):
             for v in speeds:
@@ -634,14 +708,15 @@ def plot(out, rows, stats, master=None):
     return figs
 
 
-def headline(stats):
+def headline(stats, daf_name="midspan DAF"):
     """What an engineer asks first, as HTML: per class the largest 95 % fractile of the
-    midspan DAF (over speeds, loads and spans) and of the DLC (over the axle groups too)."""
+    midspan DAF (a bridge by modes: at its section; over speeds, loads and spans) and of the
+    DLC (over the axle groups too)."""
     import html
     lines = []
     for cls in sorted({s["class"] for s in stats}):
         parts = []
-        for what, pick in (("midspan DAF", lambda s: s["quantity"] == "daf"), ("DLC", lambda s: s["quantity"].startswith("DLC"))):
+        for what, pick in ((daf_name, lambda s: s["quantity"] == "daf"), ("DLC", lambda s: s["quantity"].startswith("DLC"))):
             sel = [s for s in stats if s["class"] == cls and pick(s)]
             if sel:
                 w = max(sel, key=lambda s: s["p95"])
@@ -649,6 +724,18 @@ def headline(stats):
                 parts.append(f"{what} <b>{w['p95']:.3f}</b> (95 % fractile; {html.escape(where)}{', ' + w['quantity'] if what == 'DLC' else ''})")
         lines.append(f"<li>Class {html.escape(cls)}: " + "; ".join(parts) + "</li>")
     return "<h2>Largest figures</h2><ul>" + "".join(lines) + "</ul>\n"
+
+
+def bridges(o):
+    """The sentence of the report that says what the bridges were."""
+    import html
+    if not o.bridge_modes:
+        return "Bridges: a reinforced-concrete slab per span (7 m wide, depth 0.06·L, E = 35 GPa, one wheel line's half; damping by EN 1991-2)."
+    d = o.modes_doc
+    at = f"{o.section:g} m along x_m" if o.section is not None else f"the middle, {(d['x_m'][0] + d['x_m'][-1]) / 2:g} m along x_m"
+    return (f"Bridge: the {len(d['modes'])} modes of {html.escape(os.path.basename(o.bridge_modes))} "
+            f"({html.escape(str(d.get('source', '')))}), {d['x_m'][-1] - d['x_m'][0]:g} m of path; the DAF at {at}; "
+            f"the static reference the modal static sum of the same modes.")
 
 
 def write_report(path, o, stats, figures, n_run, wall, approach):
@@ -662,12 +749,12 @@ def write_report(path, o, stats, figures, n_run, wall, approach):
 <style>body{{font-family:sans-serif;margin:2em}} table{{border-collapse:collapse;font-size:80%}} td,th{{border:1px solid #ccc;padding:2px 6px;text-align:right}}</style>
 </head><body>
 <h1>TimberTruck on ISO 8608 roads: Monte Carlo</h1>
-{headline(stats)}{imgs}<h2>The runs</h2>
+{headline(stats, "DAF at the section" if o.bridge_modes else "midspan DAF")}{imgs}<h2>The runs</h2>
 <p>Classes {html.escape(o.classes)}; speeds {html.escape(o.speeds)} m/s; loads {html.escape(o.loads)}; spans {html.escape(o.spans)} m (0: road only);
 {o.realisations} road realisations per cell; {o.tyre} tyre; road-only cases {o.duration:g} s after an approach ({ap}).
-Bridges: a reinforced-concrete slab per span (7 m wide, depth 0.06·L, E = 35 GPa, one wheel line's half; damping by EN 1991-2).
+{bridges(o)}
 {n_run} cases run in this call in {wall:.1f} s.</p>
-<p>DAF: the largest dynamic midspan deflection over the largest static one; DLC: standard deviation of an axle group's force over its static load;
+<p>DAF: the largest dynamic deflection at the section (a slab's middle) over the largest static one there; DLC: standard deviation of an axle group's force over its static load;
 peak axle load: the largest of the four groups' largest forces (on the span for bridges).</p>
 <h2>Statistics per cell</h2><table><tr>{head}</tr>
 {rows}</table><p>Data: cases.csv (one row per case), statistics.csv.</p></body></html>

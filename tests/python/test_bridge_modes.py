@@ -103,4 +103,10 @@ def test_the_bridge_command_on_modes_equals_the_beam(master, fmu_path, our_bridg
             assert abs(float(beam[col]) - float(modes[col])) <= 1e-5 * abs(float(beam[col])), (section, col, beam[col], modes[col])
         assert float(modes["daf"]) > 1.0
     md = (tmp_path / "modes3.3" / "daf.md").read_text()
-    assert "the modes of" in md and "at 3.3 m along x_m" in md
+    assert "the modes of" in md and "at 3.3 m along x_m" in md and "modal static sum of the file's 40 modes" in md
+    # eq. 1 at the path's length, said to be that, unless the engineer gives the determinant length
+    assert "L = 10 m, the path's length" in md
+    run("modesL", "--bridge-modes", f, "--determinant-length", "7.5")
+    md = (tmp_path / "modesL" / "daf.md").read_text()
+    # (180 + 8·(72 − 10)) / (20 + 7.5) % at 20 m/s = 24.582 %
+    assert "L = 7.5 m, as given" in md and "20 m/s: 1.246" in md, md

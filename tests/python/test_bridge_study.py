@@ -89,7 +89,7 @@ def test_the_command_writes_the_table(master, fmu_path, our_bridge_fmu, model_de
     md = (out / "daf.md").read_text()
     assert "| full, linear |" in md and "| none, lift-off |" in md and "off " in md
     # The page opens with the largest amplification per deck and load, then its figure.
-    assert md.index("## Largest midspan amplification") < md.index("![DAF against speed, bump deck](daf_bump.png)") < md.index("## The runs")
+    assert md.index("## Largest amplification at midspan") < md.index("![DAF against speed, bump deck](daf_bump.png)") < md.index("## The runs")
     worst = max(rows, key=lambda x: float(x["daf"]))
     assert f"| bump | {worst['load']} | **{float(worst['daf']):.3f}** |" in md, md[:600]
     assert (out / "daf_bump.png").stat().st_size > 10_000

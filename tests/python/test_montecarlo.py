@@ -282,3 +282,78 @@ def test_worker_side_unpacking_is_keyed_by_content(tmp_path, fmu_path):
     assert a == mc.unpacked(data, sha, "fmu") and (pathlib.Path(a) / "modelDescription.xml").is_file()
     with pytest.raises(RuntimeError, match="does not match"):
         mc.unpacked(data[:-1], sha[::-1], "fmu")
+
+
+def test_a_bridge_by_modes_equals_the_slab_it_describes(fmu_path, our_bridge_fmu, tmp_path):
+    """`--bridge-modes FILE`: the 10 m slab of the span rule written as a modes file (its 10
+    modes, sine shapes on a 1 cm grid) against `--spans 10`. The forces on the span are the
+    same dynamics (the spline of the sines, 2e-9 of the tenth mode, in the iterated scheme's
+    1e-10 m tolerance: 1.4e-13 measured, so 1e-11); the DAF's static reference is the closed
+    form for the slab and the 10-mode static sum for the file. That sum misses, of a load at
+    midspan, the share Σ_{j>10, odd} 1/j⁴ / Σ_{odd} 1/j⁴ = 1.61e-4 (π⁴/96 the whole sum); a
+    load elsewhere loses less of it. Measured 1.6e-4 on the DAF: the file's DAF is larger by
+    up to that share."""
+    from test_bridge_modes import beam_modes_file
+    f = beam_modes_file(tmp_path / "slab10.json", vbi_slab(10.0))
+    grid = ["--classes", "B", "--speeds", "20", "--loads", "1", "--realisations", "2", "--duration", "5"]
+    slab, modes = tmp_path / "slab", tmp_path / "modes"
+    r = subprocess.run(cli(fmu_path, our_bridge_fmu, slab, "--scheduler", "serial", grid=grid + ["--spans", "0,10"]), capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    r = subprocess.run(cli(fmu_path, our_bridge_fmu, modes, "--scheduler", "serial", "--bridge-modes", f, grid=grid), capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    a, b = read(slab / "cases.csv"), read(modes / "cases.csv")
+    # (--spans 0 by default beside a modes file: the road-only cases, the same text)
+    assert [x["case_id"] for x in a] == [x["case_id"] for x in b] == [f"B_v20_l1_s{s}_r{r}" for s in (0, 10) for r in (1, 2)]
+    assert a[:2] == b[:2]
+    a, b = a[2:], b[2:]
+    worst_f, worst_daf = 0.0, 0.0
+    for x, y in zip(a, b):
+        for k in mc.AXLE_COLUMNS:
+            if k.startswith(("F_", "DLC")):
+                worst_f = max(worst_f, abs(float(x[k]) - float(y[k])) / max(abs(float(x[k])), 1e-300))
+        worst_daf = max(worst_daf, abs(float(x["daf"]) / float(y["daf"]) - 1))
+    print(f"\nmodes file vs slab: forces and DLC {worst_f:.1e}, DAF {worst_daf:.1e}")
+    truncation = 1 - sum(1 / j ** 4 for j in range(1, 10, 2)) / (math.pi ** 4 / 96)
+    assert worst_f < 1e-11 and 0.5 * truncation < worst_daf <= 1.01 * truncation, (worst_f, worst_daf, truncation)
+    # the modal sum falls short of the closed form: the file's DAF is the larger
+    assert all(float(y["daf"]) > float(x["daf"]) for x, y in zip(a, b))
+    # --section: at the middle (5 m along x_m) the default's very figures; at 2.5 m others
+    report = (modes / "report.html").read_text()
+    assert "DAF at the section" in report and "the middle, 5 m along x_m" in report and "10 modes of slab10.json" in report
+    for section, same in (("5", True), ("2.5", False)):
+        out = tmp_path / f"section{section}"
+        r = subprocess.run(cli(fmu_path, our_bridge_fmu, out, "--scheduler", "serial", "--bridge-modes", f, "--section", section, grid=grid),
+                           capture_output=True, text=True)
+        assert r.returncode == 0, r.stderr
+        c = read(out / "cases.csv")
+        assert (c == read(modes / "cases.csv")) == same, section
+        assert c[:2] == read(modes / "cases.csv")[:2] and f"the DAF at {section} m along x_m" in (out / "report.html").read_text()
+
+
+def vbi_slab(span):
+    from timbertruck import vbi
+    return vbi.slab_beam(span)
+
+
+@pytest.mark.parametrize("extra,words", [
+    (["--spans", "0,10"], "the modes file is the bridge"),
+    (["--section", "12"], "outside the bridge's path"),
+    (["--section", "-1"], "outside the bridge's path"),
+])
+def test_bad_modes_options_are_refused(fmu_path, our_bridge_fmu, tmp_path, extra, words):
+    from test_bridge_modes import beam_modes_file
+    f = beam_modes_file(tmp_path / "slab10.json", vbi_slab(10.0))
+    r = subprocess.run(cli(fmu_path, our_bridge_fmu, tmp_path / "mc", "--bridge-modes", f, *extra, grid=["--realisations", "1"]),
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2 and words in r.stderr, r.stderr
+
+
+def test_a_bad_modes_file_or_a_section_without_one_is_refused(fmu_path, our_bridge_fmu, tmp_path):
+    bad = tmp_path / "bad.json"
+    bad.write_text('{"x_m": [0, 1, 1], "modes": [{"f_hz": 2, "zeta": 0.02, "shape": [0, 1, 0]}]}')
+    r = subprocess.run(cli(fmu_path, our_bridge_fmu, tmp_path / "mc", "--bridge-modes", str(bad), grid=["--realisations", "1"]),
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2 and "x_m must increase strictly" in r.stderr, r.stderr
+    r = subprocess.run(cli(fmu_path, our_bridge_fmu, tmp_path / "mc", "--section", "3", grid=["--realisations", "1"]),
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2 and "--section needs --bridge-modes" in r.stderr, r.stderr

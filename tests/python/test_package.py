@@ -44,3 +44,37 @@ def test_help_shows_the_users_options_only(master):
     r = subprocess.run([master, "bridge", "--help"], capture_output=True, text=True, env={**os.environ, "TIMBERTRUCK_PYTHON": sys.executable})
     assert r.returncode == 0 and r.stdout.startswith("usage: timbertruck bridge") and "--master" not in r.stdout, r.stdout[:300]
     assert "--fmu" in r.stdout
+
+
+def test_the_readme_commands_for_your_bridge_run(fmu_path, our_bridge_fmu, master, tmp_path):
+    """The README's "Your bridge" commands, as written, through the `timbertruck` command (what
+    `cargo xtask` starts, with the FMUs it passes), and the figures the README quotes."""
+    import csv
+    import json
+    import shlex
+    text = (ROOT / "README.md").read_text()
+    block = re.search(r"<!-- commands: tests/python/test_package.py runs these -->\n```sh\n(.*?)```", text, re.S).group(1)
+    env = {**os.environ, "TIMBERTRUCK_PYTHON": sys.executable}
+    commands = [shlex.split(line) for line in block.strip().splitlines()]
+    assert [c[:3] for c in commands] == [["cargo", "xtask", "modes"], ["cargo", "xtask", "bridge"], ["cargo", "xtask", "montecarlo"]]
+    for c in commands:
+        args = [str(ROOT / a) if a.startswith("python/examples/") else a for a in c[3:]]
+        fmus = [] if c[2] == "modes" else ["--fmu", fmu_path, "--bridge-fmu", our_bridge_fmu]
+        r = subprocess.run([master, c[2], *fmus, *args], cwd=tmp_path, capture_output=True, text=True, env=env, timeout=900)
+        assert r.returncode == 0, (c, r.stderr[-3000:])
+        if c[2] == "modes":
+            assert "skipped mode 5:" in r.stdout and r.stdout.count("along the path (axial") == 6, r.stdout
+    doc = json.loads((tmp_path / "three_span.json").read_text())
+    f = [m["f_hz"] for m in doc["modes"]]
+    assert len(f) == 20 and round(f[0], 2) == 4.49 and round(f[-1]) == 240, f
+    rows = list(csv.DictReader(open(tmp_path / "three-span-output" / "daf.csv")))
+    best = lambda deck: max(float(r["daf"]) for r in rows if r["deck"] == deck)
+    assert all(r["section_m"] == "25" for r in rows)
+    # as the README says: at most 1.05 on the smooth deck, 1.08 over the joint (full, 25 m/s)
+    joint = next(r for r in rows if r["deck"] == "joint" and r["load"] == "full" and r["speed_m_s"] == "25.0" and r["tyre"] == "linear")
+    assert round(best("smooth"), 2) == 1.05 and round(float(joint["daf"]), 2) == 1.08 == round(best("joint"), 2), (best("smooth"), joint)
+    assert "L = 21.7 m, as given" in (tmp_path / "three-span-output" / "daf.md").read_text()
+    mc = list(csv.DictReader(open(tmp_path / "three-span-montecarlo" / "cases.csv")))
+    spans = {r["span_m"] for r in mc}
+    assert spans == {"0.0", "50.0"} and len(mc) == 2 * 3 * 3 * 3 * 10, (spans, len(mc))
+    assert all(float(r["daf"]) > 1.0 for r in mc if r["span_m"] == "50.0")
