@@ -220,7 +220,7 @@ def main(argv=None):
     else:
         beam = vbi.Beam(L=o.span, EI=o.EI, mu=o.mu, zeta=o.zeta, modes=o.modes, section=o.section)
     if o.platoon:
-        return platoon(o, out)
+        return platoon(o, out, beam if o.bridge_modes else None)
     cases = [(ln, lf, v, d, lo, hw) for d in o.decks for ln, lf in o.loads for v in o.speeds for lo in o.tyres
              for hw in o.headways]
     t0 = time.time()
@@ -246,14 +246,16 @@ PLATOON = dict(spans=[10.0, 30.0], gaps=[5.0, 10.0, 20.0, 30.0, 40.0, 50.0], spe
                loads=[("full", 1.0), ("none", 0.0)])
 
 
-def platoon(o, out):
+def platoon(o, out, by_modes=None):
     """Two trucks against one: where does a platoon govern the midspan deflection, by how much?
     Gap = from the leader's last axle group to the follower's front axle group (headway =
-    gap + s4 − s1); smooth deck, linear tyre, iterated master."""
-    g = PLATOON
+    gap + s4 − s1); smooth deck, linear tyre, iterated master. The bridges: the 10 m and
+    30 m slabs, or `by_modes`, a bridge by modes (its deflection at its section)."""
+    g = dict(PLATOON, spans=[by_modes.L]) if by_modes else PLATOON
+    bridges = {L: by_modes if by_modes else vbi.slab_beam(L) for L in g["spans"]}
     runs, keys = [], []
     for L in g["spans"]:
-        beam = vbi.slab_beam(L)
+        beam = bridges[L]
         for ln, lf in g["loads"]:
             for v in g["speeds"]:
                 t = vbi.Truck(Vx=v, load_fraction=lf)
@@ -287,12 +289,17 @@ def platoon(o, out):
     lines = ["# Platoons: two trucks against one", "",
              "Two identical trucks at one speed on a smooth deck (linear tyre, iterated master, "
              f"{o.step * 1e3:g} ms), the gap from the leader's last axle group to the follower's front axle group "
-             f"(headway = gap + {S4 - S1:.3f} m). Bridges: one wheel line of a solid concrete slab, depth 0.06·L "
-             "(see slab_beam in timbertruck.vbi). Cells: largest midspan deflection of the platoon over that of "
-             "one truck (> 1: the platoon governs), and the platoon's DAF.", ""]
+             f"(headway = gap + {S4 - S1:.3f} m). "
+             + (f"Bridge: the {by_modes.modes} modes of `{by_modes.modes_file}`, a {by_modes.L:g} m path, the deflections at "
+                f"{section_m(by_modes):g} m along x_m. Cells: largest deflection there of the platoon over that of "
+                if by_modes else
+                "Bridges: one wheel line of a solid concrete slab, depth 0.06·L "
+                "(see slab_beam in timbertruck.vbi). Cells: largest midspan deflection of the platoon over that of ")
+             + "one truck (> 1: the platoon governs), and the platoon's DAF.", ""]
     for L in g["spans"]:
-        b = vbi.slab_beam(L)
-        lines += [f"## {L:g} m span (f1 = {b.f1():.2f} Hz, EI {b.EI:.3g} N·m², {b.mu:g} kg/m, ζ {b.zeta:.3f})", ""]
+        b = bridges[L]
+        lines += [f"## the bridge by modes, {L:g} m path (f1 = {b.f1():.2f} Hz)" if by_modes else
+                  f"## {L:g} m span (f1 = {b.f1():.2f} Hz, EI {b.EI:.3g} N·m², {b.mu:g} kg/m, ζ {b.zeta:.3f})", ""]
         for ln, _ in g["loads"]:
             lines += [f"### {ln} load", "", "| gap | " + " | ".join(f"{v:g} m/s" for v in g["speeds"]) + " |",
                       "|---|" + "---|" * len(g["speeds"])]
@@ -305,7 +312,7 @@ def platoon(o, out):
             lines += ["", "one truck's DAF: " + ", ".join(
                 f"{v:g} m/s {single[(L, ln, v)]['daf']:.3f}" for v in g["speeds"]), ""]
         worst = max((r for r in rows if r["span"] == L), key=lambda r: r["ratio"])
-        lines += [f"Largest platoon effect on the {L:g} m span: {worst['ratio']:.3f}× one truck's deflection "
+        lines += [f"Largest platoon effect on {'the bridge' if by_modes else f'the {L:g} m span'}: {worst['ratio']:.3f}× one truck's deflection "
                   f"({worst['load']} load, {worst['speed']:g} m/s, gap {worst['gap']:g} m).", ""]
     (out / "platoon.md").write_text("\n".join(lines))
     if not o.no_plots:

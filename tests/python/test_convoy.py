@@ -104,6 +104,20 @@ def test_the_command_writes_convoy_columns_and_the_platoon_study(master, fmu_pat
     assert expect > 1.1, "the case where a platoon governs"
     assert ratio[(30.0, "full", 20.0, 5.0)] == pytest.approx(expect, rel=1e-3)
     assert (out / "platoon_30m.png").stat().st_size > 10_000
+    # The platoon on a bridge by modes: the 10 m slab written as a modes file (its 10 modes)
+    # gives the 10 m slab's platoon: the same dynamics, so the same deflection ratios (to the
+    # spline of the sines, 1e-9, below platoon.csv's six decimals: equal there); only the
+    # DAF's static reference differs (modal static sum).
+    from test_bridge_modes import beam_modes_file
+    f = beam_modes_file(tmp_path / "slab10.json", bs.vbi.slab_beam(10.0))
+    r = subprocess.run(base[:-1] + [str(tmp_path / "m"), "--platoon", "--no-plots", "--bridge-modes", f], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    by_modes = [line.split(",") for line in (tmp_path / "m" / "platoon.csv").read_text().splitlines()[1:]]
+    assert len(by_modes) == 2 * 5 * 6 and {a[0] for a in by_modes} == {"10.0"}
+    worst = max(abs(float(a[9]) / ratio[(10.0, a[1], float(a[2]), float(a[3]))] - 1) for a in by_modes)
+    print(f"platoon on the slab's modes file against the slab: ratios within {worst:.1e}")
+    assert worst <= 1.5e-6
+    assert "the bridge by modes, 10 m path" in (tmp_path / "m" / "platoon.md").read_text()
 
 
 def test_libcosim_runs_the_two_truck_ssp(run, fmu_path, our_bridge_fmu, tmp_path):
