@@ -269,9 +269,34 @@ fn me_calls(lib: &Library, api: &Api, n: usize) -> Result<(f64, f64)> {
     }
 }
 
+/// The report's 10 m beam by its modes: a modes file of `modes` sine modes on a `dx` grid
+/// (mass-normalised, √(2/(μL))·sin(jπx/L)), for the crossing on a bridge by modes.
+fn beam_modes_file(path: &std::path::Path, modes: usize, dx: f64) -> Result<()> {
+    let (l, ei, mu, zeta) = (10.0f64, 2.2e9f64, 5250.0f64, 0.022);
+    let n = (l / dx).round() as usize;
+    let x: Vec<f64> = (0..=n).map(|i| i as f64 * l / n as f64).collect();
+    let amp = (2.0 / (mu * l)).sqrt();
+    let list: Vec<String> = (1..=modes)
+        .map(|j| {
+            let k = j as f64 * std::f64::consts::PI / l;
+            let shape: Vec<String> = x.iter().map(|xi| format!("{:?}", amp * (k * xi).sin())).collect();
+            format!("{{\"f_hz\": {:?}, \"zeta\": {zeta:?}, \"shape\": [{}]}}", k * k * (ei / mu).sqrt() / (2.0 * std::f64::consts::PI), shape.join(","))
+        })
+        .collect();
+    let xs: Vec<String> = x.iter().map(|v| format!("{v:?}")).collect();
+    std::fs::write(path, format!("{{\"x_m\": [{}], \"modes\": [{}], \"source\": \"bench\"}}", xs.join(","), list.join(",")))
+        .map_err(|e| format!("cannot write {}: {e}", path.display()))
+}
+
 /// One coupled crossing through the native master, with one truck and with two; best of 5.
 /// `truck`: the truck's settings beyond speed, load and tyre (e.g. a built-in road).
 fn coupled_crossing(vx: f64, truck_extra: &[(&str, f64)]) -> Result<Crossing> {
+    coupled_crossing_on(vx, truck_extra, 10, None)
+}
+
+/// The same on the report's beam with `modes` modes, analytic or (`modes_dx`: the grid of the
+/// file) by a modes file of the same modes.
+fn coupled_crossing_on(vx: f64, truck_extra: &[(&str, f64)], modes: usize, modes_dx: Option<f64>) -> Result<Crossing> {
     use timbertruck::sim::import::{scratch_dir, Fmu};
     use timbertruck::sim::master::{cosimulate, Case, Scheme};
     let dir = scratch_dir("bench")?;
@@ -285,8 +310,15 @@ fn coupled_crossing(vx: f64, truck_extra: &[(&str, f64)]) -> Result<Crossing> {
             t.extend(v(truck_extra));
             t
         }],
-        bridge: v(&[("L", 10.0), ("EI", 2.2e9), ("mu", 5250.0), ("zeta", 0.022), ("x0", 20.0), ("n_modes", 10.0)]),
-        bridge_texts: Vec::new(),
+        bridge: v(&[("L", 10.0), ("EI", 2.2e9), ("mu", 5250.0), ("zeta", 0.022), ("x0", 20.0), ("n_modes", modes as f64)]),
+        bridge_texts: match modes_dx {
+            Some(dx) => {
+                let file = dir.join("modes.json");
+                beam_modes_file(&file, modes, dx)?;
+                vec![("modes_file".to_string(), file.display().to_string())]
+            }
+            None => Vec::new(),
+        },
         h: 1e-3,
         // the last axle group off the span (x0 + L + s4), then 0.1 s
         t_end: (20.0 + 10.0 + timbertruck::model::Params::default().s4) / vx + 0.1,
@@ -531,6 +563,21 @@ pub fn cmd(args: &[String]) -> Result {
         m.per_step / c.per_step,
         m.master * 1e6
     );
+    // A bridge by modes: the same beam's modes as a file (1 cm grid: the shapes' cubic
+    // splines, a binary search per load and position) against the analytic beam's sines.
+    println!("  a bridge by modes (the same beam's modes as a modes file on a 1 cm grid) against the analytic beam with as many modes, µs per step:");
+    for modes in [10, 100] {
+        let beam = coupled_crossing_on(20.0, &[], modes, None)?;
+        let file = coupled_crossing_on(20.0, &[], modes, Some(0.01))?;
+        println!(
+            "    {modes:3} modes: beam {:.2}, modes file {:.2} = {:.2}× the beam (the FMUs' doStep share, the master's {:.2} µs subtracted: {:.2}×)",
+            beam.per_step * 1e6,
+            file.per_step * 1e6,
+            file.per_step / beam.per_step,
+            file.master * 1e6,
+            (file.per_step - file.master) / (beam.per_step - beam.master)
+        );
+    }
     println!("60-case sweep (3 loads × 5 speeds × 4 roads, 8 s at 1 kHz, one core): {:.3} s", t_sweep);
     Ok(())
 }
