@@ -640,53 +640,47 @@ def plot(out, rows, stats, master=None, by_modes=False):
     classes = sorted({s["class"] for s in stats})
     speeds = sorted({s["speed_m_s"] for s in stats})
     loads = sorted({s["load"] for s in stats})
-    if spans and by_modes:
-        # One bridge: the DAF at its section against speed. No eq. 1 line: a continuous
-        # bridge's determinant length is the engineer's choice, not its length.
+    def per_class(draw, xlabel, ylabel, title, name):
+        """One panel per road class, drawn by draw(ax, cls); saved as `name`."""
         fig, axes = plt.subplots(1, len(classes), figsize=(4.5 * len(classes), 3.8), sharey=True, squeeze=False)
         for ax, cls in zip(axes[0], classes):
+            draw(ax, cls)
+            ax.set_title(f"ISO 8608 class {cls}")
+            ax.set_xlabel(xlabel)
+            ax.grid(alpha=0.3)
+        axes[0][0].set_ylabel(ylabel)
+        axes[0][-1].legend(fontsize=7)
+        fig.suptitle(title, fontsize=10)
+        fig.tight_layout()
+        figs.append(name)
+        fig.savefig(out / name, dpi=110)
+        plt.close(fig)
+
+    def fractiles(ax, sel, x, label):
+        """The median and the 5–95 % fractiles of the DAF statistics `sel` at x."""
+        ax.errorbar(x, [s["p50"] for s in sel], yerr=[[s["p50"] - s["p5"] for s in sel], [s["p95"] - s["p50"] for s in sel]],
+                    marker="o", capsize=3, label=label)
+
+    def daf(cls, **match):
+        return [s for s in stats if s["class"] == cls and s["quantity"] == "daf" and all(s[k] == v for k, v in match.items())]
+
+    def daf_by_speed(ax, cls):
+        for load in loads:
+            sel = sorted(daf(cls, load=load), key=lambda s: s["speed_m_s"])
+            if sel:
+                fractiles(ax, sel, [3.6 * s["speed_m_s"] for s in sel], f"load {load:g}")
+
+    def daf_by_span(ax, cls):
+        for v in speeds:
             for load in loads:
-                sel = sorted((s for s in stats if s["class"] == cls and s["load"] == load and s["quantity"] == "daf"), key=lambda s: s["speed_m_s"])
+                sel = sorted(daf(cls, speed_m_s=v, load=load), key=lambda s: s["span_m"])
                 if sel:
-                    v = [3.6 * s["speed_m_s"] for s in sel]
-                    ax.errorbar(v, [s["p50"] for s in sel], yerr=[[s["p50"] - s["p5"] for s in sel], [s["p95"] - s["p50"] for s in sel]],
-                                marker="o", capsize=3, label=f"load {load:g}")
-            ax.set_title(f"ISO 8608 class {cls}")
-            ax.set_xlabel("speed, km/h")
-            ax.grid(alpha=0.3)
-        axes[0][0].set_ylabel("DAF at the section")
-        axes[0][-1].legend(fontsize=7)
-        fig.suptitle("DAF at the bridge's section over the realisations: median, 5–95 % bars", fontsize=10)
-        fig.tight_layout()
-        figs.append("daf_vs_speed.png")
-        fig.savefig(out / figs[-1], dpi=110)
-        plt.close(fig)
-    elif spans:
-        fig, axes = plt.subplots(1, len(classes), figsize=(4.5 * len(classes), 3.8), sharey=True, squeeze=False)
-        for ax, cls in zip(axes[0], classes):
-            for v in speeds:
-                for load in loads:
-                    sel = sorted((s for s in stats if s["class"] == cls and s["speed_m_s"] == v and s["load"] == load and s["quantity"] == "daf"),
-                                 key=lambda s: s["span_m"])
-                    if sel:
-                        L = [s["span_m"] for s in sel]
-                        ax.errorbar(L, [s["p50"] for s in sel], yerr=[[s["p50"] - s["p5"] for s in sel], [s["p95"] - s["p50"] for s in sel]],
-                                    marker="o", capsize=3, label=f"{v * 3.6:.0f} km/h, load {load:g}")
-                if master:
-                    Lf = np.linspace(min(spans), max(spans), 50)
-                    ax.plot(Lf, 1 + vbi.trafikverket_daf(master, v, Lf)[0], "k--", lw=0.8)
-            ax.set_title(f"ISO 8608 class {cls}")
-            ax.set_xlabel("span, m")
-            ax.grid(alpha=0.3)
-        axes[0][0].set_ylabel("midspan DAF")
-        axes[0][-1].legend(fontsize=7)
-        fig.suptitle("Midspan DAF over the realisations: median, 5–95 % bars; dashed: Trafikverket eq. 1 at each speed", fontsize=10)
-        fig.tight_layout()
-        figs.append("daf_vs_span.png")
-        fig.savefig(out / figs[-1], dpi=110)
-        plt.close(fig)
-    fig, axes = plt.subplots(1, len(classes), figsize=(4.5 * len(classes), 3.8), sharey=True, squeeze=False)
-    for ax, cls in zip(axes[0], classes):
+                    fractiles(ax, sel, [s["span_m"] for s in sel], f"{v * 3.6:.0f} km/h, load {load:g}")
+            if master:
+                Lf = np.linspace(min(spans), max(spans), 50)
+                ax.plot(Lf, 1 + vbi.trafikverket_daf(master, v, Lf)[0], "k--", lw=0.8)
+
+    def peak_loads(ax, cls):
         for v in speeds:
             for load in loads:
                 x = [max(float(r[f"F_max{i}"]) for i in AXLES) / 1e3 for r in rows
@@ -695,16 +689,18 @@ def plot(out, rows, stats, master=None, by_modes=False):
                     # Empirical distribution: readable for 5 realisations and for 5000.
                     x = np.sort(x)
                     ax.step(x, np.arange(1, len(x) + 1) / len(x), where="post", label=f"{v * 3.6:.0f} km/h, load {load:g}")
-        ax.set_title(f"ISO 8608 class {cls}")
-        ax.set_xlabel("kN")
-        ax.grid(alpha=0.3)
-    axes[0][-1].legend(fontsize=7)
-    axes[0][0].set_ylabel("fraction of realisations ≤ x")
-    fig.suptitle("Peak axle-group load (the largest of the four groups' peaks), road only: empirical distribution", fontsize=10)
-    fig.tight_layout()
-    figs.append("peak_load_distribution.png")
-    fig.savefig(out / figs[-1], dpi=110)
-    plt.close(fig)
+
+    if spans and by_modes:
+        # One bridge: the DAF at its section against speed. No eq. 1 line: a continuous
+        # bridge's determinant length is the engineer's choice, not its length.
+        per_class(daf_by_speed, "speed, km/h", "DAF at the section",
+                  "DAF at the bridge's section over the realisations: median, 5–95 % bars", "daf_vs_speed.png")
+    elif spans:
+        per_class(daf_by_span, "span, m", "midspan DAF",
+                  "Midspan DAF over the realisations: median, 5–95 % bars; dashed: Trafikverket eq. 1 at each speed", "daf_vs_span.png")
+    per_class(peak_loads, "kN", "fraction of realisations ≤ x",
+              "Peak axle-group load (the largest of the four groups' peaks), road only: empirical distribution",
+              "peak_load_distribution.png")
     return figs
 
 

@@ -80,15 +80,6 @@ impl BridgeFmu {
         }
     }
 
-    /// Mode k's shape at road coordinate x, in the unit its coordinate multiplies to give the
-    /// deck's displacement: the beam's downward (sin), a modes file's upward (the FE frame).
-    fn shape(&self, k: usize, x: f64) -> f64 {
-        match &self.by_modes {
-            Some(m) => m.shape(k, self.path_position(x)),
-            None => self.beam.shape(k + 1, x),
-        }
-    }
-
     /// A modes file's path coordinate (x_m) of road coordinate x: its x_m[0] lies at x0.
     fn path_position(&self, x: f64) -> f64 {
         self.by_modes.as_ref().map_or(x - self.beam.x0, |m| m.path_coordinate(self.beam.x0, x))
@@ -127,13 +118,14 @@ impl BridgeFmu {
         }
     }
 
-    /// Deck displacement at road coordinate x, m, upward.
+    /// Deck displacement at road coordinate x, m, upward: Σ q_k φ_k(x) with the shapes in the
+    /// unit their coordinates multiply, the beam's downward (sin), a modes file's upward (the
+    /// FE frame).
     fn deck(&self, x: f64) -> f64 {
-        let w: f64 = (0..self.n_modes()).map(|k| self.q[k] * self.shape(k, x)).sum();
-        if self.by_modes.is_some() {
-            w
-        } else {
-            -w
+        match &self.by_modes {
+            // the spline's interval found once for all modes (a binary search over x_m)
+            Some(m) => m.locate(self.path_position(x)).map_or(0.0, |p| (0..m.modes.len()).map(|k| self.q[k] * m.shape_at(k, &p)).sum()),
+            None => -(0..self.n_modes()).map(|k| self.q[k] * self.beam.shape(k + 1, x)).sum::<f64>(),
         }
     }
 

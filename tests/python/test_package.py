@@ -78,3 +78,6 @@ def test_the_readme_commands_for_your_bridge_run(fmu_path, our_bridge_fmu, maste
     spans = {r["span_m"] for r in mc}
     assert spans == {"0.0", "50.0"} and len(mc) == 2 * 3 * 3 * 3 * 10, (spans, len(mc))
     assert all(float(r["daf"]) > 1.0 for r in mc if r["span_m"] == "50.0")
+    # one bridge: its DAF against speed (not against span)
+    figures = {p.name for p in (tmp_path / "three-span-montecarlo").glob("*.png")}
+    assert figures == {"daf_vs_speed.png", "peak_load_distribution.png"}, figures

@@ -570,10 +570,11 @@ pub fn cmd(args: &[String]) -> Result {
         let beam = coupled_crossing_on(20.0, &[], modes, None)?;
         let file = coupled_crossing_on(20.0, &[], modes, Some(0.01))?;
         println!(
-            "    {modes:3} modes: beam {:.2}, modes file {:.2} = {:.2}× the beam (the FMUs' doStep share, the master's {:.2} µs subtracted: {:.2}×)",
+            "    {modes:3} modes: beam {:.2}, modes file {:.2} = {:.2}× the beam; the master's own share {:.2} and {:.2} (its static references: closed form, modal sum); the FMUs' doStep share {:.2}×",
             beam.per_step * 1e6,
             file.per_step * 1e6,
             file.per_step / beam.per_step,
+            beam.master * 1e6,
             file.master * 1e6,
             (file.per_step - file.master) / (beam.per_step - beam.master)
         );
