@@ -357,3 +357,29 @@ def test_a_bad_modes_file_or_a_section_without_one_is_refused(fmu_path, our_brid
     r = subprocess.run(cli(fmu_path, our_bridge_fmu, tmp_path / "mc", "--section", "3", grid=["--realisations", "1"]),
                        capture_output=True, text=True, timeout=60)
     assert r.returncode == 2 and "--section needs --bridge-modes" in r.stderr, r.stderr
+
+
+def test_a_bridge_by_modes_on_a_real_cluster_equals_serial(fmu_path, our_bridge_fmu, cluster, tmp_path):
+    """The modes file reaches the workers as bytes with the FMUs: it is deleted on the client
+    once the first rows are in, and the cluster's cases.csv is still the serial run's."""
+    from test_bridge_modes import beam_modes_file
+    addr, _ = cluster
+    grid = ["--classes", "A,B", "--speeds", "15,25", "--loads", "1", "--realisations", "6", "--duration", "5"]
+    f = beam_modes_file(tmp_path / "slab10.json", vbi_slab(10.0))
+    serial_out, out = tmp_path / "serial", tmp_path / "cluster"
+    r = subprocess.run(cli(fmu_path, our_bridge_fmu, serial_out, "--scheduler", "serial", "--bridge-modes", f, grid=grid),
+                       capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr
+    run = subprocess.Popen(cli(fmu_path, our_bridge_fmu, out, "--scheduler", addr, "--bridge-modes", f, grid=grid),
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 120
+    while rows_written(out / "cases.csv") == 0 and run.poll() is None:
+        assert time.monotonic() < deadline
+        time.sleep(0.01)
+    os.remove(f)
+    left = 48 - rows_written(out / "cases.csv")
+    stdout, stderr = run.communicate(timeout=600)
+    assert run.returncode == 0, stderr
+    print(f"\nthe modes file deleted with {left} of 48 cases to go")
+    assert left > 0, "the run ended before the file was deleted: make the grid larger"
+    assert (out / "cases.csv").read_text() == (serial_out / "cases.csv").read_text()
