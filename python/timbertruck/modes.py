@@ -157,8 +157,8 @@ def classify(u, vertical, direction, reference):
 
 
 def extract(script, nodes, n_modes, zeta, vertical_dof=None, min_vertical=0.05, wheel_lines=1, log=print):
-    """Runs `script`, OpenSees' eigen analysis, and returns the design's JSON document (a dict)
-    and a list of the skipped modes [(number, f_hz, share, what)]."""
+    """Runs `script`, OpenSees' eigen analysis, and returns the design's JSON document (a dict),
+    the skipped modes [(number, f_hz, share, what)] and the text of the normalisation check."""
     import openseespy.opensees as ops
 
     if not 1 <= n_modes <= MAX_MODES:
@@ -240,6 +240,10 @@ def extract(script, nodes, n_modes, zeta, vertical_dof=None, min_vertical=0.05, 
     m, size, eqs = mass_matrix(ops)
     modes, worst = [], 0.0
     for k, z in zip(kept, zetas):
+        # a rigid-body mode's eigenvalue is zero but for rounding, ~1e-16 of the largest
+        if not lam[k - 1] > 1e-10 * max(lam):
+            raise ValueError(f"mode {k} has the eigenvalue {lam[k - 1]:.3g} 1/s², nothing against the others': the model "
+                             f"moves vertically as a rigid body or a mechanism (a support missing?)")
         f = math.sqrt(lam[k - 1]) / (2 * math.pi)
         shape = np.array([ops.nodeEigenvector(t, k, vertical) for t in tags])
         if m is not None:
@@ -255,14 +259,14 @@ def extract(script, nodes, n_modes, zeta, vertical_dof=None, min_vertical=0.05, 
             shape = -shape
         modes.append({"f_hz": f, "zeta": z, "shape": (math.sqrt(wheel_lines) * shape).tolist()})
     check = (f"mass normalisation checked on the {size}-DOF mass matrix: largest |φᵀMφ − 1| {worst:.1e}" if m is not None
-             else f"mass normalisation not checked: {size} free DOFs exceed the dense check's {MASS_CHECK_MAX_DOFS}")
+             else f"mass normalisation not checked: the model's {size} DOFs exceed the dense check's {MASS_CHECK_MAX_DOFS}")
     doc = {
         "x_m": x.tolist(),
         "modes": modes,
         "source": (f"OpenSees (openseespy) eigen analysis of {os.path.basename(str(script))}, {ndm}D, ndf {ndf}; "
                    f"path nodes {nodes if isinstance(nodes, str) else ','.join(map(str, tags))}; vertical DOF {vertical}; "
                    f"modes {', '.join(map(str, kept))} of {asked}; {check}; "
-                   f"{wheel_lines} wheel line(s) of the model: shapes × √{wheel_lines}; "
+                   f"{wheel_lines:g} wheel line(s) on the model: shapes × √{wheel_lines:g}; "
                    f"written by timbertruck modes on {datetime.date.today().isoformat()}"),
     }
     return doc, skipped, check

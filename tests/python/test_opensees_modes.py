@@ -239,3 +239,10 @@ def test_a_model_without_mass_or_nodes_is_refused(tmp_path):
     massless = beam_script((10.0,), EI, MU).replace("'-mass', mu", "'-mass', 0.0")
     r, _ = run_modes(tmp_path, massless, "--nodes", nodes_of((10.0,)), "--modes", "2", "--zeta", "0")
     assert r.returncode == 2 and "does the model have mass" in r.stderr, r.stderr
+
+
+def test_a_model_that_moves_as_a_rigid_body_is_refused(tmp_path):
+    # the beam on one support only: it rotates about it freely (λ = 0)
+    one_support = beam_script((10.0,), EI, MU).replace("on = any(abs(xi - s) < 1e-9 for s in sup)", "on = t == 1")
+    r, _ = run_modes(tmp_path, one_support, "--nodes", nodes_of((10.0,)), "--modes", "2", "--zeta", "0")
+    assert r.returncode == 2 and ("rigid" in r.stderr), r.stderr
