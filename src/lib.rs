@@ -10,6 +10,7 @@
 
 pub mod bridge;
 pub mod fmi2;
+pub mod fmi3;
 pub mod fmu;
 pub mod model;
 #[cfg(feature = "sim")]
@@ -18,5 +19,7 @@ pub mod sim;
 /// The models this library serves, by model identifier.
 pub const MODELS: [&str; 2] = [fmu::variables::MODEL_IDENTIFIER, bridge::variables::MODEL_IDENTIFIER];
 
-// The fmi2 C symbols of the two FMUs (one binary, packed into each).
+// The fmi2 and fmi3 C symbols of the two FMUs (one binary, packed into each archive of
+// either standard).
 export_fmi2!(crate::fmu::TruckFmu, crate::bridge::BridgeFmu);
+export_fmi3!(crate::fmu::TruckFmu, crate::bridge::BridgeFmu);

@@ -28,6 +28,11 @@ pub fn model_description_xml() -> String {
     crate::fmi2::description::model_description_xml(variables::info())
 }
 
+/// The same in FMI 3.0 (`target/fmu/fmi3/Bridge.fmu`).
+pub fn model_description_xml3() -> String {
+    crate::fmi3::description::model_description_xml(variables::info())
+}
+
 /// The bridge as an FMU model.
 #[derive(Clone, Debug, PartialEq)]
 pub struct BridgeFmu {

@@ -23,6 +23,11 @@ fn ready(interface: Interface) -> Inst {
 fn checked_in_model_description_is_current() {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription/Bridge.xml");
     assert!(std::fs::read_to_string(path).unwrap_or_default() == model_description_xml(), "modelDescription/Bridge.xml is out of date: run `cargo xtask md`");
+    let path3 = concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription/fmi3/Bridge.xml");
+    assert!(
+        std::fs::read_to_string(path3).unwrap_or_default() == super::model_description_xml3(),
+        "modelDescription/fmi3/Bridge.xml is out of date: run `cargo xtask md`"
+    );
     assert_eq!(table().len(), 3 * N_LOADS + 2 + 7 + 3 + 4 * MAX_MODES);
 }
 

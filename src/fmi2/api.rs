@@ -14,7 +14,7 @@ macro_rules! api {
         ref { $( fn $rname:ident($($rarg:ident: $rty:ty),*) -> $rret:ty; )* }
         mut { $( fn $mname:ident($($marg:ident: $mty:ty),*) -> $mret:ty; )* }
     ) => {
-        /// The fmi2 calls of an instance, whatever its model.
+        /// The fmi2 (and fmi3) calls of an instance, whatever its model.
         pub trait Api {
             /// Logs an error of `func` and returns fmi2Error.
             fn fail_text(&self, func: &str, msg: &str) -> Status;
@@ -37,6 +37,9 @@ api! {
         fn serialize(key: usize, out: &mut [u8]) -> Status;
         fn cancel_step() -> Status;
         fn get_status(call: Call, kind: i32) -> (Status, Option<StatusValue>);
+        fn n_event_indicators() -> usize;
+        fn n_continuous_states() -> usize;
+        fn call_name(call: Call) -> &'static str;
     }
     mut {
         fn on_panic(func: &str, what: &str) -> ();
@@ -72,5 +75,10 @@ api! {
         fn get_event_indicators(out: &mut [f64]) -> Status;
         fn get_continuous_states(out: &mut [f64]) -> Status;
         fn get_nominals(out: &mut [f64]) -> Status;
+        // FMI 3.0 (crate::fmi3::instance3)
+        fn enter_initialization3(tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Status;
+        fn get_float64(vrs: &[u32], out: &mut [f64]) -> Status;
+        fn set_float64(vrs: &[u32], values: &[f64]) -> Status;
+        fn adjoint_derivative(unknowns: &[u32], knowns: &[u32], seed: &[f64], out: &mut [f64]) -> Status;
     }
 }

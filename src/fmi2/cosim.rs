@@ -22,7 +22,7 @@ impl<M: Model> Instance<M> {
         const C: Call = Call::DoStep;
         self.check(C)?;
         if !(h > 0.0 && h.is_finite()) {
-            return Err(self.fail(C.name(), format_args!("communicationStepSize = {h} refused: must be > 0 and finite")));
+            return Err(self.fail(self.call_name(C), format_args!("communicationStepSize = {h} refused: must be > 0 and finite")));
         }
         let now = self.env.time;
         // Masters that accumulate t += h and those that compute t = t0 + n·h differ by
@@ -30,12 +30,12 @@ impl<M: Model> Instance<M> {
         // fmi2SetFMUstate) is refused.
         let tol = || 1e-6 * h + 16.0 * f64::EPSILON * t.abs().max(now.abs()).max(1.0);
         if t != now && !(t.is_finite() && (t - now).abs() <= tol()) {
-            return Err(self.fail(C.name(), format_args!("currentCommunicationPoint = {t} s does not match the FMU time {now} s")));
+            return Err(self.fail(self.call_name(C), format_args!("currentCommunicationPoint = {t} s does not match the FMU time {now} s")));
         }
         let end = t + h;
         if let Some(stop) = self.env.stop_time {
             if end > stop + tol() {
-                return Err(self.fail(C.name(), format_args!("a step to {end} s goes beyond stopTime = {stop} s")));
+                return Err(self.fail(self.call_name(C), format_args!("a step to {end} s goes beyond stopTime = {stop} s")));
             }
         }
         self.env.time = t;
@@ -53,7 +53,7 @@ impl<M: Model> Instance<M> {
     pub fn cancel_step(&self) -> Status {
         const C: Call = Call::CancelStep;
         if self.env.interface == super::Interface::CoSimulation {
-            return self.fail(C.name(), "no asynchronous step is in progress (fmi2DoStep always completes before it returns)");
+            return self.fail(self.call_name(C), "no asynchronous step is in progress (fmi2DoStep always completes before it returns)");
         }
         self.check(C).err().unwrap_or(Status::Error)
     }
@@ -67,7 +67,7 @@ impl<M: Model> Instance<M> {
             (Call::GetRealStatus, k) if k == fmi2LastSuccessfulTime => (Status::Ok, Some(StatusValue::Real(self.env.time))),
             (Call::GetBooleanStatus, k) if k == fmi2Terminated => (Status::Ok, Some(StatusValue::Boolean(false))),
             _ => {
-                self.env.log(Status::Discard, "logStatusDiscard", &format!("{}: status kind {kind} is not available (doStep is synchronous)", call.name()));
+                self.env.log(Status::Discard, "logStatusDiscard", &format!("{}: status kind {kind} is not available (doStep is synchronous)", self.call_name(call)));
                 (Status::Discard, None)
             }
         }
@@ -78,19 +78,19 @@ impl<M: Model> Instance<M> {
         let info = M::info();
         for (&vr, &order) in vrs.iter().zip(orders) {
             let Some(v) = info.variable(vr) else {
-                return Err(self.fail(call.name(), format_args!("unknown value reference {vr}")));
+                return Err(self.fail(self.call_name(call), format_args!("unknown value reference {vr}")));
             };
             if v.causality != causality {
-                return Err(self.fail(call.name(), format_args!("{} is {}, not {}", v.name, v.causality.text(), causality.text())));
+                return Err(self.fail(self.call_name(call), format_args!("{} is {}, not {}", v.name, v.causality.text(), causality.text())));
             }
             if v.ty != super::variables::VarType::Real {
-                return Err(self.fail(call.name(), format_args!("{} is a {} variable, not Real", v.name, v.ty.name())));
+                return Err(self.fail(self.call_name(call), format_args!("{} is a {} variable, not Real", v.name, v.ty.name())));
             }
             if max == 0 {
-                return Err(self.fail(call.name(), format_args!("not provided by this model (derivatives of {} are not used)", v.name)));
+                return Err(self.fail(self.call_name(call), format_args!("not provided by this model (derivatives of {} are not used)", v.name)));
             }
             if !(1..=max).contains(&order) {
-                return Err(self.fail(call.name(), format_args!("derivative order {order} of {} refused: orders 1 to {max} are provided", v.name)));
+                return Err(self.fail(self.call_name(call), format_args!("derivative order {order} of {} refused: orders 1 to {max} are provided", v.name)));
             }
         }
         Ok(())

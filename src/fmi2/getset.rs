@@ -14,8 +14,8 @@ impl<M: Model> Instance<M> {
     fn bad_reference(&self, call: Call, vr: u32, ty: VarType) -> Status {
         let info = M::info();
         match info.variable(vr) {
-            Some(v) => self.fail(call.name(), format_args!("value reference {vr} ({}) is a {} variable, not {}", v.name, v.ty.name(), ty.name())),
-            None => self.fail(call.name(), format_args!("unknown value reference {vr} (this FMU has 0..{})", info.variables.len().saturating_sub(1))),
+            Some(v) => self.fail(self.call_name(call), format_args!("value reference {vr} ({}) is a {} variable, not {}", v.name, v.ty.name(), ty.name())),
+            None => self.fail(self.call_name(call), format_args!("unknown value reference {vr} (this FMU has 0..{})", info.variables.len().saturating_sub(1))),
         }
     }
 
@@ -25,11 +25,11 @@ impl<M: Model> Instance<M> {
         let mode = self.env.mode;
         match v.causality {
             Causality::Parameter if v.variability == Variability::Fixed => self.fail(
-                call.name(),
-                format_args!("{} is a fixed parameter and cannot be set in state {} (only before fmi2ExitInitializationMode)", v.name, mode.name()),
+                self.call_name(call),
+                format_args!("{} is a fixed parameter and cannot be set in state {} (only before {})", v.name, mode.name_in(self.env.standard), self.call_name(Call::ExitInitializationMode)),
             ),
-            Causality::Parameter | Causality::Input => self.fail(call.name(), format_args!("{} is {} and cannot be set in state {}", v.name, v.causality.text(), mode.name())),
-            c => self.fail(call.name(), format_args!("{} is {}; only inputs and parameters can be set", v.name, c.text())),
+            Causality::Parameter | Causality::Input => self.fail(self.call_name(call), format_args!("{} is {} and cannot be set in state {}", v.name, v.causality.text(), mode.name_in(self.env.standard))),
+            c => self.fail(self.call_name(call), format_args!("{} is {}; only inputs and parameters can be set", v.name, c.text())),
         }
     }
 
@@ -172,7 +172,7 @@ impl<M: Model> Instance<M> {
         for (&vr, v) in vrs.iter().zip(values) {
             match v {
                 Some(t) => texts.push(*t),
-                None => return self.fail(C.name(), format_args!("{}: the value is NULL or not UTF-8", M::info().variables[vr as usize].name)),
+                None => return self.fail(self.call_name(C), format_args!("{}: the value is NULL or not UTF-8", M::info().variables[vr as usize].name)),
             }
         }
         let r = self.model.set_string(&self.env, vrs, &texts);

@@ -14,7 +14,7 @@ use super::fmu_state::{Snapshot, Store};
 use super::logger::{Logger, CATEGORIES};
 use super::model::{Env, Fault, Model};
 use super::uri::file_uri_to_path;
-use super::{Interface, Mode, Status};
+use super::{Interface, Mode, Standard, Status};
 
 const INSTANTIATED: u8 = Mode::Instantiated as u8;
 const INIT: u8 = Mode::InitializationMode as u8;
@@ -134,10 +134,60 @@ impl Call {
     pub const fn name(self) -> &'static str {
         self.spec().0
     }
+
+    /// The function's name in FMI 3.0 (that standard's counterpart where it renamed or merged
+    /// the call; a call it dropped keeps its FMI 2.0 name, which an FMI 3.0 instance never
+    /// reaches).
+    pub const fn name3(self) -> &'static str {
+        use Call::*;
+        match self {
+            SetDebugLogging => "fmi3SetDebugLogging",
+            // FMI 3.0 takes the experiment with fmi3EnterInitializationMode
+            SetupExperiment | EnterInitializationMode => "fmi3EnterInitializationMode",
+            ExitInitializationMode => "fmi3ExitInitializationMode",
+            Terminate => "fmi3Terminate",
+            GetReal => "fmi3GetFloat64",
+            GetInteger => "fmi3GetInt32",
+            GetBoolean => "fmi3GetBoolean",
+            GetString => "fmi3GetString",
+            SetReal => "fmi3SetFloat64",
+            SetInteger => "fmi3SetInt32",
+            SetBoolean => "fmi3SetBoolean",
+            SetString => "fmi3SetString",
+            GetFMUstate => "fmi3GetFMUState",
+            SetFMUstate => "fmi3SetFMUState",
+            FreeFMUstate => "fmi3FreeFMUState",
+            SerializedFMUstateSize => "fmi3SerializedFMUStateSize",
+            SerializeFMUstate => "fmi3SerializeFMUState",
+            DeSerializeFMUstate => "fmi3DeserializeFMUState",
+            GetDirectionalDerivative => "fmi3GetDirectionalDerivative",
+            EnterEventMode => "fmi3EnterEventMode",
+            NewDiscreteStates => "fmi3UpdateDiscreteStates",
+            EnterContinuousTimeMode => "fmi3EnterContinuousTimeMode",
+            CompletedIntegratorStep => "fmi3CompletedIntegratorStep",
+            SetTime => "fmi3SetTime",
+            SetContinuousStates => "fmi3SetContinuousStates",
+            GetEventIndicators => "fmi3GetEventIndicators",
+            GetContinuousStates => "fmi3GetContinuousStates",
+            GetDerivatives => "fmi3GetContinuousStateDerivatives",
+            GetNominalsOfContinuousStates => "fmi3GetNominalsOfContinuousStates",
+            GetRealOutputDerivatives => "fmi3GetOutputDerivatives",
+            DoStep => "fmi3DoStep",
+            SetRealInputDerivatives | CancelStep | GetStatus | GetRealStatus | GetIntegerStatus | GetBooleanStatus | GetStringStatus => self.name(),
+        }
+    }
+
+    /// The name in the given standard.
+    pub const fn name_in(self, standard: Standard) -> &'static str {
+        match standard {
+            Standard::Fmi2 => self.name(),
+            Standard::Fmi3 => self.name3(),
+        }
+    }
 }
 
-pub(crate) fn mode_names(mask: u8) -> String {
-    let names: Vec<_> = Mode::ALL.into_iter().filter(|m| *m as u8 & mask != 0).map(Mode::name).collect();
+pub(crate) fn mode_names(mask: u8, standard: Standard) -> String {
+    let names: Vec<_> = Mode::ALL.into_iter().filter(|m| *m as u8 & mask != 0).map(|m| m.name_in(standard)).collect();
     if names.is_empty() {
         "none".into()
     } else {
@@ -196,9 +246,46 @@ impl<M: Model> Instance<M> {
         logger: Logger,
         logging_on: bool,
     ) -> Option<Instance<M>> {
+        let resources = match resource_location {
+            Some(uri) => file_uri_to_path(uri).map(Some).map_err(|e| format!("fmi2Instantiate: {e}; resources will not be available")),
+            None => Err("fmi2Instantiate: fmuResourceLocation is NULL; resources will not be available".into()),
+        };
+        Self::create(Standard::Fmi2, name, interface, guid, resources, logger, logging_on)
+    }
+
+    /// fmi3InstantiateModelExchange / fmi3InstantiateCoSimulation: as [`Self::instantiate`],
+    /// with the instantiation token for the GUID and FMI 3.0's resource path (a native path,
+    /// not a URI; NULL: the FMU has no resources folder).
+    pub fn instantiate3(
+        name: Option<&str>,
+        interface: Interface,
+        token: Option<&str>,
+        resource_path: Option<&str>,
+        logger: Logger,
+        logging_on: bool,
+    ) -> Option<Instance<M>> {
+        let resources = Ok(resource_path.filter(|p| !p.is_empty()).map(std::path::PathBuf::from));
+        Self::create(Standard::Fmi3, name, interface, token, resources, logger, logging_on)
+    }
+
+    /// `resources`: the resource folder, or the warning why there is none.
+    fn create(
+        standard: Standard,
+        name: Option<&str>,
+        interface: Interface,
+        guid: Option<&str>,
+        resources: Result<Option<std::path::PathBuf>, String>,
+        logger: Logger,
+        logging_on: bool,
+    ) -> Option<Instance<M>> {
         let info = M::info();
+        let (func, what) = match standard {
+            Standard::Fmi2 => ("fmi2Instantiate", "fmuGUID"),
+            Standard::Fmi3 if interface == Interface::ModelExchange => ("fmi3InstantiateModelExchange", "instantiationToken"),
+            Standard::Fmi3 => ("fmi3InstantiateCoSimulation", "instantiationToken"),
+        };
         let refuse = |msg: String| {
-            logger.log(Status::Error, "logStatusError", &format!("fmi2Instantiate: {msg}"));
+            logger.log(Status::Error, "logStatusError", &format!("{func}: {msg}"));
             None
         };
         let name = match name {
@@ -209,19 +296,17 @@ impl<M: Model> Instance<M> {
             Some(g) if g == info.guid => {}
             Some(g) => {
                 return refuse(format!(
-                    "GUID '{g}' does not match this binary's '{}': modelDescription.xml and binary are from different builds",
+                    "{what} '{g}' does not match this binary's '{}': modelDescription.xml and binary are from different builds",
                     info.guid
                 ))
             }
-            None => return refuse("fmuGUID is NULL".into()),
+            None => return refuse(format!("{what} is NULL")),
         }
         let mut env = Env::new(interface, &name, logger, logging_on);
-        match resource_location {
-            Some(uri) => match file_uri_to_path(uri) {
-                Ok(p) => env.resource_dir = Some(p),
-                Err(e) => env.warn(&format!("fmi2Instantiate: {e}; resources will not be available")),
-            },
-            None => env.warn("fmi2Instantiate: fmuResourceLocation is NULL; resources will not be available"),
+        env.standard = standard;
+        match resources {
+            Ok(p) => env.resource_dir = p,
+            Err(warning) => env.warn(&warning),
         }
         let model = M::new(&env);
         let res = env.resource_dir.as_ref().map(|p| p.display().to_string()).unwrap_or_else(|| "none".into());
@@ -231,6 +316,10 @@ impl<M: Model> Instance<M> {
 
     pub fn name(&self) -> &str {
         &self.env.instance_name
+    }
+    /// A function's name in the standard this instance was created through (for messages).
+    pub fn call_name(&self, call: Call) -> &'static str {
+        call.name_in(self.env.standard)
     }
     pub fn mode(&self) -> Mode {
         self.env.mode
@@ -268,7 +357,7 @@ impl<M: Model> Instance<M> {
         if f.fatal {
             self.env.mode = Mode::Error;
         }
-        self.fail(call.name(), f.message)
+        self.fail(self.call_name(call), f.message)
     }
 
     /// Whether `call` is allowed now; logs why not.
@@ -293,19 +382,22 @@ impl<M: Model> Instance<M> {
 
     #[cold]
     fn refuse_call(&self, call: Call) -> Status {
-        let (name, mask, f) = call.spec();
+        let (_, mask, f) = call.spec();
+        let name = self.call_name(call);
         if !Self::interface_ok(f, self.env.interface) {
             let other = if f == For::ModelExchange { "Model Exchange" } else { "Co-Simulation" };
             return self.fail(name, format_args!("is a {other} function; this instance was instantiated for {}", self.env.interface.name()));
         }
-        self.fail(name, format_args!("not allowed in state {} (allowed in: {})", self.env.mode.name(), mode_names(mask)))
+        let standard = self.env.standard;
+        self.fail(name, format_args!("not allowed in state {} (allowed in: {})", self.env.mode.name_in(standard), mode_names(mask, standard)))
     }
 
     /// Called by the export layer when a panic was caught: nothing the instance holds can be
     /// trusted any more.
     pub fn on_panic(&mut self, func: &str, what: &str) {
         self.env.mode = Mode::Error;
-        self.fail(func, format_args!("internal error ({what}); the instance is in the Error state, call fmi2Reset or fmi2FreeInstance"));
+        let p = if self.env.standard == Standard::Fmi3 { "fmi3" } else { "fmi2" };
+        self.fail(func, format_args!("internal error ({what}); the instance is in the Error state, call {p}Reset or {p}FreeInstance"));
     }
 
     pub fn set_debug_logging(&mut self, on: bool, categories: &[Option<&str>]) -> Status {
@@ -318,7 +410,7 @@ impl<M: Model> Instance<M> {
                 Some(k) => bits |= 1 << k,
                 None => {
                     let known: Vec<_> = CATEGORIES.iter().map(|(c, _)| *c).collect();
-                    return self.fail(Call::SetDebugLogging.name(), format_args!("unknown log category {:?} (known: {})", c.unwrap_or("NULL"), known.join(", ")));
+                    return self.fail(self.call_name(Call::SetDebugLogging), format_args!("unknown log category {:?} (known: {})", c.unwrap_or("NULL"), known.join(", ")));
                 }
             }
         }
@@ -335,16 +427,16 @@ impl<M: Model> Instance<M> {
             return s;
         }
         if !start.is_finite() {
-            return self.fail(C.name(), format_args!("startTime = {start} must be finite"));
+            return self.fail(self.call_name(C), format_args!("startTime = {start} must be finite"));
         }
         if let Some(stop) = stop {
             if !(stop.is_finite() && stop >= start) {
-                return self.fail(C.name(), format_args!("stopTime = {stop} must be finite and >= startTime = {start}"));
+                return self.fail(self.call_name(C), format_args!("stopTime = {stop} must be finite and >= startTime = {start}"));
             }
         }
         if let Some(tol) = tolerance {
             if !(tol.is_finite() && tol > 0.0) {
-                return self.fail(C.name(), format_args!("tolerance = {tol} must be finite and > 0"));
+                return self.fail(self.call_name(C), format_args!("tolerance = {tol} must be finite and > 0"));
             }
         }
         self.env.start_time = start;
@@ -370,7 +462,7 @@ impl<M: Model> Instance<M> {
         }
         if let Err(f) = self.model.exit_initialization(&self.env) {
             // The instance stays in Initialization Mode: the importer can fix the parameters.
-            return self.fail(C.name(), format_args!("the model cannot be initialized: {}", f.message));
+            return self.fail(self.call_name(C), format_args!("the model cannot be initialized: {}", f.message));
         }
         self.env.mode = match self.env.interface {
             Interface::ModelExchange => Mode::EventMode,
@@ -406,7 +498,7 @@ impl<M: Model> Instance<M> {
     }
 
     fn unknown_state(&self, call: Call, key: usize) -> Status {
-        self.fail(call.name(), format_args!("FMU state {key:#x} was not created by this instance or was already freed"))
+        self.fail(self.call_name(call), format_args!("FMU state {key:#x} was not created by this instance or was already freed"))
     }
 
     /// fmi2GetFMUstate: a new state, or `into` (a state of ours) overwritten.
@@ -424,7 +516,7 @@ impl<M: Model> Instance<M> {
         }
         let Some(s) = self.states.get(key).cloned() else { return self.unknown_state(C, key) };
         if !s.mode.belongs_to(self.env.interface) {
-            return self.fail(C.name(), format_args!("the state was saved in state {} of the other interface type; this instance is {}", s.mode.name(), self.env.interface.name()));
+            return self.fail(self.call_name(C), format_args!("the state was saved in state {} of the other interface type; this instance is {}", s.mode.name_in(self.env.standard), self.env.interface.name()));
         }
         self.env.mode = s.mode;
         self.env.start_time = s.start_time;
@@ -460,7 +552,7 @@ impl<M: Model> Instance<M> {
         let Some(s) = self.states.get(key) else { return self.unknown_state(C, key) };
         let bytes = s.to_bytes();
         if out.len() < bytes.len() {
-            return self.fail(C.name(), format_args!("buffer of {} bytes is smaller than the {} bytes of fmi2SerializedFMUstateSize", out.len(), bytes.len()));
+            return self.fail(self.call_name(C), format_args!("buffer of {} bytes is smaller than the {} bytes of fmi2SerializedFMUstateSize", out.len(), bytes.len()));
         }
         out[..bytes.len()].copy_from_slice(&bytes);
         Status::Ok
@@ -469,7 +561,7 @@ impl<M: Model> Instance<M> {
     pub fn deserialize(&mut self, bytes: &[u8], into: Option<usize>) -> Result<usize, Status> {
         const C: Call = Call::DeSerializeFMUstate;
         self.check(C)?;
-        let s = Snapshot::<M>::from_bytes(bytes).map_err(|e| self.fail(C.name(), e))?;
+        let s = Snapshot::<M>::from_bytes(bytes).map_err(|e| self.fail(self.call_name(C), e))?;
         self.states.put(s, into).ok_or_else(|| self.unknown_state(C, into.unwrap_or(0)))
     }
 }

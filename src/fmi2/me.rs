@@ -11,7 +11,7 @@ impl<M: Model> Instance<M> {
         if n == expected {
             Ok(())
         } else {
-            Err(self.fail(call.name(), format_args!("{what} = {n} does not match the model's {expected}")))
+            Err(self.fail(self.call_name(call), format_args!("{what} = {n} does not match the model's {expected}")))
         }
     }
 
@@ -21,7 +21,7 @@ impl<M: Model> Instance<M> {
             return s;
         }
         if !t.is_finite() {
-            return self.fail(C.name(), format_args!("time = {t} must be finite"));
+            return self.fail(self.call_name(C), format_args!("time = {t} must be finite"));
         }
         self.env.time = t;
         Status::Ok
@@ -141,7 +141,7 @@ impl<M: Model> Instance<M> {
         }
         let info = M::info();
         if !info.capabilities.provides_directional_derivative {
-            return self.fail(C.name(), "not provided by this model (providesDirectionalDerivative = false)");
+            return self.fail(self.call_name(C), "not provided by this model (providesDirectionalDerivative = false)");
         }
         let me = self.env.interface == Interface::ModelExchange;
         for &vr in unknowns {
@@ -159,7 +159,7 @@ impl<M: Model> Instance<M> {
             }
         }
         if let Some(i) = seed.iter().position(|v| !v.is_finite()) {
-            return self.fail(C.name(), format_args!("dvKnown[{i}] = {} is not finite", seed[i]));
+            return self.fail(self.call_name(C), format_args!("dvKnown[{i}] = {} is not finite", seed[i]));
         }
         match self.model.directional_derivative(&self.env, unknowns, knowns, seed, out) {
             Ok(()) => Status::Ok,
@@ -173,6 +173,6 @@ impl<M: Model> Instance<M> {
             Some(v) => format!("{} ({})", v.name, v.causality.text()),
             None => "unknown".into(),
         };
-        self.fail(Call::GetDirectionalDerivative.name(), format_args!("value reference {vr} ({what}) cannot be {role}: it must be {wanted}"))
+        self.fail(self.call_name(Call::GetDirectionalDerivative), format_args!("value reference {vr} ({what}) cannot be {role}: it must be {wanted}"))
     }
 }

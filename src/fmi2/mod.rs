@@ -44,6 +44,15 @@ pub enum Status {
     Pending = 5,
 }
 
+/// The FMI standard an instance was created through: its functions' names in messages, and
+/// the calls that differ (FMI 3.0 takes the experiment at fmi3EnterInitializationMode, its
+/// Boolean is one byte, its event indicators are variables).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Standard {
+    Fmi2,
+    Fmi3,
+}
+
 /// The interface type an instance was created for (fmi2Type).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Interface {
@@ -106,6 +115,16 @@ impl Mode {
             Mode::StepFailed => "StepFailed",
             Mode::Terminated => "Terminated",
             Mode::Error => "Error",
+        }
+    }
+
+    /// The state's name in the given standard: FMI 3.0 calls Co-Simulation's stepComplete
+    /// (and the state after a discarded step) Step Mode.
+    pub fn name_in(self, standard: Standard) -> &'static str {
+        match (standard, self) {
+            (Standard::Fmi3, Mode::StepComplete) => "StepMode",
+            (Standard::Fmi3, Mode::StepFailed) => "StepMode (after a discarded step)",
+            _ => self.name(),
         }
     }
 

@@ -11,7 +11,7 @@ use std::sync::OnceLock;
 
 use super::logger::{Logger, CATEGORIES};
 use super::variables::{fingerprint, guid_from, Causality, UnitDef, Unknown, VarType, Variable, Variability};
-use super::{Interface, Mode, Status};
+use super::{Interface, Mode, Standard, Status};
 
 /// Why a model refused or failed a call. `fatal` moves the instance to the Error state (the
 /// model's state can no longer be trusted); otherwise the call had no effect.
@@ -37,6 +37,7 @@ pub type ModelResult<T = ()> = Result<T, Fault>;
 /// What the layer owns and a model may read: interface type, call-sequence state, time,
 /// experiment, resources, logging.
 pub struct Env {
+    pub standard: Standard,
     pub interface: Interface,
     pub mode: Mode,
     pub instance_name: String,
@@ -54,6 +55,7 @@ pub struct Env {
 impl Env {
     pub fn new(interface: Interface, instance_name: &str, logger: Logger, logging_on: bool) -> Self {
         Env {
+            standard: Standard::Fmi2,
             interface,
             mode: Mode::Instantiated,
             instance_name: instance_name.to_string(),
@@ -133,6 +135,9 @@ pub struct ModelInfo {
     pub states: Vec<u32>,
     pub derivatives: Vec<u32>,
     pub n_event_indicators: usize,
+    /// Name and description of each event indicator: FMI 3.0 declares them as variables
+    /// (value references after the table's, see [`ModelInfo::fmi3_event_indicator_vr`]).
+    pub event_indicators: Vec<(String, String)>,
     pub outputs: Vec<Unknown>,
     pub derivative_dependencies: Vec<Unknown>,
     pub initial_unknowns: Vec<Unknown>,
@@ -202,6 +207,9 @@ impl ModelInfo {
             states,
             derivatives,
             n_event_indicators,
+            event_indicators: (1..=n_event_indicators)
+                .map(|k| (format!("event_indicator{k}"), format!("Event indicator {k}: a state event where it changes sign")))
+                .collect(),
             outputs,
             derivative_dependencies,
             initial_unknowns,
@@ -224,6 +232,24 @@ impl ModelInfo {
 
     pub fn n_states(&self) -> usize {
         self.states.len()
+    }
+
+    /// Names and describes the event indicators (FMI 3.0 variables); they do not enter the
+    /// FMI 2.0 description or the GUID.
+    pub fn with_event_indicators(mut self, names: Vec<(String, String)>) -> Self {
+        assert_eq!(names.len(), self.n_event_indicators, "one name per event indicator");
+        self.event_indicators = names;
+        self
+    }
+
+    /// FMI 3.0's independent variable, time: the value reference after the table's.
+    pub fn fmi3_time_vr(&self) -> u32 {
+        self.variables.len() as u32
+    }
+
+    /// FMI 3.0's event indicator k (0-based) as a variable: after time.
+    pub fn fmi3_event_indicator_vr(&self, k: usize) -> u32 {
+        self.variables.len() as u32 + 1 + k as u32
     }
 }
 

@@ -25,6 +25,11 @@ pub fn model_description_xml() -> String {
     crate::fmi2::description::model_description_xml(variables::info())
 }
 
+/// The same in FMI 3.0 (`target/fmu/fmi3/TimberTruck.fmu`).
+pub fn model_description_xml3() -> String {
+    crate::fmi3::description::model_description_xml(variables::info())
+}
+
 /// The truck as an FMU model.
 pub struct TruckFmu {
     params: Params,

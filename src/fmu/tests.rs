@@ -44,6 +44,11 @@ fn checked_in_model_description_is_current() {
         on_disk == model_description_xml(),
         "modelDescription/modelDescription.xml is out of date: run `cargo xtask fmu` (or `cargo xtask md`) and commit it"
     );
+    let path3 = concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription/fmi3/modelDescription.xml");
+    assert!(
+        std::fs::read_to_string(path3).unwrap_or_default() == super::model_description_xml3(),
+        "modelDescription/fmi3/modelDescription.xml is out of date: run `cargo xtask md` and commit it"
+    );
 }
 
 #[test]

@@ -520,6 +520,16 @@ fn build_info(v: Vec<Variable>, slots: &[Slot]) -> ModelInfo {
             completed_integrator_step_not_needed: false,
         },
     )
+    .with_event_indicators(
+        (1..=4)
+            .map(|i| {
+                (format!("contact_event{i}"), format!(
+                    "State event of the {} axle group's tyre: in contact, its force over the static force (lift-off where it turns negative); in flight, the smaller of its compression and its would-be force (landing where both turn positive); constant 1 with the linear tyre",
+                    AXLE_NAMES[i - 1]
+                ))
+            })
+            .collect(),
+    )
 }
 
 fn tables() -> &'static ModelTables<Slot> {

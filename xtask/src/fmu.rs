@@ -28,33 +28,60 @@ pub fn bridge_fmu_path() -> PathBuf {
 struct Product {
     info: &'static ModelInfo,
     xml: fn() -> String,
+    /// FMI 3.0's description, checked in under modelDescription/fmi3/ with the same name.
+    xml3: fn() -> String,
     checked_in: &'static str,
     doc_template: &'static str,
     extra: Option<&'static str>,
 }
 
 fn truck() -> Product {
-    Product { info: fmu::variables::info(), xml: fmu::model_description_xml, checked_in: "modelDescription.xml", doc_template: "documentation/index.html", extra: Some("") }
+    Product {
+        info: fmu::variables::info(),
+        xml: fmu::model_description_xml,
+        xml3: fmu::model_description_xml3,
+        checked_in: "modelDescription.xml",
+        doc_template: "documentation/index.html",
+        extra: Some(""),
+    }
 }
 
 fn bridge_product() -> Product {
-    Product { info: bridge::variables::info(), xml: bridge::model_description_xml, checked_in: "Bridge.xml", doc_template: "bridge/index.html", extra: None }
+    Product {
+        info: bridge::variables::info(),
+        xml: bridge::model_description_xml,
+        xml3: bridge::model_description_xml3,
+        checked_in: "Bridge.xml",
+        doc_template: "bridge/index.html",
+        extra: None,
+    }
 }
 
-/// Writes modelDescription/{modelDescription,Bridge}.xml where they differ from the generated
-/// text; returns the truck's.
+/// Writes modelDescription/{modelDescription,Bridge}.xml and modelDescription/fmi3/ where they
+/// differ from the generated text; returns the truck's FMI 2.0 description.
 pub fn write_model_description() -> Result<String> {
     let mut first = None;
     for p in [truck(), bridge_product()] {
-        let xml = write_checked_in(&p)?;
+        let xml = write_checked_in(&p, Standard::Fmi2)?;
+        write_checked_in(&p, Standard::Fmi3)?;
         first.get_or_insert(xml);
     }
     Ok(first.expect("two products"))
 }
 
-fn write_checked_in(p: &Product) -> Result<String> {
-    let xml = (p.xml)();
-    let path = root().join("modelDescription").join(p.checked_in);
+/// The FMI standard of an archive.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub enum Standard {
+    Fmi2,
+    Fmi3,
+}
+
+fn write_checked_in(p: &Product, standard: Standard) -> Result<String> {
+    let (xml, dir) = match standard {
+        Standard::Fmi2 => ((p.xml)(), root().join("modelDescription")),
+        Standard::Fmi3 => ((p.xml3)(), root().join("modelDescription").join("fmi3")),
+    };
+    let path = dir.join(p.checked_in);
     if fs::read_to_string(&path).ok().as_deref() != Some(xml.as_str()) {
         fs::create_dir_all(path.parent().expect("has a parent")).map_err(|e| e.to_string())?;
         fs::write(&path, &xml).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
@@ -195,13 +222,13 @@ fn files_under(dir: &Path) -> Result<Vec<(String, PathBuf)>> {
 /// The truck archive's entries: (name in the archive, bytes, executable).
 #[cfg(test)]
 pub fn archive_entries(binaries: &[(String, PathBuf)]) -> Result<Vec<(String, Vec<u8>, bool)>> {
-    product_entries(&truck(), binaries)
+    product_entries(&truck(), Standard::Fmi2, binaries)
 }
 
 /// An archive's entries; `binaries` are (platform folder, file), named here by the product's
 /// model identifier.
-fn product_entries(p: &Product, binaries: &[(String, PathBuf)]) -> Result<Vec<(String, Vec<u8>, bool)>> {
-    let mut entries = vec![("modelDescription.xml".to_string(), write_checked_in(p)?.into_bytes(), false)];
+fn product_entries(p: &Product, standard: Standard, binaries: &[(String, PathBuf)]) -> Result<Vec<(String, Vec<u8>, bool)>> {
+    let mut entries = vec![("modelDescription.xml".to_string(), write_checked_in(p, standard)?.into_bytes(), false)];
     for (name, path) in binaries {
         let bytes = fs::read(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
         entries.push((name.replace(MODEL_IDENTIFIER, p.info.model_identifier), bytes, true));
@@ -240,16 +267,46 @@ pub fn write_zip(entries: &[(String, Vec<u8>, bool)], out: &Path) -> Result {
     Ok(())
 }
 
-/// Builds the FMU and returns its path: the host binary and, unless `host_only`, the win64 one.
+/// The FMI 3.0 archive of an FMU: `target/fmu/fmi3/NAME.fmu`.
+pub fn fmi3_path(model_identifier: &str) -> PathBuf {
+    target_dir().join("fmu").join("fmi3").join(format!("{model_identifier}.fmu"))
+}
+
+/// FMI 3.0's name of an FMI 2.0 platform folder.
+fn fmi3_platform(dir: &str) -> &'static str {
+    match dir {
+        "linux64" => "x86_64-linux",
+        "win64" => "x86_64-windows",
+        "darwin64" => "x86_64-darwin",
+        _ => "unknown",
+    }
+}
+
+/// Builds the FMUs and returns the truck's FMI 2.0 path: the host binary and, unless
+/// `host_only`, the win64 one, in the FMI 2.0 archives (target/fmu/) and the FMI 3.0 ones
+/// (target/fmu/fmi3/, FMI 3.0's platform names). The same binary serves both standards.
 pub fn build(host_only: bool) -> Result<PathBuf> {
     let host_dir = host_platform_dir()?;
-    let mut binaries = vec![(format!("binaries/{host_dir}/{MODEL_IDENTIFIER}{}", std::env::consts::DLL_SUFFIX), build_library(None)?)];
+    let mut libs = vec![(host_dir, std::env::consts::DLL_SUFFIX, build_library(None)?)];
     if !host_only && host_dir != "win64" {
         check_windows_toolchain()?;
-        binaries.push((format!("binaries/win64/{MODEL_IDENTIFIER}.dll"), build_library(Some(WINDOWS_TARGET))?));
+        libs.push(("win64", ".dll", build_library(Some(WINDOWS_TARGET))?));
     }
-    for (p, out) in [(truck(), fmu_path()), (bridge_product(), bridge_fmu_path())] {
-        let entries = product_entries(&p, &binaries)?;
+    let binaries = |standard: Standard| -> Vec<(String, PathBuf)> {
+        libs.iter()
+            .map(|(dir, suffix, path)| {
+                let dir = if standard == Standard::Fmi3 { fmi3_platform(dir) } else { dir };
+                (format!("binaries/{dir}/{MODEL_IDENTIFIER}{suffix}"), path.clone())
+            })
+            .collect()
+    };
+    for (p, standard, out) in [
+        (truck(), Standard::Fmi2, fmu_path()),
+        (bridge_product(), Standard::Fmi2, bridge_fmu_path()),
+        (truck(), Standard::Fmi3, fmi3_path(MODEL_IDENTIFIER)),
+        (bridge_product(), Standard::Fmi3, fmi3_path(bridge::variables::MODEL_IDENTIFIER)),
+    ] {
+        let entries = product_entries(&p, standard, &binaries(standard))?;
         write_zip(&entries, &out)?;
         let size = fs::metadata(&out).map(|m| m.len()).unwrap_or(0);
         let names: Vec<&str> = entries.iter().filter(|e| e.2).map(|e| e.0.as_str()).collect();
