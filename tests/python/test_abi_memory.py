@@ -1,5 +1,7 @@
 """No leaks and no invalid memory access over many instance life cycles: valgrind memcheck on a
-C master (tests/c/lifecycle.c) that exercises every allocation path of the FMU."""
+C master (tests/c/lifecycle.c) that exercises every allocation path of the FMU, and on the FMI
+3.0 master (tests/c/harness3.c: Co-Simulation, Model Exchange and the bridge through the fmi3
+functions)."""
 
 import os
 import pathlib
@@ -64,3 +66,26 @@ def test_unloading_the_library_loses_only_its_one_time_tables(lifecycle, unzippe
     # The one-time tables: both models' variable tables, model structure and GUIDs (the bridge's
     # are built at the first fmi2Instantiate, which compares the GUID with it): ~170 kB today.
     assert one[2] < 250_000
+
+
+def test_the_fmi3_functions_leak_nothing(fmu_path, model_description, our_bridge, tmp_path):
+    import zipfile
+    valgrind = shutil.which("valgrind")
+    assert valgrind, "valgrind is not installed: run `bash .ci/setup`"
+    exe = tmp_path / "harness3"
+    subprocess.run([shutil.which("gcc"), "-g", "-O1", "-o", str(exe), str(HERE.parent / "c" / "harness3.c"), "-ldl"], check=True)
+    with zipfile.ZipFile(os.path.join(os.path.dirname(fmu_path), "fmi3", "TimberTruck.fmu")) as z:
+        z.extractall(tmp_path / "x")
+    vr = {v.name: v.valueReference for v in model_description.modelVariables}
+    b = {v.name: v.valueReference for v in our_bridge[0].modelVariables}
+    cmd = [valgrind, "--tool=memcheck", "--leak-check=full", "--show-leak-kinds=definite,indirect,possible", str(exe),
+           str(tmp_path / "x" / "binaries" / "x86_64-linux" / "TimberTruck.so"), model_description.guid, str(tmp_path / "x" / "resources") + os.sep,
+           str(vr["z1"]), str(vr["F1"]), "200", our_bridge[0].guid, str(b["F1"]), str(b["x1"]), str(b["w1"])]
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=900, env=dict(os.environ, HARNESS_KEEP_LIBRARY="1"))
+    assert r.returncode == 0 and "bridge_sum" in r.stdout, f"exit {r.returncode}\n{r.stdout}\n{r.stderr[-4000:]}"
+    report = r.stderr
+    assert int(re.search(r"ERROR SUMMARY: (\d+) errors", report).group(1)) == 0, report[-4000:]
+    assert not re.findall(r"(Invalid (?:read|write|free)|Conditional jump|uninitialised)", report), report[-4000:]
+    lost = [int(m.replace(",", "")) for m in re.findall(r"(?:definitely|indirectly|possibly) lost: ([\d,]+) bytes", report)]
+    # the library stays loaded (no dlclose): its one-time tables are still reachable, not lost
+    assert sum(lost) == 0, report[-4000:]

@@ -66,6 +66,12 @@ def test_both_validate_and_keep_the_fmi2_variables(fmu_path, our_bridge_fmu, fmi
         assert v3["time"].causality == "independent" and v3["time"].valueReference == n
         assert [e.variable.valueReference for e in md3.eventIndicators] == list(range(n + 1, n + 1 + len(md3.eventIndicators)))
     assert len(read_model_description(fmi3_truck).eventIndicators) == 4
+    import zipfile
+    for three in (fmi3_truck, fmi3_bridge):
+        with zipfile.ZipFile(three) as z:
+            page = z.read("documentation/index.html").decode()
+            assert "This archive is FMI 3.0" in page and "<!--VARIABLES-->" not in page
+            assert {"binaries/x86_64-linux/", "binaries/x86_64-windows/"} <= {n.rsplit("/", 1)[0] + "/" for n in z.namelist()}
 
 
 # The report's cases: no, half and full load over the bump and the step at 20 m/s, linear tyre

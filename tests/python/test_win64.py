@@ -1,6 +1,9 @@
-"""The FMU carries a Linux and a Windows binary. Both export exactly the fmi2 functions, the DLL
-needs nothing beyond what Windows provides, and the DLL really runs: a C master compiled with
-mingw-w64 drives it under Wine and gets the same forces as the same master on Linux.
+"""The FMU carries a Linux and a Windows binary. Both export exactly the fmi2 and fmi3 functions
+(one binary serves the FMI 2.0 and the FMI 3.0 archives), the DLL needs nothing beyond what
+Windows provides, and the DLL really runs: a C master compiled with mingw-w64 drives it under
+Wine and gets the same forces as the same master on Linux; its FMI 3.0 twin
+(tests/c/harness3.c) does the same with the FMI 3.0 archive's binaries and gets the FMI 2.0
+master's figures bit for bit.
 
 Missing tools are a failure, not a skip: an FMU without binaries/win64 is useless to most users."""
 
@@ -29,6 +32,30 @@ fmi2SetRealInputDerivatives fmi2GetRealOutputDerivatives fmi2DoStep fmi2CancelSt
 fmi2GetRealStatus fmi2GetIntegerStatus fmi2GetBooleanStatus fmi2GetStringStatus
 """.split())
 
+# FMI 3.0's functions (fmi3FunctionTypes.h), all of them: an importer may look any of them up.
+FMI3_FUNCTIONS = sorted("""
+fmi3GetVersion fmi3SetDebugLogging fmi3InstantiateModelExchange fmi3InstantiateCoSimulation
+fmi3InstantiateScheduledExecution fmi3FreeInstance fmi3EnterInitializationMode fmi3ExitInitializationMode
+fmi3EnterEventMode fmi3Terminate fmi3Reset
+fmi3GetFloat32 fmi3GetFloat64 fmi3GetInt8 fmi3GetUInt8 fmi3GetInt16 fmi3GetUInt16 fmi3GetInt32 fmi3GetUInt32
+fmi3GetInt64 fmi3GetUInt64 fmi3GetBoolean fmi3GetString fmi3GetBinary fmi3GetClock
+fmi3SetFloat32 fmi3SetFloat64 fmi3SetInt8 fmi3SetUInt8 fmi3SetInt16 fmi3SetUInt16 fmi3SetInt32 fmi3SetUInt32
+fmi3SetInt64 fmi3SetUInt64 fmi3SetBoolean fmi3SetString fmi3SetBinary fmi3SetClock
+fmi3GetNumberOfVariableDependencies fmi3GetVariableDependencies
+fmi3GetFMUState fmi3SetFMUState fmi3FreeFMUState fmi3SerializedFMUStateSize fmi3SerializeFMUState
+fmi3DeserializeFMUState fmi3GetDirectionalDerivative fmi3GetAdjointDerivative
+fmi3EnterConfigurationMode fmi3ExitConfigurationMode
+fmi3GetIntervalDecimal fmi3GetIntervalFraction fmi3GetShiftDecimal fmi3GetShiftFraction
+fmi3SetIntervalDecimal fmi3SetIntervalFraction fmi3SetShiftDecimal fmi3SetShiftFraction
+fmi3EvaluateDiscreteStates fmi3UpdateDiscreteStates
+fmi3EnterContinuousTimeMode fmi3CompletedIntegratorStep fmi3SetTime fmi3SetContinuousStates
+fmi3GetContinuousStateDerivatives fmi3GetEventIndicators fmi3GetContinuousStates
+fmi3GetNominalsOfContinuousStates fmi3GetNumberOfEventIndicators fmi3GetNumberOfContinuousStates
+fmi3EnterStepMode fmi3GetOutputDerivatives fmi3DoStep fmi3ActivateModelPartition
+""".split())
+
+FUNCTIONS = sorted(FMI2_FUNCTIONS + FMI3_FUNCTIONS)
+
 # DLLs every Windows 10/11 installation has.
 SYSTEM_DLLS = {
     "kernel32.dll", "ntdll.dll", "msvcrt.dll", "userenv.dll", "ws2_32.dll", "advapi32.dll",
@@ -55,11 +82,11 @@ def binaries(fmu_path, tmp_path_factory):
     return d
 
 
-def test_shared_object_exports_only_fmi2(binaries):
+def test_shared_object_exports_only_fmi2_and_fmi3(binaries):
     out = subprocess.run([tool("nm"), "-D", "--defined-only", str(binaries / "binaries/linux64/TimberTruck.so")],
                          check=True, capture_output=True, text=True).stdout
     symbols = sorted(line.split()[-1] for line in out.splitlines() if line.strip())
-    assert symbols == FMI2_FUNCTIONS
+    assert symbols == FUNCTIONS, (sorted(set(symbols) - set(FUNCTIONS)), sorted(set(FUNCTIONS) - set(symbols)))
 
 
 def pe_info(dll):
@@ -68,17 +95,17 @@ def pe_info(dll):
     imports = {m.lower() for m in re.findall(r"DLL Name: (\S+)", out)}
     table = out.split("[Ordinal/Name Pointer] Table", 1)
     assert len(table) == 2, "the DLL has no export name table"
-    exports = sorted(re.findall(r"\]\s+(fmi2\w+|\w+)\s*$", table[1].split("\n\n", 1)[0], re.M))
+    exports = sorted(re.findall(r"\]\s+(\w+)\s*$", table[1].split("\n\n", 1)[0], re.M))
     return imports, exports
 
 
-def test_dll_needs_only_windows_and_exports_only_fmi2(binaries):
+def test_dll_needs_only_windows_and_exports_only_fmi2_and_fmi3(binaries):
     imports, exports = pe_info(binaries / "binaries/win64/TimberTruck.dll")
     assert imports, "no import table found"
     runtime = [d for d in imports if re.match(r"lib(gcc|winpthread|stdc\+\+|ssp)", d)]
     assert not runtime, f"mingw runtime DLLs would be needed at load time: {runtime}"
     assert imports <= SYSTEM_DLLS, f"imports beyond Windows' own DLLs: {sorted(imports - SYSTEM_DLLS)}"
-    assert exports == FMI2_FUNCTIONS
+    assert exports == FUNCTIONS
 
 
 def test_dll_carries_no_link_time_stamp(binaries):
@@ -149,3 +176,47 @@ def test_windows_binary_runs_under_wine_and_matches_linux(binaries, model_descri
         assert abs(a - b) < 0.01 * 29196.97
     # And the step did something: the front axle's force moved away from its static value.
     assert abs(linux[0][0] - 29196.97) > 100
+
+
+@pytest.fixture(scope="module")
+def binaries3(fmu_path, tmp_path_factory):
+    d = tmp_path_factory.mktemp("fmi3")
+    path = os.path.join(os.path.dirname(fmu_path), "fmi3", "TimberTruck.fmu")
+    with zipfile.ZipFile(path) as z:
+        names = z.namelist()
+        assert {"binaries/x86_64-windows/TimberTruck.dll", "binaries/x86_64-linux/TimberTruck.so"} <= set(names), names
+        z.extractall(d)
+    return d
+
+
+def test_fmi3_binaries_run_under_wine_and_equal_fmi2(binaries, binaries3, model_description, our_bridge, tmp_path):
+    """harness3.c (FMI 3.0) on the FMI 3.0 archive's binaries, on Linux and under Wine, against
+    harness.c (FMI 2.0) on the FMI 2.0 archive's: the same runs through the other standard's
+    functions give the same figures, bit for bit on Linux."""
+    z1, f1 = vr(model_description, "z1"), vr(model_description, "F1")
+    guid, steps = model_description.guid, "1000"
+    bmd = our_bridge[0]
+    bvr = {v.name: v.valueReference for v in bmd.modelVariables}
+    bridge_args = [bmd.guid, str(bvr["F1"]), str(bvr["x1"]), str(bvr["w1"])]
+    exe2, exe3 = tmp_path / "harness", tmp_path / "harness3"
+    subprocess.run([tool("gcc"), "-O1", "-o", str(exe2), str(CSRC / "harness.c"), "-ldl"], check=True)
+    subprocess.run([tool("gcc"), "-O1", "-o", str(exe3), str(CSRC / "harness3.c"), "-ldl"], check=True)
+    fmi2 = run_harness([str(exe2), str(binaries / "binaries/linux64/TimberTruck.so"), guid, (binaries / "resources").as_uri(),
+                        str(z1), str(f1), steps, *bridge_args])
+    # FMI 3.0 passes the resource folder as a native path with a trailing separator
+    linux = run_harness([str(exe3), str(binaries3 / "binaries/x86_64-linux/TimberTruck.so"), guid, str(binaries3 / "resources") + os.sep,
+                         str(z1), str(f1), steps, *bridge_args])
+    assert linux == fmi2
+
+    win = tmp_path / "win"
+    win.mkdir()
+    cc = tool("x86_64-w64-mingw32-gcc")
+    subprocess.run([cc, "-O1", "-o", str(win / "harness3.exe"), str(CSRC / "harness3.c")], check=True)
+    subprocess.run([cc, "-shared", "-O1", "-o", str(win / "bcryptprimitives.dll"), str(CSRC / "processprng_shim.c")], check=True)
+    shutil.copy(binaries3 / "binaries/x86_64-windows/TimberTruck.dll", win / "TimberTruck.dll")
+    env = dict(os.environ, WINEPREFIX=str(tmp_path / "prefix"), WINEDEBUG="-all", WINEDLLOVERRIDES="bcryptprimitives=n,b")
+    windows = run_harness([tool("wine"), str(win / "harness3.exe"), "TimberTruck.dll", guid, "C:\\Program Files\\TimberTruck\\resources\\",
+                           str(z1), str(f1), steps, *bridge_args], env=env)
+    for a, b in zip(linux[0] + [linux[1]] + linux[2] + [linux[3]] + linux[4], windows[0] + [windows[1]] + windows[2] + [windows[3]] + windows[4]):
+        assert a == pytest.approx(b, rel=1e-12)
+    assert abs(linux[0][0] - 29196.97) > 100 and linux[4][0] < -1e-4

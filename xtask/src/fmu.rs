@@ -69,6 +69,26 @@ pub fn write_model_description() -> Result<String> {
     Ok(first.expect("two products"))
 }
 
+/// What an FMI 3.0 archive's documentation page says first: where it differs from the FMI 2.0
+/// archive the rest of the page describes.
+const FMI3_NOTE: &str = r#"<body>
+<div style="border:1px solid #888;padding:0.5em 1em;margin-bottom:1em">
+<p><b>This archive is FMI 3.0</b> (Co-Simulation and Model Exchange): the same model and the same
+binary code as the FMI 2.0 archive this page describes, with the same variables (names, value
+references, units, meaning; Real is Float64, Integer is Int32). Where FMI 3.0 differs:</p>
+<ul>
+<li>the experiment (tolerance, start, stop) is given to <code>fmi3EnterInitializationMode</code>;</li>
+<li>the independent variable <code>time</code> and the event indicators (the truck's
+<code>contact_event1..4</code>) are Float64 variables, with value references after the table's;
+they can be read, not set;</li>
+<li>Co-Simulation: no Event Mode (<code>hasEventMode</code> false; lift-off and landing are handled
+inside <code>fmi3DoStep</code>, which never returns early), and no input derivatives (FMI 3.0 has
+none): inputs are held over a step;</li>
+<li>directional and adjoint derivatives, FMU states and their serialization as in FMI 2.0; no
+clocks, Scheduled Execution or Configuration Mode.</li>
+</ul>
+</div>"#;
+
 /// The FMI standard of an archive.
 #[derive(Clone, Copy, PartialEq, Eq)]
 pub enum Standard {
@@ -233,7 +253,11 @@ fn product_entries(p: &Product, standard: Standard, binaries: &[(String, PathBuf
         let bytes = fs::read(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
         entries.push((name.replace(MODEL_IDENTIFIER, p.info.model_identifier), bytes, true));
     }
-    entries.push(("documentation/index.html".into(), doc_page(p)?.into_bytes(), false));
+    let mut page = doc_page(p)?;
+    if standard == Standard::Fmi3 {
+        page = page.replacen("<body>", FMI3_NOTE, 1);
+    }
+    entries.push(("documentation/index.html".into(), page.into_bytes(), false));
     if let Some(sub) = p.extra {
         for (rel, path) in files_under(&root().join("fmu-build").join(sub))? {
             // The template is filled in above; the folder README is for developers; bridge/
