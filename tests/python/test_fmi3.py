@@ -260,3 +260,97 @@ def test_misuse_is_refused_with_the_problem_named(fmi3_truck, unzipped3):
         assert not any("fmi2" in m for m in said), said
     finally:
         s.freeInstance()
+
+
+def threaded_case(md, unzipped, seed):
+    """An FMI 3.0 Co-Simulation run with a state saved, serialized and restored; every force bit."""
+    import struct
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    said = []
+    s = slave(md, unzipped, said)
+    bits = []
+    try:
+        s.setFloat64([vr["load_fraction"], vr["Vx"]], [[1.0, 0.5, 0.0][seed % 3], 5.0 + 2.5 * seed])
+        s.setInt32([vr["road_profile"]], [1])
+        s.setBoolean([vr["tyre_liftoff"]], [seed % 2 == 1])
+        s.enterInitializationMode()
+        s.exitInitializationMode()
+        forces = [vr[f] for f in FORCES]
+        state = None
+        for k in range(2000):
+            s.doStep(k * 1e-3, 1e-3)
+            bits.append(struct.pack("4d", *s.getFloat64(forces)))
+            if k == 999:
+                state = s.getFMUState()
+        copy = s.deserializeFMUState(s.serializeFMUState(state))
+        s.setFMUState(copy)
+        for k in range(1000, 1500):
+            s.doStep(k * 1e-3, 1e-3)
+            bits.append(struct.pack("4d", *s.getFloat64(forces)))
+        s.freeFMUState(state)
+        s.freeFMUState(copy)
+        s.terminate()
+    finally:
+        s.freeInstance()
+    return b"".join(bits)
+
+
+def test_eight_threads_match_a_serial_run(fmi3_truck, unzipped3):
+    """8 threads, each with its own FMI 3.0 instances, at once (ctypes releases the GIL in each
+    foreign call): bit-identical to a serial run."""
+    import threading
+    md = read_model_description(fmi3_truck)
+    serial = {k: threaded_case(md, unzipped3, k) for k in range(8)}
+    got, errors = {}, []
+
+    def work(k):
+        try:
+            got[k] = threaded_case(md, unzipped3, k)
+        except Exception as e:  # reported below with the thread's seed
+            errors.append((k, repr(e)))
+
+    threads = [threading.Thread(target=work, args=(k,)) for k in range(8)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert not errors, errors
+    assert got == serial
+    assert len(set(serial.values())) == 8, "the cases differ"
+
+
+def test_null_pointers_and_foreign_instances_are_refused(fmi3_truck, unzipped3):
+    """Through the C functions themselves: NULL arrays and outputs give fmi3Error (3) with the
+    argument named, a NULL or foreign instance gives fmi3Error without a crash, NULL names
+    instantiate nothing."""
+    from ctypes import POINTER, byref, c_bool, c_double, c_size_t, c_uint32, c_void_p
+    md = read_model_description(fmi3_truck)
+    said = []
+    s = slave(md, unzipped3, said)
+    try:
+        s.enterInitializationMode()
+        s.exitInitializationMode()
+        lib, c = s.dll, s.component
+        lib.fmi3GetFloat64.restype = lib.fmi3DoStep.restype = lib.fmi3GetNumberOfContinuousStates.restype = ctypes.c_int
+        out = (c_double * 1)()
+        assert lib.fmi3GetFloat64(c, None, c_size_t(1), out, c_size_t(1)) == 3
+        assert any("fmi3GetFloat64: valueReferences or values is NULL" in m for m in said), said
+        vrs = (c_uint32 * 1)(0)
+        assert lib.fmi3GetFloat64(c, vrs, c_size_t(1), out, c_size_t(2)) == 3
+        assert any("nValues = 2 for 1 value references" in m for m in said), said
+        flag, last = c_bool(), c_double()
+        assert lib.fmi3DoStep(c, c_double(0.0), c_double(1e-3), c_bool(True), None, byref(flag), byref(flag), byref(last)) == 3
+        assert any(m.startswith("fmi3DoStep: eventHandlingNeeded") and "is NULL" in m for m in said), said
+        assert lib.fmi3GetNumberOfContinuousStates(c, None) == 3
+        # a NULL instance, and a pointer that is no instance of ours
+        junk = (c_double * 64)()
+        assert lib.fmi3GetFloat64(None, vrs, c_size_t(1), out, c_size_t(1)) == 3
+        assert lib.fmi3GetFloat64(ctypes.cast(junk, c_void_p), vrs, c_size_t(1), out, c_size_t(1)) == 3
+        lib.fmi3FreeInstance(None)
+        lib.fmi3InstantiateCoSimulation.restype = c_void_p
+        from fmpy.fmi3 import fmi3IntermediateUpdateCallback
+        assert lib.fmi3InstantiateCoSimulation(None, md.instantiationToken.encode(), None, False, False, False, False, None, c_size_t(0),
+                                               None, s.logMessage, fmi3IntermediateUpdateCallback()) is None
+        assert any("instanceName is NULL or empty" in m for m in said), said
+    finally:
+        s.freeInstance()
