@@ -10,12 +10,12 @@ use super::logger::CATEGORIES;
 use super::model::ModelInfo;
 use super::variables::{DependencyKind, Initial, Start, Unknown, VarType, Variable};
 
-fn num(v: f64) -> String {
+pub(crate) fn num(v: f64) -> String {
     // Shortest text that reads back to the same f64.
     format!("{v}")
 }
 
-fn flag(b: bool) -> &'static str {
+pub(crate) fn flag(b: bool) -> &'static str {
     if b {
         "true"
     } else {
@@ -70,30 +70,7 @@ fn write(info: &ModelInfo) -> io::Result<String> {
             for (element, own) in [("ModelExchange", &me[..]), ("CoSimulation", &cs[..])] {
                 w.create_element(element).with_attributes(head.iter().chain(own).chain(&tail).copied()).write_empty()?;
             }
-            w.create_element("UnitDefinitions").write_inner_content(|w| {
-                for u in info.units {
-                    w.create_element("Unit").with_attribute(("name", u.name)).write_inner_content(|w| {
-                        let exps = [("kg", u.kg), ("m", u.m), ("s", u.s), ("rad", u.rad)];
-                        let attrs: Vec<(&str, String)> = exps.iter().filter(|(_, e)| *e != 0).map(|(n, e)| (*n, e.to_string())).collect();
-                        w.create_element("BaseUnit").with_attributes(attrs.iter().map(|(n, e)| (*n, e.as_str()))).write_empty()?;
-                        for (name, factor) in u.display {
-                            w.create_element("DisplayUnit").with_attributes([("name", *name), ("factor", num(*factor).as_str())]).write_empty()?;
-                        }
-                        Ok(())
-                    })?;
-                }
-                Ok(())
-            })?;
-            w.create_element("LogCategories").write_inner_content(|w| {
-                for (name, desc) in CATEGORIES {
-                    w.create_element("Category").with_attributes([("name", *name), ("description", *desc)]).write_empty()?;
-                }
-                Ok(())
-            })?;
-            let (start, stop, step) = info.default_experiment;
-            w.create_element("DefaultExperiment")
-                .with_attributes([("startTime", num(start).as_str()), ("stopTime", num(stop).as_str()), ("stepSize", num(step).as_str())])
-                .write_empty()?;
+            write_shared(w, info, false)?;
             w.create_element("ModelVariables").write_inner_content(|w| {
                 for v in &info.variables {
                     write_variable(w, v)?;
@@ -101,9 +78,10 @@ fn write(info: &ModelInfo) -> io::Result<String> {
                 Ok(())
             })?;
             w.create_element("ModelStructure").write_inner_content(|w| {
-                w.create_element("Outputs").write_inner_content(|w| unknowns(w, &info.outputs))?;
-                w.create_element("Derivatives").write_inner_content(|w| unknowns(w, &info.derivative_dependencies))?;
-                w.create_element("InitialUnknowns").write_inner_content(|w| unknowns(w, &info.initial_unknowns))?;
+                let by_index = |vr: u32| ("index", index(vr));
+                w.create_element("Outputs").write_inner_content(|w| write_unknowns(w, "Unknown", &info.outputs, by_index))?;
+                w.create_element("Derivatives").write_inner_content(|w| write_unknowns(w, "Unknown", &info.derivative_dependencies, by_index))?;
+                w.create_element("InitialUnknowns").write_inner_content(|w| write_unknowns(w, "Unknown", &info.initial_unknowns, by_index))?;
                 Ok(())
             })?;
             Ok(())
@@ -113,13 +91,49 @@ fn write(info: &ModelInfo) -> io::Result<String> {
     Ok(s)
 }
 
-fn unknowns(w: &mut Writer<Vec<u8>>, list: &[Unknown]) -> io::Result<()> {
+/// UnitDefinitions, LogCategories and DefaultExperiment, which both standards write alike;
+/// `time_unit`: declare the unit "s" if the model has none (FMI 3.0's `time` has it).
+pub(crate) fn write_shared(w: &mut Writer<Vec<u8>>, info: &ModelInfo, time_unit: bool) -> io::Result<()> {
+    w.create_element("UnitDefinitions").write_inner_content(|w| {
+        for u in info.units {
+            w.create_element("Unit").with_attribute(("name", u.name)).write_inner_content(|w| {
+                let exps = [("kg", u.kg), ("m", u.m), ("s", u.s), ("rad", u.rad)];
+                let attrs: Vec<(&str, String)> = exps.iter().filter(|(_, e)| *e != 0).map(|(n, e)| (*n, e.to_string())).collect();
+                w.create_element("BaseUnit").with_attributes(attrs.iter().map(|(n, e)| (*n, e.as_str()))).write_empty()?;
+                for (name, factor) in u.display {
+                    w.create_element("DisplayUnit").with_attributes([("name", *name), ("factor", num(*factor).as_str())]).write_empty()?;
+                }
+                Ok(())
+            })?;
+        }
+        if time_unit && !info.units.iter().any(|u| u.name == "s") {
+            w.create_element("Unit").with_attribute(("name", "s")).write_inner_content(|w| w.create_element("BaseUnit").with_attribute(("s", "1")).write_empty().map(|_| ()))?;
+        }
+        Ok(())
+    })?;
+    w.create_element("LogCategories").write_inner_content(|w| {
+        for (name, desc) in CATEGORIES {
+            w.create_element("Category").with_attributes([("name", *name), ("description", *desc)]).write_empty()?;
+        }
+        Ok(())
+    })?;
+    let (start, stop, step) = info.default_experiment;
+    w.create_element("DefaultExperiment")
+        .with_attributes([("startTime", num(start).as_str()), ("stopTime", num(stop).as_str()), ("stepSize", num(step).as_str())])
+        .write_empty()?;
+    Ok(())
+}
+
+/// Unknowns of the model structure with their dependencies; `by` names a variable as each
+/// standard does (FMI 2.0: `index`, 1-based; FMI 3.0: `valueReference`).
+pub(crate) fn write_unknowns(w: &mut Writer<Vec<u8>>, element: &str, list: &[Unknown], by: impl Fn(u32) -> (&'static str, String)) -> io::Result<()> {
     for u in list {
-        let mut e = w.create_element("Unknown").with_attribute(("index", index(u.vr).as_str()));
+        let (attr, me) = by(u.vr);
+        let mut e = w.create_element(element).with_attribute((attr, me.as_str()));
         // No dependencies attribute: the unknown may depend on every known.
         let (idx, kinds);
         if let Some(deps) = &u.deps {
-            idx = deps.iter().map(|(d, _)| index(*d)).collect::<Vec<_>>().join(" ");
+            idx = deps.iter().map(|(d, _)| by(*d).1).collect::<Vec<_>>().join(" ");
             kinds = deps
                 .iter()
                 .map(|(_, k)| match k {

@@ -142,6 +142,114 @@ pub fn null_arg(inst: &Inst, func: &str, what: &str) -> Status {
 }
 
 
+// ----- FMU states, shared by the fmi2 and fmi3 symbols -------------------------------------------
+// (FMI 2.0's fmi2FMUstate and FMI 3.0's fmi3FMUState are both `void*` keys of the instance's
+// store; `func` names the calling function in messages.)
+
+/// fmi2GetFMUstate / fmi3GetFMUState: a new state (`*state` NULL) or `*state` overwritten.
+///
+/// # Safety
+/// `state` is NULL or points to a writable state pointer.
+pub unsafe fn state_get(inst: &mut Inst, func: &str, state: *mut *mut std::ffi::c_void) -> Status {
+    if state.is_null() {
+        return null_arg(inst, func, "FMU state");
+    }
+    // SAFETY: non-null, writable by the caller's contract.
+    let into = unsafe { (!(*state).is_null()).then(|| *state as usize) };
+    match inst.get_fmu_state(into) {
+        Ok(key) => {
+            // SAFETY: as above.
+            unsafe { *state = key as *mut std::ffi::c_void };
+            Status::Ok
+        }
+        Err(s) => s,
+    }
+}
+
+/// fmi2SetFMUstate / fmi3SetFMUState: the state is looked up by its key, never read.
+pub fn state_set(inst: &mut Inst, func: &str, state: *mut std::ffi::c_void) -> Status {
+    if state.is_null() {
+        return null_arg(inst, func, "FMU state");
+    }
+    inst.set_fmu_state(state as usize)
+}
+
+/// fmi2FreeFMUstate / fmi3FreeFMUState: NULL (or a pointer to NULL) is ignored, as the
+/// standards have it; `*state` is set to NULL once freed.
+///
+/// # Safety
+/// `state` is NULL or points to a readable, writable state pointer.
+pub unsafe fn state_free(inst: &mut Inst, state: *mut *mut std::ffi::c_void) -> Status {
+    // SAFETY: checked for NULL before it is read; writable by the caller's contract.
+    unsafe {
+        if state.is_null() || (*state).is_null() {
+            return Status::Ok;
+        }
+        let s = inst.free_fmu_state(*state as usize);
+        if s == Status::Ok {
+            *state = std::ptr::null_mut();
+        }
+        s
+    }
+}
+
+/// fmi2SerializedFMUstateSize / fmi3SerializedFMUStateSize.
+///
+/// # Safety
+/// `size` is NULL or writable.
+pub unsafe fn state_size(inst: &mut Inst, func: &str, state: *mut std::ffi::c_void, size: *mut usize) -> Status {
+    if size.is_null() || state.is_null() {
+        return null_arg(inst, func, "FMU state or size");
+    }
+    match inst.serialized_size(state as usize) {
+        Ok(n) => {
+            // SAFETY: non-null, writable by the caller's contract.
+            unsafe { *size = n };
+            Status::Ok
+        }
+        Err(s) => s,
+    }
+}
+
+/// fmi2SerializeFMUstate / fmi3SerializeFMUState.
+///
+/// # Safety
+/// `bytes` is NULL or holds `size` writable bytes.
+pub unsafe fn state_serialize(inst: &mut Inst, func: &str, state: *mut std::ffi::c_void, bytes: *mut u8, size: usize) -> Status {
+    if state.is_null() {
+        return null_arg(inst, func, "FMU state");
+    }
+    // SAFETY: the caller's contract.
+    match unsafe { slice_mut(bytes, size) } {
+        Some(out) => inst.serialize(state as usize, out),
+        None => null_arg(inst, func, "serializedState"),
+    }
+}
+
+/// fmi2DeSerializeFMUstate / fmi3DeserializeFMUState: into a new state (`*state` NULL) or
+/// `*state`.
+///
+/// # Safety
+/// `bytes` is NULL or holds `size` readable bytes; `state` is NULL or a readable, writable
+/// state pointer.
+pub unsafe fn state_deserialize(inst: &mut Inst, func: &str, bytes: *const u8, size: usize, state: *mut *mut std::ffi::c_void) -> Status {
+    if state.is_null() {
+        return null_arg(inst, func, "FMU state");
+    }
+    // SAFETY: the caller's contract.
+    let Some(b) = (unsafe { slice(bytes, size) }) else { return null_arg(inst, func, "serializedState") };
+    // SAFETY: non-null, readable and writable by the caller's contract.
+    let into = unsafe { (!(*state).is_null()).then(|| *state as usize) };
+    match inst.deserialize(b, into) {
+        Ok(key) => {
+            // SAFETY: as above.
+            unsafe { *state = key as *mut std::ffi::c_void };
+            Status::Ok
+        }
+        Err(s) => s,
+    }
+}
+
 /// Generates the `fmi2*` C symbols of a library serving `models` (types implementing
 /// [`Model`](crate::fmi2::model::Model)), each picked by its GUID at fmi2Instantiate; invoked
 /// once, in the crate root: `export_fmi2!(crate::fmu::TruckFmu, crate::bridge::BridgeFmu);`.
@@ -426,113 +534,42 @@ macro_rules! export_fmi2 {
             pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
                 // SAFETY: the importer's pointers, as the FMI 2.0 contract has them (see `with`, `slice`,
                 // `text`); each is checked for NULL before use.
-                unsafe {
-                    with(c, "fmi2GetFMUstate", |inst| {
-                        if state.is_null() {
-                            return null_arg(inst, "fmi2GetFMUstate", "FMUstate");
-                        }
-                        let into = (!(*state).is_null()).then(|| *state as usize);
-                        match inst.get_fmu_state(into) {
-                            Ok(key) => {
-                                *state = key as fmi2FMUstate;
-                                Status::Ok
-                            }
-                            Err(s) => s,
-                        }
-                    })
-                }
+                unsafe { with(c, "fmi2GetFMUstate", |inst| state_get(inst, "fmi2GetFMUstate", state)) }
             }
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
                 // SAFETY: the importer's pointers, as the FMI 2.0 contract has them (see `with`, `slice`,
                 // `text`); each is checked for NULL before use.
-                unsafe {
-                    with(c, "fmi2SetFMUstate", |inst| {
-                        if state.is_null() {
-                            return null_arg(inst, "fmi2SetFMUstate", "FMUstate");
-                        }
-                        inst.set_fmu_state(state as usize)
-                    })
-                }
+                unsafe { with(c, "fmi2SetFMUstate", |inst| state_set(inst, "fmi2SetFMUstate", state)) }
             }
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
                 // SAFETY: the importer's pointers, as the FMI 2.0 contract has them (see `with`, `slice`,
                 // `text`); each is checked for NULL before use.
-                unsafe {
-                    with(c, "fmi2FreeFMUstate", |inst| {
-                        // The standard: a NULL state is ignored.
-                        if state.is_null() || (*state).is_null() {
-                            return Status::Ok;
-                        }
-                        let s = inst.free_fmu_state(*state as usize);
-                        if s == Status::Ok {
-                            *state = std::ptr::null_mut();
-                        }
-                        s
-                    })
-                }
+                unsafe { with(c, "fmi2FreeFMUstate", |inst| state_free(inst, state)) }
             }
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
                 // SAFETY: the importer's pointers, as the FMI 2.0 contract has them (see `with`, `slice`,
                 // `text`); each is checked for NULL before use.
-                unsafe {
-                    with(c, "fmi2SerializedFMUstateSize", |inst| {
-                        if size.is_null() || state.is_null() {
-                            return null_arg(inst, "fmi2SerializedFMUstateSize", "FMUstate or size");
-                        }
-                        match inst.serialized_size(state as usize) {
-                            Ok(n) => {
-                                *size = n;
-                                Status::Ok
-                            }
-                            Err(s) => s,
-                        }
-                    })
-                }
+                unsafe { with(c, "fmi2SerializedFMUstateSize", |inst| state_size(inst, "fmi2SerializedFMUstateSize", state, size)) }
             }
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, state: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize) -> fmi2Status {
                 // SAFETY: the importer's pointers, as the FMI 2.0 contract has them (see `with`, `slice`,
                 // `text`); each is checked for NULL before use.
-                unsafe {
-                    with(c, "fmi2SerializeFMUstate", |inst| {
-                        if state.is_null() {
-                            return null_arg(inst, "fmi2SerializeFMUstate", "FMUstate");
-                        }
-                        match slice_mut(bytes as *mut u8, size) {
-                            Some(out) => inst.serialize(state as usize, out),
-                            None => null_arg(inst, "fmi2SerializeFMUstate", "serializedState"),
-                        }
-                    })
-                }
+                unsafe { with(c, "fmi2SerializeFMUstate", |inst| state_serialize(inst, "fmi2SerializeFMUstate", state, bytes as *mut u8, size)) }
             }
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> fmi2Status {
                 // SAFETY: the importer's pointers, as the FMI 2.0 contract has them (see `with`, `slice`,
                 // `text`); each is checked for NULL before use.
-                unsafe {
-                    with(c, "fmi2DeSerializeFMUstate", |inst| {
-                        if state.is_null() {
-                            return null_arg(inst, "fmi2DeSerializeFMUstate", "FMUstate");
-                        }
-                        let Some(b) = slice(bytes as *const u8, size) else { return null_arg(inst, "fmi2DeSerializeFMUstate", "serializedState") };
-                        let into = (!(*state).is_null()).then(|| *state as usize);
-                        match inst.deserialize(b, into) {
-                            Ok(key) => {
-                                *state = key as fmi2FMUstate;
-                                Status::Ok
-                            }
-                            Err(s) => s,
-                        }
-                    })
-                }
+                unsafe { with(c, "fmi2DeSerializeFMUstate", |inst| state_deserialize(inst, "fmi2DeSerializeFMUstate", bytes as *const u8, size, state)) }
             }
 
             #[no_mangle]

@@ -9,22 +9,9 @@ use std::io;
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 
-use crate::fmi2::logger::CATEGORIES;
+use crate::fmi2::description::{flag, num, write_shared, write_unknowns};
 use crate::fmi2::model::ModelInfo;
-use crate::fmi2::variables::{DependencyKind, Initial, Start, Unknown, VarType, Variable};
-
-fn num(v: f64) -> String {
-    // Shortest text that reads back to the same f64.
-    format!("{v}")
-}
-
-fn flag(b: bool) -> &'static str {
-    if b {
-        "true"
-    } else {
-        "false"
-    }
-}
+use crate::fmi2::variables::{Initial, Start, VarType, Variable};
 
 pub fn model_description_xml(info: &ModelInfo) -> String {
     write(info).expect("writing to a Vec cannot fail")
@@ -71,34 +58,7 @@ fn write(info: &ModelInfo) -> io::Result<String> {
             for (element, own) in [("ModelExchange", &me[..]), ("CoSimulation", &cs[..])] {
                 w.create_element(element).with_attributes(head.iter().chain(own).chain(&tail).copied()).write_empty()?;
             }
-            w.create_element("UnitDefinitions").write_inner_content(|w| {
-                for u in info.units {
-                    w.create_element("Unit").with_attribute(("name", u.name)).write_inner_content(|w| {
-                        let exps = [("kg", u.kg), ("m", u.m), ("s", u.s), ("rad", u.rad)];
-                        let attrs: Vec<(&str, String)> = exps.iter().filter(|(_, e)| *e != 0).map(|(n, e)| (*n, e.to_string())).collect();
-                        w.create_element("BaseUnit").with_attributes(attrs.iter().map(|(n, e)| (*n, e.as_str()))).write_empty()?;
-                        for (name, factor) in u.display {
-                            w.create_element("DisplayUnit").with_attributes([("name", *name), ("factor", num(*factor).as_str())]).write_empty()?;
-                        }
-                        Ok(())
-                    })?;
-                }
-                // the unit of time, the independent variable
-                if !info.units.iter().any(|u| u.name == "s") {
-                    w.create_element("Unit").with_attribute(("name", "s")).write_inner_content(|w| w.create_element("BaseUnit").with_attribute(("s", "1")).write_empty().map(|_| ()))?;
-                }
-                Ok(())
-            })?;
-            w.create_element("LogCategories").write_inner_content(|w| {
-                for (name, desc) in CATEGORIES {
-                    w.create_element("Category").with_attributes([("name", *name), ("description", *desc)]).write_empty()?;
-                }
-                Ok(())
-            })?;
-            let (start, stop, step) = info.default_experiment;
-            w.create_element("DefaultExperiment")
-                .with_attributes([("startTime", num(start).as_str()), ("stopTime", num(stop).as_str()), ("stepSize", num(step).as_str())])
-                .write_empty()?;
+            write_shared(w, info, true)?;
             w.create_element("ModelVariables").write_inner_content(|w| {
                 for v in &info.variables {
                     write_variable(w, v)?;
@@ -129,9 +89,10 @@ fn write(info: &ModelInfo) -> io::Result<String> {
                 Ok(())
             })?;
             w.create_element("ModelStructure").write_inner_content(|w| {
-                unknowns(w, "Output", &info.outputs)?;
-                unknowns(w, "ContinuousStateDerivative", &info.derivative_dependencies)?;
-                unknowns(w, "InitialUnknown", &info.initial_unknowns)?;
+                let by_vr = |vr: u32| ("valueReference", vr.to_string());
+                write_unknowns(w, "Output", &info.outputs, by_vr)?;
+                write_unknowns(w, "ContinuousStateDerivative", &info.derivative_dependencies, by_vr)?;
+                write_unknowns(w, "InitialUnknown", &info.initial_unknowns, by_vr)?;
                 for k in 0..info.n_event_indicators {
                     w.create_element("EventIndicator").with_attribute(("valueReference", info.fmi3_event_indicator_vr(k).to_string().as_str())).write_empty()?;
                 }
@@ -142,33 +103,6 @@ fn write(info: &ModelInfo) -> io::Result<String> {
     let mut s = String::from_utf8(w.into_inner()).expect("quick-xml writes UTF-8");
     s.push('\n');
     Ok(s)
-}
-
-/// Unknowns with their dependencies, by value reference (FMI 2.0 used indices).
-fn unknowns(w: &mut Writer<Vec<u8>>, element: &str, list: &[Unknown]) -> io::Result<()> {
-    for u in list {
-        let vr = u.vr.to_string();
-        let mut e = w.create_element(element).with_attribute(("valueReference", vr.as_str()));
-        // No dependencies attribute: the unknown may depend on every known.
-        let (deps, kinds);
-        if let Some(d) = &u.deps {
-            deps = d.iter().map(|(v, _)| v.to_string()).collect::<Vec<_>>().join(" ");
-            kinds = d
-                .iter()
-                .map(|(_, k)| match k {
-                    DependencyKind::Constant => "constant",
-                    DependencyKind::Dependent => "dependent",
-                })
-                .collect::<Vec<_>>()
-                .join(" ");
-            e = e.with_attribute(("dependencies", deps.as_str()));
-            if !d.is_empty() {
-                e = e.with_attribute(("dependenciesKind", kinds.as_str()));
-            }
-        }
-        e.write_empty()?;
-    }
-    Ok(())
 }
 
 fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {

@@ -24,7 +24,7 @@ macro_rules! export_fmi3 {
             #![allow(non_snake_case, clippy::missing_safety_doc, clippy::not_unsafe_ptr_arg_deref, clippy::too_many_arguments)]
             #![deny(unsafe_op_in_unsafe_fn)]
             use std::panic::{catch_unwind, AssertUnwindSafe};
-            use $crate::fmi2::exports::{free_component, new_component, null_arg, slice, slice_mut, text, with, Inst};
+            use $crate::fmi2::exports::{free_component, new_component, null_arg, slice, slice_mut, state_deserialize, state_free, state_get, state_serialize, state_set, state_size, text, with, Inst};
             use $crate::fmi2::instance::Instance;
             use $crate::fmi2::logger::Logger;
             use $crate::fmi2::model::Model;
@@ -449,106 +449,38 @@ macro_rules! export_fmi3 {
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetFMUState(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
-                const F: &str = "fmi3GetFMUState";
-                // SAFETY: `state` checked for NULL; *state NULL or a state of ours.
-                unsafe {
-                    with(c, F, |inst| {
-                        if state.is_null() {
-                            return null_arg(inst, F, "FMUState");
-                        }
-                        let into = (!(*state).is_null()).then(|| *state as usize);
-                        match inst.get_fmu_state(into) {
-                            Ok(key) => {
-                                *state = key as fmi3FMUState;
-                                Status::Ok
-                            }
-                            Err(s) => s,
-                        }
-                    })
-                }
+                // SAFETY: the importer's pointers (see `state_get`).
+                unsafe { with(c, "fmi3GetFMUState", |inst| state_get(inst, "fmi3GetFMUState", state)) }
             }
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SetFMUState(c: fmi3Instance, state: fmi3FMUState) -> fmi3Status {
-                const F: &str = "fmi3SetFMUState";
                 // SAFETY: the importer's instance pointer; the state is looked up, not read.
-                unsafe {
-                    with(c, F, |inst| {
-                        if state.is_null() {
-                            return null_arg(inst, F, "FMUState");
-                        }
-                        inst.set_fmu_state(state as usize)
-                    })
-                }
+                unsafe { with(c, "fmi3SetFMUState", |inst| state_set(inst, "fmi3SetFMUState", state)) }
             }
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi3FreeFMUState(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
-                // SAFETY: `state` checked for NULL before it is read and written.
-                unsafe {
-                    with(c, "fmi3FreeFMUState", |inst| {
-                        // The standard: a NULL state is ignored.
-                        if state.is_null() || (*state).is_null() {
-                            return Status::Ok;
-                        }
-                        let s = inst.free_fmu_state(*state as usize);
-                        if s == Status::Ok {
-                            *state = std::ptr::null_mut();
-                        }
-                        s
-                    })
-                }
+                // SAFETY: the importer's pointers (see `state_free`).
+                unsafe { with(c, "fmi3FreeFMUState", |inst| state_free(inst, state)) }
             }
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SerializedFMUStateSize(c: fmi3Instance, state: fmi3FMUState, size: *mut usize) -> fmi3Status {
-                const F: &str = "fmi3SerializedFMUStateSize";
-                // SAFETY: `size` checked for NULL before it is written.
-                unsafe {
-                    with(c, F, |inst| {
-                        if size.is_null() {
-                            return null_arg(inst, F, "size");
-                        }
-                        match inst.serialized_size(state as usize) {
-                            Ok(n) => {
-                                *size = n;
-                                Status::Ok
-                            }
-                            Err(s) => s,
-                        }
-                    })
-                }
+                // SAFETY: the importer's pointers (see `state_size`).
+                unsafe { with(c, "fmi3SerializedFMUStateSize", |inst| state_size(inst, "fmi3SerializedFMUStateSize", state, size)) }
             }
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SerializeFMUState(c: fmi3Instance, state: fmi3FMUState, bytes: *mut fmi3Byte, size: usize) -> fmi3Status {
-                const F: &str = "fmi3SerializeFMUState";
-                // SAFETY: `bytes` holds `size` bytes (the importer's contract); NULL refused.
-                unsafe {
-                    with(c, F, |inst| match slice_mut(bytes, size) {
-                        Some(out) => inst.serialize(state as usize, out),
-                        None => null_arg(inst, F, "serializedState"),
-                    })
-                }
+                // SAFETY: the importer's pointers (see `state_serialize`).
+                unsafe { with(c, "fmi3SerializeFMUState", |inst| state_serialize(inst, "fmi3SerializeFMUState", state, bytes, size)) }
             }
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi3DeserializeFMUState(c: fmi3Instance, bytes: *const fmi3Byte, size: usize, state: *mut fmi3FMUState) -> fmi3Status {
-                const F: &str = "fmi3DeserializeFMUState";
-                // SAFETY: `bytes` holds `size` bytes; `state` checked for NULL.
-                unsafe {
-                    with(c, F, |inst| {
-                        let (Some(b), false) = (slice(bytes, size), state.is_null()) else { return null_arg(inst, F, "serializedState or FMUState") };
-                        let into = (!(*state).is_null()).then(|| *state as usize);
-                        match inst.deserialize(b, into) {
-                            Ok(key) => {
-                                *state = key as fmi3FMUState;
-                                Status::Ok
-                            }
-                            Err(s) => s,
-                        }
-                    })
-                }
+                // SAFETY: the importer's pointers (see `state_deserialize`).
+                unsafe { with(c, "fmi3DeserializeFMUState", |inst| state_deserialize(inst, "fmi3DeserializeFMUState", bytes, size, state)) }
             }
 
             // ----- derivatives -----------------------------------------------------------------
