@@ -80,5 +80,11 @@ api! {
         fn get_float64(vrs: &[u32], out: &mut [f64]) -> Status;
         fn set_float64(vrs: &[u32], values: &[f64]) -> Status;
         fn adjoint_derivative(unknowns: &[u32], knowns: &[u32], seed: &[f64], out: &mut [f64]) -> Status;
+        fn use_event_mode() -> ();
+        fn exit_initialization3() -> Status;
+        fn enter_event_mode3() -> Status;
+        fn update_discrete_states3() -> Result<EventInfo, Status>;
+        fn enter_step_mode3() -> Status;
+        fn step_events() -> bool;
     }
 }

@@ -77,7 +77,7 @@ impl Interface {
 pub enum Mode {
     Instantiated = 1,
     InitializationMode = 2,
-    /// Model Exchange.
+    /// Model Exchange; FMI 3.0 Co-Simulation with eventModeUsed.
     EventMode = 4,
     /// Model Exchange.
     ContinuousTimeMode = 8,
@@ -131,7 +131,8 @@ impl Mode {
     /// Whether an instance of `interface` can be in this state.
     pub fn belongs_to(self, interface: Interface) -> bool {
         match self {
-            Mode::EventMode | Mode::ContinuousTimeMode => interface == Interface::ModelExchange,
+            // (an FMI 3.0 Co-Simulation instance with eventModeUsed has Event Mode too)
+            Mode::ContinuousTimeMode => interface == Interface::ModelExchange,
             Mode::StepComplete | Mode::StepFailed => interface == Interface::CoSimulation,
             _ => true,
         }

@@ -38,6 +38,8 @@ pub type ModelResult<T = ()> = Result<T, Fault>;
 /// experiment, resources, logging.
 pub struct Env {
     pub standard: Standard,
+    /// FMI 3.0 Co-Simulation instantiated with eventModeUsed.
+    pub event_mode_used: bool,
     pub interface: Interface,
     pub mode: Mode,
     pub instance_name: String,
@@ -56,6 +58,7 @@ impl Env {
     pub fn new(interface: Interface, instance_name: &str, logger: Logger, logging_on: bool) -> Self {
         Env {
             standard: Standard::Fmi2,
+            event_mode_used: false,
             interface,
             mode: Mode::Instantiated,
             instance_name: instance_name.to_string(),
@@ -299,6 +302,11 @@ pub trait Model: Sized {
 
     /// Advances from `env.time` (= t) by h; the layer has checked t, h and the stop time.
     fn do_step(&mut self, env: &Env, h: f64) -> ModelResult;
+    /// Whether the last step met a state event, handled inside it (FMI 3.0 Co-Simulation in
+    /// Event Mode reports it as eventHandlingNeeded).
+    fn step_had_events(&self) -> bool {
+        false
+    }
     /// Input derivatives of the given orders (checked: inputs, 1 ≤ order ≤ the capability; a
     /// model that does not interpolate inputs keeps the default, which the layer never calls).
     fn set_input_derivatives(&mut self, _env: &Env, _vrs: &[u32], _orders: &[i32], _values: &[f64]) -> ModelResult {

@@ -52,8 +52,9 @@ fn write(info: &ModelInfo) -> io::Result<String> {
                 ("providesIntermediateUpdate", "false"),
                 ("mightReturnEarlyFromDoStep", "false"),
                 ("canReturnEarlyAfterIntermediateUpdate", "false"),
-                // lift-off and landing are handled inside fmi3DoStep
-                ("hasEventMode", "false"),
+                // lift-off and landing are handled inside fmi3DoStep; with eventModeUsed a
+                // step that met one reports eventHandlingNeeded
+                ("hasEventMode", "true"),
             ];
             for (element, own) in [("ModelExchange", &me[..]), ("CoSimulation", &cs[..])] {
                 w.create_element(element).with_attributes(head.iter().chain(own).chain(&tail).copied()).write_empty()?;

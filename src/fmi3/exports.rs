@@ -73,7 +73,7 @@ macro_rules! export_fmi3 {
             }
 
             /// A function for what this FMU does not declare (clocks, Scheduled Execution,
-            /// Configuration Mode, Event Mode in Co-Simulation): refused, and why.
+            /// Configuration Mode): refused, and why.
             unsafe fn not_declared(c: fmi3Instance, func: &str, why: &str) -> fmi3Status {
                 // SAFETY: the caller's contract.
                 unsafe { with(c, func, |inst| inst.fail_text(func, why)) }
@@ -144,15 +144,13 @@ macro_rules! export_fmi3 {
                     catch_unwind(AssertUnwindSafe(|| {
                         let name = text(instanceName);
                         let logger = Logger::fmi3(logMessage, instanceEnvironment, name.unwrap_or("?"));
-                        if eventModeUsed != 0 {
-                            // hasEventMode is false: the state events of lift-off are handled
-                            // inside fmi3DoStep.
-                            logger.log(Status::Error, "logStatusError", "fmi3InstantiateCoSimulation: eventModeUsed = true refused: this FMU declares hasEventMode = false");
-                            return std::ptr::null_mut();
-                        }
-                        // earlyReturnAllowed is a permission: fmi3DoStep never returns early.
                         match instantiate(name, Interface::CoSimulation, text(instantiationToken), text(resourcePath), logger, loggingOn != 0) {
-                            Some(inst) => new_component(inst),
+                            Some(mut inst) => {
+                                if eventModeUsed != 0 {
+                                    inst.use_event_mode();
+                                }
+                                new_component(inst)
+                            }
                             None => std::ptr::null_mut(),
                         }
                     }))
@@ -204,13 +202,13 @@ macro_rules! export_fmi3 {
             #[no_mangle]
             pub unsafe extern "C" fn fmi3ExitInitializationMode(c: fmi3Instance) -> fmi3Status {
                 // SAFETY: the importer's instance pointer.
-                unsafe { with(c, "fmi3ExitInitializationMode", |i| i.exit_initialization_mode()) }
+                unsafe { with(c, "fmi3ExitInitializationMode", |i| i.exit_initialization3()) }
             }
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi3EnterEventMode(c: fmi3Instance) -> fmi3Status {
                 // SAFETY: the importer's instance pointer.
-                unsafe { with(c, "fmi3EnterEventMode", |i| i.enter_event_mode()) }
+                unsafe { with(c, "fmi3EnterEventMode", |i| i.enter_event_mode3()) }
             }
 
             #[no_mangle]
@@ -611,7 +609,7 @@ macro_rules! export_fmi3 {
             #[no_mangle]
             pub unsafe extern "C" fn fmi3EnterStepMode(c: fmi3Instance) -> fmi3Status {
                 // SAFETY: the importer's instance pointer.
-                unsafe { not_declared(c, "fmi3EnterStepMode", "there is no Event Mode to leave: this FMU declares hasEventMode = false, and fmi3ExitInitializationMode enters Step Mode") }
+                unsafe { with(c, "fmi3EnterStepMode", |i| i.enter_step_mode3()) }
             }
 
             // ----- Model Exchange --------------------------------------------------------------
@@ -635,7 +633,7 @@ macro_rules! export_fmi3 {
                         {
                             return null_arg(inst, F, "an output argument");
                         }
-                        match inst.new_discrete_states() {
+                        match inst.update_discrete_states3() {
                             Ok(e) => {
                                 *discreteStatesNeedUpdate = e.new_discrete_states_needed as u8;
                                 *terminateSimulation = e.terminate_simulation as u8;
@@ -807,9 +805,9 @@ macro_rules! export_fmi3 {
                             return null_arg(inst, F, "eventHandlingNeeded, terminateSimulation, earlyReturn or lastSuccessfulTime");
                         }
                         let s = inst.do_step(currentCommunicationPoint, communicationStepSize);
-                        // Lift-off and landing are handled inside the step (hasEventMode false);
-                        // the step never returns early.
-                        *eventHandlingNeeded = 0;
+                        // Lift-off and landing are handled inside the step, which never returns
+                        // early; with eventModeUsed a step that met one asks for Event Mode.
+                        *eventHandlingNeeded = (s < Status::Error && inst.step_events()) as u8;
                         *terminateSimulation = 0;
                         *earlyReturn = 0;
                         *lastSuccessfulTime = if s < Status::Error { currentCommunicationPoint + communicationStepSize } else { currentCommunicationPoint };

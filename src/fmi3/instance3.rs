@@ -8,8 +8,8 @@
 //! - Adjoint derivatives: `sensitivity = Jᵀ·seed`, one directional derivative per known.
 
 use crate::fmi2::instance::{done, Call, Instance};
-use crate::fmi2::model::{Model, ModelInfo};
-use crate::fmi2::Status;
+use crate::fmi2::model::{EventInfo, Model, ModelInfo};
+use crate::fmi2::{Interface, Mode, Status};
 
 /// What an FMI 3.0 value reference beyond the table names.
 enum Extra {
@@ -134,6 +134,79 @@ impl<M: Model> Instance<M> {
             out[j] = column.iter().zip(seed).map(|(c, s)| c * s).sum();
         }
         status
+    }
+
+    // ----- Event Mode in Co-Simulation (eventModeUsed) ------------------------------------
+    // The model handles its state events inside the step, as in FMI 2.0; in Event Mode a step
+    // that met one reports eventHandlingNeeded, and the Event Mode that follows has nothing left
+    // to update: fmi3UpdateDiscreteStates reports no change.
+
+    /// fmi3InstantiateCoSimulation with eventModeUsed.
+    pub fn use_event_mode(&mut self) {
+        self.env.event_mode_used = true;
+    }
+
+    fn cs_event_mode(&self) -> bool {
+        self.env.interface == Interface::CoSimulation && self.env.event_mode_used
+    }
+
+    /// fmi3ExitInitializationMode: Model Exchange and Co-Simulation with eventModeUsed go to
+    /// Event Mode, Co-Simulation without it to Step Mode.
+    pub fn exit_initialization3(&mut self) -> Status {
+        let s = self.exit_initialization_mode();
+        if s < Status::Error && self.cs_event_mode() {
+            self.env.mode = Mode::EventMode;
+        }
+        s
+    }
+
+    /// fmi3EnterEventMode: Model Exchange as FMI 2.0; Co-Simulation from Step Mode, with
+    /// eventModeUsed only.
+    pub fn enter_event_mode3(&mut self) -> Status {
+        if self.env.interface == Interface::ModelExchange {
+            return self.enter_event_mode();
+        }
+        let func = self.call_name(Call::EnterEventMode);
+        if !self.env.event_mode_used {
+            return self.fail(func, "this Co-Simulation instance was instantiated with eventModeUsed = false: it has no Event Mode");
+        }
+        if self.env.mode != Mode::StepComplete {
+            return self.fail(func, format_args!("not allowed in state {} (allowed in: StepMode)", self.env.mode.name_in(self.env.standard)));
+        }
+        self.env.mode = Mode::EventMode;
+        Status::Ok
+    }
+
+    /// fmi3UpdateDiscreteStates: Model Exchange as FMI 2.0's fmi2NewDiscreteStates;
+    /// Co-Simulation in Event Mode: nothing to update (the step handled its events).
+    pub fn update_discrete_states3(&mut self) -> Result<EventInfo, Status> {
+        if !self.cs_event_mode() {
+            return self.new_discrete_states();
+        }
+        if self.env.mode != Mode::EventMode {
+            let func = self.call_name(Call::NewDiscreteStates);
+            return Err(self.fail(func, format_args!("not allowed in state {} (allowed in: EventMode)", self.env.mode.name_in(self.env.standard))));
+        }
+        Ok(EventInfo::default())
+    }
+
+    /// fmi3EnterStepMode: Co-Simulation with eventModeUsed, from Event Mode.
+    pub fn enter_step_mode3(&mut self) -> Status {
+        const F: &str = "fmi3EnterStepMode";
+        if !self.cs_event_mode() {
+            return self.fail(F, "only a Co-Simulation instance with eventModeUsed = true has an Event Mode to leave");
+        }
+        if self.env.mode != Mode::EventMode {
+            return self.fail(F, format_args!("not allowed in state {} (allowed in: EventMode)", self.env.mode.name_in(self.env.standard)));
+        }
+        self.env.mode = Mode::StepComplete;
+        Status::Ok
+    }
+
+    /// Whether fmi3DoStep reports eventHandlingNeeded: in Event Mode, when the step met an
+    /// event.
+    pub fn step_events(&self) -> bool {
+        self.cs_event_mode() && self.model.step_had_events()
     }
 
     pub fn n_event_indicators(&self) -> usize {

@@ -12,10 +12,13 @@
 //! - [`description`]: `modelDescription.xml` in FMI 3.0's schema from the same table;
 //! - [`exports`]: the `fmi3*` C symbols ([`export_fmi3!`](crate::export_fmi3)).
 //!
+//! Co-Simulation has Event Mode (`hasEventMode`): the state events of lift-off and landing are
+//! handled inside fmi3DoStep as in FMI 2.0; with eventModeUsed a step that met one reports
+//! eventHandlingNeeded, and the Event Mode that follows has nothing left to update.
+//!
 //! Not declared, and refused when called: clocks and Scheduled Execution, Configuration Mode
-//! (there are no structural parameters), Event Mode in Co-Simulation (`hasEventMode` false),
-//! intermediate updates and early return; the other FMI 3.0 types (Float32, Int8 … UInt64,
-//! Binary) have no variables.
+//! (there are no structural parameters), intermediate updates and early return; the other FMI
+//! 3.0 types (Float32, Int8 … UInt64, Binary) have no variables.
 
 pub mod description;
 pub mod exports;

@@ -59,6 +59,9 @@ pub struct TruckFmu {
     dz_warned: bool,
     scratch: drive::Scratch,
     events: Vec<ContactEvent>,
+    /// Co-Simulation: a tyre left or met the road in the last step (FMI 3.0's
+    /// eventHandlingNeeded in Event Mode).
+    step_events: bool,
     /// The parameter stats_start, s.
     stats_start: f64,
     /// Force statistics since `stats.from` = max(stats_start, start time).
@@ -313,6 +316,7 @@ impl Model for TruckFmu {
             dz_warned: false,
             scratch: drive::Scratch::default(),
             events: Vec::new(),
+            step_events: false,
             stats_start: 0.0,
             stats: ForceStats::new(0.0, [0.0; 4]),
         }
@@ -512,6 +516,7 @@ impl Model for TruckFmu {
         // resolved).
         let level = if self.contact == ContactSet::ALL && h <= EVENT_DT { road.level_over(t, h) } else { None };
         let mut slow = level.is_none();
+        self.step_events = false;
         if let Some(road) = level {
             let before = self.x;
             let u = self.z + road;
@@ -537,11 +542,16 @@ impl Model for TruckFmu {
             for ev in &self.events {
                 env.event(|| format!("t = {:.6} s: axle group {} {}", ev.time, ev.axle + 1, if ev.lands { "lands" } else { "leaves the road" }));
             }
+            self.step_events = !self.events.is_empty();
         }
         if ramp {
             self.z += self.zdot * h;
         }
         Ok(())
+    }
+
+    fn step_had_events(&self) -> bool {
+        self.step_events
     }
 
     fn set_input_derivatives(&mut self, _env: &Env, vrs: &[u32], _orders: &[i32], values: &[f64]) -> ModelResult {

@@ -87,7 +87,7 @@ def _text(v):
     return ("true" if v else "false") if isinstance(v, bool) else repr(v) if isinstance(v, float) else str(v)
 
 
-def fmusim(fmu, workdir, interface, start_values, stop, interval, solver="cvode", tolerance=None):
+def fmusim(fmu, workdir, interface, start_values, stop, interval, solver="cvode", tolerance=None, extra=()):
     """fmusim, CS (`interval` is the communication step) or ME (`solver` cvode or euler; euler
     takes one step per output interval)."""
     out = pathlib.Path(workdir) / f"fmusim-{interface}-{solver}-{tolerance}.csv"
@@ -100,7 +100,7 @@ def fmusim(fmu, workdir, interface, start_values, stop, interval, solver="cvode"
         cmd += ["--tolerance", repr(tolerance)]
     for k, v in start_values.items():
         cmd += ["--start-value", k, _text(v)]
-    _run(cmd + [fmu], workdir)
+    _run(cmd + list(extra) + [fmu], workdir)
     return read_csv(out)
 
 

@@ -79,9 +79,10 @@ def test_both_validate_and_keep_the_fmi2_variables(fmu_path, our_bridge_fmu, fmi
 CASES = [(road, load, liftoff) for road in (1, 2) for load in (0.0, 0.5, 1.0) for liftoff in (False, True)]
 
 
-def run(fmu, kind, road, load, liftoff):
+def run(fmu, kind, road, load, liftoff, **extra):
     sv = {"road_profile": road, "load_fraction": load, "tyre_liftoff": liftoff, "Vx": 20.0}
     kw = dict(solver="CVode", relative_tolerance=1e-10) if kind == "ModelExchange" else {}
+    kw.update(extra)
     return simulate_fmu(fmu, fmi_type=kind, stop_time=2.5, output_interval=1e-3, start_values=sv, output=FORCES + ["y", "contact4"], **kw)
 
 
@@ -98,6 +99,84 @@ def test_fmpy_runs_fmi3_as_fmi2(fmu_path, fmi3_truck, kind, road, load, liftoff)
         assert not np.all(a["contact4"]), "the case lifts a wheel off"
 
 
+@pytest.mark.parametrize("road,load,liftoff", [c for c in CASES if c[2]])
+def test_fmpy_with_event_mode_runs_fmi3_as_fmi2(fmu_path, fmi3_truck, road, load, liftoff):
+    """Co-Simulation with eventModeUsed: a step that meets a lift-off or landing asks for Event
+    Mode (fmpy then enters it, updates the discrete states and re-enters Step Mode, and samples
+    the outputs there once more); the forces are the FMI 2.0 run's."""
+    a = run(fmu_path, "CoSimulation", road, load, liftoff)
+    b = run(fmi3_truck, "CoSimulation", road, load, liftoff, use_event_mode=True)
+    # each event adds a second sample at its step's end: drop the repeated times
+    keep = np.concatenate([[True], np.diff(b["time"]) > 0])
+    events = int(np.count_nonzero(~keep))
+    b = b[keep]
+    assert np.array_equal(a["time"], b["time"])
+    err = max(np.max(np.abs(a[n] - b[n])) for n in FORCES) / np.max(a["F2"][:1])
+    assert err <= 1e-12, err
+    changes = int(np.count_nonzero(np.diff(a["contact4"].astype(int))))
+    print(f"\nroad {road} load {load}: {events} steps asked for Event Mode, {changes} changes of the rear contact flag")
+    if changes:
+        assert events >= changes, "every step with a contact change asks for Event Mode"
+
+
+def test_event_mode_in_co_simulation(fmi3_truck, unzipped3):
+    """eventModeUsed: Event Mode after initialization, fmi3DoStep refused there, Step Mode by
+    fmi3EnterStepMode; eventHandlingNeeded exactly on the steps where a wheel leaves or meets
+    the road; fmi3UpdateDiscreteStates has nothing left to do."""
+    md = read_model_description(fmi3_truck)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    said = []
+    s = slave(md, unzipped3, said, eventModeUsed=True)
+    try:
+        s.setInt32([vr["road_profile"]], [1])
+        s.setBoolean([vr["tyre_liftoff"]], [True])
+        s.setFloat64([vr["load_fraction"]], [0.0])
+        s.enterInitializationMode()
+        s.exitInitializationMode()
+        with pytest.raises(FMICallException):
+            s.doStep(0.0, 1e-3)
+        assert any("fmi3DoStep: not allowed in state EventMode (allowed in: StepMode)" in m for m in said), said
+        assert s.updateDiscreteStates() == (False, False, False, False, False, 0.0)
+        s.enterStepMode()
+        contact = [vr[f"contact{i}"] for i in range(1, 5)]
+        before, asked, changed = s.getBoolean(contact), [], []
+        for k in range(2500):
+            event, stop, early, last = s.doStep(k * 1e-3, 1e-3)
+            assert not stop and not early and last == pytest.approx((k + 1) * 1e-3, abs=1e-15)
+            now = s.getBoolean(contact)
+            asked.append(event)
+            changed.append(now != before)
+            before = now
+            if event:
+                s.enterEventMode()
+                assert s.updateDiscreteStates()[0] is False
+                s.enterStepMode()
+        # a step's contact flags change where it met an event (a wheel can leave and land in one
+        # step and show no change, never the reverse)
+        assert sum(changed) > 0 and all(a for a, c in zip(asked, changed) if c), (sum(asked), sum(changed))
+        with pytest.raises(FMICallException):
+            s.enterStepMode()
+        assert any("fmi3EnterStepMode: not allowed in state StepMode (allowed in: EventMode)" in m for m in said), said
+    finally:
+        s.terminate()
+        s.freeInstance()
+    # without eventModeUsed there is no Event Mode to enter, and no step asks for it
+    said.clear()
+    s = slave(md, unzipped3, said)
+    try:
+        s.setInt32([vr["road_profile"]], [1])
+        s.setBoolean([vr["tyre_liftoff"]], [True])
+        s.setFloat64([vr["load_fraction"]], [0.0])
+        s.enterInitializationMode()
+        s.exitInitializationMode()
+        assert not any(s.doStep(k * 1e-3, 1e-3)[0] for k in range(2500))
+        with pytest.raises(FMICallException):
+            s.enterEventMode()
+        assert any("eventModeUsed = false: it has no Event Mode" in m for m in said), said
+    finally:
+        s.freeInstance()
+
+
 @pytest.mark.skipif(importers.binary("fmusim") is None, reason=importers.skip_reason("fmusim"))
 @pytest.mark.parametrize("interface", ["cs", "me"])
 @pytest.mark.parametrize("road,load,liftoff", [(1, 0.0, True), (2, 1.0, False)])
@@ -112,6 +191,14 @@ def test_fmusim_runs_fmi3_as_fmi2(fmu_path, fmi3_truck, tmp_path, interface, roa
     err = float(np.max(np.abs(a.force - b.force))) / static
     print(f"\nfmusim {interface} road {road} load {load} lift-off {liftoff}: FMI 3.0 vs 2.0 {err:.1e} of the static load, {len(a.time)} rows")
     assert err <= 1e-12, err
+    if interface == "cs":
+        # fmusim with Event Mode (it enters it where a step asks, and records the outputs there)
+        (tmp_path / "e").mkdir()
+        e = importers.fmusim(fmi3_truck, tmp_path / "e", interface, sv, 2.5, 1e-3, extra=["--event-mode-used"])
+        keep = np.concatenate([[True], np.diff(e.time) > 0])
+        assert np.array_equal(e.time[keep], a.time)
+        assert float(np.max(np.abs(e.force[:, keep] - a.force))) <= 1e-12 * static
+        print(f"  with --event-mode-used: {int(np.count_nonzero(~keep))} repeated event rows, the same forces")
 
 
 @pytest.mark.parametrize("kind", ["CoSimulation", "ModelExchange"])
@@ -228,10 +315,6 @@ def test_misuse_is_refused_with_the_problem_named(fmi3_truck, unzipped3):
         bad.instantiate(logMessage=lambda env, status, category, message: said.append(message.decode()))
     assert any("instantiationToken {00000000-0000-0000-0000-000000000000} is none of this binary's FMUs" in m and md.instantiationToken in m
                for m in said), said
-    said.clear()
-    with pytest.raises(Exception):
-        slave(md, unzipped3, said, eventModeUsed=True)
-    assert any("eventModeUsed = true refused" in m for m in said), said
     said.clear()
     s = slave(md, unzipped3, said)
     try:

@@ -81,9 +81,11 @@ references, units, meaning; Real is Float64, Integer is Int32). Where FMI 3.0 di
 <li>the independent variable <code>time</code> and the event indicators (the truck's
 <code>contact_event1..4</code>) are Float64 variables, with value references after the table's;
 they can be read, not set;</li>
-<li>Co-Simulation: no Event Mode (<code>hasEventMode</code> false; lift-off and landing are handled
-inside <code>fmi3DoStep</code>, which never returns early), and no input derivatives (FMI 3.0 has
-none): inputs are held over a step;</li>
+<li>Co-Simulation: lift-off and landing are handled inside <code>fmi3DoStep</code>, which never
+returns early; instantiated with <code>eventModeUsed</code>, a step that met one sets
+<code>eventHandlingNeeded</code>, and the Event Mode that follows has nothing left to update
+(<code>hasEventMode</code>); there are no input derivatives (FMI 3.0 has none): inputs are held
+over a step;</li>
 <li>directional and adjoint derivatives, FMU states and their serialization as in FMI 2.0; no
 clocks, Scheduled Execution or Configuration Mode.</li>
 </ul>
