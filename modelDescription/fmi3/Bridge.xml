@@ -37,6 +37,20 @@
       <BaseUnit s="1"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <Float64Type name="N" unit="N"/>
+    <Float64Type name="m" unit="m"/>
+    <Float64Type name="N.m" unit="N.m"/>
+    <Float64Type name="N.m2" unit="N.m2"/>
+    <Float64Type name="kg/m" unit="kg/m"/>
+    <Float64Type name="1" unit="1"/>
+    <Float64Type name="Hz" unit="Hz"/>
+    <Float64Type name="m, nominal 0.001" unit="m" nominal="0.001"/>
+    <Float64Type name="m/s, nominal 0.01" unit="m/s" nominal="0.01"/>
+    <Float64Type name="m/s" unit="m/s"/>
+    <Float64Type name="m/s2" unit="m/s2"/>
+    <Float64Type name="s" unit="s"/>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Instantiation, initialization, contact (state) events and time events"/>
     <Category name="logStatusWarning" description="Calls that returned fmi2Warning"/>
@@ -46,517 +60,517 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="3" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="F1" valueReference="0" description="Load 1 on the deck, N, pressing down (truck 1, axle group 1: its F1)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="F2" valueReference="1" description="Load 2 on the deck, N, pressing down (truck 1, axle group 2: its F2)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="F3" valueReference="2" description="Load 3 on the deck, N, pressing down (truck 1, axle group 3: its F3)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="F4" valueReference="3" description="Load 4 on the deck, N, pressing down (truck 1, axle group 4: its F4)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="F5" valueReference="4" description="Load 5 on the deck, N, pressing down (truck 2, axle group 1: its F1)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="F6" valueReference="5" description="Load 6 on the deck, N, pressing down (truck 2, axle group 2: its F2)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="F7" valueReference="6" description="Load 7 on the deck, N, pressing down (truck 2, axle group 3: its F3)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="F8" valueReference="7" description="Load 8 on the deck, N, pressing down (truck 2, axle group 4: its F4)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="F9" valueReference="8" description="Load 9 on the deck, N, pressing down (truck 3, axle group 1: its F1)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="F10" valueReference="9" description="Load 10 on the deck, N, pressing down (truck 3, axle group 2: its F2)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="F11" valueReference="10" description="Load 11 on the deck, N, pressing down (truck 3, axle group 3: its F3)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="F12" valueReference="11" description="Load 12 on the deck, N, pressing down (truck 3, axle group 4: its F4)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="F13" valueReference="12" description="Load 13 on the deck, N, pressing down (truck 4, axle group 1: its F1)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="F14" valueReference="13" description="Load 14 on the deck, N, pressing down (truck 4, axle group 2: its F2)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="F15" valueReference="14" description="Load 15 on the deck, N, pressing down (truck 4, axle group 3: its F3)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="F16" valueReference="15" description="Load 16 on the deck, N, pressing down (truck 4, axle group 4: its F4)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="F17" valueReference="16" description="Load 17 on the deck, N, pressing down (truck 5, axle group 1: its F1)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="F18" valueReference="17" description="Load 18 on the deck, N, pressing down (truck 5, axle group 2: its F2)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="F19" valueReference="18" description="Load 19 on the deck, N, pressing down (truck 5, axle group 3: its F3)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="F20" valueReference="19" description="Load 20 on the deck, N, pressing down (truck 5, axle group 4: its F4)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="F21" valueReference="20" description="Load 21 on the deck, N, pressing down (truck 6, axle group 1: its F1)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="F22" valueReference="21" description="Load 22 on the deck, N, pressing down (truck 6, axle group 2: its F2)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="F23" valueReference="22" description="Load 23 on the deck, N, pressing down (truck 6, axle group 3: its F3)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="F24" valueReference="23" description="Load 24 on the deck, N, pressing down (truck 6, axle group 4: its F4)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="F25" valueReference="24" description="Load 25 on the deck, N, pressing down (truck 7, axle group 1: its F1)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="F26" valueReference="25" description="Load 26 on the deck, N, pressing down (truck 7, axle group 2: its F2)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="F27" valueReference="26" description="Load 27 on the deck, N, pressing down (truck 7, axle group 3: its F3)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="F28" valueReference="27" description="Load 28 on the deck, N, pressing down (truck 7, axle group 4: its F4)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="F29" valueReference="28" description="Load 29 on the deck, N, pressing down (truck 8, axle group 1: its F1)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="F30" valueReference="29" description="Load 30 on the deck, N, pressing down (truck 8, axle group 2: its F2)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="F31" valueReference="30" description="Load 31 on the deck, N, pressing down (truck 8, axle group 3: its F3)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="F32" valueReference="31" description="Load 32 on the deck, N, pressing down (truck 8, axle group 4: its F4)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="x1" valueReference="32" description="Road coordinate of load 1, m (off the span: no effect)" causality="input" variability="continuous" unit="m" start="-1000000000"/>
-    <Float64 name="x2" valueReference="33" description="Road coordinate of load 2, m (off the span: no effect)" causality="input" variability="continuous" unit="m" start="-1000000000"/>
-    <Float64 name="x3" valueReference="34" description="Road coordinate of load 3, m (off the span: no effect)" causality="input" variability="continuous" unit="m" start="-1000000000"/>
-    <Float64 name="x4" valueReference="35" description="Road coordinate of load 4, m (off the span: no effect)" causality="input" variability="continuous" unit="m" start="-1000000000"/>
-    <Float64 name="x5" valueReference="36" description="Road coordinate of load 5, m (off the span: no effect)" causality="input" variability="continuous" unit="m" start="-1000000000"/>
-    <Float64 name="x6" valueReference="37" description="Road coordinate of load 6, m (off the span: no effect)" causality="input" variability="continuous" unit="m" start="-1000000000"/>
-    <Float64 name="x7" valueReference="38" description="Road coordinate of load 7, m (off the span: no effect)" causality="input" variability="continuous" unit="m" start="-1000000000"/>
-    <Float64 name="x8" valueReference="39" description="Road coordinate of load 8, m (off the span: no effect)" causality="input" variability="continuous" unit="m" start="-1000000000"/>
-    <Float64 name="x9" valueReference="40" description="Road coordinate of load 9, m (off the span: no effect)" causality="input" variability="continuous" unit="m" start="-1000000000"/>
-    <Float64 name="x10" valueReference="41" description="Road coordinate of load 10, m (off the span: no effect)" causality="input" variability="continuous" unit="m" start="-1000000000"/>
-    <Float64 name="x11" valueReference="42" description="Road coordinate of load 11, m (off the span: no effect)" causality="input" variability="continuous" unit="m" start="-1000000000"/>
-    <Float64 name="x12" valueReference="43" description="Road coordinate of load 12, m (off the span: no effect)" causality="input" variability="continuous" unit="m" start="-1000000000"/>
-    <Float64 name="x13" valueReference="44" description="Road coordinate of load 13, m (off the span: no effect)" causality="input" variability="continuous" unit="m" start="-1000000000"/>
-    <Float64 name="x14" valueReference="45" description="Road coordinate of load 14, m (off the span: no effect)" causality="input" variability="continuous" unit="m" start="-1000000000"/>
-    <Float64 name="x15" valueReference="46" description="Road coordinate of load 15, m (off the span: no effect)" causality="input" variability="continuous" unit="m" start="-1000000000"/>
-    <Float64 name="x16" valueReference="47" description="Road coordinate of load 16, m (off the span: no effect)" causality="input" variability="continuous" unit="m" start="-1000000000"/>
-    <Float64 name="x17" valueReference="48" description="Road coordinate of load 17, m (off the span: no effect)" causality="input" variability="continuous" unit="m" start="-1000000000"/>
-    <Float64 name="x18" valueReference="49" description="Road coordinate of load 18, m (off the span: no effect)" causality="input" variability="continuous" unit="m" start="-1000000000"/>
-    <Float64 name="x19" valueReference="50" description="Road coordinate of load 19, m (off the span: no effect)" causality="input" variability="continuous" unit="m" start="-1000000000"/>
-    <Float64 name="x20" valueReference="51" description="Road coordinate of load 20, m (off the span: no effect)" causality="input" variability="continuous" unit="m" start="-1000000000"/>
-    <Float64 name="x21" valueReference="52" description="Road coordinate of load 21, m (off the span: no effect)" causality="input" variability="continuous" unit="m" start="-1000000000"/>
-    <Float64 name="x22" valueReference="53" description="Road coordinate of load 22, m (off the span: no effect)" causality="input" variability="continuous" unit="m" start="-1000000000"/>
-    <Float64 name="x23" valueReference="54" description="Road coordinate of load 23, m (off the span: no effect)" causality="input" variability="continuous" unit="m" start="-1000000000"/>
-    <Float64 name="x24" valueReference="55" description="Road coordinate of load 24, m (off the span: no effect)" causality="input" variability="continuous" unit="m" start="-1000000000"/>
-    <Float64 name="x25" valueReference="56" description="Road coordinate of load 25, m (off the span: no effect)" causality="input" variability="continuous" unit="m" start="-1000000000"/>
-    <Float64 name="x26" valueReference="57" description="Road coordinate of load 26, m (off the span: no effect)" causality="input" variability="continuous" unit="m" start="-1000000000"/>
-    <Float64 name="x27" valueReference="58" description="Road coordinate of load 27, m (off the span: no effect)" causality="input" variability="continuous" unit="m" start="-1000000000"/>
-    <Float64 name="x28" valueReference="59" description="Road coordinate of load 28, m (off the span: no effect)" causality="input" variability="continuous" unit="m" start="-1000000000"/>
-    <Float64 name="x29" valueReference="60" description="Road coordinate of load 29, m (off the span: no effect)" causality="input" variability="continuous" unit="m" start="-1000000000"/>
-    <Float64 name="x30" valueReference="61" description="Road coordinate of load 30, m (off the span: no effect)" causality="input" variability="continuous" unit="m" start="-1000000000"/>
-    <Float64 name="x31" valueReference="62" description="Road coordinate of load 31, m (off the span: no effect)" causality="input" variability="continuous" unit="m" start="-1000000000"/>
-    <Float64 name="x32" valueReference="63" description="Road coordinate of load 32, m (off the span: no effect)" causality="input" variability="continuous" unit="m" start="-1000000000"/>
-    <Float64 name="w1" valueReference="64" description="Deck displacement under load 1, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="w2" valueReference="65" description="Deck displacement under load 2, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="w3" valueReference="66" description="Deck displacement under load 3, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="w4" valueReference="67" description="Deck displacement under load 4, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="w5" valueReference="68" description="Deck displacement under load 5, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="w6" valueReference="69" description="Deck displacement under load 6, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="w7" valueReference="70" description="Deck displacement under load 7, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="w8" valueReference="71" description="Deck displacement under load 8, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="w9" valueReference="72" description="Deck displacement under load 9, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="w10" valueReference="73" description="Deck displacement under load 10, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="w11" valueReference="74" description="Deck displacement under load 11, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="w12" valueReference="75" description="Deck displacement under load 12, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="w13" valueReference="76" description="Deck displacement under load 13, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="w14" valueReference="77" description="Deck displacement under load 14, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="w15" valueReference="78" description="Deck displacement under load 15, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="w16" valueReference="79" description="Deck displacement under load 16, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="w17" valueReference="80" description="Deck displacement under load 17, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="w18" valueReference="81" description="Deck displacement under load 18, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="w19" valueReference="82" description="Deck displacement under load 19, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="w20" valueReference="83" description="Deck displacement under load 20, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="w21" valueReference="84" description="Deck displacement under load 21, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="w22" valueReference="85" description="Deck displacement under load 22, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="w23" valueReference="86" description="Deck displacement under load 23, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="w24" valueReference="87" description="Deck displacement under load 24, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="w25" valueReference="88" description="Deck displacement under load 25, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="w26" valueReference="89" description="Deck displacement under load 26, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="w27" valueReference="90" description="Deck displacement under load 27, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="w28" valueReference="91" description="Deck displacement under load 28, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="w29" valueReference="92" description="Deck displacement under load 29, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="w30" valueReference="93" description="Deck displacement under load 30, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="w31" valueReference="94" description="Deck displacement under load 31, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="w32" valueReference="95" description="Deck displacement under load 32, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="w_mid" valueReference="96" description="Deflection at the middle of the bridge (the beam&apos;s midspan, a modes file&apos;s middle of x_m), m, downward positive" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="M_mid" valueReference="97" description="Midspan bending moment, N·m, sagging positive: the exact static moment of the current loads plus the modal dynamic part (mode-acceleration method); the beam only (0 for a bridge by modes, whose file gives no curvature)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="L" valueReference="98" description="Span, m" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="10"/>
-    <Float64 name="EI" valueReference="99" description="Bending stiffness of the beam that carries one wheel line, N·m²" causality="parameter" variability="fixed" initial="exact" unit="N.m2" min="0" start="2200000000"/>
-    <Float64 name="mu" valueReference="100" description="Mass per length of that beam, kg/m" causality="parameter" variability="fixed" initial="exact" unit="kg/m" min="0" start="5250"/>
-    <Float64 name="zeta" valueReference="101" description="Modal damping ratio of every mode" causality="parameter" variability="fixed" initial="exact" unit="1" min="0" max="10" start="0.022"/>
-    <Float64 name="x0" valueReference="102" description="Road coordinate of the left support, m" causality="parameter" variability="fixed" initial="exact" unit="m" start="20"/>
+    <Float64 name="F1" valueReference="0" description="Load 1 on the deck, N, pressing down (truck 1, axle group 1: its F1)" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="F2" valueReference="1" description="Load 2 on the deck, N, pressing down (truck 1, axle group 2: its F2)" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="F3" valueReference="2" description="Load 3 on the deck, N, pressing down (truck 1, axle group 3: its F3)" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="F4" valueReference="3" description="Load 4 on the deck, N, pressing down (truck 1, axle group 4: its F4)" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="F5" valueReference="4" description="Load 5 on the deck, N, pressing down (truck 2, axle group 1: its F1)" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="F6" valueReference="5" description="Load 6 on the deck, N, pressing down (truck 2, axle group 2: its F2)" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="F7" valueReference="6" description="Load 7 on the deck, N, pressing down (truck 2, axle group 3: its F3)" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="F8" valueReference="7" description="Load 8 on the deck, N, pressing down (truck 2, axle group 4: its F4)" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="F9" valueReference="8" description="Load 9 on the deck, N, pressing down (truck 3, axle group 1: its F1)" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="F10" valueReference="9" description="Load 10 on the deck, N, pressing down (truck 3, axle group 2: its F2)" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="F11" valueReference="10" description="Load 11 on the deck, N, pressing down (truck 3, axle group 3: its F3)" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="F12" valueReference="11" description="Load 12 on the deck, N, pressing down (truck 3, axle group 4: its F4)" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="F13" valueReference="12" description="Load 13 on the deck, N, pressing down (truck 4, axle group 1: its F1)" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="F14" valueReference="13" description="Load 14 on the deck, N, pressing down (truck 4, axle group 2: its F2)" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="F15" valueReference="14" description="Load 15 on the deck, N, pressing down (truck 4, axle group 3: its F3)" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="F16" valueReference="15" description="Load 16 on the deck, N, pressing down (truck 4, axle group 4: its F4)" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="F17" valueReference="16" description="Load 17 on the deck, N, pressing down (truck 5, axle group 1: its F1)" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="F18" valueReference="17" description="Load 18 on the deck, N, pressing down (truck 5, axle group 2: its F2)" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="F19" valueReference="18" description="Load 19 on the deck, N, pressing down (truck 5, axle group 3: its F3)" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="F20" valueReference="19" description="Load 20 on the deck, N, pressing down (truck 5, axle group 4: its F4)" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="F21" valueReference="20" description="Load 21 on the deck, N, pressing down (truck 6, axle group 1: its F1)" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="F22" valueReference="21" description="Load 22 on the deck, N, pressing down (truck 6, axle group 2: its F2)" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="F23" valueReference="22" description="Load 23 on the deck, N, pressing down (truck 6, axle group 3: its F3)" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="F24" valueReference="23" description="Load 24 on the deck, N, pressing down (truck 6, axle group 4: its F4)" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="F25" valueReference="24" description="Load 25 on the deck, N, pressing down (truck 7, axle group 1: its F1)" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="F26" valueReference="25" description="Load 26 on the deck, N, pressing down (truck 7, axle group 2: its F2)" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="F27" valueReference="26" description="Load 27 on the deck, N, pressing down (truck 7, axle group 3: its F3)" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="F28" valueReference="27" description="Load 28 on the deck, N, pressing down (truck 7, axle group 4: its F4)" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="F29" valueReference="28" description="Load 29 on the deck, N, pressing down (truck 8, axle group 1: its F1)" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="F30" valueReference="29" description="Load 30 on the deck, N, pressing down (truck 8, axle group 2: its F2)" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="F31" valueReference="30" description="Load 31 on the deck, N, pressing down (truck 8, axle group 3: its F3)" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="F32" valueReference="31" description="Load 32 on the deck, N, pressing down (truck 8, axle group 4: its F4)" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="x1" valueReference="32" description="Road coordinate of load 1, m (off the span: no effect)" causality="input" variability="continuous" declaredType="m" start="-1000000000"/>
+    <Float64 name="x2" valueReference="33" description="Road coordinate of load 2, m (off the span: no effect)" causality="input" variability="continuous" declaredType="m" start="-1000000000"/>
+    <Float64 name="x3" valueReference="34" description="Road coordinate of load 3, m (off the span: no effect)" causality="input" variability="continuous" declaredType="m" start="-1000000000"/>
+    <Float64 name="x4" valueReference="35" description="Road coordinate of load 4, m (off the span: no effect)" causality="input" variability="continuous" declaredType="m" start="-1000000000"/>
+    <Float64 name="x5" valueReference="36" description="Road coordinate of load 5, m (off the span: no effect)" causality="input" variability="continuous" declaredType="m" start="-1000000000"/>
+    <Float64 name="x6" valueReference="37" description="Road coordinate of load 6, m (off the span: no effect)" causality="input" variability="continuous" declaredType="m" start="-1000000000"/>
+    <Float64 name="x7" valueReference="38" description="Road coordinate of load 7, m (off the span: no effect)" causality="input" variability="continuous" declaredType="m" start="-1000000000"/>
+    <Float64 name="x8" valueReference="39" description="Road coordinate of load 8, m (off the span: no effect)" causality="input" variability="continuous" declaredType="m" start="-1000000000"/>
+    <Float64 name="x9" valueReference="40" description="Road coordinate of load 9, m (off the span: no effect)" causality="input" variability="continuous" declaredType="m" start="-1000000000"/>
+    <Float64 name="x10" valueReference="41" description="Road coordinate of load 10, m (off the span: no effect)" causality="input" variability="continuous" declaredType="m" start="-1000000000"/>
+    <Float64 name="x11" valueReference="42" description="Road coordinate of load 11, m (off the span: no effect)" causality="input" variability="continuous" declaredType="m" start="-1000000000"/>
+    <Float64 name="x12" valueReference="43" description="Road coordinate of load 12, m (off the span: no effect)" causality="input" variability="continuous" declaredType="m" start="-1000000000"/>
+    <Float64 name="x13" valueReference="44" description="Road coordinate of load 13, m (off the span: no effect)" causality="input" variability="continuous" declaredType="m" start="-1000000000"/>
+    <Float64 name="x14" valueReference="45" description="Road coordinate of load 14, m (off the span: no effect)" causality="input" variability="continuous" declaredType="m" start="-1000000000"/>
+    <Float64 name="x15" valueReference="46" description="Road coordinate of load 15, m (off the span: no effect)" causality="input" variability="continuous" declaredType="m" start="-1000000000"/>
+    <Float64 name="x16" valueReference="47" description="Road coordinate of load 16, m (off the span: no effect)" causality="input" variability="continuous" declaredType="m" start="-1000000000"/>
+    <Float64 name="x17" valueReference="48" description="Road coordinate of load 17, m (off the span: no effect)" causality="input" variability="continuous" declaredType="m" start="-1000000000"/>
+    <Float64 name="x18" valueReference="49" description="Road coordinate of load 18, m (off the span: no effect)" causality="input" variability="continuous" declaredType="m" start="-1000000000"/>
+    <Float64 name="x19" valueReference="50" description="Road coordinate of load 19, m (off the span: no effect)" causality="input" variability="continuous" declaredType="m" start="-1000000000"/>
+    <Float64 name="x20" valueReference="51" description="Road coordinate of load 20, m (off the span: no effect)" causality="input" variability="continuous" declaredType="m" start="-1000000000"/>
+    <Float64 name="x21" valueReference="52" description="Road coordinate of load 21, m (off the span: no effect)" causality="input" variability="continuous" declaredType="m" start="-1000000000"/>
+    <Float64 name="x22" valueReference="53" description="Road coordinate of load 22, m (off the span: no effect)" causality="input" variability="continuous" declaredType="m" start="-1000000000"/>
+    <Float64 name="x23" valueReference="54" description="Road coordinate of load 23, m (off the span: no effect)" causality="input" variability="continuous" declaredType="m" start="-1000000000"/>
+    <Float64 name="x24" valueReference="55" description="Road coordinate of load 24, m (off the span: no effect)" causality="input" variability="continuous" declaredType="m" start="-1000000000"/>
+    <Float64 name="x25" valueReference="56" description="Road coordinate of load 25, m (off the span: no effect)" causality="input" variability="continuous" declaredType="m" start="-1000000000"/>
+    <Float64 name="x26" valueReference="57" description="Road coordinate of load 26, m (off the span: no effect)" causality="input" variability="continuous" declaredType="m" start="-1000000000"/>
+    <Float64 name="x27" valueReference="58" description="Road coordinate of load 27, m (off the span: no effect)" causality="input" variability="continuous" declaredType="m" start="-1000000000"/>
+    <Float64 name="x28" valueReference="59" description="Road coordinate of load 28, m (off the span: no effect)" causality="input" variability="continuous" declaredType="m" start="-1000000000"/>
+    <Float64 name="x29" valueReference="60" description="Road coordinate of load 29, m (off the span: no effect)" causality="input" variability="continuous" declaredType="m" start="-1000000000"/>
+    <Float64 name="x30" valueReference="61" description="Road coordinate of load 30, m (off the span: no effect)" causality="input" variability="continuous" declaredType="m" start="-1000000000"/>
+    <Float64 name="x31" valueReference="62" description="Road coordinate of load 31, m (off the span: no effect)" causality="input" variability="continuous" declaredType="m" start="-1000000000"/>
+    <Float64 name="x32" valueReference="63" description="Road coordinate of load 32, m (off the span: no effect)" causality="input" variability="continuous" declaredType="m" start="-1000000000"/>
+    <Float64 name="w1" valueReference="64" description="Deck displacement under load 1, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="w2" valueReference="65" description="Deck displacement under load 2, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="w3" valueReference="66" description="Deck displacement under load 3, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="w4" valueReference="67" description="Deck displacement under load 4, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="w5" valueReference="68" description="Deck displacement under load 5, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="w6" valueReference="69" description="Deck displacement under load 6, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="w7" valueReference="70" description="Deck displacement under load 7, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="w8" valueReference="71" description="Deck displacement under load 8, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="w9" valueReference="72" description="Deck displacement under load 9, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="w10" valueReference="73" description="Deck displacement under load 10, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="w11" valueReference="74" description="Deck displacement under load 11, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="w12" valueReference="75" description="Deck displacement under load 12, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="w13" valueReference="76" description="Deck displacement under load 13, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="w14" valueReference="77" description="Deck displacement under load 14, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="w15" valueReference="78" description="Deck displacement under load 15, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="w16" valueReference="79" description="Deck displacement under load 16, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="w17" valueReference="80" description="Deck displacement under load 17, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="w18" valueReference="81" description="Deck displacement under load 18, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="w19" valueReference="82" description="Deck displacement under load 19, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="w20" valueReference="83" description="Deck displacement under load 20, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="w21" valueReference="84" description="Deck displacement under load 21, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="w22" valueReference="85" description="Deck displacement under load 22, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="w23" valueReference="86" description="Deck displacement under load 23, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="w24" valueReference="87" description="Deck displacement under load 24, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="w25" valueReference="88" description="Deck displacement under load 25, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="w26" valueReference="89" description="Deck displacement under load 26, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="w27" valueReference="90" description="Deck displacement under load 27, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="w28" valueReference="91" description="Deck displacement under load 28, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="w29" valueReference="92" description="Deck displacement under load 29, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="w30" valueReference="93" description="Deck displacement under load 30, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="w31" valueReference="94" description="Deck displacement under load 31, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="w32" valueReference="95" description="Deck displacement under load 32, m, upward positive (for the truck&apos;s z; 0 off the span)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="w_mid" valueReference="96" description="Deflection at the middle of the bridge (the beam&apos;s midspan, a modes file&apos;s middle of x_m), m, downward positive" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="M_mid" valueReference="97" description="Midspan bending moment, N·m, sagging positive: the exact static moment of the current loads plus the modal dynamic part (mode-acceleration method); the beam only (0 for a bridge by modes, whose file gives no curvature)" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="L" valueReference="98" description="Span, m" causality="parameter" variability="fixed" initial="exact" declaredType="m" min="0" start="10"/>
+    <Float64 name="EI" valueReference="99" description="Bending stiffness of the beam that carries one wheel line, N·m²" causality="parameter" variability="fixed" initial="exact" declaredType="N.m2" min="0" start="2200000000"/>
+    <Float64 name="mu" valueReference="100" description="Mass per length of that beam, kg/m" causality="parameter" variability="fixed" initial="exact" declaredType="kg/m" min="0" start="5250"/>
+    <Float64 name="zeta" valueReference="101" description="Modal damping ratio of every mode" causality="parameter" variability="fixed" initial="exact" declaredType="1" min="0" max="10" start="0.022"/>
+    <Float64 name="x0" valueReference="102" description="Road coordinate of the left support, m" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="20"/>
     <Int32 name="n_modes" valueReference="103" description="Number of modes, 1 to 100" causality="parameter" variability="fixed" initial="exact" start="10"/>
-    <Float64 name="f1" valueReference="104" description="First natural frequency, Hz" causality="calculatedParameter" variability="fixed" initial="calculated" unit="Hz"/>
+    <Float64 name="f1" valueReference="104" description="First natural frequency, Hz" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Hz"/>
     <String name="modes_file" valueReference="105" description="The bridge given by its modes instead of the beam: a JSON file of positions x_m along the wheel path and per mode f_hz, zeta and a mass-normalised vertical shape (upward) there (see the documentation); an absolute path or a name in the FMU&apos;s resources; x0 is the road coordinate of x_m[0]. Empty: the beam of L, EI, mu, zeta, n_modes" causality="parameter" variability="fixed" initial="exact">
       <Start value=""/>
     </String>
-    <Float64 name="x_out" valueReference="106" description="Where w_out is read: distance along the bridge from its start (the beam&apos;s left support, a modes file&apos;s x_m[0]), m; negative: the middle" causality="parameter" variability="fixed" initial="exact" unit="m" start="-1"/>
-    <Float64 name="w_out" valueReference="107" description="Deflection at x_out, m, downward positive" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="q1" valueReference="108" description="Modal coordinate 1 (midspan-scaled deflection of mode 1), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q2" valueReference="109" description="Modal coordinate 2 (midspan-scaled deflection of mode 2), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q3" valueReference="110" description="Modal coordinate 3 (midspan-scaled deflection of mode 3), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q4" valueReference="111" description="Modal coordinate 4 (midspan-scaled deflection of mode 4), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q5" valueReference="112" description="Modal coordinate 5 (midspan-scaled deflection of mode 5), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q6" valueReference="113" description="Modal coordinate 6 (midspan-scaled deflection of mode 6), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q7" valueReference="114" description="Modal coordinate 7 (midspan-scaled deflection of mode 7), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q8" valueReference="115" description="Modal coordinate 8 (midspan-scaled deflection of mode 8), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q9" valueReference="116" description="Modal coordinate 9 (midspan-scaled deflection of mode 9), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q10" valueReference="117" description="Modal coordinate 10 (midspan-scaled deflection of mode 10), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q11" valueReference="118" description="Modal coordinate 11 (midspan-scaled deflection of mode 11), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q12" valueReference="119" description="Modal coordinate 12 (midspan-scaled deflection of mode 12), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q13" valueReference="120" description="Modal coordinate 13 (midspan-scaled deflection of mode 13), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q14" valueReference="121" description="Modal coordinate 14 (midspan-scaled deflection of mode 14), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q15" valueReference="122" description="Modal coordinate 15 (midspan-scaled deflection of mode 15), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q16" valueReference="123" description="Modal coordinate 16 (midspan-scaled deflection of mode 16), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q17" valueReference="124" description="Modal coordinate 17 (midspan-scaled deflection of mode 17), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q18" valueReference="125" description="Modal coordinate 18 (midspan-scaled deflection of mode 18), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q19" valueReference="126" description="Modal coordinate 19 (midspan-scaled deflection of mode 19), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q20" valueReference="127" description="Modal coordinate 20 (midspan-scaled deflection of mode 20), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q21" valueReference="128" description="Modal coordinate 21 (midspan-scaled deflection of mode 21), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q22" valueReference="129" description="Modal coordinate 22 (midspan-scaled deflection of mode 22), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q23" valueReference="130" description="Modal coordinate 23 (midspan-scaled deflection of mode 23), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q24" valueReference="131" description="Modal coordinate 24 (midspan-scaled deflection of mode 24), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q25" valueReference="132" description="Modal coordinate 25 (midspan-scaled deflection of mode 25), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q26" valueReference="133" description="Modal coordinate 26 (midspan-scaled deflection of mode 26), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q27" valueReference="134" description="Modal coordinate 27 (midspan-scaled deflection of mode 27), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q28" valueReference="135" description="Modal coordinate 28 (midspan-scaled deflection of mode 28), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q29" valueReference="136" description="Modal coordinate 29 (midspan-scaled deflection of mode 29), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q30" valueReference="137" description="Modal coordinate 30 (midspan-scaled deflection of mode 30), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q31" valueReference="138" description="Modal coordinate 31 (midspan-scaled deflection of mode 31), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q32" valueReference="139" description="Modal coordinate 32 (midspan-scaled deflection of mode 32), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q33" valueReference="140" description="Modal coordinate 33 (midspan-scaled deflection of mode 33), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q34" valueReference="141" description="Modal coordinate 34 (midspan-scaled deflection of mode 34), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q35" valueReference="142" description="Modal coordinate 35 (midspan-scaled deflection of mode 35), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q36" valueReference="143" description="Modal coordinate 36 (midspan-scaled deflection of mode 36), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q37" valueReference="144" description="Modal coordinate 37 (midspan-scaled deflection of mode 37), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q38" valueReference="145" description="Modal coordinate 38 (midspan-scaled deflection of mode 38), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q39" valueReference="146" description="Modal coordinate 39 (midspan-scaled deflection of mode 39), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q40" valueReference="147" description="Modal coordinate 40 (midspan-scaled deflection of mode 40), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q41" valueReference="148" description="Modal coordinate 41 (midspan-scaled deflection of mode 41), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q42" valueReference="149" description="Modal coordinate 42 (midspan-scaled deflection of mode 42), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q43" valueReference="150" description="Modal coordinate 43 (midspan-scaled deflection of mode 43), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q44" valueReference="151" description="Modal coordinate 44 (midspan-scaled deflection of mode 44), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q45" valueReference="152" description="Modal coordinate 45 (midspan-scaled deflection of mode 45), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q46" valueReference="153" description="Modal coordinate 46 (midspan-scaled deflection of mode 46), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q47" valueReference="154" description="Modal coordinate 47 (midspan-scaled deflection of mode 47), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q48" valueReference="155" description="Modal coordinate 48 (midspan-scaled deflection of mode 48), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q49" valueReference="156" description="Modal coordinate 49 (midspan-scaled deflection of mode 49), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q50" valueReference="157" description="Modal coordinate 50 (midspan-scaled deflection of mode 50), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q51" valueReference="158" description="Modal coordinate 51 (midspan-scaled deflection of mode 51), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q52" valueReference="159" description="Modal coordinate 52 (midspan-scaled deflection of mode 52), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q53" valueReference="160" description="Modal coordinate 53 (midspan-scaled deflection of mode 53), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q54" valueReference="161" description="Modal coordinate 54 (midspan-scaled deflection of mode 54), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q55" valueReference="162" description="Modal coordinate 55 (midspan-scaled deflection of mode 55), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q56" valueReference="163" description="Modal coordinate 56 (midspan-scaled deflection of mode 56), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q57" valueReference="164" description="Modal coordinate 57 (midspan-scaled deflection of mode 57), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q58" valueReference="165" description="Modal coordinate 58 (midspan-scaled deflection of mode 58), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q59" valueReference="166" description="Modal coordinate 59 (midspan-scaled deflection of mode 59), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q60" valueReference="167" description="Modal coordinate 60 (midspan-scaled deflection of mode 60), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q61" valueReference="168" description="Modal coordinate 61 (midspan-scaled deflection of mode 61), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q62" valueReference="169" description="Modal coordinate 62 (midspan-scaled deflection of mode 62), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q63" valueReference="170" description="Modal coordinate 63 (midspan-scaled deflection of mode 63), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q64" valueReference="171" description="Modal coordinate 64 (midspan-scaled deflection of mode 64), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q65" valueReference="172" description="Modal coordinate 65 (midspan-scaled deflection of mode 65), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q66" valueReference="173" description="Modal coordinate 66 (midspan-scaled deflection of mode 66), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q67" valueReference="174" description="Modal coordinate 67 (midspan-scaled deflection of mode 67), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q68" valueReference="175" description="Modal coordinate 68 (midspan-scaled deflection of mode 68), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q69" valueReference="176" description="Modal coordinate 69 (midspan-scaled deflection of mode 69), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q70" valueReference="177" description="Modal coordinate 70 (midspan-scaled deflection of mode 70), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q71" valueReference="178" description="Modal coordinate 71 (midspan-scaled deflection of mode 71), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q72" valueReference="179" description="Modal coordinate 72 (midspan-scaled deflection of mode 72), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q73" valueReference="180" description="Modal coordinate 73 (midspan-scaled deflection of mode 73), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q74" valueReference="181" description="Modal coordinate 74 (midspan-scaled deflection of mode 74), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q75" valueReference="182" description="Modal coordinate 75 (midspan-scaled deflection of mode 75), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q76" valueReference="183" description="Modal coordinate 76 (midspan-scaled deflection of mode 76), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q77" valueReference="184" description="Modal coordinate 77 (midspan-scaled deflection of mode 77), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q78" valueReference="185" description="Modal coordinate 78 (midspan-scaled deflection of mode 78), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q79" valueReference="186" description="Modal coordinate 79 (midspan-scaled deflection of mode 79), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q80" valueReference="187" description="Modal coordinate 80 (midspan-scaled deflection of mode 80), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q81" valueReference="188" description="Modal coordinate 81 (midspan-scaled deflection of mode 81), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q82" valueReference="189" description="Modal coordinate 82 (midspan-scaled deflection of mode 82), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q83" valueReference="190" description="Modal coordinate 83 (midspan-scaled deflection of mode 83), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q84" valueReference="191" description="Modal coordinate 84 (midspan-scaled deflection of mode 84), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q85" valueReference="192" description="Modal coordinate 85 (midspan-scaled deflection of mode 85), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q86" valueReference="193" description="Modal coordinate 86 (midspan-scaled deflection of mode 86), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q87" valueReference="194" description="Modal coordinate 87 (midspan-scaled deflection of mode 87), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q88" valueReference="195" description="Modal coordinate 88 (midspan-scaled deflection of mode 88), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q89" valueReference="196" description="Modal coordinate 89 (midspan-scaled deflection of mode 89), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q90" valueReference="197" description="Modal coordinate 90 (midspan-scaled deflection of mode 90), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q91" valueReference="198" description="Modal coordinate 91 (midspan-scaled deflection of mode 91), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q92" valueReference="199" description="Modal coordinate 92 (midspan-scaled deflection of mode 92), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q93" valueReference="200" description="Modal coordinate 93 (midspan-scaled deflection of mode 93), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q94" valueReference="201" description="Modal coordinate 94 (midspan-scaled deflection of mode 94), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q95" valueReference="202" description="Modal coordinate 95 (midspan-scaled deflection of mode 95), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q96" valueReference="203" description="Modal coordinate 96 (midspan-scaled deflection of mode 96), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q97" valueReference="204" description="Modal coordinate 97 (midspan-scaled deflection of mode 97), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q98" valueReference="205" description="Modal coordinate 98 (midspan-scaled deflection of mode 98), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q99" valueReference="206" description="Modal coordinate 99 (midspan-scaled deflection of mode 99), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q100" valueReference="207" description="Modal coordinate 100 (midspan-scaled deflection of mode 100), m, downward" causality="local" variability="continuous" initial="calculated" unit="m" nominal="0.001"/>
-    <Float64 name="q1_dot" valueReference="208" description="Rate of modal coordinate 1" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q2_dot" valueReference="209" description="Rate of modal coordinate 2" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q3_dot" valueReference="210" description="Rate of modal coordinate 3" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q4_dot" valueReference="211" description="Rate of modal coordinate 4" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q5_dot" valueReference="212" description="Rate of modal coordinate 5" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q6_dot" valueReference="213" description="Rate of modal coordinate 6" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q7_dot" valueReference="214" description="Rate of modal coordinate 7" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q8_dot" valueReference="215" description="Rate of modal coordinate 8" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q9_dot" valueReference="216" description="Rate of modal coordinate 9" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q10_dot" valueReference="217" description="Rate of modal coordinate 10" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q11_dot" valueReference="218" description="Rate of modal coordinate 11" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q12_dot" valueReference="219" description="Rate of modal coordinate 12" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q13_dot" valueReference="220" description="Rate of modal coordinate 13" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q14_dot" valueReference="221" description="Rate of modal coordinate 14" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q15_dot" valueReference="222" description="Rate of modal coordinate 15" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q16_dot" valueReference="223" description="Rate of modal coordinate 16" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q17_dot" valueReference="224" description="Rate of modal coordinate 17" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q18_dot" valueReference="225" description="Rate of modal coordinate 18" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q19_dot" valueReference="226" description="Rate of modal coordinate 19" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q20_dot" valueReference="227" description="Rate of modal coordinate 20" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q21_dot" valueReference="228" description="Rate of modal coordinate 21" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q22_dot" valueReference="229" description="Rate of modal coordinate 22" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q23_dot" valueReference="230" description="Rate of modal coordinate 23" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q24_dot" valueReference="231" description="Rate of modal coordinate 24" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q25_dot" valueReference="232" description="Rate of modal coordinate 25" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q26_dot" valueReference="233" description="Rate of modal coordinate 26" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q27_dot" valueReference="234" description="Rate of modal coordinate 27" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q28_dot" valueReference="235" description="Rate of modal coordinate 28" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q29_dot" valueReference="236" description="Rate of modal coordinate 29" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q30_dot" valueReference="237" description="Rate of modal coordinate 30" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q31_dot" valueReference="238" description="Rate of modal coordinate 31" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q32_dot" valueReference="239" description="Rate of modal coordinate 32" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q33_dot" valueReference="240" description="Rate of modal coordinate 33" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q34_dot" valueReference="241" description="Rate of modal coordinate 34" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q35_dot" valueReference="242" description="Rate of modal coordinate 35" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q36_dot" valueReference="243" description="Rate of modal coordinate 36" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q37_dot" valueReference="244" description="Rate of modal coordinate 37" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q38_dot" valueReference="245" description="Rate of modal coordinate 38" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q39_dot" valueReference="246" description="Rate of modal coordinate 39" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q40_dot" valueReference="247" description="Rate of modal coordinate 40" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q41_dot" valueReference="248" description="Rate of modal coordinate 41" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q42_dot" valueReference="249" description="Rate of modal coordinate 42" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q43_dot" valueReference="250" description="Rate of modal coordinate 43" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q44_dot" valueReference="251" description="Rate of modal coordinate 44" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q45_dot" valueReference="252" description="Rate of modal coordinate 45" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q46_dot" valueReference="253" description="Rate of modal coordinate 46" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q47_dot" valueReference="254" description="Rate of modal coordinate 47" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q48_dot" valueReference="255" description="Rate of modal coordinate 48" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q49_dot" valueReference="256" description="Rate of modal coordinate 49" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q50_dot" valueReference="257" description="Rate of modal coordinate 50" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q51_dot" valueReference="258" description="Rate of modal coordinate 51" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q52_dot" valueReference="259" description="Rate of modal coordinate 52" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q53_dot" valueReference="260" description="Rate of modal coordinate 53" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q54_dot" valueReference="261" description="Rate of modal coordinate 54" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q55_dot" valueReference="262" description="Rate of modal coordinate 55" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q56_dot" valueReference="263" description="Rate of modal coordinate 56" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q57_dot" valueReference="264" description="Rate of modal coordinate 57" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q58_dot" valueReference="265" description="Rate of modal coordinate 58" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q59_dot" valueReference="266" description="Rate of modal coordinate 59" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q60_dot" valueReference="267" description="Rate of modal coordinate 60" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q61_dot" valueReference="268" description="Rate of modal coordinate 61" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q62_dot" valueReference="269" description="Rate of modal coordinate 62" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q63_dot" valueReference="270" description="Rate of modal coordinate 63" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q64_dot" valueReference="271" description="Rate of modal coordinate 64" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q65_dot" valueReference="272" description="Rate of modal coordinate 65" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q66_dot" valueReference="273" description="Rate of modal coordinate 66" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q67_dot" valueReference="274" description="Rate of modal coordinate 67" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q68_dot" valueReference="275" description="Rate of modal coordinate 68" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q69_dot" valueReference="276" description="Rate of modal coordinate 69" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q70_dot" valueReference="277" description="Rate of modal coordinate 70" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q71_dot" valueReference="278" description="Rate of modal coordinate 71" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q72_dot" valueReference="279" description="Rate of modal coordinate 72" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q73_dot" valueReference="280" description="Rate of modal coordinate 73" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q74_dot" valueReference="281" description="Rate of modal coordinate 74" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q75_dot" valueReference="282" description="Rate of modal coordinate 75" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q76_dot" valueReference="283" description="Rate of modal coordinate 76" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q77_dot" valueReference="284" description="Rate of modal coordinate 77" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q78_dot" valueReference="285" description="Rate of modal coordinate 78" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q79_dot" valueReference="286" description="Rate of modal coordinate 79" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q80_dot" valueReference="287" description="Rate of modal coordinate 80" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q81_dot" valueReference="288" description="Rate of modal coordinate 81" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q82_dot" valueReference="289" description="Rate of modal coordinate 82" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q83_dot" valueReference="290" description="Rate of modal coordinate 83" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q84_dot" valueReference="291" description="Rate of modal coordinate 84" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q85_dot" valueReference="292" description="Rate of modal coordinate 85" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q86_dot" valueReference="293" description="Rate of modal coordinate 86" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q87_dot" valueReference="294" description="Rate of modal coordinate 87" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q88_dot" valueReference="295" description="Rate of modal coordinate 88" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q89_dot" valueReference="296" description="Rate of modal coordinate 89" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q90_dot" valueReference="297" description="Rate of modal coordinate 90" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q91_dot" valueReference="298" description="Rate of modal coordinate 91" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q92_dot" valueReference="299" description="Rate of modal coordinate 92" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q93_dot" valueReference="300" description="Rate of modal coordinate 93" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q94_dot" valueReference="301" description="Rate of modal coordinate 94" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q95_dot" valueReference="302" description="Rate of modal coordinate 95" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q96_dot" valueReference="303" description="Rate of modal coordinate 96" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q97_dot" valueReference="304" description="Rate of modal coordinate 97" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q98_dot" valueReference="305" description="Rate of modal coordinate 98" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q99_dot" valueReference="306" description="Rate of modal coordinate 99" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="q100_dot" valueReference="307" description="Rate of modal coordinate 100" causality="local" variability="continuous" initial="calculated" unit="m/s" nominal="0.01"/>
-    <Float64 name="der(q1)" valueReference="308" description="Time derivative of q1" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="108"/>
-    <Float64 name="der(q2)" valueReference="309" description="Time derivative of q2" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="109"/>
-    <Float64 name="der(q3)" valueReference="310" description="Time derivative of q3" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="110"/>
-    <Float64 name="der(q4)" valueReference="311" description="Time derivative of q4" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="111"/>
-    <Float64 name="der(q5)" valueReference="312" description="Time derivative of q5" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="112"/>
-    <Float64 name="der(q6)" valueReference="313" description="Time derivative of q6" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="113"/>
-    <Float64 name="der(q7)" valueReference="314" description="Time derivative of q7" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="114"/>
-    <Float64 name="der(q8)" valueReference="315" description="Time derivative of q8" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="115"/>
-    <Float64 name="der(q9)" valueReference="316" description="Time derivative of q9" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="116"/>
-    <Float64 name="der(q10)" valueReference="317" description="Time derivative of q10" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="117"/>
-    <Float64 name="der(q11)" valueReference="318" description="Time derivative of q11" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="118"/>
-    <Float64 name="der(q12)" valueReference="319" description="Time derivative of q12" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="119"/>
-    <Float64 name="der(q13)" valueReference="320" description="Time derivative of q13" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="120"/>
-    <Float64 name="der(q14)" valueReference="321" description="Time derivative of q14" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="121"/>
-    <Float64 name="der(q15)" valueReference="322" description="Time derivative of q15" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="122"/>
-    <Float64 name="der(q16)" valueReference="323" description="Time derivative of q16" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="123"/>
-    <Float64 name="der(q17)" valueReference="324" description="Time derivative of q17" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="124"/>
-    <Float64 name="der(q18)" valueReference="325" description="Time derivative of q18" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="125"/>
-    <Float64 name="der(q19)" valueReference="326" description="Time derivative of q19" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="126"/>
-    <Float64 name="der(q20)" valueReference="327" description="Time derivative of q20" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="127"/>
-    <Float64 name="der(q21)" valueReference="328" description="Time derivative of q21" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="128"/>
-    <Float64 name="der(q22)" valueReference="329" description="Time derivative of q22" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="129"/>
-    <Float64 name="der(q23)" valueReference="330" description="Time derivative of q23" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="130"/>
-    <Float64 name="der(q24)" valueReference="331" description="Time derivative of q24" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="131"/>
-    <Float64 name="der(q25)" valueReference="332" description="Time derivative of q25" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="132"/>
-    <Float64 name="der(q26)" valueReference="333" description="Time derivative of q26" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="133"/>
-    <Float64 name="der(q27)" valueReference="334" description="Time derivative of q27" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="134"/>
-    <Float64 name="der(q28)" valueReference="335" description="Time derivative of q28" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="135"/>
-    <Float64 name="der(q29)" valueReference="336" description="Time derivative of q29" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="136"/>
-    <Float64 name="der(q30)" valueReference="337" description="Time derivative of q30" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="137"/>
-    <Float64 name="der(q31)" valueReference="338" description="Time derivative of q31" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="138"/>
-    <Float64 name="der(q32)" valueReference="339" description="Time derivative of q32" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="139"/>
-    <Float64 name="der(q33)" valueReference="340" description="Time derivative of q33" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="140"/>
-    <Float64 name="der(q34)" valueReference="341" description="Time derivative of q34" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="141"/>
-    <Float64 name="der(q35)" valueReference="342" description="Time derivative of q35" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="142"/>
-    <Float64 name="der(q36)" valueReference="343" description="Time derivative of q36" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="143"/>
-    <Float64 name="der(q37)" valueReference="344" description="Time derivative of q37" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="144"/>
-    <Float64 name="der(q38)" valueReference="345" description="Time derivative of q38" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="145"/>
-    <Float64 name="der(q39)" valueReference="346" description="Time derivative of q39" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="146"/>
-    <Float64 name="der(q40)" valueReference="347" description="Time derivative of q40" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="147"/>
-    <Float64 name="der(q41)" valueReference="348" description="Time derivative of q41" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="148"/>
-    <Float64 name="der(q42)" valueReference="349" description="Time derivative of q42" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="149"/>
-    <Float64 name="der(q43)" valueReference="350" description="Time derivative of q43" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="150"/>
-    <Float64 name="der(q44)" valueReference="351" description="Time derivative of q44" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="151"/>
-    <Float64 name="der(q45)" valueReference="352" description="Time derivative of q45" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="152"/>
-    <Float64 name="der(q46)" valueReference="353" description="Time derivative of q46" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="153"/>
-    <Float64 name="der(q47)" valueReference="354" description="Time derivative of q47" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="154"/>
-    <Float64 name="der(q48)" valueReference="355" description="Time derivative of q48" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="155"/>
-    <Float64 name="der(q49)" valueReference="356" description="Time derivative of q49" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="156"/>
-    <Float64 name="der(q50)" valueReference="357" description="Time derivative of q50" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="157"/>
-    <Float64 name="der(q51)" valueReference="358" description="Time derivative of q51" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="158"/>
-    <Float64 name="der(q52)" valueReference="359" description="Time derivative of q52" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="159"/>
-    <Float64 name="der(q53)" valueReference="360" description="Time derivative of q53" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="160"/>
-    <Float64 name="der(q54)" valueReference="361" description="Time derivative of q54" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="161"/>
-    <Float64 name="der(q55)" valueReference="362" description="Time derivative of q55" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="162"/>
-    <Float64 name="der(q56)" valueReference="363" description="Time derivative of q56" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="163"/>
-    <Float64 name="der(q57)" valueReference="364" description="Time derivative of q57" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="164"/>
-    <Float64 name="der(q58)" valueReference="365" description="Time derivative of q58" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="165"/>
-    <Float64 name="der(q59)" valueReference="366" description="Time derivative of q59" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="166"/>
-    <Float64 name="der(q60)" valueReference="367" description="Time derivative of q60" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="167"/>
-    <Float64 name="der(q61)" valueReference="368" description="Time derivative of q61" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="168"/>
-    <Float64 name="der(q62)" valueReference="369" description="Time derivative of q62" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="169"/>
-    <Float64 name="der(q63)" valueReference="370" description="Time derivative of q63" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="170"/>
-    <Float64 name="der(q64)" valueReference="371" description="Time derivative of q64" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="171"/>
-    <Float64 name="der(q65)" valueReference="372" description="Time derivative of q65" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="172"/>
-    <Float64 name="der(q66)" valueReference="373" description="Time derivative of q66" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="173"/>
-    <Float64 name="der(q67)" valueReference="374" description="Time derivative of q67" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="174"/>
-    <Float64 name="der(q68)" valueReference="375" description="Time derivative of q68" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="175"/>
-    <Float64 name="der(q69)" valueReference="376" description="Time derivative of q69" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="176"/>
-    <Float64 name="der(q70)" valueReference="377" description="Time derivative of q70" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="177"/>
-    <Float64 name="der(q71)" valueReference="378" description="Time derivative of q71" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="178"/>
-    <Float64 name="der(q72)" valueReference="379" description="Time derivative of q72" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="179"/>
-    <Float64 name="der(q73)" valueReference="380" description="Time derivative of q73" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="180"/>
-    <Float64 name="der(q74)" valueReference="381" description="Time derivative of q74" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="181"/>
-    <Float64 name="der(q75)" valueReference="382" description="Time derivative of q75" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="182"/>
-    <Float64 name="der(q76)" valueReference="383" description="Time derivative of q76" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="183"/>
-    <Float64 name="der(q77)" valueReference="384" description="Time derivative of q77" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="184"/>
-    <Float64 name="der(q78)" valueReference="385" description="Time derivative of q78" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="185"/>
-    <Float64 name="der(q79)" valueReference="386" description="Time derivative of q79" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="186"/>
-    <Float64 name="der(q80)" valueReference="387" description="Time derivative of q80" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="187"/>
-    <Float64 name="der(q81)" valueReference="388" description="Time derivative of q81" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="188"/>
-    <Float64 name="der(q82)" valueReference="389" description="Time derivative of q82" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="189"/>
-    <Float64 name="der(q83)" valueReference="390" description="Time derivative of q83" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="190"/>
-    <Float64 name="der(q84)" valueReference="391" description="Time derivative of q84" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="191"/>
-    <Float64 name="der(q85)" valueReference="392" description="Time derivative of q85" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="192"/>
-    <Float64 name="der(q86)" valueReference="393" description="Time derivative of q86" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="193"/>
-    <Float64 name="der(q87)" valueReference="394" description="Time derivative of q87" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="194"/>
-    <Float64 name="der(q88)" valueReference="395" description="Time derivative of q88" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="195"/>
-    <Float64 name="der(q89)" valueReference="396" description="Time derivative of q89" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="196"/>
-    <Float64 name="der(q90)" valueReference="397" description="Time derivative of q90" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="197"/>
-    <Float64 name="der(q91)" valueReference="398" description="Time derivative of q91" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="198"/>
-    <Float64 name="der(q92)" valueReference="399" description="Time derivative of q92" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="199"/>
-    <Float64 name="der(q93)" valueReference="400" description="Time derivative of q93" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="200"/>
-    <Float64 name="der(q94)" valueReference="401" description="Time derivative of q94" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="201"/>
-    <Float64 name="der(q95)" valueReference="402" description="Time derivative of q95" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="202"/>
-    <Float64 name="der(q96)" valueReference="403" description="Time derivative of q96" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="203"/>
-    <Float64 name="der(q97)" valueReference="404" description="Time derivative of q97" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="204"/>
-    <Float64 name="der(q98)" valueReference="405" description="Time derivative of q98" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="205"/>
-    <Float64 name="der(q99)" valueReference="406" description="Time derivative of q99" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="206"/>
-    <Float64 name="der(q100)" valueReference="407" description="Time derivative of q100" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="207"/>
-    <Float64 name="der(q1_dot)" valueReference="408" description="Time derivative of q1_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="208"/>
-    <Float64 name="der(q2_dot)" valueReference="409" description="Time derivative of q2_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="209"/>
-    <Float64 name="der(q3_dot)" valueReference="410" description="Time derivative of q3_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="210"/>
-    <Float64 name="der(q4_dot)" valueReference="411" description="Time derivative of q4_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="211"/>
-    <Float64 name="der(q5_dot)" valueReference="412" description="Time derivative of q5_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="212"/>
-    <Float64 name="der(q6_dot)" valueReference="413" description="Time derivative of q6_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="213"/>
-    <Float64 name="der(q7_dot)" valueReference="414" description="Time derivative of q7_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="214"/>
-    <Float64 name="der(q8_dot)" valueReference="415" description="Time derivative of q8_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="215"/>
-    <Float64 name="der(q9_dot)" valueReference="416" description="Time derivative of q9_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="216"/>
-    <Float64 name="der(q10_dot)" valueReference="417" description="Time derivative of q10_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="217"/>
-    <Float64 name="der(q11_dot)" valueReference="418" description="Time derivative of q11_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="218"/>
-    <Float64 name="der(q12_dot)" valueReference="419" description="Time derivative of q12_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="219"/>
-    <Float64 name="der(q13_dot)" valueReference="420" description="Time derivative of q13_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="220"/>
-    <Float64 name="der(q14_dot)" valueReference="421" description="Time derivative of q14_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="221"/>
-    <Float64 name="der(q15_dot)" valueReference="422" description="Time derivative of q15_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="222"/>
-    <Float64 name="der(q16_dot)" valueReference="423" description="Time derivative of q16_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="223"/>
-    <Float64 name="der(q17_dot)" valueReference="424" description="Time derivative of q17_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="224"/>
-    <Float64 name="der(q18_dot)" valueReference="425" description="Time derivative of q18_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="225"/>
-    <Float64 name="der(q19_dot)" valueReference="426" description="Time derivative of q19_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="226"/>
-    <Float64 name="der(q20_dot)" valueReference="427" description="Time derivative of q20_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="227"/>
-    <Float64 name="der(q21_dot)" valueReference="428" description="Time derivative of q21_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="228"/>
-    <Float64 name="der(q22_dot)" valueReference="429" description="Time derivative of q22_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="229"/>
-    <Float64 name="der(q23_dot)" valueReference="430" description="Time derivative of q23_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="230"/>
-    <Float64 name="der(q24_dot)" valueReference="431" description="Time derivative of q24_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="231"/>
-    <Float64 name="der(q25_dot)" valueReference="432" description="Time derivative of q25_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="232"/>
-    <Float64 name="der(q26_dot)" valueReference="433" description="Time derivative of q26_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="233"/>
-    <Float64 name="der(q27_dot)" valueReference="434" description="Time derivative of q27_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="234"/>
-    <Float64 name="der(q28_dot)" valueReference="435" description="Time derivative of q28_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="235"/>
-    <Float64 name="der(q29_dot)" valueReference="436" description="Time derivative of q29_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="236"/>
-    <Float64 name="der(q30_dot)" valueReference="437" description="Time derivative of q30_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="237"/>
-    <Float64 name="der(q31_dot)" valueReference="438" description="Time derivative of q31_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="238"/>
-    <Float64 name="der(q32_dot)" valueReference="439" description="Time derivative of q32_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="239"/>
-    <Float64 name="der(q33_dot)" valueReference="440" description="Time derivative of q33_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="240"/>
-    <Float64 name="der(q34_dot)" valueReference="441" description="Time derivative of q34_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="241"/>
-    <Float64 name="der(q35_dot)" valueReference="442" description="Time derivative of q35_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="242"/>
-    <Float64 name="der(q36_dot)" valueReference="443" description="Time derivative of q36_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="243"/>
-    <Float64 name="der(q37_dot)" valueReference="444" description="Time derivative of q37_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="244"/>
-    <Float64 name="der(q38_dot)" valueReference="445" description="Time derivative of q38_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="245"/>
-    <Float64 name="der(q39_dot)" valueReference="446" description="Time derivative of q39_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="246"/>
-    <Float64 name="der(q40_dot)" valueReference="447" description="Time derivative of q40_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="247"/>
-    <Float64 name="der(q41_dot)" valueReference="448" description="Time derivative of q41_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="248"/>
-    <Float64 name="der(q42_dot)" valueReference="449" description="Time derivative of q42_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="249"/>
-    <Float64 name="der(q43_dot)" valueReference="450" description="Time derivative of q43_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="250"/>
-    <Float64 name="der(q44_dot)" valueReference="451" description="Time derivative of q44_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="251"/>
-    <Float64 name="der(q45_dot)" valueReference="452" description="Time derivative of q45_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="252"/>
-    <Float64 name="der(q46_dot)" valueReference="453" description="Time derivative of q46_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="253"/>
-    <Float64 name="der(q47_dot)" valueReference="454" description="Time derivative of q47_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="254"/>
-    <Float64 name="der(q48_dot)" valueReference="455" description="Time derivative of q48_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="255"/>
-    <Float64 name="der(q49_dot)" valueReference="456" description="Time derivative of q49_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="256"/>
-    <Float64 name="der(q50_dot)" valueReference="457" description="Time derivative of q50_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="257"/>
-    <Float64 name="der(q51_dot)" valueReference="458" description="Time derivative of q51_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="258"/>
-    <Float64 name="der(q52_dot)" valueReference="459" description="Time derivative of q52_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="259"/>
-    <Float64 name="der(q53_dot)" valueReference="460" description="Time derivative of q53_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="260"/>
-    <Float64 name="der(q54_dot)" valueReference="461" description="Time derivative of q54_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="261"/>
-    <Float64 name="der(q55_dot)" valueReference="462" description="Time derivative of q55_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="262"/>
-    <Float64 name="der(q56_dot)" valueReference="463" description="Time derivative of q56_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="263"/>
-    <Float64 name="der(q57_dot)" valueReference="464" description="Time derivative of q57_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="264"/>
-    <Float64 name="der(q58_dot)" valueReference="465" description="Time derivative of q58_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="265"/>
-    <Float64 name="der(q59_dot)" valueReference="466" description="Time derivative of q59_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="266"/>
-    <Float64 name="der(q60_dot)" valueReference="467" description="Time derivative of q60_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="267"/>
-    <Float64 name="der(q61_dot)" valueReference="468" description="Time derivative of q61_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="268"/>
-    <Float64 name="der(q62_dot)" valueReference="469" description="Time derivative of q62_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="269"/>
-    <Float64 name="der(q63_dot)" valueReference="470" description="Time derivative of q63_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="270"/>
-    <Float64 name="der(q64_dot)" valueReference="471" description="Time derivative of q64_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="271"/>
-    <Float64 name="der(q65_dot)" valueReference="472" description="Time derivative of q65_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="272"/>
-    <Float64 name="der(q66_dot)" valueReference="473" description="Time derivative of q66_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="273"/>
-    <Float64 name="der(q67_dot)" valueReference="474" description="Time derivative of q67_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="274"/>
-    <Float64 name="der(q68_dot)" valueReference="475" description="Time derivative of q68_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="275"/>
-    <Float64 name="der(q69_dot)" valueReference="476" description="Time derivative of q69_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="276"/>
-    <Float64 name="der(q70_dot)" valueReference="477" description="Time derivative of q70_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="277"/>
-    <Float64 name="der(q71_dot)" valueReference="478" description="Time derivative of q71_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="278"/>
-    <Float64 name="der(q72_dot)" valueReference="479" description="Time derivative of q72_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="279"/>
-    <Float64 name="der(q73_dot)" valueReference="480" description="Time derivative of q73_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="280"/>
-    <Float64 name="der(q74_dot)" valueReference="481" description="Time derivative of q74_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="281"/>
-    <Float64 name="der(q75_dot)" valueReference="482" description="Time derivative of q75_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="282"/>
-    <Float64 name="der(q76_dot)" valueReference="483" description="Time derivative of q76_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="283"/>
-    <Float64 name="der(q77_dot)" valueReference="484" description="Time derivative of q77_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="284"/>
-    <Float64 name="der(q78_dot)" valueReference="485" description="Time derivative of q78_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="285"/>
-    <Float64 name="der(q79_dot)" valueReference="486" description="Time derivative of q79_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="286"/>
-    <Float64 name="der(q80_dot)" valueReference="487" description="Time derivative of q80_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="287"/>
-    <Float64 name="der(q81_dot)" valueReference="488" description="Time derivative of q81_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="288"/>
-    <Float64 name="der(q82_dot)" valueReference="489" description="Time derivative of q82_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="289"/>
-    <Float64 name="der(q83_dot)" valueReference="490" description="Time derivative of q83_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="290"/>
-    <Float64 name="der(q84_dot)" valueReference="491" description="Time derivative of q84_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="291"/>
-    <Float64 name="der(q85_dot)" valueReference="492" description="Time derivative of q85_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="292"/>
-    <Float64 name="der(q86_dot)" valueReference="493" description="Time derivative of q86_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="293"/>
-    <Float64 name="der(q87_dot)" valueReference="494" description="Time derivative of q87_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="294"/>
-    <Float64 name="der(q88_dot)" valueReference="495" description="Time derivative of q88_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="295"/>
-    <Float64 name="der(q89_dot)" valueReference="496" description="Time derivative of q89_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="296"/>
-    <Float64 name="der(q90_dot)" valueReference="497" description="Time derivative of q90_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="297"/>
-    <Float64 name="der(q91_dot)" valueReference="498" description="Time derivative of q91_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="298"/>
-    <Float64 name="der(q92_dot)" valueReference="499" description="Time derivative of q92_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="299"/>
-    <Float64 name="der(q93_dot)" valueReference="500" description="Time derivative of q93_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="300"/>
-    <Float64 name="der(q94_dot)" valueReference="501" description="Time derivative of q94_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="301"/>
-    <Float64 name="der(q95_dot)" valueReference="502" description="Time derivative of q95_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="302"/>
-    <Float64 name="der(q96_dot)" valueReference="503" description="Time derivative of q96_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="303"/>
-    <Float64 name="der(q97_dot)" valueReference="504" description="Time derivative of q97_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="304"/>
-    <Float64 name="der(q98_dot)" valueReference="505" description="Time derivative of q98_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="305"/>
-    <Float64 name="der(q99_dot)" valueReference="506" description="Time derivative of q99_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="306"/>
-    <Float64 name="der(q100_dot)" valueReference="507" description="Time derivative of q100_dot" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="307"/>
-    <Float64 name="time" valueReference="508" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="x_out" valueReference="106" description="Where w_out is read: distance along the bridge from its start (the beam&apos;s left support, a modes file&apos;s x_m[0]), m; negative: the middle" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="-1"/>
+    <Float64 name="w_out" valueReference="107" description="Deflection at x_out, m, downward positive" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="q1" valueReference="108" description="Modal coordinate 1 (midspan-scaled deflection of mode 1), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q2" valueReference="109" description="Modal coordinate 2 (midspan-scaled deflection of mode 2), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q3" valueReference="110" description="Modal coordinate 3 (midspan-scaled deflection of mode 3), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q4" valueReference="111" description="Modal coordinate 4 (midspan-scaled deflection of mode 4), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q5" valueReference="112" description="Modal coordinate 5 (midspan-scaled deflection of mode 5), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q6" valueReference="113" description="Modal coordinate 6 (midspan-scaled deflection of mode 6), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q7" valueReference="114" description="Modal coordinate 7 (midspan-scaled deflection of mode 7), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q8" valueReference="115" description="Modal coordinate 8 (midspan-scaled deflection of mode 8), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q9" valueReference="116" description="Modal coordinate 9 (midspan-scaled deflection of mode 9), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q10" valueReference="117" description="Modal coordinate 10 (midspan-scaled deflection of mode 10), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q11" valueReference="118" description="Modal coordinate 11 (midspan-scaled deflection of mode 11), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q12" valueReference="119" description="Modal coordinate 12 (midspan-scaled deflection of mode 12), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q13" valueReference="120" description="Modal coordinate 13 (midspan-scaled deflection of mode 13), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q14" valueReference="121" description="Modal coordinate 14 (midspan-scaled deflection of mode 14), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q15" valueReference="122" description="Modal coordinate 15 (midspan-scaled deflection of mode 15), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q16" valueReference="123" description="Modal coordinate 16 (midspan-scaled deflection of mode 16), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q17" valueReference="124" description="Modal coordinate 17 (midspan-scaled deflection of mode 17), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q18" valueReference="125" description="Modal coordinate 18 (midspan-scaled deflection of mode 18), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q19" valueReference="126" description="Modal coordinate 19 (midspan-scaled deflection of mode 19), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q20" valueReference="127" description="Modal coordinate 20 (midspan-scaled deflection of mode 20), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q21" valueReference="128" description="Modal coordinate 21 (midspan-scaled deflection of mode 21), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q22" valueReference="129" description="Modal coordinate 22 (midspan-scaled deflection of mode 22), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q23" valueReference="130" description="Modal coordinate 23 (midspan-scaled deflection of mode 23), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q24" valueReference="131" description="Modal coordinate 24 (midspan-scaled deflection of mode 24), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q25" valueReference="132" description="Modal coordinate 25 (midspan-scaled deflection of mode 25), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q26" valueReference="133" description="Modal coordinate 26 (midspan-scaled deflection of mode 26), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q27" valueReference="134" description="Modal coordinate 27 (midspan-scaled deflection of mode 27), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q28" valueReference="135" description="Modal coordinate 28 (midspan-scaled deflection of mode 28), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q29" valueReference="136" description="Modal coordinate 29 (midspan-scaled deflection of mode 29), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q30" valueReference="137" description="Modal coordinate 30 (midspan-scaled deflection of mode 30), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q31" valueReference="138" description="Modal coordinate 31 (midspan-scaled deflection of mode 31), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q32" valueReference="139" description="Modal coordinate 32 (midspan-scaled deflection of mode 32), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q33" valueReference="140" description="Modal coordinate 33 (midspan-scaled deflection of mode 33), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q34" valueReference="141" description="Modal coordinate 34 (midspan-scaled deflection of mode 34), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q35" valueReference="142" description="Modal coordinate 35 (midspan-scaled deflection of mode 35), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q36" valueReference="143" description="Modal coordinate 36 (midspan-scaled deflection of mode 36), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q37" valueReference="144" description="Modal coordinate 37 (midspan-scaled deflection of mode 37), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q38" valueReference="145" description="Modal coordinate 38 (midspan-scaled deflection of mode 38), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q39" valueReference="146" description="Modal coordinate 39 (midspan-scaled deflection of mode 39), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q40" valueReference="147" description="Modal coordinate 40 (midspan-scaled deflection of mode 40), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q41" valueReference="148" description="Modal coordinate 41 (midspan-scaled deflection of mode 41), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q42" valueReference="149" description="Modal coordinate 42 (midspan-scaled deflection of mode 42), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q43" valueReference="150" description="Modal coordinate 43 (midspan-scaled deflection of mode 43), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q44" valueReference="151" description="Modal coordinate 44 (midspan-scaled deflection of mode 44), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q45" valueReference="152" description="Modal coordinate 45 (midspan-scaled deflection of mode 45), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q46" valueReference="153" description="Modal coordinate 46 (midspan-scaled deflection of mode 46), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q47" valueReference="154" description="Modal coordinate 47 (midspan-scaled deflection of mode 47), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q48" valueReference="155" description="Modal coordinate 48 (midspan-scaled deflection of mode 48), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q49" valueReference="156" description="Modal coordinate 49 (midspan-scaled deflection of mode 49), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q50" valueReference="157" description="Modal coordinate 50 (midspan-scaled deflection of mode 50), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q51" valueReference="158" description="Modal coordinate 51 (midspan-scaled deflection of mode 51), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q52" valueReference="159" description="Modal coordinate 52 (midspan-scaled deflection of mode 52), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q53" valueReference="160" description="Modal coordinate 53 (midspan-scaled deflection of mode 53), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q54" valueReference="161" description="Modal coordinate 54 (midspan-scaled deflection of mode 54), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q55" valueReference="162" description="Modal coordinate 55 (midspan-scaled deflection of mode 55), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q56" valueReference="163" description="Modal coordinate 56 (midspan-scaled deflection of mode 56), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q57" valueReference="164" description="Modal coordinate 57 (midspan-scaled deflection of mode 57), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q58" valueReference="165" description="Modal coordinate 58 (midspan-scaled deflection of mode 58), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q59" valueReference="166" description="Modal coordinate 59 (midspan-scaled deflection of mode 59), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q60" valueReference="167" description="Modal coordinate 60 (midspan-scaled deflection of mode 60), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q61" valueReference="168" description="Modal coordinate 61 (midspan-scaled deflection of mode 61), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q62" valueReference="169" description="Modal coordinate 62 (midspan-scaled deflection of mode 62), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q63" valueReference="170" description="Modal coordinate 63 (midspan-scaled deflection of mode 63), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q64" valueReference="171" description="Modal coordinate 64 (midspan-scaled deflection of mode 64), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q65" valueReference="172" description="Modal coordinate 65 (midspan-scaled deflection of mode 65), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q66" valueReference="173" description="Modal coordinate 66 (midspan-scaled deflection of mode 66), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q67" valueReference="174" description="Modal coordinate 67 (midspan-scaled deflection of mode 67), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q68" valueReference="175" description="Modal coordinate 68 (midspan-scaled deflection of mode 68), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q69" valueReference="176" description="Modal coordinate 69 (midspan-scaled deflection of mode 69), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q70" valueReference="177" description="Modal coordinate 70 (midspan-scaled deflection of mode 70), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q71" valueReference="178" description="Modal coordinate 71 (midspan-scaled deflection of mode 71), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q72" valueReference="179" description="Modal coordinate 72 (midspan-scaled deflection of mode 72), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q73" valueReference="180" description="Modal coordinate 73 (midspan-scaled deflection of mode 73), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q74" valueReference="181" description="Modal coordinate 74 (midspan-scaled deflection of mode 74), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q75" valueReference="182" description="Modal coordinate 75 (midspan-scaled deflection of mode 75), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q76" valueReference="183" description="Modal coordinate 76 (midspan-scaled deflection of mode 76), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q77" valueReference="184" description="Modal coordinate 77 (midspan-scaled deflection of mode 77), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q78" valueReference="185" description="Modal coordinate 78 (midspan-scaled deflection of mode 78), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q79" valueReference="186" description="Modal coordinate 79 (midspan-scaled deflection of mode 79), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q80" valueReference="187" description="Modal coordinate 80 (midspan-scaled deflection of mode 80), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q81" valueReference="188" description="Modal coordinate 81 (midspan-scaled deflection of mode 81), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q82" valueReference="189" description="Modal coordinate 82 (midspan-scaled deflection of mode 82), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q83" valueReference="190" description="Modal coordinate 83 (midspan-scaled deflection of mode 83), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q84" valueReference="191" description="Modal coordinate 84 (midspan-scaled deflection of mode 84), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q85" valueReference="192" description="Modal coordinate 85 (midspan-scaled deflection of mode 85), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q86" valueReference="193" description="Modal coordinate 86 (midspan-scaled deflection of mode 86), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q87" valueReference="194" description="Modal coordinate 87 (midspan-scaled deflection of mode 87), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q88" valueReference="195" description="Modal coordinate 88 (midspan-scaled deflection of mode 88), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q89" valueReference="196" description="Modal coordinate 89 (midspan-scaled deflection of mode 89), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q90" valueReference="197" description="Modal coordinate 90 (midspan-scaled deflection of mode 90), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q91" valueReference="198" description="Modal coordinate 91 (midspan-scaled deflection of mode 91), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q92" valueReference="199" description="Modal coordinate 92 (midspan-scaled deflection of mode 92), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q93" valueReference="200" description="Modal coordinate 93 (midspan-scaled deflection of mode 93), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q94" valueReference="201" description="Modal coordinate 94 (midspan-scaled deflection of mode 94), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q95" valueReference="202" description="Modal coordinate 95 (midspan-scaled deflection of mode 95), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q96" valueReference="203" description="Modal coordinate 96 (midspan-scaled deflection of mode 96), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q97" valueReference="204" description="Modal coordinate 97 (midspan-scaled deflection of mode 97), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q98" valueReference="205" description="Modal coordinate 98 (midspan-scaled deflection of mode 98), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q99" valueReference="206" description="Modal coordinate 99 (midspan-scaled deflection of mode 99), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q100" valueReference="207" description="Modal coordinate 100 (midspan-scaled deflection of mode 100), m, downward" causality="local" variability="continuous" initial="calculated" declaredType="m, nominal 0.001"/>
+    <Float64 name="q1_dot" valueReference="208" description="Rate of modal coordinate 1" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q2_dot" valueReference="209" description="Rate of modal coordinate 2" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q3_dot" valueReference="210" description="Rate of modal coordinate 3" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q4_dot" valueReference="211" description="Rate of modal coordinate 4" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q5_dot" valueReference="212" description="Rate of modal coordinate 5" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q6_dot" valueReference="213" description="Rate of modal coordinate 6" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q7_dot" valueReference="214" description="Rate of modal coordinate 7" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q8_dot" valueReference="215" description="Rate of modal coordinate 8" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q9_dot" valueReference="216" description="Rate of modal coordinate 9" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q10_dot" valueReference="217" description="Rate of modal coordinate 10" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q11_dot" valueReference="218" description="Rate of modal coordinate 11" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q12_dot" valueReference="219" description="Rate of modal coordinate 12" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q13_dot" valueReference="220" description="Rate of modal coordinate 13" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q14_dot" valueReference="221" description="Rate of modal coordinate 14" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q15_dot" valueReference="222" description="Rate of modal coordinate 15" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q16_dot" valueReference="223" description="Rate of modal coordinate 16" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q17_dot" valueReference="224" description="Rate of modal coordinate 17" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q18_dot" valueReference="225" description="Rate of modal coordinate 18" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q19_dot" valueReference="226" description="Rate of modal coordinate 19" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q20_dot" valueReference="227" description="Rate of modal coordinate 20" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q21_dot" valueReference="228" description="Rate of modal coordinate 21" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q22_dot" valueReference="229" description="Rate of modal coordinate 22" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q23_dot" valueReference="230" description="Rate of modal coordinate 23" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q24_dot" valueReference="231" description="Rate of modal coordinate 24" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q25_dot" valueReference="232" description="Rate of modal coordinate 25" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q26_dot" valueReference="233" description="Rate of modal coordinate 26" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q27_dot" valueReference="234" description="Rate of modal coordinate 27" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q28_dot" valueReference="235" description="Rate of modal coordinate 28" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q29_dot" valueReference="236" description="Rate of modal coordinate 29" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q30_dot" valueReference="237" description="Rate of modal coordinate 30" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q31_dot" valueReference="238" description="Rate of modal coordinate 31" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q32_dot" valueReference="239" description="Rate of modal coordinate 32" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q33_dot" valueReference="240" description="Rate of modal coordinate 33" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q34_dot" valueReference="241" description="Rate of modal coordinate 34" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q35_dot" valueReference="242" description="Rate of modal coordinate 35" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q36_dot" valueReference="243" description="Rate of modal coordinate 36" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q37_dot" valueReference="244" description="Rate of modal coordinate 37" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q38_dot" valueReference="245" description="Rate of modal coordinate 38" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q39_dot" valueReference="246" description="Rate of modal coordinate 39" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q40_dot" valueReference="247" description="Rate of modal coordinate 40" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q41_dot" valueReference="248" description="Rate of modal coordinate 41" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q42_dot" valueReference="249" description="Rate of modal coordinate 42" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q43_dot" valueReference="250" description="Rate of modal coordinate 43" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q44_dot" valueReference="251" description="Rate of modal coordinate 44" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q45_dot" valueReference="252" description="Rate of modal coordinate 45" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q46_dot" valueReference="253" description="Rate of modal coordinate 46" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q47_dot" valueReference="254" description="Rate of modal coordinate 47" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q48_dot" valueReference="255" description="Rate of modal coordinate 48" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q49_dot" valueReference="256" description="Rate of modal coordinate 49" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q50_dot" valueReference="257" description="Rate of modal coordinate 50" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q51_dot" valueReference="258" description="Rate of modal coordinate 51" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q52_dot" valueReference="259" description="Rate of modal coordinate 52" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q53_dot" valueReference="260" description="Rate of modal coordinate 53" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q54_dot" valueReference="261" description="Rate of modal coordinate 54" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q55_dot" valueReference="262" description="Rate of modal coordinate 55" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q56_dot" valueReference="263" description="Rate of modal coordinate 56" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q57_dot" valueReference="264" description="Rate of modal coordinate 57" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q58_dot" valueReference="265" description="Rate of modal coordinate 58" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q59_dot" valueReference="266" description="Rate of modal coordinate 59" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q60_dot" valueReference="267" description="Rate of modal coordinate 60" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q61_dot" valueReference="268" description="Rate of modal coordinate 61" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q62_dot" valueReference="269" description="Rate of modal coordinate 62" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q63_dot" valueReference="270" description="Rate of modal coordinate 63" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q64_dot" valueReference="271" description="Rate of modal coordinate 64" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q65_dot" valueReference="272" description="Rate of modal coordinate 65" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q66_dot" valueReference="273" description="Rate of modal coordinate 66" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q67_dot" valueReference="274" description="Rate of modal coordinate 67" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q68_dot" valueReference="275" description="Rate of modal coordinate 68" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q69_dot" valueReference="276" description="Rate of modal coordinate 69" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q70_dot" valueReference="277" description="Rate of modal coordinate 70" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q71_dot" valueReference="278" description="Rate of modal coordinate 71" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q72_dot" valueReference="279" description="Rate of modal coordinate 72" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q73_dot" valueReference="280" description="Rate of modal coordinate 73" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q74_dot" valueReference="281" description="Rate of modal coordinate 74" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q75_dot" valueReference="282" description="Rate of modal coordinate 75" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q76_dot" valueReference="283" description="Rate of modal coordinate 76" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q77_dot" valueReference="284" description="Rate of modal coordinate 77" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q78_dot" valueReference="285" description="Rate of modal coordinate 78" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q79_dot" valueReference="286" description="Rate of modal coordinate 79" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q80_dot" valueReference="287" description="Rate of modal coordinate 80" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q81_dot" valueReference="288" description="Rate of modal coordinate 81" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q82_dot" valueReference="289" description="Rate of modal coordinate 82" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q83_dot" valueReference="290" description="Rate of modal coordinate 83" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q84_dot" valueReference="291" description="Rate of modal coordinate 84" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q85_dot" valueReference="292" description="Rate of modal coordinate 85" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q86_dot" valueReference="293" description="Rate of modal coordinate 86" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q87_dot" valueReference="294" description="Rate of modal coordinate 87" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q88_dot" valueReference="295" description="Rate of modal coordinate 88" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q89_dot" valueReference="296" description="Rate of modal coordinate 89" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q90_dot" valueReference="297" description="Rate of modal coordinate 90" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q91_dot" valueReference="298" description="Rate of modal coordinate 91" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q92_dot" valueReference="299" description="Rate of modal coordinate 92" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q93_dot" valueReference="300" description="Rate of modal coordinate 93" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q94_dot" valueReference="301" description="Rate of modal coordinate 94" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q95_dot" valueReference="302" description="Rate of modal coordinate 95" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q96_dot" valueReference="303" description="Rate of modal coordinate 96" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q97_dot" valueReference="304" description="Rate of modal coordinate 97" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q98_dot" valueReference="305" description="Rate of modal coordinate 98" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q99_dot" valueReference="306" description="Rate of modal coordinate 99" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="q100_dot" valueReference="307" description="Rate of modal coordinate 100" causality="local" variability="continuous" initial="calculated" declaredType="m/s, nominal 0.01"/>
+    <Float64 name="der(q1)" valueReference="308" description="Time derivative of q1" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="108"/>
+    <Float64 name="der(q2)" valueReference="309" description="Time derivative of q2" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="109"/>
+    <Float64 name="der(q3)" valueReference="310" description="Time derivative of q3" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="110"/>
+    <Float64 name="der(q4)" valueReference="311" description="Time derivative of q4" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="111"/>
+    <Float64 name="der(q5)" valueReference="312" description="Time derivative of q5" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="112"/>
+    <Float64 name="der(q6)" valueReference="313" description="Time derivative of q6" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="113"/>
+    <Float64 name="der(q7)" valueReference="314" description="Time derivative of q7" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="114"/>
+    <Float64 name="der(q8)" valueReference="315" description="Time derivative of q8" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="115"/>
+    <Float64 name="der(q9)" valueReference="316" description="Time derivative of q9" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="116"/>
+    <Float64 name="der(q10)" valueReference="317" description="Time derivative of q10" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="117"/>
+    <Float64 name="der(q11)" valueReference="318" description="Time derivative of q11" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="118"/>
+    <Float64 name="der(q12)" valueReference="319" description="Time derivative of q12" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="119"/>
+    <Float64 name="der(q13)" valueReference="320" description="Time derivative of q13" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="120"/>
+    <Float64 name="der(q14)" valueReference="321" description="Time derivative of q14" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="121"/>
+    <Float64 name="der(q15)" valueReference="322" description="Time derivative of q15" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="122"/>
+    <Float64 name="der(q16)" valueReference="323" description="Time derivative of q16" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="123"/>
+    <Float64 name="der(q17)" valueReference="324" description="Time derivative of q17" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="124"/>
+    <Float64 name="der(q18)" valueReference="325" description="Time derivative of q18" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="125"/>
+    <Float64 name="der(q19)" valueReference="326" description="Time derivative of q19" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="126"/>
+    <Float64 name="der(q20)" valueReference="327" description="Time derivative of q20" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="127"/>
+    <Float64 name="der(q21)" valueReference="328" description="Time derivative of q21" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="128"/>
+    <Float64 name="der(q22)" valueReference="329" description="Time derivative of q22" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="129"/>
+    <Float64 name="der(q23)" valueReference="330" description="Time derivative of q23" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="130"/>
+    <Float64 name="der(q24)" valueReference="331" description="Time derivative of q24" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="131"/>
+    <Float64 name="der(q25)" valueReference="332" description="Time derivative of q25" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="132"/>
+    <Float64 name="der(q26)" valueReference="333" description="Time derivative of q26" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="133"/>
+    <Float64 name="der(q27)" valueReference="334" description="Time derivative of q27" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="134"/>
+    <Float64 name="der(q28)" valueReference="335" description="Time derivative of q28" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="135"/>
+    <Float64 name="der(q29)" valueReference="336" description="Time derivative of q29" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="136"/>
+    <Float64 name="der(q30)" valueReference="337" description="Time derivative of q30" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="137"/>
+    <Float64 name="der(q31)" valueReference="338" description="Time derivative of q31" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="138"/>
+    <Float64 name="der(q32)" valueReference="339" description="Time derivative of q32" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="139"/>
+    <Float64 name="der(q33)" valueReference="340" description="Time derivative of q33" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="140"/>
+    <Float64 name="der(q34)" valueReference="341" description="Time derivative of q34" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="141"/>
+    <Float64 name="der(q35)" valueReference="342" description="Time derivative of q35" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="142"/>
+    <Float64 name="der(q36)" valueReference="343" description="Time derivative of q36" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="143"/>
+    <Float64 name="der(q37)" valueReference="344" description="Time derivative of q37" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="144"/>
+    <Float64 name="der(q38)" valueReference="345" description="Time derivative of q38" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="145"/>
+    <Float64 name="der(q39)" valueReference="346" description="Time derivative of q39" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="146"/>
+    <Float64 name="der(q40)" valueReference="347" description="Time derivative of q40" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="147"/>
+    <Float64 name="der(q41)" valueReference="348" description="Time derivative of q41" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="148"/>
+    <Float64 name="der(q42)" valueReference="349" description="Time derivative of q42" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="149"/>
+    <Float64 name="der(q43)" valueReference="350" description="Time derivative of q43" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="150"/>
+    <Float64 name="der(q44)" valueReference="351" description="Time derivative of q44" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="151"/>
+    <Float64 name="der(q45)" valueReference="352" description="Time derivative of q45" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="152"/>
+    <Float64 name="der(q46)" valueReference="353" description="Time derivative of q46" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="153"/>
+    <Float64 name="der(q47)" valueReference="354" description="Time derivative of q47" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="154"/>
+    <Float64 name="der(q48)" valueReference="355" description="Time derivative of q48" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="155"/>
+    <Float64 name="der(q49)" valueReference="356" description="Time derivative of q49" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="156"/>
+    <Float64 name="der(q50)" valueReference="357" description="Time derivative of q50" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="157"/>
+    <Float64 name="der(q51)" valueReference="358" description="Time derivative of q51" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="158"/>
+    <Float64 name="der(q52)" valueReference="359" description="Time derivative of q52" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="159"/>
+    <Float64 name="der(q53)" valueReference="360" description="Time derivative of q53" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="160"/>
+    <Float64 name="der(q54)" valueReference="361" description="Time derivative of q54" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="161"/>
+    <Float64 name="der(q55)" valueReference="362" description="Time derivative of q55" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="162"/>
+    <Float64 name="der(q56)" valueReference="363" description="Time derivative of q56" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="163"/>
+    <Float64 name="der(q57)" valueReference="364" description="Time derivative of q57" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="164"/>
+    <Float64 name="der(q58)" valueReference="365" description="Time derivative of q58" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="165"/>
+    <Float64 name="der(q59)" valueReference="366" description="Time derivative of q59" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="166"/>
+    <Float64 name="der(q60)" valueReference="367" description="Time derivative of q60" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="167"/>
+    <Float64 name="der(q61)" valueReference="368" description="Time derivative of q61" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="168"/>
+    <Float64 name="der(q62)" valueReference="369" description="Time derivative of q62" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="169"/>
+    <Float64 name="der(q63)" valueReference="370" description="Time derivative of q63" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="170"/>
+    <Float64 name="der(q64)" valueReference="371" description="Time derivative of q64" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="171"/>
+    <Float64 name="der(q65)" valueReference="372" description="Time derivative of q65" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="172"/>
+    <Float64 name="der(q66)" valueReference="373" description="Time derivative of q66" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="173"/>
+    <Float64 name="der(q67)" valueReference="374" description="Time derivative of q67" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="174"/>
+    <Float64 name="der(q68)" valueReference="375" description="Time derivative of q68" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="175"/>
+    <Float64 name="der(q69)" valueReference="376" description="Time derivative of q69" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="176"/>
+    <Float64 name="der(q70)" valueReference="377" description="Time derivative of q70" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="177"/>
+    <Float64 name="der(q71)" valueReference="378" description="Time derivative of q71" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="178"/>
+    <Float64 name="der(q72)" valueReference="379" description="Time derivative of q72" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="179"/>
+    <Float64 name="der(q73)" valueReference="380" description="Time derivative of q73" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="180"/>
+    <Float64 name="der(q74)" valueReference="381" description="Time derivative of q74" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="181"/>
+    <Float64 name="der(q75)" valueReference="382" description="Time derivative of q75" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="182"/>
+    <Float64 name="der(q76)" valueReference="383" description="Time derivative of q76" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="183"/>
+    <Float64 name="der(q77)" valueReference="384" description="Time derivative of q77" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="184"/>
+    <Float64 name="der(q78)" valueReference="385" description="Time derivative of q78" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="185"/>
+    <Float64 name="der(q79)" valueReference="386" description="Time derivative of q79" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="186"/>
+    <Float64 name="der(q80)" valueReference="387" description="Time derivative of q80" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="187"/>
+    <Float64 name="der(q81)" valueReference="388" description="Time derivative of q81" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="188"/>
+    <Float64 name="der(q82)" valueReference="389" description="Time derivative of q82" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="189"/>
+    <Float64 name="der(q83)" valueReference="390" description="Time derivative of q83" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="190"/>
+    <Float64 name="der(q84)" valueReference="391" description="Time derivative of q84" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="191"/>
+    <Float64 name="der(q85)" valueReference="392" description="Time derivative of q85" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="192"/>
+    <Float64 name="der(q86)" valueReference="393" description="Time derivative of q86" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="193"/>
+    <Float64 name="der(q87)" valueReference="394" description="Time derivative of q87" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="194"/>
+    <Float64 name="der(q88)" valueReference="395" description="Time derivative of q88" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="195"/>
+    <Float64 name="der(q89)" valueReference="396" description="Time derivative of q89" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="196"/>
+    <Float64 name="der(q90)" valueReference="397" description="Time derivative of q90" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="197"/>
+    <Float64 name="der(q91)" valueReference="398" description="Time derivative of q91" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="198"/>
+    <Float64 name="der(q92)" valueReference="399" description="Time derivative of q92" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="199"/>
+    <Float64 name="der(q93)" valueReference="400" description="Time derivative of q93" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="200"/>
+    <Float64 name="der(q94)" valueReference="401" description="Time derivative of q94" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="201"/>
+    <Float64 name="der(q95)" valueReference="402" description="Time derivative of q95" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="202"/>
+    <Float64 name="der(q96)" valueReference="403" description="Time derivative of q96" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="203"/>
+    <Float64 name="der(q97)" valueReference="404" description="Time derivative of q97" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="204"/>
+    <Float64 name="der(q98)" valueReference="405" description="Time derivative of q98" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="205"/>
+    <Float64 name="der(q99)" valueReference="406" description="Time derivative of q99" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="206"/>
+    <Float64 name="der(q100)" valueReference="407" description="Time derivative of q100" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="207"/>
+    <Float64 name="der(q1_dot)" valueReference="408" description="Time derivative of q1_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="208"/>
+    <Float64 name="der(q2_dot)" valueReference="409" description="Time derivative of q2_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="209"/>
+    <Float64 name="der(q3_dot)" valueReference="410" description="Time derivative of q3_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="210"/>
+    <Float64 name="der(q4_dot)" valueReference="411" description="Time derivative of q4_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="211"/>
+    <Float64 name="der(q5_dot)" valueReference="412" description="Time derivative of q5_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="212"/>
+    <Float64 name="der(q6_dot)" valueReference="413" description="Time derivative of q6_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="213"/>
+    <Float64 name="der(q7_dot)" valueReference="414" description="Time derivative of q7_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="214"/>
+    <Float64 name="der(q8_dot)" valueReference="415" description="Time derivative of q8_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="215"/>
+    <Float64 name="der(q9_dot)" valueReference="416" description="Time derivative of q9_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="216"/>
+    <Float64 name="der(q10_dot)" valueReference="417" description="Time derivative of q10_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="217"/>
+    <Float64 name="der(q11_dot)" valueReference="418" description="Time derivative of q11_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="218"/>
+    <Float64 name="der(q12_dot)" valueReference="419" description="Time derivative of q12_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="219"/>
+    <Float64 name="der(q13_dot)" valueReference="420" description="Time derivative of q13_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="220"/>
+    <Float64 name="der(q14_dot)" valueReference="421" description="Time derivative of q14_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="221"/>
+    <Float64 name="der(q15_dot)" valueReference="422" description="Time derivative of q15_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="222"/>
+    <Float64 name="der(q16_dot)" valueReference="423" description="Time derivative of q16_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="223"/>
+    <Float64 name="der(q17_dot)" valueReference="424" description="Time derivative of q17_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="224"/>
+    <Float64 name="der(q18_dot)" valueReference="425" description="Time derivative of q18_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="225"/>
+    <Float64 name="der(q19_dot)" valueReference="426" description="Time derivative of q19_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="226"/>
+    <Float64 name="der(q20_dot)" valueReference="427" description="Time derivative of q20_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="227"/>
+    <Float64 name="der(q21_dot)" valueReference="428" description="Time derivative of q21_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="228"/>
+    <Float64 name="der(q22_dot)" valueReference="429" description="Time derivative of q22_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="229"/>
+    <Float64 name="der(q23_dot)" valueReference="430" description="Time derivative of q23_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="230"/>
+    <Float64 name="der(q24_dot)" valueReference="431" description="Time derivative of q24_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="231"/>
+    <Float64 name="der(q25_dot)" valueReference="432" description="Time derivative of q25_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="232"/>
+    <Float64 name="der(q26_dot)" valueReference="433" description="Time derivative of q26_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="233"/>
+    <Float64 name="der(q27_dot)" valueReference="434" description="Time derivative of q27_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="234"/>
+    <Float64 name="der(q28_dot)" valueReference="435" description="Time derivative of q28_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="235"/>
+    <Float64 name="der(q29_dot)" valueReference="436" description="Time derivative of q29_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="236"/>
+    <Float64 name="der(q30_dot)" valueReference="437" description="Time derivative of q30_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="237"/>
+    <Float64 name="der(q31_dot)" valueReference="438" description="Time derivative of q31_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="238"/>
+    <Float64 name="der(q32_dot)" valueReference="439" description="Time derivative of q32_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="239"/>
+    <Float64 name="der(q33_dot)" valueReference="440" description="Time derivative of q33_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="240"/>
+    <Float64 name="der(q34_dot)" valueReference="441" description="Time derivative of q34_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="241"/>
+    <Float64 name="der(q35_dot)" valueReference="442" description="Time derivative of q35_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="242"/>
+    <Float64 name="der(q36_dot)" valueReference="443" description="Time derivative of q36_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="243"/>
+    <Float64 name="der(q37_dot)" valueReference="444" description="Time derivative of q37_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="244"/>
+    <Float64 name="der(q38_dot)" valueReference="445" description="Time derivative of q38_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="245"/>
+    <Float64 name="der(q39_dot)" valueReference="446" description="Time derivative of q39_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="246"/>
+    <Float64 name="der(q40_dot)" valueReference="447" description="Time derivative of q40_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="247"/>
+    <Float64 name="der(q41_dot)" valueReference="448" description="Time derivative of q41_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="248"/>
+    <Float64 name="der(q42_dot)" valueReference="449" description="Time derivative of q42_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="249"/>
+    <Float64 name="der(q43_dot)" valueReference="450" description="Time derivative of q43_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="250"/>
+    <Float64 name="der(q44_dot)" valueReference="451" description="Time derivative of q44_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="251"/>
+    <Float64 name="der(q45_dot)" valueReference="452" description="Time derivative of q45_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="252"/>
+    <Float64 name="der(q46_dot)" valueReference="453" description="Time derivative of q46_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="253"/>
+    <Float64 name="der(q47_dot)" valueReference="454" description="Time derivative of q47_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="254"/>
+    <Float64 name="der(q48_dot)" valueReference="455" description="Time derivative of q48_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="255"/>
+    <Float64 name="der(q49_dot)" valueReference="456" description="Time derivative of q49_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="256"/>
+    <Float64 name="der(q50_dot)" valueReference="457" description="Time derivative of q50_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="257"/>
+    <Float64 name="der(q51_dot)" valueReference="458" description="Time derivative of q51_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="258"/>
+    <Float64 name="der(q52_dot)" valueReference="459" description="Time derivative of q52_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="259"/>
+    <Float64 name="der(q53_dot)" valueReference="460" description="Time derivative of q53_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="260"/>
+    <Float64 name="der(q54_dot)" valueReference="461" description="Time derivative of q54_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="261"/>
+    <Float64 name="der(q55_dot)" valueReference="462" description="Time derivative of q55_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="262"/>
+    <Float64 name="der(q56_dot)" valueReference="463" description="Time derivative of q56_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="263"/>
+    <Float64 name="der(q57_dot)" valueReference="464" description="Time derivative of q57_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="264"/>
+    <Float64 name="der(q58_dot)" valueReference="465" description="Time derivative of q58_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="265"/>
+    <Float64 name="der(q59_dot)" valueReference="466" description="Time derivative of q59_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="266"/>
+    <Float64 name="der(q60_dot)" valueReference="467" description="Time derivative of q60_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="267"/>
+    <Float64 name="der(q61_dot)" valueReference="468" description="Time derivative of q61_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="268"/>
+    <Float64 name="der(q62_dot)" valueReference="469" description="Time derivative of q62_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="269"/>
+    <Float64 name="der(q63_dot)" valueReference="470" description="Time derivative of q63_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="270"/>
+    <Float64 name="der(q64_dot)" valueReference="471" description="Time derivative of q64_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="271"/>
+    <Float64 name="der(q65_dot)" valueReference="472" description="Time derivative of q65_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="272"/>
+    <Float64 name="der(q66_dot)" valueReference="473" description="Time derivative of q66_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="273"/>
+    <Float64 name="der(q67_dot)" valueReference="474" description="Time derivative of q67_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="274"/>
+    <Float64 name="der(q68_dot)" valueReference="475" description="Time derivative of q68_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="275"/>
+    <Float64 name="der(q69_dot)" valueReference="476" description="Time derivative of q69_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="276"/>
+    <Float64 name="der(q70_dot)" valueReference="477" description="Time derivative of q70_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="277"/>
+    <Float64 name="der(q71_dot)" valueReference="478" description="Time derivative of q71_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="278"/>
+    <Float64 name="der(q72_dot)" valueReference="479" description="Time derivative of q72_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="279"/>
+    <Float64 name="der(q73_dot)" valueReference="480" description="Time derivative of q73_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="280"/>
+    <Float64 name="der(q74_dot)" valueReference="481" description="Time derivative of q74_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="281"/>
+    <Float64 name="der(q75_dot)" valueReference="482" description="Time derivative of q75_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="282"/>
+    <Float64 name="der(q76_dot)" valueReference="483" description="Time derivative of q76_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="283"/>
+    <Float64 name="der(q77_dot)" valueReference="484" description="Time derivative of q77_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="284"/>
+    <Float64 name="der(q78_dot)" valueReference="485" description="Time derivative of q78_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="285"/>
+    <Float64 name="der(q79_dot)" valueReference="486" description="Time derivative of q79_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="286"/>
+    <Float64 name="der(q80_dot)" valueReference="487" description="Time derivative of q80_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="287"/>
+    <Float64 name="der(q81_dot)" valueReference="488" description="Time derivative of q81_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="288"/>
+    <Float64 name="der(q82_dot)" valueReference="489" description="Time derivative of q82_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="289"/>
+    <Float64 name="der(q83_dot)" valueReference="490" description="Time derivative of q83_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="290"/>
+    <Float64 name="der(q84_dot)" valueReference="491" description="Time derivative of q84_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="291"/>
+    <Float64 name="der(q85_dot)" valueReference="492" description="Time derivative of q85_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="292"/>
+    <Float64 name="der(q86_dot)" valueReference="493" description="Time derivative of q86_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="293"/>
+    <Float64 name="der(q87_dot)" valueReference="494" description="Time derivative of q87_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="294"/>
+    <Float64 name="der(q88_dot)" valueReference="495" description="Time derivative of q88_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="295"/>
+    <Float64 name="der(q89_dot)" valueReference="496" description="Time derivative of q89_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="296"/>
+    <Float64 name="der(q90_dot)" valueReference="497" description="Time derivative of q90_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="297"/>
+    <Float64 name="der(q91_dot)" valueReference="498" description="Time derivative of q91_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="298"/>
+    <Float64 name="der(q92_dot)" valueReference="499" description="Time derivative of q92_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="299"/>
+    <Float64 name="der(q93_dot)" valueReference="500" description="Time derivative of q93_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="300"/>
+    <Float64 name="der(q94_dot)" valueReference="501" description="Time derivative of q94_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="301"/>
+    <Float64 name="der(q95_dot)" valueReference="502" description="Time derivative of q95_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="302"/>
+    <Float64 name="der(q96_dot)" valueReference="503" description="Time derivative of q96_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="303"/>
+    <Float64 name="der(q97_dot)" valueReference="504" description="Time derivative of q97_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="304"/>
+    <Float64 name="der(q98_dot)" valueReference="505" description="Time derivative of q98_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="305"/>
+    <Float64 name="der(q99_dot)" valueReference="506" description="Time derivative of q99_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="306"/>
+    <Float64 name="der(q100_dot)" valueReference="507" description="Time derivative of q100_dot" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="307"/>
+    <Float64 name="time" valueReference="508" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="64" dependencies="32 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>

@@ -70,7 +70,7 @@ fn write(info: &ModelInfo) -> io::Result<String> {
             for (element, own) in [("ModelExchange", &me[..]), ("CoSimulation", &cs[..])] {
                 w.create_element(element).with_attributes(head.iter().chain(own).chain(&tail).copied()).write_empty()?;
             }
-            write_shared(w, info, false)?;
+            write_shared(w, info, false, |_| Ok(()))?;
             w.create_element("ModelVariables").write_inner_content(|w| {
                 for v in &info.variables {
                     write_variable(w, v)?;
@@ -92,8 +92,14 @@ fn write(info: &ModelInfo) -> io::Result<String> {
 }
 
 /// UnitDefinitions, LogCategories and DefaultExperiment, which both standards write alike;
-/// `time_unit`: declare the unit "s" if the model has none (FMI 3.0's `time` has it).
-pub(crate) fn write_shared(w: &mut Writer<Vec<u8>>, info: &ModelInfo, time_unit: bool) -> io::Result<()> {
+/// `time_unit`: declare the unit "s" if the model has none (FMI 3.0's `time` has it);
+/// `types`: what comes between the units and the log categories (FMI 3.0's TypeDefinitions).
+pub(crate) fn write_shared(
+    w: &mut Writer<Vec<u8>>,
+    info: &ModelInfo,
+    time_unit: bool,
+    types: impl FnOnce(&mut Writer<Vec<u8>>) -> io::Result<()>,
+) -> io::Result<()> {
     w.create_element("UnitDefinitions").write_inner_content(|w| {
         for u in info.units {
             w.create_element("Unit").with_attribute(("name", u.name)).write_inner_content(|w| {
@@ -111,6 +117,7 @@ pub(crate) fn write_shared(w: &mut Writer<Vec<u8>>, info: &ModelInfo, time_unit:
         }
         Ok(())
     })?;
+    types(w)?;
     w.create_element("LogCategories").write_inner_content(|w| {
         for (name, desc) in CATEGORIES {
             w.create_element("Category").with_attributes([("name", *name), ("description", *desc)]).write_empty()?;

@@ -3,6 +3,10 @@
 //! Integer → Int32), `instantiationToken` = the GUID, and what FMI 3.0 adds: the independent
 //! variable `time` and the event indicators as Float64 variables after the table's value
 //! references, `<EventIndicator>` elements, dependencies by value reference.
+//!
+//! A Float64's unit, display unit and nominal value come from a `Float64Type` of the
+//! TypeDefinitions (`declaredType`), one per distinct combination: FMI 3.0 allows them on the
+//! variable or on its type, and some importers (the `fmi` crate 0.8) read them on types only.
 
 use std::io;
 
@@ -59,7 +63,24 @@ fn write(info: &ModelInfo) -> io::Result<String> {
             for (element, own) in [("ModelExchange", &me[..]), ("CoSimulation", &cs[..])] {
                 w.create_element(element).with_attributes(head.iter().chain(own).chain(&tail).copied()).write_empty()?;
             }
-            write_shared(w, info, true)?;
+            let types = float_types(info);
+            write_shared(w, info, true, |w| {
+                w.create_element("TypeDefinitions").write_inner_content(|w| {
+                    for t in &types {
+                        let nominal = t.nominal.map(num);
+                        let mut attrs = vec![("name", t.name.as_str()), ("unit", t.unit)];
+                        if let Some(d) = t.display {
+                            attrs.push(("displayUnit", d));
+                        }
+                        if let Some(n) = &nominal {
+                            attrs.push(("nominal", n.as_str()));
+                        }
+                        w.create_element("Float64Type").with_attributes(attrs).write_empty()?;
+                    }
+                    Ok(())
+                })?;
+                Ok(())
+            })?;
             w.create_element("ModelVariables").write_inner_content(|w| {
                 for v in &info.variables {
                     write_variable(w, v)?;
@@ -72,7 +93,7 @@ fn write(info: &ModelInfo) -> io::Result<String> {
                         ("description", "Simulation time"),
                         ("causality", "independent"),
                         ("variability", "continuous"),
-                        ("unit", "s"),
+                        ("declaredType", "s"),
                     ])
                     .write_empty()?;
                 for (k, (name, description)) in info.event_indicators.iter().enumerate() {
@@ -106,6 +127,40 @@ fn write(info: &ModelInfo) -> io::Result<String> {
     Ok(s)
 }
 
+/// A Float64Type: a unit with its display unit and nominal value.
+#[derive(Clone, Debug, PartialEq)]
+struct FloatType {
+    name: String,
+    unit: &'static str,
+    display: Option<&'static str>,
+    nominal: Option<f64>,
+}
+
+impl FloatType {
+    fn of(v: &Variable) -> FloatType {
+        let mut name = v.unit.to_string();
+        if let Some(d) = v.display_unit {
+            name.push_str(&format!(" in {d}"));
+        }
+        if let Some(n) = v.nominal {
+            name.push_str(&format!(", nominal {}", num(n)));
+        }
+        FloatType { name, unit: v.unit, display: v.display_unit, nominal: v.nominal }
+    }
+}
+
+/// The distinct Float64Types of the Real variables, in order of first use, and "s" for time.
+fn float_types(info: &ModelInfo) -> Vec<FloatType> {
+    let mut out: Vec<FloatType> = Vec::new();
+    let time = FloatType { name: "s".into(), unit: "s", display: None, nominal: None };
+    for t in info.variables.iter().filter(|v| v.ty == VarType::Real).map(FloatType::of).chain(std::iter::once(time)) {
+        if !out.iter().any(|o| o.name == t.name) {
+            out.push(t);
+        }
+    }
+    out
+}
+
 fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
     let vr = v.vr.to_string();
     let mut attrs = vec![
@@ -123,13 +178,11 @@ fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
     match v.ty {
         VarType::Real => {
             let start = v.start.as_ref().and_then(Start::number).map(num);
-            let (min, max, nominal) = (v.min.map(num), v.max.map(num), v.nominal.map(num));
+            let (min, max) = (v.min.map(num), v.max.map(num));
             let derivative = v.derivative_of.map(|s| s.to_string());
-            attrs.push(("unit", v.unit));
-            if let Some(d) = v.display_unit {
-                attrs.push(("displayUnit", d));
-            }
-            for (name, value) in [("min", &min), ("max", &max), ("nominal", &nominal), ("start", &start), ("derivative", &derivative)] {
+            let declared = FloatType::of(v).name;
+            attrs.push(("declaredType", declared.as_str()));
+            for (name, value) in [("min", &min), ("max", &max), ("start", &start), ("derivative", &derivative)] {
                 if let Some(x) = value {
                     attrs.push((name, x.as_str()));
                 }

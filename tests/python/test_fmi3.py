@@ -59,9 +59,13 @@ def test_both_validate_and_keep_the_fmi2_variables(fmu_path, our_bridge_fmu, fmi
         types = {"Real": "Float64", "Integer": "Int32", "Boolean": "Boolean", "String": "String"}
         for v in md2.modelVariables:
             w = v3[v.name]
-            assert (w.valueReference, w.type, w.causality, w.variability, w.unit, w.description) == \
-                (v.valueReference, types[v.type], v.causality, v.variability, v.unit, v.description), v.name
+            assert (w.valueReference, w.type, w.causality, w.variability, w.description) == \
+                (v.valueReference, types[v.type], v.causality, v.variability, v.description), v.name
             assert str(w.start) == str(v.start), (v.name, v.start, w.start)
+            if v.type == "Real":
+                # unit, display unit and nominal from the Float64 variable's declared type
+                t = w.declaredType
+                assert (t.unit, t.displayUnit, t.nominal) == (v.unit, v.displayUnit, v.nominal), (v.name, t)
         n = len(md2.modelVariables)
         assert v3["time"].causality == "independent" and v3["time"].valueReference == n
         assert [e.variable.valueReference for e in md3.eventIndicators] == list(range(n + 1, n + 1 + len(md3.eventIndicators)))
