@@ -317,6 +317,12 @@ impl<M: Model> Instance<M> {
     pub fn name(&self) -> &str {
         &self.env.instance_name
     }
+    /// Whether this instance can be in `mode`: its interface type's states, and Event Mode for
+    /// an FMI 3.0 Co-Simulation instance with eventModeUsed.
+    pub fn may_be_in(&self, mode: Mode) -> bool {
+        mode.belongs_to(self.env.interface) || (mode == Mode::EventMode && self.env.event_mode_used)
+    }
+
     /// A function's name in the standard this instance was created through (for messages).
     pub fn call_name(&self, call: Call) -> &'static str {
         call.name_in(self.env.standard)
@@ -515,7 +521,7 @@ impl<M: Model> Instance<M> {
             return s;
         }
         let Some(s) = self.states.get(key).cloned() else { return self.unknown_state(C, key) };
-        if !s.mode.belongs_to(self.env.interface) {
+        if !self.may_be_in(s.mode) {
             return self.fail(self.call_name(C), format_args!("the state was saved in state {} of the other interface type; this instance is {}", s.mode.name_in(self.env.standard), self.env.interface.name()));
         }
         self.env.mode = s.mode;

@@ -131,8 +131,9 @@ impl Mode {
     /// Whether an instance of `interface` can be in this state.
     pub fn belongs_to(self, interface: Interface) -> bool {
         match self {
-            // (an FMI 3.0 Co-Simulation instance with eventModeUsed has Event Mode too)
-            Mode::ContinuousTimeMode => interface == Interface::ModelExchange,
+            // (an FMI 3.0 Co-Simulation instance with eventModeUsed has Event Mode too: see
+            // `Instance::may_be_in`)
+            Mode::EventMode | Mode::ContinuousTimeMode => interface == Interface::ModelExchange,
             Mode::StepComplete | Mode::StepFailed => interface == Interface::CoSimulation,
             _ => true,
         }
