@@ -5,4 +5,7 @@ The physics lives in the FMUs and the `timbertruck` command (Rust); this package
 cases, runs them through those and writes tables, reports and figures.
 """
 
-__version__ = "0.1.0"
+from timbertruck._version import __version__
+from timbertruck.bundle import command_path, fmu_path
+
+__all__ = ["__version__", "fmu_path", "command_path"]

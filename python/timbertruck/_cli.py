@@ -8,6 +8,8 @@ import argparse
 import os
 import shutil
 
+from timbertruck import bundle
+
 PASSED = [s for s in os.environ.get("TIMBERTRUCK_PASSED", "").split(",") if s]
 
 
@@ -17,17 +19,22 @@ def parser(prog: str, doc: str) -> argparse.ArgumentParser:
 
 
 def add_inputs(a: argparse.ArgumentParser, fmu_help: str, bridge_help: str, master_help: str):
-    """--fmu, --bridge-fmu and --master; checked by `check_inputs` after parsing."""
+    """--fmu, --bridge-fmu and --master; checked by `check_inputs` after parsing. Each defaults
+    to what the wheel bundles (`timbertruck.bundle`); the master, without a bundle, to the
+    `timbertruck` on PATH."""
     hide = lambda flag, text: argparse.SUPPRESS if flag in PASSED else text
-    a.add_argument("--fmu", help=hide("--fmu", fmu_help))
-    a.add_argument("--bridge-fmu", help=hide("--bridge-fmu", bridge_help))
-    a.add_argument("--master", default=shutil.which("timbertruck"), help=hide("--master", master_help))
+    bundled = " (default: the bundled one)"
+    a.add_argument("--fmu", default=bundle.default(bundle.fmu_path, "TimberTruck"), help=hide("--fmu", fmu_help + bundled))
+    a.add_argument("--bridge-fmu", default=bundle.default(bundle.fmu_path, "Bridge"), help=hide("--bridge-fmu", bridge_help + bundled))
+    master = bundle.default(bundle.command_path) or shutil.which("timbertruck")
+    a.add_argument("--master", default=master, help=hide("--master", master_help))
 
 
 def check_inputs(a: argparse.ArgumentParser, o, need_bridge: bool, need_master: bool):
     for flag, need in (("--fmu", True), ("--bridge-fmu", need_bridge), ("--master", need_master)):
         p = getattr(o, flag[2:].replace("-", "_"))
         if p is None and need:
-            a.error(f"{flag} is required" + (" (the `timbertruck` command: `cargo xtask cli` builds it)" if flag == "--master" else ""))
+            a.error(f"{flag} is required: this install of timbertruck bundles no FMUs or command "
+                    f"(a platform wheel does; from the repository, `cargo xtask {a.prog.split()[-1]}` passes them)")
         if p is not None and not os.path.isfile(p):
             a.error(f"{flag} {p}: no such file")

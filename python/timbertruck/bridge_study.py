@@ -17,7 +17,7 @@ import time
 import numpy as np
 from fmpy import read_model_description
 
-from . import _cli, vbi
+from . import _cli, extras, vbi
 
 LOADS = {"full": 1.0, "half": 0.5, "none": 0.0}
 S1 = S4 = None  # set by parse() from the truck FMU
@@ -65,6 +65,8 @@ def parse(argv):
     # front axle) stays behind the leader's last axle group.
     global S1, S4
     _cli.check_inputs(a, o, need_bridge=True, need_master=True)
+    if not o.no_plots:
+        extras.require("matplotlib", "plots", "The figures (--no-plots skips them)", exit_code=2)
     d = vbi.Beam.from_fmu(o.bridge_fmu)
     for name, field in (("span", "L"), ("EI", "EI"), ("mu", "mu"), ("zeta", "zeta"), ("modes", "modes")):
         if getattr(o, name) is None:
@@ -211,8 +213,14 @@ def native(o, beam, cases, out):
     return rows
 
 
-def main(argv=None):
-    o = parse(sys.argv[1:] if argv is None else argv)
+def main(argv=None) -> int:
+    """The command: the exit status (the console script's `sys.exit(main())`)."""
+    run(parse(sys.argv[1:] if argv is None else argv))
+    return 0
+
+
+def run(o):
+    """The study of parsed options; returns its rows (daf.csv's; the platoon's for --platoon)."""
     out = pathlib.Path(o.out)
     out.mkdir(parents=True, exist_ok=True)
     if o.bridge_modes:
@@ -448,4 +456,4 @@ def plot(out, rows, o):
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

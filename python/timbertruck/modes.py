@@ -48,7 +48,7 @@ import sys
 
 import numpy as np
 
-from . import _cli
+from . import _cli, extras
 
 MAX_MODES = 100  # Bridge.fmu's MAX_FILE_MODES
 MASS_CHECK_MAX_DOFS = 6000  # the dense mass matrix of the check: 6000² doubles = 288 MB
@@ -286,6 +286,7 @@ def main(argv=None):
     a.add_argument("--min-vertical", type=float, default=0.05,
                    help="keep a mode whose vertical displacement on the path reaches this share of its largest translation there (default 0.05)")
     o = a.parse_args(argv)
+    extras.require("openseespy.opensees", "opensees", "The modes of an OpenSees model", exit_code=2)
     if not os.path.isfile(o.opensees):
         a.error(f"--opensees {o.opensees}: no such file")
     try:

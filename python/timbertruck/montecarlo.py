@@ -44,7 +44,7 @@ for _v in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
 
 import numpy as np  # noqa: E402
 
-from . import _cli, vbi  # noqa: E402
+from . import _cli, extras, vbi  # noqa: E402
 
 CLASSES = "ABCDEFGH"
 DEFAULTS = dict(classes="A,B,C", speeds="13.89,19.44,25", loads="0,0.5,1", realisations=20, spans="0,10,20,30", modes_spans="0",
@@ -143,6 +143,10 @@ def validate(o):
         raise Refused(f"--workers {o.workers}: at least 1")
     if o.scheduler not in ("local", "serial") and not o.scheduler.startswith(("tcp://", "tls://")):
         raise Refused(f"--scheduler {o.scheduler!r}: local, serial or tcp://HOST:PORT")
+    if o.scheduler != "serial":
+        extras.require("distributed", "dask", f"Dask runs (--scheduler {o.scheduler}; --scheduler serial runs without Dask)")
+    if not o.no_plots:
+        extras.require("matplotlib", "plots", "The figures (--no-plots skips them)")
     for name in ("fmu", "bridge_fmu", "master"):
         p = getattr(o, name)
         if p and not pathlib.Path(p).is_file():
@@ -827,7 +831,7 @@ def main(argv=None):
     try:
         o = parse(argv)
         run(o)
-    except Refused as e:
+    except (Refused, extras.MissingExtra) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
     return 0

@@ -12,8 +12,11 @@ from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 
-import matplotlib
+from timbertruck import extras
 
+# Exit status 3 tells `timbertruck study` that the plots extra is missing (it then writes the
+# report without plots and says what to install).
+matplotlib = extras.require("matplotlib", "plots", "the study's plots", exit_code=3)
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 

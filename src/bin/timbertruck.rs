@@ -10,9 +10,9 @@
 
 use std::process::{Command, ExitCode};
 
-use timbertruck::sim::{couple, run, study, Result};
+use timbertruck::sim::{bundle, couple, run, study, Result};
 
-const USAGE: &str = "usage: timbertruck <command> [options]   (timbertruck <command> --help)
+const USAGE: &str = "usage: timbertruck <command> [options]   (timbertruck <command> --help; timbertruck --version)
   couple        coupled runs of trucks on a bridge FMU from a case file (the native master)
   study         the report's load × speed × road sweep through the FMU: summary, report, plots
   run           one run through the FMU: the full-load truck at 20 m/s over the speed bump
@@ -73,6 +73,14 @@ fn python_with(command: &str, module: &str, args: &[String], master: bool) -> Re
     c.args(["-m", module]);
     if master {
         c.arg("--master").arg(me);
+        // The FMUs beside this command (a release archive, the wheel), unless the user or the
+        // launcher gives them.
+        let given = |flag: &str| passed.split(',').any(|p| p == flag) || args.iter().any(|a| a == flag || a.starts_with(&format!("{flag}=")));
+        for (flag, file) in [("--fmu", bundle::TRUCK), ("--bridge-fmu", bundle::BRIDGE)] {
+            if let (false, Some(path)) = (given(flag), bundle::beside_command(file)) {
+                c.arg(flag).arg(path);
+            }
+        }
     }
     let status = c
         .args(args)
@@ -83,7 +91,10 @@ fn python_with(command: &str, module: &str, args: &[String], master: bool) -> Re
     if status.success() {
         Ok(())
     } else {
-        Err(format!("{module} failed ({status})"))
+        Err(format!(
+            "{module} failed ({status}); it runs in {} (TIMBERTRUCK_PYTHON), which needs the timbertruck package: pip install timbertruck",
+            python.to_string_lossy()
+        ))
     }
 }
 
@@ -109,6 +120,10 @@ fn main() -> ExitCode {
         Some("bridge") => python("bridge", "timbertruck.bridge_study", rest),
         Some("montecarlo") => python("montecarlo", "timbertruck.montecarlo", rest),
         Some("modes") => python_with("modes", "timbertruck.modes", rest, false),
+        Some("--version" | "-V" | "version") => {
+            println!("timbertruck {}", bundle::VERSION);
+            Ok(())
+        }
         Some("help" | "--help" | "-h") | None => {
             println!("{USAGE}");
             Ok(())

@@ -37,6 +37,7 @@ fn write(info: &ModelInfo) -> io::Result<String> {
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
     let n_ind = info.n_event_indicators.to_string();
     let caps = &info.capabilities;
+    let tool = info.generation_tool();
     w.create_element("fmiModelDescription")
         .with_attributes([
             ("fmiVersion", "2.0"),
@@ -44,7 +45,7 @@ fn write(info: &ModelInfo) -> io::Result<String> {
             ("guid", info.guid.as_str()),
             ("description", info.description),
             ("version", info.version),
-            ("generationTool", "TimberTruck cargo xtask"),
+            ("generationTool", tool.as_str()),
             ("variableNamingConvention", "flat"),
             ("numberOfEventIndicators", n_ind.as_str()),
         ])

@@ -225,6 +225,12 @@ impl ModelInfo {
         }
     }
 
+    /// The description's `generationTool`: the product and its version (one version for the
+    /// product: Cargo.toml's, which the models pass as `version`).
+    pub fn generation_tool(&self) -> String {
+        format!("TimberTruck {}", self.version)
+    }
+
     pub fn variable(&self, vr: u32) -> Option<&Variable> {
         self.variables.get(vr as usize)
     }

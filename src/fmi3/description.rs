@@ -25,6 +25,7 @@ fn write(info: &ModelInfo) -> io::Result<String> {
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
     let caps = &info.capabilities;
+    let tool = info.generation_tool();
     w.create_element("fmiModelDescription")
         .with_attributes([
             ("fmiVersion", "3.0"),
@@ -32,7 +33,7 @@ fn write(info: &ModelInfo) -> io::Result<String> {
             ("instantiationToken", info.guid.as_str()),
             ("description", info.description),
             ("version", info.version),
-            ("generationTool", "TimberTruck cargo xtask"),
+            ("generationTool", tool.as_str()),
             ("variableNamingConvention", "flat"),
         ])
         .write_inner_content(|w| {

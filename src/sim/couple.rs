@@ -177,7 +177,9 @@ pub fn run_cases(cases: &[Case], truck: &Path, bridge: &Path, out: &Path, jobs: 
 
 pub const HELP: &str = "timbertruck couple --cases FILE --truck-fmu T.fmu --bridge-fmu B.fmu --out DIR [--jobs N] [--quiet]
   FILE: one case per line, NAME | truck settings | bridge settings | run settings (see the
-  README, \"Coupling with a bridge\"); writes DIR/NAME.bin (and NAME.stats.csv)";
+  README, \"Coupling with a bridge\"); writes DIR/NAME.bin (and NAME.stats.csv)
+  --truck-fmu, --bridge-fmu: default the TimberTruck.fmu and Bridge.fmu beside this command
+  (release archive, wheel)";
 
 pub fn cmd(args: &[String]) -> Result {
     let (mut cases, mut truck, mut bridge, mut out, mut jobs, mut quiet) = (None, None, None, None, std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1), false);
@@ -195,7 +197,9 @@ pub fn cmd(args: &[String]) -> Result {
         }
     }
     let need = |o: Option<PathBuf>, what: &str| o.ok_or_else(|| format!("{what} is required"));
-    let (cases, truck, bridge, out) = (need(cases, "--cases")?, need(truck, "--truck-fmu")?, need(bridge, "--bridge-fmu")?, need(out, "--out")?);
+    let (cases, out) = (need(cases, "--cases")?, need(out, "--out")?);
+    let truck = super::bundle::fmu_or_bundled(truck, "--truck-fmu", super::bundle::TRUCK)?;
+    let bridge = super::bundle::fmu_or_bundled(bridge, "--bridge-fmu", super::bundle::BRIDGE)?;
     let text = fs::read_to_string(&cases).map_err(|e| format!("cannot read {}: {e}", cases.display()))?;
     let list = parse_cases(&text)?;
     let (wall, in_fmus) = run_cases(&list, &truck, &bridge, &out, jobs, quiet)?;

@@ -5,6 +5,7 @@
 //! `timbertruck` command (`src/bin/timbertruck.rs`) is their front end; `cargo xtask` builds
 //! the FMUs and starts it.
 
+pub mod bundle;
 pub mod couple;
 pub mod import;
 pub mod master;

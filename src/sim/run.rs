@@ -6,7 +6,8 @@ use super::import::{scratch_dir, Fmu, Result};
 use crate::model::road::RoadKind;
 use crate::model::stats::summarise;
 
-pub const HELP: &str = "timbertruck run --fmu TimberTruck.fmu [--speed M_PER_S] [--load FRACTION]";
+pub const HELP: &str = "timbertruck run [--fmu TimberTruck.fmu] [--speed M_PER_S] [--load FRACTION]
+  --fmu: default the TimberTruck.fmu beside this command (release archive, wheel)";
 
 pub fn cmd(args: &[String]) -> Result {
     let (mut vx, mut load, mut path) = (20.0, 1.0, None);
@@ -27,7 +28,7 @@ pub fn cmd(args: &[String]) -> Result {
     if !(0.0..=1.0).contains(&load) {
         return Err(format!("--load {load}: must lie in [0, 1]"));
     }
-    let path = path.ok_or_else(|| format!("--fmu is required\n{HELP}"))?;
+    let path = super::bundle::fmu_or_bundled(path, "--fmu", super::bundle::TRUCK)?;
     let dir = scratch_dir("run")?;
     let fmu = Fmu::load(&path, &dir)?;
     let s1 = crate::model::Params::default().s1;

@@ -64,7 +64,7 @@ impl Default for Options {
             step: 1e-3,
             out: PathBuf::from("study-output"),
             fmu: None,
-            python: PathBuf::from("python3"),
+            python: default_python(),
             plots: true,
             histories: None,
             profile_file: None,
@@ -72,7 +72,13 @@ impl Default for Options {
     }
 }
 
-pub const HELP: &str = "timbertruck study --fmu TimberTruck.fmu [options]
+/// The Python of the plots: the one the `timbertruck` launcher of the wheel runs in
+/// (TIMBERTRUCK_PYTHON), else the system's.
+fn default_python() -> PathBuf {
+    std::env::var_os("TIMBERTRUCK_PYTHON").map(PathBuf::from).unwrap_or_else(|| PathBuf::from(if cfg!(windows) { "python" } else { "python3" }))
+}
+
+pub const HELP: &str = "timbertruck study [--fmu TimberTruck.fmu] [options]
   --loads LIST        full,half,none or load fractions in [0, 1] (default full,half,none)
   --speeds LIST       m/s, > 0 (default 5,10,15,20,25)
   --roads LIST        flat,bump,step,plank,sine,iso,file (default bump,step)
@@ -84,8 +90,9 @@ pub const HELP: &str = "timbertruck study --fmu TimberTruck.fmu [options]
   --duration S        simulated time per case, s (default 8)
   --step S            communication step, s (default 0.001)
   --out DIR           output folder (default study-output)
-  --fmu PATH          the TimberTruck FMU (`cargo xtask study` builds and passes it)
-  --python PATH       the Python of the plots, with the timbertruck package (default python3)
+  --fmu PATH          the TimberTruck FMU (default: the one beside this command)
+  --python PATH       the Python of the plots, with the timbertruck package and its plots
+                      extra (default $TIMBERTRUCK_PYTHON, else python3)
   --no-plots          skip the PNG plots
   --histories [N]     also write cases/<case>.csv time histories, every N-th point (default 1)";
 
@@ -341,7 +348,7 @@ fn plot_data(o: &Options) -> PathBuf {
 }
 
 pub fn run(o: &Options) -> Result<Vec<(String, String, f64, String, bool, Vec<AxleResult>)>> {
-    let path = o.fmu.clone().ok_or("--fmu is required: the TimberTruck FMU to run")?;
+    let path = super::bundle::fmu_or_bundled(o.fmu.clone(), "--fmu", super::bundle::TRUCK)?;
     let dir = scratch_dir("study")?;
     let fmu = Fmu::load(&path, &dir)?;
     let cases: Vec<Case> = o
@@ -404,18 +411,7 @@ pub fn cmd(args: &[String]) -> Result {
     fs::write(o.out.join("summary.csv"), &summary).map_err(|e| e.to_string())?;
     let mut plots = Vec::new();
     if o.plots {
-        let out = std::process::Command::new(&o.python)
-            .args(["-m", "timbertruck.plots"])
-            .arg(&o.out)
-            .arg(o.span.to_string())
-            .arg(plot_data(&o))
-            .output()
-            .map_err(|e| format!("cannot run {} -m timbertruck.plots: {e}", o.python.display()))?;
-        fs::remove_dir_all(plot_data(&o)).ok();
-        if !out.status.success() {
-            return Err(format!("plotting failed: {}", String::from_utf8_lossy(&out.stderr)));
-        }
-        plots = String::from_utf8_lossy(&out.stdout).lines().map(str::to_string).collect();
+        plots = draw_plots(&o)?;
     }
     let md = report(&o, &results, &plots);
     fs::write(o.out.join("report.md"), &md).map_err(|e| e.to_string())?;
@@ -427,6 +423,38 @@ pub fn cmd(args: &[String]) -> Result {
         plots.len()
     );
     Ok(())
+}
+
+/// What `timbertruck.plots` exits with when matplotlib is missing (the package's `plots`
+/// extra); `plots.py` says so too.
+const PLOTS_EXTRA_MISSING: i32 = 3;
+
+/// Draws the plots with the Python package; returns their file names. Without a Python that
+/// has the package and its `plots` extra (a release archive used on its own) the report is
+/// written without them, and the message says what to install; a failure of the plotting
+/// itself is an error.
+fn draw_plots(o: &Options) -> Result<Vec<String>> {
+    let out = std::process::Command::new(&o.python).args(["-m", "timbertruck.plots"]).arg(&o.out).arg(o.span.to_string()).arg(plot_data(o)).output();
+    fs::remove_dir_all(plot_data(o)).ok();
+    let skip = |why: String| {
+        eprintln!("plots skipped: {why}; they need the timbertruck Python package with its plots extra (pip install \"timbertruck[plots]\"; --python names that Python, --no-plots skips the plots)");
+        Ok(Vec::new())
+    };
+    let out = match out {
+        Ok(out) => out,
+        Err(e) => return skip(format!("cannot run {}: {e}", o.python.display())),
+    };
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    if out.status.code() == Some(PLOTS_EXTRA_MISSING) {
+        return skip(format!("{} has no matplotlib", o.python.display()));
+    }
+    if !out.status.success() && stderr.contains("No module named 'timbertruck'") {
+        return skip(format!("{} has no timbertruck package", o.python.display()));
+    }
+    if !out.status.success() {
+        return Err(format!("plotting failed: {stderr}"));
+    }
+    Ok(String::from_utf8_lossy(&out.stdout).lines().map(str::to_string).collect())
 }
 
 fn report(o: &Options, results: &[(String, String, f64, String, bool, Vec<AxleResult>)], plots: &[String]) -> String {

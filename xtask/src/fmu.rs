@@ -57,9 +57,29 @@ fn bridge_product() -> Product {
     }
 }
 
+/// The Python package's version module: Cargo.toml's version, which the wheel's metadata
+/// takes (python/pyproject.toml reads it) and `timbertruck.__version__` gives.
+pub fn python_version_module() -> String {
+    format!(
+        "\"\"\"The product's version: Cargo.toml's, written here by `cargo xtask md` (do not edit).\"\"\"\n\n__version__ = \"{}\"\n",
+        timbertruck::sim::bundle::VERSION
+    )
+}
+
+/// Where [`python_version_module`] is checked in.
+pub fn python_version_path() -> PathBuf {
+    root().join("python/timbertruck/_version.py")
+}
+
 /// Writes modelDescription/{modelDescription,Bridge}.xml and modelDescription/fmi3/ where they
-/// differ from the generated text; returns the truck's FMI 2.0 description.
+/// differ from the generated text, and the Python package's version module; returns the
+/// truck's FMI 2.0 description.
 pub fn write_model_description() -> Result<String> {
+    let (path, text) = (python_version_path(), python_version_module());
+    if fs::read_to_string(&path).ok().as_deref() != Some(text.as_str()) {
+        fs::write(&path, &text).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+        eprintln!("updated {}", path.strip_prefix(root()).unwrap_or(&path).display());
+    }
     let mut first = None;
     for p in [truck(), bridge_product()] {
         let xml = write_checked_in(&p, Standard::Fmi2)?;
@@ -355,6 +375,12 @@ pub fn cmd(args: &[String]) -> Result {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// One version: the Python package's (and so the wheel's metadata) is Cargo.toml's.
+    #[test]
+    fn python_version_module_is_cargo_version() {
+        assert_eq!(fs::read_to_string(python_version_path()).unwrap(), python_version_module(), "run `cargo xtask md`");
+    }
 
     #[test]
     fn archive_is_reproducible() {

@@ -24,7 +24,7 @@ pub fn cmd(command: &str, args: &[String]) -> Result {
         if matches!(command, "study" | "run") {
             // The Rust commands' help names their --fmu and --python, which this passes.
             let out = c.args(args).output().map_err(|e| format!("cannot run {}: {e}", cli.display()))?;
-            let text = String::from_utf8_lossy(&out.stdout).replace(&format!("timbertruck {command} --fmu TimberTruck.fmu"), &format!("cargo xtask {command}"));
+            let text = String::from_utf8_lossy(&out.stdout).replace(&format!("timbertruck {command} [--fmu TimberTruck.fmu]"), &format!("cargo xtask {command}"));
             for line in text.lines().filter(|l| !l.trim_start().starts_with("--fmu") && !l.trim_start().starts_with("--python")) {
                 println!("{line}");
             }

@@ -1,6 +1,7 @@
 //! Project tasks: `cargo xtask <command>`.
 
 mod bench;
+mod dist;
 mod fmu;
 mod launch;
 mod portable;
@@ -12,7 +13,8 @@ use std::process::ExitCode;
 const USAGE: &str = "usage: cargo xtask <command>
   fmu     build linux64 and win64 binaries and write target/fmu/TimberTruck.fmu and Bridge.fmu
           (--host-only: this platform's binary only)
-  md      write modelDescription/*.xml from the variable tables
+  dist    the release in target/dist: Linux and Windows archives, wheels, SHA256SUMS
+  md      write modelDescription/*.xml (and the Python package's _version.py) from the tables
   test    every test: Rust unit and integration tests, the FMU, the Python (fmpy) tests
   bench   steps per second through the C ABI, against the arithmetic floor (`bench roads`)
   cli     build the `timbertruck` command and print its path
@@ -28,6 +30,7 @@ fn main() -> ExitCode {
     let rest = args.get(1..).unwrap_or(&[]);
     let result = match args.first().map(String::as_str) {
         Some("fmu") => fmu::cmd(rest),
+        Some("dist") => dist::cmd(rest),
         Some("md") => fmu::write_model_description().map(|_| ()),
         Some(c @ ("run" | "study" | "bridge" | "montecarlo" | "modes")) => launch::cmd(c, rest),
         Some("cli") => launch::cli_path().map(|p| println!("{}", p.display())),

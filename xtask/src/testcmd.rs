@@ -5,7 +5,7 @@
 use std::path::PathBuf;
 use std::process::Command;
 
-use crate::fmu;
+use crate::{dist, fmu};
 use crate::util::{cargo, pinned_venv, root, run, Result};
 
 /// The venv of the Python tests and product scripts, with the pins of
@@ -25,9 +25,27 @@ pub fn venv_python() -> Result<PathBuf> {
     Ok(python)
 }
 
+/// Builds the release twice and fails unless both give the same bytes; returns its folder.
+fn reproducible_dist() -> Result<std::path::PathBuf> {
+    let sums = |files: &[std::path::PathBuf]| -> Result<Vec<(std::path::PathBuf, Vec<u8>)>> {
+        files.iter().map(|f| std::fs::read(f).map(|b| (f.clone(), b)).map_err(|e| e.to_string())).collect()
+    };
+    let first = sums(&dist::build()?)?;
+    let second = sums(&dist::build()?)?;
+    for ((f, a), (_, b)) in first.iter().zip(&second) {
+        if a != b {
+            return Err(format!("cargo xtask dist is not reproducible: {} differs between two builds", f.display()));
+        }
+    }
+    eprintln!("the release was built twice with the same bytes");
+    Ok(dist::dist_dir())
+}
+
 pub fn cmd(args: &[String]) -> Result {
     let pytest_args: Vec<&String> = args.iter().collect();
-    let fmu = fmu::build(false)?;
+    // The release (which builds the FMUs and the command first), built once for the tests.
+    let dist = reproducible_dist()?;
+    let fmu = fmu::fmu_path();
     run(cargo().args(["test", "--workspace"]).env("TIMBERTRUCK_FMU", &fmu))?;
     let python = venv_python()?;
     // The master the product ships, for the test that reads its glibc symbol versions.
@@ -37,6 +55,7 @@ pub fn cmd(args: &[String]) -> Result {
         .args(["-m", "pytest", "-q", "-p", "no:cacheprovider"])
         .args(pytest_args)
         .env("TIMBERTRUCK_FMU", &fmu)
+        .env("TIMBERTRUCK_DIST", &dist)
         .env("TIMBERTRUCK_MASTER", &master))?;
     eprintln!("all tests passed");
     Ok(())
