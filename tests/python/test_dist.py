@@ -340,3 +340,33 @@ def test_the_windows_archive_under_wine_equals_linux(dist, tmp_path):
             a = np.genfromtxt(stats_w, delimiter=",", skip_header=1)
             b = np.genfromtxt(linux / "out" / f"{case}.stats.csv", delimiter=",", skip_header=1)
             assert np.allclose(a, b, rtol=1e-12, atol=0, equal_nan=True), case
+
+
+def readme_block(marker, lang):
+    text = (ROOT / "README.md").read_text()
+    return re.search(rf"{re.escape(marker)}.*?```{lang}\n(.*?)```", text, re.S).group(1)
+
+
+def test_the_readme_install_example_runs_on_the_installed_fmu(venv, tmp_path):
+    code = readme_block("<!-- example: tests/python/test_dist.py runs this block", "python")
+    out = in_venv(venv, ["python", "-c", code], tmp_path).stdout
+    peak = float(re.search(r"truck rear axle group: ([0-9.]+) kN at most over the bump", out).group(1))
+    # The rear axle group (138 kN static at full load) at least doubles on the report's bump.
+    assert peak > 2 * 138.0, out
+
+
+def test_the_readme_omsimulator_script_runs_on_the_archive(dist, tmp_path):
+    import importers
+    if importers.binary("omsimulator") is None:
+        pytest.skip(importers.skip_reason("omsimulator"))
+    with tarfile.open(dist / LINUX_ARCHIVE) as t:
+        t.extractall(tmp_path, filter="data")
+    folder = tmp_path / f"timbertruck-{VERSION}-x86_64-linux"
+    lua = readme_block("**OMSimulator**", "lua")
+    for system in ("oms_system_wc", "oms_system_sc"):
+        (folder / "run.lua").write_text(lua.replace("oms_system_wc", system))
+        (folder / "truck.csv").unlink(missing_ok=True)
+        log = importers._run([importers.binary("omsimulator"), "run.lua"], folder)
+        assert "error" not in log.lower(), log[-2000:]
+        run = importers.read_csv(folder / "truck.csv", prefix="m.root.truck.")
+        assert run.time[-1] == pytest.approx(4.0) and run.force[1].max() > 2 * 138e3, system
