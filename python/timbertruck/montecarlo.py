@@ -2,8 +2,9 @@
 spans, on Dask — an embedded local cluster by default, an existing cluster by address, or
 in-process (`--scheduler serial`, the reference).
 
-A case is the truck on one ISO 8608 road realisation (road_seed = realisation, so every speed,
-load and span of a realisation meets the same road). It first drives an approach long enough
+A case is the truck on one ISO 8608 road realisation (road_seed = realisation; the FMU's road
+is a function of the class, the seed and the road coordinate alone, so every speed, load and
+span of a realisation meets the same road, and classes differ by their factor only). It first drives an approach long enough
 for its free response to die out (the slowest mode decayed to e^-7 of its start), then:
 - span 0 (road only): `--duration` seconds with the FMU's own force statistics (F1_max …
   t_off4, sampled at every internal step), one fmi2DoStep for the whole case;
@@ -449,9 +450,12 @@ def cost(c):
 
 def chunks(cases, target=0.3):
     """Chunks of about `target` seconds of work (small enough to balance the workers, large
-    enough that Dask's per-task cost, ~1 ms, does not matter), one kind each, in case order."""
+    enough that Dask's per-task cost, ~1 ms, does not matter), one kind each. Ordered by kind
+    and realisation (case order within): the FMU computes a seed's road once per process and
+    keeps the last two, so the cases of one realisation — every class, speed, load and span —
+    share it within a chunk."""
     out, cur, total, kind = [], [], 0.0, None
-    for c in cases:
+    for c in sorted(cases, key=lambda c: (c["span"] > 0, c["realisation"])):
         k = c["span"] > 0
         dc = cost(c)
         if cur and (k != kind or total + dc > target):

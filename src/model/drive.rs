@@ -15,8 +15,10 @@ use super::ModelError;
 /// Spacing along the road of the nodes between which the built-in road is interpolated
 /// linearly in time, m. 5 mm: the half-sine bump's chord error is 0.1 % of its height.
 pub const ROAD_DX: f64 = 0.005;
-/// Node spacing on an ISO 8608 road: its own grid (`road::ISO_DX`, 20 mm), on which it is
-/// generated and linear between; finer nodes would resolve only that interpolation.
+/// Node spacing on an ISO 8608 road: its own grid spacing (`road::ISO_DX`, 20 mm), on which it
+/// is generated and linear between; finer nodes would resolve only that interpolation. (The
+/// nodes follow the vehicle: axle group i's lie at x_start − s_i + k·20 mm, the road's grid at
+/// j·20 mm.)
 pub const ISO_NODE_DX: f64 = super::road::ISO_DX;
 /// Longest internal step, s: a contact event shorter than this could be stepped over, and the
 /// force statistics sample at least this often.
@@ -65,14 +67,13 @@ pub struct ContactEvent {
     pub lands: bool,
 }
 
-/// Without a stop time, a road that must be built ahead (ISO 8608) and the time events of
-/// Model Exchange cover this long, s (10 minutes; beyond it the road is level).
+/// Without a stop time, the time events of Model Exchange cover this long, s (10 minutes).
 pub const HORIZON: f64 = 600.0;
 
 impl RoadInput {
-    /// The road of the parameters and settings, for an experiment from `start_time` (to
-    /// `stop_time`, if given); `resource_dir`: where a profile file's name is looked up.
-    pub fn from_settings(p: &Params, st: &Settings, start_time: f64, stop_time: Option<f64>, resource_dir: Option<&std::path::Path>) -> Result<RoadInput, String> {
+    /// The road of the parameters and settings, for an experiment from `start_time`;
+    /// `resource_dir`: where a profile file's name is looked up.
+    pub fn from_settings(p: &Params, st: &Settings, start_time: f64, resource_dir: Option<&std::path::Path>) -> Result<RoadInput, String> {
         let kind = RoadKind::from_code(st.road_profile).ok_or_else(|| format!("road_profile = {} is not a road", st.road_profile))?;
         let profile = match kind {
             RoadKind::Flat => Profile::Flat,
@@ -80,14 +81,8 @@ impl RoadInput {
             RoadKind::Step => Profile::Step { x: p.step_x, height: p.step_height },
             RoadKind::Plank => Profile::Plank { x: p.plank_x, width: p.plank_width, height: p.plank_height },
             RoadKind::Sine => Profile::Sine { wavelength: p.sine_wavelength, amplitude: p.sine_amplitude },
-            RoadKind::Iso8608 => {
-                // As long as the run: from behind the last axle to ahead of the front at the
-                // stop time (HORIZON without one).
-                let duration = stop_time.map(|s| s - start_time).unwrap_or(HORIZON).max(0.0);
-                let from = p.x_start - p.s4 - p.contact_length - 1.0;
-                let length = p.Vx * duration + p.s4 + 2.0 * p.contact_length + 2.0;
-                Profile::Table(road::iso8608(st.iso_class as u32, st.road_seed as u32 as u64, from, length))
-            }
+            // The class, the seed and the road coordinate alone define it (nothing of the run).
+            RoadKind::Iso8608 => Profile::Iso(road::iso8608(st.iso_class as u32, st.road_seed as u32 as u64)?),
             RoadKind::File => {
                 let path = road::resolve_profile_path(&st.profile_file, resource_dir);
                 Profile::Table(road::read_profile_file(&path).map_err(|e| e.to_string())?)
@@ -644,14 +639,14 @@ mod tests {
     fn profiles() -> Vec<(&'static str, Profile, f64)> {
         let p = Params::default();
         // A profile file's shape: level, a 25 mm ramp over 0.3 m, level, a 20 mm drop.
-        let file = Tabulated::new(vec![0.0, 8.6, 8.9, 9.5, 9.52, 40.0], vec![0.0, 0.0, 0.025, 0.025, 0.005, 0.005], false);
+        let file = Tabulated::new(vec![0.0, 8.6, 8.9, 9.5, 9.52, 40.0], vec![0.0, 0.0, 0.025, 0.025, 0.005, 0.005]);
         vec![
             ("flat", Profile::Flat, ROAD_DX),
             ("bump", Profile::Bump { x: p.bump_x, width: p.bump_width, height: p.bump_height }, ROAD_DX),
             ("step", Profile::Step { x: p.step_x - 10.0, height: p.step_height }, ROAD_DX),
             ("plank", Profile::Plank { x: p.plank_x, width: p.plank_width, height: p.plank_height }, ROAD_DX),
             ("sine", Profile::Sine { wavelength: p.sine_wavelength, amplitude: p.sine_amplitude }, ROAD_DX),
-            ("iso", Profile::Table(road::iso8608(6, 11, -30.0, 120.0)), ISO_NODE_DX),
+            ("iso", Profile::Iso(road::iso8608(6, 11).unwrap()), ISO_NODE_DX),
             ("file", Profile::Table(file), ROAD_DX),
         ]
     }
@@ -755,7 +750,7 @@ mod tests {
     fn a_long_run_of_fractional_steps_does_not_drift() {
         let (vx, h) = (25.0, 2e-3);
         let p = Params { Vx: vx, ..Params::default() };
-        let drive = RoadInput { profile: Profile::Table(road::iso8608(3, 3, -30.0, 1600.0)), contact_length: 0.0, vx, x_start: 0.0, t0: 0.0, offsets: p.axle_offsets(), node_dx: ISO_NODE_DX };
+        let drive = RoadInput { profile: Profile::Iso(road::iso8608(3, 3).unwrap()), contact_length: 0.0, vx, x_start: 0.0, t0: 0.0, offsets: p.axle_offsets(), node_dx: ISO_NODE_DX };
         let mut out = Vec::new();
         for reference in [true, false] {
             let mut truck = Truck::new(p.clone()).unwrap();

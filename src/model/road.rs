@@ -7,6 +7,7 @@
 use std::f64::consts::PI;
 use std::fmt;
 use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex, Weak};
 
 /// The report's speed bump (appendix D.1): a half sine of `height` over `width`, starting at
 /// `start`.
@@ -56,8 +57,6 @@ pub struct Tabulated {
     h: Vec<f64>,
     /// ∫ from x_0 to x_k of the profile.
     cum: Vec<f64>,
-    /// Uniform spacing, if the points are equally spaced (index by division, not search).
-    dx: Option<f64>,
 }
 
 /// A table's kink counts as a breakpoint where a straight stretch of at least this length
@@ -90,22 +89,18 @@ impl Tabulated {
     }
 
     /// Points must be strictly increasing in x, at least two, all finite (callers check).
-    pub fn new(x: Vec<f64>, h: Vec<f64>, uniform: bool) -> Self {
+    pub fn new(x: Vec<f64>, h: Vec<f64>) -> Self {
         let mut cum = Vec::with_capacity(x.len());
         cum.push(0.0);
         for k in 1..x.len() {
             cum.push(cum[k - 1] + 0.5 * (h[k] + h[k - 1]) * (x[k] - x[k - 1]));
         }
-        let dx = uniform.then(|| (x[x.len() - 1] - x[0]) / (x.len() - 1) as f64);
-        Self { x, h, cum, dx }
+        Self { x, h, cum }
     }
 
     fn segment(&self, x: f64) -> usize {
         let n = self.x.len();
-        match self.dx {
-            Some(dx) => (((x - self.x[0]) / dx).floor().max(0.0) as usize).min(n - 2),
-            None => self.x.partition_point(|&xk| xk <= x).clamp(1, n - 1) - 1,
-        }
+        self.x.partition_point(|&xk| xk <= x).clamp(1, n - 1) - 1
     }
 
     pub fn height(&self, x: f64) -> f64 {
@@ -115,14 +110,6 @@ impl Tabulated {
         }
         if x >= self.x[n - 1] {
             return self.h[n - 1];
-        }
-        if let Some(dx) = self.dx {
-            // Uniform grid (the ISO road, evaluated at every internal step): no search, and
-            // u > 0 here, so truncation is the floor (no libm call).
-            let u = (x - self.x[0]) / dx;
-            let k = (u as usize).min(n - 2);
-            let s = u - k as f64;
-            return self.h[k] + s * (self.h[k + 1] - self.h[k]);
         }
         let k = self.segment(x);
         let s = (x - self.x[k]) / (self.x[k + 1] - self.x[k]);
@@ -150,11 +137,6 @@ impl Tabulated {
 
     pub fn is_empty(&self) -> bool {
         self.x.is_empty()
-    }
-
-    /// Root mean square of the heights, m.
-    pub fn rms(&self) -> f64 {
-        (self.h.iter().map(|v| v * v).sum::<f64>() / self.h.len() as f64).sqrt()
     }
 }
 
@@ -226,7 +208,9 @@ pub enum Profile {
     Plank { x: f64, width: f64, height: f64 },
     /// `amplitude · sin(2π x / wavelength)`.
     Sine { wavelength: f64, amplitude: f64 },
-    /// Tabulated: an ISO 8608 road or a profile file.
+    /// An ISO 8608 random road.
+    Iso(IsoRoad),
+    /// Tabulated: a profile file.
     Table(Tabulated),
 }
 
@@ -248,6 +232,7 @@ impl Profile {
                 }
             }
             Profile::Sine { wavelength, amplitude } => amplitude * (2.0 * PI * x / wavelength).sin(),
+            Profile::Iso(r) => r.height(x),
             Profile::Table(t) => t.height(x),
         }
     }
@@ -259,13 +244,13 @@ impl Profile {
             Profile::Step { x, .. } => vec![*x],
             Profile::Plank { x, width, .. } => vec![*x, x + width],
             Profile::Table(t) => t.kinks(STRAIGHT_RUN),
-            Profile::Flat | Profile::Sine { .. } => Vec::new(),
+            Profile::Flat | Profile::Sine { .. } | Profile::Iso(_) => Vec::new(),
         }
     }
 
     /// Whether the road a tyre of contact length `lc` sees is straight (affine in x) over the
     /// whole of [a, b]: there the road nodes carry no kink and a step may run across them.
-    /// Conservative: a sine or a table (an ISO road, a profile file) is never straight.
+    /// Conservative: a sine, an ISO road or a table (a profile file) is never straight.
     pub fn straight(&self, a: f64, b: f64, lc: f64) -> bool {
         // Closed, with a margin: a node sampled exactly at a jump already has the new level
         // (and a road position is computed with rounding), so an interval that only touches
@@ -277,7 +262,7 @@ impl Profile {
             Profile::Bump { x, width, .. } => b < *x || a > x + width,
             Profile::Step { x, .. } => b < *x || a > *x,
             Profile::Plank { x, width, .. } => b < *x || a > x + width || (a > *x && b < x + width),
-            Profile::Sine { .. } | Profile::Table(_) => false,
+            Profile::Sine { .. } | Profile::Iso(_) | Profile::Table(_) => false,
         }
     }
 
@@ -291,7 +276,7 @@ impl Profile {
             Profile::Bump { x, width, .. } => (b < *x || a > x + width).then_some(0.0),
             Profile::Step { x, height } => (b < *x).then_some(0.0).or((a > *x).then_some(*height)),
             Profile::Plank { x, width, height } => (b < *x || a > x + width).then_some(0.0).or((a > *x && b < x + width).then_some(*height)),
-            Profile::Sine { .. } | Profile::Table(_) => None,
+            Profile::Sine { .. } | Profile::Iso(_) | Profile::Table(_) => None,
         }
     }
 
@@ -306,6 +291,7 @@ impl Profile {
             Profile::Step { x: x0, height } => height * (x - x0).max(0.0),
             Profile::Plank { x: x0, width, height } => height * ((x - x0).max(0.0) - (x - x0 - width).max(0.0)),
             Profile::Sine { wavelength, amplitude } => -amplitude * wavelength / (2.0 * PI) * (2.0 * PI * x / wavelength).cos(),
+            Profile::Iso(r) => r.integral(x),
             Profile::Table(t) => t.integral(x),
         }
     }
@@ -338,36 +324,170 @@ impl SplitMix64 {
     }
 }
 
-/// An ISO 8608 random road of `class` (1 = A … 8 = H) covering [x_from, x_from + length]:
-/// a sum of cosines with amplitudes `sqrt(2·Gd(n)·Δn)` at the frequencies `k·Δn` of the band
-/// (Δn = 1/period, the period at least the length) and phases from `seed`, evaluated by an
-/// inverse FFT on a grid of [`ISO_DX`].
-pub fn iso8608(class: u32, seed: u64, x_from: f64, length: f64) -> Tabulated {
-    let needed = (length / ISO_DX).ceil() as usize + 2;
-    let m = needed.next_power_of_two().max(1024);
-    let period = m as f64 * ISO_DX;
-    let dn = 1.0 / period;
-    let gd0 = iso8608_gd0(class);
+/// Points of an ISO 8608 road's period: 2²⁰ on the [`ISO_DX`] grid.
+pub const ISO_POINTS: usize = 1 << 20;
+/// Period of an ISO 8608 road, m: 20 971.52 m, more than ten minutes of driving at 126 km/h.
+pub const ISO_PERIOD: f64 = ISO_POINTS as f64 * ISO_DX;
+
+/// The class-A road of one seed over one period: heights at `j·ISO_DX` and their running
+/// integral (trapezoid, `cum[j]` from 0 to `j·ISO_DX`, `ISO_POINTS + 1` values).
+struct IsoBase {
+    h: Vec<f64>,
+    cum: Vec<f64>,
+}
+
+/// An ISO 8608 random road: a function of the class, the seed and the road coordinate alone.
+///
+/// It is one realisation of the class's spectrum, periodic with [`ISO_PERIOD`] and anchored at
+/// x = 0: the sum of cosines `Σ a_k·cos(2π n_k x + φ_k)` at the frequencies `n_k = k/ISO_PERIOD`
+/// of the band [`ISO_BAND`], amplitudes `a_k = sqrt(2·Gd(n_k)·Δn)` (Δn = 1/ISO_PERIOD), the
+/// phases φ_k drawn from the seed in the order of k, evaluated by an inverse FFT at the grid
+/// points `j·ISO_DX` and linear in between. Nothing of a run enters it — not the start
+/// position, the speed, the stop time or the run's length — so every run of a seed, in any
+/// tool, drives the same road. Classes differ by a factor only (B = 2·A, C = 4·A, … exactly),
+/// so the grid of a seed is computed once, at class A, and shared: by every instance of the
+/// process that drives that seed (held while one does) and by the next ones (the last
+/// [`ISO_CACHED`] seeds are kept).
+#[derive(Clone)]
+pub struct IsoRoad {
+    class: u32,
+    seed: u64,
+    /// 2^(class − 1): the class's amplitude over class A's (Gd(n0) = 16·4^(class−1)).
+    scale: f64,
+    base: Arc<IsoBase>,
+}
+
+/// Seeds whose class-A grid is kept after the last instance that drove it is gone (a Monte
+/// Carlo worker runs a realisation's speeds, loads and spans one after another): 2 × 16 MB.
+pub const ISO_CACHED: usize = 2;
+
+static ISO_CACHE: Mutex<Vec<(u64, Weak<IsoBase>)>> = Mutex::new(Vec::new());
+static ISO_KEPT: Mutex<Vec<(u64, Arc<IsoBase>)>> = Mutex::new(Vec::new());
+
+impl PartialEq for IsoRoad {
+    fn eq(&self, other: &Self) -> bool {
+        self.class == other.class && self.seed == other.seed
+    }
+}
+
+impl fmt::Debug for IsoRoad {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "IsoRoad {{ class: {}, seed: {} }}", self.class, self.seed)
+    }
+}
+
+/// The ISO 8608 road of `class` (1 = A … 8 = H) and `seed`; see [`IsoRoad`].
+pub fn iso8608(class: u32, seed: u64) -> Result<IsoRoad, String> {
+    Ok(IsoRoad { class, seed, scale: 2f64.powi(class as i32 - 1), base: iso_base(seed)? })
+}
+
+/// The class-A grid of `seed`: shared with a live road of the same seed, or kept from a recent
+/// one, or computed. A poisoned lock is taken as it is (the lists stay consistent: each
+/// change is one push or one removal).
+fn iso_base(seed: u64) -> Result<Arc<IsoBase>, String> {
+    let kept = |seed: u64| -> Option<Arc<IsoBase>> {
+        let mut kept = ISO_KEPT.lock().unwrap_or_else(|e| e.into_inner());
+        let at = kept.iter().position(|(s, _)| *s == seed)?;
+        let hit = kept.remove(at);
+        let base = hit.1.clone();
+        kept.insert(0, hit);
+        Some(base)
+    };
+    let live = |seed: u64| -> Option<Arc<IsoBase>> {
+        let mut live = ISO_CACHE.lock().unwrap_or_else(|e| e.into_inner());
+        live.retain(|(_, w)| w.strong_count() > 0);
+        live.iter().find(|(s, _)| *s == seed).and_then(|(_, w)| w.upgrade())
+    };
+    if let Some(b) = kept(seed).or_else(|| live(seed)) {
+        return Ok(keep(seed, b));
+    }
+    let b = Arc::new(iso_grid(seed)?);
+    ISO_CACHE.lock().unwrap_or_else(|e| e.into_inner()).push((seed, Arc::downgrade(&b)));
+    Ok(keep(seed, b))
+}
+
+/// Puts `seed` first among the kept grids, dropping the oldest beyond [`ISO_CACHED`].
+fn keep(seed: u64, base: Arc<IsoBase>) -> Arc<IsoBase> {
+    let mut kept = ISO_KEPT.lock().unwrap_or_else(|e| e.into_inner());
+    kept.retain(|(s, _)| *s != seed);
+    kept.insert(0, (seed, base.clone()));
+    kept.truncate(ISO_CACHED);
+    base
+}
+
+/// One period of the class-A road of `seed` (see [`IsoRoad`]).
+fn iso_grid(seed: u64) -> Result<IsoBase, String> {
+    let m = ISO_POINTS;
+    let dn = 1.0 / ISO_PERIOD;
+    let gd0 = iso8608_gd0(1);
     let mut rng = SplitMix64(seed ^ 0x5444_5452_4f41_4400); // "TTROAD"
-    let mut spectrum = vec![rustfft::num_complex::Complex::new(0.0, 0.0); m];
-    for (k, bin) in spectrum.iter_mut().enumerate().take(m / 2).skip(1) {
+    // The half spectrum of a real inverse FFT (realfft: an FFT of m/2 points): bins 0..=m/2,
+    // h_j = X_0 + 2·Re Σ_{0<k<m/2} X_k·e^{2πi k j/m} + X_{m/2}·(−1)^j, so X_k = amp·e^{iφ}/2
+    // gives h_j = Σ amp·cos(2π k j/m + φ).
+    let mut spectrum = vec![realfft::num_complex::Complex::new(0.0, 0.0); m / 2 + 1];
+    let (k_lo, k_hi) = ((ISO_BAND.0 / dn).ceil() as usize, ((ISO_BAND.1 / dn).floor() as usize).min(m / 2 - 1));
+    for (k, bin) in spectrum.iter_mut().enumerate().take(k_hi + 1).skip(k_lo) {
         let n = k as f64 * dn;
         let phase = 2.0 * PI * rng.next_f64();
-        if n < ISO_BAND.0 || n > ISO_BAND.1 {
-            continue;
-        }
-        let gd = gd0 * (n / 0.1).powi(-2);
-        let amp = (2.0 * gd * dn).sqrt();
-        // h(x_j) = Σ amp·cos(2π n x_j + φ) = Re Σ amp·e^{iφ}·e^{2πi k j / m}
-        *bin = rustfft::num_complex::Complex::from_polar(amp, phase);
+        let amp = (2.0 * gd0 * (n / 0.1).powi(-2) * dn).sqrt();
+        *bin = realfft::num_complex::Complex::from_polar(0.5 * amp, phase);
     }
-    // One planner per thread: a Monte Carlo run builds thousands of roads of the same length.
-    thread_local!(static PLANNER: std::cell::RefCell<rustfft::FftPlanner<f64>> = std::cell::RefCell::new(rustfft::FftPlanner::new()));
+    thread_local!(static PLANNER: std::cell::RefCell<realfft::RealFftPlanner<f64>> = std::cell::RefCell::new(realfft::RealFftPlanner::new()));
     let fft = PLANNER.with(|p| p.borrow_mut().plan_fft_inverse(m));
-    fft.process(&mut spectrum);
-    let x: Vec<f64> = (0..m).map(|j| x_from + j as f64 * ISO_DX).collect();
-    let h: Vec<f64> = spectrum.iter().map(|c| c.re).collect();
-    Tabulated::new(x, h, true)
+    let mut h = vec![0.0; m];
+    // Fails only on lengths other than the plan's, or bins 0 and m/2 not real (here zero).
+    fft.process(&mut spectrum, &mut h).map_err(|e| format!("the ISO 8608 road of seed {seed}: {e}"))?;
+    drop(spectrum);
+    let mut cum = Vec::with_capacity(m + 1);
+    cum.push(0.0);
+    for j in 0..m {
+        cum.push(cum[j] + 0.5 * (h[j] + h[(j + 1) % m]) * ISO_DX);
+    }
+    Ok(IsoBase { h, cum })
+}
+
+impl IsoRoad {
+    /// The grid interval holding x: its index in the period, the number of whole periods
+    /// before it, and x's fraction of the interval.
+    #[inline]
+    fn locate(x: f64) -> (usize, i64, f64) {
+        let u = x / ISO_DX;
+        // floor without a libm call (this runs at every road node)
+        let mut k = u as i64;
+        if (k as f64) > u {
+            k -= 1;
+        }
+        let s = u - k as f64;
+        (k.rem_euclid(ISO_POINTS as i64) as usize, k.div_euclid(ISO_POINTS as i64), s)
+    }
+
+    pub fn height(&self, x: f64) -> f64 {
+        let (j, _, s) = Self::locate(x);
+        let h = &self.base.h;
+        let (a, b) = (h[j], h[(j + 1) & (ISO_POINTS - 1)]);
+        self.scale * (a + s * (b - a))
+    }
+
+    /// ∫ from 0 to x, m².
+    pub fn integral(&self, x: f64) -> f64 {
+        let (j, periods, s) = Self::locate(x);
+        let (h, cum) = (&self.base.h, &self.base.cum);
+        let (a, b) = (h[j], h[(j + 1) & (ISO_POINTS - 1)]);
+        self.scale * (periods as f64 * cum[ISO_POINTS] + cum[j] + ISO_DX * s * (a + 0.5 * s * (b - a)))
+    }
+
+    /// Root mean square of the heights over a period, m.
+    pub fn rms(&self) -> f64 {
+        self.scale * (self.base.h.iter().map(|v| v * v).sum::<f64>() / ISO_POINTS as f64).sqrt()
+    }
+
+    pub fn class(&self) -> u32 {
+        self.class
+    }
+
+    pub fn seed(&self) -> u64 {
+        self.seed
+    }
 }
 
 /// Why a profile file was refused.
@@ -429,7 +549,7 @@ pub fn read_profile_file(path: &Path) -> Result<Tabulated, ProfileFileError> {
     if xs.len() < 2 {
         return Err(ProfileFileError(format!("profile file {name}: needs at least two points, has {}", xs.len())));
     }
-    Ok(Tabulated::new(xs, hs, false))
+    Ok(Tabulated::new(xs, hs))
 }
 
 #[cfg(test)]
@@ -463,7 +583,7 @@ mod tests {
     /// Each antiderivative against a fine midpoint sum of the height.
     #[test]
     fn integrals_match_quadrature() {
-        let tab = Tabulated::new(vec![0.0, 1.0, 1.5, 4.0], vec![0.0, 0.02, -0.01, 0.05], false);
+        let tab = Tabulated::new(vec![0.0, 1.0, 1.5, 4.0], vec![0.0, 0.02, -0.01, 0.05]);
         let profiles = [
             Profile::Bump { x: 1.0, width: 0.5, height: 0.1 },
             Profile::Step { x: 1.2, height: 0.03 },
@@ -492,13 +612,48 @@ mod tests {
 
     #[test]
     fn iso_road_has_the_class_rms_and_is_reproducible() {
-        // ISO 8608 class A over 0.011–2.83 cycles/m: 3.81 mm.
-        let a = iso8608(1, 7, 0.0, 5000.0);
-        assert!((a.rms() - 3.81e-3).abs() < 0.15e-3, "rms {}", a.rms());
-        assert_eq!(a, iso8608(1, 7, 0.0, 5000.0));
-        let c = iso8608(3, 7, 0.0, 5000.0);
-        assert!((c.rms() / a.rms() - 4.0).abs() < 1e-9, "class C is 4× class A for the same seed");
-        assert_ne!(a, iso8608(1, 8, 0.0, 5000.0));
+        // ISO 8608 class A over 0.011–2.83 cycles/m: ∫ Gd dn = 16e-6·0.01·(1/0.011 − 1/2.83),
+        // 3.81 mm rms. Over a whole period the road's mean square is the sum of a_k²/2, the
+        // Riemann sum of that integral on the lines k/ISO_PERIOD (4.8e-5 cycles/m apart).
+        let exact = (16e-6 * 0.01 * (1.0 / ISO_BAND.0 - 1.0 / ISO_BAND.1)).sqrt();
+        assert!((exact - 3.81e-3).abs() < 0.005e-3, "{exact}");
+        let a = iso8608(1, 7).unwrap();
+        assert!((a.rms() / exact - 1.0).abs() < 2e-3, "rms {} against {exact}", a.rms());
+        assert_eq!(a, iso8608(1, 7).unwrap());
+        let again = iso8608(1, 7).unwrap();
+        let c = iso8608(3, 7).unwrap();
+        let b = iso8608(1, 8).unwrap();
+        let mut differ = 0.0f64;
+        for k in 0..20_000 {
+            let x = -50.0 + k as f64 * 0.0137;
+            assert_eq!(a.height(x), again.height(x));
+            assert_eq!(c.height(x), 4.0 * a.height(x), "class C is exactly 4× class A for the same seed");
+            differ = differ.max((b.height(x) - a.height(x)).abs());
+        }
+        assert!(differ > 1e-3, "another seed is another road");
+        assert_ne!(a, b);
+    }
+
+    #[test]
+    fn iso_road_is_periodic_linear_between_grid_points_and_its_integral_is_exact() {
+        let r = iso8608(2, 3).unwrap();
+        // The same height a period on (to the rounding of x ± a period: 1.5e-11 m at 63 km,
+        // times a slope of at most 1 %).
+        for x in [-1234.567, -0.01, 0.0, 0.013, 17.2, 5000.0, ISO_PERIOD - 0.005] {
+            assert!((r.height(x + ISO_PERIOD) - r.height(x)).abs() <= 2e-13, "{x}");
+            assert!((r.height(x - 3.0 * ISO_PERIOD) - r.height(x)).abs() <= 2e-13, "{x}");
+        }
+        // At the grid points the table's value; halfway, the mean of the neighbours.
+        let (a, b) = (r.height(100.0 * ISO_DX), r.height(101.0 * ISO_DX));
+        assert!((r.height(100.5 * ISO_DX) - 0.5 * (a + b)).abs() < 1e-15);
+        // The integral against a fine midpoint sum across a negative stretch and a wrap.
+        for (lo, hi) in [(-3.0, 2.0), (ISO_PERIOD - 1.0, ISO_PERIOD + 1.5)] {
+            let n = 200_000;
+            let dx = (hi - lo) / n as f64;
+            let sum: f64 = (0..n).map(|k| r.height(lo + (k as f64 + 0.5) * dx) * dx).sum();
+            let exact = r.integral(hi) - r.integral(lo);
+            assert!((sum - exact).abs() < 1e-12, "[{lo}, {hi}]: {sum} vs {exact}");
+        }
     }
 
     #[test]

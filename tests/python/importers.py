@@ -91,7 +91,7 @@ def fmusim(fmu, workdir, interface, start_values, stop, interval, solver="cvode"
     """fmusim, CS (`interval` is the communication step) or ME (`solver` cvode or euler; euler
     takes one step per output interval)."""
     out = pathlib.Path(workdir) / f"fmusim-{interface}-{solver}-{tolerance}.csv"
-    # --set-stop-time: the ISO road is generated for the run the importer announces.
+    # --set-stop-time: fmi2SetupExperiment with the stop time (an ISO road does not depend on it).
     cmd = [binary("fmusim"), "--interface-type", interface, "--stop-time", repr(stop), "--set-stop-time",
            "--output-interval", repr(interval), "--output-file", str(out)]
     if interface == "me":

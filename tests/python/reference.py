@@ -4,6 +4,8 @@ and solved with scipy. Nothing here is taken from the Rust code."""
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from scipy.integrate import solve_ivp
 
@@ -143,3 +145,55 @@ def bump(x, start, width=0.5, height=0.1):
 def step(x, at, height=0.03):
     """The report's expansion-joint step (appendix D.2)."""
     return np.where(x >= at, height, 0.0)
+
+
+# ----- ISO 8608 roads, from the FMU documentation's definition -------------------------------
+
+ISO_DX = 0.02
+ISO_POINTS = 1 << 20
+ISO_PERIOD = ISO_POINTS * ISO_DX
+_MASK = (1 << 64) - 1
+
+
+def _splitmix64(state):
+    """SplitMix64 (Steele, Lea, Flood 2014): the next state and its 64-bit output."""
+    state = (state + 0x9E3779B97F4A7C15) & _MASK
+    z = state
+    z = ((z ^ (z >> 30)) * 0xBF58476D1CE4E5B9) & _MASK
+    z = ((z ^ (z >> 27)) * 0x94D049BB133111EB) & _MASK
+    return state, z ^ (z >> 31)
+
+
+_iso_cache = {}
+
+
+def iso_road(iso_class: int, seed: int):
+    """The ISO 8608 road of a class and seed as the FMU's documentation defines it: the sum of
+    amp_k·cos(2π k x / P + φ_k) over the lines k/P in 0.011–2.83 cycles/m, P = 2²⁰·0.02 m,
+    amp_k = √(2·Gd(n_k)·Δn) with Gd(n) = 16e-6·4^(class−1)·(n/0.1)^−2 m³, φ_k = 2π·u_k for
+    the k-th uniform draw (the top 53 bits of SplitMix64 seeded with seed ^ "TTROAD"), on the
+    grid j·0.02 m from 0, periodic. Returns the grid heights (numpy's inverse real FFT)."""
+    if seed not in _iso_cache:
+        dn = 1.0 / ISO_PERIOD
+        k_lo, k_hi = math.ceil(0.011 / dn), min(math.floor(2.83 / dn), ISO_POINTS // 2 - 1)
+        state = (seed ^ 0x544454524F414400) & _MASK  # "TTROAD\0\0"
+        phases = np.empty(k_hi - k_lo + 1)
+        for i in range(len(phases)):
+            state, z = _splitmix64(state)
+            phases[i] = 2.0 * math.pi * ((z >> 11) / float(1 << 53))
+        k = np.arange(k_lo, k_hi + 1)
+        n = k * dn
+        amp = np.sqrt(2.0 * 16e-6 * (n / 0.1) ** -2 * dn)
+        spectrum = np.zeros(ISO_POINTS // 2 + 1, dtype=complex)
+        spectrum[k] = 0.5 * amp * np.exp(1j * phases)
+        _iso_cache[seed] = np.fft.irfft(spectrum, n=ISO_POINTS, norm="forward")
+    return 2.0 ** (iso_class - 1) * _iso_cache[seed]
+
+
+def iso_height(grid, x):
+    """The road of `iso_road` at road coordinates x (m): linear between the grid points."""
+    u = np.asarray(x, float) / ISO_DX
+    k = np.floor(u)
+    s = u - k
+    j = k.astype(np.int64) % ISO_POINTS
+    return grid[j] + s * (grid[(j + 1) % ISO_POINTS] - grid[j])

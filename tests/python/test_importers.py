@@ -64,8 +64,7 @@ _reference_cache = {}
 
 def reference(fmu_path, sv, stop, h=1e-3, set_stop_time=True):
     """The FMU's own exact Co-Simulation run through fmpy, outputs every h. `set_stop_time`:
-    whether the stop time is passed to fmi2SetupExperiment (an ISO road is generated for the
-    run announced there, 600 s without one)."""
+    whether the stop time is passed to fmi2SetupExperiment, as the importer compared does."""
     key = (tuple(sorted(sv.items())), stop, h, set_stop_time)
     if key not in _reference_cache:
         r = simulate_fmu(fmu_path, fmi_type="CoSimulation", stop_time=stop, step_size=h, output_interval=h,

@@ -221,7 +221,7 @@ def test_iso_road_rms_and_reproducibility(slave):
     # is ∫Gd dn. A realisation's cosines have fixed amplitudes and random phases, so the
     # mean square of 1 km of road has that expectation for any window. One seed's mean square
     # scatters by 8 % (measured), the mean of 16 by 2 %: 5 % is 2.5 σ (the seeds are fixed,
-    # so the test is deterministic; measured −2.3 %). A spectrum off by a factor √2 in
+    # so the test is deterministic; measured +1.7 %). A spectrum off by a factor √2 in
     # amplitude would be off by 50 %.
     ms = [np.mean(ra ** 2)]
     for seed in range(12, 27):
@@ -359,3 +359,141 @@ def test_force_statistics_through_the_c_abi_against_a_1_khz_history(slave, lifto
             assert got[f"F{i + 1}_min"] >= 0.0
         assert got[f"DLC{i + 1}"] == pytest.approx(got[f"F{i + 1}_std"] / static[i], rel=1e-14)
     assert sum(got[f"t_off{i}"] for i in range(1, 5)) > 0.01, "the case must leave the road (or pull)"
+
+
+# ----- an ISO road is defined by its class, seed and road coordinate alone ----------------------
+
+ISO = {"road_profile": 5, "iso_class": 3, "road_seed": 7}
+
+
+def road_run(fmu, kind="CoSimulation", vx=20.0, stop=10.0, set_stop_time=True, h=0.01, **kw):
+    """road1 and x1 every h (the front axle group's road and coordinate), F1..F4."""
+    from fmpy import simulate_fmu
+    r = simulate_fmu(fmu, fmi_type=kind, stop_time=stop, output_interval=h, set_stop_time=set_stop_time,
+                     start_values=dict(ISO, Vx=vx), output=["road1", "x1"] + F, **kw)
+    return r["x1"], r["road1"], np.array([r[f] for f in F])
+
+
+def test_an_iso_road_is_its_class_seed_and_coordinate_alone(fmu_path, tmp_path):
+    """Three speeds, three stop times and none, CS and ME, FMI 2.0 and 3.0: the heights under
+    the front axle group equal the road of the documentation's definition (computed here with
+    numpy from the seed) at the same coordinates, to 1e-12 m. The outputs every 10 ms fall on
+    the FMU's road nodes (multiples of 20 mm at these speeds), where its road is the road
+    itself. Before the fix the road was rebuilt for each run's length: 10 m/s for 10 s and 20 m/s
+    for 5 s gave one road, 20 m/s for 10 s another, 10 m/s without a stop time a fourth."""
+    import os
+    grid = ref.iso_road(ISO["iso_class"], ISO["road_seed"])
+    fmi3 = os.path.join(os.path.dirname(fmu_path), "fmi3", "TimberTruck.fmu")
+    runs = {
+        "CS 10 m/s 10 s": road_run(fmu_path, vx=10.0, stop=10.0),
+        "CS 20 m/s 5 s": road_run(fmu_path, vx=20.0, stop=5.0),
+        "CS 20 m/s 10 s": road_run(fmu_path, vx=20.0, stop=10.0),
+        "CS 30 m/s 30 s": road_run(fmu_path, vx=30.0, stop=30.0),
+        "CS 10 m/s, no stop time": road_run(fmu_path, vx=10.0, stop=10.0, set_stop_time=False),
+        "ME 20 m/s 10 s": road_run(fmu_path, "ModelExchange", vx=20.0, stop=10.0, solver="CVode"),
+        "ME 30 m/s, no stop time": road_run(fmu_path, "ModelExchange", vx=30.0, stop=4.0, set_stop_time=False, solver="CVode"),
+        "FMI 3.0 CS 30 m/s 30 s": road_run(fmi3, vx=30.0, stop=30.0),
+        "FMI 3.0 ME 10 m/s 10 s": road_run(fmi3, "ModelExchange", vx=10.0, stop=10.0),
+    }
+    import importers
+    if importers.binary("fmusim"):
+        for kind, vx, stop in (("cs", 20.0, 7.0), ("me", 30.0, 5.0)):
+            out = tmp_path / f"fmusim-{kind}.csv"
+            cmd = [importers.binary("fmusim"), "--interface-type", kind, "--stop-time", repr(stop), "--output-interval", "0.01",
+                   "--output-file", str(out), "--start-value", "Vx", repr(vx)]
+            if kind == "cs":
+                cmd += ["--set-stop-time"]
+            for k, v in ISO.items():
+                cmd += ["--start-value", k, str(v)]
+            importers._run(cmd + [fmu_path], tmp_path)
+            d = np.genfromtxt(out, delimiter=",", names=True)
+            # fmusim adds rows before and after events, off the output grid: between road
+            # nodes the FMU's road is linear in time between the nodes' heights, so only the
+            # grid's rows are compared.
+            on = np.abs(d["time"] / 0.01 - np.round(d["time"] / 0.01)) < 1e-6
+            runs[f"fmusim {kind} {vx:g} m/s"] = (d["x1"][on], d["road1"][on], None)
+    else:
+        print(f"\n{importers.skip_reason('fmusim')}: fmusim not compared")
+    common = {}
+    for name, (x, road, _) in runs.items():
+        assert len(x) > 300, name
+        err = np.max(np.abs(road - ref.iso_height(grid, x)))
+        assert err < 1e-12, f"{name}: {err:.2e} m from the seed's road"
+        for xi, ri in zip(np.round(x, 9), road):
+            common.setdefault(xi, []).append(ri)
+    shared = [v for v in common.values() if len(v) >= 5]
+    assert len(shared) > 100, "the runs cover one stretch of road"
+    assert max(np.ptp(v) for v in shared) < 1e-12
+
+
+def test_a_longer_run_drives_the_same_road_and_forces(fmu_path):
+    """10 s and 11 s at 30 m/s (the old road's FFT length doubled between them)."""
+    x10, r10, f10 = road_run(fmu_path, vx=30.0, stop=10.0, h=1e-3)
+    x11, r11, f11 = road_run(fmu_path, vx=30.0, stop=11.0, h=1e-3)
+    n = len(x10)
+    np.testing.assert_array_equal(x11[:n], x10)
+    assert np.max(np.abs(r11[:n] - r10)) < 1e-12
+    # The response depends on the road up to now only: the common 10 s are the same run.
+    assert np.max(np.abs(f11[:, :n] - f10)) < 1e-9
+    assert np.ptp(f10[1]) > 1e3, "the road moved the truck"
+
+
+def test_different_seeds_are_different_roads(fmu_path):
+    a = ref.iso_road(3, 7)
+    b = ref.iso_road(3, 8)
+    assert np.corrcoef(a[:100_000], b[:100_000])[0, 1] < 0.1
+    x, road, _ = road_run(fmu_path, vx=20.0, stop=3.0)
+    from fmpy import simulate_fmu
+    r = simulate_fmu(fmu_path, stop_time=3.0, output_interval=0.01, start_values=dict(ISO, road_seed=8, Vx=20.0), output=["road1", "x1"])
+    assert np.max(np.abs(r["road1"] - ref.iso_height(b, r["x1"]))) < 1e-12
+    assert np.max(np.abs(r["road1"] - road)) > 1e-3
+
+
+def test_a_realisation_is_one_road_at_every_speed_of_the_monte_carlo(fmu_path):
+    """The Monte Carlo's own case set-up (its cases, `_set_up`) at two speeds of one
+    realisation, stepped at 40 ms to read the road outputs: the same heights at the same
+    coordinates, and class C is exactly 4× class A of the same seed."""
+    import argparse
+
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+
+    from timbertruck import montecarlo as mc
+    o = mc.parse(["--fmu", fmu_path, "--scheduler", "serial", "--classes", "A,C", "--speeds", "15,25", "--loads", "1",
+                  "--realisations", "2", "--spans", "0", "--duration", "8", "--no-plots"])
+    assert isinstance(o, argparse.Namespace)
+    o.iso_dx = 0.02
+    cases = mc.make_cases(o, approach={1.0: 1.0}, s4=ref.TABLE2["s4"])
+    md = read_model_description(fmu_path)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu_path), modelIdentifier=md.coSimulation.modelIdentifier, instanceName="mc")
+    fmu.instantiate()
+    seen = {}
+    try:
+        for c in cases:
+            if c["realisation"] != 2:
+                continue
+            t_end = mc._set_up(fmu, vr, c)
+            rows, t = [], 0.0
+            while t < t_end - 1e-9:
+                # 40 ms: a whole number of 20 mm road nodes at both speeds, where the road
+                # outputs are the road itself
+                h = min(0.04, t_end - t)
+                fmu.doStep(t, h)
+                t += h
+                rows.append(fmu.getReal([vr["x1"], vr["road1"]]))
+            fmu.terminate()
+            fmu.reset()
+            seen[(c["cls"], c["speed"])] = np.array(rows)
+    finally:
+        fmu.freeInstance()
+    assert sorted(seen) == [("A", 15.0), ("A", 25.0), ("C", 15.0), ("C", 25.0)]
+    grid = ref.iso_road(1, 2)
+    for (cls, v), rows in seen.items():
+        scale = 1.0 if cls == "A" else 4.0
+        assert np.max(np.abs(rows[:, 1] - scale * ref.iso_height(grid, rows[:, 0]))) < 1e-12, (cls, v)
+    slow, fast = seen[("A", 15.0)], seen[("A", 25.0)]
+    at = {round(x, 9): r for x, r in slow}
+    both = [(r, at[round(x, 9)]) for x, r in fast if round(x, 9) in at]
+    assert len(both) > 30 and max(abs(a - b) for a, b in both) < 1e-12
+    np.testing.assert_array_equal(seen[("C", 25.0)][:, 1], 4.0 * fast[:, 1])

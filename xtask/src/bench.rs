@@ -458,6 +458,46 @@ fn print_roads(rb: &RoadBench, c_step: f64) {
     println!("  largest ratio to the flat road: {worst:.2}×; the flat road at 1 ms = {:.2}× the plain-C step", rb.cost[0][2][1] / c_step);
 }
 
+/// The ISO 8608 road's cost per case (the Monte Carlo builds one per case and instance):
+/// (building a seed's road, the same seed again, the road the FMU built before roads were
+/// defined by their seed alone), s. That older road was an FFT of the run's length: a
+/// complex inverse FFT of 2^16 points for a 30 s case after a 5.5 s approach at 25 m/s.
+fn iso_road_build() -> (f64, f64, f64) {
+    use timbertruck::model::road::iso8608;
+    let mut seed = 1_000_000u64;
+    let cold = best_time(5, || {
+        seed += 1;
+        std::hint::black_box(iso8608(3, seed).expect("a road"));
+    });
+    let warm = best_time(5, || {
+        std::hint::black_box(iso8608(3, seed).expect("a road"));
+    });
+    let mut planner = rustfft::FftPlanner::<f64>::new();
+    let m = 1 << 16;
+    let fft = planner.plan_fft_inverse(m);
+    let old = best_time(5, || {
+        let mut buf = vec![rustfft::num_complex::Complex::new(0.0, 0.0); m];
+        for (k, b) in buf.iter_mut().enumerate().take(m / 2).skip(1) {
+            *b = rustfft::num_complex::Complex::from_polar(1e-3 / k as f64, k as f64);
+        }
+        fft.process(&mut buf);
+        let x: Vec<f64> = (0..m).map(|j| j as f64 * 0.02).collect();
+        let h: Vec<f64> = buf.iter().map(|c| c.re).collect();
+        std::hint::black_box(timbertruck::model::road::Tabulated::new(x, h));
+    });
+    (cold, warm, old)
+}
+
+fn print_iso_build((cold, warm, old): (f64, f64, f64)) {
+    println!(
+        "ISO 8608 road per case: a new seed {:.1} ms (one period, 2^20 points, real inverse FFT), the same seed again {:.1} µs; \
+         the run-length road it replaces {:.1} ms (2^16-point FFT: 30 s at 25 m/s)",
+        cold * 1e3,
+        warm * 1e6,
+        old * 1e3
+    );
+}
+
 pub fn cmd(args: &[String]) -> Result {
     // `cargo xtask bench roads`: the road table alone (with the plain-C floor).
     let roads_only = match args.first().map(String::as_str) {
@@ -481,6 +521,7 @@ pub fn cmd(args: &[String]) -> Result {
     if roads_only {
         let rb = road_steps(&api)?;
         print_roads(&rb, c_step);
+        print_iso_build(iso_road_build());
         return Ok(());
     }
     let t_direct = direct_step(n);
@@ -536,6 +577,7 @@ pub fn cmd(args: &[String]) -> Result {
     println!("  fmi2SetTime + SetContinuousStates + GetDerivatives {:8.1} ns", t_rhs * 1e9);
     let rb = road_steps(&api)?;
     print_roads(&rb, c_step);
+    print_iso_build(iso_road_build());
     let c = coupled_crossing(20.0, &[])?;
     println!("coupled crossing of the report's 10 m bridge (our Bridge.fmu, 10 modes), 20 m/s, full load, h = 1 ms, iterated Gauss-Seidel (native master):");
     println!(
