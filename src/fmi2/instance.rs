@@ -360,20 +360,32 @@ impl<M: Model> Instance<M> {
     /// A model's fault: logged; a fatal one moves the instance to the Error state.
     #[cold]
     pub(crate) fn fault(&mut self, call: Call, f: Fault) -> Status {
+        self.fault_as(self.call_name(call), f)
+    }
+
+    /// As [`Instance::fault`], logged under `name`.
+    #[cold]
+    pub(crate) fn fault_as(&mut self, name: &'static str, f: Fault) -> Status {
         if f.fatal {
             self.env.mode = Mode::Error;
         }
-        self.fail(self.call_name(call), f.message)
+        self.fail(name, f.message)
     }
 
     /// Whether `call` is allowed now; logs why not.
     #[inline]
     pub(crate) fn check(&self, call: Call) -> Result<(), Status> {
+        self.check_as(call, self.call_name(call))
+    }
+
+    /// As [`Instance::check`], for a function of the standard that shares `call`'s rules
+    /// under its own `name` (FMI 3.0's fmi3GetAdjointDerivative, fmi3GetDirectionalDerivative's).
+    pub(crate) fn check_as(&self, call: Call, name: &'static str) -> Result<(), Status> {
         let (_, mask, interface) = call.spec();
         if self.env.mode as u8 & mask != 0 && Self::interface_ok(interface, self.env.interface) {
             Ok(())
         } else {
-            Err(self.refuse_call(call))
+            Err(self.refuse_call(call, name))
         }
     }
 
@@ -387,9 +399,8 @@ impl<M: Model> Instance<M> {
     }
 
     #[cold]
-    fn refuse_call(&self, call: Call) -> Status {
+    fn refuse_call(&self, call: Call, name: &'static str) -> Status {
         let (_, mask, f) = call.spec();
-        let name = self.call_name(call);
         if !Self::interface_ok(f, self.env.interface) {
             let other = if f == For::ModelExchange { "Model Exchange" } else { "Co-Simulation" };
             return self.fail(name, format_args!("is a {other} function; this instance was instantiated for {}", self.env.interface.name()));

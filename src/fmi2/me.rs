@@ -135,19 +135,25 @@ impl<M: Model> Instance<M> {
     /// fmi2GetDirectionalDerivative: unknowns are outputs (and, in Model Exchange, state
     /// derivatives); knowns are inputs (and, in Model Exchange, states).
     pub fn directional_derivative(&mut self, unknowns: &[u32], knowns: &[u32], seed: &[f64], out: &mut [f64]) -> Status {
+        self.directional_derivative_as(self.call_name(Call::GetDirectionalDerivative), unknowns, knowns, seed, out)
+    }
+
+    /// The directional derivative, its refusals logged under `name` (FMI 3.0's adjoint
+    /// derivative is computed from it and refuses under its own name).
+    pub(crate) fn directional_derivative_as(&mut self, name: &'static str, unknowns: &[u32], knowns: &[u32], seed: &[f64], out: &mut [f64]) -> Status {
         const C: Call = Call::GetDirectionalDerivative;
-        if let Err(s) = self.check(C) {
+        if let Err(s) = self.check_as(C, name) {
             return s;
         }
         let info = M::info();
         if !info.capabilities.provides_directional_derivative {
-            return self.fail(self.call_name(C), "not provided by this model (providesDirectionalDerivative = false)");
+            return self.fail(name, "not provided by this model (providesDirectionalDerivative = false)");
         }
         let me = self.env.interface == Interface::ModelExchange;
         for &vr in unknowns {
             let ok = info.variable(vr).is_some_and(|v| v.ty == VarType::Real && (v.causality == Causality::Output || (me && v.derivative_of.is_some())));
             if !ok {
-                return self.bad_derivative_argument(vr, "an unknown", if me { "a Real output or state derivative" } else { "a Real output" });
+                return self.bad_derivative_argument(name, vr, "an unknown", if me { "a Real output or state derivative" } else { "a Real output" });
             }
         }
         for &vr in knowns {
@@ -155,24 +161,24 @@ impl<M: Model> Instance<M> {
                 .variable(vr)
                 .is_some_and(|v| v.ty == VarType::Real && (v.causality == Causality::Input || (me && info.state_index[vr as usize].is_some())));
             if !ok {
-                return self.bad_derivative_argument(vr, "a known", if me { "a Real input or continuous state" } else { "a Real input" });
+                return self.bad_derivative_argument(name, vr, "a known", if me { "a Real input or continuous state" } else { "a Real input" });
             }
         }
         if let Some(i) = seed.iter().position(|v| !v.is_finite()) {
-            return self.fail(self.call_name(C), format_args!("dvKnown[{i}] = {} is not finite", seed[i]));
+            return self.fail(name, format_args!("dvKnown[{i}] = {} is not finite", seed[i]));
         }
         match self.model.directional_derivative(&self.env, unknowns, knowns, seed, out) {
             Ok(()) => Status::Ok,
-            Err(f) => self.fault(C, f),
+            Err(f) => self.fault_as(name, f),
         }
     }
 
     #[cold]
-    fn bad_derivative_argument(&self, vr: u32, role: &str, wanted: &str) -> Status {
+    fn bad_derivative_argument(&self, name: &'static str, vr: u32, role: &str, wanted: &str) -> Status {
         let what = match M::info().variable(vr) {
             Some(v) => format!("{} ({})", v.name, v.causality.text()),
             None => "unknown".into(),
         };
-        self.fail(self.call_name(Call::GetDirectionalDerivative), format_args!("value reference {vr} ({what}) cannot be {role}: it must be {wanted}"))
+        self.fail(name, format_args!("value reference {vr} ({what}) cannot be {role}: it must be {wanted}"))
     }
 }

@@ -117,6 +117,9 @@ impl<M: Model> Instance<M> {
     /// derivative per known (a column of J each).
     pub fn adjoint_derivative(&mut self, unknowns: &[u32], knowns: &[u32], seed: &[f64], out: &mut [f64]) -> Status {
         const F: &str = "fmi3GetAdjointDerivative";
+        if let Err(s) = self.check_as(Call::GetDirectionalDerivative, F) {
+            return s;
+        }
         if seed.len() != unknowns.len() || out.len() != knowns.len() {
             return self.fail(F, format_args!("nSeed = {} and nSensitivity = {} must equal nUnknowns = {} and nKnowns = {}", seed.len(), out.len(), unknowns.len(), knowns.len()));
         }
@@ -126,7 +129,7 @@ impl<M: Model> Instance<M> {
         let mut column = vec![0.0; unknowns.len()];
         let mut status = Status::Ok;
         for (j, &known) in knowns.iter().enumerate() {
-            let s = self.directional_derivative(unknowns, &[known], &[1.0], &mut column);
+            let s = self.directional_derivative_as(F, unknowns, &[known], &[1.0], &mut column);
             if s >= Status::Error {
                 return s;
             }

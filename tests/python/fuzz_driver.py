@@ -8,6 +8,7 @@ Every status must be a valid fmi2Status; a successful fmi2GetReal must return fi
 
 import ctypes
 import math
+import os
 import random
 import sys
 import time
@@ -145,8 +146,10 @@ def run_sequence(lib, md, seed, ops=300):
                 for t in helpers.SIGNATURES[fname][0][1:]:
                     args.append(0 if t in (c_int, c_size_t, c_double, ctypes.c_uint) else None)
                 check(i.call(fname, *args))
-    for i in live:
-        i.free()
+    # FUZZ_DROP_INSTANCES=1 drops them unfreed: the memcheck test's proof that it sees a leak
+    if os.environ.get("FUZZ_DROP_INSTANCES") != "1":
+        for i in live:
+            i.free()
     return calls
 
 

@@ -243,3 +243,172 @@ class Slave:
         if self.initialized:
             self.fmu.terminate()
         self.fmu.freeInstance()
+
+
+# ----- FMI 3.0: raw ctypes bindings of the fmi3 functions --------------------------------------
+# fmi3FunctionTypes.h: fmi3Boolean is C's bool, fmi3Instance and fmi3FMUState are pointers, the
+# logger is not variadic.
+
+from ctypes import c_bool, c_int32, c_uint8, c_uint32, c_uint64  # noqa: E402
+
+Logger3 = CFUNCTYPE(None, c_void_p, c_int, c_char_p, c_char_p)
+Intermediate3 = CFUNCTYPE(None, c_void_p, c_double, c_bool, c_bool, c_bool, c_bool, POINTER(c_bool), POINTER(c_double))
+VR3 = POINTER(c_uint32)
+F64 = POINTER(c_double)
+B = POINTER(c_bool)
+SZ = POINTER(c_size_t)
+
+
+def _typed(ctype):
+    # Get/Set of a type: (instance, vr[], nvr, values[], nValues)
+    return [P, VR3, c_size_t, POINTER(ctype), c_size_t]
+
+
+SIGNATURES3 = {
+    "fmi3GetVersion": ([], c_char_p),
+    "fmi3SetDebugLogging": ([P, c_bool, c_size_t, POINTER(c_char_p)], c_int),
+    "fmi3InstantiateModelExchange": ([c_char_p, c_char_p, c_char_p, c_bool, c_bool, c_void_p, Logger3], P),
+    "fmi3InstantiateCoSimulation": ([c_char_p, c_char_p, c_char_p, c_bool, c_bool, c_bool, c_bool, VR3, c_size_t, c_void_p,
+                                     Logger3, Intermediate3], P),
+    "fmi3InstantiateScheduledExecution": ([c_char_p, c_char_p, c_char_p, c_bool, c_bool, c_void_p, Logger3, c_void_p, c_void_p,
+                                           c_void_p], P),
+    "fmi3FreeInstance": ([P], None),
+    "fmi3EnterInitializationMode": ([P, c_bool, c_double, c_double, c_bool, c_double], c_int),
+    "fmi3ExitInitializationMode": ([P], c_int),
+    "fmi3EnterEventMode": ([P], c_int),
+    "fmi3Terminate": ([P], c_int),
+    "fmi3Reset": ([P], c_int),
+    **{f"fmi3Get{t}": (_typed(c), c_int) for t, c in (("Float32", ctypes.c_float), ("Float64", c_double), ("Int8", ctypes.c_int8),
+                                                      ("UInt8", c_uint8), ("Int16", ctypes.c_int16), ("UInt16", ctypes.c_uint16),
+                                                      ("Int32", c_int32), ("UInt32", c_uint32), ("Int64", ctypes.c_int64),
+                                                      ("UInt64", c_uint64), ("Boolean", c_bool), ("String", c_char_p))},
+    **{f"fmi3Set{t}": (_typed(c), c_int) for t, c in (("Float32", ctypes.c_float), ("Float64", c_double), ("Int8", ctypes.c_int8),
+                                                      ("UInt8", c_uint8), ("Int16", ctypes.c_int16), ("UInt16", ctypes.c_uint16),
+                                                      ("Int32", c_int32), ("UInt32", c_uint32), ("Int64", ctypes.c_int64),
+                                                      ("UInt64", c_uint64), ("Boolean", c_bool), ("String", c_char_p))},
+    "fmi3GetBinary": ([P, VR3, c_size_t, SZ, POINTER(c_void_p), c_size_t], c_int),
+    "fmi3SetBinary": ([P, VR3, c_size_t, SZ, POINTER(c_void_p), c_size_t], c_int),
+    "fmi3GetClock": ([P, VR3, c_size_t, B], c_int),
+    "fmi3SetClock": ([P, VR3, c_size_t, B], c_int),
+    "fmi3GetNumberOfVariableDependencies": ([P, c_uint32, SZ], c_int),
+    "fmi3GetVariableDependencies": ([P, c_uint32, SZ, VR3, SZ, POINTER(c_int), c_size_t], c_int),
+    "fmi3GetFMUState": ([P, POINTER(c_void_p)], c_int),
+    "fmi3SetFMUState": ([P, c_void_p], c_int),
+    "fmi3FreeFMUState": ([P, POINTER(c_void_p)], c_int),
+    "fmi3SerializedFMUStateSize": ([P, c_void_p, SZ], c_int),
+    "fmi3SerializeFMUState": ([P, c_void_p, c_char_p, c_size_t], c_int),
+    "fmi3DeserializeFMUState": ([P, c_char_p, c_size_t, POINTER(c_void_p)], c_int),
+    "fmi3GetDirectionalDerivative": ([P, VR3, c_size_t, VR3, c_size_t, F64, c_size_t, F64, c_size_t], c_int),
+    "fmi3GetAdjointDerivative": ([P, VR3, c_size_t, VR3, c_size_t, F64, c_size_t, F64, c_size_t], c_int),
+    "fmi3EnterConfigurationMode": ([P], c_int),
+    "fmi3ExitConfigurationMode": ([P], c_int),
+    "fmi3GetIntervalDecimal": ([P, VR3, c_size_t, F64, POINTER(c_int)], c_int),
+    "fmi3GetIntervalFraction": ([P, VR3, c_size_t, POINTER(c_uint64), POINTER(c_uint64), POINTER(c_int)], c_int),
+    "fmi3GetShiftDecimal": ([P, VR3, c_size_t, F64], c_int),
+    "fmi3GetShiftFraction": ([P, VR3, c_size_t, POINTER(c_uint64), POINTER(c_uint64)], c_int),
+    "fmi3SetIntervalDecimal": ([P, VR3, c_size_t, F64], c_int),
+    "fmi3SetIntervalFraction": ([P, VR3, c_size_t, POINTER(c_uint64), POINTER(c_uint64)], c_int),
+    "fmi3SetShiftDecimal": ([P, VR3, c_size_t, F64], c_int),
+    "fmi3SetShiftFraction": ([P, VR3, c_size_t, POINTER(c_uint64), POINTER(c_uint64)], c_int),
+    "fmi3EvaluateDiscreteStates": ([P], c_int),
+    "fmi3UpdateDiscreteStates": ([P, B, B, B, B, B, F64], c_int),
+    "fmi3EnterContinuousTimeMode": ([P], c_int),
+    "fmi3CompletedIntegratorStep": ([P, c_bool, B, B], c_int),
+    "fmi3SetTime": ([P, c_double], c_int),
+    "fmi3SetContinuousStates": ([P, F64, c_size_t], c_int),
+    "fmi3GetContinuousStateDerivatives": ([P, F64, c_size_t], c_int),
+    "fmi3GetEventIndicators": ([P, F64, c_size_t], c_int),
+    "fmi3GetContinuousStates": ([P, F64, c_size_t], c_int),
+    "fmi3GetNominalsOfContinuousStates": ([P, F64, c_size_t], c_int),
+    "fmi3GetNumberOfEventIndicators": ([P, SZ], c_int),
+    "fmi3GetNumberOfContinuousStates": ([P, SZ], c_int),
+    "fmi3EnterStepMode": ([P], c_int),
+    "fmi3GetOutputDerivatives": ([P, VR3, c_size_t, POINTER(c_int32), F64, c_size_t], c_int),
+    "fmi3DoStep": ([P, c_double, c_double, c_bool, B, B, B, F64], c_int),
+    "fmi3ActivateModelPartition": ([P, c_uint32, c_double], c_int),
+}
+
+# fmi3 functions whose first argument is the instance and which return a status.
+INSTANCE_FUNCTIONS3 = [n for n, (args, res) in SIGNATURES3.items() if args and args[0] is P and res is c_int]
+
+
+class Lib3:
+    def __init__(self, path):
+        self.f = ctypes.CDLL(path)
+        for name, (args, res) in SIGNATURES3.items():
+            fn = getattr(self.f, name)
+            fn.argtypes = args
+            fn.restype = res
+
+
+def vr3(vrs):
+    return (c_uint32 * len(vrs))(*vrs)
+
+
+class Instance3:
+    """One FMI 3.0 instance (kind "cs" or "me"; `event_mode`: Co-Simulation with eventModeUsed)
+    with a logger that records (status, category, message)."""
+
+    def __init__(self, lib, md, kind="cs", event_mode=False, name="abi3", token=None, resource=None, logging_on=True):
+        self.lib, self.kind, self.event_mode = lib, kind, event_mode
+        self.vr = {v.name: v.valueReference for v in md.modelVariables}
+        self.n_states, self.n_indicators = md.numberOfContinuousStates, md.numberOfEventIndicators
+        self.messages = []
+
+        def log(env, status, category, message):
+            self.messages.append((status, (category or b"").decode(), (message or b"").decode()))
+
+        self._log = Logger3(log)
+        self._update = Intermediate3(0)
+        token = (md.instantiationToken if token is None else token)
+        token = token.encode() if token else None
+        name = name.encode() if name is not None else None
+        resource = resource.encode() if resource else None
+        if kind == "me":
+            self.c = lib.f.fmi3InstantiateModelExchange(name, token, resource, False, logging_on, None, self._log)
+        else:
+            self.c = lib.f.fmi3InstantiateCoSimulation(name, token, resource, False, logging_on, event_mode, False, None, 0, None,
+                                                       self._log, self._update)
+
+    def call(self, fname, *args):
+        return getattr(self.lib.f, fname)(self.c, *args)
+
+    def errors(self):
+        return [m for s, _, m in self.messages if s >= ERROR]
+
+    def last_error(self):
+        e = self.errors()
+        return e[-1] if e else ""
+
+    def set64(self, names_values: dict):
+        vrs = [self.vr[n] for n in names_values]
+        return self.call("fmi3SetFloat64", vr3(vrs), len(vrs), (c_double * len(vrs))(*names_values.values()), len(vrs))
+
+    def get64(self, *names):
+        vrs = [self.vr[n] for n in names]
+        out = (c_double * len(vrs))()
+        s = self.call("fmi3GetFloat64", vr3(vrs), len(vrs), out, len(vrs))
+        return s, list(out)
+
+    def enter_init(self, start=0.0, stop=None):
+        return self.call("fmi3EnterInitializationMode", False, 0.0, start, stop is not None, stop or 0.0)
+
+    def ready(self, stop=None):
+        """Initialized: Step Mode (CS), Event Mode (ME, and CS with eventModeUsed)."""
+        assert self.enter_init(stop=stop) == OK, self.last_error()
+        assert self.call("fmi3ExitInitializationMode") == OK, self.last_error()
+        return self
+
+    def update(self):
+        flags = [c_bool() for _ in range(5)]
+        t = c_double()
+        return self.call("fmi3UpdateDiscreteStates", *[byref(f) for f in flags], byref(t))
+
+    def step(self, t, h):
+        need, term, early, last = c_bool(), c_bool(), c_bool(), c_double()
+        return self.call("fmi3DoStep", t, h, True, byref(need), byref(term), byref(early), byref(last))
+
+    def free(self):
+        if self.c:
+            self.lib.f.fmi3FreeInstance(self.c)
+            self.c = None

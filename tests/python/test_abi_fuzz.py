@@ -1,4 +1,5 @@
-"""Bounded random testing of the C ABI (fuzz_driver.py) in a child process, so that a crash is
+"""Bounded random testing of the C ABI (fuzz_driver.py for the fmi2 functions, fuzz_driver3.py
+for the fmi3 functions on both models) in a child process, so that a crash is
 seen as a failure with the seed that caused it. Seeds that once failed are kept in
 fuzz_regressions.txt and run every time. FUZZ_SECONDS sets the time budget (default 20 s);
 the sequences start at seed FUZZ_FIRST_SEED (default 1000, the same in every run, so that a
@@ -45,3 +46,23 @@ def test_random_call_sequences(unzipped):
     print(f"fuzz: first seed {first}, {summary}")
     assert summary.startswith("sequences ")
     assert int(summary.split()[1]) > 0, summary
+
+
+def test_random_fmi3_call_sequences(fmu_path, tmp_path):
+    """The fmi3 functions of both models: fixed seeds (FUZZ_FIRST_SEED as above)."""
+    import zipfile
+    for m in ("TimberTruck", "Bridge"):
+        with zipfile.ZipFile(os.path.join(os.path.dirname(fmu_path), "fmi3", f"{m}.fmu")) as z:
+            z.extractall(tmp_path / m)
+            (tmp_path / f"{m}.xml").write_bytes(z.read("modelDescription.xml"))
+    lib = tmp_path / "TimberTruck" / "binaries" / "x86_64-linux" / "TimberTruck.so"
+    seconds = float(os.environ.get("FUZZ_SECONDS", "20"))
+    wanted = os.environ.get("FUZZ_FIRST_SEED", "1000")
+    first = int(time.time()) % 1_000_000 * 1000 if wanted == "random" else int(wanted)
+    cmd = [sys.executable, str(HERE / "fuzz_driver3.py"), str(lib), str(tmp_path), str(first), str(seconds)]
+    r = subprocess.run(cmd, capture_output=True, text=True, cwd=HERE, timeout=seconds + 300)
+    last_seed = [line for line in r.stderr.splitlines() if line.startswith("seed ")][-1:] or ["(none)"]
+    assert r.returncode == 0, f"the FMI 3.0 fuzz driver died ({r.returncode}) at {last_seed[0]}\n{r.stdout}\n{r.stderr[-3000:]}"
+    summary = r.stdout.strip()
+    print(f"fuzz (FMI 3.0): first seed {first}, {summary}")
+    assert summary.startswith("sequences ") and int(summary.split()[1]) > 0, summary

@@ -89,3 +89,61 @@ def test_the_fmi3_functions_leak_nothing(fmu_path, model_description, our_bridge
     lost = [int(m.replace(",", "")) for m in re.findall(r"(?:definitely|indirectly|possibly) lost: ([\d,]+) bytes", report)]
     # the library stays loaded (no dlclose): its one-time tables are still reachable, not lost
     assert sum(lost) == 0, report[-4000:]
+
+
+def fmu_records(report, library):
+    """The blocks of a valgrind report (errors and loss records) with a frame in `library`: the
+    Python process around the fuzz driver has its own (interned objects, PyMem arenas) that say
+    nothing about the FMU."""
+    blocks, cur = [], []
+    for line in report.splitlines():
+        body = re.sub(r"^==\d+== ?", "", line)
+        if not body.strip():
+            if cur:
+                blocks.append(cur)
+            cur = []
+        else:
+            cur.append(body)
+    if cur:
+        blocks.append(cur)
+    kinds = ("Invalid ", "Conditional jump", "uninitialised", "Mismatched free", "definitely lost", "indirectly lost",
+             "possibly lost", "Syscall param", "Source and destination overlap")
+    return [b for b in blocks if any(k in b[0] for k in kinds) and any(library in line for line in b)]
+
+
+@pytest.mark.parametrize("standard", ["fmi2", "fmi3"])
+def test_a_fuzz_run_under_memcheck_touches_no_bad_memory_and_leaks_nothing(fmu_path, tmp_path, standard):
+    """valgrind memcheck over the fixed-seed fuzz sequences of each standard (fuzz_driver.py,
+    fuzz_driver3.py): random calls, arguments and corrupted states through the C ABI, every
+    instance freed at the end. No error and no lost block may have a frame in the FMU's library
+    (its symbols are stripped: valgrind names the library)."""
+    import zipfile
+    valgrind = shutil.which("valgrind")
+    assert valgrind, "valgrind is not installed: run `bash .ci/setup`"
+    if standard == "fmi2":
+        with zipfile.ZipFile(fmu_path) as z:
+            z.extractall(tmp_path / "x")
+        lib = tmp_path / "x" / "binaries" / "linux64" / "TimberTruck.so"
+        cmd = ["fuzz_driver.py", str(lib), str(tmp_path / "x")]
+    else:
+        for m in ("TimberTruck", "Bridge"):
+            with zipfile.ZipFile(os.path.join(os.path.dirname(fmu_path), "fmi3", f"{m}.fmu")) as z:
+                z.extractall(tmp_path / m)
+                (tmp_path / f"{m}.xml").write_bytes(z.read("modelDescription.xml"))
+        lib = tmp_path / "TimberTruck" / "binaries" / "x86_64-linux" / "TimberTruck.so"
+        cmd = ["fuzz_driver3.py", str(lib), str(tmp_path)]
+    import sys
+
+    def run(seeds, **env):
+        r = subprocess.run([valgrind, "--tool=memcheck", "--leak-check=full", "--show-leak-kinds=definite,indirect,possible",
+                            "--num-callers=40", sys.executable, *cmd, "0", "0", *map(str, seeds)],
+                           capture_output=True, text=True, timeout=1200, cwd=HERE, env=dict(os.environ, PYTHONMALLOC="malloc", **env))
+        assert r.returncode == 0 and r.stdout.startswith(f"sequences {len(seeds)} "), f"exit {r.returncode}\n{r.stdout}\n{r.stderr[-3000:]}"
+        assert "ERROR SUMMARY" in r.stderr, "valgrind wrote no report"
+        return fmu_records(r.stderr, lib.name)
+
+    bad = run(range(1000, 1012))
+    assert not bad, "\n\n".join("\n".join(b) for b in bad[:5])
+    # The same sequences with the instances dropped unfreed: then the filter does see the
+    # FMU's lost blocks (the check can fail).
+    assert run(range(1000, 1002), FUZZ_DROP_INSTANCES="1"), "a leak of the FMU's instances was not seen"
