@@ -328,7 +328,7 @@
     <ScalarVariable name="iso_class" valueReference="86" description="ISO 8608 road class of road_profile 5: 1 = A, 2 = B, ... 8 = H (Gd(0.1 cycles/m) = 16·4^(class-1) × 1e-6 m³)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="road_seed" valueReference="87" description="Seed of the random phases of the ISO 8608 road: with iso_class it alone defines the height at each road coordinate (not the speed, start, stop time or run length); period 20971.52 m" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road_seed" valueReference="87" description="Seed of the random phases of the ISO 8608 road: with iso_class it alone defines the height at each road coordinate (not the speed, start, stop time or run length)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1"/>
     </ScalarVariable>
     <ScalarVariable name="tyre_liftoff" valueReference="88" description="Unilateral tyre contact: a tyre whose contact force would turn tensile leaves the road and lands again (false: the report&apos;s linear tyre)" causality="parameter" variability="fixed" initial="exact">

@@ -84,7 +84,7 @@ impl TruckFmu {
         }
         let key = (env.start_time, env.stop_time);
         if self.road.as_ref().is_none_or(|(_, k)| *k != key) {
-            let d = RoadInput::from_settings(&self.params, &self.settings, env.start_time, env.resource_dir.as_deref())?;
+            let d = RoadInput::from_settings(&self.params, &self.settings, env.start_time, env.stop_time, env.resource_dir.as_deref())?;
             self.time_events = if env.interface == Interface::ModelExchange {
                 d.time_events(env.stop_time.unwrap_or(env.start_time + drive::HORIZON))
             } else {

@@ -148,7 +148,7 @@ impl IntSetting {
         match self {
             IntSetting::RoadProfile => format!("Built-in road: {}", crate::model::road::RoadKind::codes_text()),
             IntSetting::IsoClass => "ISO 8608 road class of road_profile 5: 1 = A, 2 = B, ... 8 = H (Gd(0.1 cycles/m) = 16·4^(class-1) × 1e-6 m³)".into(),
-            IntSetting::RoadSeed => "Seed of the random phases of the ISO 8608 road: with iso_class it alone defines the height at each road coordinate (not the speed, start, stop time or run length); period 20971.52 m".into(),
+            IntSetting::RoadSeed => "Seed of the random phases of the ISO 8608 road: with iso_class it alone defines the height at each road coordinate (not the speed, start, stop time or run length)".into(),
         }
     }
 }

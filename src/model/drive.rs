@@ -67,13 +67,14 @@ pub struct ContactEvent {
     pub lands: bool,
 }
 
-/// Without a stop time, the time events of Model Exchange cover this long, s (10 minutes).
+/// Without a stop time, an ISO 8608 road is built and the time events of Model Exchange are
+/// found this far ahead, s (10 minutes; beyond it the road keeps its last height).
 pub const HORIZON: f64 = 600.0;
 
 impl RoadInput {
-    /// The road of the parameters and settings, for an experiment from `start_time`;
-    /// `resource_dir`: where a profile file's name is looked up.
-    pub fn from_settings(p: &Params, st: &Settings, start_time: f64, resource_dir: Option<&std::path::Path>) -> Result<RoadInput, String> {
+    /// The road of the parameters and settings, for an experiment from `start_time` (to
+    /// `stop_time`, if given); `resource_dir`: where a profile file's name is looked up.
+    pub fn from_settings(p: &Params, st: &Settings, start_time: f64, stop_time: Option<f64>, resource_dir: Option<&std::path::Path>) -> Result<RoadInput, String> {
         let kind = RoadKind::from_code(st.road_profile).ok_or_else(|| format!("road_profile = {} is not a road", st.road_profile))?;
         let profile = match kind {
             RoadKind::Flat => Profile::Flat,
@@ -81,8 +82,15 @@ impl RoadInput {
             RoadKind::Step => Profile::Step { x: p.step_x, height: p.step_height },
             RoadKind::Plank => Profile::Plank { x: p.plank_x, width: p.plank_width, height: p.plank_height },
             RoadKind::Sine => Profile::Sine { wavelength: p.sine_wavelength, amplitude: p.sine_amplitude },
-            // The class, the seed and the road coordinate alone define it (nothing of the run).
-            RoadKind::Iso8608 => Profile::Iso(road::iso8608(st.iso_class as u32, st.road_seed as u32 as u64)?),
+            // The class, the seed and the road coordinate alone define it (nothing of the run);
+            // it is built over the run: from behind the last axle to ahead of the front at the
+            // stop time (HORIZON without one).
+            RoadKind::Iso8608 => {
+                let duration = stop_time.map(|s| s - start_time).unwrap_or(HORIZON).max(0.0);
+                let from = p.x_start - p.s4 - p.contact_length - 1.0;
+                let to = p.x_start + p.Vx * duration + p.contact_length + 1.0;
+                Profile::Iso(road::iso8608(st.iso_class as u32, st.road_seed as u32 as u64, from, to)?)
+            }
             RoadKind::File => {
                 let path = road::resolve_profile_path(&st.profile_file, resource_dir);
                 Profile::Table(road::read_profile_file(&path).map_err(|e| e.to_string())?)
@@ -646,7 +654,7 @@ mod tests {
             ("step", Profile::Step { x: p.step_x - 10.0, height: p.step_height }, ROAD_DX),
             ("plank", Profile::Plank { x: p.plank_x, width: p.plank_width, height: p.plank_height }, ROAD_DX),
             ("sine", Profile::Sine { wavelength: p.sine_wavelength, amplitude: p.sine_amplitude }, ROAD_DX),
-            ("iso", Profile::Iso(road::iso8608(6, 11).unwrap()), ISO_NODE_DX),
+            ("iso", Profile::Iso(road::iso8608(6, 11, -30.0, 120.0).unwrap()), ISO_NODE_DX),
             ("file", Profile::Table(file), ROAD_DX),
         ]
     }
@@ -750,7 +758,7 @@ mod tests {
     fn a_long_run_of_fractional_steps_does_not_drift() {
         let (vx, h) = (25.0, 2e-3);
         let p = Params { Vx: vx, ..Params::default() };
-        let drive = RoadInput { profile: Profile::Iso(road::iso8608(3, 3).unwrap()), contact_length: 0.0, vx, x_start: 0.0, t0: 0.0, offsets: p.axle_offsets(), node_dx: ISO_NODE_DX };
+        let drive = RoadInput { profile: Profile::Iso(road::iso8608(3, 3, -30.0, 1600.0).unwrap()), contact_length: 0.0, vx, x_start: 0.0, t0: 0.0, offsets: p.axle_offsets(), node_dx: ISO_NODE_DX };
         let mut out = Vec::new();
         for reference in [true, false] {
             let mut truck = Truck::new(p.clone()).unwrap();

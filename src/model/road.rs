@@ -324,45 +324,60 @@ impl SplitMix64 {
     }
 }
 
-/// Points of an ISO 8608 road's period: 2²⁰ on the [`ISO_DX`] grid.
-pub const ISO_POINTS: usize = 1 << 20;
-/// Period of an ISO 8608 road, m: 20 971.52 m, more than ten minutes of driving at 126 km/h.
-pub const ISO_PERIOD: f64 = ISO_POINTS as f64 * ISO_DX;
+/// Points of one block of an ISO 8608 road: 2¹⁵ on the [`ISO_DX`] grid (655.36 m).
+pub const ISO_BLOCK: usize = 1 << 15;
+/// Points of a half block, the road's unit of storage (327.68 m).
+pub const ISO_HALF: usize = ISO_BLOCK / 2;
+/// Length of a block, m.
+pub const ISO_BLOCK_LENGTH: f64 = ISO_BLOCK as f64 * ISO_DX;
 
-/// The class-A road of one seed over one period: heights at `j·ISO_DX` and their running
-/// integral (trapezoid, `cum[j]` from 0 to `j·ISO_DX`, `ISO_POINTS + 1` values).
-struct IsoBase {
+/// One half block of a seed's class-A road: the heights at its grid points and their running
+/// integral from its start (trapezoid, within the half).
+struct IsoHalf {
     h: Vec<f64>,
     cum: Vec<f64>,
 }
 
 /// An ISO 8608 random road: a function of the class, the seed and the road coordinate alone.
 ///
-/// It is one realisation of the class's spectrum, periodic with [`ISO_PERIOD`] and anchored at
-/// x = 0: the sum of cosines `Σ a_k·cos(2π n_k x + φ_k)` at the frequencies `n_k = k/ISO_PERIOD`
-/// of the band [`ISO_BAND`], amplitudes `a_k = sqrt(2·Gd(n_k)·Δn)` (Δn = 1/ISO_PERIOD), the
-/// phases φ_k drawn from the seed in the order of k, evaluated by an inverse FFT at the grid
-/// points `j·ISO_DX` and linear in between. Nothing of a run enters it — not the start
-/// position, the speed, the stop time or the run's length — so every run of a seed, in any
-/// tool, drives the same road. Classes differ by a factor only (B = 2·A, C = 4·A, … exactly),
-/// so the grid of a seed is computed once, at class A, and shared: by every instance of the
-/// process that drives that seed (held while one does) and by the next ones (the last
-/// [`ISO_CACHED`] seeds are kept).
+/// The road is a sequence of independent blocks, each one realisation of the class's spectrum,
+/// overlapped by half a block and cross-faded with power-complementary windows. Block b
+/// (any integer) starts at b·[`ISO_BLOCK_LENGTH`]/2: g_b is the sum of cosines
+/// `Σ a_k·cos(2π k x'/L + φ_{b,k})` over the lines n_k = k/L of the band [`ISO_BAND`]
+/// (L = [`ISO_BLOCK_LENGTH`], x' measured from the block's start), each line with the band's
+/// variance around it, `a_k² = 2·∫ Gd dn` over [n_k − 1/2L, n_k + 1/2L] clipped to the band,
+/// the phases drawn in the order of k from a generator seeded by
+/// the seed and b, evaluated by a real inverse FFT at the grid points. On the half block from
+/// b·L/2 the road is `sin(πx'/L)·g_b + cos(πx'/L)·g_{b−1}`: sin² + cos² = 1, so the variance
+/// is the spectrum's at every point, and the windows' own spectrum (1/L wide) leaves the
+/// band's shape as it is. Linear between the 20 mm grid points j·[`ISO_DX`].
+///
+/// Nothing of a run enters it — not the start position, the speed, the stop time or the run's
+/// length — so every run of a seed, in any tool, drives the same road, which has no end and no
+/// period. Classes differ by a factor only (B = 2·A, C = 4·A, … exactly). A road holds the half
+/// blocks it was built to cover and the value at either end beyond them; the half blocks of a
+/// seed are computed once per process and shared (by live roads, and the last
+/// [`ISO_CACHED`] ones kept).
 #[derive(Clone)]
 pub struct IsoRoad {
     class: u32,
     seed: u64,
     /// 2^(class − 1): the class's amplitude over class A's (Gd(n0) = 16·4^(class−1)).
     scale: f64,
-    base: Arc<IsoBase>,
+    /// Index of the first half block held (half block i starts at i·ISO_HALF·ISO_DX).
+    first: i64,
+    halves: Vec<Arc<IsoHalf>>,
+    /// ∫ of the class-A road from the first half's start to each half's start, m².
+    before: Vec<f64>,
 }
 
-/// Seeds whose class-A grid is kept after the last instance that drove it is gone (a Monte
-/// Carlo worker runs a realisation's speeds, loads and spans one after another): 2 × 16 MB.
-pub const ISO_CACHED: usize = 2;
+/// Half blocks kept after the last road that held them is gone: 64 × 256 kB (a Monte Carlo
+/// worker runs a realisation's speeds, loads and spans one after another).
+pub const ISO_CACHED: usize = 64;
 
-static ISO_CACHE: Mutex<Vec<(u64, Weak<IsoBase>)>> = Mutex::new(Vec::new());
-static ISO_KEPT: Mutex<Vec<(u64, Arc<IsoBase>)>> = Mutex::new(Vec::new());
+type HalfKey = (u64, i64);
+static ISO_LIVE: Mutex<Vec<(HalfKey, Weak<IsoHalf>)>> = Mutex::new(Vec::new());
+static ISO_KEPT: Mutex<Vec<(HalfKey, Arc<IsoHalf>)>> = Mutex::new(Vec::new());
 
 impl PartialEq for IsoRoad {
     fn eq(&self, other: &Self) -> bool {
@@ -372,113 +387,173 @@ impl PartialEq for IsoRoad {
 
 impl fmt::Debug for IsoRoad {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "IsoRoad {{ class: {}, seed: {} }}", self.class, self.seed)
+        write!(f, "IsoRoad {{ class: {}, seed: {}, half blocks {}..{} }}", self.class, self.seed, self.first, self.first + self.halves.len() as i64)
     }
 }
 
-/// The ISO 8608 road of `class` (1 = A … 8 = H) and `seed`; see [`IsoRoad`].
-pub fn iso8608(class: u32, seed: u64) -> Result<IsoRoad, String> {
-    Ok(IsoRoad { class, seed, scale: 2f64.powi(class as i32 - 1), base: iso_base(seed)? })
+/// The ISO 8608 road of `class` (1 = A … 8 = H) and `seed`, built to cover road coordinates
+/// [x_from, x_to] (m); see [`IsoRoad`].
+pub fn iso8608(class: u32, seed: u64, x_from: f64, x_to: f64) -> Result<IsoRoad, String> {
+    if !(x_from.is_finite() && x_to.is_finite() && x_to >= x_from) {
+        return Err(format!("an ISO 8608 road over [{x_from}, {x_to}] m"));
+    }
+    let half = ISO_HALF as f64 * ISO_DX;
+    let first = (x_from / half).floor() as i64;
+    let last = (x_to / half).floor() as i64 + 1;
+    if last - first > 1_000_000 {
+        return Err(format!("an ISO 8608 road over [{x_from}, {x_to}] m: longer than 300 000 km"));
+    }
+    let mut halves = Vec::with_capacity((last - first + 1) as usize);
+    let mut block_before: Option<(i64, Vec<f64>)> = None;
+    for i in first..=last {
+        halves.push(iso_half(seed, i, &mut block_before)?);
+    }
+    let mut before = Vec::with_capacity(halves.len());
+    let mut acc = 0.0;
+    for (k, hf) in halves.iter().enumerate() {
+        before.push(acc);
+        let next = halves.get(k + 1).map_or(hf.h[ISO_HALF - 1], |n| n.h[0]);
+        acc += hf.cum[ISO_HALF - 1] + 0.5 * (hf.h[ISO_HALF - 1] + next) * ISO_DX;
+    }
+    Ok(IsoRoad { class, seed, scale: 2f64.powi(class as i32 - 1), first, halves, before })
 }
 
-/// The class-A grid of `seed`: shared with a live road of the same seed, or kept from a recent
-/// one, or computed. A poisoned lock is taken as it is (the lists stay consistent: each
-/// change is one push or one removal).
-fn iso_base(seed: u64) -> Result<Arc<IsoBase>, String> {
-    let kept = |seed: u64| -> Option<Arc<IsoBase>> {
-        let mut kept = ISO_KEPT.lock().unwrap_or_else(|e| e.into_inner());
-        let at = kept.iter().position(|(s, _)| *s == seed)?;
-        let hit = kept.remove(at);
-        let base = hit.1.clone();
-        kept.insert(0, hit);
-        Some(base)
-    };
-    let live = |seed: u64| -> Option<Arc<IsoBase>> {
-        let mut live = ISO_CACHE.lock().unwrap_or_else(|e| e.into_inner());
+fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
+    // A poisoned lock is taken as it is: each change to the lists is one push or removal.
+    m.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+/// Half block i of `seed`: shared, kept, or computed (from blocks i and i − 1; `block_before`
+/// carries the last block computed to the next half).
+fn iso_half(seed: u64, i: i64, block_before: &mut Option<(i64, Vec<f64>)>) -> Result<Arc<IsoHalf>, String> {
+    let key = (seed, i);
+    let found = {
+        let mut kept = lock(&ISO_KEPT);
+        kept.iter().position(|(k, _)| *k == key).map(|at| {
+            let hit = kept.remove(at);
+            let h = hit.1.clone();
+            kept.insert(0, hit);
+            h
+        })
+    }
+    .or_else(|| {
+        let mut live = lock(&ISO_LIVE);
         live.retain(|(_, w)| w.strong_count() > 0);
-        live.iter().find(|(s, _)| *s == seed).and_then(|(_, w)| w.upgrade())
+        live.iter().find(|(k, _)| *k == key).and_then(|(_, w)| w.upgrade())
+    });
+    let half = match found {
+        Some(h) => h,
+        None => {
+            let older = match block_before.take() {
+                Some((b, g)) if b == i - 1 => g,
+                _ => iso_block(seed, i - 1)?,
+            };
+            let newer = iso_block(seed, i)?;
+            // The cross-fade's windows, computed once per process (a third of a half's cost).
+            static WINDOW: std::sync::OnceLock<Vec<(f64, f64)>> = std::sync::OnceLock::new();
+            let window = WINDOW.get_or_init(|| (0..ISO_HALF).map(|u| (PI * u as f64 / ISO_BLOCK as f64).sin_cos()).collect());
+            let h: Vec<f64> = window.iter().enumerate().map(|(u, (sin, cos))| sin * newer[u] + cos * older[u + ISO_HALF]).collect();
+            let mut cum = Vec::with_capacity(ISO_HALF);
+            cum.push(0.0);
+            for u in 1..ISO_HALF {
+                cum.push(cum[u - 1] + 0.5 * (h[u - 1] + h[u]) * ISO_DX);
+            }
+            *block_before = Some((i, newer));
+            let half = Arc::new(IsoHalf { h, cum });
+            lock(&ISO_LIVE).push((key, Arc::downgrade(&half)));
+            half
+        }
     };
-    if let Some(b) = kept(seed).or_else(|| live(seed)) {
-        return Ok(keep(seed, b));
-    }
-    let b = Arc::new(iso_grid(seed)?);
-    ISO_CACHE.lock().unwrap_or_else(|e| e.into_inner()).push((seed, Arc::downgrade(&b)));
-    Ok(keep(seed, b))
-}
-
-/// Puts `seed` first among the kept grids, dropping the oldest beyond [`ISO_CACHED`].
-fn keep(seed: u64, base: Arc<IsoBase>) -> Arc<IsoBase> {
-    let mut kept = ISO_KEPT.lock().unwrap_or_else(|e| e.into_inner());
-    kept.retain(|(s, _)| *s != seed);
-    kept.insert(0, (seed, base.clone()));
+    let mut kept = lock(&ISO_KEPT);
+    kept.retain(|(k, _)| *k != key);
+    kept.insert(0, (key, half.clone()));
     kept.truncate(ISO_CACHED);
-    base
+    Ok(half)
 }
 
-/// One period of the class-A road of `seed` (see [`IsoRoad`]).
-fn iso_grid(seed: u64) -> Result<IsoBase, String> {
-    let m = ISO_POINTS;
-    let dn = 1.0 / ISO_PERIOD;
+/// Block b of the class-A road of `seed` at its ISO_BLOCK grid points (see [`IsoRoad`]).
+fn iso_block(seed: u64, b: i64) -> Result<Vec<f64>, String> {
+    let m = ISO_BLOCK;
+    let dn = 1.0 / ISO_BLOCK_LENGTH;
     let gd0 = iso8608_gd0(1);
-    let mut rng = SplitMix64(seed ^ 0x5444_5452_4f41_4400); // "TTROAD"
-    // The half spectrum of a real inverse FFT (realfft: an FFT of m/2 points): bins 0..=m/2,
+    // The block's generator: the seed's stream and the block's index, each through SplitMix64.
+    let mut rng = SplitMix64(SplitMix64(seed ^ 0x5444_5452_4f41_4400).next_u64() ^ SplitMix64(b as u64).next_u64()); // "TTROAD"
+    // The half spectrum of a real inverse FFT (realfft: an FFT of m/2 points), bins 0..=m/2:
     // h_j = X_0 + 2·Re Σ_{0<k<m/2} X_k·e^{2πi k j/m} + X_{m/2}·(−1)^j, so X_k = amp·e^{iφ}/2
     // gives h_j = Σ amp·cos(2π k j/m + φ).
     let mut spectrum = vec![realfft::num_complex::Complex::new(0.0, 0.0); m / 2 + 1];
-    let (k_lo, k_hi) = ((ISO_BAND.0 / dn).ceil() as usize, ((ISO_BAND.1 / dn).floor() as usize).min(m / 2 - 1));
+    // Line k carries the band's variance over [(k − ½)Δn, (k + ½)Δn] (clipped to the band):
+    // ∫ Gd0·(n/n0)^−2 dn = Gd0·n0²·(1/a − 1/b), so a block's mean square is the band's exactly.
+    let (k_lo, k_hi) = ((ISO_BAND.0 / dn + 0.5).floor() as usize, ((ISO_BAND.1 / dn + 0.5).floor() as usize).min(m / 2 - 1));
     for (k, bin) in spectrum.iter_mut().enumerate().take(k_hi + 1).skip(k_lo) {
-        let n = k as f64 * dn;
+        let a = ((k as f64 - 0.5) * dn).max(ISO_BAND.0);
+        let b = ((k as f64 + 0.5) * dn).min(ISO_BAND.1);
         let phase = 2.0 * PI * rng.next_f64();
-        let amp = (2.0 * gd0 * (n / 0.1).powi(-2) * dn).sqrt();
+        let amp = (2.0 * gd0 * 0.01 * (1.0 / a - 1.0 / b)).max(0.0).sqrt();
         *bin = realfft::num_complex::Complex::from_polar(0.5 * amp, phase);
     }
     thread_local!(static PLANNER: std::cell::RefCell<realfft::RealFftPlanner<f64>> = std::cell::RefCell::new(realfft::RealFftPlanner::new()));
     let fft = PLANNER.with(|p| p.borrow_mut().plan_fft_inverse(m));
-    let mut h = vec![0.0; m];
+    let mut g = vec![0.0; m];
     // Fails only on lengths other than the plan's, or bins 0 and m/2 not real (here zero).
-    fft.process(&mut spectrum, &mut h).map_err(|e| format!("the ISO 8608 road of seed {seed}: {e}"))?;
-    drop(spectrum);
-    let mut cum = Vec::with_capacity(m + 1);
-    cum.push(0.0);
-    for j in 0..m {
-        cum.push(cum[j] + 0.5 * (h[j] + h[(j + 1) % m]) * ISO_DX);
-    }
-    Ok(IsoBase { h, cum })
+    fft.process(&mut spectrum, &mut g).map_err(|e| format!("the ISO 8608 road of seed {seed}: {e}"))?;
+    Ok(g)
 }
 
 impl IsoRoad {
-    /// The grid interval holding x: its index in the period, the number of whole periods
-    /// before it, and x's fraction of the interval.
+    /// The grid point at or before x (its global index) and x's fraction of the interval.
     #[inline]
-    fn locate(x: f64) -> (usize, i64, f64) {
+    fn locate(x: f64) -> (i64, f64) {
         let u = x / ISO_DX;
         // floor without a libm call (this runs at every road node)
         let mut k = u as i64;
         if (k as f64) > u {
             k -= 1;
         }
-        let s = u - k as f64;
-        (k.rem_euclid(ISO_POINTS as i64) as usize, k.div_euclid(ISO_POINTS as i64), s)
+        (k, u - k as f64)
+    }
+
+    /// The half held for grid point j, and j's index in it; beyond the ends, the end point.
+    #[inline]
+    fn at(&self, j: i64) -> f64 {
+        let half = j.div_euclid(ISO_HALF as i64) - self.first;
+        if half < 0 {
+            return self.halves[0].h[0];
+        }
+        match self.halves.get(half as usize) {
+            Some(hf) => hf.h[j.rem_euclid(ISO_HALF as i64) as usize],
+            None => self.halves[self.halves.len() - 1].h[ISO_HALF - 1],
+        }
     }
 
     pub fn height(&self, x: f64) -> f64 {
-        let (j, _, s) = Self::locate(x);
-        let h = &self.base.h;
-        let (a, b) = (h[j], h[(j + 1) & (ISO_POINTS - 1)]);
+        let (j, s) = Self::locate(x);
+        let (a, b) = (self.at(j), self.at(j + 1));
         self.scale * (a + s * (b - a))
     }
 
-    /// ∫ from 0 to x, m².
+    /// ∫ from the start of the road held to x (the end values continued beyond), m².
     pub fn integral(&self, x: f64) -> f64 {
-        let (j, periods, s) = Self::locate(x);
-        let (h, cum) = (&self.base.h, &self.base.cum);
-        let (a, b) = (h[j], h[(j + 1) & (ISO_POINTS - 1)]);
-        self.scale * (periods as f64 * cum[ISO_POINTS] + cum[j] + ISO_DX * s * (a + 0.5 * s * (b - a)))
+        let n = self.halves.len();
+        let (x0, x1) = (self.first as f64 * ISO_HALF as f64 * ISO_DX, (self.first + n as i64) as f64 * ISO_HALF as f64 * ISO_DX - ISO_DX);
+        if x <= x0 {
+            return self.scale * (x - x0) * self.halves[0].h[0];
+        }
+        if x >= x1 {
+            let end = self.before[n - 1] + self.halves[n - 1].cum[ISO_HALF - 1];
+            return self.scale * (end + (x - x1) * self.halves[n - 1].h[ISO_HALF - 1]);
+        }
+        let (j, s) = Self::locate(x);
+        let half = (j.div_euclid(ISO_HALF as i64) - self.first) as usize;
+        let u = j.rem_euclid(ISO_HALF as i64) as usize;
+        let (a, b) = (self.at(j), self.at(j + 1));
+        self.scale * (self.before[half] + self.halves[half].cum[u] + ISO_DX * s * (a + 0.5 * s * (b - a)))
     }
 
-    /// Root mean square of the heights over a period, m.
+    /// Root mean square of the heights held, m.
     pub fn rms(&self) -> f64 {
-        self.scale * (self.base.h.iter().map(|v| v * v).sum::<f64>() / ISO_POINTS as f64).sqrt()
+        let sum: f64 = self.halves.iter().map(|hf| hf.h.iter().map(|v| v * v).sum::<f64>()).sum();
+        self.scale * (sum / (self.halves.len() * ISO_HALF) as f64).sqrt()
     }
 
     pub fn class(&self) -> u32 {
@@ -613,47 +688,55 @@ mod tests {
     #[test]
     fn iso_road_has_the_class_rms_and_is_reproducible() {
         // ISO 8608 class A over 0.011–2.83 cycles/m: ∫ Gd dn = 16e-6·0.01·(1/0.011 − 1/2.83),
-        // 3.81 mm rms. Over a whole period the road's mean square is the sum of a_k²/2, the
-        // Riemann sum of that integral on the lines k/ISO_PERIOD (4.8e-5 cycles/m apart).
+        // 3.81 mm rms. Each block's mean square over its length is that integral exactly (its
+        // lines carry the band's variance around them); the cross-faded road's over 33 km
+        // (100 half blocks) scatters around it (the windows weight a block's slow waves
+        // unevenly).
         let exact = (16e-6 * 0.01 * (1.0 / ISO_BAND.0 - 1.0 / ISO_BAND.1)).sqrt();
         assert!((exact - 3.81e-3).abs() < 0.005e-3, "{exact}");
-        let a = iso8608(1, 7).unwrap();
-        assert!((a.rms() / exact - 1.0).abs() < 2e-3, "rms {} against {exact}", a.rms());
-        assert_eq!(a, iso8608(1, 7).unwrap());
-        let again = iso8608(1, 7).unwrap();
-        let c = iso8608(3, 7).unwrap();
-        let b = iso8608(1, 8).unwrap();
+        let a = iso8608(1, 7, 0.0, 100.0 * ISO_HALF as f64 * ISO_DX).unwrap();
+        assert!((a.rms() / exact - 1.0).abs() < 0.03, "rms {} against {exact}", a.rms());
+        let again = iso8608(1, 7, -50.0, 400.0).unwrap();
+        let c = iso8608(3, 7, -3000.0, 300.0).unwrap();
+        let b = iso8608(1, 8, -50.0, 400.0).unwrap();
+        assert_eq!(a, again);
+        assert_ne!(a, b);
         let mut differ = 0.0f64;
         for k in 0..20_000 {
-            let x = -50.0 + k as f64 * 0.0137;
-            assert_eq!(a.height(x), again.height(x));
+            let x = k as f64 * 0.0137;
+            assert_eq!(a.height(x), again.height(x), "another stretch built, the same road at {x}");
             assert_eq!(c.height(x), 4.0 * a.height(x), "class C is exactly 4× class A for the same seed");
             differ = differ.max((b.height(x) - a.height(x)).abs());
         }
         assert!(differ > 1e-3, "another seed is another road");
-        assert_ne!(a, b);
     }
 
     #[test]
-    fn iso_road_is_periodic_linear_between_grid_points_and_its_integral_is_exact() {
-        let r = iso8608(2, 3).unwrap();
-        // The same height a period on (to the rounding of x ± a period: 1.5e-11 m at 63 km,
-        // times a slope of at most 1 %).
-        for x in [-1234.567, -0.01, 0.0, 0.013, 17.2, 5000.0, ISO_PERIOD - 0.005] {
-            assert!((r.height(x + ISO_PERIOD) - r.height(x)).abs() <= 2e-13, "{x}");
-            assert!((r.height(x - 3.0 * ISO_PERIOD) - r.height(x)).abs() <= 2e-13, "{x}");
+    fn iso_road_is_continuous_across_its_halves_and_its_integral_is_exact() {
+        let r = iso8608(2, 3, -700.0, 700.0).unwrap();
+        let half = ISO_HALF as f64 * ISO_DX;
+        // Across each half block's and block's edge the road is linear between two grid points.
+        // No step there: the increment across an edge is of the road's own size (rms of the
+        // 20 mm increments over the stretch; a jump of a block's amplitude would be 40×).
+        let steps: Vec<f64> = (-30_000..30_000).map(|k| r.height((k + 1) as f64 * ISO_DX) - r.height(k as f64 * ISO_DX)).collect();
+        let rms_step = (steps.iter().map(|d| d * d).sum::<f64>() / steps.len() as f64).sqrt();
+        for edge in [-2.0 * half, -half, 0.0, half, 2.0 * half] {
+            let (a, b) = (r.height(edge - ISO_DX), r.height(edge));
+            assert!((r.height(edge - 0.5 * ISO_DX) - 0.5 * (a + b)).abs() < 1e-15, "{edge}");
+            assert!((a - b).abs() < 5.0 * rms_step, "a jump of {} m at {edge} (increments {rms_step} m rms)", a - b);
         }
-        // At the grid points the table's value; halfway, the mean of the neighbours.
-        let (a, b) = (r.height(100.0 * ISO_DX), r.height(101.0 * ISO_DX));
-        assert!((r.height(100.5 * ISO_DX) - 0.5 * (a + b)).abs() < 1e-15);
-        // The integral against a fine midpoint sum across a negative stretch and a wrap.
-        for (lo, hi) in [(-3.0, 2.0), (ISO_PERIOD - 1.0, ISO_PERIOD + 1.5)] {
+        // The integral against a fine midpoint sum across a negative stretch and an edge.
+        for (lo, hi) in [(-3.0, 2.0), (half - 1.0, half + 1.5), (-700.0, -690.0)] {
             let n = 200_000;
             let dx = (hi - lo) / n as f64;
             let sum: f64 = (0..n).map(|k| r.height(lo + (k as f64 + 0.5) * dx) * dx).sum();
             let exact = r.integral(hi) - r.integral(lo);
             assert!((sum - exact).abs() < 1e-12, "[{lo}, {hi}]: {sum} vs {exact}");
         }
+        // Beyond what it holds: the end values.
+        let far = r.halves.len() as f64 * half + r.first as f64 * half;
+        assert_eq!(r.height(far + 10.0), r.height(far + 50.0));
+        assert!(iso8608(1, 1, 5.0, 4.0).is_err() && iso8608(1, 1, f64::NAN, 4.0).is_err());
     }
 
     #[test]

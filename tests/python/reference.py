@@ -150,8 +150,9 @@ def step(x, at, height=0.03):
 # ----- ISO 8608 roads, from the FMU documentation's definition -------------------------------
 
 ISO_DX = 0.02
-ISO_POINTS = 1 << 20
-ISO_PERIOD = ISO_POINTS * ISO_DX
+ISO_BLOCK = 1 << 15
+ISO_HALF = ISO_BLOCK // 2
+ISO_BLOCK_LENGTH = ISO_BLOCK * ISO_DX
 _MASK = (1 << 64) - 1
 
 
@@ -164,36 +165,52 @@ def _splitmix64(state):
     return state, z ^ (z >> 31)
 
 
-_iso_cache = {}
+_blocks = {}
 
 
-def iso_road(iso_class: int, seed: int):
-    """The ISO 8608 road of a class and seed as the FMU's documentation defines it: the sum of
-    amp_k·cos(2π k x / P + φ_k) over the lines k/P in 0.011–2.83 cycles/m, P = 2²⁰·0.02 m,
-    amp_k = √(2·Gd(n_k)·Δn) with Gd(n) = 16e-6·4^(class−1)·(n/0.1)^−2 m³, φ_k = 2π·u_k for
-    the k-th uniform draw (the top 53 bits of SplitMix64 seeded with seed ^ "TTROAD"), on the
-    grid j·0.02 m from 0, periodic. Returns the grid heights (numpy's inverse real FFT)."""
-    if seed not in _iso_cache:
-        dn = 1.0 / ISO_PERIOD
-        k_lo, k_hi = math.ceil(0.011 / dn), min(math.floor(2.83 / dn), ISO_POINTS // 2 - 1)
-        state = (seed ^ 0x544454524F414400) & _MASK  # "TTROAD\0\0"
-        phases = np.empty(k_hi - k_lo + 1)
-        for i in range(len(phases)):
+def iso_block(seed: int, b: int):
+    """Block b of the class-A road of a seed, as the FMU's documentation defines it: the sum of
+    a_k·cos(2π k x'/L + φ_k) over the lines k/L (L = 2¹⁵·0.02 m) whose interval
+    [(k − ½)/L, (k + ½)/L] meets 0.011–2.83 cycles/m, a_k² = 2·∫ Gd dn over that interval
+    clipped to the band (Gd = 16e-6·(n/0.1)^−2 m³), φ_k = 2π·u_k for the k-th uniform draw (the
+    top 53 bits) of SplitMix64 seeded with SplitMix64(seed ^ "TTROAD") ^ SplitMix64(b) (each the
+    first output), at x' = j·0.02 m from the block's start (numpy's inverse real FFT)."""
+    if (seed, b) not in _blocks:
+        dn = 1.0 / ISO_BLOCK_LENGTH
+        k_lo, k_hi = math.floor(0.011 / dn + 0.5), min(math.floor(2.83 / dn + 0.5), ISO_BLOCK // 2 - 1)
+        state = _splitmix64((seed ^ 0x544454524F414400) & _MASK)[1] ^ _splitmix64(b & _MASK)[1]
+        k = np.arange(k_lo, k_hi + 1)
+        phases = np.empty(len(k))
+        for i in range(len(k)):
             state, z = _splitmix64(state)
             phases[i] = 2.0 * math.pi * ((z >> 11) / float(1 << 53))
-        k = np.arange(k_lo, k_hi + 1)
-        n = k * dn
-        amp = np.sqrt(2.0 * 16e-6 * (n / 0.1) ** -2 * dn)
-        spectrum = np.zeros(ISO_POINTS // 2 + 1, dtype=complex)
+        lo = np.maximum((k - 0.5) * dn, 0.011)
+        hi = np.minimum((k + 0.5) * dn, 2.83)
+        amp = np.sqrt(np.maximum(2.0 * 16e-6 * 0.01 * (1.0 / lo - 1.0 / hi), 0.0))
+        spectrum = np.zeros(ISO_BLOCK // 2 + 1, dtype=complex)
         spectrum[k] = 0.5 * amp * np.exp(1j * phases)
-        _iso_cache[seed] = np.fft.irfft(spectrum, n=ISO_POINTS, norm="forward")
-    return 2.0 ** (iso_class - 1) * _iso_cache[seed]
+        _blocks[(seed, b)] = np.fft.irfft(spectrum, n=ISO_BLOCK, norm="forward")
+    return _blocks[(seed, b)]
 
 
-def iso_height(grid, x):
-    """The road of `iso_road` at road coordinates x (m): linear between the grid points."""
+def iso_grid(iso_class: int, seed: int, j):
+    """The road at grid points j (x = j·0.02 m): on the half block i (from i·L/2) block i and
+    block i − 1 cross-faded, sin(πu/2¹⁵)·g_i(u) + cos(πu/2¹⁵)·g_{i−1}(u + 2¹⁴), u = j − i·2¹⁴."""
+    j = np.asarray(j, dtype=np.int64)
+    i = np.floor_divide(j, ISO_HALF)
+    u = j - i * ISO_HALF
+    out = np.empty(j.shape)
+    for half in np.unique(i):
+        sel = i == half
+        w = math.pi * u[sel] / ISO_BLOCK
+        out[sel] = np.sin(w) * iso_block(seed, int(half))[u[sel]] + np.cos(w) * iso_block(seed, int(half) - 1)[u[sel] + ISO_HALF]
+    return 2.0 ** (iso_class - 1) * out
+
+
+def iso_height(iso_class: int, seed: int, x):
+    """The road of `iso_grid` at road coordinates x (m): linear between the grid points."""
     u = np.asarray(x, float) / ISO_DX
     k = np.floor(u)
     s = u - k
-    j = k.astype(np.int64) % ISO_POINTS
-    return grid[j] + s * (grid[(j + 1) % ISO_POINTS] - grid[j])
+    a, b = iso_grid(iso_class, seed, k.astype(np.int64)), iso_grid(iso_class, seed, k.astype(np.int64) + 1)
+    return a + s * (b - a)

@@ -219,9 +219,9 @@ def test_iso_road_rms_and_reproducibility(slave):
     _, ra = run_fmu(a, h, t_end, names=["road1"])
     # ISO 8608 class A, Gd(n) = 16e-6 m³·(n/0.1)^-2 over 0.011-2.83 cycles/m: the mean square
     # is ∫Gd dn. A realisation's cosines have fixed amplitudes and random phases, so the
-    # mean square of 1 km of road has that expectation for any window. One seed's mean square
-    # scatters by 8 % (measured), the mean of 16 by 2 %: 5 % is 2.5 σ (the seeds are fixed,
-    # so the test is deterministic; measured +1.7 %). A spectrum off by a factor √2 in
+    # mean square of 1 km of road has that expectation for any window. One seed's rms
+    # scatters by 4 % (measured), so the mean square of 16 by 2 %: 5 % is 2.5 σ (the seeds are
+    # fixed, so the test is deterministic; measured +0.9 %). A spectrum off by a factor √2 in
     # amplitude would be off by 50 %.
     ms = [np.mean(ra ** 2)]
     for seed in range(12, 27):
@@ -382,7 +382,6 @@ def test_an_iso_road_is_its_class_seed_and_coordinate_alone(fmu_path, tmp_path):
     itself. Before the fix the road was rebuilt for each run's length: 10 m/s for 10 s and 20 m/s
     for 5 s gave one road, 20 m/s for 10 s another, 10 m/s without a stop time a fourth."""
     import os
-    grid = ref.iso_road(ISO["iso_class"], ISO["road_seed"])
     fmi3 = os.path.join(os.path.dirname(fmu_path), "fmi3", "TimberTruck.fmu")
     runs = {
         "CS 10 m/s 10 s": road_run(fmu_path, vx=10.0, stop=10.0),
@@ -417,7 +416,7 @@ def test_an_iso_road_is_its_class_seed_and_coordinate_alone(fmu_path, tmp_path):
     common = {}
     for name, (x, road, _) in runs.items():
         assert len(x) > 300, name
-        err = np.max(np.abs(road - ref.iso_height(grid, x)))
+        err = np.max(np.abs(road - ref.iso_height(ISO["iso_class"], ISO["road_seed"], x)))
         assert err < 1e-12, f"{name}: {err:.2e} m from the seed's road"
         for xi, ri in zip(np.round(x, 9), road):
             common.setdefault(xi, []).append(ri)
@@ -439,13 +438,12 @@ def test_a_longer_run_drives_the_same_road_and_forces(fmu_path):
 
 
 def test_different_seeds_are_different_roads(fmu_path):
-    a = ref.iso_road(3, 7)
-    b = ref.iso_road(3, 8)
-    assert np.corrcoef(a[:100_000], b[:100_000])[0, 1] < 0.1
+    j = np.arange(-20_000, 80_000)
+    assert abs(np.corrcoef(ref.iso_grid(3, 7, j), ref.iso_grid(3, 8, j))[0, 1]) < 0.2
     x, road, _ = road_run(fmu_path, vx=20.0, stop=3.0)
     from fmpy import simulate_fmu
     r = simulate_fmu(fmu_path, stop_time=3.0, output_interval=0.01, start_values=dict(ISO, road_seed=8, Vx=20.0), output=["road1", "x1"])
-    assert np.max(np.abs(r["road1"] - ref.iso_height(b, r["x1"]))) < 1e-12
+    assert np.max(np.abs(r["road1"] - ref.iso_height(3, 8, r["x1"]))) < 1e-12
     assert np.max(np.abs(r["road1"] - road)) > 1e-3
 
 
@@ -488,10 +486,8 @@ def test_a_realisation_is_one_road_at_every_speed_of_the_monte_carlo(fmu_path):
     finally:
         fmu.freeInstance()
     assert sorted(seen) == [("A", 15.0), ("A", 25.0), ("C", 15.0), ("C", 25.0)]
-    grid = ref.iso_road(1, 2)
     for (cls, v), rows in seen.items():
-        scale = 1.0 if cls == "A" else 4.0
-        assert np.max(np.abs(rows[:, 1] - scale * ref.iso_height(grid, rows[:, 0]))) < 1e-12, (cls, v)
+        assert np.max(np.abs(rows[:, 1] - ref.iso_height(1 if cls == "A" else 3, 2, rows[:, 0]))) < 1e-12, (cls, v)
     slow, fast = seen[("A", 15.0)], seen[("A", 25.0)]
     at = {round(x, 9): r for x, r in slow}
     both = [(r, at[round(x, 9)]) for x, r in fast if round(x, 9) in at]

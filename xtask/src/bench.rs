@@ -458,19 +458,21 @@ fn print_roads(rb: &RoadBench, c_step: f64) {
     println!("  largest ratio to the flat road: {worst:.2}×; the flat road at 1 ms = {:.2}× the plain-C step", rb.cost[0][2][1] / c_step);
 }
 
-/// The ISO 8608 road's cost per case (the Monte Carlo builds one per case and instance):
-/// (building a seed's road, the same seed again, the road the FMU built before roads were
-/// defined by their seed alone), s. That older road was an FFT of the run's length: a
-/// complex inverse FFT of 2^16 points for a 30 s case after a 5.5 s approach at 25 m/s.
+/// The ISO 8608 road's cost per case (the Monte Carlo builds one per case and instance), for
+/// a 30 s case after a 5.5 s approach at 25 m/s (900 m): (building the road of a new seed,
+/// of a seed built before, the road the FMU built before roads were defined by their seed
+/// alone), s. That older road was an FFT of the run's length: a complex inverse FFT of 2^16
+/// points for this case.
 fn iso_road_build() -> (f64, f64, f64) {
     use timbertruck::model::road::iso8608;
+    let (from, to) = (-21.0, 25.0 * 35.5 + 1.0);
     let mut seed = 1_000_000u64;
     let cold = best_time(5, || {
         seed += 1;
-        std::hint::black_box(iso8608(3, seed).expect("a road"));
+        std::hint::black_box(iso8608(3, seed, from, to).expect("a road"));
     });
     let warm = best_time(5, || {
-        std::hint::black_box(iso8608(3, seed).expect("a road"));
+        std::hint::black_box(iso8608(3, seed, from, to).expect("a road"));
     });
     let mut planner = rustfft::FftPlanner::<f64>::new();
     let m = 1 << 16;
@@ -490,8 +492,8 @@ fn iso_road_build() -> (f64, f64, f64) {
 
 fn print_iso_build((cold, warm, old): (f64, f64, f64)) {
     println!(
-        "ISO 8608 road per case: a new seed {:.1} ms (one period, 2^20 points, real inverse FFT), the same seed again {:.1} µs; \
-         the run-length road it replaces {:.1} ms (2^16-point FFT: 30 s at 25 m/s)",
+        "ISO 8608 road of a 30 s case at 25 m/s (900 m): a new seed {:.2} ms (5 half blocks of 2^14 points, 2^15-point real inverse FFTs), \
+         a seed built before {:.1} µs; the run-length road it replaces {:.2} ms (2^16-point complex FFT)",
         cold * 1e3,
         warm * 1e6,
         old * 1e3

@@ -297,6 +297,31 @@ fn product_entries(p: &Product, standard: Standard, binaries: &[(String, PathBuf
 /// Writes a reproducible zip: sorted entries, fixed time stamps and permissions.
 pub fn write_zip(entries: &[(String, Vec<u8>, bool)], out: &Path) -> Result {
     fs::create_dir_all(out.parent().expect("has a parent")).map_err(|e| e.to_string())?;
+    // The same entries give the same bytes: an archive whose entries did not change is not
+    // compressed again (its entries' digest is kept beside it).
+    let digest = {
+        use sha2::{Digest, Sha256};
+        let mut h = Sha256::new();
+        for (name, bytes, exec) in entries {
+            h.update((name.len() as u64).to_le_bytes());
+            h.update(name.as_bytes());
+            h.update((bytes.len() as u64).to_le_bytes());
+            h.update(bytes);
+            h.update([*exec as u8]);
+        }
+        h.finalize().iter().map(|b| format!("{b:02x}")).collect::<String>()
+    };
+    // (kept apart, so that the archive's folder holds only what is shipped)
+    let stamp = target_dir().join("zip-entries").join(out.to_string_lossy().replace(['/', '\\', ':'], "_"));
+    fs::create_dir_all(stamp.parent().expect("has a parent")).map_err(|e| e.to_string())?;
+    // the digest and the archive's length: an archive changed by hand is written again
+    let recorded = |len: u64| format!("{digest} {len}");
+    if let (Ok(m), Ok(text)) = (fs::metadata(out), fs::read_to_string(&stamp)) {
+        if text == recorded(m.len()) {
+            return Ok(());
+        }
+    }
+    fs::remove_file(&stamp).ok();
     let tmp = out.with_extension("fmu.partial");
     let file = fs::File::create(&tmp).map_err(|e| format!("cannot create {}: {e}", tmp.display()))?;
     let mut zip = ZipWriter::new(file);
@@ -310,6 +335,8 @@ pub fn write_zip(entries: &[(String, Vec<u8>, bool)], out: &Path) -> Result {
     }
     zip.finish().map_err(|e| e.to_string())?;
     fs::rename(&tmp, out).map_err(|e| e.to_string())?;
+    let len = fs::metadata(out).map_err(|e| e.to_string())?.len();
+    fs::write(&stamp, recorded(len)).map_err(|e| e.to_string())?;
     Ok(())
 }
 
