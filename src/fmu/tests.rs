@@ -538,8 +538,13 @@ fn force_statistics_do_not_depend_on_the_communication_step() {
         let b = get(&mut four, &STAT_NAMES);
         let f0 = get(&mut four, &["F1_static", "F2_static", "F3_static", "F4_static"]);
         for (k, name) in STAT_NAMES.iter().enumerate() {
-            let scale = if name.starts_with("DLC") { 1.0 } else if name.starts_with('t') || name.starts_with('s') { 1e-3 } else { f0[k % 4] };
-            assert!((a[k] - b[k]).abs() <= 1e-9 * scale, "{name} (lift-off {liftoff}): one step {} vs 4 ms steps {}", a[k], b[k]);
+            let scale = if name.starts_with("DLC") { 1.0 } else if name.starts_with('s') { 1e-3 } else { f0[k % 4] };
+            // The time without contact sums the intervals between located lift-offs and
+            // landings; the two runs reach each of them from other step starts, so each is
+            // located to other roundings: 1.0e-12 s apart over this road's events (measured),
+            // bound 3e-12 s.
+            let bound = if name.starts_with("t_off") { 3e-12 } else { 1e-9 * scale };
+            assert!((a[k] - b[k]).abs() <= bound, "{name} (lift-off {liftoff}): one step {} vs 4 ms steps {}", a[k], b[k]);
         }
         assert!((a[24] - 2.0).abs() < 1e-9, "stats_time {}", a[24]);
         let mut fine = iso_case(liftoff, 0.0);
