@@ -158,11 +158,10 @@ def time_of(i):
     return r[0] if i.call("fmi2GetRealStatus", 2, r) == 0 else 0.0
 
 
-def main():
-    lib_path, md_dir, first, seconds = sys.argv[1], sys.argv[2], int(sys.argv[3]), float(sys.argv[4])
-    listed = [int(s) for s in sys.argv[5:]]
-    lib = helpers.Lib(lib_path)
-    md = read_model_description(md_dir)
+def run_seeds(run, first, seconds, listed):
+    """`run(seed)` for the listed seeds, else from `first` on until `seconds` have passed;
+    prints each seed before it runs (the calling test names the one a crash stopped) and the
+    totals. Shared by fuzz_driver3.py."""
     start = time.monotonic()
     sequences = calls = 0
     seeds = iter(listed) if listed else iter(range(first, first + 10 ** 9))
@@ -170,9 +169,16 @@ def main():
         if not listed and time.monotonic() - start > seconds:
             break
         print(f"seed {seed}", file=sys.stderr, flush=True)
-        calls += run_sequence(lib, md, seed)
+        calls += run(seed)
         sequences += 1
     print(f"sequences {sequences} calls {calls}")
+
+
+def main():
+    lib_path, md_dir, first, seconds = sys.argv[1], sys.argv[2], int(sys.argv[3]), float(sys.argv[4])
+    lib = helpers.Lib(lib_path)
+    md = read_model_description(md_dir)
+    run_seeds(lambda seed: run_sequence(lib, md, seed), first, seconds, [int(s) for s in sys.argv[5:]])
 
 
 if __name__ == "__main__":

@@ -13,12 +13,12 @@ import math
 import os
 import random
 import sys
-import time
 from ctypes import byref, c_bool, c_char_p, c_double, c_int32, c_size_t, c_void_p, create_string_buffer
 
 from fmpy import read_model_description
 
 import helpers
+from fuzz_driver import run_seeds
 
 VALUES = [0.0, 1e-3, -1e-3, 0.03, 0.1, 1.0, -1.0, 25.0, 1e3, -1e3, 1e4, 1e300, -1e300, 5e-324,
           float("nan"), float("inf"), float("-inf"), 2e5, 6e6, 0.5, 2.0]
@@ -167,19 +167,9 @@ def run_sequence(lib, mds, seed, ops=300):
 
 def main():
     lib_path, md_dir, first, seconds = sys.argv[1], sys.argv[2], int(sys.argv[3]), float(sys.argv[4])
-    listed = [int(s) for s in sys.argv[5:]]
     lib = helpers.Lib3(lib_path)
     mds = {m: read_model_description(os.path.join(md_dir, f"{m}.xml")) for m in ("TimberTruck", "Bridge")}
-    start = time.monotonic()
-    sequences = calls = 0
-    seeds = iter(listed) if listed else iter(range(first, first + 10 ** 9))
-    for seed in seeds:
-        if not listed and time.monotonic() - start > seconds:
-            break
-        print(f"seed {seed}", file=sys.stderr, flush=True)
-        calls += run_sequence(lib, mds, seed)
-        sequences += 1
-    print(f"sequences {sequences} calls {calls}")
+    run_seeds(lambda seed: run_sequence(lib, mds, seed), first, seconds, [int(s) for s in sys.argv[5:]])
 
 
 if __name__ == "__main__":
