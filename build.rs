@@ -3,7 +3,7 @@
 //! The FMU's own library (no features) builds nothing here.
 
 fn main() {
-    println!("cargo:rerun-if-changed=src/sim/logger.c");
+    println!("cargo:rerun-if-changed=src/importer/logger.c");
     #[cfg(feature = "sim")]
-    cc::Build::new().file("src/sim/logger.c").warnings(true).compile("timbertruck_sim_logger");
+    cc::Build::new().file("src/importer/logger.c").warnings(true).compile("timbertruck_sim_logger");
 }

@@ -9,17 +9,19 @@
 //! tests, no second copy of the FMI layer).
 
 pub mod bridge;
-pub mod fmi2;
-pub mod fmi3;
-pub mod fmu;
-pub mod model;
+pub mod fmi;
 #[cfg(feature = "sim")]
-pub mod sim;
+pub mod importer;
+#[cfg(feature = "sim")]
+pub mod master;
+#[cfg(feature = "sim")]
+pub mod study;
+pub mod truck;
 
 /// The models this library serves, by model identifier.
-pub const MODELS: [&str; 2] = [fmu::variables::MODEL_IDENTIFIER, bridge::variables::MODEL_IDENTIFIER];
+pub const MODELS: [&str; 2] = [truck::fmu::variables::MODEL_IDENTIFIER, bridge::variables::MODEL_IDENTIFIER];
 
 // The fmi2 and fmi3 C symbols of the two FMUs (one binary, packed into each archive of
 // either standard).
-export_fmi2!(crate::fmu::TruckFmu, crate::bridge::BridgeFmu);
-export_fmi3!(crate::fmu::TruckFmu, crate::bridge::BridgeFmu);
+export_fmi2!(crate::truck::fmu::TruckFmu, crate::bridge::BridgeFmu);
+export_fmi3!(crate::truck::fmu::TruckFmu, crate::bridge::BridgeFmu);

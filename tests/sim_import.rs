@@ -1,11 +1,11 @@
-//! The master's importer (`timbertruck::sim::import`) cannot be misused from safe code: arrays
+//! The master's importer (`timbertruck::importer`) cannot be misused from safe code: arrays
 //! of different lengths are refused before the FMU is called, and an FMU state goes back only
 //! into the instance that saved it. `cargo xtask test` builds the FMU first; TIMBERTRUCK_FMU
 //! names another archive.
 
 use std::path::PathBuf;
 
-use timbertruck::sim::import::{scratch_dir, Fmu};
+use timbertruck::importer::{scratch_dir, Fmu};
 
 fn load(tag: &str) -> Fmu {
     let p = std::env::var_os("TIMBERTRUCK_FMU")

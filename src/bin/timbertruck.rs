@@ -10,7 +10,9 @@
 
 use std::process::{Command, ExitCode};
 
-use timbertruck::sim::{bundle, couple, run, study, Result};
+use timbertruck::importer::Result;
+use timbertruck::master::{bundle, couple};
+use timbertruck::study::{self, run};
 
 const USAGE: &str = "usage: timbertruck <command> [options]   (timbertruck <command> --help; timbertruck --version)
   couple        coupled runs of trucks on a bridge FMU from a case file (the native master)

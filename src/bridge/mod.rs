@@ -14,7 +14,7 @@ pub mod beam;
 pub mod modes;
 pub mod variables;
 
-use crate::fmi2::model::{Env, EventInfo, Fault, Model, ModelInfo, ModelResult};
+use crate::fmi::model::{Env, EventInfo, Fault, Model, ModelInfo, ModelResult};
 use std::sync::Arc;
 
 use beam::Beam;
@@ -25,12 +25,12 @@ pub use variables::N_TRUCKS;
 
 /// `modelDescription.xml` of the Bridge FMU.
 pub fn model_description_xml() -> String {
-    crate::fmi2::description::model_description_xml(variables::info())
+    crate::fmi::fmi2::description::model_description_xml(variables::info())
 }
 
 /// The same in FMI 3.0 (`target/fmu/fmi3/Bridge.fmu`).
 pub fn model_description_xml3() -> String {
-    crate::fmi3::description::model_description_xml(variables::info())
+    crate::fmi::fmi3::description::model_description_xml(variables::info())
 }
 
 /// The bridge as an FMU model.
@@ -140,7 +140,7 @@ impl BridgeFmu {
             self.by_modes = None;
             return Ok(());
         }
-        let path = crate::model::road::resolve_profile_path(&self.modes_file, env.resource_dir.as_deref());
+        let path = crate::truck::road::resolve_profile_path(&self.modes_file, env.resource_dir.as_deref());
         let m = ModalBridge::read(&path).map_err(|e| Fault::refuse(format!("modes_file {:?} refused: {e}", self.modes_file)))?;
         if m.modes.len() > MAX_MODES {
             return Err(Fault::refuse(format!("modes_file {:?} refused: {} modes, at most {MAX_MODES}", self.modes_file, m.modes.len())));

@@ -2,9 +2,9 @@
 
 use super::variables::{by_name, info, table};
 use super::*;
-use crate::fmi2::instance::Instance;
-use crate::fmi2::logger::Logger;
-use crate::fmi2::{Interface, Status};
+use crate::fmi::instance::Instance;
+use crate::fmi::logger::Logger;
+use crate::fmi::{Interface, Status};
 
 type Inst = Instance<BridgeFmu>;
 
@@ -13,7 +13,7 @@ fn vr(n: &str) -> u32 {
 }
 
 fn ready(interface: Interface) -> Inst {
-    let mut i = Inst::instantiate(Some("b"), interface, Some(&info().guid), None, Logger::silent(), false).unwrap();
+    let mut i = Inst::instantiate(crate::fmi::fmi2::instantiation(Some("b"), interface, Some(&info().guid), None, Logger::silent(), false)).unwrap();
     assert_eq!(i.enter_initialization_mode(), Status::Ok);
     assert_eq!(i.exit_initialization_mode(), Status::Ok);
     i
@@ -96,7 +96,7 @@ fn model_exchange_follows_co_simulation() {
 
 #[test]
 fn bad_values_are_refused_and_states_round_trip() {
-    let mut i = Inst::instantiate(Some("b"), Interface::CoSimulation, Some(&info().guid), None, Logger::silent(), false).unwrap();
+    let mut i = Inst::instantiate(crate::fmi::fmi2::instantiation(Some("b"), Interface::CoSimulation, Some(&info().guid), None, Logger::silent(), false)).unwrap();
     assert_eq!(i.set_real(&[vr("EI")], &[-1.0]), Status::Error);
     assert_eq!(i.set_real(&[vr("zeta")], &[f64::NAN]), Status::Error);
     assert_eq!(i.set_integer(&[vr("n_modes")], &[0]), Status::Error);
@@ -150,7 +150,7 @@ fn beam_as_modes_file(b: &Beam, dx: f64, path: &std::path::Path) {
 }
 
 fn with_modes(file: &str, x_out: f64) -> (Inst, Status) {
-    let mut i = Inst::instantiate(Some("m"), Interface::CoSimulation, Some(&info().guid), None, Logger::silent(), false).unwrap();
+    let mut i = Inst::instantiate(crate::fmi::fmi2::instantiation(Some("m"), Interface::CoSimulation, Some(&info().guid), None, Logger::silent(), false)).unwrap();
     assert_eq!(i.set_string(&[vr("modes_file")], &[Some(file)]), Status::Ok);
     assert_eq!(i.set_real(&[vr("x_out")], &[x_out]), Status::Ok);
     assert_eq!(i.enter_initialization_mode(), Status::Ok);

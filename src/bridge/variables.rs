@@ -4,8 +4,8 @@
 use std::sync::OnceLock;
 
 use super::{DEFAULT_BEAM, OFF_SPAN};
-use crate::fmi2::model::{Capabilities, ModelInfo};
-use crate::fmi2::variables::{Causality, DependencyKind, Initial, ModelTables, TableBuilder, UnitDef, Unknown, Variability, Variable};
+use crate::fmi::model::{Capabilities, ModelInfo};
+use crate::fmi::variables::{Causality, DependencyKind, Initial, ModelTables, TableBuilder, UnitDef, Unknown, Variability, Variable};
 
 /// Trucks the bridge carries at once, and their loads (four axle groups each).
 pub const N_TRUCKS: usize = 8;

@@ -120,7 +120,7 @@ def make_in_state(inst, state, fmu_type=1):
     raise ValueError(state)
 
 
-# The mode byte of the Error state in a serialized FMU state (src/fmi2/mod.rs, Mode::Error).
+# The mode byte of the Error state in a serialized FMU state (src/fmi/mod.rs, Mode::Error).
 ERROR_MODE_BYTE = 128
 
 CS_STATES = ["Instantiated", "InitializationMode", "StepComplete", "Terminated", "Error"]

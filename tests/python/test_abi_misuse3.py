@@ -92,7 +92,7 @@ def test_instantiation_refuses_bad_arguments(make, model):
 
 # ----- the state machine -----------------------------------------------------------------------
 
-# The state byte of an FMU state (the shared envelope: src/fmi2/fmu_state.rs), Error's value.
+# The state byte of an FMU state (the shared envelope: src/fmi/fmu_state.rs), Error's value.
 MODE_OFFSET, ERROR_MODE = 32, 128
 
 

@@ -9,11 +9,11 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use libloading::{Library, Symbol};
-use timbertruck::fmi2::ffi::{fmi2CallbackFunctions, fmi2CoSimulation};
-use timbertruck::fmu::variables::{by_name, guid};
-use timbertruck::model::assembly::{Vec20, Vec4};
-use timbertruck::model::stepper::Discretisation;
-use timbertruck::model::{Params, Truck};
+use timbertruck::fmi::fmi2::ffi::{fmi2CallbackFunctions, fmi2CoSimulation};
+use timbertruck::truck::fmu::variables::{by_name, guid};
+use timbertruck::truck::assembly::{Vec20, Vec4};
+use timbertruck::truck::stepper::Discretisation;
+use timbertruck::truck::{Params, Truck};
 
 use crate::fmu;
 use crate::util::{target_dir, Result};
@@ -218,7 +218,7 @@ fn c_floor(n: usize) -> Result<(f64, f64)> {
 type SetTimeFn = unsafe extern "C" fn(*mut c_void, f64) -> c_int;
 type StatesFn = unsafe extern "C" fn(*mut c_void, *mut f64, usize) -> c_int;
 type SetStatesFn = unsafe extern "C" fn(*mut c_void, *const f64, usize) -> c_int;
-type EventInfoFn = unsafe extern "C" fn(*mut c_void, *mut timbertruck::fmi2::ffi::fmi2EventInfo) -> c_int;
+type EventInfoFn = unsafe extern "C" fn(*mut c_void, *mut timbertruck::fmi::fmi2::ffi::fmi2EventInfo) -> c_int;
 
 /// Model Exchange through the C ABI: ns per fmi2GetDerivatives, and per set time + set states +
 /// get derivatives (one right-hand side evaluation of a solver).
@@ -234,7 +234,7 @@ fn me_calls(lib: &Library, api: &Api, n: usize) -> Result<(f64, f64)> {
         let set_states: Symbol<SetStatesFn> = lib.get(b"fmi2SetContinuousStates").map_err(s)?;
         let new_discrete: Symbol<EventInfoFn> = lib.get(b"fmi2NewDiscreteStates").map_err(s)?;
         let enter_ct: Symbol<Simple> = lib.get(b"fmi2EnterContinuousTimeMode").map_err(s)?;
-        let c = (api.instantiate)(name.as_ptr(), timbertruck::fmi2::ffi::fmi2ModelExchange, g.as_ptr(), std::ptr::null(), &callbacks, 0, 0);
+        let c = (api.instantiate)(name.as_ptr(), timbertruck::fmi::fmi2::ffi::fmi2ModelExchange, g.as_ptr(), std::ptr::null(), &callbacks, 0, 0);
         if c.is_null() {
             return Err("fmi2Instantiate (Model Exchange) returned NULL".into());
         }
@@ -243,7 +243,7 @@ fn me_calls(lib: &Library, api: &Api, n: usize) -> Result<(f64, f64)> {
         (api.set_boolean)(c, &lo, 1, &0);
         (api.enter)(c);
         (api.exit)(c);
-        let mut info = timbertruck::fmi2::ffi::fmi2EventInfo::default();
+        let mut info = timbertruck::fmi::fmi2::ffi::fmi2EventInfo::default();
         new_discrete(c, &mut info);
         enter_ct(c);
         let x = [1e-3f64; 20];
@@ -297,8 +297,8 @@ fn coupled_crossing(vx: f64, truck_extra: &[(&str, f64)]) -> Result<Crossing> {
 /// The same on the report's beam with `modes` modes, analytic or (`modes_dx`: the grid of the
 /// file) by a modes file of the same modes.
 fn coupled_crossing_on(vx: f64, truck_extra: &[(&str, f64)], modes: usize, modes_dx: Option<f64>) -> Result<Crossing> {
-    use timbertruck::sim::import::{scratch_dir, Fmu};
-    use timbertruck::sim::master::{cosimulate, Case, Scheme};
+    use timbertruck::importer::{scratch_dir, Fmu};
+    use timbertruck::master::{cosimulate, Case, Scheme};
     let dir = scratch_dir("bench")?;
     let truck = Fmu::load(&fmu::fmu_path(), &dir.join("t"))?;
     let bridge = Fmu::load(&fmu::bridge_fmu_path(), &dir.join("b"))?;
@@ -321,7 +321,7 @@ fn coupled_crossing_on(vx: f64, truck_extra: &[(&str, f64)], modes: usize, modes
         },
         h: 1e-3,
         // the last axle group off the span (x0 + L + s4), then 0.1 s
-        t_end: (20.0 + 10.0 + timbertruck::model::Params::default().s4) / vx + 0.1,
+        t_end: (20.0 + 10.0 + timbertruck::truck::Params::default().s4) / vx + 0.1,
         scheme: Scheme::Iterated,
         window: None,
         tol: 1e-10,
@@ -398,7 +398,7 @@ fn road_steps(api: &Api) -> Result<RoadBench> {
     // 13.89 and 22.22 m/s (50 and 80 km/h) put the 5 mm road nodes between the steps; 5, 20 and
     // 25 m/s put them on the 1 ms and 10 ms grids.
     let speeds = [5.0, 13.89, 20.0, 22.22, 25.0];
-    let s1 = timbertruck::model::Params::default().s1;
+    let s1 = timbertruck::truck::Params::default().s1;
     let (vx, bump_x, step_x) = (vr("Vx"), vr("bump_x"), vr("step_x"));
     let (profile, class) = (vr("road_profile"), vr("iso_class"));
     let mut cost = Vec::new();
@@ -464,7 +464,7 @@ fn print_roads(rb: &RoadBench, c_step: f64) {
 /// alone), s. That older road was an FFT of the run's length: a complex inverse FFT of 2^16
 /// points for this case.
 fn iso_road_build() -> (f64, f64, f64) {
-    use timbertruck::model::road::iso8608;
+    use timbertruck::truck::road::iso8608;
     let (from, to) = (-21.0, 25.0 * 35.5 + 1.0);
     let mut seed = 1_000_000u64;
     let cold = best_time(5, || {
@@ -485,7 +485,7 @@ fn iso_road_build() -> (f64, f64, f64) {
         fft.process(&mut buf);
         let x: Vec<f64> = (0..m).map(|j| j as f64 * 0.02).collect();
         let h: Vec<f64> = buf.iter().map(|c| c.re).collect();
-        std::hint::black_box(timbertruck::model::road::Tabulated::new(x, h));
+        std::hint::black_box(timbertruck::truck::road::Tabulated::new(x, h));
     });
     (cold, warm, old)
 }
@@ -548,8 +548,8 @@ pub fn cmd(args: &[String]) -> Result {
             for v in [5.0, 10.0, 15.0, 20.0, 25.0] {
                 for kind in 0..4 {
                     let road = move |t: f64| match kind {
-                        0 => timbertruck::model::road::bump(v * t, v * 0.5, 0.5, 0.1),
-                        1 => timbertruck::model::road::step(v * t, v, 0.03),
+                        0 => timbertruck::truck::road::bump(v * t, v * 0.5, 0.5, 0.1),
+                        1 => timbertruck::truck::road::step(v * t, v, 0.03),
                         2 => 0.01 * (2.0 * std::f64::consts::PI * v * t / 10.0).sin(),
                         _ => 0.0,
                     };

@@ -30,7 +30,7 @@ use crate::util::{cargo, pinned_venv, root, run, target_dir, Result};
 
 /// The product's version (Cargo.toml's).
 pub fn version() -> &'static str {
-    timbertruck::sim::bundle::VERSION
+    timbertruck::master::bundle::VERSION
 }
 
 /// 1980-01-01 00:00:00 UTC: the earliest time a zip entry can carry, used for every entry of

@@ -6,9 +6,9 @@ use std::fs;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-use timbertruck::fmi2::model::ModelInfo;
-use timbertruck::fmu::variables::MODEL_IDENTIFIER;
-use timbertruck::{bridge, fmu};
+use timbertruck::fmi::model::ModelInfo;
+use timbertruck::truck::fmu::variables::MODEL_IDENTIFIER;
+use timbertruck::{bridge, truck::fmu};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
@@ -62,7 +62,7 @@ fn bridge_product() -> Product {
 pub fn python_version_module() -> String {
     format!(
         "\"\"\"The product's version: Cargo.toml's, written here by `cargo xtask md` (do not edit).\"\"\"\n\n__version__ = \"{}\"\n",
-        timbertruck::sim::bundle::VERSION
+        timbertruck::master::bundle::VERSION
     )
 }
 

@@ -1,0 +1,782 @@
+//! Driving along a road: [`RoadInput`], the road under each axle group as a function of time
+//! (the state space's input u(t)); [`advance`], sub-stepping so that the result does not depend
+//! on the communication step, under a [`ContactLaw`]: the report's linear tyre, or unilateral
+//! contact with located lift-off and landing events.
+
+use super::assembly::{Vec20, Vec4};
+use super::modal_step::Modal;
+use super::params::{Params, Settings};
+use super::road::{self, Profile, RoadKind};
+use super::stats::ForceStats;
+use super::contact::ContactSet;
+use super::truck::Truck;
+use super::ModelError;
+
+/// Spacing along the road of the nodes between which the built-in road is interpolated
+/// linearly in time, m. 5 mm: the half-sine bump's chord error is 0.1 % of its height.
+pub const ROAD_DX: f64 = 0.005;
+/// Node spacing on an ISO 8608 road: its own grid spacing (`road::ISO_DX`, 20 mm), on which it
+/// is generated and linear between; finer nodes would resolve only that interpolation. (The
+/// nodes follow the vehicle: axle group i's lie at x_start − s_i + k·20 mm, the road's grid at
+/// j·20 mm.)
+pub const ISO_NODE_DX: f64 = super::road::ISO_DX;
+/// Longest internal step, s: a contact event shorter than this could be stepped over, and the
+/// force statistics sample at least this often.
+pub const EVENT_DT: f64 = 1e-3;
+/// A communication step with more whole node intervals than this and a fraction walks the
+/// whole intervals on kept exponentials and only the fractions in modal coordinates (each
+/// switch costs a change of coordinates, about two matrix–vector products).
+const SWITCH_ABOVE: usize = 8;
+/// How closely a contact event is located in time, s.
+pub const EVENT_RESOLUTION: f64 = 1e-13;
+/// Most contact events within one internal step before the step is refused (chattering).
+const MAX_EVENTS: usize = 64;
+
+/// How a tyre meets the road.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ContactLaw {
+    /// The report's linear tyre: the contact force may turn tensile.
+    Linear,
+    /// Unilateral contact: a tyre leaves the road when its force would turn tensile.
+    Unilateral,
+}
+
+/// The road heights under the four axle groups as functions of time: the profile (seen over
+/// the contact length), the forward motion and the axle offsets.
+#[derive(Clone, Debug)]
+pub struct RoadInput {
+    pub profile: Profile,
+    /// Tyre contact length for enveloping, m (0: point contact).
+    pub contact_length: f64,
+    /// Forward speed, m/s.
+    pub vx: f64,
+    /// Road coordinate of the vehicle front at `t0`, m.
+    pub x_start: f64,
+    pub t0: f64,
+    /// Axle group offsets behind the vehicle front, m.
+    pub offsets: [f64; 4],
+    /// Spacing of the road nodes, m ([`ROAD_DX`], or [`ISO_NODE_DX`] on an ISO road).
+    pub node_dx: f64,
+}
+
+/// A contact change found while stepping.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ContactEvent {
+    pub time: f64,
+    pub axle: usize,
+    pub lands: bool,
+}
+
+/// Without a stop time, an ISO 8608 road is built and the time events of Model Exchange are
+/// found this far ahead, s (10 minutes; beyond it the road keeps its last height).
+pub const HORIZON: f64 = 600.0;
+
+impl RoadInput {
+    /// The road of the parameters and settings, for an experiment from `start_time` (to
+    /// `stop_time`, if given); `resource_dir`: where a profile file's name is looked up.
+    pub fn from_settings(p: &Params, st: &Settings, start_time: f64, stop_time: Option<f64>, resource_dir: Option<&std::path::Path>) -> Result<RoadInput, String> {
+        let kind = RoadKind::from_code(st.road_profile).ok_or_else(|| format!("road_profile = {} is not a road", st.road_profile))?;
+        let profile = match kind {
+            RoadKind::Flat => Profile::Flat,
+            RoadKind::Bump => Profile::Bump { x: p.bump_x, width: p.bump_width, height: p.bump_height },
+            RoadKind::Step => Profile::Step { x: p.step_x, height: p.step_height },
+            RoadKind::Plank => Profile::Plank { x: p.plank_x, width: p.plank_width, height: p.plank_height },
+            RoadKind::Sine => Profile::Sine { wavelength: p.sine_wavelength, amplitude: p.sine_amplitude },
+            // The class, the seed and the road coordinate alone define it (nothing of the run);
+            // it is built over the run: from behind the last axle to ahead of the front at the
+            // stop time (HORIZON without one).
+            RoadKind::Iso8608 => {
+                let duration = stop_time.map(|s| s - start_time).unwrap_or(HORIZON).max(0.0);
+                let from = p.x_start - p.s4 - p.contact_length - 1.0;
+                let to = p.x_start + p.Vx * duration + p.contact_length + 1.0;
+                Profile::Iso(road::iso8608(st.iso_class as u32, st.road_seed as u32 as u64, from, to)?)
+            }
+            RoadKind::File => {
+                let path = road::resolve_profile_path(&st.profile_file, resource_dir);
+                Profile::Table(road::read_profile_file(&path).map_err(|e| e.to_string())?)
+            }
+        };
+        Ok(RoadInput {
+            profile,
+            contact_length: p.contact_length,
+            vx: p.Vx,
+            x_start: p.x_start,
+            t0: start_time,
+            offsets: p.axle_offsets(),
+            node_dx: if kind == RoadKind::Iso8608 { ISO_NODE_DX } else { ROAD_DX },
+        })
+    }
+
+    /// Road coordinate of axle group i at time t, m.
+    pub fn position(&self, t: f64, i: usize) -> f64 {
+        self.x_start + self.vx * (t - self.t0) - self.offsets[i]
+    }
+
+    /// Time between road nodes, if the road varies under the vehicle.
+    fn node_dt(&self) -> Option<f64> {
+        (!self.profile.is_flat() && self.vx > 0.0).then(|| self.node_dx / self.vx)
+    }
+
+    fn road_exact(&self, t: f64) -> Vec4 {
+        Vec4::from_fn(|i, _| self.profile.seen(self.position(t, i), self.contact_length))
+    }
+
+    /// The built-in road under each axle group at time t, m: exact at the nodes
+    /// `t0 + k·node_dx/vx`, linear between them. The same function of time whatever the
+    /// communication steps are.
+    pub fn road(&self, t: f64) -> Vec4 {
+        match self.node_dt() {
+            None => self.road_exact(t),
+            Some(dt) => {
+                let k = ((t - self.t0) / dt).floor();
+                let (ta, tb) = (self.t0 + k * dt, self.t0 + (k + 1.0) * dt);
+                // At a node (every internal step boundary on a road) one evaluation is enough.
+                if t == ta {
+                    return self.road_exact(ta);
+                }
+                if t == tb {
+                    return self.road_exact(tb);
+                }
+                let s = ((t - ta) / dt).clamp(0.0, 1.0);
+                let (ra, rb) = (self.road_exact(ta), self.road_exact(tb));
+                ra + (rb - ra) * s
+            }
+        }
+    }
+
+    /// Rate of [`RoadInput::road`] at time t (the slope of the segment that starts at or before t), m/s.
+    pub fn road_rate(&self, t: f64) -> Vec4 {
+        match self.node_dt() {
+            None => Vec4::zeros(),
+            Some(dt) => {
+                let k = ((t - self.t0) / dt).floor();
+                let (ta, tb) = (self.t0 + k * dt, self.t0 + (k + 1.0) * dt);
+                (self.road_exact(tb) - self.road_exact(ta)) / dt
+            }
+        }
+    }
+
+    /// Times in [t0, until] at which the road under some axle group jumps or kinks (a step,
+    /// plank edges, the ends of a bump): the two road nodes around each such point, so that a
+    /// Model Exchange solver stops there instead of integrating across it. Sorted, distinct.
+    pub fn time_events(&self, until: f64) -> Vec<f64> {
+        let Some(dt) = self.node_dt() else { return Vec::new() };
+        let half = 0.5 * self.contact_length;
+        let mut out = Vec::new();
+        for b in self.profile.breakpoints() {
+            // An enveloping tyre sees a breakpoint from half a contact length ahead to behind.
+            let seen: &[f64] = if half > 0.0 { &[b - half, b + half] } else { &[b] };
+            for &xb in seen {
+                for &s in &self.offsets {
+                    // The node interval that holds the breakpoint; a breakpoint on a node (to
+                    // rounding: the road's own node times and positions round differently) may
+                    // have its jump in the interval on either side, so both are taken.
+                    let k = (xb - self.x_start + s) / self.vx / dt;
+                    let (lo, hi) = ((k - 1e-6).floor(), (k + 1e-6).ceil());
+                    let mut j = lo;
+                    while j <= hi {
+                        let te = self.t0 + j * dt;
+                        if te > self.t0 && te <= until {
+                            out.push(te);
+                        }
+                        j += 1.0;
+                    }
+                }
+            }
+        }
+        out.sort_by(f64::total_cmp);
+        out.dedup_by(|a, b| (*a - *b).abs() <= 1e-12 * dt);
+        out
+    }
+
+    /// The internal step boundaries of [t, t + h]. Where the road under some axle group is not
+    /// straight within the step: the road nodes, except those where the road under every axle
+    /// group is straight on both sides (no kink there, so a step across the node follows the
+    /// same input), kept at most [`EVENT_DT`] apart. Where it is straight under all of them
+    /// throughout (a flat road; a bump road away from the bump): equal steps of at most
+    /// [`EVENT_DT`]. Returns whether the boundaries are road nodes.
+    fn boundaries(&self, t: f64, h: f64, out: &mut Vec<f64>) -> bool {
+        out.clear();
+        out.push(t);
+        let end = t + h;
+        let mut on_nodes = false;
+        if let Some(dt) = self.node_dt() {
+            let first = ((t - self.t0) / dt).floor() + 1.0;
+            let mut k = first;
+            let mut last = t;
+            loop {
+                let tk = self.t0 + k * dt;
+                // Skip nodes within rounding of an end point (no sliver steps).
+                if tk >= end - 1e-12 * dt {
+                    break;
+                }
+                if tk > t + 1e-12 * dt && (self.kinked(tk) || (on_nodes && (tk + dt).min(end) - last > EVENT_DT * (1.0 + 1e-9))) {
+                    if !on_nodes {
+                        // The first kink: from here on the step follows the nodes; start again
+                        // from the step's beginning so that the nodes before it keep the
+                        // internal steps within EVENT_DT.
+                        on_nodes = true;
+                        out.truncate(1);
+                        last = t;
+                        k = first;
+                        continue;
+                    }
+                    out.push(tk);
+                    last = tk;
+                }
+                k += 1.0;
+            }
+        }
+        if !on_nodes && h > EVENT_DT {
+            let n = (h / EVENT_DT).ceil();
+            for k in 1..n as usize {
+                out.push(t + h * k as f64 / n);
+            }
+        }
+        out.push(end);
+        on_nodes
+    }
+
+    /// The road heights under the four axle groups if each is level over [t, t + h] and one
+    /// node interval either side: then the step is that of a flat road raised by them.
+    pub fn level_over(&self, t: f64, h: f64) -> Option<Vec4> {
+        let mut out = Vec4::zeros();
+        if self.node_dt().is_none() {
+            // No road to follow (flat, or standing still): the heights at t hold.
+            return Some(if self.profile.is_flat() { out } else { self.road(t) });
+        }
+        for i in 0..4 {
+            let (a, b) = (self.position(t, i), self.position(t + h, i));
+            out[i] = self.profile.level(a.min(b) - self.node_dx, a.max(b) + self.node_dx, self.contact_length)?;
+        }
+        Some(out)
+    }
+
+    /// Whether the input may kink at node time `tk`: the road under some axle group is not
+    /// straight over the node intervals on both sides.
+    #[inline]
+    fn kinked(&self, tk: f64) -> bool {
+        (0..4).any(|i| {
+            let x = self.position(tk, i);
+            !self.profile.straight(x - self.node_dx, x + self.node_dx, self.contact_length)
+        })
+    }
+}
+
+/// Event function of tyre i: in contact, the contact force (lift-off when it turns negative);
+/// off the road, the smaller of k·compression and the force it would carry (landing when both
+/// are positive).
+pub fn event_value(truck: &Truck, x: &Vec20, u: &Vec4, udot: &Vec4, i: usize, in_contact: bool, k: f64) -> f64 {
+    let f = truck.contact_force(x, u, udot, i);
+    if in_contact {
+        f
+    } else {
+        (k * truck.compression(x, u, i)).min(f)
+    }
+}
+
+/// The tyres whose event function has changed sign in `mask`: on the road with a tensile force
+/// (lift-off), or off it with the road above the tyre (landing).
+fn triggered(truck: &Truck, x: &Vec20, u: &Vec4, udot: &Vec4, mask: ContactSet, k: &[f64; 4]) -> ContactSet {
+    let mut hit = ContactSet::NONE;
+    for i in 0..4 {
+        let on = mask.contains(i);
+        let e = event_value(truck, x, u, udot, i, on, k[i]);
+        if (on && e < 0.0) || (!on && e > 0.0) {
+            hit = hit.union(ContactSet::only(i));
+        }
+    }
+    hit
+}
+
+/// Scratch space of [`advance`], kept by its caller so that a step allocates nothing: the
+/// internal step boundaries and the states within the step.
+#[derive(Clone, Debug, Default)]
+pub struct Scratch {
+    boundaries: Vec<f64>,
+    walk: Box<Walk>,
+}
+
+/// How a communication step is walked (see [`advance`]).
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+enum Path {
+    /// Physical coordinates with the kept exponentials of recurring lengths.
+    Recurring,
+    /// Modal coordinates where the mode has them, else physical.
+    Modal,
+}
+
+/// The states within a communication step, three at a time (the current one, the end of the
+/// internal step tried, a bisection's trial), in place: in the contact mode's modal
+/// coordinates where it has a modal form (a step of any length costs a few scalar
+/// exponentials), else physical (a matrix exponential per new step length).
+#[derive(Clone, Debug)]
+struct Walk {
+    modal: bool,
+    eta: [Modal; 3],
+    x: [Vec20; 3],
+}
+
+impl Default for Walk {
+    fn default() -> Self {
+        Walk { modal: false, eta: [Modal::ZERO; 3], x: [Vec20::zeros(); 3] }
+    }
+}
+
+/// Which of the three states.
+#[derive(Clone, Copy, PartialEq, Eq)]
+struct Slot(usize);
+
+impl Walk {
+    /// Starts from the physical state `x` in mode `mask`, into slot `at`.
+    fn enter(&mut self, truck: &mut Truck, mask: ContactSet, x: &Vec20, at: Slot, path: Path) {
+        let modal = if path == Path::Modal { truck.modal(mask) } else { None };
+        match modal {
+            Some(m) => {
+                self.modal = true;
+                m.to_modal_into(x, &mut self.eta[at.0]);
+            }
+            None => {
+                self.modal = false;
+                self.x[at.0] = *x;
+            }
+        }
+    }
+
+    fn physical(&self, truck: &mut Truck, mask: ContactSet, at: Slot) -> Vec20 {
+        if self.modal {
+            truck.modal(mask).expect("modal state of a modal mode").to_physical(&self.eta[at.0])
+        } else {
+            self.x[at.0]
+        }
+    }
+
+    /// A state whose tyre entries (axle displacements and rates) are slot `at`'s.
+    fn tyres(&self, truck: &mut Truck, mask: ContactSet, at: Slot) -> Vec20 {
+        if self.modal {
+            truck.tyre_view(mask, &self.eta[at.0])
+        } else {
+            self.x[at.0]
+        }
+    }
+
+    /// Slot `to` ← the state of slot `from` after τ under `u0 + u1·τ`. `keep`: τ is a step
+    /// length worth keeping the coefficients (or discretisation) of; a bisection's trial
+    /// lengths are not.
+    #[allow(clippy::too_many_arguments)]
+    fn after(&mut self, truck: &mut Truck, mask: ContactSet, from: Slot, to: Slot, tau: f64, u0: &Vec4, u1: &Vec4, keep: bool) -> Result<(), ModelError> {
+        let non_finite = || ModelError::NonFinite(format!("the state became non-finite over a step of {tau} s"));
+        if self.modal {
+            let m = truck.modal(mask).expect("modal state of a modal mode");
+            let [a, b, c] = &mut self.eta;
+            let (src, dst): (&Modal, &mut Modal) = match (from.0, to.0) {
+                (0, 1) => (a, b),
+                (0, 2) => (a, c),
+                (1, 0) => (b, a),
+                (1, 2) => (b, c),
+                (2, 0) => (c, a),
+                (2, 1) => (c, b),
+                _ => unreachable!("distinct slots"),
+            };
+            if keep {
+                m.step_into(src, tau, u0, u1, dst);
+            } else {
+                m.step_once_into(src, tau, u0, u1, dst);
+            }
+            if dst.is_finite_in(m.slots()) {
+                Ok(())
+            } else {
+                Err(non_finite())
+            }
+        } else {
+            let out = if keep {
+                let mut y = self.x[from.0];
+                truck.step_in_mode(&mut y, mask, u0, u1, tau)?;
+                y
+            } else {
+                truck.state_after(&self.x[from.0], mask, u0, u1, tau)
+            };
+            if out.iter().all(|v| v.is_finite()) {
+                self.x[to.0] = out;
+                Ok(())
+            } else {
+                Err(non_finite())
+            }
+        }
+    }
+}
+
+/// Advances the state over the communication step [t, t + h]: built-in road plus the inputs
+/// `z + ż·(τ − t)`, internal steps at the road nodes, contact events located in time.
+/// Every internal step is recorded in `stats`. On error `x` and `mask` may hold a partial step.
+#[allow(clippy::too_many_arguments)]
+pub fn advance(
+    truck: &mut Truck,
+    drive: &RoadInput,
+    law: ContactLaw,
+    x: &mut Vec20,
+    mask: &mut ContactSet,
+    t: f64,
+    h: f64,
+    z: &Vec4,
+    zdot: &Vec4,
+    scratch: &mut Scratch,
+    events: &mut Vec<ContactEvent>,
+    stats: &mut ForceStats,
+) -> Result<(), ModelError> {
+    let Scratch { boundaries, walk } = scratch;
+    let on_nodes = drive.boundaries(t, h, boundaries);
+    let k = [truck.params().Cwf, truck.params().Cwr, truck.params().Cwtf, truck.params().Cwtr];
+    // The road at the internal step boundaries: at road nodes exact, so each is computed once.
+    let input = |tau: f64| drive.road(tau) + z + zdot * (tau - t);
+    let mut u_next = input(t);
+    // A step whose internal steps are all whole node intervals (or, on a flat road, the equal
+    // parts of a step of the size kept) walks in physical coordinates with the kept
+    // exponentials: one matrix-vector product per internal step. A step with a fraction of a
+    // node interval at either end walks in modal coordinates, where a length of its own costs
+    // a few scalar exponentials instead of a matrix exponential.
+    let node_dt = drive.node_dt();
+    let per_node = node_dt.map_or(0.0, |d| 1.0 / d);
+    // The number of node intervals in a length, if it is a whole number of them.
+    let intervals = |len: f64| -> Option<f64> {
+        let r = len * per_node;
+        let k = r.round();
+        (node_dt.is_some() && k >= 1.0 && (r - k).abs() <= 1e-9).then_some(k)
+    };
+    let whole = |len: f64| intervals(len).is_some();
+    // A long step (one doStep over a whole road-only case) with fractions at its ends switches
+    // between the two: modal for the fractions, kept exponentials for the many whole intervals.
+    let mut switching = false;
+    let mut path = match node_dt {
+        Some(_) if on_nodes => {
+            let n_whole = boundaries.windows(2).filter(|w| whole(w[1] - w[0])).count();
+            if n_whole + 1 == boundaries.len() {
+                Path::Recurring
+            } else {
+                switching = n_whole >= SWITCH_ABOVE;
+                Path::Modal
+            }
+        }
+        // Equal parts of the communication step (a flat or straight road).
+        _ => Path::Recurring,
+    };
+    // The length an internal step is stepped with: a whole number of node intervals, or an
+    // equal part of the communication step, as its nominal value (b − a differs from it in the
+    // last bits), so that the kept exponentials and coefficients are those of one length and
+    // a function of it alone; any other length as it is.
+    let parts = boundaries.len() - 1;
+    let part = h / parts as f64;
+    let nominal = |len: f64| -> f64 {
+        match node_dt {
+            Some(d) if on_nodes => intervals(len).map_or(len, |k| k * d),
+            _ => part,
+        }
+    };
+    // Slots: the current state, the end of the internal step tried, a bisection's trial.
+    let (mut cur, mut end, mut trial) = (Slot(0), Slot(1), Slot(2));
+    walk.enter(truck, *mask, x, cur, path);
+    let mut view_a = walk.tyres(truck, *mask, cur);
+    for w in boundaries.windows(2) {
+        let (mut a, b) = (w[0], w[1]);
+        if switching && *mask == ContactSet::ALL {
+            let want = if whole(b - a) { Path::Recurring } else { Path::Modal };
+            if want != path {
+                let x_a = walk.physical(truck, *mask, cur);
+                path = want;
+                walk.enter(truck, *mask, &x_a, cur, path);
+            }
+        }
+        let ua = u_next;
+        u_next = input(b);
+        let u1 = (u_next - ua) / (b - a);
+        let mut ua = ua;
+        for _ in 0..MAX_EVENTS {
+            let dt = b - a;
+            // A whole internal step at its nominal length; the rest of one after an event as is.
+            let len = if a == w[0] { nominal(dt) } else { dt };
+            walk.after(truck, *mask, cur, end, len, &ua, &u1, true)?;
+            let view_b = walk.tyres(truck, *mask, end);
+            let ub = ua + u1 * dt;
+            let hit = if law == ContactLaw::Unilateral { triggered(truck, &view_b, &ub, &u1, *mask, &k) } else { ContactSet::NONE };
+            if hit.is_empty() {
+                stats.segment(a, forces(truck, &view_a, &ua, &u1, *mask), b, forces(truck, &view_b, &ub, &u1, *mask), flying(*mask));
+                std::mem::swap(&mut cur, &mut end);
+                view_a = view_b;
+                a = b;
+                break;
+            }
+            if path == Path::Recurring && !walk.modal && truck.modal(*mask).is_some() {
+                // An event: its bisection and what follows it in the step are lengths of their
+                // own, for the modal coordinates. Redo this internal step there.
+                let x_a = walk.physical(truck, *mask, cur);
+                path = Path::Modal;
+                walk.enter(truck, *mask, &x_a, cur, path);
+                continue;
+            }
+            // Bisection on the exact solution: [lo, hi] brackets the first event, whose state
+            // is kept in slot `end`. It runs down to EVENT_RESOLUTION, where a landing's force
+            // rate (up to ~1e7 N/s) moves the force by a few 1e-6 N: a trajectory does not
+            // depend on which internal step held its event.
+            let (mut lo, mut hi) = (0.0, dt);
+            let mut hit_hi = hit;
+            let mut v_hi = view_b;
+            for _ in 0..64 {
+                let mid = 0.5 * (lo + hi);
+                if mid <= lo || mid >= hi {
+                    break;
+                }
+                walk.after(truck, *mask, cur, trial, mid, &ua, &u1, false)?;
+                let vm = walk.tyres(truck, *mask, trial);
+                let hm = triggered(truck, &vm, &(ua + u1 * mid), &u1, *mask, &k);
+                if hm.is_empty() {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                    std::mem::swap(&mut end, &mut trial);
+                    v_hi = vm;
+                    hit_hi = hm;
+                }
+                if hi - lo <= EVENT_RESOLUTION {
+                    break;
+                }
+            }
+            let u_hi = ua + u1 * hi;
+            let mut f_hi = forces(truck, &v_hi, &u_hi, &u1, *mask);
+            for (i, f) in f_hi.iter_mut().enumerate() {
+                // At its event a tyre's force is zero (located to EVENT_RESOLUTION, it is a hair below).
+                if hit_hi.contains(i) {
+                    *f = 0.0;
+                }
+            }
+            stats.segment(a, forces(truck, &view_a, &ua, &u1, *mask), a + hi, f_hi, flying(*mask));
+            for i in 0..4 {
+                if hit_hi.contains(i) {
+                    events.push(ContactEvent { time: a + hi, axle: i, lands: !mask.contains(i) });
+                }
+            }
+            // The new contact mode has its own coordinates: through the physical state.
+            let x_hi = walk.physical(truck, *mask, end);
+            *mask = mask.toggled(hit_hi);
+            walk.enter(truck, *mask, &x_hi, cur, path);
+            view_a = walk.tyres(truck, *mask, cur);
+            ua += u1 * hi;
+            a += hi;
+            if b - a <= 1e-12 * h.max(1e-300) {
+                break;
+            }
+        }
+        if a < b - 1e-12 * h {
+            // MAX_EVENTS reached without finishing the internal step.
+            *x = walk.physical(truck, *mask, cur);
+            return Err(ModelError::NonFinite(format!("more than {MAX_EVENTS} contact changes within one internal step at t = {a} s (chattering)")));
+        }
+    }
+    *x = walk.physical(truck, *mask, cur);
+    Ok(())
+}
+
+/// Model Exchange: how far ahead [`next_contact_change`] looks, s. The prediction holds the
+/// inputs z at their current values and rates, so it is renewed at least this often.
+pub const LOOKAHEAD: f64 = 0.02;
+
+/// The time of the first contact change after t on the exact solution from (x, mask) under the
+/// built-in road plus `z + ż·(τ − t)`, if there is one within [t, t + horizon]: located as in
+/// [`advance`] (to [`EVENT_RESOLUTION`], on its late side, so the tyre's event function has changed sign).
+#[allow(clippy::too_many_arguments)]
+pub fn next_contact_change(
+    truck: &mut Truck,
+    drive: &RoadInput,
+    x: &Vec20,
+    mask: ContactSet,
+    t: f64,
+    horizon: f64,
+    z: &Vec4,
+    zdot: &Vec4,
+    scratch: &mut Scratch,
+    events: &mut Vec<ContactEvent>,
+) -> Result<Option<f64>, ModelError> {
+    if horizon <= 0.0 {
+        return Ok(None);
+    }
+    let (mut x, mut mask) = (*x, mask);
+    // The prediction is not part of the trajectory: its samples go nowhere.
+    let mut stats = ForceStats::new(f64::INFINITY, [0.0; 4]);
+    events.clear();
+    advance(truck, drive, ContactLaw::Unilateral, &mut x, &mut mask, t, horizon, z, zdot, scratch, events, &mut stats)?;
+    Ok(events.first().map(|e| e.time))
+}
+
+/// Contact forces in contact set `mask`, N: zero for a tyre off the road.
+#[inline]
+pub fn forces(truck: &Truck, x: &Vec20, u: &Vec4, udot: &Vec4, mask: ContactSet) -> [f64; 4] {
+    std::array::from_fn(|i| if in_contact(mask, i) { truck.contact_force(x, u, udot, i) } else { 0.0 })
+}
+
+/// The tyres off the road in `mask`.
+#[inline]
+pub fn flying(mask: ContactSet) -> [bool; 4] {
+    mask.flying()
+}
+
+/// Whether tyre i is in contact in `mask`.
+pub fn in_contact(mask: ContactSet, i: usize) -> bool {
+    mask.contains(i)
+}
+
+
+#[cfg(test)]
+mod tests {
+    //! The modal path against the matrix exponential (kept as the reference) and misaligned
+    //! communication steps against aligned ones: the same trajectory, every road kind.
+
+    use super::*;
+    use crate::truck::road::{self, Tabulated};
+    use crate::truck::Params;
+
+    /// xorshift64*: reproducible step sizes without a dependency.
+    struct Rng(u64);
+    impl Rng {
+        fn next(&mut self) -> f64 {
+            self.0 ^= self.0 >> 12;
+            self.0 ^= self.0 << 25;
+            self.0 ^= self.0 >> 27;
+            (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
+    fn profiles() -> Vec<(&'static str, Profile, f64)> {
+        let p = Params::default();
+        // A profile file's shape: level, a 25 mm ramp over 0.3 m, level, a 20 mm drop.
+        let file = Tabulated::new(vec![0.0, 8.6, 8.9, 9.5, 9.52, 40.0], vec![0.0, 0.0, 0.025, 0.025, 0.005, 0.005]);
+        vec![
+            ("flat", Profile::Flat, ROAD_DX),
+            ("bump", Profile::Bump { x: p.bump_x, width: p.bump_width, height: p.bump_height }, ROAD_DX),
+            ("step", Profile::Step { x: p.step_x - 10.0, height: p.step_height }, ROAD_DX),
+            ("plank", Profile::Plank { x: p.plank_x, width: p.plank_width, height: p.plank_height }, ROAD_DX),
+            ("sine", Profile::Sine { wavelength: p.sine_wavelength, amplitude: p.sine_amplitude }, ROAD_DX),
+            ("iso", Profile::Iso(road::iso8608(6, 11, -30.0, 120.0).unwrap()), ISO_NODE_DX),
+            ("file", Profile::Table(file), ROAD_DX),
+        ]
+    }
+
+    struct Run {
+        /// Contact forces and contact set at every checkpoint.
+        at: Vec<([f64; 4], ContactSet)>,
+        events: Vec<ContactEvent>,
+    }
+
+    /// Drives `truck` over `drive` for `windows` checkpoint intervals of `span` seconds, each
+    /// covered by communication steps from `steps` (which sum to `span`).
+    fn run(truck: &mut Truck, drive: &RoadInput, law: ContactLaw, span: f64, windows: usize, mut steps: impl FnMut() -> Vec<f64>) -> Run {
+        // Released 10 mm above its rest on the road: a flat road has dynamics to follow too.
+        let mut x = truck.at_rest(&(drive.road(0.0) + Vec4::repeat(0.01))).unwrap();
+        let mut mask = ContactSet::ALL;
+        let (mut bounds, mut events) = (Scratch::default(), Vec::new());
+        let mut stats = ForceStats::new(0.0, truck.static_forces());
+        let mut out = Run { at: Vec::new(), events: Vec::new() };
+        let zero = Vec4::zeros();
+        for w in 0..windows {
+            let mut t = w as f64 * span;
+            let hs = steps();
+            for (k, h) in hs.iter().enumerate() {
+                // The window's last step ends exactly on the checkpoint.
+                let h = if k + 1 == hs.len() { (w + 1) as f64 * span - t } else { *h };
+                advance(truck, drive, law, &mut x, &mut mask, t, h, &zero, &zero, &mut bounds, &mut events, &mut stats).unwrap();
+                out.events.append(&mut events);
+                t += h;
+            }
+            let te = (w + 1) as f64 * span;
+            let u = drive.road(te);
+            out.at.push((forces(truck, &x, &u, &drive.road_rate(te), mask), mask));
+        }
+        out
+    }
+
+    /// Every road kind, linear and unilateral tyre, laden and unladen, at speeds whose nodes do
+    /// not fall on the millisecond: the modal path with random communication steps (nearly
+    /// every one ending between two road nodes) against the matrix exponential on steps that
+    /// end on nodes, compared at the checkpoints, to 1e-10 of the static load. Measured: at most
+    /// 1e-11 without contact events, 6.6e-11 with them (ISO class E, unladen, lift-off); the
+    /// largest difference is printed.
+    #[test]
+    fn random_misaligned_steps_follow_the_exponential_on_aligned_steps() {
+        let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+        let mut worst: f64 = 0.0;
+        let mut lifted_in_a_fraction = 0;
+        for (name, profile, node_dx) in profiles() {
+            for (load, vx) in [(1.0, 13.89), (0.0, 22.22), (0.0, 10.0)] {
+                for law in [ContactLaw::Linear, ContactLaw::Unilateral] {
+                    let p = Params { load_fraction: load, Vx: vx, Dwr: if load == 0.0 { 800.0 } else { 0.0 }, ..Params::default() };
+                    let drive = RoadInput { profile: profile.clone(), contact_length: if name == "step" { 0.2 } else { 0.0 }, vx, x_start: 0.0, t0: 0.0, offsets: p.axle_offsets(), node_dx };
+                    // Checkpoints 16 node intervals apart: the reference's steps end on nodes; a
+                    // window covered by one or two random steps has a step with fractions at its
+                    // ends and more whole intervals than SWITCH_ABOVE between (the switching walk).
+                    let span = 16.0 * node_dx / vx;
+                    let windows = (1.6 / span) as usize;
+                    let mut reference = Truck::new(p.clone()).unwrap();
+                    reference.set_reference_stepping(true);
+                    let want = run(&mut reference, &drive, law, span, windows, || vec![span]);
+                    let mut modal = Truck::new(p.clone()).unwrap();
+                    let got = run(&mut modal, &drive, law, span, windows, || {
+                        // One to four steps of random length per window.
+                        let n = 1 + (rng.next() * 4.0) as usize;
+                        let cuts: Vec<f64> = (0..n).map(|_| 0.05 + rng.next()).collect();
+                        let sum: f64 = cuts.iter().sum();
+                        cuts.iter().map(|c| c / sum * span).collect()
+                    });
+                    let f0 = modal.static_forces();
+                    for (k, ((fw, mw), (fg, mg))) in want.at.iter().zip(&got.at).enumerate() {
+                        assert_eq!(mw, mg, "{name}, load {load}, {vx} m/s, {law:?}: contact set at checkpoint {k}");
+                        for i in 0..4 {
+                            let d = (fw[i] - fg[i]).abs() / f0[i];
+                            worst = worst.max(d);
+                            assert!(d <= 1e-10, "{name}, load {load}, {vx} m/s, {law:?}: F{} at checkpoint {k} differs by {d:e} of the static load", i + 1);
+                        }
+                    }
+                    assert_eq!(want.events.len(), got.events.len(), "{name}, load {load}, {vx} m/s, {law:?}: contact events");
+                    for (a, b) in want.events.iter().zip(&got.events) {
+                        assert_eq!((a.axle, a.lands), (b.axle, b.lands));
+                        assert!((a.time - b.time).abs() <= 1e-9, "{name}: event at {} vs {}", a.time, b.time);
+                        // An event strictly inside a node interval: located in a fraction.
+                        let phase = (b.time * vx / node_dx).fract();
+                        if phase > 1e-6 && phase < 1.0 - 1e-6 {
+                            lifted_in_a_fraction += 1;
+                        }
+                    }
+                }
+            }
+        }
+        eprintln!("largest difference: {worst:e} of the static load; {lifted_in_a_fraction} contact events inside node intervals");
+        assert!(lifted_in_a_fraction > 10, "the cases must include lift-offs and landings inside fractions");
+    }
+
+    /// A minute of ISO road at 25 m/s in 2 ms steps (2.5 node intervals each: a fraction at
+    /// both ends of every step) stays on the exponential's trajectory: rounding must not build
+    /// up over 30 000 steps (coefficients derived from derived ones once did, growing by 1.4×
+    /// per generation).
+    #[test]
+    fn a_long_run_of_fractional_steps_does_not_drift() {
+        let (vx, h) = (25.0, 2e-3);
+        let p = Params { Vx: vx, ..Params::default() };
+        let drive = RoadInput { profile: Profile::Iso(road::iso8608(3, 3, -30.0, 1600.0).unwrap()), contact_length: 0.0, vx, x_start: 0.0, t0: 0.0, offsets: p.axle_offsets(), node_dx: ISO_NODE_DX };
+        let mut out = Vec::new();
+        for reference in [true, false] {
+            let mut truck = Truck::new(p.clone()).unwrap();
+            truck.set_reference_stepping(reference);
+            let mut x = truck.at_rest(&drive.road(0.0)).unwrap();
+            let mut mask = ContactSet::ALL;
+            let (mut scratch, mut events) = (Scratch::default(), Vec::new());
+            let mut stats = ForceStats::new(0.0, truck.static_forces());
+            let zero = Vec4::zeros();
+            for k in 0..30_000 {
+                advance(&mut truck, &drive, ContactLaw::Linear, &mut x, &mut mask, k as f64 * h, h, &zero, &zero, &mut scratch, &mut events, &mut stats).unwrap();
+            }
+            let t = 30_000.0 * h;
+            out.push((forces(&truck, &x, &drive.road(t), &drive.road_rate(t), mask), truck.static_forces()));
+        }
+        for i in 0..4 {
+            let d = (out[0].0[i] - out[1].0[i]).abs() / out[0].1[i];
+            assert!(d < 1e-10, "F{} after 60 s differs by {d:e} of the static load", i + 1);
+        }
+    }
+}

@@ -1,0 +1,775 @@
+//! Exact steps of any length in modal coordinates, for one contact mode.
+//!
+//! With `A = V Λ V⁻¹` (Λ diagonal: the eigenvalues, complex-conjugate pairs and real ones), the
+//! state `x = V η` decouples into scalar equations `η̇ₛ = λₛ ηₛ + gₛ(τ)`. For an input that is
+//! linear over the step, `u(τ) = u0 + u1·τ` (so `u̇ = u1`), the forcing is `g0 + g1·τ` with
+//! `g0 = V⁻¹(B u0 + E u1 + b)` and `g1 = V⁻¹ B u1`, and the exact solution after τ is
+//!
+//! ```text
+//! ηₛ(τ) = e^{λτ} ηₛ(0) + τ φ₁(λτ) g0ₛ + τ² φ₂(λτ) g1ₛ,   φ₁(z) = (e^z − 1)/z,  φ₂(z) = (e^z − 1 − z)/z²
+//! ```
+//!
+//! — the same trajectory as the matrix exponential of [`super::stepper`], but a step of a new
+//! length costs a few scalar exponentials instead of a 29×29 matrix exponential. That is what
+//! makes a communication step that ends between two road nodes as cheap as one that ends on a
+//! node.
+//!
+//! A real state needs only one eigenvalue of each conjugate pair: `x = Σ wₛ Re(vₛ ηₛ)` with
+//! weight 2 for a pair and 1 for a real eigenvalue.
+//!
+//! With a tyre off the road the vehicle has motions that no spring or damper resists (a
+//! direction r with K r = 0 and C r = 0): the zero eigenvalue is then double with one
+//! eigenvector, a Jordan block, and has no modal form. Each such direction is kept as a pair of
+//! real coordinates, `x ∋ α [r; 0] + β [0; r]` with `α̇ = β + g_α`, `β̇ = g_β`, whose exact
+//! solution under a linear input is a cubic in τ. A mode whose eigenvector matrix is still
+//! ill-conditioned is refused by [`ModalStepper::new`]; the caller keeps the matrix exponential
+//! there.
+
+use nalgebra::{Complex, SMatrix, SVector};
+
+use super::assembly::{Mat20, StateSpace, Vec20, Vec4, NQ, NU, NX};
+
+type C64 = Complex<f64>;
+type CMat20 = SMatrix<C64, NX, NX>;
+type CVec20 = SVector<C64, NX>;
+
+/// Modal coordinates: one complex number per slot (an eigenvalue with non-negative imaginary
+/// part), real and imaginary parts apart so that the loops over slots vectorise.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Modal {
+    pub re: [f64; NX],
+    pub im: [f64; NX],
+    /// Free body motions (Jordan blocks of the zero eigenvalue): displacement α and rate β
+    /// along each rigid direction.
+    pub alpha: [f64; NQ],
+    pub beta: [f64; NQ],
+}
+
+impl Modal {
+    pub const ZERO: Modal = Modal { re: [0.0; NX], im: [0.0; NX], alpha: [0.0; NQ], beta: [0.0; NQ] };
+
+    /// Whether the first `n` slots and the free motions are finite (the rest is unused).
+    pub fn is_finite_in(&self, n: usize) -> bool {
+        self.re[..n].iter().chain(&self.im[..n]).chain(&self.alpha).chain(&self.beta).all(|v| v.is_finite())
+    }
+}
+
+/// `e^{λτ}`, `τφ₁(λτ)` and `τ²φ₂(λτ)` of every slot for one step length τ.
+#[derive(Clone, Debug)]
+struct Coefficients {
+    tau: f64,
+    e_re: [f64; NX],
+    e_im: [f64; NX],
+    a1_re: [f64; NX],
+    a1_im: [f64; NX],
+    a2_re: [f64; NX],
+    a2_im: [f64; NX],
+}
+
+/// Step lengths whose coefficients are kept: a road step uses the node interval, the
+/// communication step and two fractions, so four cover the pattern of a constant-step master.
+const KEPT: usize = 4;
+
+/// Below this |λτ| the φ functions are summed as series (their closed forms cancel there:
+/// the relative error of φ₂'s is about ε/|λτ|², 6e-15 here).
+const SERIES_BELOW: f64 = 0.2;
+
+/// Largest admissible condition number of the eigenvector matrix: the modal step's rounding
+/// error is about this times the machine epsilon relative to the state.
+const MAX_CONDITION: f64 = 1e6;
+
+/// One free body motion of a contact mode (see the module notes).
+#[derive(Clone, Debug)]
+struct Rigid {
+    r: [f64; NQ],
+    t_alpha: [f64; NX],
+    t_beta: [f64; NX],
+    b_alpha: [f64; NU],
+    b_beta: [f64; NU],
+    e_alpha: [f64; NU],
+    e_beta: [f64; NU],
+    bias_alpha: f64,
+    bias_beta: f64,
+}
+
+/// One contact mode's dynamics in modal form, with the transformations in and out.
+#[derive(Clone, Debug)]
+pub struct ModalStepper {
+    /// Number of slots: real eigenvalues plus one per conjugate pair.
+    n: usize,
+    lam_re: [f64; NX],
+    lam_im: [f64; NX],
+    /// 1/λ (zero for a zero eigenvalue, whose φ functions are always summed as series).
+    inv_re: [f64; NX],
+    inv_im: [f64; NX],
+    /// η = T x, column j of T (the slots' rows of V⁻¹) at `t_re[j]`, `t_im[j]`.
+    t_re: [[f64; NX]; NX],
+    t_im: [[f64; NX]; NX],
+    /// V⁻¹B and V⁻¹E, column i at `[i]`, and V⁻¹b.
+    pb_re: [[f64; NX]; NU],
+    pb_im: [[f64; NX]; NU],
+    pe_re: [[f64; NX]; NU],
+    pe_im: [[f64; NX]; NU],
+    has_e: bool,
+    bias_re: [f64; NX],
+    bias_im: [f64; NX],
+    /// x = Σₛ back_re[s]·η_re[s] + back_im[s]·η_im[s]: column s is wₛ Re vₛ and −wₛ Im vₛ.
+    back_re: [[f64; NX]; NX],
+    back_im: [[f64; NX]; NX],
+    /// The free body motions: their directions r (coordinates, unit length), the rows of V⁻¹
+    /// giving α and β (column j at `[j]`), and the projections of B, E and b on them.
+    rigid: Vec<Rigid>,
+    kept: Vec<Coefficients>,
+    /// Which entry of `kept` to replace next (least recently used first).
+    age: [u64; KEPT],
+    clock: u64,
+}
+
+impl ModalStepper {
+    /// The modal form of `ẋ = A x + B u + E u̇ + b`, or `None` if A is not diagonalisable to
+    /// working accuracy (a defective or nearly defective eigenvalue, or an eigen-solver that
+    /// does not converge).
+    pub fn new(ss: &StateSpace, bias: &Vec20) -> Option<Self> {
+        let lambdas = super::modal::eigenvalues(&ss.a)?;
+        let scale = lambdas.iter().map(|l| l.norm()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+        let rigid_dirs = rigid_directions(&ss.a)?;
+        let m2 = 2 * rigid_dirs.len();
+        // The eigenvalues come sorted by modulus: the 2m smallest are the free motions' double
+        // zeros (computed as a split pair of size ~√ε·scale, the sensitivity of a Jordan block).
+        if lambdas[..m2].iter().any(|l| l.norm() > 1e-5 * scale) || lambdas[m2..].iter().any(|l| l.norm() <= 1e-5 * scale) {
+            return None;
+        }
+        // Slots: real eigenvalues and the upper member of each pair. An eigenvalue counts as
+        // real when its imaginary part is at rounding level (the Schur form may leave 1e-17).
+        let real_tol = 1e-12 * scale;
+        let mut slots: Vec<(C64, bool)> = Vec::new();
+        let (mut upper, mut lower) = (0, 0);
+        for &l in &lambdas[m2..] {
+            if l.im.abs() <= real_tol {
+                slots.push((C64::new(l.re, 0.0), false));
+            } else if l.im > 0.0 {
+                slots.push((l, true));
+                upper += 1;
+            } else {
+                lower += 1;
+            }
+        }
+        if upper != lower {
+            return None;
+        }
+        // Right eigenvectors by inverse iteration: the columns of V, pairs with their conjugates.
+        let mut v = CMat20::zeros();
+        let mut col = 0;
+        let ac = ss.a.map(|a| C64::new(a, 0.0));
+        for &(l, pair) in &slots {
+            let vec = eigenvector(&ac, l, scale)?;
+            v.set_column(col, &vec);
+            col += 1;
+            if pair {
+                v.set_column(col, &vec.map(|c| c.conj()));
+                col += 1;
+            }
+        }
+        for r in &rigid_dirs {
+            for j in 0..NQ {
+                v[(j, col)] = C64::new(r[j], 0.0);
+                v[(NQ + j, col + 1)] = C64::new(r[j], 0.0);
+            }
+            col += 2;
+        }
+        debug_assert_eq!(col, NX);
+        // Balance before inverting: with the rates scaled by 1/s (s the geometric mean of the
+        // eigenvalue moduli, ~40 1/s here) positions and rates are of one size in every
+        // eigenvector, and V's condition number drops from 8.5e3 to 2e2; the inverse and the
+        // transformations are computed in that scaling and mapped back exactly (s is rounded
+        // to a power of two).
+        let moduli: Vec<f64> = slots.iter().map(|(l, _)| l.norm()).filter(|&m| m > 0.0).collect();
+        let s_rate = if moduli.is_empty() {
+            1.0
+        } else {
+            let (lo, hi) = moduli.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), &m| (lo.min(m), hi.max(m)));
+            (lo * hi).sqrt().log2().round().exp2()
+        };
+        for c in 0..NX {
+            for r in NQ..NX {
+                v[(r, c)] /= s_rate;
+            }
+            // Eigenvectors to unit length; the free motions' columns [r; 0], [0; r] keep theirs
+            // (their Jordan chain fixes the relative scale).
+            if c < NX - m2 {
+                let nrm = v.column(c).norm();
+                v.column_mut(c).unscale_mut(nrm);
+            }
+        }
+        let vinv_b = v.try_inverse()?;
+        let cond = norm_inf(&v) * norm_inf(&vinv_b);
+        if !(cond <= MAX_CONDITION) {
+            return None;
+        }
+        // Back to physical rows and columns: V = D V_b, V⁻¹ = V_b⁻¹ D⁻¹ with D = diag(1, s).
+        let mut vinv = vinv_b;
+        for r in NQ..NX {
+            for c in 0..NX {
+                v[(r, c)] *= s_rate;
+                vinv[(c, r)] /= s_rate;
+            }
+        }
+        // The decomposition must reproduce A: the residual of A V − V Λ, relative.
+        let mut lam_full = CVec20::zeros();
+        {
+            let mut c = 0;
+            for &(l, pair) in &slots {
+                lam_full[c] = l;
+                c += 1;
+                if pair {
+                    lam_full[c] = l.conj();
+                    c += 1;
+                }
+            }
+        }
+        let mut jordan = CMat20::from_diagonal(&lam_full);
+        for k in 0..rigid_dirs.len() {
+            let c = NX - m2 + 2 * k;
+            jordan[(c, c + 1)] = C64::new(1.0, 0.0);
+        }
+        let resid = &ac * &v - &v * jordan;
+        if !(norm_inf(&resid) <= 1e-11 * scale * norm_inf(&v)) {
+            return None;
+        }
+
+        let n = slots.len();
+        let mut m = ModalStepper {
+            n,
+            lam_re: [0.0; NX],
+            lam_im: [0.0; NX],
+            inv_re: [0.0; NX],
+            inv_im: [0.0; NX],
+            t_re: [[0.0; NX]; NX],
+            t_im: [[0.0; NX]; NX],
+            pb_re: [[0.0; NX]; NU],
+            pb_im: [[0.0; NX]; NU],
+            pe_re: [[0.0; NX]; NU],
+            pe_im: [[0.0; NX]; NU],
+            has_e: ss.e.iter().any(|&v| v != 0.0),
+            bias_re: [0.0; NX],
+            bias_im: [0.0; NX],
+            back_re: [[0.0; NX]; NX],
+            back_im: [[0.0; NX]; NX],
+            rigid: Vec::new(),
+            kept: Vec::with_capacity(KEPT),
+            age: [0; KEPT],
+            clock: 0,
+        };
+        let bc = ss.b.map(|a| C64::new(a, 0.0));
+        let ec = ss.e.map(|a| C64::new(a, 0.0));
+        let pb = &vinv * bc;
+        let pe = &vinv * ec;
+        let pbias = &vinv * bias.map(|a| C64::new(a, 0.0));
+        let mut c = 0;
+        for (s, &(l, pair)) in slots.iter().enumerate() {
+            m.lam_re[s] = l.re;
+            m.lam_im[s] = l.im;
+            if l.norm() > 0.0 {
+                let inv = l.inv();
+                m.inv_re[s] = inv.re;
+                m.inv_im[s] = inv.im;
+            }
+            for j in 0..NX {
+                m.t_re[j][s] = vinv[(c, j)].re;
+                m.t_im[j][s] = vinv[(c, j)].im;
+            }
+            for i in 0..NU {
+                m.pb_re[i][s] = pb[(c, i)].re;
+                m.pb_im[i][s] = pb[(c, i)].im;
+                m.pe_re[i][s] = pe[(c, i)].re;
+                m.pe_im[i][s] = pe[(c, i)].im;
+            }
+            m.bias_re[s] = pbias[c].re;
+            m.bias_im[s] = pbias[c].im;
+            let w = if pair { 2.0 } else { 1.0 };
+            for r in 0..NX {
+                m.back_re[s][r] = w * v[(r, c)].re;
+                m.back_im[s][r] = -w * v[(r, c)].im;
+            }
+            if !pair {
+                // A real eigenvalue's coordinate stays real: drop the rounding-level imaginary
+                // parts of its row and column so that it does.
+                for j in 0..NX {
+                    m.t_im[j][s] = 0.0;
+                }
+                for i in 0..NU {
+                    m.pb_im[i][s] = 0.0;
+                    m.pe_im[i][s] = 0.0;
+                }
+                m.bias_im[s] = 0.0;
+                for r in 0..NX {
+                    m.back_im[s][r] = 0.0;
+                }
+            }
+            c += if pair { 2 } else { 1 };
+        }
+        for (k, r) in rigid_dirs.iter().enumerate() {
+            let (a, b) = (NX - m2 + 2 * k, NX - m2 + 2 * k + 1);
+            m.rigid.push(Rigid {
+                r: *r,
+                t_alpha: std::array::from_fn(|j| vinv[(a, j)].re),
+                t_beta: std::array::from_fn(|j| vinv[(b, j)].re),
+                b_alpha: std::array::from_fn(|i| pb[(a, i)].re),
+                b_beta: std::array::from_fn(|i| pb[(b, i)].re),
+                e_alpha: std::array::from_fn(|i| pe[(a, i)].re),
+                e_beta: std::array::from_fn(|i| pe[(b, i)].re),
+                bias_alpha: pbias[a].re,
+                bias_beta: pbias[b].re,
+            });
+        }
+        Some(m)
+    }
+
+    /// Number of free body motions (Jordan blocks).
+    pub fn free_motions(&self) -> usize {
+        self.rigid.len()
+    }
+
+    /// Number of modal slots (real eigenvalues plus conjugate pairs).
+    pub fn slots(&self) -> usize {
+        self.n
+    }
+
+    /// η = V⁻¹ x.
+    pub fn to_modal(&self, x: &Vec20) -> Modal {
+        let mut out = Modal::ZERO;
+        self.to_modal_into(x, &mut out);
+        out
+    }
+
+    /// [`ModalStepper::to_modal`] into `out` (whose slots beyond this mode's are left as they
+    /// are: nothing reads them).
+    pub fn to_modal_into(&self, x: &Vec20, out: &mut Modal) {
+        let n = self.n;
+        out.re[..n].fill(0.0);
+        out.im[..n].fill(0.0);
+        for j in 0..NX {
+            let xj = x[j];
+            let (tr, ti) = (&self.t_re[j][..n], &self.t_im[j][..n]);
+            for ((o, t), (p, u)) in out.re[..n].iter_mut().zip(tr).zip(out.im[..n].iter_mut().zip(ti)) {
+                *o += t * xj;
+                *p += u * xj;
+            }
+        }
+        for (k, g) in self.rigid.iter().enumerate() {
+            out.alpha[k] = (0..NX).map(|j| g.t_alpha[j] * x[j]).sum();
+            out.beta[k] = (0..NX).map(|j| g.t_beta[j] * x[j]).sum();
+        }
+    }
+
+    /// x = Σ wₛ Re(vₛ ηₛ).
+    pub fn to_physical(&self, eta: &Modal) -> Vec20 {
+        let mut x = [0.0; NX];
+        for s in 0..self.n {
+            let (er, ei) = (eta.re[s], eta.im[s]);
+            let (br, bi) = (&self.back_re[s], &self.back_im[s]);
+            for r in 0..NX {
+                x[r] += br[r] * er + bi[r] * ei;
+            }
+        }
+        for (k, g) in self.rigid.iter().enumerate() {
+            for j in 0..NQ {
+                x[j] += eta.alpha[k] * g.r[j];
+                x[NQ + j] += eta.beta[k] * g.r[j];
+            }
+        }
+        Vec20::from(x)
+    }
+
+    /// Entry r of x = V η (one physical coordinate, without forming the whole state).
+    #[inline]
+    pub fn component(&self, eta: &Modal, r: usize) -> f64 {
+        let mut acc = 0.0;
+        for s in 0..self.n {
+            acc += self.back_re[s][r] * eta.re[s] + self.back_im[s][r] * eta.im[s];
+        }
+        for (k, g) in self.rigid.iter().enumerate() {
+            acc += if r < NQ { eta.alpha[k] * g.r[r] } else { eta.beta[k] * g.r[r - NQ] };
+        }
+        acc
+    }
+
+    /// η after τ seconds from `eta` under the input `u0 + u1·t` (and `u̇ = u1`), exactly. The
+    /// coefficients for τ are kept for the next steps of the same length.
+    pub fn step(&mut self, eta: &Modal, tau: f64, u0: &Vec4, u1: &Vec4) -> Modal {
+        let mut out = Modal::ZERO;
+        self.step_into(eta, tau, u0, u1, &mut out);
+        out
+    }
+
+    /// [`ModalStepper::step`] into `out`.
+    pub fn step_into(&mut self, eta: &Modal, tau: f64, u0: &Vec4, u1: &Vec4, out: &mut Modal) {
+        let k = self.coefficients(tau);
+        self.apply(&self.kept[k], eta, tau, u0, u1, out);
+    }
+
+    /// [`ModalStepper::step_into`] for a length used once (a bisection's trial), leaving the
+    /// kept coefficients alone.
+    pub fn step_once_into(&self, eta: &Modal, tau: f64, u0: &Vec4, u1: &Vec4, out: &mut Modal) {
+        let c = self.compute(tau);
+        self.apply(&c, eta, tau, u0, u1, out);
+    }
+
+    #[inline]
+    fn apply(&self, c: &Coefficients, eta: &Modal, tau: f64, u0: &Vec4, u1: &Vec4, out: &mut Modal) {
+        // Per slot: the forcing g0 = V⁻¹(B u0 + E u1 + b), g1 = V⁻¹B u1, then
+        // η' = e η + a1 g0 + a2 g1 — fused in one pass (no forcing arrays to copy).
+        let (pbr, pbi, per, pei) = (&self.pb_re, &self.pb_im, &self.pe_re, &self.pe_im);
+        for s in 0..self.n {
+            let (mut g0r, mut g0i) = (self.bias_re[s], self.bias_im[s]);
+            let (mut g1r, mut g1i) = (0.0, 0.0);
+            for i in 0..NU {
+                g0r += pbr[i][s] * u0[i];
+                g0i += pbi[i][s] * u0[i];
+                g1r += pbr[i][s] * u1[i];
+                g1i += pbi[i][s] * u1[i];
+            }
+            if self.has_e {
+                for i in 0..NU {
+                    g0r += per[i][s] * u1[i];
+                    g0i += pei[i][s] * u1[i];
+                }
+            }
+            let (er, ei) = (c.e_re[s], c.e_im[s]);
+            let (a1r, a1i) = (c.a1_re[s], c.a1_im[s]);
+            let (a2r, a2i) = (c.a2_re[s], c.a2_im[s]);
+            let (yr, yi) = (eta.re[s], eta.im[s]);
+            out.re[s] = er * yr - ei * yi + a1r * g0r - a1i * g0i + a2r * g1r - a2i * g1i;
+            out.im[s] = er * yi + ei * yr + a1r * g0i + a1i * g0r + a2r * g1i + a2i * g1r;
+        }
+        if !self.rigid.is_empty() {
+            self.step_rigid(eta, tau, u0, u1, out);
+        }
+    }
+
+    /// The free motions over τ: β̇ = g_β, α̇ = β + g_α with g = g0 + g1·t, integrated exactly.
+    fn step_rigid(&self, eta: &Modal, tau: f64, u0: &Vec4, u1: &Vec4, out: &mut Modal) {
+        let (t2, t3) = (tau * tau / 2.0, tau * tau * tau / 6.0);
+        for (k, g) in self.rigid.iter().enumerate() {
+            let dot = |p: &[f64; NU], u: &Vec4| (0..NU).map(|i| p[i] * u[i]).sum::<f64>();
+            let g0a = dot(&g.b_alpha, u0) + dot(&g.e_alpha, u1) + g.bias_alpha;
+            let g0b = dot(&g.b_beta, u0) + dot(&g.e_beta, u1) + g.bias_beta;
+            let (g1a, g1b) = (dot(&g.b_alpha, u1), dot(&g.b_beta, u1));
+            let (a, b) = (eta.alpha[k], eta.beta[k]);
+            out.beta[k] = b + g0b * tau + g1b * t2;
+            out.alpha[k] = a + b * tau + g0a * tau + g1a * t2 + g0b * t2 + g1b * t3;
+        }
+    }
+
+    /// The index in `kept` of the coefficients for τ, computed if they are not kept.
+    fn coefficients(&mut self, tau: f64) -> usize {
+        self.clock += 1;
+        // Exact lengths only: the coefficients are then a function of τ alone, whatever was
+        // kept before, so that a step redone after an FMU state was set again gives the same
+        // bits. The caller passes a node interval as its nominal length.
+        if let Some(k) = self.kept.iter().position(|c| c.tau == tau) {
+            self.age[k] = self.clock;
+            return k;
+        }
+        let c = self.compute(tau);
+        let k = if self.kept.len() < KEPT {
+            self.kept.push(c);
+            self.kept.len() - 1
+        } else {
+            let k = (0..KEPT).min_by_key(|&k| self.age[k]).expect("KEPT > 0");
+            self.kept[k] = c;
+            k
+        };
+        self.age[k] = self.clock;
+        k
+    }
+
+    fn compute(&self, tau: f64) -> Coefficients {
+        let mut c = Coefficients {
+            tau,
+            e_re: [0.0; NX],
+            e_im: [0.0; NX],
+            a1_re: [0.0; NX],
+            a1_im: [0.0; NX],
+            a2_re: [0.0; NX],
+            a2_im: [0.0; NX],
+        };
+        let n = self.n;
+        let zr: [f64; NX] = std::array::from_fn(|s| self.lam_re[s] * tau);
+        let zi: [f64; NX] = std::array::from_fn(|s| self.lam_im[s] * tau);
+        // |z|² against the bound (the modulus, hypot, is dear). The series of the slots below it
+        // run side by side, one Horner term for every slot at a time: a single slot's Horner
+        // chain is latency-bound, the slots are independent.
+        let small: [bool; NX] = std::array::from_fn(|s| s < n && zr[s] * zr[s] + zi[s] * zi[s] < SERIES_BELOW * SERIES_BELOW);
+        let r_max = (0..n).filter(|&s| small[s]).map(|s| zr[s] * zr[s] + zi[s] * zi[s]).fold(0.0, f64::max).sqrt();
+        let terms = series_terms(r_max);
+        let (mut pr, mut pi) = ([0.0; NX], [0.0; NX]);
+        for k in (0..=terms).rev() {
+            let ck = INV_FACTORIAL[k + 2];
+            for s in 0..n {
+                let (a, b) = (pr[s], pi[s]);
+                pr[s] = a * zr[s] - b * zi[s] + ck;
+                pi[s] = a * zi[s] + b * zr[s];
+            }
+        }
+        for s in 0..n {
+            let z = C64::new(zr[s], zi[s]);
+            let (e, a1, a2) = if small[s] {
+                // φ₂ from the series, φ₁ = 1 + z φ₂, e^z = 1 + z φ₁.
+                let p2 = C64::new(pr[s], pi[s]);
+                let p1 = C64::new(1.0, 0.0) + z * p2;
+                (C64::new(1.0, 0.0) + z * p1, p1 * tau, p2 * (tau * tau))
+            } else {
+                let e = z.exp();
+                let inv = C64::new(self.inv_re[s], self.inv_im[s]);
+                let a1 = (e - 1.0) * inv;
+                (e, a1, (a1 - tau) * inv)
+            };
+            c.e_re[s] = e.re;
+            c.e_im[s] = e.im;
+            c.a1_re[s] = a1.re;
+            c.a1_im[s] = a1.im;
+            c.a2_re[s] = a2.re;
+            c.a2_im[s] = a2.im;
+        }
+        c
+    }
+}
+
+/// How many terms of φ₂ = Σ zᵏ/(k+2)! bring the remainder below 1e-17 for |z| ≤ r (< 1).
+fn series_terms(r: f64) -> usize {
+    // The k-th term is below r^k/(k+2)!.
+    let mut terms = 1;
+    let mut bound = 0.5;
+    while bound > 1e-17 && terms < 30 {
+        bound *= r / (terms as f64 + 2.0);
+        terms += 1;
+    }
+    terms
+}
+
+/// φ₁(z) and φ₂(z) for |z| < [`SERIES_BELOW`]: φ₂ by its Taylor series, φ₁ = 1 + z φ₂ (an
+/// identity of the two, with no cancellation for small z). The scalar form of the loop in
+/// [`ModalStepper::compute`], for its test.
+#[cfg(test)]
+fn phi_series(z: C64) -> (C64, C64) {
+    let terms = series_terms(z.norm());
+    let mut p2 = C64::new(0.0, 0.0);
+    for k in (0..=terms).rev() {
+        p2 = p2 * z + INV_FACTORIAL[k + 2];
+    }
+    (C64::new(1.0, 0.0) + z * p2, p2)
+}
+
+/// 1/k! for k = 0..=32 (the series above use up to k = 32).
+const INV_FACTORIAL: [f64; 33] = {
+    let mut t = [1.0; 33];
+    let mut k = 1;
+    while k < 33 {
+        t[k] = t[k - 1] / k as f64;
+        k += 1;
+    }
+    t
+};
+
+/// Right eigenvector for eigenvalue `l` by inverse iteration on `A − μI` with μ a hair off `l`
+/// (so that the matrix is invertible): two solves converge to rounding for a simple eigenvalue.
+fn eigenvector(a: &CMat20, l: C64, scale: f64) -> Option<CVec20> {
+    // The shift is moved off the eigenvalue by a relative 1e-10: far enough for an LU without
+    // a zero pivot, close enough that each solve multiplies the wanted component by ~1e10 over
+    // the others (whose eigenvalues are at least a relative 1e-6 away, else the check on V's
+    // condition refuses the mode).
+    let off = 1e-10 * scale;
+    let mu = if l.im == 0.0 { l + off } else { l + C64::new(off, off) };
+    let m = a - CMat20::identity() * mu;
+    let lu = m.lu();
+    // A start vector with components of every eigenvector.
+    let mut v = CVec20::from_fn(|i, _| C64::new(1.0 + 0.37 * i as f64, if l.im == 0.0 { 0.0 } else { 0.1 * (i as f64).sin() }));
+    for _ in 0..3 {
+        v = lu.solve(&v)?;
+        let big = v.iter().map(|c| c.norm()).fold(0.0, f64::max);
+        if !(big.is_finite() && big > 0.0) {
+            return None;
+        }
+        // Normalise by the largest component, which also makes a real eigenvector exactly real.
+        let k = v.iter().enumerate().max_by(|a, b| a.1.norm().total_cmp(&b.1.norm())).map(|p| p.0).unwrap_or(0);
+        let p = v[k];
+        v /= p;
+    }
+    if l.im == 0.0 {
+        v.apply(|c| c.im = 0.0);
+    }
+    Some(v)
+}
+
+/// The coordinate directions r that no element resists, K r = 0 and C r = 0: the null space
+/// of A's lower half [−M⁻¹K  −M⁻¹C] restricted to positions and velocities alike, that is of
+/// the 20×10 stack of −M⁻¹K over −M⁻¹C. Unit vectors; `None` if the SVD does not converge.
+fn rigid_directions(a: &Mat20) -> Option<Vec<[f64; NQ]>> {
+    let mut stack = nalgebra::DMatrix::<f64>::zeros(2 * NQ, NQ);
+    stack.view_mut((0, 0), (NQ, NQ)).copy_from(&a.fixed_view::<NQ, NQ>(NQ, 0));
+    stack.view_mut((NQ, 0), (NQ, NQ)).copy_from(&a.fixed_view::<NQ, NQ>(NQ, NQ));
+    let svd = nalgebra::SVD::try_new(stack, false, true, f64::EPSILON, 10_000)?;
+    let vt = svd.v_t?;
+    let top = svd.singular_values.iter().cloned().fold(0.0, f64::max);
+    // A free motion's singular value is rounding (~1e-16 of the largest); every resisted one is
+    // at least a spring over a mass, many orders above.
+    Some(
+        (0..NQ)
+            .filter(|&k| svd.singular_values[k] <= 1e-10 * top)
+            .map(|k| std::array::from_fn(|j| vt[(k, j)]))
+            .collect(),
+    )
+}
+
+/// Infinity norm (largest row sum of moduli).
+fn norm_inf(m: &CMat20) -> f64 {
+    (0..NX).map(|i| (0..NX).map(|j| m[(i, j)].norm()).sum::<f64>()).fold(0.0, f64::max)
+}
+
+/// The matrix A as the modal form sees it, for tests: V Λ V⁻¹ rebuilt from the stepper.
+#[cfg(test)]
+fn step_matrix(m: &mut ModalStepper, tau: f64) -> Mat20 {
+    let mut phi = Mat20::zeros();
+    for j in 0..NX {
+        let mut e = Vec20::zeros();
+        e[j] = 1.0;
+        // Bias is part of the forcing; subtract the free response to the bias.
+        let eta = m.to_modal(&e);
+        let zero = m.step(&Modal::ZERO, tau, &Vec4::zeros(), &Vec4::zeros());
+        let y = m.step(&eta, tau, &Vec4::zeros(), &Vec4::zeros());
+        let d = Modal {
+            re: std::array::from_fn(|s| y.re[s] - zero.re[s]),
+            im: std::array::from_fn(|s| y.im[s] - zero.im[s]),
+            alpha: std::array::from_fn(|k| y.alpha[k] - zero.alpha[k]),
+            beta: std::array::from_fn(|k| y.beta[k] - zero.beta[k]),
+        };
+        phi.set_column(j, &m.to_physical(&d));
+    }
+    phi
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::truck::assembly::assemble;
+    use crate::truck::params::Params;
+    use crate::truck::stepper::Discretisation;
+
+    fn relative(a: &Vec20, b: &Vec20) -> f64 {
+        (a - b).abs().max() / b.abs().max().max(1e-300)
+    }
+
+    /// The modal step against the matrix exponential (an independent computation of the same
+    /// exact solution) at step lengths from 1 µs to 50 ms, with ramp inputs, tyre damping and
+    /// a bias, in contact modes with tyres off the road.
+    #[test]
+    fn modal_step_equals_the_matrix_exponential() {
+        let mut p = Params::default();
+        p.Dwr = 2500.0; // the E·u̇ path
+        for p in [p.clone(), Params { load_fraction: 0.0, ..p.clone() }, Params::report_script()] {
+            let ss = assemble(&p, [true; 4]).state_space();
+            let bias = Vec20::from_fn(|i, _| if i >= 10 { -0.3 * (i as f64 - 9.0) } else { 0.0 });
+            let mut m = ModalStepper::new(&ss, &bias).expect("all tyres down: a modal form");
+            let x0 = Vec20::from_fn(|i, _| 1e-3 * ((i as f64) * 0.7).sin());
+            let u0 = Vec4::new(0.01, -0.02, 0.005, 0.0);
+            let u1 = Vec4::new(0.3, 0.0, -0.1, 0.2);
+            for tau in [1e-6, 3.7e-5, 2.5e-4, 1e-3, 4e-3, 1e-2, 5e-2] {
+                let d = Discretisation::new(&ss, &bias, tau);
+                let mut want = Vec20::zeros();
+                d.apply(&x0, &u0, &u1, true, &mut want);
+                let eta = m.to_modal(&x0);
+                let end = m.step(&eta, tau, &u0, &u1);
+                let got = m.to_physical(&end);
+                let err = relative(&got, &want);
+                // Measured: 3e-13 at 1 µs and up to 10 ms, 2.9e-12 at 50 ms (where the
+                // exponential's own scaling and squaring loses digits); the condition number of
+                // the balanced V (2e2) times the rounding of one step bounds it.
+                assert!(err < 5e-12, "τ = {tau}: relative error {err}");
+            }
+        }
+    }
+
+    /// The response to a ramp alone over short steps, where the closed forms of φ₁ and φ₂
+    /// cancel catastrophically (|λτ| ~ 1e-6 for the body modes): it is tiny next to a state's
+    /// free response, so it gets its own check against the exponential's Γ1.
+    #[test]
+    fn ramp_response_of_short_steps_is_accurate() {
+        let ss = assemble(&Params::default(), [true; 4]).state_space();
+        let mut m = ModalStepper::new(&ss, &Vec20::zeros()).unwrap();
+        for tau in [1e-7, 1e-6, 1e-5, 1e-4] {
+            let d = Discretisation::new(&ss, &Vec20::zeros(), tau);
+            for i in 0..NU {
+                let mut u1 = Vec4::zeros();
+                u1[i] = 1.0;
+                let want: Vec20 = d.gamma1 * u1;
+                let end = m.step(&Modal::ZERO, tau, &Vec4::zeros(), &u1);
+                let err = relative(&m.to_physical(&end), &want);
+                // Measured ≤ 1e-14 (the closed forms alone: 3e-6 at 0.1 µs).
+                assert!(err < 5e-14, "τ = {tau}, input {i}: relative error {err}");
+            }
+        }
+    }
+
+    #[test]
+    fn transformations_invert_each_other_and_rebuild_phi() {
+        let ss = assemble(&Params::default(), [true; 4]).state_space();
+        let mut m = ModalStepper::new(&ss, &Vec20::zeros()).unwrap();
+        let x = Vec20::from_fn(|i, _| (i as f64 * 1.3).cos());
+        let back = m.to_physical(&m.to_modal(&x));
+        // A round trip loses about cond(V) times the machine epsilon, relative to the largest
+        // entry of x (measured 2.3e-13 with every entry of order 1).
+        assert!(relative(&back, &x) < 1e-12, "{}", relative(&back, &x));
+        for r in 0..NX {
+            assert!((m.component(&m.to_modal(&x), r) - back[r]).abs() < 1e-15, "{r}");
+        }
+        let phi = step_matrix(&mut m, 1e-3);
+        let want = Discretisation::new(&ss, &Vec20::zeros(), 1e-3).phi;
+        let err = (phi - want).abs().max() / want.abs().max();
+        assert!(err < 1e-12, "{err}");
+    }
+
+    #[test]
+    fn every_contact_mode_has_a_modal_form_with_its_free_motions() {
+        // With any tyre off the road the vehicle has a motion that no spring or damper resists
+        // (with all off, every body is free): A has a double zero eigenvalue with a single
+        // eigenvector (a Jordan block) per such motion. Each mode's step, Jordan blocks
+        // included, must equal the matrix exponential.
+        let mut p = Params::default();
+        p.Dwf = 1500.0;
+        let bias = Vec20::from_fn(|i, _| if i >= 10 { -9.81 * (i as f64 - 9.5) / 5.0 } else { 0.0 });
+        let x0 = Vec20::from_fn(|i, _| 1e-3 * ((i as f64) * 0.9).cos());
+        let (u0, u1) = (Vec4::new(0.02, -0.01, 0.0, 0.01), Vec4::new(-0.2, 0.4, 0.1, 0.0));
+        for mask in 0..16u8 {
+            let contact: [bool; 4] = std::array::from_fn(|i| mask & (1 << i) != 0);
+            let ss = assemble(&p, contact).state_space();
+            let mut m = ModalStepper::new(&ss, &bias).unwrap_or_else(|| panic!("{contact:?} has a modal form"));
+            assert_eq!(m.free_motions() > 0, mask != 0b1111, "{contact:?}");
+            for tau in [1e-5, 3.3e-4, 1e-3, 4e-3] {
+                let d = Discretisation::new(&ss, &bias, tau);
+                let mut want = Vec20::zeros();
+                d.apply(&x0, &u0, &u1, true, &mut want);
+                let eta = m.to_modal(&x0);
+                let end = m.step(&eta, tau, &u0, &u1);
+                let err = relative(&m.to_physical(&end), &want);
+                assert!(err < 5e-12, "{contact:?}, τ = {tau}: relative error {err}");
+            }
+        }
+    }
+
+    #[test]
+    fn phi_series_meets_the_closed_form_at_the_switch() {
+        for z in [C64::new(0.49, 0.0), C64::new(-0.3, 0.38), C64::new(0.0, -0.499), C64::new(1e-9, 1e-9)] {
+            let (p1, p2) = phi_series(z);
+            if z.norm() > 0.1 {
+                let e = z.exp();
+                let c1 = (e - 1.0) / z;
+                let c2 = (c1 - 1.0) / z;
+                assert!((p1 - c1).norm() < 1e-15, "{z}: {p1} vs {c1}");
+                assert!((p2 - c2).norm() < 1e-14, "{z}: {p2} vs {c2}");
+            } else {
+                assert!((p1 - 1.0).norm() < 1e-8 && (p2 - 0.5).norm() < 1e-8);
+            }
+        }
+    }
+}

@@ -1,0 +1,241 @@
+//! Exact discretisation of `ẋ = A x + B u(t) + E u̇ + b` over a step of length h, for inputs
+//! that vary linearly over the step, `u(τ) = u0 + u1·τ`:
+//!
+//! `x(h) = Φ x(0) + Γ0 u0 + Γ1 u1 + γ`, read off `exp(M h)` of the augmented matrix
+//! ```text
+//!       x    u    u1   1
+//! M = [ A    B    E    b ]   x
+//!     [ 0    0    I    0 ]   u   (u̇ = u1)
+//!     [ 0    0    0    0 ]   u1
+//!     [ 0    0    0    0 ]   1
+//! ```
+//! Held inputs are the case u1 = 0. There is no step-size limit and no truncation error.
+//!
+//! This form costs a 29×29 matrix exponential per step length and then one matrix–vector
+//! product per step: it serves the lengths that recur (the communication step, a road's node
+//! interval). A length of its own goes to [`super::modal_step`], the same solution in modal
+//! coordinates, and this form is the tests' reference for that one.
+
+use nalgebra::DMatrix;
+
+use super::assembly::{Mat20, Mat20x4, StateSpace, Vec20, Vec4, NU, NX};
+
+/// Φ, Γ0, Γ1, γ for one step size.
+#[derive(Clone, Debug)]
+pub struct Discretisation {
+    pub h: f64,
+    pub phi: Mat20,
+    pub gamma0: Mat20x4,
+    pub gamma1: Mat20x4,
+    pub offset: Vec20,
+}
+
+impl Discretisation {
+    pub fn new(ss: &StateSpace, bias: &Vec20, h: f64) -> Self {
+        let n = NX + 2 * NU + 1;
+        let mut m = DMatrix::<f64>::zeros(n, n);
+        m.view_mut((0, 0), (NX, NX)).copy_from(&ss.a);
+        m.view_mut((0, NX), (NX, NU)).copy_from(&ss.b);
+        m.view_mut((0, NX + NU), (NX, NU)).copy_from(&ss.e);
+        m.view_mut((0, n - 1), (NX, 1)).copy_from(bias);
+        for i in 0..NU {
+            m[(NX + i, NX + NU + i)] = 1.0;
+        }
+        let ex = (m * h).exp();
+        // A finite discretisation is checked by the caller (`is_finite`).
+        Self {
+            h,
+            phi: ex.fixed_view::<NX, NX>(0, 0).into_owned(),
+            gamma0: ex.fixed_view::<NX, NU>(0, NX).into_owned(),
+            gamma1: ex.fixed_view::<NX, NU>(0, NX + NU).into_owned(),
+            offset: ex.fixed_view::<NX, 1>(0, n - 1).into_owned(),
+        }
+    }
+
+    /// `out = Φ x + Γ0 u0 + Γ1 u1 + γ`; the u1 terms are skipped when `with_u1` is false.
+    #[inline(always)]
+    pub fn apply(&self, x: &Vec20, u0: &Vec4, u1: &Vec4, with_u1: bool, out: &mut Vec20) {
+        out.gemv(1.0, &self.phi, x, 0.0);
+        out.gemv(1.0, &self.gamma0, u0, 1.0);
+        if with_u1 {
+            out.gemv(1.0, &self.gamma1, u1, 1.0);
+        }
+        *out += &self.offset;
+    }
+
+    /// Whether every entry is finite (an absurd parameter set can overflow the exponential).
+    pub fn is_finite(&self) -> bool {
+        self.phi.iter().chain(self.gamma0.iter()).chain(self.gamma1.iter()).chain(self.offset.iter()).all(|v| v.is_finite())
+    }
+
+    /// `x ← Φ x + Γ0 u0 + Γ1 u1 + γ`. Returns false, leaving `x` unchanged, if the result is
+    /// not finite.
+    #[inline]
+    pub fn step(&self, x: &mut Vec20, u0: &Vec4, u1: &Vec4, with_u1: bool) -> bool {
+        if with_u1 {
+            self.step_ramp(x, u0, u1)
+        } else {
+            self.step_held(x, u0)
+        }
+    }
+
+    // Two monomorphic, non-inlined bodies: with the input flag a compile-time constant and the
+    // function kept apart from its caller, LLVM keeps the 20 accumulators of nalgebra's
+    // fixed-size gemv in registers; inlined, or with the flag a runtime value, it was measured
+    // 2× slower (spills and shuffles). `cargo xtask bench` shows the figures.
+    #[inline(never)]
+    fn step_held(&self, x: &mut Vec20, u0: &Vec4) -> bool {
+        let mut out = Vec20::zeros();
+        self.apply(x, u0, u0, false, &mut out);
+        commit(x, &out)
+    }
+
+    #[inline(never)]
+    fn step_ramp(&self, x: &mut Vec20, u0: &Vec4, u1: &Vec4) -> bool {
+        let mut out = Vec20::zeros();
+        self.apply(x, u0, u1, true, &mut out);
+        commit(x, &out)
+    }
+}
+
+#[inline(always)]
+fn commit(x: &mut Vec20, out: &Vec20) -> bool {
+    if out.iter().all(|v| v.is_finite()) {
+        *x = *out;
+        true
+    } else {
+        false
+    }
+}
+
+/// Discretisations for the last few step sizes, so that variable communication steps and a
+/// master that alternates two step sizes cost one matrix exponential per new size only.
+#[derive(Clone, Debug, Default)]
+pub struct StepCache {
+    entries: Vec<Discretisation>,
+    next: usize,
+}
+
+/// Step sizes that agree to this relative tolerance share one discretisation: a master's
+/// rounding of h (t_{n+1} − t_n) must not force a new exponential every step, and the
+/// resulting error (relative 1e-13 of the step) is far below anything measurable.
+const SAME_H: f64 = 1e-13;
+const CAPACITY: usize = 8;
+
+impl StepCache {
+    pub fn clear(&mut self) {
+        self.entries.clear();
+        self.next = 0;
+    }
+
+    #[inline]
+    pub fn get(&mut self, ss: &StateSpace, bias: &Vec20, h: f64) -> &Discretisation {
+        // Fast path: a constant step size.
+        if self.entries.first().is_some_and(|d| d.h == h) {
+            return &self.entries[0];
+        }
+        self.get_slow(ss, bias, h)
+    }
+
+    #[inline(never)]
+    fn get_slow(&mut self, ss: &StateSpace, bias: &Vec20, h: f64) -> &Discretisation {
+        if let Some(i) = self.entries.iter().position(|d| (d.h - h).abs() <= SAME_H * h) {
+            return &self.entries[i];
+        }
+        let d = Discretisation::new(ss, bias, h);
+        let slot = if self.entries.len() < CAPACITY {
+            self.entries.push(d);
+            self.entries.len() - 1
+        } else {
+            let s = self.next;
+            self.entries[s] = d;
+            self.next = (s + 1) % CAPACITY;
+            s
+        };
+        &self.entries[slot]
+    }
+
+    pub fn len(&self) -> usize {
+        self.entries.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.entries.is_empty()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::truck::assembly::assemble;
+    use crate::truck::params::Params;
+
+    /// Classical RK4 with a tiny step, as an independent reference for the exponential.
+    fn rk4(ss: &StateSpace, x0: &Vec20, u0: &Vec4, u1: &Vec4, h: f64, n: usize) -> Vec20 {
+        let f = |t: f64, x: &Vec20| ss.a * x + ss.b * (u0 + u1 * t) + ss.e * u1;
+        let dt = h / n as f64;
+        let mut x = *x0;
+        for k in 0..n {
+            let t = k as f64 * dt;
+            let k1 = f(t, &x);
+            let k2 = f(t + dt / 2.0, &(x + k1 * (dt / 2.0)));
+            let k3 = f(t + dt / 2.0, &(x + k2 * (dt / 2.0)));
+            let k4 = f(t + dt, &(x + k3 * dt));
+            x += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt / 6.0);
+        }
+        x
+    }
+
+    #[test]
+    fn exponential_step_matches_fine_rk4_with_ramp_inputs() {
+        let mut p = Params::default();
+        p.Dwf = 2000.0; // exercise the E·u̇ path
+        let ss = assemble(&p, [true; 4]).state_space();
+        let x0 = Vec20::from_fn(|i, _| 1e-3 * ((i as f64) * 0.7).sin());
+        let u0 = Vec4::new(0.01, -0.02, 0.005, 0.0);
+        let u1 = Vec4::new(0.3, 0.0, -0.1, 0.2);
+        for h in [1e-3, 1e-2, 5e-2] {
+            let d = Discretisation::new(&ss, &Vec20::zeros(), h);
+            let mut out = Vec20::zeros();
+            d.apply(&x0, &u0, &u1, true, &mut out);
+            let r = rk4(&ss, &x0, &u0, &u1, h, (h / 2e-6) as usize);
+            let err = (out - r).abs().max() / r.abs().max();
+            assert!(err < 1e-9, "h = {h}: relative error {err}");
+        }
+    }
+
+    #[test]
+    fn in_place_step_equals_apply_and_refuses_non_finite() {
+        let ss = assemble(&Params::default(), [true; 4]).state_space();
+        let d = Discretisation::new(&ss, &Vec20::from_fn(|i, _| i as f64), 2e-3);
+        let x = Vec20::from_fn(|i, _| (i as f64 * 1.3).cos());
+        let (u0, u1) = (Vec4::new(0.1, 0.2, -0.3, 0.4), Vec4::new(1.0, -2.0, 0.5, 0.0));
+        for with_u1 in [false, true] {
+            let mut a = Vec20::zeros();
+            d.apply(&x, &u0, &u1, with_u1, &mut a);
+            let mut b = x;
+            assert!(d.step(&mut b, &u0, &u1, with_u1));
+            for i in 0..NX {
+                assert!((a[i] - b[i]).abs() <= 1e-12 * a.abs().max(), "{i}");
+            }
+        }
+        let mut bad = Vec20::repeat(1.0);
+        bad[3] = f64::INFINITY;
+        let keep = bad;
+        assert!(!d.step(&mut bad, &Vec4::zeros(), &Vec4::zeros(), false));
+        assert_eq!(bad.map(f64::to_bits), keep.map(f64::to_bits));
+    }
+
+    #[test]
+    fn cache_reuses_rounded_step_sizes() {
+        let ss = assemble(&Params::default(), [true; 4]).state_space();
+        let mut c = StepCache::default();
+        c.get(&ss, &Vec20::zeros(), 1e-3);
+        c.get(&ss, &Vec20::zeros(), 0.3 - 0.299); // 1e-3 with rounding
+        assert_eq!(c.len(), 1);
+        for k in 1..=20 {
+            c.get(&ss, &Vec20::zeros(), k as f64 * 1e-4);
+        }
+        assert_eq!(c.len(), CAPACITY);
+    }
+}
