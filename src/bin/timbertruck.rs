@@ -10,7 +10,7 @@
 
 use std::process::{Command, ExitCode};
 
-use timbertruck::importer::Result;
+use timbertruck::master::Result;
 use timbertruck::master::{bundle, couple};
 use timbertruck::study::{self, run};
 

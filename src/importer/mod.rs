@@ -1,5 +1,5 @@
-//! A minimal FMI 2.0 Co-Simulation importer over the raw C ABI, for the native coupling
-//! master and the study: any FMU with a linux64 (or win64 on Windows) binary, ours or someone
+//! A minimal FMI 2.0 importer over the raw C ABI (Co-Simulation, and the Model Exchange calls
+//! the bench times), for the native coupling master, the study and the bench: any FMU with a linux64 (or win64 on Windows) binary, ours or someone
 //! else's. The archive is extracted once; variables are looked up by name in its
 //! modelDescription.xml.
 //!
@@ -19,10 +19,53 @@ use libloading::Library;
 use quick_xml::events::Event;
 use quick_xml::Reader;
 
-use crate::fmi::fmi2::ffi::{fmi2CallbackFunctions, fmi2CoSimulation, fmi2ComponentEnvironment, fmi2Status, fmi2String};
+use crate::fmi::fmi2::ffi::{
+    fmi2CallbackFunctions, fmi2CoSimulation, fmi2ComponentEnvironment, fmi2EventInfo, fmi2ModelExchange, fmi2Status, fmi2String, fmi2Type,
+};
 
-/// Errors of the importer and the master: what failed, in words.
-pub type Result<T = ()> = std::result::Result<T, String>;
+/// What failed in the importer, by kind; its text names the file, the model, the call or the
+/// variable.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Error {
+    /// The archive: it cannot be opened, extracted or read (the text says which and why).
+    Archive(String),
+    /// Its modelDescription.xml: unreadable, or without what a Co-Simulation import needs.
+    Description(String),
+    /// Its binary: it cannot be loaded, or a function is missing.
+    Binary(String),
+    /// A call that returned a status other than fmi2OK.
+    Status { model: String, call: String, status: i32 },
+    /// fmi2Instantiate returned NULL (the FMU's log says why).
+    Instantiate { model: String },
+    /// A variable the FMU does not have.
+    NoVariable { model: String, name: String },
+    /// An argument refused before any call: lengths, values, NUL bytes, a state of another
+    /// instance, a folder that cannot be made.
+    Argument(String),
+}
+
+impl std::fmt::Display for Error {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Error::Archive(s) | Error::Description(s) | Error::Binary(s) | Error::Argument(s) => f.write_str(s),
+            Error::Status { model, call, status } => write!(f, "{model}: {call} returned status {status}"),
+            Error::Instantiate { model } => write!(f, "{model}: fmi2Instantiate failed (the log above says why)"),
+            Error::NoVariable { model, name } => write!(f, "{model} has no variable {name}"),
+        }
+    }
+}
+
+impl std::error::Error for Error {}
+
+/// The master and the studies report errors as text.
+impl From<Error> for String {
+    fn from(e: Error) -> String {
+        e.to_string()
+    }
+}
+
+/// What the importer's calls return.
+pub type Result<T = (), E = Error> = std::result::Result<T, E>;
 
 extern "C" {
     /// `logger.c`: formats the message with its arguments and writes it to stderr.
@@ -56,6 +99,19 @@ type GetState = unsafe extern "C" fn(C, *mut *mut c_void) -> c_int;
 type SetState = unsafe extern "C" fn(C, *mut c_void) -> c_int;
 type FreeState = unsafe extern "C" fn(C, *mut *mut c_void) -> c_int;
 type InputDer = unsafe extern "C" fn(C, *const u32, usize, *const c_int, *const f64) -> c_int;
+type SetTime = unsafe extern "C" fn(C, f64) -> c_int;
+type States = unsafe extern "C" fn(C, *mut f64, usize) -> c_int;
+type SetStates = unsafe extern "C" fn(C, *const f64, usize) -> c_int;
+type NewDiscreteStates = unsafe extern "C" fn(C, *mut fmi2EventInfo) -> c_int;
+
+/// The Model Exchange functions, where the binary has them (a Co-Simulation-only FMU has not).
+struct MeFns {
+    enter_continuous_time_mode: Simple,
+    new_discrete_states: NewDiscreteStates,
+    set_time: SetTime,
+    set_continuous_states: SetStates,
+    get_derivatives: States,
+}
 
 struct Fns {
     instantiate: Instantiate,
@@ -76,6 +132,7 @@ struct Fns {
     set_state: SetState,
     free_state: FreeState,
     input_derivatives: InputDer,
+    me: Option<MeFns>,
 }
 
 /// The type of a variable, from its modelDescription.xml element.
@@ -108,29 +165,35 @@ fn same_len(what: &str, vrs: usize, values: usize) -> Result {
     if vrs == values {
         Ok(())
     } else {
-        Err(format!("{what}: {vrs} value references but {values} values"))
+        Err(Error::Argument(format!("{what}: {vrs} value references but {values} values")))
     }
 }
 
 impl Fmu {
     /// Extracts `path` into `dir` and loads its Co-Simulation binary.
     pub fn load(path: &Path, dir: &Path) -> Result<Fmu> {
-        let file = fs::File::open(path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
-        let mut zip = zip::ZipArchive::new(file).map_err(|e| format!("{} is not an FMU archive: {e}", path.display()))?;
-        zip.extract(dir).map_err(|e| format!("cannot extract {}: {e}", path.display()))?;
-        let xml = fs::read_to_string(dir.join("modelDescription.xml")).map_err(|e| format!("{}: no modelDescription.xml: {e}", path.display()))?;
+        let file = fs::File::open(path).map_err(|e| Error::Archive(format!("cannot open {}: {e}", path.display())))?;
+        let mut zip = zip::ZipArchive::new(file).map_err(|e| Error::Archive(format!("{} is not an FMU archive: {e}", path.display())))?;
+        zip.extract(dir).map_err(|e| Error::Archive(format!("cannot extract {}: {e}", path.display())))?;
+        Fmu::open(path, dir, None)
+    }
+
+    /// Opens an FMU extracted into `dir` (`path`: the archive, for messages); `binary`: another
+    /// build of its library instead of the one in `binaries/` (the bench's profiling build).
+    pub fn open(path: &Path, dir: &Path, binary: Option<&Path>) -> Result<Fmu> {
+        let xml = fs::read_to_string(dir.join("modelDescription.xml")).map_err(|e| Error::Description(format!("{}: no modelDescription.xml: {e}", path.display())))?;
         let (mut guid, mut id, mut variables) = (String::new(), String::new(), HashMap::new());
         let mut reader = Reader::from_str(&xml);
         let mut current: Option<(String, u32)> = None;
         loop {
-            match reader.read_event().map_err(|e| format!("{}: modelDescription.xml: {e}", path.display()))? {
+            match reader.read_event().map_err(|e| Error::Description(format!("{}: modelDescription.xml: {e}", path.display())))? {
                 Event::Eof => break,
                 Event::Start(e) | Event::Empty(e) => match e.name().as_ref() {
                     "fmiModelDescription" => guid = attr(&e, "guid").unwrap_or_default(),
                     "CoSimulation" => id = attr(&e, "modelIdentifier").unwrap_or_default(),
                     "ScalarVariable" => {
                         let name = attr(&e, "name").unwrap_or_default();
-                        let vr = attr(&e, "valueReference").and_then(|v| v.parse().ok()).ok_or_else(|| format!("{name}: no valueReference"))?;
+                        let vr = attr(&e, "valueReference").and_then(|v| v.parse().ok()).ok_or_else(|| Error::Description(format!("{name}: no valueReference")))?;
                         current = Some((name, vr));
                     }
                     t @ ("Real" | "Integer" | "Boolean" | "String" | "Enumeration") => {
@@ -151,18 +214,18 @@ impl Fmu {
             }
         }
         if id.is_empty() {
-            return Err(format!("{}: the FMU has no Co-Simulation interface", path.display()));
+            return Err(Error::Description(format!("{}: the FMU has no Co-Simulation interface", path.display())));
         }
         let (platform, ext) = if cfg!(windows) { ("win64", "dll") } else if cfg!(target_os = "macos") { ("darwin64", "dylib") } else { ("linux64", "so") };
-        let bin = dir.join("binaries").join(platform).join(format!("{id}.{ext}"));
+        let bin = binary.map(Path::to_path_buf).unwrap_or_else(|| dir.join("binaries").join(platform).join(format!("{id}.{ext}")));
         // SAFETY: loading an FMU's binary runs its initialisers, as every importer does.
-        let lib = unsafe { Library::new(&bin) }.map_err(|e| format!("cannot load {}: {e}", bin.display()))?;
+        let lib = unsafe { Library::new(&bin) }.map_err(|e| Error::Binary(format!("cannot load {}: {e}", bin.display())))?;
         // SAFETY: the symbols are the fmi2 functions, typed with the standard's signatures
         // (fmi2FunctionTypes.h); the pointers are used only while `lib` is loaded (Fmu owns both).
         let fns = unsafe {
             macro_rules! f {
                 ($n:literal) => {
-                    *lib.get($n).map_err(|e| format!("{}: {e}", String::from_utf8_lossy($n)))?
+                    *lib.get($n).map_err(|e| Error::Binary(format!("{}: {e}", String::from_utf8_lossy($n))))?
                 };
             }
             Fns {
@@ -184,10 +247,19 @@ impl Fmu {
                 set_state: f!(b"fmi2SetFMUstate"),
                 free_state: f!(b"fmi2FreeFMUstate"),
                 input_derivatives: f!(b"fmi2SetRealInputDerivatives"),
+                me: (|| {
+                    Some(MeFns {
+                        enter_continuous_time_mode: *lib.get(b"fmi2EnterContinuousTimeMode").ok()?,
+                        new_discrete_states: *lib.get(b"fmi2NewDiscreteStates").ok()?,
+                        set_time: *lib.get(b"fmi2SetTime").ok()?,
+                        set_continuous_states: *lib.get(b"fmi2SetContinuousStates").ok()?,
+                        get_derivatives: *lib.get(b"fmi2GetDerivatives").ok()?,
+                    })
+                })(),
             }
         };
         let res = fs::canonicalize(dir.join("resources")).unwrap_or_else(|_| dir.join("resources"));
-        let resources = CString::new(format!("file://{}", res.display().to_string().replace(' ', "%20"))).map_err(|e| e.to_string())?;
+        let resources = CString::new(format!("file://{}", res.display().to_string().replace(' ', "%20"))).map_err(|e| Error::Archive(e.to_string()))?;
         Ok(Fmu { _lib: lib, fns, guid, model_identifier: id, resources, variables })
     }
 
@@ -198,7 +270,7 @@ impl Fmu {
     }
 
     pub fn vr(&self, name: &str) -> Result<u32> {
-        self.variables.get(name).map(|v| v.0).ok_or_else(|| format!("{} has no variable {name}", self.model_identifier))
+        self.variables.get(name).map(|v| v.0).ok_or_else(|| Error::NoVariable { model: self.model_identifier.clone(), name: name.to_string() })
     }
 
     pub fn vrs<S: AsRef<str>>(&self, names: &[S]) -> Result<Vec<u32>> {
@@ -214,15 +286,29 @@ impl Fmu {
         Ok(out)
     }
 
+    /// A Co-Simulation instance.
     pub fn instantiate(&self, name: &str) -> Result<Instance<'_>> {
-        let n = CString::new(name).map_err(|e| e.to_string())?;
-        let g = CString::new(self.guid.as_str()).map_err(|e| e.to_string())?;
+        self.instantiate_as(name, fmi2CoSimulation)
+    }
+
+    /// A Model Exchange instance of the same binary (for an FMU whose binary serves both
+    /// interface types under one model identifier, as ours does).
+    pub fn instantiate_model_exchange(&self, name: &str) -> Result<Instance<'_>> {
+        if self.fns.me.is_none() {
+            return Err(Error::Binary(format!("{}: the binary has no Model Exchange functions", self.model_identifier)));
+        }
+        self.instantiate_as(name, fmi2ModelExchange)
+    }
+
+    fn instantiate_as(&self, name: &str, kind: fmi2Type) -> Result<Instance<'_>> {
+        let n = CString::new(name).map_err(|e| Error::Argument(e.to_string()))?;
+        let g = CString::new(self.guid.as_str()).map_err(|e| Error::Description(e.to_string()))?;
         // SAFETY: arguments as the standard requires; the strings live until the call returns
         // (an FMU copies what it keeps); the callbacks are a static, as FMI 2.0 lets an FMU
         // keep their address.
-        let c = unsafe { (self.fns.instantiate)(n.as_ptr(), fmi2CoSimulation, g.as_ptr(), self.resources.as_ptr(), &CALLBACKS.0, 0, 0) };
+        let c = unsafe { (self.fns.instantiate)(n.as_ptr(), kind, g.as_ptr(), self.resources.as_ptr(), &CALLBACKS.0, 0, 0) };
         if c.is_null() {
-            return Err(format!("{}: fmi2Instantiate failed (the log above says why)", self.model_identifier));
+            return Err(Error::Instantiate { model: self.model_identifier.clone() });
         }
         Ok(Instance { fmu: self, c, terminated: Cell::new(false) })
     }
@@ -256,12 +342,12 @@ impl<'a> Instance<'a> {
         if status == 0 {
             Ok(())
         } else {
-            Err(format!("{}: {what} returned status {status}", self.fmu.model_identifier))
+            Err(Error::Status { model: self.fmu.model_identifier.clone(), call: what.to_string(), status })
         }
     }
 
     fn ty(&self, name: &str) -> Result<(u32, Type)> {
-        self.fmu.variables.get(name).copied().ok_or_else(|| format!("{} has no variable {name}", self.fmu.model_identifier))
+        self.fmu.variables.get(name).copied().ok_or_else(|| Error::NoVariable { model: self.fmu.model_identifier.clone(), name: name.to_string() })
     }
 
     /// fmi2SetupExperiment from t = 0 (to `stop` if given: an FMU may size what it builds,
@@ -280,12 +366,12 @@ impl<'a> Instance<'a> {
                 Type::Real => unsafe { (self.fmu.fns.set_real)(self.c, &vr, 1, v) },
                 Type::Integer | Type::Enumeration => {
                     if v.fract() != 0.0 || !(i32::MIN as f64..=i32::MAX as f64).contains(v) {
-                        return Err(format!("{name} = {v}: an Integer variable takes a whole number"));
+                        return Err(Error::Argument(format!("{name} = {v}: an Integer variable takes a whole number")));
                     }
                     unsafe { (self.fmu.fns.set_integer)(self.c, &vr, 1, &(*v as c_int)) }
                 }
                 Type::Boolean => unsafe { (self.fmu.fns.set_boolean)(self.c, &vr, 1, &((*v != 0.0) as c_int)) },
-                Type::String => return Err(format!("{name}: a String variable is set with set_string")),
+                Type::String => return Err(Error::Argument(format!("{name}: a String variable is set with set_string"))),
             };
             self.ok(&format!("setting {name} = {v}"), s)?;
         }
@@ -294,7 +380,7 @@ impl<'a> Instance<'a> {
 
     pub fn set_string(&self, name: &str, value: &str) -> Result {
         let (vr, _) = self.ty(name)?;
-        let v = CString::new(value).map_err(|_| format!("{name}: the value contains a NUL byte"))?;
+        let v = CString::new(value).map_err(|_| Error::Argument(format!("{name}: the value contains a NUL byte")))?;
         let p = v.as_ptr();
         self.ok(&format!("setting {name} = {value:?}"), unsafe { (self.fmu.fns.set_string)(self.c, &vr, 1, &p) })
     }
@@ -337,6 +423,16 @@ impl<'a> Instance<'a> {
         self.ok("fmi2GetBoolean", unsafe { (self.fmu.fns.get_boolean)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) })
     }
 
+    pub fn set_int(&self, vrs: &[u32], values: &[c_int]) -> Result {
+        same_len("fmi2SetInteger", vrs.len(), values.len())?;
+        self.ok("fmi2SetInteger", unsafe { (self.fmu.fns.set_integer)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) })
+    }
+
+    pub fn set_bool(&self, vrs: &[u32], values: &[c_int]) -> Result {
+        same_len("fmi2SetBoolean", vrs.len(), values.len())?;
+        self.ok("fmi2SetBoolean", unsafe { (self.fmu.fns.set_boolean)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) })
+    }
+
     /// First-order input derivatives.
     pub fn set_input_rates(&self, vrs: &[u32], rates: &[f64]) -> Result {
         same_len("fmi2SetRealInputDerivatives", vrs.len(), rates.len())?;
@@ -371,7 +467,7 @@ impl<'a> Instance<'a> {
         if std::ptr::eq(s.owner, self) {
             Ok(())
         } else {
-            Err(format!("{}: an FMU state belongs to the instance that saved it", self.fmu.model_identifier))
+            Err(Error::Argument(format!("{}: an FMU state belongs to the instance that saved it", self.fmu.model_identifier)))
         }
     }
 
@@ -379,6 +475,34 @@ impl<'a> Instance<'a> {
     pub fn save_into(&self, s: &mut State) -> Result {
         self.owns(s)?;
         self.ok("fmi2GetFMUstate", unsafe { (self.fmu.fns.get_state)(self.c, &mut s.ptr) })
+    }
+
+    fn me(&self) -> Result<&MeFns> {
+        self.fmu.fns.me.as_ref().ok_or_else(|| Error::Binary(format!("{}: the binary has no Model Exchange functions", self.fmu.model_identifier)))
+    }
+
+    /// Model Exchange: fmi2NewDiscreteStates once (the event update after initialization),
+    /// then fmi2EnterContinuousTimeMode.
+    pub fn enter_continuous_time(&self) -> Result {
+        let me = self.me()?;
+        let mut info = fmi2EventInfo::default();
+        self.ok("fmi2NewDiscreteStates", unsafe { (me.new_discrete_states)(self.c, &mut info) })?;
+        self.ok("fmi2EnterContinuousTimeMode", unsafe { (me.enter_continuous_time_mode)(self.c) })
+    }
+
+    #[inline]
+    pub fn set_time(&self, t: f64) -> Result {
+        self.ok("fmi2SetTime", unsafe { (self.me()?.set_time)(self.c, t) })
+    }
+
+    #[inline]
+    pub fn set_continuous_states(&self, x: &[f64]) -> Result {
+        self.ok("fmi2SetContinuousStates", unsafe { (self.me()?.set_continuous_states)(self.c, x.as_ptr(), x.len()) })
+    }
+
+    #[inline]
+    pub fn get_derivatives(&self, out: &mut [f64]) -> Result {
+        self.ok("fmi2GetDerivatives", unsafe { (self.me()?.get_derivatives)(self.c, out.as_mut_ptr(), out.len()) })
     }
 
     pub fn restore(&self, s: &State) -> Result {
@@ -402,6 +526,6 @@ impl Drop for Instance<'_> {
 /// A fresh folder for extracting FMUs.
 pub fn scratch_dir(tag: &str) -> Result<PathBuf> {
     let d = std::env::temp_dir().join(format!("timbertruck-{tag}-{}-{:?}", std::process::id(), std::thread::current().id()).replace(['(', ')'], ""));
-    fs::create_dir_all(&d).map_err(|e| format!("cannot create {}: {e}", d.display()))?;
+    fs::create_dir_all(&d).map_err(|e| Error::Argument(format!("cannot create {}: {e}", d.display())))?;
     Ok(d)
 }

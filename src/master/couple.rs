@@ -25,7 +25,8 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 use std::time::Instant;
 
-use crate::importer::{scratch_dir, Fmu, Result};
+use super::Result;
+use crate::importer::{scratch_dir, Fmu};
 use super::{cosimulate, Case, History, Scheme};
 
 fn pairs(part: &str, line: usize) -> Result<Vec<(String, String)>> {

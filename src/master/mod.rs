@@ -19,7 +19,11 @@ use std::time::Instant;
 pub mod bundle;
 pub mod couple;
 
-use crate::importer::{Fmu, Instance, Result, State};
+use crate::importer::{Fmu, Instance, State};
+
+/// What the master, the studies and the command report: text for the user (the importer's
+/// typed [`crate::importer::Error`]s become their text).
+pub type Result<T = ()> = std::result::Result<T, String>;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Scheme {
@@ -140,7 +144,7 @@ impl Fmus<'_> {
         let t0 = Instant::now();
         let r = inst.step(t, h);
         self.in_steps.set(self.in_steps.get() + t0.elapsed().as_secs_f64());
-        r
+        Ok(r?)
     }
 
     /// Reads every truck's forces and positions (and, if `deck`, the deck displacements).
@@ -211,10 +215,10 @@ impl<'i> Iteration<'i> {
                 for (tr, st) in f.trucks.iter().zip(ts.iter_mut()) {
                     tr.save_into(st)?;
                 }
-                f.bridge.save_into(b)
+                Ok(f.bridge.save_into(b)?)
             }
             None => {
-                self.states = Some((f.trucks.iter().map(|tr| tr.save()).collect::<Result<_>>()?, f.bridge.save()?));
+                self.states = Some((f.trucks.iter().map(|tr| tr.save()).collect::<crate::importer::Result<_>>()?, f.bridge.save()?));
                 Ok(())
             }
         }
@@ -225,7 +229,7 @@ impl<'i> Iteration<'i> {
         for (tr, st) in f.trucks.iter().zip(ts) {
             tr.restore(st)?;
         }
-        f.bridge.restore(b)
+        Ok(f.bridge.restore(b)?)
     }
 
     /// One step of Gauss–Seidel iterated to the fixed point of the deck displacement at
@@ -389,7 +393,7 @@ pub fn cosimulate(truck: &Fmu, bridge: &Fmu, case: &Case) -> Result<History> {
     let b_mid = [bridge.vr("w_mid")?];
     let statics_vr = truck.vr_array(["F1_static", "F2_static", "F3_static", "F4_static"])?;
     let f = Fmus {
-        trucks: (0..n_trucks).map(|k| truck.instantiate(&format!("truck{}", k + 1))).collect::<Result<_>>()?,
+        trucks: (0..n_trucks).map(|k| truck.instantiate(&format!("truck{}", k + 1))).collect::<crate::importer::Result<_>>()?,
         bridge: bridge.instantiate("bridge")?,
         wires,
         in_steps: std::cell::Cell::new(0.0),

@@ -11,7 +11,8 @@ use std::time::Instant;
 pub mod report;
 pub mod run;
 
-use crate::importer::{scratch_dir, Fmu, Instance, Result};
+use crate::importer::{scratch_dir, Fmu, Instance};
+use crate::master::Result;
 use crate::bridge::trafikverket_amplification;
 use crate::truck::road::RoadKind;
 use crate::truck::stats::summarise;
@@ -180,6 +181,20 @@ pub fn parse(args: &[String]) -> Result<Options> {
     Ok(o)
 }
 
+/// One case of the study and its results.
+#[derive(Clone, Debug)]
+pub struct CaseResult {
+    /// The case's name (its file names).
+    pub tag: String,
+    pub load: String,
+    /// m/s
+    pub speed: f64,
+    pub road: String,
+    pub liftoff: bool,
+    /// Per axle group.
+    pub axles: Vec<AxleResult>,
+}
+
 /// One case's results per axle group.
 #[derive(Clone, Debug, Default)]
 pub struct AxleResult {
@@ -276,7 +291,7 @@ fn initialize(inst: &Instance, o: &Options, c: &Case) -> Result {
         inst.set_string("profile_file", f)?;
     }
     inst.enter_initialization()?;
-    inst.exit_initialization()
+    Ok(inst.exit_initialization()?)
 }
 
 /// Where the case's disturbance (and the bridge, for the force along the span) starts, m: the
@@ -350,7 +365,7 @@ fn plot_data(o: &Options) -> PathBuf {
     o.out.join(".plot-data")
 }
 
-pub fn run(o: &Options) -> Result<Vec<(String, String, f64, String, bool, Vec<AxleResult>)>> {
+pub fn run(o: &Options) -> Result<Vec<CaseResult>> {
     let path = crate::master::bundle::fmu_or_bundled(o.fmu.clone(), "--fmu", crate::master::bundle::TRUCK)?;
     let dir = scratch_dir("study")?;
     let fmu = Fmu::load(&path, &dir)?;
@@ -380,7 +395,7 @@ pub fn run(o: &Options) -> Result<Vec<(String, String, f64, String, bool, Vec<Ax
         if o.plots {
             fs::write(plot_data(o).join(format!("{}.bin", c.tag())), history_bin(&rows)).map_err(|e| e.to_string())?;
         }
-        results.push((c.tag(), c.load.0.clone(), c.speed, c.road.0.clone(), c.liftoff, r));
+        results.push(CaseResult { tag: c.tag(), load: c.load.0.clone(), speed: c.speed, road: c.road.0.clone(), liftoff: c.liftoff, axles: r });
     }
     eprintln!("\r[{}] {} cases in {:.2} s{:40}", "#".repeat(30), cases.len(), started.elapsed().as_secs_f64(), "");
     Ok(results)
@@ -392,7 +407,7 @@ pub fn cmd(args: &[String]) -> Result {
     let mut summary = String::from(
         "case,load,speed_m_s,road,tyre,axle_group,static_equilibrium_N,static_script_formula_N,peak_N,min_N,amplification,settling_time_s,dlc,time_without_contact_s,peak_on_span_N\n",
     );
-    for (tag, load, v, road, lo, axles) in &results {
+    for CaseResult { tag, load, speed: v, road, liftoff: lo, axles } in &results {
         for (i, a) in axles.iter().enumerate() {
             let _ = writeln!(
                 summary,
@@ -460,7 +475,7 @@ fn draw_plots(o: &Options) -> Result<Vec<String>> {
     Ok(String::from_utf8_lossy(&out.stdout).lines().map(str::to_string).collect())
 }
 
-fn report(o: &Options, results: &[(String, String, f64, String, bool, Vec<AxleResult>)], plots: &[String]) -> String {
+fn report(o: &Options, results: &[CaseResult], plots: &[String]) -> String {
     let mut r = String::new();
     let _ = writeln!(r, "# TimberTruck study: load × speed × road through the FMU\n");
     // What an engineer asks first: the largest amplification per load and road, and where.
@@ -472,8 +487,8 @@ fn report(o: &Options, results: &[(String, String, f64, String, bool, Vec<AxleRe
             for &lo in &o.liftoff {
                 let worst = results
                     .iter()
-                    .filter(|x| &x.1 == load && &x.3 == road && x.4 == lo)
-                    .flat_map(|x| x.5.iter().enumerate().map(move |(i, a)| (x.2, i, a)))
+                    .filter(|x| &x.load == load && &x.road == road && x.liftoff == lo)
+                    .flat_map(|x| x.axles.iter().enumerate().map(move |(i, a)| (x.speed, i, a)))
                     .max_by(|a, b| a.2.amplification.total_cmp(&b.2.amplification));
                 if let Some((v, i, a)) = worst {
                     let tyre = if lo { "lift-off" } else { "linear" };
@@ -520,10 +535,10 @@ fn report(o: &Options, results: &[(String, String, f64, String, bool, Vec<AxleRe
     let _ = writeln!(r, "\n## Every case: amplification (peak / static), linear tyre vs lift-off\n");
     let _ = writeln!(r, "| load | road | V m/s | axle group | static kN | peak kN (linear) | AF linear | peak kN (lift-off) | AF lift-off | min kN linear | airborne s |");
     let _ = writeln!(r, "|---|---|---|---|---|---|---|---|---|---|---|");
-    for (_, load, v, road, _, axles) in results.iter().filter(|x| !x.4) {
-        let other = results.iter().find(|y| y.4 && &y.1 == load && y.2 == *v && &y.3 == road);
+    for CaseResult { load, speed: v, road, axles, .. } in results.iter().filter(|x| !x.liftoff) {
+        let other = results.iter().find(|y| y.liftoff && &y.load == load && y.speed == *v && &y.road == road);
         for (i, a) in axles.iter().enumerate() {
-            let (p2, af2, air) = other.map(|y| (format!("{:.1}", y.5[i].peak / 1e3), format!("{:.3}", y.5[i].amplification), format!("{:.3}", y.5[i].airborne))).unwrap_or_default();
+            let (p2, af2, air) = other.map(|y| (format!("{:.1}", y.axles[i].peak / 1e3), format!("{:.3}", y.axles[i].amplification), format!("{:.3}", y.axles[i].airborne))).unwrap_or_default();
             let _ = writeln!(
                 r,
                 "| {load} | {road} | {v} | {} | {:.1} | {:.1} | {:.3} | {p2} | {af2} | {:.1} | {air} |",

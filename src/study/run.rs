@@ -2,7 +2,8 @@
 //! full-load truck at 20 m/s over the report's speed bump (the FMU's own road), printing the
 //! static loads and the peak forces.
 
-use crate::importer::{scratch_dir, Fmu, Result};
+use crate::importer::{scratch_dir, Fmu};
+use crate::master::Result;
 use crate::truck::road::RoadKind;
 use crate::truck::stats::summarise;
 

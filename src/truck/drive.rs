@@ -289,12 +289,48 @@ fn triggered(truck: &Truck, x: &Vec20, u: &Vec4, udot: &Vec4, mask: ContactSet, 
     hit
 }
 
-/// Scratch space of [`advance`], kept by its caller so that a step allocates nothing: the
-/// internal step boundaries and the states within the step.
+/// Scratch space of a step, kept by its caller so that a step allocates nothing: the internal
+/// step boundaries, the states within the step, and the contact events the step met.
 #[derive(Clone, Debug, Default)]
 pub struct Scratch {
     boundaries: Vec<f64>,
     walk: Box<Walk>,
+    /// The contact events of the last step (or prediction), in time order.
+    pub events: Vec<ContactEvent>,
+}
+
+/// The inputs of a communication step: the heights added to the built-in road at the step's
+/// start, m, and their rates over the step, m/s. Axle group i drives over
+/// `road_i(τ) + z_i + ż_i·(τ − t)`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct StepInputs {
+    pub z: Vec4,
+    pub zdot: Vec4,
+}
+
+impl StepInputs {
+    /// The heights at the end of a step of `h`: extrapolated by their rates.
+    #[inline]
+    pub fn advance(&mut self, h: f64) {
+        if self.zdot != Vec4::zeros() {
+            self.z += self.zdot * h;
+        }
+    }
+}
+
+/// What a step advances: the state x = [q; q̇] from the flat-road static equilibrium, and the
+/// axle groups whose tyres touch the road.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Motion {
+    pub x: Vec20,
+    pub contact: ContactSet,
+}
+
+/// The truck on its road under a contact law: what every step of a run shares.
+pub struct Drive<'a> {
+    pub truck: &'a mut Truck,
+    pub road: &'a RoadInput,
+    pub law: ContactLaw,
 }
 
 /// How a communication step is walked (see [`advance`]).
@@ -323,13 +359,13 @@ impl Default for Walk {
     }
 }
 
-/// Which of the three states.
+/// Which of the three states a [`Walk`] holds.
 #[derive(Clone, Copy, PartialEq, Eq)]
-struct Slot(usize);
+struct Held(usize);
 
 impl Walk {
     /// Starts from the physical state `x` in mode `mask`, into slot `at`.
-    fn enter(&mut self, truck: &mut Truck, mask: ContactSet, x: &Vec20, at: Slot, path: Path) {
+    fn enter(&mut self, truck: &mut Truck, mask: ContactSet, x: &Vec20, at: Held, path: Path) {
         let modal = if path == Path::Modal { truck.modal(mask) } else { None };
         match modal {
             Some(m) => {
@@ -343,7 +379,7 @@ impl Walk {
         }
     }
 
-    fn physical(&self, truck: &mut Truck, mask: ContactSet, at: Slot) -> Vec20 {
+    fn physical(&self, truck: &mut Truck, mask: ContactSet, at: Held) -> Vec20 {
         if self.modal {
             truck.modal(mask).expect("modal state of a modal mode").to_physical(&self.eta[at.0])
         } else {
@@ -352,7 +388,7 @@ impl Walk {
     }
 
     /// A state whose tyre entries (axle displacements and rates) are slot `at`'s.
-    fn tyres(&self, truck: &mut Truck, mask: ContactSet, at: Slot) -> Vec20 {
+    fn tyres(&self, truck: &mut Truck, mask: ContactSet, at: Held) -> Vec20 {
         if self.modal {
             truck.tyre_view(mask, &self.eta[at.0])
         } else {
@@ -360,11 +396,10 @@ impl Walk {
         }
     }
 
-    /// Slot `to` ← the state of slot `from` after τ under `u0 + u1·τ`. `keep`: τ is a step
-    /// length worth keeping the coefficients (or discretisation) of; a bisection's trial
+    /// Slot `to` ← the state of slot `from` after τ under the ramp `u0 + u1·τ`. `keep`: τ is a
+    /// step length worth keeping the coefficients (or discretisation) of; a bisection's trial
     /// lengths are not.
-    #[allow(clippy::too_many_arguments)]
-    fn after(&mut self, truck: &mut Truck, mask: ContactSet, from: Slot, to: Slot, tau: f64, u0: &Vec4, u1: &Vec4, keep: bool) -> Result<(), ModelError> {
+    fn after(&mut self, truck: &mut Truck, mask: ContactSet, (from, to): (Held, Held), tau: f64, (u0, u1): (&Vec4, &Vec4), keep: bool) -> Result<(), ModelError> {
         let non_finite = || ModelError::NonFinite(format!("the state became non-finite over a step of {tau} s"));
         if self.modal {
             let m = truck.modal(mask).expect("modal state of a modal mode");
@@ -406,25 +441,63 @@ impl Walk {
     }
 }
 
-/// Advances the state over the communication step [t, t + h]: built-in road plus the inputs
-/// `z + ż·(τ − t)`, internal steps at the road nodes, contact events located in time.
-/// Every internal step is recorded in `stats`. On error `x` and `mask` may hold a partial step.
-#[allow(clippy::too_many_arguments)]
-pub fn advance(
-    truck: &mut Truck,
-    drive: &RoadInput,
-    law: ContactLaw,
-    x: &mut Vec20,
-    mask: &mut ContactSet,
-    t: f64,
-    h: f64,
-    z: &Vec4,
-    zdot: &Vec4,
-    scratch: &mut Scratch,
-    events: &mut Vec<ContactEvent>,
-    stats: &mut ForceStats,
-) -> Result<(), ModelError> {
-    let Scratch { boundaries, walk } = scratch;
+impl Drive<'_> {
+    /// One communication step [t, t + h]: the motion under the built-in road plus the step's
+    /// inputs, every internal step recorded in `stats`, the contact events met in
+    /// `scratch.events`. On error the motion may hold a partial step.
+    ///
+    /// A step of at most [`EVENT_DT`] with all tyres down over a road level under every axle
+    /// group (a flat road, or a bump road away from the bump) is one exact step of the linear
+    /// system; if a tyre would leave the road within it, it is walked instead, with the event
+    /// located.
+    pub fn step(&mut self, m: &mut Motion, t: f64, h: f64, inputs: &StepInputs, scratch: &mut Scratch, stats: &mut ForceStats) -> Result<(), ModelError> {
+        scratch.events.clear();
+        let level = if m.contact == ContactSet::ALL && h <= EVENT_DT { self.road.level_over(t, h) } else { None };
+        if let Some(road) = level {
+            let before = m.x;
+            let (u, zdot) = (inputs.z + road, inputs.zdot);
+            let fa = self.truck.contact_forces(&before, &u, &zdot);
+            if zdot != Vec4::zeros() {
+                self.truck.step(&mut m.x, &u, &zdot, h)?;
+            } else {
+                self.truck.step_held(&mut m.x, &u, h)?;
+            }
+            let fb = self.truck.contact_forces(&m.x, &(u + zdot * h), &zdot);
+            if self.law == ContactLaw::Unilateral && fb.iter().any(|&f| f < 0.0) {
+                // A tyre leaves the road within this step: redo it with the event located.
+                m.x = before;
+            } else {
+                stats.segment(t, fa, t + h, fb, [false; 4]);
+                return Ok(());
+            }
+        }
+        self.walk(m, t, h, inputs, scratch, stats)
+    }
+
+    /// The time of the first contact change after t on the exact solution from `m` under the
+    /// built-in road plus the inputs, if there is one within [t, t + horizon]: located as in a
+    /// step (to [`EVENT_RESOLUTION`], on its late side, so the tyre's event function has
+    /// changed sign). The contact law is unilateral whatever the drive's.
+    pub fn next_contact_change(&mut self, m: &Motion, t: f64, horizon: f64, inputs: &StepInputs, scratch: &mut Scratch) -> Result<Option<f64>, ModelError> {
+        if horizon <= 0.0 {
+            return Ok(None);
+        }
+        let mut m = *m;
+        // The prediction is not part of the trajectory: its samples go nowhere.
+        let mut stats = ForceStats::new(f64::INFINITY, [0.0; 4]);
+        scratch.events.clear();
+        let mut ahead = Drive { truck: &mut *self.truck, road: self.road, law: ContactLaw::Unilateral };
+        ahead.walk(&mut m, t, horizon, inputs, scratch, &mut stats)?;
+        Ok(scratch.events.first().map(|e| e.time))
+    }
+
+    /// The general step: internal steps at the road nodes, contact events located in time.
+    fn walk(&mut self, m: &mut Motion, t: f64, h: f64, inputs: &StepInputs, scratch: &mut Scratch, stats: &mut ForceStats) -> Result<(), ModelError> {
+        let Drive { truck, road: drive, law } = self;
+        let (truck, drive, law) = (&mut **truck, *drive, *law);
+        let Motion { x, contact: mask } = m;
+        let StepInputs { z, zdot } = inputs;
+        let Scratch { boundaries, walk, events } = scratch;
     let on_nodes = drive.boundaries(t, h, boundaries);
     let k = [truck.params().Cwf, truck.params().Cwr, truck.params().Cwtf, truck.params().Cwtr];
     // The road at the internal step boundaries: at road nodes exact, so each is computed once.
@@ -473,7 +546,7 @@ pub fn advance(
         }
     };
     // Slots: the current state, the end of the internal step tried, a bisection's trial.
-    let (mut cur, mut end, mut trial) = (Slot(0), Slot(1), Slot(2));
+    let (mut cur, mut end, mut trial) = (Held(0), Held(1), Held(2));
     walk.enter(truck, *mask, x, cur, path);
     let mut view_a = walk.tyres(truck, *mask, cur);
     for w in boundaries.windows(2) {
@@ -494,7 +567,7 @@ pub fn advance(
             let dt = b - a;
             // A whole internal step at its nominal length; the rest of one after an event as is.
             let len = if a == w[0] { nominal(dt) } else { dt };
-            walk.after(truck, *mask, cur, end, len, &ua, &u1, true)?;
+            walk.after(truck, *mask, (cur, end), len, (&ua, &u1), true)?;
             let view_b = walk.tyres(truck, *mask, end);
             let ub = ua + u1 * dt;
             let hit = if law == ContactLaw::Unilateral { triggered(truck, &view_b, &ub, &u1, *mask, &k) } else { ContactSet::NONE };
@@ -525,7 +598,7 @@ pub fn advance(
                 if mid <= lo || mid >= hi {
                     break;
                 }
-                walk.after(truck, *mask, cur, trial, mid, &ua, &u1, false)?;
+                walk.after(truck, *mask, (cur, trial), mid, (&ua, &u1), false)?;
                 let vm = walk.tyres(truck, *mask, trial);
                 let hm = triggered(truck, &vm, &(ua + u1 * mid), &u1, *mask, &k);
                 if hm.is_empty() {
@@ -574,37 +647,11 @@ pub fn advance(
     *x = walk.physical(truck, *mask, cur);
     Ok(())
 }
-
-/// Model Exchange: how far ahead [`next_contact_change`] looks, s. The prediction holds the
-/// inputs z at their current values and rates, so it is renewed at least this often.
-pub const LOOKAHEAD: f64 = 0.02;
-
-/// The time of the first contact change after t on the exact solution from (x, mask) under the
-/// built-in road plus `z + ż·(τ − t)`, if there is one within [t, t + horizon]: located as in
-/// [`advance`] (to [`EVENT_RESOLUTION`], on its late side, so the tyre's event function has changed sign).
-#[allow(clippy::too_many_arguments)]
-pub fn next_contact_change(
-    truck: &mut Truck,
-    drive: &RoadInput,
-    x: &Vec20,
-    mask: ContactSet,
-    t: f64,
-    horizon: f64,
-    z: &Vec4,
-    zdot: &Vec4,
-    scratch: &mut Scratch,
-    events: &mut Vec<ContactEvent>,
-) -> Result<Option<f64>, ModelError> {
-    if horizon <= 0.0 {
-        return Ok(None);
-    }
-    let (mut x, mut mask) = (*x, mask);
-    // The prediction is not part of the trajectory: its samples go nowhere.
-    let mut stats = ForceStats::new(f64::INFINITY, [0.0; 4]);
-    events.clear();
-    advance(truck, drive, ContactLaw::Unilateral, &mut x, &mut mask, t, horizon, z, zdot, scratch, events, &mut stats)?;
-    Ok(events.first().map(|e| e.time))
 }
+
+/// Model Exchange: how far ahead [`Drive::next_contact_change`] looks, s. The prediction holds
+/// the inputs z at their current values and rates, so it is renewed at least this often.
+pub const LOOKAHEAD: f64 = 0.02;
 
 /// Contact forces in contact set `mask`, N: zero for a tyre off the road.
 #[inline]
@@ -669,25 +716,26 @@ mod tests {
     /// covered by communication steps from `steps` (which sum to `span`).
     fn run(truck: &mut Truck, drive: &RoadInput, law: ContactLaw, span: f64, windows: usize, mut steps: impl FnMut() -> Vec<f64>) -> Run {
         // Released 10 mm above its rest on the road: a flat road has dynamics to follow too.
-        let mut x = truck.at_rest(&(drive.road(0.0) + Vec4::repeat(0.01))).unwrap();
-        let mut mask = ContactSet::ALL;
-        let (mut bounds, mut events) = (Scratch::default(), Vec::new());
+        let x = truck.at_rest(&(drive.road(0.0) + Vec4::repeat(0.01))).unwrap();
+        let mut m = Motion { x, contact: ContactSet::ALL };
+        let mut scratch = Scratch::default();
         let mut stats = ForceStats::new(0.0, truck.static_forces());
         let mut out = Run { at: Vec::new(), events: Vec::new() };
-        let zero = Vec4::zeros();
+        let zero = StepInputs::default();
         for w in 0..windows {
             let mut t = w as f64 * span;
             let hs = steps();
             for (k, h) in hs.iter().enumerate() {
                 // The window's last step ends exactly on the checkpoint.
                 let h = if k + 1 == hs.len() { (w + 1) as f64 * span - t } else { *h };
-                advance(truck, drive, law, &mut x, &mut mask, t, h, &zero, &zero, &mut bounds, &mut events, &mut stats).unwrap();
-                out.events.append(&mut events);
+                // The general path (what a step takes off a level road).
+                Drive { truck: &mut *truck, road: drive, law }.walk(&mut m, t, h, &zero, &mut scratch, &mut stats).unwrap();
+                out.events.append(&mut scratch.events);
                 t += h;
             }
             let te = (w + 1) as f64 * span;
             let u = drive.road(te);
-            out.at.push((forces(truck, &x, &u, &drive.road_rate(te), mask), mask));
+            out.at.push((forces(truck, &m.x, &u, &drive.road_rate(te), m.contact), m.contact));
         }
         out
     }
@@ -763,16 +811,16 @@ mod tests {
         for reference in [true, false] {
             let mut truck = Truck::new(p.clone()).unwrap();
             truck.set_reference_stepping(reference);
-            let mut x = truck.at_rest(&drive.road(0.0)).unwrap();
-            let mut mask = ContactSet::ALL;
-            let (mut scratch, mut events) = (Scratch::default(), Vec::new());
+            let x = truck.at_rest(&drive.road(0.0)).unwrap();
+            let mut m = Motion { x, contact: ContactSet::ALL };
+            let mut scratch = Scratch::default();
             let mut stats = ForceStats::new(0.0, truck.static_forces());
-            let zero = Vec4::zeros();
+            let zero = StepInputs::default();
             for k in 0..30_000 {
-                advance(&mut truck, &drive, ContactLaw::Linear, &mut x, &mut mask, k as f64 * h, h, &zero, &zero, &mut scratch, &mut events, &mut stats).unwrap();
+                Drive { truck: &mut truck, road: &drive, law: ContactLaw::Linear }.walk(&mut m, k as f64 * h, h, &zero, &mut scratch, &mut stats).unwrap();
             }
             let t = 30_000.0 * h;
-            out.push((forces(&truck, &x, &drive.road(t), &drive.road_rate(t), mask), truck.static_forces()));
+            out.push((forces(&truck, &m.x, &drive.road(t), &drive.road_rate(t), m.contact), truck.static_forces()));
         }
         for i in 0..4 {
             let d = (out[0].0[i] - out[1].0[i]).abs() / out[0].1[i];

@@ -1,16 +1,16 @@
 //! `cargo xtask bench`: the cost of a communication step through the C ABI, as a ratio to the
 //! arithmetic floor of one exact step, and the time of a 60-case sweep.
 //!
-//! The library is loaded with libloading and called exactly as a C importer would:
-//! fmi2SetReal(z1..z4), fmi2DoStep, fmi2GetReal(F1..F4) per step, on one core.
+//! The FMU is loaded by the product's own importer ([`timbertruck::importer`]) and called
+//! exactly as a C importer would: fmi2SetReal(z1..z4), fmi2DoStep, fmi2GetReal(F1..F4) per step,
+//! on one core.
 
-use std::ffi::{c_char, c_int, c_void, CString};
 use std::hint::black_box;
 use std::time::Instant;
 
 use libloading::{Library, Symbol};
-use timbertruck::fmi::fmi2::ffi::{fmi2CallbackFunctions, fmi2CoSimulation};
-use timbertruck::truck::fmu::variables::{by_name, guid};
+use timbertruck::importer::{scratch_dir, Fmu};
+use timbertruck::truck::fmu::variables::by_name;
 use timbertruck::truck::assembly::{Vec20, Vec4};
 use timbertruck::truck::stepper::Discretisation;
 use timbertruck::truck::{Params, Truck};
@@ -18,106 +18,46 @@ use timbertruck::truck::{Params, Truck};
 use crate::fmu;
 use crate::util::{target_dir, Result};
 
-type Instantiate = unsafe extern "C" fn(*const c_char, c_int, *const c_char, *const c_char, *const fmi2CallbackFunctions, c_int, c_int) -> *mut c_void;
-type Setup = unsafe extern "C" fn(*mut c_void, c_int, f64, f64, c_int, f64) -> c_int;
-type Simple = unsafe extern "C" fn(*mut c_void) -> c_int;
-type Free = unsafe extern "C" fn(*mut c_void);
-type Real = unsafe extern "C" fn(*mut c_void, *const u32, usize, *mut f64) -> c_int;
-type SetRealFn = unsafe extern "C" fn(*mut c_void, *const u32, usize, *const f64) -> c_int;
-type DoStep = unsafe extern "C" fn(*mut c_void, f64, f64, c_int) -> c_int;
-type SetBool = unsafe extern "C" fn(*mut c_void, *const u32, usize, *const c_int) -> c_int;
-type SetInt = unsafe extern "C" fn(*mut c_void, *const u32, usize, *const c_int) -> c_int;
-
-struct Api<'l> {
-    instantiate: Symbol<'l, Instantiate>,
-    setup: Symbol<'l, Setup>,
-    enter: Symbol<'l, Simple>,
-    exit: Symbol<'l, Simple>,
-    terminate: Symbol<'l, Simple>,
-    free: Symbol<'l, Free>,
-    get_real: Symbol<'l, Real>,
-    set_real: Symbol<'l, SetRealFn>,
-    do_step: Symbol<'l, DoStep>,
-    set_boolean: Symbol<'l, SetBool>,
-    set_integer: Symbol<'l, SetInt>,
-}
-
-fn api(lib: &Library) -> Result<Api<'_>> {
-    // SAFETY: the symbols are the fmi2 functions with the standard's signatures.
-    unsafe {
-        let s = |e: libloading::Error| e.to_string();
-        Ok(Api {
-            instantiate: lib.get(b"fmi2Instantiate").map_err(s)?,
-            setup: lib.get(b"fmi2SetupExperiment").map_err(s)?,
-            enter: lib.get(b"fmi2EnterInitializationMode").map_err(s)?,
-            exit: lib.get(b"fmi2ExitInitializationMode").map_err(s)?,
-            terminate: lib.get(b"fmi2Terminate").map_err(s)?,
-            free: lib.get(b"fmi2FreeInstance").map_err(s)?,
-            get_real: lib.get(b"fmi2GetReal").map_err(s)?,
-            set_real: lib.get(b"fmi2SetReal").map_err(s)?,
-            do_step: lib.get(b"fmi2DoStep").map_err(s)?,
-            set_boolean: lib.get(b"fmi2SetBoolean").map_err(s)?,
-            set_integer: lib.get(b"fmi2SetInteger").map_err(s)?,
-        })
-    }
-}
-
 fn vr(name: &str) -> u32 {
     by_name(name).expect("variable exists").vr
 }
 
 /// Runs one case through the C ABI: returns the number of steps taken.
-fn run_case(api: &Api, params: &[(u32, f64)], liftoff: bool, steps: usize, h: f64, road: impl Fn(f64) -> f64) -> Result<usize> {
-    run_road_case(api, params, &[], liftoff, steps, h, road).map(|_| steps)
+fn run_case(fmu: &Fmu, params: &[(u32, f64)], liftoff: bool, steps: usize, h: f64, road: impl Fn(f64) -> f64) -> Result<usize> {
+    run_road_case(fmu, params, &[], liftoff, steps, h, road).map(|_| steps)
 }
 
 /// [`run_case`] with integer settings (the built-in road) as well: returns the time spent in
 /// the stepping loop alone (instantiation and initialization apart), s.
-fn run_road_case(api: &Api, params: &[(u32, f64)], ints: &[(u32, i32)], liftoff: bool, steps: usize, h: f64, road: impl Fn(f64) -> f64) -> Result<f64> {
-    let callbacks = fmi2CallbackFunctions { logger: None, allocateMemory: None, freeMemory: None, stepFinished: None, componentEnvironment: std::ptr::null_mut() };
-    let name = CString::new("bench").expect("no NUL");
-    let g = CString::new(guid()).expect("no NUL");
+fn run_road_case(fmu: &Fmu, params: &[(u32, f64)], ints: &[(u32, i32)], liftoff: bool, steps: usize, h: f64, road: impl Fn(f64) -> f64) -> Result<f64> {
     let z: [u32; 4] = [vr("z1"), vr("z2"), vr("z3"), vr("z4")];
     let f: [u32; 4] = [vr("F1"), vr("F2"), vr("F3"), vr("F4")];
-    // SAFETY: standard-conforming calls on a live instance.
-    unsafe {
-        let c = (api.instantiate)(name.as_ptr(), fmi2CoSimulation, g.as_ptr(), std::ptr::null(), &callbacks, 0, 0);
-        if c.is_null() {
-            return Err("fmi2Instantiate returned NULL".into());
-        }
-        (api.setup)(c, 0, 0.0, 0.0, 1, steps as f64 * h);
-        for (v, x) in params {
-            (api.set_real)(c, v, 1, x);
-        }
-        for (v, x) in ints {
-            (api.set_integer)(c, v, 1, x);
-        }
-        let lo = vr("tyre_liftoff");
-        (api.set_boolean)(c, &lo, 1, &(liftoff as c_int));
-        (api.enter)(c);
-        if (api.exit)(c) != 0 {
-            return Err("fmi2ExitInitializationMode failed".into());
-        }
-        let mut forces = [0.0; 4];
-        let mut sum = 0.0;
-        let start = Instant::now();
-        for k in 0..steps {
-            let t = k as f64 * h;
-            let u = road(t);
-            let zs = [u, u, u, u];
-            (api.set_real)(c, z.as_ptr(), 4, zs.as_ptr());
-            if (api.do_step)(c, t, h, 1) != 0 {
-                return Err(format!("fmi2DoStep failed at t = {t}"));
-            }
-            (api.get_real)(c, f.as_ptr(), 4, forces.as_mut_ptr());
-            sum += forces[0];
-        }
-        let looped = start.elapsed().as_secs_f64();
-        black_box(sum);
-        (api.terminate)(c);
-        (api.free)(c);
-        Ok(looped)
+    let c = fmu.instantiate("bench")?;
+    c.setup(Some(steps as f64 * h))?;
+    for &(v, x) in params {
+        c.set(&[v], &[x])?;
     }
+    for &(v, x) in ints {
+        c.set_int(&[v], &[x])?;
+    }
+    c.set_bool(&[vr("tyre_liftoff")], &[liftoff as i32])?;
+    c.enter_initialization()?;
+    c.exit_initialization()?;
+    let mut forces = [0.0; 4];
+    let mut sum = 0.0;
+    let start = Instant::now();
+    for k in 0..steps {
+        let t = k as f64 * h;
+        let u = road(t);
+        c.set(&z, &[u, u, u, u])?;
+        c.step(t, h).map_err(|e| format!("{e} at t = {t}"))?;
+        c.get(&f, &mut forces)?;
+        sum += forces[0];
+    }
+    let looped = start.elapsed().as_secs_f64();
+    black_box(sum);
+    c.terminate()?;
+    Ok(looped)
 }
 
 /// Best of `reps` timings of `f`, in seconds. On a shared, noisy host the fastest run is the
@@ -215,58 +155,41 @@ fn c_floor(n: usize) -> Result<(f64, f64)> {
     }
 }
 
-type SetTimeFn = unsafe extern "C" fn(*mut c_void, f64) -> c_int;
-type StatesFn = unsafe extern "C" fn(*mut c_void, *mut f64, usize) -> c_int;
-type SetStatesFn = unsafe extern "C" fn(*mut c_void, *const f64, usize) -> c_int;
-type EventInfoFn = unsafe extern "C" fn(*mut c_void, *mut timbertruck::fmi::fmi2::ffi::fmi2EventInfo) -> c_int;
-
 /// Model Exchange through the C ABI: ns per fmi2GetDerivatives, and per set time + set states +
 /// get derivatives (one right-hand side evaluation of a solver).
-fn me_calls(lib: &Library, api: &Api, n: usize) -> Result<(f64, f64)> {
-    let callbacks = fmi2CallbackFunctions { logger: None, allocateMemory: None, freeMemory: None, stepFinished: None, componentEnvironment: std::ptr::null_mut() };
-    let name = CString::new("bench-me").expect("no NUL");
-    let g = CString::new(guid()).expect("no NUL");
-    // SAFETY: standard-conforming calls on a live instance.
-    unsafe {
-        let s = |e: libloading::Error| e.to_string();
-        let set_time: Symbol<SetTimeFn> = lib.get(b"fmi2SetTime").map_err(s)?;
-        let get_der: Symbol<StatesFn> = lib.get(b"fmi2GetDerivatives").map_err(s)?;
-        let set_states: Symbol<SetStatesFn> = lib.get(b"fmi2SetContinuousStates").map_err(s)?;
-        let new_discrete: Symbol<EventInfoFn> = lib.get(b"fmi2NewDiscreteStates").map_err(s)?;
-        let enter_ct: Symbol<Simple> = lib.get(b"fmi2EnterContinuousTimeMode").map_err(s)?;
-        let c = (api.instantiate)(name.as_ptr(), timbertruck::fmi::fmi2::ffi::fmi2ModelExchange, g.as_ptr(), std::ptr::null(), &callbacks, 0, 0);
-        if c.is_null() {
-            return Err("fmi2Instantiate (Model Exchange) returned NULL".into());
+fn me_calls(fmu: &Fmu, n: usize) -> Result<(f64, f64)> {
+    let c = fmu.instantiate_model_exchange("bench-me")?;
+    c.setup(None)?;
+    c.set_bool(&[vr("tyre_liftoff")], &[0])?;
+    c.enter_initialization()?;
+    c.exit_initialization()?;
+    c.enter_continuous_time()?;
+    let x = [1e-3f64; 20];
+    c.set_continuous_states(&x)?;
+    let mut d = [0.0f64; 20];
+    let mut err = None;
+    let t_der = best_time(5, || {
+        for _ in 0..n {
+            if let Err(e) = c.get_derivatives(&mut d) {
+                err = Some(e);
+            }
+            black_box(&d);
         }
-        (api.setup)(c, 0, 0.0, 0.0, 0, 0.0);
-        let lo = vr("tyre_liftoff");
-        (api.set_boolean)(c, &lo, 1, &0);
-        (api.enter)(c);
-        (api.exit)(c);
-        let mut info = timbertruck::fmi::fmi2::ffi::fmi2EventInfo::default();
-        new_discrete(c, &mut info);
-        enter_ct(c);
-        let x = [1e-3f64; 20];
-        set_states(c, x.as_ptr(), 20);
-        let mut d = [0.0f64; 20];
-        let t_der = best_time(5, || {
-            for _ in 0..n {
-                get_der(c, d.as_mut_ptr(), 20);
-                black_box(&d);
+    }) / n as f64;
+    let t_rhs = best_time(5, || {
+        for k in 0..n {
+            let r = c.set_time(k as f64 * 1e-6).and_then(|_| c.set_continuous_states(&x)).and_then(|_| c.get_derivatives(&mut d));
+            if let Err(e) = r {
+                err = Some(e);
             }
-        }) / n as f64;
-        let t_rhs = best_time(5, || {
-            for k in 0..n {
-                set_time(c, k as f64 * 1e-6);
-                set_states(c, x.as_ptr(), 20);
-                get_der(c, d.as_mut_ptr(), 20);
-                black_box(&d);
-            }
-        }) / n as f64;
-        (api.terminate)(c);
-        (api.free)(c);
-        Ok((t_der, t_rhs))
+            black_box(&d);
+        }
+    }) / n as f64;
+    if let Some(e) = err {
+        return Err(e.into());
     }
+    c.terminate()?;
+    Ok((t_der, t_rhs))
 }
 
 /// The report's 10 m beam by its modes: a modes file of `modes` sine modes on a `dx` grid
@@ -393,7 +316,7 @@ struct RoadBench {
 
 const ROADS: [(&str, i32); 4] = [("flat", 0), ("bump", 1), ("step", 2), ("ISO 8608 C", 5)];
 
-fn road_steps(api: &Api) -> Result<RoadBench> {
+fn road_steps(fmu: &Fmu) -> Result<RoadBench> {
     let steps: [f64; 3] = [1e-4, 1e-3, 1e-2];
     // 13.89 and 22.22 m/s (50 and 80 km/h) put the 5 mm road nodes between the steps; 5, 20 and
     // 25 m/s put them on the 1 ms and 10 ms grids.
@@ -417,7 +340,7 @@ fn road_steps(api: &Api) -> Result<RoadBench> {
                     .map(|_| {
                         let mut looped = 0.0;
                         for _ in 0..reps {
-                            match run_road_case(api, &params, &ints, false, n, h, |_| 0.0) {
+                            match run_road_case(fmu, &params, &ints, false, n, h, |_| 0.0) {
                                 Ok(t) => looped += t,
                                 Err(e) => err = Some(e),
                             }
@@ -508,13 +431,15 @@ pub fn cmd(args: &[String]) -> Result {
         Some(a) => return Err(format!("cargo xtask bench takes no arguments but `roads` (got {a})")),
     };
     fmu::build(false)?;
-    // TIMBERTRUCK_LIB points at another build of the library (for example the `profiling` profile).
-    let lib_path = std::env::var_os("TIMBERTRUCK_LIB").map(std::path::PathBuf::from).unwrap_or_else(|| {
-        fmu::host_library_path()
-    });
-    // SAFETY: our own library; its initialisers have no preconditions.
-    let lib = unsafe { Library::new(&lib_path) }.map_err(|e| format!("cannot load {}: {e}", lib_path.display()))?;
-    let api = api(&lib)?;
+    // The FMU as an importer loads it (timbertruck::importer); TIMBERTRUCK_LIB points at another
+    // build of the library (for example the `profiling` profile).
+    let lib_path = std::env::var_os("TIMBERTRUCK_LIB").map(std::path::PathBuf::from);
+    let dir = scratch_dir("bench")?;
+    let archive = fmu::fmu_path();
+    zip::ZipArchive::new(std::fs::File::open(&archive).map_err(|e| format!("cannot open {}: {e}", archive.display()))?)
+        .and_then(|mut z| z.extract(&dir))
+        .map_err(|e| format!("cannot extract {}: {e}", archive.display()))?;
+    let api = Fmu::open(&archive, &dir, lib_path.as_deref())?;
     // TIMBERTRUCK_BENCH_STEPS shortens the run (for instruction counting under callgrind).
     let n = std::env::var("TIMBERTRUCK_BENCH_STEPS").ok().and_then(|v| v.parse().ok()).unwrap_or(2_000_000);
     let (floor_nalgebra, floor_plain, floor_kernel) = floor_per_step(n);
@@ -527,7 +452,7 @@ pub fn cmd(args: &[String]) -> Result {
         return Ok(());
     }
     let t_direct = direct_step(n);
-    let (t_der, t_rhs) = me_calls(&lib, &api, n)?;
+    let (t_der, t_rhs) = me_calls(&api, n)?;
     let mut err = None;
     // The report's linear model (tyre_liftoff = false), and with the default unilateral tyre.
     let mut t_abi = [0.0; 2];

@@ -151,14 +151,6 @@ fn lib_target_dir() -> PathBuf {
     target_dir().join("lib")
 }
 
-/// The host library that `cargo xtask fmu` packs (bench loads it directly).
-pub fn host_library_path() -> PathBuf {
-    if portable::applies() {
-        return portable::output(&lib_target_dir(), "libtimbertruck.so");
-    }
-    lib_file(&lib_target_dir().join("release"), std::env::consts::OS)
-}
-
 /// Builds the release library for `target` (None: this host; on Linux x86-64 linked against
 /// glibc 2.17, see `portable`) and returns its path.
 fn build_library(target: Option<&str>) -> Result<PathBuf> {

@@ -12,7 +12,7 @@ pub mod variables;
 use crate::fmi::model::{Env, EventInfo, Fault, Model, ModelInfo, ModelResult};
 use crate::fmi::Interface;
 use crate::truck::assembly::NQ;
-use crate::truck::drive::{self, ContactEvent, ContactLaw, RoadInput, EVENT_DT};
+use crate::truck::drive::{self, ContactLaw, Drive, Motion, RoadInput, StepInputs};
 use crate::truck::contact::ContactSet;
 use crate::truck::elements::coord;
 use crate::truck::stats::ForceStats;
@@ -34,31 +34,23 @@ pub fn model_description_xml3() -> String {
 pub struct TruckFmu {
     params: Params,
     settings: Settings,
-    /// The built model; `None` after a parameter change until it is needed.
-    truck: Option<Truck>,
-    /// The road and contact law, and the (start, stop) times it was built for.
-    /// The road under the axles, built for the experiment (start, stop time) it is kept with.
-    road: Option<(RoadInput, (f64, Option<f64>))>,
-    /// Model Exchange: the times where the road jumps or kinks under an axle group.
-    time_events: Vec<f64>,
+    /// The vehicle and its road; `None` after a parameter or setting change until needed.
+    built: Option<Built>,
     /// Model Exchange: the time event set for a predicted contact change.
     predicted: Option<f64>,
     /// Model Exchange: the time of the last event update.
     last_event_update: f64,
-    /// The axle groups whose tyres touch the road.
-    contact: ContactSet,
+    /// The state and the axle groups whose tyres touch the road.
+    motion: Motion,
     /// Before the first step: the state must be recomputed at rest for the current inputs.
     at_rest_pending: bool,
-    x: Vec20,
-    /// Road heights added to the built-in road, m.
-    z: Vec4,
-    /// Co-Simulation: their rates over the step (fmi2SetRealInputDerivatives), m/s.
-    zdot: Vec4,
+    /// Road heights added to the built-in road (inputs z1..z4), m, and in Co-Simulation their
+    /// rates over the step (fmi2SetRealInputDerivatives), m/s.
+    inputs: StepInputs,
     /// Model Exchange: their rates as inputs dz1..dz4, m/s.
     dz: Vec4,
     dz_warned: bool,
     scratch: drive::Scratch,
-    events: Vec<ContactEvent>,
     /// Co-Simulation: a tyre left or met the road in the last step (FMI 3.0's
     /// eventHandlingNeeded in Event Mode).
     step_events: bool,
@@ -68,6 +60,26 @@ pub struct TruckFmu {
     stats: ForceStats,
 }
 
+/// What the parameters, settings and experiment define: built when first needed.
+struct Built {
+    truck: Truck,
+    /// The road under the axles, built for the experiment (start, stop time) it is kept with.
+    road: RoadInput,
+    experiment: (f64, Option<f64>),
+    /// Model Exchange: the times where the road jumps or kinks under an axle group.
+    time_events: Vec<f64>,
+}
+
+impl Built {
+    /// The road for the experiment of `env`, and its time events in Model Exchange.
+    fn road(params: &Params, settings: &Settings, env: &Env) -> Result<(RoadInput, Vec<f64>), String> {
+        let road = RoadInput::from_settings(params, settings, env.start_time, env.stop_time, env.resource_dir.as_deref())?;
+        let time_events =
+            if env.interface == Interface::ModelExchange { road.time_events(env.stop_time.unwrap_or(env.start_time + drive::HORIZON)) } else { Vec::new() };
+        Ok((road, time_events))
+    }
+}
+
 /// How long after a predicted contact change its time event comes, s: late enough that the
 /// importer's state shows the crossed event indicator (not one that is zero, which CVODE
 /// would mask at the restart), early enough that the force misses nothing (≲ 1 N).
@@ -75,24 +87,35 @@ const PREDICTION_MARGIN: f64 = 1e-6;
 
 impl TruckFmu {
     /// Builds what the parameters, settings and experiment define (the vehicle, the road),
-    /// if not built yet.
+    /// if not built yet; a new experiment rebuilds the road only.
     fn build(&mut self, env: &Env) -> Result<(), String> {
-        if self.truck.is_none() {
-            self.settings.validate().map_err(|e| e.to_string())?;
-            self.truck = Some(Truck::new(self.params.clone()).map_err(|e| e.to_string())?);
-            self.road = None;
-        }
-        let key = (env.start_time, env.stop_time);
-        if self.road.as_ref().is_none_or(|(_, k)| *k != key) {
-            let d = RoadInput::from_settings(&self.params, &self.settings, env.start_time, env.stop_time, env.resource_dir.as_deref())?;
-            self.time_events = if env.interface == Interface::ModelExchange {
-                d.time_events(env.stop_time.unwrap_or(env.start_time + drive::HORIZON))
-            } else {
-                Vec::new()
-            };
-            self.road = Some((d, key));
+        let experiment = (env.start_time, env.stop_time);
+        match &mut self.built {
+            Some(b) if b.experiment == experiment => {}
+            Some(b) => {
+                (b.road, b.time_events) = Built::road(&self.params, &self.settings, env)?;
+                b.experiment = experiment;
+            }
+            None => {
+                self.settings.validate().map_err(|e| e.to_string())?;
+                let truck = Truck::new(self.params.clone()).map_err(|e| e.to_string())?;
+                let (road, time_events) = Built::road(&self.params, &self.settings, env)?;
+                self.built = Some(Built { truck, road, experiment, time_events });
+            }
         }
         Ok(())
+    }
+
+    /// The built vehicle and road: every caller has built them first ([`Self::ready`],
+    /// [`Self::settle`], or a step).
+    #[inline]
+    fn b(&self) -> &Built {
+        self.built.as_ref().expect("callers build the model first")
+    }
+
+    #[inline]
+    fn b_mut(&mut self) -> &mut Built {
+        self.built.as_mut().expect("callers build the model first")
     }
 
     fn contact_law(&self) -> ContactLaw {
@@ -104,8 +127,8 @@ impl TruckFmu {
     }
 
     #[inline]
-    fn built(&self, env: &Env) -> bool {
-        self.truck.is_some() && self.road.as_ref().is_some_and(|(_, k)| *k == (env.start_time, env.stop_time))
+    fn is_built(&self, env: &Env) -> bool {
+        self.built.as_ref().is_some_and(|b| b.experiment == (env.start_time, env.stop_time))
     }
 
     /// Builds the model if needed and, before the first step, places it at rest on the road
@@ -113,13 +136,12 @@ impl TruckFmu {
     fn settle(&mut self, env: &Env) -> Result<(), String> {
         self.build(env)?;
         if env.before_start() && self.at_rest_pending {
-            let (d, _) = self.road.as_ref().expect("built above");
-            let road0 = d.road(env.start_time);
-            let x = self.truck.as_ref().expect("built above").at_rest(&(road0 + self.z)).map_err(|e| e.to_string())?;
-            self.x = x;
-            self.contact = ContactSet::ALL;
+            let b = self.b();
+            let road0 = b.road.road(env.start_time);
+            let x = b.truck.at_rest(&(road0 + self.inputs.z)).map_err(|e| e.to_string())?;
+            let f0 = b.truck.static_forces();
+            self.motion = Motion { x, contact: ContactSet::ALL };
             self.at_rest_pending = false;
-            let f0 = self.truck.as_ref().expect("built above").static_forces();
             self.stats = ForceStats::new(self.stats_start.max(env.start_time), f0);
             let f = self.forces_now(env);
             self.stats.restart(env.start_time, f);
@@ -128,7 +150,7 @@ impl TruckFmu {
     }
 
     fn ready(&mut self, env: &Env, what: &str) -> ModelResult {
-        if !self.built(env) || self.at_rest_pending {
+        if !self.is_built(env) || self.at_rest_pending {
             self.settle(env).map_err(|e| Fault::refuse(format!("{what}: {e}")))?;
         }
         Ok(())
@@ -138,7 +160,7 @@ impl TruckFmu {
     #[inline]
     fn external_rate(&self, env: &Env) -> Vec4 {
         match env.interface {
-            Interface::CoSimulation => self.zdot,
+            Interface::CoSimulation => self.inputs.zdot,
             Interface::ModelExchange => self.dz,
         }
     }
@@ -146,24 +168,24 @@ impl TruckFmu {
     /// Road heights under the axle groups now (built-in road + z) and their rates.
     fn road_now(&self, env: &Env) -> (Vec4, Vec4) {
         let rate = self.external_rate(env);
-        match &self.road {
-            Some((d, _)) if !d.profile.is_flat() => (d.road(env.time) + self.z, d.road_rate(env.time) + rate),
-            _ => (self.z, rate),
+        match &self.built {
+            Some(b) if !b.road.profile.is_flat() => (b.road.road(env.time) + self.inputs.z, b.road.road_rate(env.time) + rate),
+            _ => (self.inputs.z, rate),
         }
     }
 
     fn flat_road(&self) -> bool {
-        self.road.as_ref().is_none_or(|(d, _)| d.profile.is_flat())
+        self.built.as_ref().is_none_or(|b| b.road.profile.is_flat())
     }
 
     /// Contact forces now, N: zero for a tyre off the road.
     fn forces_now(&self, env: &Env) -> [f64; 4] {
-        let truck = self.truck.as_ref().expect("callers build the model first");
-        if self.contact == ContactSet::ALL && self.flat_road() {
-            return truck.contact_forces(&self.x, &self.z, &self.external_rate(env));
+        let truck = &self.b().truck;
+        if self.motion.contact == ContactSet::ALL && self.flat_road() {
+            return truck.contact_forces(&self.motion.x, &self.inputs.z, &self.external_rate(env));
         }
         let (u, ud) = self.road_now(env);
-        drive::forces(truck, &self.x, &u, &ud, self.contact)
+        drive::forces(truck, &self.motion.x, &u, &ud, self.motion.contact)
     }
 
     /// Model Exchange with lift-off: the next time event for the contact, from the exact
@@ -180,10 +202,11 @@ impl TruckFmu {
             self.predicted = None;
             return Ok(None);
         }
-        let (z, dz) = (self.z, self.dz);
-        let truck = self.truck.as_mut().expect("settled");
-        let (d, _) = self.road.as_ref().expect("settled");
-        let change = drive::next_contact_change(truck, d, &self.x, self.contact, t, end - t, &z, &dz, &mut self.scratch, &mut self.events)
+        let inputs = StepInputs { z: self.inputs.z, zdot: self.dz };
+        let Built { truck, road, .. } = self.built.as_mut().expect("settled");
+        let mut drive = Drive { truck, road, law: ContactLaw::Unilateral };
+        let change = drive
+            .next_contact_change(&self.motion, t, end - t, &inputs, &mut self.scratch)
             .map_err(|e| Fault::fail(format!("predicting the next contact change from t = {t} s failed: {e}")))?;
         self.predicted = change.map(|tc| tc + PREDICTION_MARGIN);
         Ok(Some(self.predicted.unwrap_or(end)))
@@ -192,14 +215,14 @@ impl TruckFmu {
     /// Model Exchange: the force statistics sampled at the current point.
     fn sample_stats(&mut self, env: &Env) {
         let f = self.forces_now(env);
-        self.stats.sample(env.time, f, drive::flying(self.contact));
+        self.stats.sample(env.time, f, drive::flying(self.motion.contact));
     }
 
     /// ẋ now, in the current contact set.
     fn derivative_now(&mut self, env: &Env) -> Vec20 {
         let (u, ud) = self.road_now(env);
-        let (x, contact) = (self.x, self.contact);
-        self.truck.as_mut().expect("callers build the model first").derivative_in_mode(&x, contact, &u, &ud)
+        let Motion { x, contact } = self.motion;
+        self.b_mut().truck.derivative_in_mode(&x, contact, &u, &ud)
     }
 
     fn value_of(&mut self, env: &Env, slot: Slot, forces: &mut Option<[f64; 4]>, der: &mut Option<Vec20>) -> f64 {
@@ -209,17 +232,17 @@ impl TruckFmu {
             }
             return der.expect("just set")[k];
         }
-        let truck = self.truck.as_ref().expect("callers build the model first");
+        let truck = &self.b().truck;
         let mut f = || *forces.get_or_insert_with(|| self.forces_now(env));
         let p = &self.params;
         match slot {
-            Slot::Input(i) => self.z[i],
+            Slot::Input(i) => self.inputs.z[i],
             Slot::InputRate(i) => self.dz[i],
             Slot::Force(i) => f()[i],
             Slot::ForceTotal => f().iter().sum(),
             Slot::Position(i) => p.x_start + p.Vx * (env.time - env.start_time) - p.axle_offsets()[i],
-            Slot::Coord(j) => self.x[j],
-            Slot::Velocity(j) => self.x[NQ + j],
+            Slot::Coord(j) => self.motion.x[j],
+            Slot::Velocity(j) => self.motion.x[NQ + j],
             Slot::Param(id) => p.get(id),
             Slot::Derived(k) => {
                 let d = truck.derived();
@@ -258,15 +281,14 @@ impl TruckFmu {
     }
 
     fn settings_changed(&mut self) {
-        self.truck = None;
-        self.road = None;
+        self.built = None;
         self.at_rest_pending = true;
     }
 
     /// ∂unknown/∂known in the current contact set (knowns: inputs z, dz and the states).
     fn partial(&self, env: &Env, ss: &crate::truck::assembly::StateSpace, unknown: Slot, known: Slot) -> f64 {
-        let truck = self.truck.as_ref().expect("built");
-        let on = |i: usize| drive::in_contact(self.contact, i);
+        let truck = &self.b().truck;
+        let on = |i: usize| drive::in_contact(self.motion.contact, i);
         let me = env.interface == Interface::ModelExchange;
         match (unknown, known) {
             (Slot::Derivative(r), Slot::Coord(j)) => ss.a[(r, j)],
@@ -302,20 +324,15 @@ impl Model for TruckFmu {
         TruckFmu {
             params: Params::default(),
             settings: Settings::default(),
-            truck: None,
-            road: None,
-            time_events: Vec::new(),
+            built: None,
             predicted: None,
             last_event_update: f64::NEG_INFINITY,
-            contact: ContactSet::ALL,
+            motion: Motion { x: Vec20::zeros(), contact: ContactSet::ALL },
             at_rest_pending: true,
-            x: Vec20::zeros(),
-            z: Vec4::zeros(),
-            zdot: Vec4::zeros(),
+            inputs: StepInputs::default(),
             dz: Vec4::zeros(),
             dz_warned: false,
             scratch: drive::Scratch::default(),
-            events: Vec::new(),
             step_events: false,
             stats_start: 0.0,
             stats: ForceStats::new(0.0, [0.0; 4]),
@@ -331,7 +348,7 @@ impl Model for TruckFmu {
 
     fn exit_initialization(&mut self, env: &Env) -> ModelResult {
         self.settle(env).map_err(Fault::refuse)?;
-        let t = self.truck.as_ref().expect("settled");
+        let t = &self.b().truck;
         env.event(|| {
             let f = t.static_forces();
             format!(
@@ -378,9 +395,9 @@ impl Model for TruckFmu {
         if vrs.iter().zip(values).all(|(vr, v)| variables::INPUTS.contains(vr) && v.abs() <= MAX_ROAD_HEIGHT) {
             for (&vr, &v) in vrs.iter().zip(values) {
                 let i = (vr - variables::INPUTS.start) as usize;
-                self.z[i] = v;
+                self.inputs.z[i] = v;
                 // A new value ends the extrapolation of the old one.
-                self.zdot[i] = 0.0;
+                self.inputs.zdot[i] = 0.0;
             }
             self.at_rest_pending |= before_start;
             return Ok(());
@@ -405,8 +422,8 @@ impl Model for TruckFmu {
         for (&vr, &v) in vrs.iter().zip(values) {
             match slots[vr as usize] {
                 Slot::Input(i) => {
-                    self.z[i] = v;
-                    self.zdot[i] = 0.0;
+                    self.inputs.z[i] = v;
+                    self.inputs.zdot[i] = 0.0;
                     self.at_rest_pending |= before_start;
                 }
                 Slot::InputRate(i) => {
@@ -426,7 +443,7 @@ impl Model for TruckFmu {
                 Slot::Param(id) => {
                     if self.params.get(id).to_bits() != v.to_bits() {
                         self.params.set(id, v);
-                        self.truck = None;
+                        self.built = None;
                         self.at_rest_pending = true;
                     }
                 }
@@ -469,7 +486,7 @@ impl Model for TruckFmu {
         }
         for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
             *o = match slots[vr as usize] {
-                Slot::Contact(i) => drive::in_contact(self.contact, i),
+                Slot::Contact(i) => drive::in_contact(self.motion.contact, i),
                 _ => self.settings.tyre_liftoff,
             };
         }
@@ -502,51 +519,19 @@ impl Model for TruckFmu {
 
     fn do_step(&mut self, env: &Env, h: f64) -> ModelResult {
         let t = env.time;
-        if !self.built(env) {
+        if !self.is_built(env) {
             self.build(env).map_err(|e| Fault::fail(format!("the model cannot be built: {e}")))?;
         }
         let law = self.contact_law();
-        let truck = self.truck.as_mut().expect("built above");
-        let (road, _) = self.road.as_ref().expect("built above");
-        let ramp = self.zdot != Vec4::zeros();
-        let failed = |e: crate::truck::ModelError| Fault::fail(format!("step from t = {t} s failed: {e}"));
-        // Fast path: no road to follow (a flat road, or one level under every axle group over
-        // the step: a bump road away from the bump), all tyres down, no internal step needed
-        // (steps longer than EVENT_DT are divided so that contact events and statistics are
-        // resolved).
-        let level = if self.contact == ContactSet::ALL && h <= EVENT_DT { road.level_over(t, h) } else { None };
-        let mut slow = level.is_none();
-        self.step_events = false;
-        if let Some(road) = level {
-            let before = self.x;
-            let u = self.z + road;
-            let fa = truck.contact_forces(&before, &u, &self.zdot);
-            if ramp {
-                truck.step(&mut self.x, &u, &self.zdot, h).map_err(failed)?;
-            } else {
-                truck.step_held(&mut self.x, &u, h).map_err(failed)?;
-            }
-            let fb = truck.contact_forces(&self.x, &(u + self.zdot * h), &self.zdot);
-            if self.settings.tyre_liftoff && fb.iter().any(|&f| f < 0.0) {
-                // A tyre leaves the road within this step: redo it with the event located.
-                self.x = before;
-                slow = true;
-            } else {
-                self.stats.segment(t, fa, t + h, fb, [false; 4]);
-            }
+        let Built { truck, road, .. } = self.built.as_mut().expect("built above");
+        Drive { truck, road, law }
+            .step(&mut self.motion, t, h, &self.inputs, &mut self.scratch, &mut self.stats)
+            .map_err(|e| Fault::fail(format!("step from t = {t} s failed: {e}")))?;
+        for ev in &self.scratch.events {
+            env.event(|| format!("t = {:.6} s: axle group {} {}", ev.time, ev.axle + 1, if ev.lands { "lands" } else { "leaves the road" }));
         }
-        if slow {
-            self.events.clear();
-            drive::advance(truck, road, law, &mut self.x, &mut self.contact, t, h, &self.z, &self.zdot, &mut self.scratch, &mut self.events, &mut self.stats)
-                .map_err(failed)?;
-            for ev in &self.events {
-                env.event(|| format!("t = {:.6} s: axle group {} {}", ev.time, ev.axle + 1, if ev.lands { "lands" } else { "leaves the road" }));
-            }
-            self.step_events = !self.events.is_empty();
-        }
-        if ramp {
-            self.z += self.zdot * h;
-        }
+        self.step_events = !self.scratch.events.is_empty();
+        self.inputs.advance(h);
         Ok(())
     }
 
@@ -567,7 +552,7 @@ impl Model for TruckFmu {
         }
         for (&vr, &v) in vrs.iter().zip(values) {
             if let Slot::Input(i) = slots[vr as usize] {
-                self.zdot[i] = v;
+                self.inputs.zdot[i] = v;
             }
         }
         Ok(())
@@ -576,9 +561,9 @@ impl Model for TruckFmu {
     fn get_output_derivatives(&mut self, env: &Env, vrs: &[u32], orders: &[i32], out: &mut [f64]) -> ModelResult {
         self.ready(env, "the model cannot be built")?;
         let (u, ud) = self.road_now(env);
-        let (x, contact) = (self.x, self.contact);
+        let Motion { x, contact } = self.motion;
         let vx = self.params.Vx;
-        let truck = self.truck.as_mut().expect("settled");
+        let truck = &mut self.b_mut().truck;
         for ((&vr, &order), o) in vrs.iter().zip(orders).zip(out.iter_mut()) {
             let order = order as u32;
             let mut fd = || {
@@ -620,7 +605,7 @@ impl Model for TruckFmu {
 
     fn get_continuous_states(&mut self, env: &Env, out: &mut [f64]) -> ModelResult {
         self.ready(env, "the model cannot be built")?;
-        out.copy_from_slice(self.x.as_slice());
+        out.copy_from_slice(self.motion.x.as_slice());
         Ok(())
     }
 
@@ -629,7 +614,7 @@ impl Model for TruckFmu {
             let name = &variables::table()[Self::info().states[k] as usize].name;
             return Err(Fault::refuse(format!("x[{k}] ({name}) = {} refused: continuous states must be finite", x[k])));
         }
-        self.x.as_mut_slice().copy_from_slice(x);
+        self.motion.x.as_mut_slice().copy_from_slice(x);
         Ok(())
     }
 
@@ -650,11 +635,11 @@ impl Model for TruckFmu {
         }
         self.ready(env, "the model cannot be built")?;
         let (u, ud) = self.road_now(env);
-        let truck = self.truck.as_ref().expect("settled");
+        let truck = &self.b().truck;
         let f0 = truck.static_forces();
         for (i, o) in out.iter_mut().enumerate() {
             let (k, _) = truck.tyre(i);
-            *o = drive::event_value(truck, &self.x, &u, &ud, i, drive::in_contact(self.contact, i), k) / f0[i];
+            *o = drive::event_value(truck, &self.motion.x, &u, &ud, i, drive::in_contact(self.motion.contact, i), k) / f0[i];
         }
         Ok(())
     }
@@ -662,16 +647,16 @@ impl Model for TruckFmu {
     fn event_update(&mut self, env: &Env) -> ModelResult<EventInfo> {
         self.ready(env, "the model cannot be built")?;
         let eps = 1e-12 * env.time.abs().max(1.0);
-        let contact_before = self.contact;
+        let contact_before = self.motion.contact;
         if self.settings.tyre_liftoff {
             let (u, ud) = self.road_now(env);
-            let truck = self.truck.as_ref().expect("settled");
+            let truck = &self.built.as_ref().expect("settled").truck;
             for i in 0..4 {
-                let on = drive::in_contact(self.contact, i);
+                let on = drive::in_contact(self.motion.contact, i);
                 let (k, _) = truck.tyre(i);
-                let e = drive::event_value(truck, &self.x, &u, &ud, i, on, k);
+                let e = drive::event_value(truck, &self.motion.x, &u, &ud, i, on, k);
                 if (on && e < 0.0) || (!on && e > 0.0) {
-                    self.contact = self.contact.toggled(ContactSet::only(i));
+                    self.motion.contact = self.motion.contact.toggled(ContactSet::only(i));
                     env.event(|| format!("t = {:.6} s: axle group {} {}", env.time, i + 1, if on { "leaves the road" } else { "lands" }));
                 }
             }
@@ -683,8 +668,9 @@ impl Model for TruckFmu {
         let at = |te: f64| te > since && te <= env.time + eps;
         // A restart is due where the right-hand side changes abruptly: at a road kink or jump, a
         // contact change, and where one was predicted (see `predict_contact_change`).
-        let restart = self.time_events.iter().any(|&te| at(te)) || self.contact != contact_before || self.predicted.is_some_and(at);
-        let mut next = self.time_events.iter().copied().find(|&te| te > env.time + eps);
+        let time_events = &self.b().time_events;
+        let restart = time_events.iter().any(|&te| at(te)) || self.motion.contact != contact_before || self.predicted.is_some_and(at);
+        let mut next = time_events.iter().copied().find(|&te| te > env.time + eps);
         if self.settings.tyre_liftoff {
             if let Some(te) = self.predict_contact_change(env)? {
                 next = Some(next.map_or(te, |n| n.min(te)));
@@ -696,7 +682,7 @@ impl Model for TruckFmu {
 
     /// Model Exchange samples the force statistics at the importer's accepted steps and events.
     fn completed_integrator_step(&mut self, env: &Env) {
-        if self.built(env) && !self.at_rest_pending {
+        if self.is_built(env) && !self.at_rest_pending {
             self.sample_stats(env);
         }
     }
@@ -705,8 +691,8 @@ impl Model for TruckFmu {
 
     fn directional_derivative(&mut self, env: &Env, unknowns: &[u32], knowns: &[u32], seed: &[f64], out: &mut [f64]) -> ModelResult {
         self.ready(env, "the model cannot be built")?;
-        let contact = self.contact;
-        let ss = self.truck.as_mut().expect("settled").mode_state_space(contact).0.clone();
+        let contact = self.motion.contact;
+        let ss = self.b_mut().truck.mode_state_space(contact).0.clone();
         let slots = variables::slots();
         for (&u, o) in unknowns.iter().zip(out.iter_mut()) {
             *o = knowns.iter().zip(seed).map(|(&k, &s)| s * self.partial(env, &ss, slots[u as usize], slots[k as usize])).sum();
@@ -718,10 +704,10 @@ impl Model for TruckFmu {
         TruckSnapshot {
             params: self.params.clone(),
             settings: self.settings.clone(),
-            contact: self.contact,
-            x: self.x.into(),
-            z: self.z.into(),
-            zdot: self.zdot.into(),
+            contact: self.motion.contact,
+            x: self.motion.x.into(),
+            z: self.inputs.z.into(),
+            zdot: self.inputs.zdot.into(),
             dz: self.dz.into(),
             stats_start: self.stats_start,
             stats: self.stats.clone(),
@@ -729,16 +715,15 @@ impl Model for TruckFmu {
     }
 
     fn restore(&mut self, env: &Env, s: &TruckSnapshot) {
-        if self.truck.as_ref().is_some_and(|t| *t.params() != s.params) || self.settings != s.settings {
-            self.truck = None;
-            self.road = None;
+        if self.built.as_ref().is_some_and(|b| *b.truck.params() != s.params) || self.settings != s.settings {
+            self.built = None;
         }
         self.params = s.params.clone();
         self.settings = s.settings.clone();
-        self.contact = s.contact;
-        self.x = Vec20::from(s.x);
-        self.z = Vec4::from(s.z);
-        self.zdot = Vec4::from(s.zdot);
+        self.motion.contact = s.contact;
+        self.motion.x = Vec20::from(s.x);
+        self.inputs.z = Vec4::from(s.z);
+        self.inputs.zdot = Vec4::from(s.zdot);
         self.dz = Vec4::from(s.dz);
         self.stats_start = s.stats_start;
         self.stats = s.stats.clone();
