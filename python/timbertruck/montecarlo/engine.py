@@ -1,0 +1,177 @@
+"""The engine: the run's cases in chunks, serially in-process or on Dask (an embedded local
+cluster, or a running one by address), resumable, with cases.csv in case order at the end."""
+
+from __future__ import annotations
+
+import csv
+import hashlib
+import json
+import os
+import pathlib
+import platform
+import sys
+import tempfile
+import time
+import zipfile
+
+from .. import vbi
+from .cases import approach_time, chunks, make_cases
+from .plan import Plan, Refused
+from .report import plot, write_report
+from .statistics import statistics, write_statistics
+from .worker import COLUMNS, run_chunk
+
+def _payload(o):
+    def blob(p):
+        if not p:
+            return None, None
+        b = pathlib.Path(p).read_bytes()
+        return b, hashlib.sha256(b).hexdigest()
+    p = {"system": platform.system(), "machine": platform.machine()}
+    for k, path in (("truck", o.fmu), ("bridge", o.bridge_fmu), ("master", o.master), ("modes", o.bridge_modes)):
+        p[k], p[f"{k}_sha"] = blob(path)
+    return p
+
+
+def _package_zip(folder):
+    """This package as a zip that a Dask worker puts on its sys.path."""
+    here = pathlib.Path(__file__).resolve().parent.parent
+    z = folder / "timbertruck.zip"
+    with zipfile.ZipFile(z, "w") as f:
+        for p in sorted(here.rglob("*.py")):
+            f.write(p, f"timbertruck/{p.relative_to(here).as_posix()}")
+    return str(z)
+
+
+def read_done(path):
+    """Rows already in cases.csv (a torn last line from an interrupted run is dropped)."""
+    done = {}
+    if not path.is_file():
+        return done
+    text = path.read_text()
+    lines = text.splitlines(keepends=True)
+    if lines and not lines[-1].endswith("\n"):
+        lines = lines[:-1]
+    rows = list(csv.DictReader(lines))
+    for r in rows:
+        if None not in r and all(r.get(k) is not None for k in COLUMNS):
+            done[r["case_id"]] = r
+    return done
+
+
+class Progress:
+    def __init__(self, total, done, quiet):
+        self.total, self.done, self.quiet = total, done, quiet
+        self.start_done, self.t0, self.last = done, time.monotonic(), 0.0
+
+    def add(self, n):
+        self.done += n
+        now = time.monotonic()
+        if self.quiet or (now - self.last < 0.2 and self.done < self.total):
+            return
+        self.last = now
+        rate = (self.done - self.start_done) / max(now - self.t0, 1e-9)
+        left = (self.total - self.done) / rate if rate > 0 else float("inf")
+        width = 30
+        fill = int(width * self.done / max(self.total, 1))
+        print(f"\r[{'#' * fill}{'.' * (width - fill)}] {self.done}/{self.total} cases, {rate:.1f} cases/s, {left:.0f} s left   ",
+              end="", file=sys.stderr, flush=True)
+
+    def close(self):
+        if not self.quiet:
+            print(file=sys.stderr)
+
+
+def connect(o):
+    """The Dask client of --scheduler (local: an embedded cluster)."""
+    from dask.distributed import Client, LocalCluster
+    if o.scheduler == "local":
+        cluster = LocalCluster(n_workers=o.workers, threads_per_worker=1, processes=True, dashboard_address=None,
+                               silence_logs=40)
+        return Client(cluster), cluster
+    try:
+        return Client(o.scheduler, timeout="20s"), None
+    except (OSError, TimeoutError) as e:
+        raise Refused(f"cannot reach the Dask scheduler at {o.scheduler} within 20 s ({e}); start one with "
+                      f"`target/venv/bin/dask scheduler` and workers with `target/venv/bin/dask worker {o.scheduler}`")
+
+
+def run(options):
+    """Runs the plan of `options` (as `parse` returns them); returns the rows of cases.csv."""
+    approach = {load: approach_time(options.fmu, load) for load in options.load_list}
+    o = Plan.of(options, next(iter(approach.values()))[1])
+    approach = {k: a for k, (a, _) in approach.items()}
+    out = pathlib.Path(o.out)
+    out.mkdir(parents=True, exist_ok=True)
+    signature = o.signature()
+    signature["fmu_sha"] = hashlib.sha256(pathlib.Path(o.fmu).read_bytes()).hexdigest()
+    if any(s > 0 for s in o.span_list):
+        signature["bridge_fmu_sha"] = hashlib.sha256(pathlib.Path(o.bridge_fmu).read_bytes()).hexdigest()
+    if o.bridge_modes:
+        signature["bridge_modes_sha"] = hashlib.sha256(pathlib.Path(o.bridge_modes).read_bytes()).hexdigest()
+    sig_path = out / "run.json"
+    csv_path = out / "cases.csv"
+    if sig_path.is_file() and csv_path.is_file():
+        old = json.loads(sig_path.read_text())
+        if old != signature:
+            diff = ", ".join(k for k in signature if old.get(k) != signature[k])
+            raise Refused(f"{out} holds a run with other {diff}: give another --out (or delete it) to start afresh")
+    sig_path.write_text(json.dumps(signature, indent=1) + "\n")
+    cases = make_cases(o, approach, vbi.axle_offsets(o.fmu)[3])
+    done = read_done(csv_path)
+    todo = [c for c in cases if c.case_id not in done]
+    prog = Progress(len(cases), len(cases) - len(todo), o.quiet)
+    t0 = time.perf_counter()
+    fresh = not csv_path.is_file() or not done
+    with open(csv_path, "w" if fresh else "a", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=COLUMNS, lineterminator="\n")
+        if fresh:
+            w.writeheader()
+        elif not csv_path.read_text().endswith("\n"):
+            fh.write("\n")
+
+        def take(rows):
+            for r in rows:
+                if r["case_id"] not in done:
+                    done[r["case_id"]] = r
+                    w.writerow(r)
+            fh.flush()
+            prog.add(len(rows))
+
+        if todo:
+            payload = _payload(o)
+            parts = chunks(todo)
+            if o.scheduler == "serial":
+                for part in parts:
+                    take(run_chunk(payload, part))
+            else:
+                from dask.distributed import as_completed
+                client, cluster = connect(o)
+                try:
+                    # The workers get this package as a zip (a cluster's workers need not have it).
+                    with tempfile.TemporaryDirectory() as ztmp:
+                        client.upload_file(_package_zip(pathlib.Path(ztmp)))
+                    data = client.scatter(payload, broadcast=True)
+                    futures = [client.submit(run_chunk, data, part, pure=False, retries=3) for part in parts]
+                    for fut in as_completed(futures):
+                        take(fut.result())
+                finally:
+                    client.close()
+                    if cluster is not None:
+                        cluster.close()
+    prog.close()
+    wall = time.perf_counter() - t0
+    # In case order: the same text whatever the engine and the interruptions.
+    ordered = [done[c.case_id] for c in cases]
+    tmp = csv_path.with_suffix(".tmp")
+    with open(tmp, "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=COLUMNS, lineterminator="\n")
+        w.writeheader()
+        w.writerows(ordered)
+    os.replace(tmp, csv_path)
+    stats = statistics(ordered)
+    write_statistics(out / "statistics.csv", stats)
+    figures = [] if o.no_plots else plot(out, ordered, stats, o.master, by_modes=bool(o.bridge_modes))
+    write_report(out / "report.html", o, stats, figures, len(todo), wall, approach)
+    print(f"{len(cases)} cases ({len(todo)} run now in {wall:.1f} s): {csv_path}, {out / 'statistics.csv'}, {out / 'report.html'}")
+    return ordered
