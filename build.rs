@@ -5,5 +5,8 @@
 fn main() {
     println!("cargo:rerun-if-changed=src/importer/logger.c");
     #[cfg(feature = "sim")]
-    cc::Build::new().file("src/importer/logger.c").warnings(true).compile("timbertruck_sim_logger");
+    cc::Build::new()
+        .file("src/importer/logger.c")
+        .warnings(true)
+        .compile("timbertruck_sim_logger");
 }

@@ -10,8 +10,14 @@ use fmi::traits::FmiStatus;
 fn fmu_path() -> PathBuf {
     let p = std::env::var_os("TIMBERTRUCK_FMU")
         .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/fmu/TimberTruck.fmu"));
-    assert!(p.is_file(), "{} does not exist: run `cargo xtask fmu` (cargo xtask test does it) first", p.display());
+        .unwrap_or_else(|| {
+            PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/fmu/TimberTruck.fmu")
+        });
+    assert!(
+        p.is_file(),
+        "{} does not exist: run `cargo xtask fmu` (cargo xtask test does it) first",
+        p.display()
+    );
     p
 }
 
@@ -59,17 +65,49 @@ fn flat_road_outputs_stay_at_the_static_loads_for_60_s() {
         let mut i = fmu.ready(&[("load_fraction", load)]);
         let fs = fmu.get(&mut i, ["F1_static", "F2_static", "F3_static", "F4_static"]);
         // Weight from the parameters, computed here, not by the FMU.
-        let p = fmu.get(&mut i, ["kerb_truck", "payload_truck", "kerb_trailer", "payload_trailer", "m_uf", "m_ur", "m_uft", "m_urt", "m_d", "g"]);
-        let weight = ((p[0] + load * p[1]) / 2.0 + (p[2] + load * p[3]) / 2.0 + p[4] + p[5] + p[6] + p[7] + p[8]) * p[9];
+        let p = fmu.get(
+            &mut i,
+            [
+                "kerb_truck",
+                "payload_truck",
+                "kerb_trailer",
+                "payload_trailer",
+                "m_uf",
+                "m_ur",
+                "m_uft",
+                "m_urt",
+                "m_d",
+                "g",
+            ],
+        );
+        let weight = ((p[0] + load * p[1]) / 2.0
+            + (p[2] + load * p[3]) / 2.0
+            + p[4]
+            + p[5]
+            + p[6]
+            + p[7]
+            + p[8])
+            * p[9];
         let sum: f64 = fs.iter().sum();
-        assert!((sum - weight).abs() < 1e-9 * weight, "static forces sum {sum} vs weight {weight}");
-        let coords = ["y", "phi1", "Y", "phi2", "w", "phi3", "y1", "y2", "y3", "y4"];
+        assert!(
+            (sum - weight).abs() < 1e-9 * weight,
+            "static forces sum {sum} vs weight {weight}"
+        );
+        let coords = [
+            "y", "phi1", "Y", "phi2", "w", "phi3", "y1", "y2", "y3", "y4",
+        ];
         for k in 0..6000 {
             i.do_step(k as f64 * 0.01, 0.01, true).unwrap();
         }
         let f = fmu.get(&mut i, F);
         for k in 0..4 {
-            assert!((f[k] - fs[k]).abs() < 1e-9 * fs[k], "F{} moved: {} vs {}", k + 1, f[k], fs[k]);
+            assert!(
+                (f[k] - fs[k]).abs() < 1e-9 * fs[k],
+                "F{} moved: {} vs {}",
+                k + 1,
+                f[k],
+                fs[k]
+            );
         }
         let q = fmu.get(&mut i, coords);
         assert!(q.iter().all(|v| v.abs() < 1e-12), "{q:?}");
@@ -84,7 +122,10 @@ fn direct_feedthrough_and_positions() {
     let cwf = fmu.get(&mut i, ["Cwf"])[0];
     i.set_real(&[fmu.vr("z1")], &[0.01]).unwrap();
     let f1 = fmu.get(&mut i, F);
-    assert!((f1[0] - f0[0] - cwf * 0.01).abs() < 1e-6, "F1 must see z1 at once");
+    assert!(
+        (f1[0] - f0[0] - cwf * 0.01).abs() < 1e-6,
+        "F1 must see z1 at once"
+    );
     assert_eq!(f1[1..], f0[1..]);
     for k in 0..100 {
         i.do_step(k as f64 * 1e-3, 1e-3, true).unwrap();
@@ -126,32 +167,62 @@ fn state_restore_and_serialization_are_bit_identical() {
     i.set_fmu_state(&s2).ok().unwrap();
     assert_eq!(drive(&mut i, 200, 300), first);
     for cut in [bytes.len() - 1, 10] {
-        assert!(i.deserialize_fmu_state(&bytes[..cut]).is_err(), "truncated to {cut} bytes must be refused");
+        assert!(
+            i.deserialize_fmu_state(&bytes[..cut]).is_err(),
+            "truncated to {cut} bytes must be refused"
+        );
     }
     let mut bad = bytes.clone();
     let mid = bad.len() / 2;
     bad[mid] ^= 0x40;
-    assert!(i.deserialize_fmu_state(&bad).is_err(), "a corrupted buffer must be refused");
+    assert!(
+        i.deserialize_fmu_state(&bad).is_err(),
+        "a corrupted buffer must be refused"
+    );
 }
 
 #[test]
 fn misuse_is_refused_and_the_instance_survives() {
     let fmu = Fmu::load();
     let mut i = fmu.0.instantiate("misuse").unwrap();
-    assert!(i.do_step(0.0, 1e-3, true).is_err(), "doStep before initialization");
+    assert!(
+        i.do_step(0.0, 1e-3, true).is_err(),
+        "doStep before initialization"
+    );
     i.setup_experiment(None, 0.0, None).unwrap();
-    assert!(i.set_real(&[fmu.vr("m_uf")], &[-250.0]).is_err(), "negative mass");
-    assert!(i.set_real(&[fmu.vr("load_fraction")], &[2.0]).is_err(), "load fraction 2");
+    assert!(
+        i.set_real(&[fmu.vr("m_uf")], &[-250.0]).is_err(),
+        "negative mass"
+    );
+    assert!(
+        i.set_real(&[fmu.vr("load_fraction")], &[2.0]).is_err(),
+        "load fraction 2"
+    );
     i.enter_initialization_mode().unwrap();
     i.exit_initialization_mode().unwrap();
     let mut v = [0.0];
-    assert!(i.get_real(&[1_000_000], &mut v).is_err(), "unknown value reference");
-    assert!(i.set_real(&[fmu.vr("Csf")], &[1e5]).is_err(), "fixed parameter after initialization");
-    assert!(i.set_real(&[fmu.vr("z1")], &[f64::NAN]).is_err(), "NaN input");
-    assert!(i.set_real(&[fmu.vr("F1")], &[0.0]).is_err(), "setting an output");
+    assert!(
+        i.get_real(&[1_000_000], &mut v).is_err(),
+        "unknown value reference"
+    );
+    assert!(
+        i.set_real(&[fmu.vr("Csf")], &[1e5]).is_err(),
+        "fixed parameter after initialization"
+    );
+    assert!(
+        i.set_real(&[fmu.vr("z1")], &[f64::NAN]).is_err(),
+        "NaN input"
+    );
+    assert!(
+        i.set_real(&[fmu.vr("F1")], &[0.0]).is_err(),
+        "setting an output"
+    );
     assert!(i.do_step(0.0, 0.0, true).is_err(), "h = 0");
     assert!(i.do_step(0.0, -1e-3, true).is_err(), "h < 0");
-    assert!(i.do_step(3.0, 1e-3, true).is_err(), "wrong communication point");
+    assert!(
+        i.do_step(3.0, 1e-3, true).is_err(),
+        "wrong communication point"
+    );
     // Still usable afterwards.
     i.do_step(0.0, 1e-3, true).unwrap();
     i.get_real(&[fmu.vr("F1")], &mut v).unwrap();

@@ -15,12 +15,12 @@ analysis); run on its own it prints the first frequencies.
 
 import openseespy.opensees as ops
 
-SPANS = (15.0, 20.0, 15.0)           # m
-WIDTH, DEPTH = 7.0, 0.8              # m
-E, DENSITY = 35e9, 2500.0            # Pa, kg/m³
-EI = E * WIDTH * DEPTH ** 3 / 12     # N·m²
-MASS = DENSITY * WIDTH * DEPTH       # kg/m
-ELEMENT = 0.25                       # m
+SPANS = (15.0, 20.0, 15.0)  # m
+WIDTH, DEPTH = 7.0, 0.8  # m
+E, DENSITY = 35e9, 2500.0  # Pa, kg/m³
+EI = E * WIDTH * DEPTH**3 / 12  # N·m²
+MASS = DENSITY * WIDTH * DEPTH  # kg/m
+ELEMENT = 0.25  # m
 
 ops.wipe()
 ops.model("basic", "-ndm", 2, "-ndf", 3)
@@ -37,8 +37,9 @@ ops.geomTransf("Linear", 1)
 for tag in range(1, len(x)):
     # the deck's axial modes (the first at 18.7 Hz, the deck sliding on its rollers against
     # the pinned abutment) are in the model too: `timbertruck modes` skips them
-    ops.element("elasticBeamColumn", tag, tag, tag + 1, WIDTH * DEPTH, E, WIDTH * DEPTH ** 3 / 12, 1, "-mass", MASS)
+    ops.element("elasticBeamColumn", tag, tag, tag + 1, WIDTH * DEPTH, E, WIDTH * DEPTH**3 / 12, 1, "-mass", MASS)
 
 if __name__ == "__main__":
     import math
+
     print("f (Hz):", [round(math.sqrt(lam) / (2 * math.pi), 3) for lam in ops.eigen(6)])

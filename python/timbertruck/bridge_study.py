@@ -6,7 +6,6 @@ the bridge's midspan dynamic amplification (DAF).
 Usage: timbertruck-bridge --fmu TimberTruck.fmu --bridge-fmu Bridge.fmu --out DIR [options]
 """
 
-import argparse
 import csv
 import math
 import os
@@ -26,14 +25,21 @@ DECKS = {"smooth": 0, "joint": 2, "bump": 1}
 
 def parse(argv):
     a = _cli.parser("timbertruck bridge", __doc__)
-    _cli.add_inputs(a, "TimberTruck.fmu", "the bridge FMU: ours (Bridge.fmu) or any with its variable names",
-                    "the `timbertruck` command, the native master (default: the one on PATH)")
+    _cli.add_inputs(
+        a,
+        "TimberTruck.fmu",
+        "the bridge FMU: ours (Bridge.fmu) or any with its variable names",
+        "the `timbertruck` command, the native master (default: the one on PATH)",
+    )
     a.add_argument("--out", default="bridge-output", help="output folder (default bridge-output)")
     a.add_argument("--loads", default="full,half,none", help="full,half,none or load fractions in [0, 1]")
     a.add_argument("--speeds", default="5,10,15,20,25", help="m/s, > 0 (default 5,10,15,20,25)")
-    a.add_argument("--decks", default="smooth,joint,bump",
-                   help="smooth: level deck; joint: the report's 30 mm expansion-joint step at the entrance; "
-                        "bump: the report's 100 mm half-sine speed bump on the approach, ending at the entrance")
+    a.add_argument(
+        "--decks",
+        default="smooth,joint,bump",
+        help="smooth: level deck; joint: the report's 30 mm expansion-joint step at the entrance; "
+        "bump: the report's 100 mm half-sine speed bump on the approach, ending at the entrance",
+    )
     a.add_argument("--liftoff", default="both", choices=["off", "on", "both"], help="tyre model (default both)")
     a.add_argument("--step", type=float, default=1e-3, help="communication step, s (default 0.001)")
     a.add_argument("--scheme", default="iterated", choices=vbi.SCHEMES, help="coupling scheme (default iterated)")
@@ -42,19 +48,34 @@ def parse(argv):
     a.add_argument("--mu", type=float, help="kg/m of that beam (default: the bridge FMU's)")
     a.add_argument("--zeta", type=float, help="modal damping ratio (default: the bridge FMU's)")
     a.add_argument("--modes", type=int, help="beam modes (default: the bridge FMU's)")
-    a.add_argument("--bridge-modes", metavar="FILE",
-                   help="your bridge by its modes (the JSON of `timbertruck modes` or any FE program) instead of the beam, on our Bridge.fmu")
-    a.add_argument("--section", type=float, metavar="X",
-                   help="where the deflections and the DAF are taken, m along x_m (default: the middle of the bridge)")
-    a.add_argument("--determinant-length", type=float, metavar="L",
-                   help="m, the L of Trafikverket's eq. 1 in the report's comparison (default: the span; for a bridge by "
-                        "modes its path length, which is no determinant length of a continuous bridge: give yours)")
+    a.add_argument(
+        "--bridge-modes",
+        metavar="FILE",
+        help="your bridge by its modes (the JSON of `timbertruck modes` or any FE program) instead of the beam, on our Bridge.fmu",
+    )
+    a.add_argument(
+        "--section",
+        type=float,
+        metavar="X",
+        help="where the deflections and the DAF are taken, m along x_m (default: the middle of the bridge)",
+    )
+    a.add_argument(
+        "--determinant-length",
+        type=float,
+        metavar="L",
+        help="m, the L of Trafikverket's eq. 1 in the report's comparison (default: the span; for a bridge by "
+        "modes its path length, which is no determinant length of a continuous bridge: give yours)",
+    )
     a.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="parallel processes (default: the CPU count)")
     a.add_argument("--trucks", type=int, default=1, help="trucks in a convoy, all at one speed (default 1; up to 8)")
-    a.add_argument("--headways", default="30",
-                   help="convoy headways, m, front axle to front axle (default 30; at least the truck's length, 21.7 m)")
-    a.add_argument("--platoon", action="store_true",
-                   help="the platoon study instead: 2 trucks, gaps 5-50 m, 5-25 m/s, full and no load, 10 m and 30 m spans")
+    a.add_argument(
+        "--headways", default="30", help="convoy headways, m, front axle to front axle (default 30; at least the truck's length, 21.7 m)"
+    )
+    a.add_argument(
+        "--platoon",
+        action="store_true",
+        help="the platoon study instead: 2 trucks, gaps 5-50 m, 5-25 m/s, full and no load, 10 m and 30 m spans",
+    )
     a.add_argument("--no-plots", action="store_true", help="skip the matplotlib figures")
     o = a.parse_args(argv)
 
@@ -134,17 +155,20 @@ def parse(argv):
 
 def deck_truck(beam, load, v, deck, liftoff):
     """The truck of a case: the joint's step at the entrance, the bump ending there."""
-    return vbi.Truck(Vx=v, load_fraction=load, tyre_liftoff=liftoff, road_profile=DECKS[deck], step_x=beam.x0,
-                    bump_x=beam.x0 - 0.5, bump_width=0.5)
+    return vbi.Truck(
+        Vx=v, load_fraction=load, tyre_liftoff=liftoff, road_profile=DECKS[deck], step_x=beam.x0, bump_x=beam.x0 - 0.5, bump_width=0.5
+    )
 
 
 def summarize_convoy(results, stats, h):
     """The figures of one coupled run of several trucks: DAF against the static loads of all
     trucks passing at the same positions; forces and time off the deck, the worst truck."""
     each = [summarize(r, st, h) for r, st in zip(results, stats)]
-    return {**each[0],
-            "max_force_on_span_kN": [max(e["max_force_on_span_kN"][i] for e in each) for i in range(4)],
-            "time_off_deck_ms": [max(e["time_off_deck_ms"][i] for e in each) for i in range(4)]}
+    return {
+        **each[0],
+        "max_force_on_span_kN": [max(e["max_force_on_span_kN"][i] for e in each) for i in range(4)],
+        "time_off_deck_ms": [max(e["time_off_deck_ms"][i] for e in each) for i in range(4)],
+    }
 
 
 def summarize(r, stats, h):
@@ -177,20 +201,38 @@ def run_native(master, fmu, bridge_fmu, jobs, runs):
     returns {name: ([Result per truck], [{axle: window statistics} per truck])}."""
     import subprocess
     import tempfile
+
     with tempfile.TemporaryDirectory() as tmp:
         tmp = pathlib.Path(tmp)
         s4 = vbi.axle_offsets(fmu)[3]
         (tmp / "cases.txt").write_text("\n".join(case_line(*r, s4) for r in runs) + "\n")
-        r = subprocess.run([master, "couple", "--cases", str(tmp / "cases.txt"), "--truck-fmu", fmu, "--bridge-fmu",
-                            bridge_fmu, "--out", str(tmp / "h"), "--jobs", str(jobs)], stdout=subprocess.PIPE)
+        r = subprocess.run(
+            [
+                master,
+                "couple",
+                "--cases",
+                str(tmp / "cases.txt"),
+                "--truck-fmu",
+                fmu,
+                "--bridge-fmu",
+                bridge_fmu,
+                "--out",
+                str(tmp / "h"),
+                "--jobs",
+                str(jobs),
+            ],
+            stdout=subprocess.PIPE,
+        )
         if r.returncode != 0:
             sys.exit(f"the native master failed ({r.returncode})")
         out = {}
         for name, _, trucks, _, _ in runs:
             hist = vbi.read_history(tmp / "h" / f"{name}.bin")
             st = vbi.read_window_stats(tmp / "h" / f"{name}.stats.csv")
-            out[name] = ([vbi.history_result(hist, k) for k in range(len(trucks))],
-                         [{i: st[(k + 1, i)] for i in range(1, 5)} for k in range(len(trucks))])
+            out[name] = (
+                [vbi.history_result(hist, k) for k in range(len(trucks))],
+                [{i: st[(k + 1, i)] for i in range(1, 5)} for k in range(len(trucks))],
+            )
         return out
 
 
@@ -201,15 +243,18 @@ def convoy(truck, n, headway):
 
 def native(o, beam, cases, out):
     """All cases in one run of the native master."""
-    runs = [(f"c{k:04d}", beam, convoy(deck_truck(beam, lf, v, d, lo), o.trucks, hw), o.step, o.scheme)
-            for k, (ln, lf, v, d, lo, hw) in enumerate(cases)]
+    runs = [
+        (f"c{k:04d}", beam, convoy(deck_truck(beam, lf, v, d, lo), o.trucks, hw), o.step, o.scheme)
+        for k, (ln, lf, v, d, lo, hw) in enumerate(cases)
+    ]
     res = run_native(o.master, o.fmu, o.bridge_fmu, o.jobs, runs)
     rows = []
     for (name, *_), (ln, lf, v, d, lo, hw) in zip(runs, cases):
         rs, st = res[name]
         summary = summarize(rs[0], st[0], o.step) if len(rs) == 1 else summarize_convoy(rs, st, o.step)
-        rows.append(dict(load=ln, load_fraction=lf, speed=v, deck=d, tyre="lift-off" if lo else "linear", trucks=len(rs),
-                         headway=hw, **summary))
+        rows.append(
+            dict(load=ln, load_fraction=lf, speed=v, deck=d, tyre="lift-off" if lo else "linear", trucks=len(rs), headway=hw, **summary)
+        )
     return rows
 
 
@@ -229,8 +274,7 @@ def run(o):
         beam = vbi.Beam(L=o.span, EI=o.EI, mu=o.mu, zeta=o.zeta, modes=o.modes, section=o.section)
     if o.platoon:
         return platoon(o, out, beam if o.bridge_modes else None)
-    cases = [(ln, lf, v, d, lo, hw) for d in o.decks for ln, lf in o.loads for v in o.speeds for lo in o.tyres
-             for hw in o.headways]
+    cases = [(ln, lf, v, d, lo, hw) for d in o.decks for ln, lf in o.loads for v in o.speeds for lo in o.tyres for hw in o.headways]
     t0 = time.time()
     rows = native(o, beam, cases, out)
     print(f"\n{len(cases)} coupled runs in {time.time() - t0:.2f} s (native master)", file=sys.stderr)
@@ -250,8 +294,9 @@ def run(o):
     return rows
 
 
-PLATOON = dict(spans=[10.0, 30.0], gaps=[5.0, 10.0, 20.0, 30.0, 40.0, 50.0], speeds=[5.0, 10.0, 15.0, 20.0, 25.0],
-               loads=[("full", 1.0), ("none", 0.0)])
+PLATOON = dict(
+    spans=[10.0, 30.0], gaps=[5.0, 10.0, 20.0, 30.0, 40.0, 50.0], speeds=[5.0, 10.0, 15.0, 20.0, 25.0], loads=[("full", 1.0), ("none", 0.0)]
+)
 
 
 def platoon(o, out, by_modes=None):
@@ -277,56 +322,109 @@ def platoon(o, out, by_modes=None):
     print(f"\nplatoon study: {len(runs)} coupled runs in {time.time() - t0:.1f} s", file=sys.stderr)
     single = {}
     rows = []
-    for (name, beam, trucks, _, _), (L, ln, v, gap) in zip(runs, keys):
+    for (name, _beam, _trucks, _, _), (L, ln, v, gap) in zip(runs, keys):
         rs, st = res[name]
         summ = summarize(rs[0], st[0], o.step) if len(rs) == 1 else summarize_convoy(rs, st, o.step)
         if gap is None:
             single[(L, ln, v)] = summ
             continue
         one = single[(L, ln, v)]
-        rows.append(dict(span=L, load=ln, speed=v, gap=gap, headway=gap + S4 - S1, daf=summ["daf"], single_daf=one["daf"],
-                         max_mm=summ["max_dynamic_mm"], single_max_mm=one["max_dynamic_mm"],
-                         ratio=summ["max_dynamic_mm"] / one["max_dynamic_mm"]))
+        rows.append(
+            dict(
+                span=L,
+                load=ln,
+                speed=v,
+                gap=gap,
+                headway=gap + S4 - S1,
+                daf=summ["daf"],
+                single_daf=one["daf"],
+                max_mm=summ["max_dynamic_mm"],
+                single_max_mm=one["max_dynamic_mm"],
+                ratio=summ["max_dynamic_mm"] / one["max_dynamic_mm"],
+            )
+        )
     with open(out / "platoon.csv", "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["span_m", "load", "speed_m_s", "gap_m", "headway_m", "daf_platoon", "daf_single", "max_midspan_platoon_mm",
-                    "max_midspan_single_mm", "platoon_over_single"])
+        w.writerow(
+            [
+                "span_m",
+                "load",
+                "speed_m_s",
+                "gap_m",
+                "headway_m",
+                "daf_platoon",
+                "daf_single",
+                "max_midspan_platoon_mm",
+                "max_midspan_single_mm",
+                "platoon_over_single",
+            ]
+        )
         for r in rows:
-            w.writerow([r["span"], r["load"], r["speed"], r["gap"], f"{r['headway']:.3f}", f"{r['daf']:.6f}", f"{r['single_daf']:.6f}",
-                        f"{r['max_mm']:.6f}", f"{r['single_max_mm']:.6f}", f"{r['ratio']:.6f}"])
-    lines = ["# Platoons: two trucks against one", "",
-             "Two identical trucks at one speed on a smooth deck (linear tyre, iterated master, "
-             f"{o.step * 1e3:g} ms), the gap from the leader's last axle group to the follower's front axle group "
-             f"(headway = gap + {S4 - S1:.3f} m). "
-             + (f"Bridge: the {by_modes.modes} modes of `{by_modes.modes_file}`, a {by_modes.L:g} m path, the deflections at "
-                f"{section_m(by_modes):g} m along x_m. Cells: largest deflection there of the platoon over that of "
-                if by_modes else
-                "Bridges: one wheel line of a solid concrete slab, depth 0.06·L "
-                "(see slab_beam in timbertruck.vbi). Cells: largest midspan deflection of the platoon over that of ")
-             + "one truck (> 1: the platoon governs), and the platoon's DAF.", ""]
+            w.writerow(
+                [
+                    r["span"],
+                    r["load"],
+                    r["speed"],
+                    r["gap"],
+                    f"{r['headway']:.3f}",
+                    f"{r['daf']:.6f}",
+                    f"{r['single_daf']:.6f}",
+                    f"{r['max_mm']:.6f}",
+                    f"{r['single_max_mm']:.6f}",
+                    f"{r['ratio']:.6f}",
+                ]
+            )
+    lines = [
+        "# Platoons: two trucks against one",
+        "",
+        "Two identical trucks at one speed on a smooth deck (linear tyre, iterated master, "
+        f"{o.step * 1e3:g} ms), the gap from the leader's last axle group to the follower's front axle group "
+        f"(headway = gap + {S4 - S1:.3f} m). "
+        + (
+            f"Bridge: the {by_modes.modes} modes of `{by_modes.modes_file}`, a {by_modes.L:g} m path, the deflections at "
+            f"{section_m(by_modes):g} m along x_m. Cells: largest deflection there of the platoon over that of "
+            if by_modes
+            else "Bridges: one wheel line of a solid concrete slab, depth 0.06·L "
+            "(see slab_beam in timbertruck.vbi). Cells: largest midspan deflection of the platoon over that of "
+        )
+        + "one truck (> 1: the platoon governs), and the platoon's DAF.",
+        "",
+    ]
     for L in g["spans"]:
         b = bridges[L]
-        lines += [f"## the bridge by modes, {L:g} m path (f1 = {b.f1():.2f} Hz)" if by_modes else
-                  f"## {L:g} m span (f1 = {b.f1():.2f} Hz, EI {b.EI:.3g} N·m², {b.mu:g} kg/m, ζ {b.zeta:.3f})", ""]
+        lines += [
+            f"## the bridge by modes, {L:g} m path (f1 = {b.f1():.2f} Hz)"
+            if by_modes
+            else f"## {L:g} m span (f1 = {b.f1():.2f} Hz, EI {b.EI:.3g} N·m², {b.mu:g} kg/m, ζ {b.zeta:.3f})",
+            "",
+        ]
         for ln, _ in g["loads"]:
-            lines += [f"### {ln} load", "", "| gap | " + " | ".join(f"{v:g} m/s" for v in g["speeds"]) + " |",
-                      "|---|" + "---|" * len(g["speeds"])]
+            lines += [
+                f"### {ln} load",
+                "",
+                "| gap | " + " | ".join(f"{v:g} m/s" for v in g["speeds"]) + " |",
+                "|---|" + "---|" * len(g["speeds"]),
+            ]
             for gap in g["gaps"]:
                 cells = []
                 for v in g["speeds"]:
                     r = next(x for x in rows if x["span"] == L and x["load"] == ln and x["speed"] == v and x["gap"] == gap)
                     cells.append(f"{r['ratio']:.3f} (DAF {r['daf']:.3f})")
                 lines.append(f"| {gap:g} m | " + " | ".join(cells) + " |")
-            lines += ["", "one truck's DAF: " + ", ".join(
-                f"{v:g} m/s {single[(L, ln, v)]['daf']:.3f}" for v in g["speeds"]), ""]
+            lines += ["", "one truck's DAF: " + ", ".join(f"{v:g} m/s {single[(L, ln, v)]['daf']:.3f}" for v in g["speeds"]), ""]
         worst = max((r for r in rows if r["span"] == L), key=lambda r: r["ratio"])
-        lines += [f"Largest platoon effect on {'the bridge' if by_modes else f'the {L:g} m span'}: {worst['ratio']:.3f}× one truck's deflection "
-                  f"({worst['load']} load, {worst['speed']:g} m/s, gap {worst['gap']:g} m).", ""]
+        lines += [
+            f"Largest platoon effect on {'the bridge' if by_modes else f'the {L:g} m span'}: {worst['ratio']:.3f}× one truck's deflection "
+            f"({worst['load']} load, {worst['speed']:g} m/s, gap {worst['gap']:g} m).",
+            "",
+        ]
     (out / "platoon.md").write_text("\n".join(lines))
     if not o.no_plots:
         import matplotlib
+
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
+
         for L in g["spans"]:
             fig, axes = plt.subplots(1, len(g["loads"]), figsize=(10, 4), sharey=True)
             for ax, (ln, _) in zip(axes, g["loads"]):
@@ -356,23 +454,60 @@ def write_csv(path, rows, beam=None):
     sec = section_m(beam) if beam is not None else float("nan")
     with open(path, "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["deck", "load", "load_fraction", "speed_m_s", "tyre", "trucks", "headway_m", "max_dynamic_midspan_mm", "max_static_midspan_mm",
-                    "daf", "section_m", *[f"max_F{i}_on_span_kN" for i in range(1, 5)], *[f"off_deck_{i}_ms" for i in range(1, 5)],
-                    "max_iterations"])
+        w.writerow(
+            [
+                "deck",
+                "load",
+                "load_fraction",
+                "speed_m_s",
+                "tyre",
+                "trucks",
+                "headway_m",
+                "max_dynamic_midspan_mm",
+                "max_static_midspan_mm",
+                "daf",
+                "section_m",
+                *[f"max_F{i}_on_span_kN" for i in range(1, 5)],
+                *[f"off_deck_{i}_ms" for i in range(1, 5)],
+                "max_iterations",
+            ]
+        )
         for r in rows:
-            w.writerow([r["deck"], r["load"], r["load_fraction"], r["speed"], r["tyre"], r["trucks"], r["headway"], f"{r['max_dynamic_mm']:.6f}",
-                        f"{r['max_static_mm']:.6f}", f"{r['daf']:.6f}", f"{sec:g}", *[f"{x:.4f}" for x in r["max_force_on_span_kN"]],
-                        *[f"{x:.1f}" for x in r["time_off_deck_ms"]], r["iterations"]])
+            w.writerow(
+                [
+                    r["deck"],
+                    r["load"],
+                    r["load_fraction"],
+                    r["speed"],
+                    r["tyre"],
+                    r["trucks"],
+                    r["headway"],
+                    f"{r['max_dynamic_mm']:.6f}",
+                    f"{r['max_static_mm']:.6f}",
+                    f"{r['daf']:.6f}",
+                    f"{sec:g}",
+                    *[f"{x:.4f}" for x in r["max_force_on_span_kN"]],
+                    *[f"{x:.1f}" for x in r["time_off_deck_ms"]],
+                    r["iterations"],
+                ]
+            )
 
 
 def headline(rows, o, where="midspan"):
     """What an engineer asks first: the largest DAF per deck and load, where it occurs."""
-    lines = ["## Largest amplification " + ("at the section" if where == "section" else "at midspan"), "", "| deck | load | largest DAF | at | Trafikverket eq. 1 there |", "|---|---|---|---|---|"]
+    lines = [
+        "## Largest amplification " + ("at the section" if where == "section" else "at midspan"),
+        "",
+        "| deck | load | largest DAF | at | Trafikverket eq. 1 there |",
+        "|---|---|---|---|---|",
+    ]
     for d in o.decks:
         for ln, _ in o.loads:
             r = max((x for x in rows if x["deck"] == d and x["load"] == ln), key=lambda x: x["daf"])
             convoy_text = f", {r['trucks']} trucks {r['headway']:g} m apart" if r["trucks"] > 1 else ""
-            lines.append(f"| {d} | {ln} | **{r['daf']:.3f}** | {r['speed']:g} m/s, {r['tyre']} tyre{convoy_text} | {1 + r['trafikverket']:.3f} |")
+            lines.append(
+                f"| {d} | {ln} | **{r['daf']:.3f}** | {r['speed']:g} m/s, {r['tyre']} tyre{convoy_text} | {1 + r['trafikverket']:.3f} |"
+            )
     lines.append("")
     if not o.no_plots:
         lines += [f"![DAF against speed, {d} deck](daf_{d}.png)" for d in o.decks] + [""]
@@ -388,8 +523,9 @@ def write_report(path, rows, beam, o):
     if o.determinant_length is not None:
         l_text = f"L = {length:g} m, as given"
     elif beam.modes_file:
-        l_text = (f"L = {length:g} m, the path's length: a continuous bridge's determinant length is shorter, "
-                  "give it with --determinant-length")
+        l_text = (
+            f"L = {length:g} m, the path's length: a continuous bridge's determinant length is shorter, give it with --determinant-length"
+        )
     else:
         l_text = f"L = the span, {length:g} m"
     lines = [
@@ -398,51 +534,67 @@ def write_report(path, rows, beam, o):
         *headline(rows, o, where),
         "## The runs",
         "",
-        (f"Bridge: the modes of `{beam.modes_file}` ({beam.modes} modes, first frequency {beam.f1():.2f} Hz), a {beam.L:g} m path; "
-         f"deflections and DAF at {section_m(beam):g} m along x_m. It carries the truck's half-vehicle forces unscaled."
-         if beam.modes_file else
-         f"Bridge: simply supported Euler-Bernoulli beam, span {beam.L:g} m, EI {beam.EI:.4g} N·m², "
-         f"{beam.mu:g} kg/m, modal damping {beam.zeta:g}, {beam.modes} modes, first frequency {beam.f1():.2f} Hz; deflections and DAF at "
-         f"{section_m(beam):g} m. It carries one wheel line (half of the deck), the truck's half-vehicle forces unscaled."),
+        (
+            f"Bridge: the modes of `{beam.modes_file}` ({beam.modes} modes, first frequency {beam.f1():.2f} Hz), a {beam.L:g} m path; "
+            f"deflections and DAF at {section_m(beam):g} m along x_m. It carries the truck's half-vehicle forces unscaled."
+            if beam.modes_file
+            else f"Bridge: simply supported Euler-Bernoulli beam, span {beam.L:g} m, EI {beam.EI:.4g} N·m², "
+            f"{beam.mu:g} kg/m, modal damping {beam.zeta:g}, {beam.modes} modes, first frequency {beam.f1():.2f} Hz; deflections and DAF at "
+            f"{section_m(beam):g} m. It carries one wheel line (half of the deck), the truck's half-vehicle forces unscaled."
+        ),
         f"Coupling: {o.scheme} scheme, communication step {o.step * 1e3:g} ms. "
-        + (f"DAF = largest dynamic deflection at the section / largest static one there (the static axle loads at the same "
-           f"positions, the modal static sum of the file's {beam.modes} modes)." if beam.modes_file else
-           "DAF = largest dynamic midspan deflection / largest static one (the static axle loads at the same "
-           "positions, closed-form beam deflection)."),
+        + (
+            f"DAF = largest dynamic deflection at the section / largest static one there (the static axle loads at the same "
+            f"positions, the modal static sum of the file's {beam.modes} modes)."
+            if beam.modes_file
+            else "DAF = largest dynamic midspan deflection / largest static one (the static axle loads at the same "
+            "positions, closed-form beam deflection)."
+        ),
         "Decks: smooth = level; joint = the report's 30 mm expansion-joint step at the bridge entrance; "
         "bump = the report's 100 mm × 0.5 m half-sine speed bump on the approach, ending at the entrance.",
         "",
     ]
     for d in o.decks:
-        lines += [f"## {d} deck", "", "| load | " + " | ".join(f"{v:g} m/s" for v in o.speeds) + " |",
-                  "|---|" + "---|" * len(o.speeds)]
+        lines += [f"## {d} deck", "", "| load | " + " | ".join(f"{v:g} m/s" for v in o.speeds) + " |", "|---|" + "---|" * len(o.speeds)]
         for ln, _ in o.loads:
-            for tyre in (["linear", "lift-off"] if len(o.tyres) == 2 else ["lift-off" if o.tyres[0] else "linear"]):
+            for tyre in ["linear", "lift-off"] if len(o.tyres) == 2 else ["lift-off" if o.tyres[0] else "linear"]:
                 for hw in o.headways:
                     cells = []
                     for v in o.speeds:
-                        r = next(x for x in rows if x["deck"] == d and x["load"] == ln and x["speed"] == v
-                                 and x["tyre"] == tyre and x["headway"] == hw)
+                        r = next(
+                            x
+                            for x in rows
+                            if x["deck"] == d and x["load"] == ln and x["speed"] == v and x["tyre"] == tyre and x["headway"] == hw
+                        )
                         off = max(r["time_off_deck_ms"])
                         cells.append(f"{r['daf']:.4f}" + (f" (off {off:.0f} ms)" if off > 0 else ""))
                     convoy_text = f", {o.trucks} trucks {hw:g} m apart" if o.trucks > 1 else ""
                     lines.append(f"| {ln}, {tyre}{convoy_text} | " + " | ".join(cells) + " |")
-        lines += ["", f"Trafikverket's dynamic amplification for comparison (report eq. 1, {l_text}): "
-                  + ", ".join(f"{v:g} m/s: {1 + tv[v]:.3f}" for v in o.speeds), ""]
-    lines += ["\"off N ms\": the most time any axle group spent without contact while on the span (lift-off tyre).", ""]
+        lines += [
+            "",
+            f"Trafikverket's dynamic amplification for comparison (report eq. 1, {l_text}): "
+            + ", ".join(f"{v:g} m/s: {1 + tv[v]:.3f}" for v in o.speeds),
+            "",
+        ]
+    lines += ['"off N ms": the most time any axle group spent without contact while on the span (lift-off tyre).', ""]
     path.write_text("\n".join(lines))
 
 
 def plot(out, rows, o):
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+
     for d in o.decks:
         fig, ax = plt.subplots(figsize=(6, 4))
         for ln, _ in o.loads:
             for tyre, style in (("linear", "--"), ("lift-off", "-")):
-                pts = [(r["speed"], r["daf"]) for r in rows if r["deck"] == d and r["load"] == ln and r["tyre"] == tyre
-                       and r["headway"] == o.headways[0]]
+                pts = [
+                    (r["speed"], r["daf"])
+                    for r in rows
+                    if r["deck"] == d and r["load"] == ln and r["tyre"] == tyre and r["headway"] == o.headways[0]
+                ]
                 if pts:
                     ax.plot(*zip(*pts), style, marker="o", label=f"{ln}, {tyre}")
         ax.set_xlabel("speed, m/s")

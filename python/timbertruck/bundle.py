@@ -25,9 +25,11 @@ class NotBundled(FileNotFoundError):
 
 
 def _missing(what: str) -> NotBundled:
-    return NotBundled(f"{what} is not bundled with this install of timbertruck ({BUNDLE} does not exist): "
-                      f"install a platform wheel of a release, or build it from the repository "
-                      f"(`cargo xtask fmu`, `cargo xtask cli`) and pass its path")
+    return NotBundled(
+        f"{what} is not bundled with this install of timbertruck ({BUNDLE} does not exist): "
+        f"install a platform wheel of a release, or build it from the repository "
+        f"(`cargo xtask fmu`, `cargo xtask cli`) and pass its path"
+    )
 
 
 def fmu_path(name: str = "TimberTruck", fmi: int = 2) -> pathlib.Path:

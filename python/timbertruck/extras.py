@@ -16,8 +16,7 @@ class MissingExtra(ImportError):
 
 
 def message(module: str, extra: str, what: str) -> str:
-    return (f"{what} need {module}, which the '{extra}' extra installs: "
-            f"pip install \"timbertruck[{extra}]\" (or \"timbertruck[all]\")")
+    return f'{what} need {module}, which the \'{extra}\' extra installs: pip install "timbertruck[{extra}]" (or "timbertruck[all]")'
 
 
 def require(module: str, extra: str, what: str, exit_code=None):

@@ -37,7 +37,6 @@ vertically, f (Hz), ζ and the vertical displacement of the path's nodes.
 
 from __future__ import annotations
 
-import argparse
 import contextlib
 import datetime
 import json
@@ -213,8 +212,10 @@ def extract(script, nodes, n_modes, zeta, vertical_dof=None, min_vertical=0.05, 
         except Exception:  # openseespy's OpenSeesError: its message went to stderr
             lam = None
         if not lam or len(lam) < want:
-            raise ValueError(f"OpenSees' eigen analysis of {want} modes failed (does the model have mass, "
-                             f"and supports that stop it moving as a rigid body?)")
+            raise ValueError(
+                f"OpenSees' eigen analysis of {want} modes failed (does the model have mass, "
+                f"and supports that stop it moving as a rigid body?)"
+            )
         kept, skipped = [], []
         u = [path_translations(ops, tags, k, ndm) for k in range(1, want + 1)]
         reference = max(float(np.max(np.abs(uk))) for uk in u)
@@ -230,8 +231,9 @@ def extract(script, nodes, n_modes, zeta, vertical_dof=None, min_vertical=0.05, 
             break
         want = min(2 * want, free - 1)
     if len(kept) < n_modes:
-        raise ValueError(f"the model has {len(kept)} modes that move the path vertically among its {asked}; "
-                         f"--modes {n_modes} asks for more")
+        raise ValueError(
+            f"the model has {len(kept)} modes that move the path vertically among its {asked}; --modes {n_modes} asks for more"
+        )
     last = kept[-1]
     skipped = [s for s in skipped if s[0] < last]
 
@@ -242,8 +244,10 @@ def extract(script, nodes, n_modes, zeta, vertical_dof=None, min_vertical=0.05, 
     for k, z in zip(kept, zetas):
         # a rigid-body mode's eigenvalue is zero but for rounding, ~1e-16 of the largest
         if not lam[k - 1] > 1e-10 * max(lam):
-            raise ValueError(f"mode {k} has the eigenvalue {lam[k - 1]:.3g} 1/s², nothing against the others': the model "
-                             f"moves vertically as a rigid body or a mechanism (a support missing?)")
+            raise ValueError(
+                f"mode {k} has the eigenvalue {lam[k - 1]:.3g} 1/s², nothing against the others': the model "
+                f"moves vertically as a rigid body or a mechanism (a support missing?)"
+            )
         f = math.sqrt(lam[k - 1]) / (2 * math.pi)
         shape = np.array([ops.nodeEigenvector(t, k, vertical) for t in tags])
         if m is not None:
@@ -258,16 +262,21 @@ def extract(script, nodes, n_modes, zeta, vertical_dof=None, min_vertical=0.05, 
         if shape[np.argmax(np.abs(shape))] < 0:
             shape = -shape
         modes.append({"f_hz": f, "zeta": z, "shape": (math.sqrt(wheel_lines) * shape).tolist()})
-    check = (f"mass normalisation checked on the {size}-DOF mass matrix: largest |φᵀMφ − 1| {worst:.1e}" if m is not None
-             else f"mass normalisation not checked: the model's {size} DOFs exceed the dense check's {MASS_CHECK_MAX_DOFS}")
+    check = (
+        f"mass normalisation checked on the {size}-DOF mass matrix: largest |φᵀMφ − 1| {worst:.1e}"
+        if m is not None
+        else f"mass normalisation not checked: the model's {size} DOFs exceed the dense check's {MASS_CHECK_MAX_DOFS}"
+    )
     doc = {
         "x_m": x.tolist(),
         "modes": modes,
-        "source": (f"OpenSees (openseespy) eigen analysis of {os.path.basename(str(script))}, {ndm}D, ndf {ndf}; "
-                   f"path nodes {nodes if isinstance(nodes, str) else ','.join(map(str, tags))}; vertical DOF {vertical}; "
-                   f"modes {', '.join(map(str, kept))} of {asked}; {check}; "
-                   f"{wheel_lines:g} wheel line(s) on the model: shapes × √{wheel_lines:g}; "
-                   f"written by timbertruck modes on {datetime.date.today().isoformat()}"),
+        "source": (
+            f"OpenSees (openseespy) eigen analysis of {os.path.basename(str(script))}, {ndm}D, ndf {ndf}; "
+            f"path nodes {nodes if isinstance(nodes, str) else ','.join(map(str, tags))}; vertical DOF {vertical}; "
+            f"modes {', '.join(map(str, kept))} of {asked}; {check}; "
+            f"{wheel_lines:g} wheel line(s) on the model: shapes × √{wheel_lines:g}; "
+            f"written by timbertruck modes on {datetime.date.today().isoformat()}"
+        ),
     }
     return doc, skipped, check
 
@@ -281,10 +290,18 @@ def main(argv=None):
     a.add_argument("--zeta", required=True, help="damping ratio of every mode, or one per mode, comma-separated")
     a.add_argument("--out", required=True, help="the JSON file to write")
     a.add_argument("--vertical-dof", type=int, help="the vertical DOF (default: 2 in 2D, 3 in 3D)")
-    a.add_argument("--wheel-lines", type=float, default=1,
-                   help="wheel lines the model carries: 1, a wheel line's share of the deck (default); 2, a 2D model of the whole deck")
-    a.add_argument("--min-vertical", type=float, default=0.05,
-                   help="keep a mode whose vertical displacement on the path reaches this share of its largest translation there (default 0.05)")
+    a.add_argument(
+        "--wheel-lines",
+        type=float,
+        default=1,
+        help="wheel lines the model carries: 1, a wheel line's share of the deck (default); 2, a 2D model of the whole deck",
+    )
+    a.add_argument(
+        "--min-vertical",
+        type=float,
+        default=0.05,
+        help="keep a mode whose vertical displacement on the path reaches this share of its largest translation there (default 0.05)",
+    )
     o = a.parse_args(argv)
     extras.require("openseespy.opensees", "opensees", "The modes of an OpenSees model", exit_code=2)
     if not os.path.isfile(o.opensees):
@@ -294,8 +311,16 @@ def main(argv=None):
     except ValueError:
         a.error(f"--zeta {o.zeta}: not a number, or a list of numbers")
     try:
-        doc, skipped, check = extract(o.opensees, o.nodes, o.modes, zeta[0] if len(zeta) == 1 else zeta, o.vertical_dof,
-                                      o.min_vertical, o.wheel_lines, log=lambda s: print(s, file=sys.stderr))
+        doc, skipped, check = extract(
+            o.opensees,
+            o.nodes,
+            o.modes,
+            zeta[0] if len(zeta) == 1 else zeta,
+            o.vertical_dof,
+            o.min_vertical,
+            o.wheel_lines,
+            log=lambda s: print(s, file=sys.stderr),
+        )
     except ValueError as e:
         a.exit(2, f"{a.prog}: error: {e}\n")
     with open(o.out, "w") as f:

@@ -31,7 +31,7 @@ def read_case(path):
     a = np.fromfile(path, dtype="<f8")
     n, c = int(a[0]), int(a[1])
     assert c == len(names), f"{path}: {c} columns, {len(names)} named"
-    data = a[2:2 + n * c].reshape(n, c)
+    data = a[2 : 2 + n * c].reshape(n, c)
     return {name: data[:, k] for k, name in enumerate(names)}
 
 
@@ -68,8 +68,11 @@ def speed_figure(summary, road, tyre, key, label, name, plots):
     for a, (pair, title) in zip(ax, [((0, 1), "Tractor"), ((2, 3), "Trailer")]):
         for load in STYLES:
             for k, color in zip(pair, ("r", "b")):
-                pts = sorted((float(r["speed_m_s"]), float(r[key])) for r in summary
-                             if r["road"] == road and r["tyre"] == tyre and r["load"] == load and r["axle_group"] == AXLES[k])
+                pts = sorted(
+                    (float(r["speed_m_s"]), float(r[key]))
+                    for r in summary
+                    if r["road"] == road and r["tyre"] == tyre and r["load"] == load and r["axle_group"] == AXLES[k]
+                )
                 if pts:
                     ys = [y / 1e3 if key == "peak_N" else y for _, y in pts]
                     a.plot([x for x, _ in pts], ys, color + STYLES[load] + "o", label=f"{load} {AXLES[k].split()[1]}")
@@ -108,8 +111,11 @@ def main():
     # Every figure is a task on every core; the summary figures first (they are listed first).
     tasks = []
     for road, tyre in sorted({(r["road"], r["tyre"]) for r in summary}):
-        for key, label, name in [("amplification", "amplification factor [-]", "AF"), ("peak_N", "peak force [kN]", "peak"),
-                                 ("settling_time_s", "settling time [s]", "settling")]:
+        for key, label, name in [
+            ("amplification", "amplification factor [-]", "AF"),
+            ("peak_N", "peak force [kN]", "peak"),
+            ("settling_time_s", "settling time [s]", "settling"),
+        ]:
             tasks.append((speed_figure, (summary, road, tyre, key, label, name, plots)))
     # Force along the span for the fastest full-load case of each road.
     for case in sorted(data.glob("FullLoad_V*_linear.bin"))[-2:]:

@@ -27,6 +27,7 @@ SCHEMES = ("jacobi", "gauss-seidel", "iterated")
 def axle_offsets(fmu_path) -> list:
     """s1..s4 (m behind the vehicle front) from the truck FMU's own description."""
     from fmpy import read_model_description
+
     v = {x.name: x for x in read_model_description(fmu_path).modelVariables}
     return [float(v[f"s{i}"].start) for i in range(1, 5)]
 
@@ -35,11 +36,12 @@ def axle_offsets(fmu_path) -> list:
 class Beam:
     """Simply supported Euler–Bernoulli beam (the bridge FMUs' parameters, SI units); the
     defaults of our Bridge FMU by `Beam.from_fmu`."""
-    L: float                 # span, m
-    EI: float                # bending stiffness, N·m²
-    mu: float                # mass per length, kg/m
-    zeta: float              # modal damping ratio
-    x0: float = 20.0         # road coordinate of the left support (a modes file's x_m[0]), m
+
+    L: float  # span, m
+    EI: float  # bending stiffness, N·m²
+    mu: float  # mass per length, kg/m
+    zeta: float  # modal damping ratio
+    x0: float = 20.0  # road coordinate of the left support (a modes file's x_m[0]), m
     modes: int = 10
     # A bridge by modes: Bridge.fmu's modes_file (then L is the path's length, modes and f1
     # the file's) and the section where the DAF is taken, m from the path's start (None: the
@@ -54,6 +56,7 @@ class Beam:
         """The bridge FMU's start values (our Bridge.fmu: the report's 10 m bridge), with
         `overrides`."""
         from fmpy import read_model_description
+
         v = {x.name: x for x in read_model_description(bridge_fmu).modelVariables}
         start = {k: float(v[k].start) for k in ("L", "EI", "mu", "zeta", "x0")}
         if "n_modes" in v:
@@ -66,11 +69,20 @@ class Beam:
         `section` in m along x_m (None: the middle)."""
         import json
         import os
+
         d = json.loads(open(modes_file).read())
         x = d["x_m"]
         at = None if section is None else section - x[0]
-        return cls.from_fmu(bridge_fmu, L=x[-1] - x[0], x0=x0, modes=len(d["modes"]), modes_file=os.path.abspath(modes_file),
-                            f1_hz=float(d["modes"][0]["f_hz"]), section=at, path_start=float(x[0]))
+        return cls.from_fmu(
+            bridge_fmu,
+            L=x[-1] - x[0],
+            x0=x0,
+            modes=len(d["modes"]),
+            modes_file=os.path.abspath(modes_file),
+            f1_hz=float(d["modes"][0]["f_hz"]),
+            section=at,
+            path_start=float(x[0]),
+        )
 
     def omega(self) -> np.ndarray:
         j = np.arange(1, self.modes + 1)
@@ -103,7 +115,7 @@ def slab_beam(span: float, x0: float = 20.0) -> Beam:
     above; 10 modes."""
     depth, width = 0.06 * span, 7.0
     zeta = (1.5 + 0.07 * max(20.0 - span, 0.0)) / 100.0
-    return Beam(L=span, EI=35e9 * width * depth ** 3 / 12 / 2, mu=2500.0 * width * depth / 2, zeta=zeta, x0=x0, modes=10)
+    return Beam(L=span, EI=35e9 * width * depth**3 / 12 / 2, mu=2500.0 * width * depth / 2, zeta=zeta, x0=x0, modes=10)
 
 
 def trafikverket_daf(master, v, L):
@@ -112,8 +124,12 @@ def trafikverket_daf(master, v, L):
     (scalars for scalars), computed by the `timbertruck` command `master` (the one definition:
     `bridge::trafikverket_amplification`)."""
     vs, ls = np.atleast_1d(np.asarray(v, float)), np.atleast_1d(np.asarray(L, float))
-    out = subprocess.run([str(master), "trafikverket", "--speeds", ",".join(map(repr, vs.tolist())), "--lengths", ",".join(map(repr, ls.tolist()))],
-                         capture_output=True, text=True, check=True).stdout
+    out = subprocess.run(
+        [str(master), "trafikverket", "--speeds", ",".join(map(repr, vs.tolist())), "--lengths", ",".join(map(repr, ls.tolist()))],
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout
     d = np.array([float(line.split(",")[2]) for line in out.strip().splitlines()[1:]]).reshape(len(vs), len(ls))
     return float(d[0, 0]) if np.ndim(v) == 0 and np.ndim(L) == 0 else d
 
@@ -121,10 +137,11 @@ def trafikverket_daf(master, v, L):
 @dataclass(frozen=True)
 class Truck:
     """What a coupled run sets on TimberTruck (FMU variable names)."""
+
     Vx: float = 20.0
     load_fraction: float = 1.0
     tyre_liftoff: bool = False
-    road_profile: int = 0            # 0 smooth deck, 1 speed bump (at bump_x), 2 step (at step_x)
+    road_profile: int = 0  # 0 smooth deck, 1 speed bump (at bump_x), 2 step (at step_x)
     step_x: float = 20.0
     step_height: float = 0.03
     bump_x: float = 19.5
@@ -132,9 +149,17 @@ class Truck:
     bump_height: float = 0.1
 
     def values(self):
-        return {"Vx": self.Vx, "load_fraction": self.load_fraction, "tyre_liftoff": self.tyre_liftoff,
-                "road_profile": self.road_profile, "step_x": self.step_x, "step_height": self.step_height,
-                "bump_x": self.bump_x, "bump_width": self.bump_width, "bump_height": self.bump_height}
+        return {
+            "Vx": self.Vx,
+            "load_fraction": self.load_fraction,
+            "tyre_liftoff": self.tyre_liftoff,
+            "road_profile": self.road_profile,
+            "step_x": self.step_x,
+            "step_height": self.step_height,
+            "bump_x": self.bump_x,
+            "bump_width": self.bump_width,
+            "bump_height": self.bump_height,
+        }
 
 
 def passage_time(beam: Beam, truck: Truck, s4: float, after: float = 0.1) -> float:
@@ -157,60 +182,93 @@ def convoy_ssd(n: int, headway: float, beam: Beam, truck: Truck, s4: float, n_mo
     behind the first, x_start) on one bridge with 4n loads (our Bridge.fmu: truck k's axle group
     i on load 4(k−1)+i, its deck displacement back to z_i). `n_modes`: the bridge FMU has that
     Integer parameter (ours does; the fixture's names do not include it)."""
-    real = lambda name, kind, unit: f'<ssd:Connector name="{name}" kind="{kind}"><ssc:Real unit="{unit}"/></ssd:Connector>'
+
+    def real(name, kind, unit):
+        return f'<ssd:Connector name="{name}" kind="{kind}"><ssc:Real unit="{unit}"/></ssd:Connector>'
+
     comps, conns = [], []
     for k in range(1, n + 1):
-        cons = [real(f"z{i}", "input", "m") for i in range(1, 5)] + [real(f"F{i}", "output", "N") for i in range(1, 5)] \
-            + [real(f"x{i}", "output", "m") for i in range(1, 5)] \
+        cons = (
+            [real(f"z{i}", "input", "m") for i in range(1, 5)]
+            + [real(f"F{i}", "output", "N") for i in range(1, 5)]
+            + [real(f"x{i}", "output", "m") for i in range(1, 5)]
             + [real("Vx", "parameter", "m/s"), real("load_fraction", "parameter", "1"), real("x_start", "parameter", "m")]
+        )
         params = [("Vx", truck.Vx, "m/s"), ("load_fraction", truck.load_fraction, "1"), ("x_start", -(k - 1) * headway, "m")]
         pv = "".join(f'<ssv:Parameter name="{a}"><ssv:Real value="{v!r}" unit="{u}"/></ssv:Parameter>' for a, v, u in params)
-        comps.append(f'<ssd:Component name="Truck{k}" type="application/x-fmu-sharedlibrary" source="resources/TimberTruck.fmu">'
-                     f'<ssd:Connectors>{"".join(cons)}</ssd:Connectors><ssd:ParameterBindings><ssd:ParameterBinding>'
-                     f'<ssd:ParameterValues><ssv:ParameterSet version="1.0" name="Truck{k}"><ssv:Parameters>{pv}'
-                     '</ssv:Parameters></ssv:ParameterSet></ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>'
-                     '</ssd:Component>')
+        comps.append(
+            f'<ssd:Component name="Truck{k}" type="application/x-fmu-sharedlibrary" source="resources/TimberTruck.fmu">'
+            f"<ssd:Connectors>{''.join(cons)}</ssd:Connectors><ssd:ParameterBindings><ssd:ParameterBinding>"
+            f'<ssd:ParameterValues><ssv:ParameterSet version="1.0" name="Truck{k}"><ssv:Parameters>{pv}'
+            "</ssv:Parameters></ssv:ParameterSet></ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>"
+            "</ssd:Component>"
+        )
         for i in range(1, 5):
             j = 4 * (k - 1) + i
-            conns += [f'<ssd:Connection startElement="Truck{k}" startConnector="F{i}" endElement="Bridge" endConnector="F{j}"/>',
-                      f'<ssd:Connection startElement="Truck{k}" startConnector="x{i}" endElement="Bridge" endConnector="x{j}"/>',
-                      f'<ssd:Connection startElement="Bridge" startConnector="w{j}" endElement="Truck{k}" endConnector="z{i}"/>']
-    bcons = [real(f"F{j}", "input", "N") for j in range(1, 4 * n + 1)] + [real(f"x{j}", "input", "m") for j in range(1, 4 * n + 1)] \
-        + [real(f"w{j}", "output", "m") for j in range(1, 4 * n + 1)] + [real("w_mid", "output", "m"), real("M_mid", "output", "N.m")] \
-        + [real("L", "parameter", "m"), real("EI", "parameter", "N.m2"), real("mu", "parameter", "kg/m"),
-           real("zeta", "parameter", "1"), real("x0", "parameter", "m")] \
+            conns += [
+                f'<ssd:Connection startElement="Truck{k}" startConnector="F{i}" endElement="Bridge" endConnector="F{j}"/>',
+                f'<ssd:Connection startElement="Truck{k}" startConnector="x{i}" endElement="Bridge" endConnector="x{j}"/>',
+                f'<ssd:Connection startElement="Bridge" startConnector="w{j}" endElement="Truck{k}" endConnector="z{i}"/>',
+            ]
+    bcons = (
+        [real(f"F{j}", "input", "N") for j in range(1, 4 * n + 1)]
+        + [real(f"x{j}", "input", "m") for j in range(1, 4 * n + 1)]
+        + [real(f"w{j}", "output", "m") for j in range(1, 4 * n + 1)]
+        + [real("w_mid", "output", "m"), real("M_mid", "output", "N.m")]
+        + [
+            real("L", "parameter", "m"),
+            real("EI", "parameter", "N.m2"),
+            real("mu", "parameter", "kg/m"),
+            real("zeta", "parameter", "1"),
+            real("x0", "parameter", "m"),
+        ]
         + (['<ssd:Connector name="n_modes" kind="parameter"><ssc:Integer/></ssd:Connector>'] if n_modes else [])
+    )
     bp = [("L", beam.L, "m"), ("EI", beam.EI, "N.m2"), ("mu", beam.mu, "kg/m"), ("zeta", beam.zeta, "1"), ("x0", beam.x0, "m")]
     bpv = "".join(f'<ssv:Parameter name="{a}"><ssv:Real value="{v!r}" unit="{u}"/></ssv:Parameter>' for a, v, u in bp)
     if n_modes:
         bpv += f'<ssv:Parameter name="n_modes"><ssv:Integer value="{beam.modes}"/></ssv:Parameter>'
-    comps.append('<ssd:Component name="Bridge" type="application/x-fmu-sharedlibrary" source="resources/Bridge.fmu">'
-                 f'<ssd:Connectors>{"".join(bcons)}</ssd:Connectors><ssd:ParameterBindings><ssd:ParameterBinding>'
-                 f'<ssd:ParameterValues><ssv:ParameterSet version="1.0" name="Bridge"><ssv:Parameters>{bpv}'
-                 '</ssv:Parameters></ssv:ParameterSet></ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>'
-                 '</ssd:Component>')
-    units = "".join(f'<ssc:Unit name="{u}"><ssc:BaseUnit {b}/></ssc:Unit>' for u, b in
-                    [("m", 'm="1"'), ("N", 'kg="1" m="1" s="-2"'), ("m/s", 'm="1" s="-1"'), ("N.m", 'kg="1" m="2" s="-2"'),
-                     ("N.m2", 'kg="1" m="3" s="-2"'), ("kg/m", 'kg="1" m="-1"'), ("1", "")])
+    comps.append(
+        '<ssd:Component name="Bridge" type="application/x-fmu-sharedlibrary" source="resources/Bridge.fmu">'
+        f"<ssd:Connectors>{''.join(bcons)}</ssd:Connectors><ssd:ParameterBindings><ssd:ParameterBinding>"
+        f'<ssd:ParameterValues><ssv:ParameterSet version="1.0" name="Bridge"><ssv:Parameters>{bpv}'
+        "</ssv:Parameters></ssv:ParameterSet></ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>"
+        "</ssd:Component>"
+    )
+    units = "".join(
+        f'<ssc:Unit name="{u}"><ssc:BaseUnit {b}/></ssc:Unit>'
+        for u, b in [
+            ("m", 'm="1"'),
+            ("N", 'kg="1" m="1" s="-2"'),
+            ("m/s", 'm="1" s="-1"'),
+            ("N.m", 'kg="1" m="2" s="-2"'),
+            ("N.m2", 'kg="1" m="3" s="-2"'),
+            ("kg/m", 'kg="1" m="-1"'),
+            ("1", ""),
+        ]
+    )
     t_end = passage_time(beam, truck, s4) + (n - 1) * headway / truck.Vx
-    return ('<?xml version="1.0" encoding="UTF-8"?>\n'
-            '<ssd:SystemStructureDescription xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" '
-            'xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" '
-            'xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="ConvoyOnBridge">'
-            f'<ssd:System name="ConvoyOnBridge" description="{n} TimberTrucks, {headway:g} m apart, on a simply supported beam bridge">'
-            f'<ssd:Elements>{"".join(comps)}</ssd:Elements><ssd:Connections>{"".join(conns)}</ssd:Connections></ssd:System>'
-            f'<ssd:Units>{units}</ssd:Units><ssd:DefaultExperiment startTime="0.0" stopTime="{t_end:.3f}"/>'
-            '</ssd:SystemStructureDescription>\n')
+    return (
+        '<?xml version="1.0" encoding="UTF-8"?>\n'
+        '<ssd:SystemStructureDescription xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" '
+        'xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" '
+        'xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="ConvoyOnBridge">'
+        f'<ssd:System name="ConvoyOnBridge" description="{n} TimberTrucks, {headway:g} m apart, on a simply supported beam bridge">'
+        f"<ssd:Elements>{''.join(comps)}</ssd:Elements><ssd:Connections>{''.join(conns)}</ssd:Connections></ssd:System>"
+        f'<ssd:Units>{units}</ssd:Units><ssd:DefaultExperiment startTime="0.0" stopTime="{t_end:.3f}"/>'
+        "</ssd:SystemStructureDescription>\n"
+    )
 
 
 @dataclass
 class Result:
     """One truck's part of a coupled run."""
+
     t: np.ndarray
-    w_mid: np.ndarray        # midspan deflection, m, downward
-    F: np.ndarray            # (n+1, 4) axle forces, N
-    x: np.ndarray            # (n+1, 4) axle positions, m
-    contact: np.ndarray      # (n+1, 4) tyre on the deck (the truck's contact1..4)
+    w_mid: np.ndarray  # midspan deflection, m, downward
+    F: np.ndarray  # (n+1, 4) axle forces, N
+    x: np.ndarray  # (n+1, 4) axle positions, m
+    contact: np.ndarray  # (n+1, 4) tyre on the deck (the truck's contact1..4)
     iterations: list = field(default_factory=list)
     static_loads: np.ndarray = None
     # midspan deflection of all trucks' static loads at their positions, m (the master's
@@ -229,26 +287,42 @@ def read_history(path) -> dict:
     data = pathlib.Path(path).read_bytes()
     cut = data.index(b"\n")
     names = data[:cut].decode().split(",")
-    a = np.frombuffer(data[cut + 1:], dtype="<f8").reshape(-1, len(names))
+    a = np.frombuffer(data[cut + 1 :], dtype="<f8").reshape(-1, len(names))
     return {n: a[:, k] for k, n in enumerate(names)}
 
 
 def history_result(h: dict, truck: int = 0) -> Result:
     """One truck (0-based) of a native history as a Result."""
     k = truck + 1
-    col = lambda name: np.stack([h[f"{name}{i}@{k}"] for i in range(1, 5)], axis=1)
-    return Result(h["t"], h["w_mid"], col("F"), col("x"), col("contact").astype(bool), list(h["iterations"][1:].astype(int)),
-                  np.array([h[f"F{i}_static@{k}"][0] for i in range(1, 5)]), h["w_mid_static"], h["w_out"], h["w_out_static"])
+
+    def col(name):
+        return np.stack([h[f"{name}{i}@{k}"] for i in range(1, 5)], axis=1)
+
+    return Result(
+        h["t"],
+        h["w_mid"],
+        col("F"),
+        col("x"),
+        col("contact").astype(bool),
+        list(h["iterations"][1:].astype(int)),
+        np.array([h[f"F{i}_static@{k}"][0] for i in range(1, 5)]),
+        h["w_mid_static"],
+        h["w_out"],
+        h["w_out_static"],
+    )
 
 
 def read_window_stats(path) -> dict:
     """The master's window statistics (`NAME.stats.csv`): (truck, axle) (1-based) → dict of
     F_max, F_min, DLC, t_off (None where the axle never was in the window)."""
     import csv
+
     out = {}
     with open(path, newline="") as f:
         for r in csv.DictReader(f):
-            out[(int(r["truck"]), int(r["axle"]))] = None if r["F_max"] == "" else {k: float(r[k]) for k in ("F_max", "F_min", "DLC", "t_off")}
+            out[(int(r["truck"]), int(r["axle"]))] = (
+                None if r["F_max"] == "" else {k: float(r[k]) for k in ("F_max", "F_min", "DLC", "t_off")}
+            )
     return out
 
 

@@ -29,7 +29,15 @@ const TRAFIKVERKET: &str = "timbertruck trafikverket --speeds LIST --lengths LIS
 
 fn list(v: Option<&String>, what: &str) -> Result<Vec<f64>> {
     let v = v.ok_or_else(|| format!("{what} needs a value\n{TRAFIKVERKET}"))?;
-    v.split(',').map(|s| s.trim().parse::<f64>().ok().filter(|x| x.is_finite()).ok_or_else(|| format!("{what}: '{s}' is not a number"))).collect()
+    v.split(',')
+        .map(|s| {
+            s.trim()
+                .parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| format!("{what}: '{s}' is not a number"))
+        })
+        .collect()
 }
 
 fn trafikverket(args: &[String]) -> Result {
@@ -43,11 +51,18 @@ fn trafikverket(args: &[String]) -> Result {
             o => return Err(format!("unknown option {o}\n{TRAFIKVERKET}")),
         }
     }
-    let (Some(speeds), Some(lengths)) = (speeds, lengths) else { return Err(format!("--speeds and --lengths are required\n{TRAFIKVERKET}")) };
+    let (Some(speeds), Some(lengths)) = (speeds, lengths) else {
+        return Err(format!(
+            "--speeds and --lengths are required\n{TRAFIKVERKET}"
+        ));
+    };
     println!("speed_m_s,length_m,amplification");
     for v in &speeds {
         for l in &lengths {
-            println!("{v:?},{l:?},{:?}", timbertruck::bridge::trafikverket_amplification(*v, *l));
+            println!(
+                "{v:?},{l:?},{:?}",
+                timbertruck::bridge::trafikverket_amplification(*v, *l)
+            );
         }
     }
     Ok(())
@@ -70,14 +85,20 @@ fn python_with(command: &str, module: &str, args: &[String], master: bool) -> Re
         (_, true) => "--master".into(),
         (_, false) => String::new(),
     };
-    let prog = std::env::var("TIMBERTRUCK_PROG").unwrap_or_else(|_| format!("timbertruck {command}"));
+    let prog =
+        std::env::var("TIMBERTRUCK_PROG").unwrap_or_else(|_| format!("timbertruck {command}"));
     let mut c = Command::new(&python);
     c.args(["-m", module]);
     if master {
         c.arg("--master").arg(me);
         // The FMUs beside this command (a release archive, the wheel), unless the user or the
         // launcher gives them.
-        let given = |flag: &str| passed.split(',').any(|p| p == flag) || args.iter().any(|a| a == flag || a.starts_with(&format!("{flag}=")));
+        let given = |flag: &str| {
+            passed.split(',').any(|p| p == flag)
+                || args
+                    .iter()
+                    .any(|a| a == flag || a.starts_with(&format!("{flag}=")))
+        };
         for (flag, file) in [("--fmu", bundle::TRUCK), ("--bridge-fmu", bundle::BRIDGE)] {
             if let (false, Some(path)) = (given(flag), bundle::beside_command(file)) {
                 c.arg(flag).arg(path);
@@ -89,7 +110,12 @@ fn python_with(command: &str, module: &str, args: &[String], master: bool) -> Re
         .env("TIMBERTRUCK_PASSED", passed)
         .env("TIMBERTRUCK_PROG", prog)
         .status()
-        .map_err(|e| format!("cannot start {} (TIMBERTRUCK_PYTHON: a Python with the timbertruck package): {e}", python.to_string_lossy()))?;
+        .map_err(|e| {
+            format!(
+                "cannot start {} (TIMBERTRUCK_PYTHON: a Python with the timbertruck package): {e}",
+                python.to_string_lossy()
+            )
+        })?;
     if status.success() {
         Ok(())
     } else {

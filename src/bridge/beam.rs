@@ -58,7 +58,12 @@ impl Beam {
 
     /// Modal force Q_j of loads (F_i, x_i), m/s² per unit modal coordinate.
     pub fn modal_force(&self, j: usize, loads: &[f64], positions: &[f64]) -> f64 {
-        2.0 / (self.mu * self.span) * loads.iter().zip(positions).map(|(f, x)| f * self.shape(j, *x)).sum::<f64>()
+        2.0 / (self.mu * self.span)
+            * loads
+                .iter()
+                .zip(positions)
+                .map(|(f, x)| f * self.shape(j, *x))
+                .sum::<f64>()
     }
 
     /// Exact static midspan moment of the loads, N·m, sagging positive.
@@ -158,7 +163,14 @@ mod tests {
     use super::*;
 
     fn beam() -> Beam {
-        Beam { span: 10.0, ei: 2.2e9, mu: 5250.0, zeta: 0.022, x0: 20.0, modes: 10 }
+        Beam {
+            span: 10.0,
+            ei: 2.2e9,
+            mu: 5250.0,
+            zeta: 0.022,
+            x0: 20.0,
+            modes: 10,
+        }
     }
 
     /// A held load: the exact step solves the modal ODE (checked against a fine RK4).
@@ -182,7 +194,10 @@ mod tests {
                 yd += dt / 6.0 * (k1.1 + 2.0 * k2.1 + 2.0 * k3.1 + k4.1);
             }
             b.step_mode(j, &mut q, &mut qd, force, h);
-            assert!((q - y).abs() < 1e-12 && (qd - yd).abs() < 1e-9, "ζ = {zeta}: {q} {qd} vs {y} {yd}");
+            assert!(
+                (q - y).abs() < 1e-12 && (qd - yd).abs() < 1e-9,
+                "ζ = {zeta}: {q} {qd} vs {y} {yd}"
+            );
         }
     }
 
@@ -193,8 +208,13 @@ mod tests {
         let b = beam();
         let (f, x) = ([1e5, 5e4], [23.0, 27.5]);
         let mid = b.x0 + b.span / 2.0;
-        assert!((b.static_deflection(mid, &f, &x) - b.static_midspan_deflection(&f, &x)).abs() < 1e-15);
-        let (u, v) = (b.static_deflection(26.1, &[1.0], &[21.3]), b.static_deflection(21.3, &[1.0], &[26.1]));
+        assert!(
+            (b.static_deflection(mid, &f, &x) - b.static_midspan_deflection(&f, &x)).abs() < 1e-15
+        );
+        let (u, v) = (
+            b.static_deflection(26.1, &[1.0], &[21.3]),
+            b.static_deflection(21.3, &[1.0], &[26.1]),
+        );
         assert!((u - v).abs() < 1e-22 && u > 0.0, "{u} {v}");
         assert_eq!(b.static_deflection(19.0, &f, &x), 0.0);
     }
@@ -202,7 +222,10 @@ mod tests {
     /// The static modal series converges to the closed-form deflection and moment.
     #[test]
     fn static_series_converge_to_the_closed_forms() {
-        let b = Beam { modes: 200, ..beam() };
+        let b = Beam {
+            modes: 200,
+            ..beam()
+        };
         let (loads, xs) = ([1e5, 5e4], [23.0, 27.5]);
         let mid = b.x0 + b.span / 2.0;
         let (mut v, mut m) = (0.0, 0.0);
@@ -211,7 +234,10 @@ mod tests {
             v += qs * b.shape(j, mid);
             m += b.ei * (j as f64 * PI / b.span).powi(2) * qs * b.shape(j, mid);
         }
-        let (v0, m0) = (b.static_midspan_deflection(&loads, &xs), b.static_midspan_moment(&loads, &xs));
+        let (v0, m0) = (
+            b.static_midspan_deflection(&loads, &xs),
+            b.static_midspan_moment(&loads, &xs),
+        );
         assert!((v - v0).abs() < 1e-9 * v0, "{v} vs {v0}");
         assert!((m - m0).abs() < 2e-3 * m0, "{m} vs {m0}");
     }

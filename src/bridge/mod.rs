@@ -52,7 +52,14 @@ pub struct BridgeFmu {
 
 /// The defaults: one wheel line's share of the report's 10 m bridge (half of a 7 m × 0.6 m
 /// concrete slab: EI 2.2e9 N·m², 5250 kg/m; ζ 2.2 %, EN 1991-2's lower bound for L = 10 m).
-pub const DEFAULT_BEAM: Beam = Beam { span: 10.0, ei: 2.2e9, mu: 5250.0, zeta: 0.022, x0: 20.0, modes: 10 };
+pub const DEFAULT_BEAM: Beam = Beam {
+    span: 10.0,
+    ei: 2.2e9,
+    mu: 5250.0,
+    zeta: 0.022,
+    x0: 20.0,
+    modes: 10,
+};
 /// Trafikverket's dynamic amplification for road bridges (TRVFS 2011:12 eq. 8-1, the report's
 /// eqs. 1-3) as a fraction: (180 + 8·(v_kmh − 10)) / (20 + L) %, with the speed `v` in m/s
 /// and the determinant length `l` in m (for a continuous bridge 1.3 × the mean span). The one
@@ -74,7 +81,9 @@ pub const OFF_SPAN: f64 = -1e9;
 
 impl BridgeFmu {
     fn n_modes(&self) -> usize {
-        self.by_modes.as_ref().map_or(self.beam.modes, |m| m.modes.len())
+        self.by_modes
+            .as_ref()
+            .map_or(self.beam.modes, |m| m.modes.len())
     }
 
     /// Circular frequency (rad/s) and damping ratio of mode k (0-based).
@@ -87,12 +96,16 @@ impl BridgeFmu {
 
     /// A modes file's path coordinate (x_m) of road coordinate x: its x_m[0] lies at x0.
     fn path_position(&self, x: f64) -> f64 {
-        self.by_modes.as_ref().map_or(x - self.beam.x0, |m| m.path_coordinate(self.beam.x0, x))
+        self.by_modes
+            .as_ref()
+            .map_or(x - self.beam.x0, |m| m.path_coordinate(self.beam.x0, x))
     }
 
     /// The path's length, m: the beam's span, or x_m[-1] − x_m[0].
     fn path_length(&self) -> f64 {
-        self.by_modes.as_ref().map_or(self.beam.span, |m| m.length())
+        self.by_modes
+            .as_ref()
+            .map_or(self.beam.span, |m| m.length())
     }
 
     /// Road coordinate of the section of w_out.
@@ -105,7 +118,13 @@ impl BridgeFmu {
     fn modal_forces(&self) -> [f64; MAX_MODES] {
         let n = self.n_modes();
         match &self.by_modes {
-            None => std::array::from_fn(|k| if k < n { self.beam.modal_force(k + 1, &self.loads, &self.positions) } else { 0.0 }),
+            None => std::array::from_fn(|k| {
+                if k < n {
+                    self.beam.modal_force(k + 1, &self.loads, &self.positions)
+                } else {
+                    0.0
+                }
+            }),
             Some(m) => {
                 let mut f = [0.0; MAX_MODES];
                 for (load, &x) in self.loads.iter().zip(&self.positions) {
@@ -129,8 +148,14 @@ impl BridgeFmu {
     fn deck(&self, x: f64) -> f64 {
         match &self.by_modes {
             // the spline's interval found once for all modes (a binary search over x_m)
-            Some(m) => m.locate(self.path_position(x)).map_or(0.0, |p| (0..m.modes.len()).map(|k| self.q[k] * m.shape_at(k, &p)).sum()),
-            None => -(0..self.n_modes()).map(|k| self.q[k] * self.beam.shape(k + 1, x)).sum::<f64>(),
+            Some(m) => m.locate(self.path_position(x)).map_or(0.0, |p| {
+                (0..m.modes.len())
+                    .map(|k| self.q[k] * m.shape_at(k, &p))
+                    .sum()
+            }),
+            None => -(0..self.n_modes())
+                .map(|k| self.q[k] * self.beam.shape(k + 1, x))
+                .sum::<f64>(),
         }
     }
 
@@ -140,13 +165,23 @@ impl BridgeFmu {
             self.by_modes = None;
             return Ok(());
         }
-        let path = crate::truck::road::resolve_profile_path(&self.modes_file, env.resource_dir.as_deref());
-        let m = ModalBridge::read(&path).map_err(|e| Fault::refuse(format!("modes_file {:?} refused: {e}", self.modes_file)))?;
+        let path =
+            crate::truck::road::resolve_profile_path(&self.modes_file, env.resource_dir.as_deref());
+        let m = ModalBridge::read(&path)
+            .map_err(|e| Fault::refuse(format!("modes_file {:?} refused: {e}", self.modes_file)))?;
         if m.modes.len() > MAX_MODES {
-            return Err(Fault::refuse(format!("modes_file {:?} refused: {} modes, at most {MAX_MODES}", self.modes_file, m.modes.len())));
+            return Err(Fault::refuse(format!(
+                "modes_file {:?} refused: {} modes, at most {MAX_MODES}",
+                self.modes_file,
+                m.modes.len()
+            )));
         }
         if self.x_out > m.length() {
-            return Err(Fault::refuse(format!("x_out = {} refused: beyond the path of modes_file ({} m long)", self.x_out, m.length())));
+            return Err(Fault::refuse(format!(
+                "x_out = {} refused: beyond the path of modes_file ({} m long)",
+                self.x_out,
+                m.length()
+            )));
         }
         self.by_modes = Some(Arc::new(m));
         Ok(())
@@ -256,11 +291,33 @@ impl Model for BridgeFmu {
             let name = &table[vr as usize].name;
             let finite = v.is_finite();
             match slots[vr as usize] {
-                Slot::Load(_) => check(name, v, finite && v.abs() <= 1e9, "a load must be finite and within ±1e9 N")?,
-                Slot::Position(_) | Slot::X0 => check(name, v, finite && v.abs() <= 1e12, "must be a finite road coordinate")?,
-                Slot::Span | Slot::Ei | Slot::Mu => check(name, v, finite && v > 0.0, "must be finite and > 0")?,
-                Slot::Zeta => check(name, v, finite && (0.0..=10.0).contains(&v), "must lie in [0, 10]")?,
-                Slot::XOut => check(name, v, finite && v.abs() <= 1e6, "must be a finite distance along the path, m (negative: the middle)")?,
+                Slot::Load(_) => check(
+                    name,
+                    v,
+                    finite && v.abs() <= 1e9,
+                    "a load must be finite and within ±1e9 N",
+                )?,
+                Slot::Position(_) | Slot::X0 => check(
+                    name,
+                    v,
+                    finite && v.abs() <= 1e12,
+                    "must be a finite road coordinate",
+                )?,
+                Slot::Span | Slot::Ei | Slot::Mu => {
+                    check(name, v, finite && v > 0.0, "must be finite and > 0")?
+                }
+                Slot::Zeta => check(
+                    name,
+                    v,
+                    finite && (0.0..=10.0).contains(&v),
+                    "must lie in [0, 10]",
+                )?,
+                Slot::XOut => check(
+                    name,
+                    v,
+                    finite && v.abs() <= 1e6,
+                    "must be a finite distance along the path, m (negative: the middle)",
+                )?,
                 s => unreachable!("the layer lets only inputs and parameters be set, not {s:?}"),
             }
         }
@@ -291,22 +348,27 @@ impl Model for BridgeFmu {
 
     fn set_string(&mut self, _env: &Env, vrs: &[u32], values: &[&str]) -> ModelResult {
         // modes_file is the only String; it is read at exitInitializationMode.
-        if let Some(x) = values.iter().take(vrs.len()).last() {
+        if let Some(x) = values.iter().take(vrs.len()).next_back() {
             self.modes_file = x.to_string();
         }
         Ok(())
     }
 
     fn set_integer(&mut self, _env: &Env, vrs: &[u32], values: &[i32]) -> ModelResult {
-        if let Some(&bad) = values.iter().take(vrs.len()).find(|v| !(1..=MAX_MODES as i32).contains(v)) {
-            return Err(Fault::refuse(format!("n_modes = {bad} refused: must be 1 to {MAX_MODES}")));
+        if let Some(&bad) = values
+            .iter()
+            .take(vrs.len())
+            .find(|v| !(1..=MAX_MODES as i32).contains(v))
+        {
+            return Err(Fault::refuse(format!(
+                "n_modes = {bad} refused: must be 1 to {MAX_MODES}"
+            )));
         }
-        if let Some(&v) = values.iter().take(vrs.len()).last() {
+        if let Some(&v) = values.iter().take(vrs.len()).next_back() {
             self.beam.modes = v as usize;
         }
         Ok(())
     }
-
 
     /// Exact per mode for loads and positions held over the step.
     fn do_step(&mut self, _env: &Env, h: f64) -> ModelResult {
@@ -321,7 +383,6 @@ impl Model for BridgeFmu {
         Ok(())
     }
 
-
     fn get_continuous_states(&mut self, _env: &Env, out: &mut [f64]) -> ModelResult {
         out[..MAX_MODES].copy_from_slice(&self.q);
         out[MAX_MODES..].copy_from_slice(&self.qd);
@@ -331,7 +392,10 @@ impl Model for BridgeFmu {
     fn set_continuous_states(&mut self, _env: &Env, x: &[f64]) -> ModelResult {
         if let Some(k) = x.iter().position(|v| !v.is_finite()) {
             let name = &variables::table()[Self::info().states[k] as usize].name;
-            return Err(Fault::refuse(format!("x[{k}] ({name}) = {} refused: continuous states must be finite", x[k])));
+            return Err(Fault::refuse(format!(
+                "x[{k}] ({name}) = {} refused: continuous states must be finite",
+                x[k]
+            )));
         }
         self.q.copy_from_slice(&x[..MAX_MODES]);
         self.qd.copy_from_slice(&x[MAX_MODES..]);
@@ -354,7 +418,6 @@ impl Model for BridgeFmu {
         Ok(EventInfo::default())
     }
 
-
     fn snapshot(&self) -> BridgeFmu {
         self.clone()
     }
@@ -376,7 +439,10 @@ impl Model for BridgeFmu {
             out.extend_from_slice(&v.to_le_bytes());
         }
         out.extend_from_slice(&s.x_out.to_le_bytes());
-        for text in [s.modes_file.as_str(), s.by_modes.as_ref().map_or("", |m| m.text.as_str())] {
+        for text in [
+            s.modes_file.as_str(),
+            s.by_modes.as_ref().map_or("", |m| m.text.as_str()),
+        ] {
             out.extend_from_slice(&(text.len() as u32).to_le_bytes());
             out.extend_from_slice(text.as_bytes());
         }
@@ -385,29 +451,63 @@ impl Model for BridgeFmu {
     fn decode(bytes: &[u8]) -> Result<BridgeFmu, String> {
         let fixed = 5 * 8 + 4 + 8 * (2 * N_LOADS + 2 * MAX_MODES);
         if bytes.len() < fixed + 8 + 8 {
-            return Err(format!("the bridge's part has {} bytes, at least {} expected", bytes.len(), fixed + 16));
+            return Err(format!(
+                "the bridge's part has {} bytes, at least {} expected",
+                bytes.len(),
+                fixed + 16
+            ));
         }
         let x_out = f64::from_le_bytes(bytes[fixed..fixed + 8].try_into().expect("8 bytes"));
         let mut at = fixed + 8;
         let mut text = || -> Result<String, String> {
-            let n = bytes.get(at..at + 4).map(|b| u32::from_le_bytes(b.try_into().expect("4 bytes")) as usize).ok_or("the bridge's part ends early")?;
-            let t = bytes.get(at + 4..at + 4 + n).ok_or("the bridge's part ends early")?;
+            let n = bytes
+                .get(at..at + 4)
+                .map(|b| u32::from_le_bytes(b.try_into().expect("4 bytes")) as usize)
+                .ok_or("the bridge's part ends early")?;
+            let t = bytes
+                .get(at + 4..at + 4 + n)
+                .ok_or("the bridge's part ends early")?;
             at += 4 + n;
-            String::from_utf8(t.to_vec()).map_err(|_| "a text of the bridge's part is not UTF-8".to_string())
+            String::from_utf8(t.to_vec())
+                .map_err(|_| "a text of the bridge's part is not UTF-8".to_string())
         };
         let (modes_file, json) = (text()?, text()?);
         if at != bytes.len() {
-            return Err(format!("the bridge's part has {} bytes, {at} expected", bytes.len()));
+            return Err(format!(
+                "the bridge's part has {} bytes, {at} expected",
+                bytes.len()
+            ));
         }
         if !x_out.is_finite() {
             return Err(format!("invalid x_out {x_out}"));
         }
-        let by_modes = if json.is_empty() { None } else { Some(Arc::new(ModalBridge::parse(&json).map_err(|e| format!("the modes in the state: {e}"))?)) };
+        let by_modes = if json.is_empty() {
+            None
+        } else {
+            Some(Arc::new(
+                ModalBridge::parse(&json).map_err(|e| format!("the modes in the state: {e}"))?,
+            ))
+        };
         let f = |k: usize| f64::from_le_bytes(bytes[8 * k..8 * k + 8].try_into().expect("8 bytes"));
         let modes = u32::from_le_bytes(bytes[40..44].try_into().expect("4 bytes")) as usize;
-        let g = |k: usize| f64::from_le_bytes(bytes[44 + 8 * k..52 + 8 * k].try_into().expect("8 bytes"));
-        let beam = Beam { span: f(0), ei: f(1), mu: f(2), zeta: f(3), x0: f(4), modes };
-        if !(1..=MAX_MODES).contains(&modes) || !(beam.span > 0.0 && beam.ei > 0.0 && beam.mu > 0.0 && (0.0..=10.0).contains(&beam.zeta) && beam.x0.is_finite()) {
+        let g = |k: usize| {
+            f64::from_le_bytes(bytes[44 + 8 * k..52 + 8 * k].try_into().expect("8 bytes"))
+        };
+        let beam = Beam {
+            span: f(0),
+            ei: f(1),
+            mu: f(2),
+            zeta: f(3),
+            x0: f(4),
+            modes,
+        };
+        // (negated comparisons: a NaN fails them)
+        let valid = beam.span > 0.0
+            && beam.ei > 0.0
+            && beam.mu > 0.0
+            && (0.0..=10.0).contains(&beam.zeta)
+            && beam.x0.is_finite();
+        if !(1..=MAX_MODES).contains(&modes) || !valid {
             return Err(format!("invalid beam {beam:?}"));
         }
         let s = BridgeFmu {
@@ -415,12 +515,18 @@ impl Model for BridgeFmu {
             modes_file,
             by_modes,
             x_out,
-            loads: std::array::from_fn(|i| g(i)),
+            loads: std::array::from_fn(g),
             positions: std::array::from_fn(|i| g(N_LOADS + i)),
             q: std::array::from_fn(|i| g(2 * N_LOADS + i)),
             qd: std::array::from_fn(|i| g(2 * N_LOADS + MAX_MODES + i)),
         };
-        if s.loads.iter().chain(&s.positions).chain(&s.q).chain(&s.qd).any(|v| !v.is_finite()) {
+        if s.loads
+            .iter()
+            .chain(&s.positions)
+            .chain(&s.q)
+            .chain(&s.qd)
+            .any(|v| !v.is_finite())
+        {
             return Err("a value is not finite".into());
         }
         Ok(s)

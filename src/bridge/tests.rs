@@ -13,7 +13,15 @@ fn vr(n: &str) -> u32 {
 }
 
 fn ready(interface: Interface) -> Inst {
-    let mut i = Inst::instantiate(crate::fmi::fmi2::instantiation(Some("b"), interface, Some(&info().guid), None, Logger::silent(), false)).unwrap();
+    let mut i = Inst::instantiate(crate::fmi::fmi2::instantiation(
+        Some("b"),
+        interface,
+        Some(&info().guid),
+        None,
+        Logger::silent(),
+        false,
+    ))
+    .unwrap();
     assert_eq!(i.enter_initialization_mode(), Status::Ok);
     assert_eq!(i.exit_initialization_mode(), Status::Ok);
     i
@@ -22,8 +30,14 @@ fn ready(interface: Interface) -> Inst {
 #[test]
 fn checked_in_model_description_is_current() {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription/Bridge.xml");
-    assert!(std::fs::read_to_string(path).unwrap_or_default() == model_description_xml(), "modelDescription/Bridge.xml is out of date: run `cargo xtask md`");
-    let path3 = concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription/fmi3/Bridge.xml");
+    assert!(
+        std::fs::read_to_string(path).unwrap_or_default() == model_description_xml(),
+        "modelDescription/Bridge.xml is out of date: run `cargo xtask md`"
+    );
+    let path3 = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/modelDescription/fmi3/Bridge.xml"
+    );
     assert!(
         std::fs::read_to_string(path3).unwrap_or_default() == super::model_description_xml3(),
         "modelDescription/fmi3/Bridge.xml is out of date: run `cargo xtask md`"
@@ -42,12 +56,22 @@ fn parked_load_gives_the_static_solution() {
         assert_eq!(i.do_step(k as f64 * 1e-3, 1e-3), Status::Ok);
     }
     let mut out = [0.0; 3];
-    assert_eq!(i.get_real(&[vr("w_mid"), vr("M_mid"), vr("w3")], &mut out), Status::Ok);
+    assert_eq!(
+        i.get_real(&[vr("w_mid"), vr("M_mid"), vr("w3")], &mut out),
+        Status::Ok
+    );
     let b = DEFAULT_BEAM;
     let (v0, m0) = (1e5 * b.span.powi(3) / (48.0 * b.ei), 1e5 * b.span / 4.0);
     assert!((out[0] - v0).abs() < 2e-3 * v0, "{} vs {v0}", out[0]);
-    assert!((out[1] - m0).abs() < 1e-6 * m0, "mode acceleration gives the exact static moment: {} vs {m0}", out[1]);
-    assert!((out[2] + out[0]).abs() < 1e-15, "w3 is the upward deck displacement under load 3");
+    assert!(
+        (out[1] - m0).abs() < 1e-6 * m0,
+        "mode acceleration gives the exact static moment: {} vs {m0}",
+        out[1]
+    );
+    assert!(
+        (out[2] + out[0]).abs() < 1e-15,
+        "w3 is the upward deck displacement under load 3"
+    );
 }
 
 /// ME right-hand side and CS exact steps describe the same beam: under a load parked off
@@ -56,7 +80,10 @@ fn parked_load_gives_the_static_solution() {
 /// measured 4.4e-13 of w_mid (the fastest of the 10 modes has h·ω = 0.064).
 #[test]
 fn model_exchange_follows_co_simulation() {
-    let (mut cs, mut me) = (ready(Interface::CoSimulation), ready(Interface::ModelExchange));
+    let (mut cs, mut me) = (
+        ready(Interface::CoSimulation),
+        ready(Interface::ModelExchange),
+    );
     assert!(me.new_discrete_states().is_ok());
     assert_eq!(me.enter_continuous_time_mode(), Status::Ok);
     let n = info().n_states();
@@ -77,9 +104,27 @@ fn model_exchange_follows_co_simulation() {
             assert_eq!(cs.do_step(k as f64 * h, 100.0 * h), Status::Ok);
         }
         let k1 = deriv(&mut me, &x);
-        let k2 = deriv(&mut me, &x.iter().zip(&k1).map(|(a, b)| a + 0.5 * h * b).collect::<Vec<_>>());
-        let k3 = deriv(&mut me, &x.iter().zip(&k2).map(|(a, b)| a + 0.5 * h * b).collect::<Vec<_>>());
-        let k4 = deriv(&mut me, &x.iter().zip(&k3).map(|(a, b)| a + h * b).collect::<Vec<_>>());
+        let k2 = deriv(
+            &mut me,
+            &x.iter()
+                .zip(&k1)
+                .map(|(a, b)| a + 0.5 * h * b)
+                .collect::<Vec<_>>(),
+        );
+        let k3 = deriv(
+            &mut me,
+            &x.iter()
+                .zip(&k2)
+                .map(|(a, b)| a + 0.5 * h * b)
+                .collect::<Vec<_>>(),
+        );
+        let k4 = deriv(
+            &mut me,
+            &x.iter()
+                .zip(&k3)
+                .map(|(a, b)| a + h * b)
+                .collect::<Vec<_>>(),
+        );
         for i in 0..n {
             x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
         }
@@ -88,19 +133,45 @@ fn model_exchange_follows_co_simulation() {
     let (mut a, mut b) = ([0.0], [0.0]);
     assert_eq!(cs.get_real(&[vr("w_mid")], &mut a), Status::Ok);
     assert_eq!(me.get_real(&[vr("w_mid")], &mut b), Status::Ok);
-    eprintln!("ME (RK4, 10 µs) vs CS: {:.2e} of w_mid", (a[0] - b[0]).abs() / a[0].abs());
-    assert!((a[0] - b[0]).abs() < 1e-11 * a[0].abs(), "{} vs {}", a[0], b[0]);
-    assert_eq!(cs.directional_derivative(&[vr("w1")], &[vr("x1")], &[1.0], &mut a), Status::Error, "not provided");
-    assert_eq!(cs.set_real_input_derivatives(&[vr("F1")], &[1], &[1.0]), Status::Error);
+    eprintln!(
+        "ME (RK4, 10 µs) vs CS: {:.2e} of w_mid",
+        (a[0] - b[0]).abs() / a[0].abs()
+    );
+    assert!(
+        (a[0] - b[0]).abs() < 1e-11 * a[0].abs(),
+        "{} vs {}",
+        a[0],
+        b[0]
+    );
+    assert_eq!(
+        cs.directional_derivative(&[vr("w1")], &[vr("x1")], &[1.0], &mut a),
+        Status::Error,
+        "not provided"
+    );
+    assert_eq!(
+        cs.set_real_input_derivatives(&[vr("F1")], &[1], &[1.0]),
+        Status::Error
+    );
 }
 
 #[test]
 fn bad_values_are_refused_and_states_round_trip() {
-    let mut i = Inst::instantiate(crate::fmi::fmi2::instantiation(Some("b"), Interface::CoSimulation, Some(&info().guid), None, Logger::silent(), false)).unwrap();
+    let mut i = Inst::instantiate(crate::fmi::fmi2::instantiation(
+        Some("b"),
+        Interface::CoSimulation,
+        Some(&info().guid),
+        None,
+        Logger::silent(),
+        false,
+    ))
+    .unwrap();
     assert_eq!(i.set_real(&[vr("EI")], &[-1.0]), Status::Error);
     assert_eq!(i.set_real(&[vr("zeta")], &[f64::NAN]), Status::Error);
     assert_eq!(i.set_integer(&[vr("n_modes")], &[0]), Status::Error);
-    assert_eq!(i.set_integer(&[vr("n_modes")], &[(MAX_MODES + 1) as i32]), Status::Error);
+    assert_eq!(
+        i.set_integer(&[vr("n_modes")], &[(MAX_MODES + 1) as i32]),
+        Status::Error
+    );
     assert_eq!(i.set_integer(&[vr("n_modes")], &[4]), Status::Ok);
     assert_eq!(i.enter_initialization_mode(), Status::Ok);
     assert_eq!(i.exit_initialization_mode(), Status::Ok);
@@ -142,15 +213,37 @@ fn beam_as_modes_file(b: &Beam, dx: f64, path: &std::path::Path) {
     let amp = (2.0 / (b.mu * b.span)).sqrt();
     let modes: Vec<String> = (1..=b.modes)
         .map(|j| {
-            let shape: Vec<f64> = x.iter().map(|x| amp * (j as f64 * std::f64::consts::PI * x / b.span).sin()).collect();
-            format!("{{\"f_hz\": {:?}, \"zeta\": {:?}, \"shape\": {shape:?}}}", b.omega(j) / (2.0 * std::f64::consts::PI), b.zeta)
+            let shape: Vec<f64> = x
+                .iter()
+                .map(|x| amp * (j as f64 * std::f64::consts::PI * x / b.span).sin())
+                .collect();
+            format!(
+                "{{\"f_hz\": {:?}, \"zeta\": {:?}, \"shape\": {shape:?}}}",
+                b.omega(j) / (2.0 * std::f64::consts::PI),
+                b.zeta
+            )
         })
         .collect();
-    std::fs::write(path, format!("{{\"x_m\": {x:?}, \"modes\": [{}], \"source\": \"the analytic beam\"}}", modes.join(","))).unwrap();
+    std::fs::write(
+        path,
+        format!(
+            "{{\"x_m\": {x:?}, \"modes\": [{}], \"source\": \"the analytic beam\"}}",
+            modes.join(",")
+        ),
+    )
+    .unwrap();
 }
 
 fn with_modes(file: &str, x_out: f64) -> (Inst, Status) {
-    let mut i = Inst::instantiate(crate::fmi::fmi2::instantiation(Some("m"), Interface::CoSimulation, Some(&info().guid), None, Logger::silent(), false)).unwrap();
+    let mut i = Inst::instantiate(crate::fmi::fmi2::instantiation(
+        Some("m"),
+        Interface::CoSimulation,
+        Some(&info().guid),
+        None,
+        Logger::silent(),
+        false,
+    ))
+    .unwrap();
     assert_eq!(i.set_string(&[vr("modes_file")], &[Some(file)]), Status::Ok);
     assert_eq!(i.set_real(&[vr("x_out")], &[x_out]), Status::Ok);
     assert_eq!(i.enter_initialization_mode(), Status::Ok);
@@ -181,7 +274,13 @@ fn a_simply_supported_span_by_modes_equals_the_analytic_beam() {
         let t = k as f64 * h;
         let x = [DEFAULT_BEAM.x0 - 2.0 + v * t, DEFAULT_BEAM.x0 - 6.0 + v * t];
         for inst in [&mut m, &mut b] {
-            assert_eq!(inst.set_real(&[vr("F1"), vr("F2"), vr("x1"), vr("x2")], &[1.2e5, 8e4, x[0], x[1]]), Status::Ok);
+            assert_eq!(
+                inst.set_real(
+                    &[vr("F1"), vr("F2"), vr("x1"), vr("x2")],
+                    &[1.2e5, 8e4, x[0], x[1]]
+                ),
+                Status::Ok
+            );
             assert_eq!(inst.do_step(t, h), Status::Ok);
         }
         let (mut a, mut c) = ([0.0; 4], [0.0; 4]);
@@ -192,12 +291,18 @@ fn a_simply_supported_span_by_modes_equals_the_analytic_beam() {
             peak = peak.max(c[i].abs());
         }
     }
-    eprintln!("modes file vs analytic beam: {:.2e} of the peak deflection {peak:.3e} m", worst / peak);
+    eprintln!(
+        "modes file vs analytic beam: {:.2e} of the peak deflection {peak:.3e} m",
+        worst / peak
+    );
     assert!(peak > 1e-3, "the loads must bend the span");
     assert!(worst <= 1e-12 * peak, "{worst:e} of {peak:e}");
     let mut f1 = [0.0; 2];
     assert_eq!(m.get_real(&[vr("f1"), vr("M_mid")], &mut f1), Status::Ok);
-    assert!((f1[0] - DEFAULT_BEAM.omega(1) / (2.0 * std::f64::consts::PI)).abs() < 1e-12 && f1[1] == 0.0);
+    assert!(
+        (f1[0] - DEFAULT_BEAM.omega(1) / (2.0 * std::f64::consts::PI)).abs() < 1e-12
+            && f1[1] == 0.0
+    );
     // An FMU state carries the modes: restored into an instance that never read the file.
     let s = m.get_fmu_state(None).unwrap();
     let mut bytes = vec![0; m.serialized_size(s).unwrap()];
@@ -223,15 +328,27 @@ fn a_bad_modes_file_is_refused_at_initialization() {
     let dir = std::env::temp_dir().join(format!("tt-badmodes-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let bad = dir.join("bad.json");
-    std::fs::write(&bad, "{\"x_m\": [0, 1, 1], \"modes\": [{\"f_hz\": 2, \"zeta\": 0.02, \"shape\": [0, 1, 0]}]}").unwrap();
+    std::fs::write(
+        &bad,
+        "{\"x_m\": [0, 1, 1], \"modes\": [{\"f_hz\": 2, \"zeta\": 0.02, \"shape\": [0, 1, 0]}]}",
+    )
+    .unwrap();
     for file in [bad.to_str().unwrap(), "/nonexistent/bridge.json"] {
         let (mut i, st) = with_modes(file, -1.0);
         assert_eq!(st, Status::Error, "{file}");
-        assert_eq!(i.do_step(0.0, 1e-3), Status::Error, "no stepping after a refused initialization");
+        assert_eq!(
+            i.do_step(0.0, 1e-3),
+            Status::Error,
+            "no stepping after a refused initialization"
+        );
     }
     let good = dir.join("good.json");
     std::fs::write(&good, "{\"x_m\": [0, 5, 10], \"modes\": [{\"f_hz\": 2, \"zeta\": 0.02, \"shape\": [0, 0.01, 0]}]}").unwrap();
-    assert_eq!(with_modes(good.to_str().unwrap(), 11.0).1, Status::Error, "x_out beyond the 10 m path");
+    assert_eq!(
+        with_modes(good.to_str().unwrap(), 11.0).1,
+        Status::Error,
+        "x_out beyond the 10 m path"
+    );
     assert_eq!(with_modes(good.to_str().unwrap(), 10.0).1, Status::Ok);
     std::fs::remove_dir_all(&dir).ok();
 }
@@ -244,7 +361,10 @@ fn the_modal_static_sum_converges_to_the_beams_closed_form() {
     let dir = std::env::temp_dir().join(format!("tt-static-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let file = dir.join("ss40.json");
-    let b = Beam { modes: 40, ..DEFAULT_BEAM };
+    let b = Beam {
+        modes: 40,
+        ..DEFAULT_BEAM
+    };
     beam_as_modes_file(&b, 0.01, &file);
     let m = ModalBridge::read(&file).unwrap();
     let (f, x) = ([1.2e5, 8e4], [2.0, 7.5]);
@@ -252,8 +372,15 @@ fn the_modal_static_sum_converges_to_the_beams_closed_form() {
     let road = x.map(|p| b.x0 + p);
     let mid = m.static_deflection(5.0, &f, &x);
     let exact = b.static_midspan_deflection(&f, &road);
-    eprintln!("modal static sum, 40 modes: {:.2e} of the closed form", (mid - exact).abs() / exact);
+    eprintln!(
+        "modal static sum, 40 modes: {:.2e} of the closed form",
+        (mid - exact).abs() / exact
+    );
     assert!((mid - exact).abs() < 1e-7 * exact, "{mid} vs {exact}");
-    assert_eq!(m.static_deflection(5.0, &f, &[-1.0, 10.5]), 0.0, "loads off the path");
+    assert_eq!(
+        m.static_deflection(5.0, &f, &[-1.0, 10.5]),
+        0.0,
+        "loads off the path"
+    );
     std::fs::remove_dir_all(&dir).ok();
 }

@@ -5,7 +5,10 @@ use std::sync::OnceLock;
 
 use super::{DEFAULT_BEAM, OFF_SPAN};
 use crate::fmi::model::{Capabilities, ModelInfo};
-use crate::fmi::variables::{Causality, DependencyKind, Initial, ModelTables, TableBuilder, UnitDef, Unknown, Variability, Variable};
+use crate::fmi::variables::{
+    Causality, DependencyKind, Initial, ModelTables, TableBuilder, UnitDef, Unknown, Variability,
+    Variable,
+};
 
 /// Trucks the bridge carries at once, and their loads (four axle groups each).
 pub const N_TRUCKS: usize = 8;
@@ -43,15 +46,78 @@ pub enum Slot {
 }
 
 const UNITS: &[UnitDef] = &[
-    UnitDef { name: "1", kg: 0, m: 0, s: 0, rad: 0, display: &[] },
-    UnitDef { name: "m", kg: 0, m: 1, s: 0, rad: 0, display: &[("mm", 1000.0)] },
-    UnitDef { name: "m/s", kg: 0, m: 1, s: -1, rad: 0, display: &[] },
-    UnitDef { name: "m/s2", kg: 0, m: 1, s: -2, rad: 0, display: &[] },
-    UnitDef { name: "N", kg: 1, m: 1, s: -2, rad: 0, display: &[("kN", 1e-3)] },
-    UnitDef { name: "N.m", kg: 1, m: 2, s: -2, rad: 0, display: &[("kN.m", 1e-3)] },
-    UnitDef { name: "N.m2", kg: 1, m: 3, s: -2, rad: 0, display: &[] },
-    UnitDef { name: "kg/m", kg: 1, m: -1, s: 0, rad: 0, display: &[] },
-    UnitDef { name: "Hz", kg: 0, m: 0, s: -1, rad: 0, display: &[] },
+    UnitDef {
+        name: "1",
+        kg: 0,
+        m: 0,
+        s: 0,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "m",
+        kg: 0,
+        m: 1,
+        s: 0,
+        rad: 0,
+        display: &[("mm", 1000.0)],
+    },
+    UnitDef {
+        name: "m/s",
+        kg: 0,
+        m: 1,
+        s: -1,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "m/s2",
+        kg: 0,
+        m: 1,
+        s: -2,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "N",
+        kg: 1,
+        m: 1,
+        s: -2,
+        rad: 0,
+        display: &[("kN", 1e-3)],
+    },
+    UnitDef {
+        name: "N.m",
+        kg: 1,
+        m: 2,
+        s: -2,
+        rad: 0,
+        display: &[("kN.m", 1e-3)],
+    },
+    UnitDef {
+        name: "N.m2",
+        kg: 1,
+        m: 3,
+        s: -2,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "kg/m",
+        kg: 1,
+        m: -1,
+        s: 0,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "Hz",
+        kg: 0,
+        m: 0,
+        s: -1,
+        rad: 0,
+        display: &[],
+    },
 ];
 
 fn build() -> (Vec<Variable>, Vec<Slot>) {
@@ -61,12 +127,34 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
     let mut t = TableBuilder::new(|_| None);
     for i in 0..N_LOADS {
         let (k, a) = (i / 4 + 1, i % 4 + 1);
-        t.real(format!("F{}", i + 1), Input, Continuous, Initial::None, Some(0.0), "N",
-            format!("Load {} on the deck, N, pressing down (truck {k}, axle group {a}: its F{a})", i + 1), Slot::Load(i));
+        t.real(
+            format!("F{}", i + 1),
+            Input,
+            Continuous,
+            Initial::None,
+            Some(0.0),
+            "N",
+            format!(
+                "Load {} on the deck, N, pressing down (truck {k}, axle group {a}: its F{a})",
+                i + 1
+            ),
+            Slot::Load(i),
+        );
     }
     for i in 0..N_LOADS {
-        t.real(format!("x{}", i + 1), Input, Continuous, Initial::None, Some(OFF_SPAN), "m",
-            format!("Road coordinate of load {}, m (off the span: no effect)", i + 1), Slot::Position(i));
+        t.real(
+            format!("x{}", i + 1),
+            Input,
+            Continuous,
+            Initial::None,
+            Some(OFF_SPAN),
+            "m",
+            format!(
+                "Road coordinate of load {}, m (off the span: no effect)",
+                i + 1
+            ),
+            Slot::Position(i),
+        );
     }
     for i in 0..N_LOADS {
         t.real(format!("w{}", i + 1), Output, Continuous, Initial::Calculated, None, "m",
@@ -76,30 +164,142 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
     t.real("M_mid", Output, Continuous, Initial::Calculated, None, "N.m",
         "Midspan bending moment, N·m, sagging positive: the exact static moment of the current loads plus the modal dynamic part (mode-acceleration method); the beam only (0 for a bridge by modes, whose file gives no curvature)", Slot::MidMoment);
     let b = DEFAULT_BEAM;
-    t.real("L", Parameter, Fixed, Initial::Exact, Some(b.span), "m", "Span, m", Slot::Span);
-    t.real("EI", Parameter, Fixed, Initial::Exact, Some(b.ei), "N.m2", "Bending stiffness of the beam that carries one wheel line, N·m²", Slot::Ei);
-    t.real("mu", Parameter, Fixed, Initial::Exact, Some(b.mu), "kg/m", "Mass per length of that beam, kg/m", Slot::Mu);
-    t.real("zeta", Parameter, Fixed, Initial::Exact, Some(b.zeta), "1", "Modal damping ratio of every mode", Slot::Zeta);
-    t.real("x0", Parameter, Fixed, Initial::Exact, Some(b.x0), "m", "Road coordinate of the left support, m", Slot::X0);
-    t.integer("n_modes", Parameter, Fixed, Initial::Exact, Some(b.modes as i32), format!("Number of modes, 1 to {MAX_MODES}"), Slot::Modes);
-    t.real("f1", CalculatedParameter, Fixed, Initial::Calculated, None, "Hz", "First natural frequency, Hz", Slot::F1);
+    t.real(
+        "L",
+        Parameter,
+        Fixed,
+        Initial::Exact,
+        Some(b.span),
+        "m",
+        "Span, m",
+        Slot::Span,
+    );
+    t.real(
+        "EI",
+        Parameter,
+        Fixed,
+        Initial::Exact,
+        Some(b.ei),
+        "N.m2",
+        "Bending stiffness of the beam that carries one wheel line, N·m²",
+        Slot::Ei,
+    );
+    t.real(
+        "mu",
+        Parameter,
+        Fixed,
+        Initial::Exact,
+        Some(b.mu),
+        "kg/m",
+        "Mass per length of that beam, kg/m",
+        Slot::Mu,
+    );
+    t.real(
+        "zeta",
+        Parameter,
+        Fixed,
+        Initial::Exact,
+        Some(b.zeta),
+        "1",
+        "Modal damping ratio of every mode",
+        Slot::Zeta,
+    );
+    t.real(
+        "x0",
+        Parameter,
+        Fixed,
+        Initial::Exact,
+        Some(b.x0),
+        "m",
+        "Road coordinate of the left support, m",
+        Slot::X0,
+    );
+    t.integer(
+        "n_modes",
+        Parameter,
+        Fixed,
+        Initial::Exact,
+        Some(b.modes as i32),
+        format!("Number of modes, 1 to {MAX_MODES}"),
+        Slot::Modes,
+    );
+    t.real(
+        "f1",
+        CalculatedParameter,
+        Fixed,
+        Initial::Calculated,
+        None,
+        "Hz",
+        "First natural frequency, Hz",
+        Slot::F1,
+    );
     t.string("modes_file", Parameter, Fixed, Initial::Exact, Some(""),
         "The bridge given by its modes instead of the beam: a JSON file of positions x_m along the wheel path and per mode f_hz, zeta and a mass-normalised vertical shape (upward) there (see the documentation); an absolute path or a name in the FMU's resources; x0 is the road coordinate of x_m[0]. Empty: the beam of L, EI, mu, zeta, n_modes",
         Slot::ModesFile);
     t.real("x_out", Parameter, Fixed, Initial::Exact, Some(-1.0), "m",
         "Where w_out is read: distance along the bridge from its start (the beam's left support, a modes file's x_m[0]), m; negative: the middle", Slot::XOut);
-    t.real("w_out", Output, Continuous, Initial::Calculated, None, "m", "Deflection at x_out, m, downward positive", Slot::OutDeflection);
+    t.real(
+        "w_out",
+        Output,
+        Continuous,
+        Initial::Calculated,
+        None,
+        "m",
+        "Deflection at x_out, m, downward positive",
+        Slot::OutDeflection,
+    );
     for k in 0..MAX_MODES {
-        t.real(format!("q{}", k + 1), Local, Continuous, Initial::Calculated, None, "m", format!("Modal coordinate {} (midspan-scaled deflection of mode {}), m, downward", k + 1, k + 1), Slot::Q(k)).nominal = Some(1e-3);
+        t.real(
+            format!("q{}", k + 1),
+            Local,
+            Continuous,
+            Initial::Calculated,
+            None,
+            "m",
+            format!(
+                "Modal coordinate {} (midspan-scaled deflection of mode {}), m, downward",
+                k + 1,
+                k + 1
+            ),
+            Slot::Q(k),
+        )
+        .nominal = Some(1e-3);
     }
     for k in 0..MAX_MODES {
-        t.real(format!("q{}_dot", k + 1), Local, Continuous, Initial::Calculated, None, "m/s", format!("Rate of modal coordinate {}", k + 1), Slot::Qd(k)).nominal = Some(1e-2);
+        t.real(
+            format!("q{}_dot", k + 1),
+            Local,
+            Continuous,
+            Initial::Calculated,
+            None,
+            "m/s",
+            format!("Rate of modal coordinate {}", k + 1),
+            Slot::Qd(k),
+        )
+        .nominal = Some(1e-2);
     }
     for k in 0..2 * MAX_MODES {
-        let state = if k < MAX_MODES { format!("q{}", k + 1) } else { format!("q{}_dot", k - MAX_MODES + 1) };
-        let svr = t.variables().iter().position(|x| x.name == state).expect("states first") as u32;
-        t.real(format!("der({state})"), Local, Continuous, Initial::Calculated, None, if k < MAX_MODES { "m/s" } else { "m/s2" }, format!("Time derivative of {state}"), Slot::Der(k))
-            .derivative_of = Some(svr);
+        let state = if k < MAX_MODES {
+            format!("q{}", k + 1)
+        } else {
+            format!("q{}_dot", k - MAX_MODES + 1)
+        };
+        let svr = t
+            .variables()
+            .iter()
+            .position(|x| x.name == state)
+            .expect("states first") as u32;
+        t.real(
+            format!("der({state})"),
+            Local,
+            Continuous,
+            Initial::Calculated,
+            None,
+            if k < MAX_MODES { "m/s" } else { "m/s2" },
+            format!("Time derivative of {state}"),
+            Slot::Der(k),
+        )
+        .derivative_of = Some(svr);
     }
     let (mut v, slots) = t.finish();
     for x in v.iter_mut() {
@@ -122,7 +322,9 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
 fn structure(v: &[Variable], slots: &[Slot]) -> (Vec<Unknown>, Vec<Unknown>, Vec<Unknown>) {
     use DependencyKind::Dependent;
     let vr = |s: Slot| slots.iter().position(|x| *x == s).expect("in the table") as u32;
-    let modes = |deps: &mut Vec<(u32, DependencyKind)>| deps.extend((0..MAX_MODES).map(|k| (vr(Slot::Q(k)), Dependent)));
+    let modes = |deps: &mut Vec<(u32, DependencyKind)>| {
+        deps.extend((0..MAX_MODES).map(|k| (vr(Slot::Q(k)), Dependent)))
+    };
     let outputs = v
         .iter()
         .zip(slots)
@@ -131,12 +333,20 @@ fn structure(v: &[Variable], slots: &[Slot]) -> (Vec<Unknown>, Vec<Unknown>, Vec
             let mut deps = Vec::new();
             match s {
                 Slot::Deck(i) => deps.push((vr(Slot::Position(i)), Dependent)),
-                Slot::MidMoment => deps.extend((0..N_LOADS).flat_map(|i| [(vr(Slot::Load(i)), Dependent), (vr(Slot::Position(i)), Dependent)])),
+                Slot::MidMoment => deps.extend((0..N_LOADS).flat_map(|i| {
+                    [
+                        (vr(Slot::Load(i)), Dependent),
+                        (vr(Slot::Position(i)), Dependent),
+                    ]
+                })),
                 _ => {}
             }
             modes(&mut deps);
             deps.sort_by_key(|d| d.0);
-            Unknown { vr: x.vr, deps: Some(deps) }
+            Unknown {
+                vr: x.vr,
+                deps: Some(deps),
+            }
         })
         .collect();
     let derivatives = (0..2 * MAX_MODES)
@@ -145,13 +355,28 @@ fn structure(v: &[Variable], slots: &[Slot]) -> (Vec<Unknown>, Vec<Unknown>, Vec
             let mut deps = vec![(vr(Slot::Qd(m)), Dependent)];
             if k >= MAX_MODES {
                 deps.push((vr(Slot::Q(m)), Dependent));
-                deps.extend((0..N_LOADS).flat_map(|i| [(vr(Slot::Load(i)), Dependent), (vr(Slot::Position(i)), Dependent)]));
+                deps.extend((0..N_LOADS).flat_map(|i| {
+                    [
+                        (vr(Slot::Load(i)), Dependent),
+                        (vr(Slot::Position(i)), Dependent),
+                    ]
+                }));
             }
             deps.sort_by_key(|d| d.0);
-            Unknown { vr: vr(Slot::Der(k)), deps: Some(deps) }
+            Unknown {
+                vr: vr(Slot::Der(k)),
+                deps: Some(deps),
+            }
         })
         .collect();
-    let initial = v.iter().filter(|x| x.initial == Initial::Calculated).map(|x| Unknown { vr: x.vr, deps: None }).collect();
+    let initial = v
+        .iter()
+        .filter(|x| x.initial == Initial::Calculated)
+        .map(|x| Unknown {
+            vr: x.vr,
+            deps: None,
+        })
+        .collect();
     (outputs, derivatives, initial)
 }
 

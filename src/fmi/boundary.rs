@@ -76,7 +76,10 @@ pub unsafe fn free_component(c: Handle) {
 }
 
 fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
-    p.downcast_ref::<&str>().map(|s| s.to_string()).or_else(|| p.downcast_ref::<String>().cloned()).unwrap_or_else(|| "panic".into())
+    p.downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| p.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "panic".into())
 }
 
 /// Runs `f` on the instance behind `c`, never letting a panic cross the C boundary.
@@ -86,7 +89,9 @@ fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
 #[inline]
 pub unsafe fn with(c: Handle, func: &str, f: impl FnOnce(&mut Inst) -> Status) -> c_int {
     // SAFETY: the caller's contract.
-    let Some(comp) = (unsafe { component(c) }) else { return ERROR };
+    let Some(comp) = (unsafe { component(c) }) else {
+        return ERROR;
+    };
     match catch_unwind(AssertUnwindSafe(|| f(&mut *comp.inst))) {
         Ok(s) => s as c_int,
         Err(p) => {
@@ -145,7 +150,6 @@ pub fn null_arg(inst: &Inst, func: &str, what: &str) -> Status {
     inst.fail_text(func, &format!("{what} is NULL"))
 }
 
-
 // ----- FMU states ------------------------------------------------------------------------------
 // (FMI 2.0's fmi2FMUstate and FMI 3.0's fmi3FMUState are both `void*` keys of the instance's
 // store; `func` names the calling function in messages.)
@@ -201,7 +205,12 @@ pub unsafe fn state_free(inst: &mut Inst, state: *mut *mut std::ffi::c_void) -> 
 ///
 /// # Safety
 /// `size` is NULL or writable.
-pub unsafe fn state_size(inst: &mut Inst, func: &str, state: *mut std::ffi::c_void, size: *mut usize) -> Status {
+pub unsafe fn state_size(
+    inst: &mut Inst,
+    func: &str,
+    state: *mut std::ffi::c_void,
+    size: *mut usize,
+) -> Status {
     if size.is_null() || state.is_null() {
         return null_arg(inst, func, "FMU state or size");
     }
@@ -219,7 +228,13 @@ pub unsafe fn state_size(inst: &mut Inst, func: &str, state: *mut std::ffi::c_vo
 ///
 /// # Safety
 /// `bytes` is NULL or holds `size` writable bytes.
-pub unsafe fn state_serialize(inst: &mut Inst, func: &str, state: *mut std::ffi::c_void, bytes: *mut u8, size: usize) -> Status {
+pub unsafe fn state_serialize(
+    inst: &mut Inst,
+    func: &str,
+    state: *mut std::ffi::c_void,
+    bytes: *mut u8,
+    size: usize,
+) -> Status {
     if state.is_null() {
         return null_arg(inst, func, "FMU state");
     }
@@ -236,12 +251,20 @@ pub unsafe fn state_serialize(inst: &mut Inst, func: &str, state: *mut std::ffi:
 /// # Safety
 /// `bytes` is NULL or holds `size` readable bytes; `state` is NULL or a readable, writable
 /// state pointer.
-pub unsafe fn state_deserialize(inst: &mut Inst, func: &str, bytes: *const u8, size: usize, state: *mut *mut std::ffi::c_void) -> Status {
+pub unsafe fn state_deserialize(
+    inst: &mut Inst,
+    func: &str,
+    bytes: *const u8,
+    size: usize,
+    state: *mut *mut std::ffi::c_void,
+) -> Status {
     if state.is_null() {
         return null_arg(inst, func, "FMU state");
     }
     // SAFETY: the caller's contract.
-    let Some(b) = (unsafe { slice(bytes, size) }) else { return null_arg(inst, func, "serializedState") };
+    let Some(b) = (unsafe { slice(bytes, size) }) else {
+        return null_arg(inst, func, "serializedState");
+    };
     // SAFETY: non-null, readable and writable by the caller's contract.
     let into = unsafe { (!(*state).is_null()).then(|| *state as usize) };
     match inst.deserialize(b, into) {
@@ -260,7 +283,7 @@ pub unsafe fn state_deserialize(inst: &mut Inst, func: &str, bytes: *const u8, s
 /// refused with `what` named; `f` fills the values.
 ///
 /// # Safety
-/// As for [`slice`] and [`slice_mut`].
+/// As for [`slice()`] and [`slice_mut`].
 pub unsafe fn get<T>(
     inst: &mut Inst,
     func: &str,
@@ -282,7 +305,7 @@ pub unsafe fn get<T>(
 /// A set of `n` values, as [`get`].
 ///
 /// # Safety
-/// As for [`slice`].
+/// As for [`slice()`].
 pub unsafe fn set<T>(
     inst: &mut Inst,
     func: &str,
@@ -326,7 +349,11 @@ pub fn get_bools<T: From<bool>>(inst: &mut Inst, vr: &[u32], out: &mut [T]) -> S
 
 /// Booleans from the importer's type: anything but zero is true (a C caller may pass any int
 /// or byte; a Rust `bool` holding anything but 0 or 1 would be undefined behaviour).
-pub fn set_bools<T: Copy + Default + PartialEq>(inst: &mut Inst, vr: &[u32], values: &[T]) -> Status {
+pub fn set_bools<T: Copy + Default + PartialEq>(
+    inst: &mut Inst,
+    vr: &[u32],
+    values: &[T],
+) -> Status {
     let b: Vec<bool> = values.iter().map(|&x| x != T::default()).collect();
     inst.set_boolean(vr, &b)
 }
@@ -368,7 +395,10 @@ fn make<M: Model + 'static>(a: Instantiation) -> Option<Box<Inst>> {
 
 impl Served {
     pub const fn model<M: Model + 'static>() -> Served {
-        Served { info: M::info, make: make::<M> }
+        Served {
+            info: M::info,
+            make: make::<M>,
+        }
     }
 }
 
@@ -381,9 +411,14 @@ pub fn instantiate(models: &[Served], a: Instantiation) -> Handle {
         return std::ptr::null_mut();
     };
     match models.iter().find(|m| (m.info)().guid == token) {
-        Some(m) => (m.make)(a).map(new_component).unwrap_or(std::ptr::null_mut()),
+        Some(m) => (m.make)(a)
+            .map(new_component)
+            .unwrap_or(std::ptr::null_mut()),
         None => {
-            let known: Vec<String> = models.iter().map(|m| format!("{} {}", (m.info)().model_identifier, (m.info)().guid)).collect();
+            let known: Vec<String> = models
+                .iter()
+                .map(|m| format!("{} {}", (m.info)().model_identifier, (m.info)().guid))
+                .collect();
             a.refuse(format_args!(
                 "{what} {token} is none of this binary's FMUs ({}): the modelDescription.xml does not belong to this binary",
                 known.join(", ")

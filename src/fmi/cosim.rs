@@ -23,7 +23,10 @@ impl<M: Model> Instance<M> {
         const C: Call = Call::DoStep;
         self.check(C)?;
         if !(h > 0.0 && h.is_finite()) {
-            return Err(self.fail(self.call_name(C), format_args!("communicationStepSize = {h} refused: must be > 0 and finite")));
+            return Err(self.fail(
+                self.call_name(C),
+                format_args!("communicationStepSize = {h} refused: must be > 0 and finite"),
+            ));
         }
         let now = self.env.time;
         // Masters that accumulate t += h and those that compute t = t0 + n·h differ by
@@ -31,12 +34,20 @@ impl<M: Model> Instance<M> {
         // fmi2SetFMUstate) is refused.
         let tol = || 1e-6 * h + 16.0 * f64::EPSILON * t.abs().max(now.abs()).max(1.0);
         if t != now && !(t.is_finite() && (t - now).abs() <= tol()) {
-            return Err(self.fail(self.call_name(C), format_args!("currentCommunicationPoint = {t} s does not match the FMU time {now} s")));
+            return Err(self.fail(
+                self.call_name(C),
+                format_args!(
+                    "currentCommunicationPoint = {t} s does not match the FMU time {now} s"
+                ),
+            ));
         }
         let end = t + h;
         if let Some(stop) = self.env.stop_time {
             if end > stop + tol() {
-                return Err(self.fail(self.call_name(C), format_args!("a step to {end} s goes beyond stopTime = {stop} s")));
+                return Err(self.fail(
+                    self.call_name(C),
+                    format_args!("a step to {end} s goes beyond stopTime = {stop} s"),
+                ));
             }
         }
         self.env.time = t;
@@ -65,54 +76,115 @@ impl<M: Model> Instance<M> {
             return (s, None);
         }
         match (call, kind) {
-            (Call::GetRealStatus, k) if k == fmi2LastSuccessfulTime => (Status::Ok, Some(StatusValue::Real(self.env.time))),
-            (Call::GetBooleanStatus, k) if k == fmi2Terminated => (Status::Ok, Some(StatusValue::Boolean(false))),
+            (Call::GetRealStatus, k) if k == fmi2LastSuccessfulTime => {
+                (Status::Ok, Some(StatusValue::Real(self.env.time)))
+            }
+            (Call::GetBooleanStatus, k) if k == fmi2Terminated => {
+                (Status::Ok, Some(StatusValue::Boolean(false)))
+            }
             _ => {
-                self.env.log(Status::Discard, "logStatusDiscard", &format!("{}: status kind {kind} is not available (doStep is synchronous)", self.call_name(call)));
+                self.env.log(
+                    Status::Discard,
+                    "logStatusDiscard",
+                    &format!(
+                        "{}: status kind {kind} is not available (doStep is synchronous)",
+                        self.call_name(call)
+                    ),
+                );
                 (Status::Discard, None)
             }
         }
     }
 
     /// Orders in [1, max] and variables of the given causality; logs the first violation.
-    fn check_derivative_request(&self, call: Call, vrs: &[u32], orders: &[i32], causality: Causality, max: i32) -> Result<(), Status> {
+    fn check_derivative_request(
+        &self,
+        call: Call,
+        vrs: &[u32],
+        orders: &[i32],
+        causality: Causality,
+        max: i32,
+    ) -> Result<(), Status> {
         let info = M::info();
         for (&vr, &order) in vrs.iter().zip(orders) {
             let Some(v) = info.variable(vr) else {
-                return Err(self.fail(self.call_name(call), format_args!("unknown value reference {vr}")));
+                return Err(self.fail(
+                    self.call_name(call),
+                    format_args!("unknown value reference {vr}"),
+                ));
             };
             if v.causality != causality {
-                return Err(self.fail(self.call_name(call), format_args!("{} is {}, not {}", v.name, v.causality.text(), causality.text())));
+                return Err(self.fail(
+                    self.call_name(call),
+                    format_args!(
+                        "{} is {}, not {}",
+                        v.name,
+                        v.causality.text(),
+                        causality.text()
+                    ),
+                ));
             }
             if v.ty != super::variables::VarType::Real {
-                return Err(self.fail(self.call_name(call), format_args!("{} is a {} variable, not Real", v.name, v.ty.name())));
+                return Err(self.fail(
+                    self.call_name(call),
+                    format_args!("{} is a {} variable, not Real", v.name, v.ty.name()),
+                ));
             }
             if max == 0 {
-                return Err(self.fail(self.call_name(call), format_args!("not provided by this model (derivatives of {} are not used)", v.name)));
+                return Err(self.fail(
+                    self.call_name(call),
+                    format_args!(
+                        "not provided by this model (derivatives of {} are not used)",
+                        v.name
+                    ),
+                ));
             }
             if !(1..=max).contains(&order) {
-                return Err(self.fail(self.call_name(call), format_args!("derivative order {order} of {} refused: orders 1 to {max} are provided", v.name)));
+                return Err(self.fail(
+                    self.call_name(call),
+                    format_args!(
+                        "derivative order {order} of {} refused: orders 1 to {max} are provided",
+                        v.name
+                    ),
+                ));
             }
         }
         Ok(())
     }
 
-    pub fn set_real_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Status {
+    pub fn set_real_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Status {
         const C: Call = Call::SetRealInputDerivatives;
         if let Err(s) = self.check(C) {
             return s;
         }
-        let max = if M::info().capabilities.can_interpolate_inputs { 1 } else { 0 };
+        let max = if M::info().capabilities.can_interpolate_inputs {
+            1
+        } else {
+            0
+        };
         if let Err(s) = self.check_derivative_request(C, vrs, orders, Causality::Input, max) {
             return s;
         }
-        match self.model.set_input_derivatives(&self.env, vrs, orders, values) {
+        match self
+            .model
+            .set_input_derivatives(&self.env, vrs, orders, values)
+        {
             Ok(()) => Status::Ok,
             Err(f) => self.fault(C, f),
         }
     }
 
-    pub fn get_real_output_derivatives(&mut self, vrs: &[u32], orders: &[i32], out: &mut [f64]) -> Status {
+    pub fn get_real_output_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        out: &mut [f64],
+    ) -> Status {
         const C: Call = Call::GetRealOutputDerivatives;
         if let Err(s) = self.check(C) {
             return s;
@@ -121,7 +193,10 @@ impl<M: Model> Instance<M> {
         if let Err(s) = self.check_derivative_request(C, vrs, orders, Causality::Output, max) {
             return s;
         }
-        match self.model.get_output_derivatives(&self.env, vrs, orders, out) {
+        match self
+            .model
+            .get_output_derivatives(&self.env, vrs, orders, out)
+        {
             Ok(()) => Status::Ok,
             Err(f) => self.fault(C, f),
         }
@@ -146,7 +221,13 @@ impl<M: Model> Instance<M> {
             return self.fail(func, "this Co-Simulation instance was instantiated with eventModeUsed = false: it has no Event Mode");
         }
         if self.env.mode != Mode::StepComplete {
-            return self.fail(func, format_args!("not allowed in state {} (allowed in: StepMode)", self.env.mode.name_in(self.env.standard)));
+            return self.fail(
+                func,
+                format_args!(
+                    "not allowed in state {} (allowed in: StepMode)",
+                    self.env.mode.name_in(self.env.standard)
+                ),
+            );
         }
         self.env.mode = Mode::EventMode;
         Status::Ok
@@ -157,7 +238,13 @@ impl<M: Model> Instance<M> {
     pub(crate) fn update_in_step_event_mode(&mut self) -> Result<EventInfo, Status> {
         if self.env.mode != Mode::EventMode {
             let func = self.call_name(Call::NewDiscreteStates);
-            return Err(self.fail(func, format_args!("not allowed in state {} (allowed in: EventMode)", self.env.mode.name_in(self.env.standard))));
+            return Err(self.fail(
+                func,
+                format_args!(
+                    "not allowed in state {} (allowed in: EventMode)",
+                    self.env.mode.name_in(self.env.standard)
+                ),
+            ));
         }
         Ok(EventInfo::default())
     }
@@ -169,7 +256,13 @@ impl<M: Model> Instance<M> {
             return self.fail(F, "only a Co-Simulation instance with eventModeUsed = true has an Event Mode to leave");
         }
         if self.env.mode != Mode::EventMode {
-            return self.fail(F, format_args!("not allowed in state {} (allowed in: EventMode)", self.env.mode.name_in(self.env.standard)));
+            return self.fail(
+                F,
+                format_args!(
+                    "not allowed in state {} (allowed in: EventMode)",
+                    self.env.mode.name_in(self.env.standard)
+                ),
+            );
         }
         self.env.mode = Mode::StepComplete;
         Status::Ok

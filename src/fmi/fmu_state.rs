@@ -34,7 +34,13 @@ pub struct Snapshot<M: Model> {
 
 impl<M: Model> Clone for Snapshot<M> {
     fn clone(&self) -> Self {
-        Snapshot { mode: self.mode, start_time: self.start_time, time: self.time, stop_time: self.stop_time, model: self.model.clone() }
+        Snapshot {
+            mode: self.mode,
+            start_time: self.start_time,
+            time: self.time,
+            stop_time: self.stop_time,
+            model: self.model.clone(),
+        }
     }
 }
 
@@ -68,10 +74,15 @@ impl<M: Model> Snapshot<M> {
         let id = info.model_identifier;
         let min = HEADER + FIXED + 8;
         if bytes.len() < min {
-            return Err(format!("serialized state too short: {} bytes, a {id} state has at least {min}", bytes.len()));
+            return Err(format!(
+                "serialized state too short: {} bytes, a {id} state has at least {min}",
+                bytes.len()
+            ));
         }
         if bytes[..8] != info.state_magic {
-            return Err(format!("serialized state is not a {id} state (wrong magic bytes)"));
+            return Err(format!(
+                "serialized state is not a {id} state (wrong magic bytes)"
+            ));
         }
         let rd_u32 = |o: usize| u32::from_le_bytes(bytes[o..o + 4].try_into().expect("4 bytes"));
         let rd_u64 = |o: usize| u64::from_le_bytes(bytes[o..o + 8].try_into().expect("8 bytes"));
@@ -91,20 +102,36 @@ impl<M: Model> Snapshot<M> {
             return Err("serialized state is corrupted (checksum mismatch)".into());
         }
         let o = HEADER;
-        let mode = Mode::from_u8(bytes[o]).ok_or_else(|| format!("serialized state has an invalid mode byte {}", bytes[o]))?;
+        let mode = Mode::from_u8(bytes[o])
+            .ok_or_else(|| format!("serialized state has an invalid mode byte {}", bytes[o]))?;
         let stop_defined = match bytes[o + 1] {
             0 => false,
             1 => true,
-            v => return Err(format!("serialized state has an invalid stop-time flag {v}")),
+            v => {
+                return Err(format!(
+                    "serialized state has an invalid stop-time flag {v}"
+                ))
+            }
         };
         let (start_time, time, stop) = (rd_f64(o + 8), rd_f64(o + 16), rd_f64(o + 24));
-        for (what, v) in [("start time", start_time), ("time", time), ("stop time", stop)] {
+        for (what, v) in [
+            ("start time", start_time),
+            ("time", time),
+            ("stop time", stop),
+        ] {
             if !v.is_finite() {
                 return Err(format!("serialized state: {what} = {v} is not finite"));
             }
         }
-        let model = M::decode(&bytes[o + FIXED..need - 8]).map_err(|e| format!("serialized state: {e}"))?;
-        Ok(Snapshot { mode, start_time, time, stop_time: stop_defined.then_some(stop), model })
+        let model =
+            M::decode(&bytes[o + FIXED..need - 8]).map_err(|e| format!("serialized state: {e}"))?;
+        Ok(Snapshot {
+            mode,
+            start_time,
+            time,
+            stop_time: stop_defined.then_some(stop),
+            model,
+        })
     }
 }
 
@@ -115,7 +142,9 @@ pub struct Store<M: Model> {
 
 impl<M: Model> Default for Store<M> {
     fn default() -> Self {
-        Store { states: HashMap::new() }
+        Store {
+            states: HashMap::new(),
+        }
     }
 }
 

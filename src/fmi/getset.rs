@@ -14,8 +14,22 @@ impl<M: Model> Instance<M> {
     fn bad_reference(&self, call: Call, vr: u32, ty: VarType) -> Status {
         let info = M::info();
         match info.variable(vr) {
-            Some(v) => self.fail(self.call_name(call), format_args!("value reference {vr} ({}) is a {} variable, not {}", v.name, v.ty.name(), ty.name())),
-            None => self.fail(self.call_name(call), format_args!("unknown value reference {vr} (this FMU has 0..{})", info.variables.len().saturating_sub(1))),
+            Some(v) => self.fail(
+                self.call_name(call),
+                format_args!(
+                    "value reference {vr} ({}) is a {} variable, not {}",
+                    v.name,
+                    v.ty.name(),
+                    ty.name()
+                ),
+            ),
+            None => self.fail(
+                self.call_name(call),
+                format_args!(
+                    "unknown value reference {vr} (this FMU has 0..{})",
+                    info.variables.len().saturating_sub(1)
+                ),
+            ),
         }
     }
 
@@ -26,10 +40,30 @@ impl<M: Model> Instance<M> {
         match v.causality {
             Causality::Parameter if v.variability == Variability::Fixed => self.fail(
                 self.call_name(call),
-                format_args!("{} is a fixed parameter and cannot be set in state {} (only before {})", v.name, mode.name_in(self.env.standard), self.call_name(Call::ExitInitializationMode)),
+                format_args!(
+                    "{} is a fixed parameter and cannot be set in state {} (only before {})",
+                    v.name,
+                    mode.name_in(self.env.standard),
+                    self.call_name(Call::ExitInitializationMode)
+                ),
             ),
-            Causality::Parameter | Causality::Input => self.fail(self.call_name(call), format_args!("{} is {} and cannot be set in state {}", v.name, v.causality.text(), mode.name_in(self.env.standard))),
-            c => self.fail(self.call_name(call), format_args!("{} is {}; only inputs and parameters can be set", v.name, c.text())),
+            Causality::Parameter | Causality::Input => self.fail(
+                self.call_name(call),
+                format_args!(
+                    "{} is {} and cannot be set in state {}",
+                    v.name,
+                    v.causality.text(),
+                    mode.name_in(self.env.standard)
+                ),
+            ),
+            c => self.fail(
+                self.call_name(call),
+                format_args!(
+                    "{} is {}; only inputs and parameters can be set",
+                    v.name,
+                    c.text()
+                ),
+            ),
         }
     }
 
@@ -38,7 +72,10 @@ impl<M: Model> Instance<M> {
     fn check_readable(&self, call: Call, vrs: &[u32], ty: VarType) -> Result<(), Status> {
         self.check(call)?;
         let access = &M::info().access;
-        match vrs.iter().find(|&&vr| access.get(vr as usize).is_none_or(|a| a.0 != ty)) {
+        match vrs
+            .iter()
+            .find(|&&vr| access.get(vr as usize).is_none_or(|a| a.0 != ty))
+        {
             None => Ok(()),
             Some(&vr) => Err(self.bad_reference(call, vr, ty)),
         }
@@ -81,7 +118,9 @@ impl<M: Model> Instance<M> {
         if let Err(s) = self.check_settable(C, vrs, VarType::Real) {
             return s;
         }
-        let watch = self.env.interface == Interface::ModelExchange && self.env.mode == Mode::ContinuousTimeMode && !self.inputs.changed_since_rhs;
+        let watch = self.env.interface == Interface::ModelExchange
+            && self.env.mode == Mode::ContinuousTimeMode
+            && !self.inputs.changed_since_rhs;
         let changed = watch && self.inputs_change(vrs, values);
         let r = self.model.set_real(&self.env, vrs, values);
         let status = done(self.apply(C, r));
@@ -97,7 +136,10 @@ impl<M: Model> Instance<M> {
         let inputs: Vec<(u32, f64)> = vrs
             .iter()
             .zip(values)
-            .filter(|(&vr, _)| info.variable(vr).is_some_and(|v| v.causality == Causality::Input))
+            .filter(|(&vr, _)| {
+                info.variable(vr)
+                    .is_some_and(|v| v.causality == Causality::Input)
+            })
             .map(|(&vr, &v)| (vr, v))
             .collect();
         if inputs.is_empty() {
@@ -105,7 +147,11 @@ impl<M: Model> Instance<M> {
         }
         let vr: Vec<u32> = inputs.iter().map(|p| p.0).collect();
         let mut now = vec![0.0; vr.len()];
-        self.model.get_real(&self.env, &vr, &mut now).is_err() || inputs.iter().zip(&now).any(|((_, v), n)| v.to_bits() != n.to_bits())
+        self.model.get_real(&self.env, &vr, &mut now).is_err()
+            || inputs
+                .iter()
+                .zip(&now)
+                .any(|((_, v), n)| v.to_bits() != n.to_bits())
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
@@ -172,7 +218,15 @@ impl<M: Model> Instance<M> {
         for (&vr, v) in vrs.iter().zip(values) {
             match v {
                 Some(t) => texts.push(*t),
-                None => return self.fail(self.call_name(C), format_args!("{}: the value is NULL or not UTF-8", M::info().variables[vr as usize].name)),
+                None => {
+                    return self.fail(
+                        self.call_name(C),
+                        format_args!(
+                            "{}: the value is NULL or not UTF-8",
+                            M::info().variables[vr as usize].name
+                        ),
+                    )
+                }
             }
         }
         let r = self.model.set_string(&self.env, vrs, &texts);

@@ -120,7 +120,10 @@ impl Call {
             GetDerivatives => (ME_READ, For::ModelExchange),
             GetNominalsOfContinuousStates => (INSTANTIATED | ME_READ, For::ModelExchange),
             SetRealInputDerivatives => (INSTANTIATED | INIT | STEP_COMPLETE, For::CoSimulation),
-            GetRealOutputDerivatives => (STEP_COMPLETE | STEP_FAILED | TERMINATED | ERROR, For::CoSimulation),
+            GetRealOutputDerivatives => (
+                STEP_COMPLETE | STEP_FAILED | TERMINATED | ERROR,
+                For::CoSimulation,
+            ),
             DoStep => (STEP_COMPLETE, For::CoSimulation),
             // doStep always completes before it returns: there is never a step to cancel.
             CancelStep => (0, For::CoSimulation),
@@ -134,7 +137,11 @@ impl Call {
 }
 
 pub(crate) fn mode_names(mask: u8, standard: &Standard) -> String {
-    let names: Vec<_> = Mode::ALL.into_iter().filter(|m| *m as u8 & mask != 0).map(|m| m.name_in(standard)).collect();
+    let names: Vec<_> = Mode::ALL
+        .into_iter()
+        .filter(|m| *m as u8 & mask != 0)
+        .map(|m| m.name_in(standard))
+        .collect();
     if names.is_empty() {
         "none".into()
     } else {
@@ -179,7 +186,11 @@ pub struct InputWatch {
 
 impl Default for InputWatch {
     fn default() -> Self {
-        InputWatch { rhs_horizon: f64::NEG_INFINITY, changed_since_rhs: false, restart: false }
+        InputWatch {
+            rhs_horizon: f64::NEG_INFINITY,
+            changed_since_rhs: false,
+            restart: false,
+        }
     }
 }
 
@@ -203,7 +214,8 @@ impl Instantiation<'_> {
     /// Logs a refusal of the instantiate call.
     pub fn refuse(&self, msg: impl Display) {
         let func = (self.standard.instantiate_name)(self.interface);
-        self.logger.log(Status::Error, "logStatusError", &format!("{func}: {msg}"));
+        self.logger
+            .log(Status::Error, "logStatusError", &format!("{func}: {msg}"));
     }
 }
 
@@ -242,9 +254,25 @@ impl<M: Model> Instance<M> {
             Err(warning) => env.warn(&warning),
         }
         let model = M::new(&env);
-        let res = env.resource_dir.as_ref().map(|p| p.display().to_string()).unwrap_or_else(|| "none".into());
-        env.event(|| format!("instantiated '{name}' for {} (GUID {}), resources: {res}", interface.name(), info.guid));
-        Some(Instance { env, model, states: Store::default(), strings: Vec::new(), inputs: InputWatch::default() })
+        let res = env
+            .resource_dir
+            .as_ref()
+            .map(|p| p.display().to_string())
+            .unwrap_or_else(|| "none".into());
+        env.event(|| {
+            format!(
+                "instantiated '{name}' for {} (GUID {}), resources: {res}",
+                interface.name(),
+                info.guid
+            )
+        });
+        Some(Instance {
+            env,
+            model,
+            states: Store::default(),
+            strings: Vec::new(),
+            inputs: InputWatch::default(),
+        })
     }
 
     pub fn name(&self) -> &str {
@@ -286,7 +314,8 @@ impl<M: Model> Instance<M> {
     #[cold]
     #[inline(never)]
     pub fn fail(&self, func: &str, msg: impl Display) -> Status {
-        self.env.log(Status::Error, "logStatusError", &format!("{func}: {msg}"));
+        self.env
+            .log(Status::Error, "logStatusError", &format!("{func}: {msg}"));
         Status::Error
     }
 
@@ -335,11 +364,28 @@ impl<M: Model> Instance<M> {
     fn refuse_call(&self, call: Call, name: &'static str) -> Status {
         let (mask, f) = call.rule();
         if !Self::interface_ok(f, self.env.interface) {
-            let other = if f == For::ModelExchange { "Model Exchange" } else { "Co-Simulation" };
-            return self.fail(name, format_args!("is a {other} function; this instance was instantiated for {}", self.env.interface.name()));
+            let other = if f == For::ModelExchange {
+                "Model Exchange"
+            } else {
+                "Co-Simulation"
+            };
+            return self.fail(
+                name,
+                format_args!(
+                    "is a {other} function; this instance was instantiated for {}",
+                    self.env.interface.name()
+                ),
+            );
         }
         let standard = self.env.standard;
-        self.fail(name, format_args!("not allowed in state {} (allowed in: {})", self.env.mode.name_in(standard), mode_names(mask, standard)))
+        self.fail(
+            name,
+            format_args!(
+                "not allowed in state {} (allowed in: {})",
+                self.env.mode.name_in(standard),
+                mode_names(mask, standard)
+            ),
+        )
     }
 
     /// Called by the export layer when a panic was caught: nothing the instance holds can be
@@ -360,33 +406,58 @@ impl<M: Model> Instance<M> {
                 Some(k) => bits |= 1 << k,
                 None => {
                     let known: Vec<_> = CATEGORIES.iter().map(|(c, _)| *c).collect();
-                    return self.fail(self.call_name(Call::SetDebugLogging), format_args!("unknown log category {:?} (known: {})", c.unwrap_or("NULL"), known.join(", ")));
+                    return self.fail(
+                        self.call_name(Call::SetDebugLogging),
+                        format_args!(
+                            "unknown log category {:?} (known: {})",
+                            c.unwrap_or("NULL"),
+                            known.join(", ")
+                        ),
+                    );
                 }
             }
         }
         self.env.logging_on = on;
-        self.env.categories = if categories.is_empty() { u32::MAX } else { bits };
+        self.env.categories = if categories.is_empty() {
+            u32::MAX
+        } else {
+            bits
+        };
         Status::Ok
     }
 
     // ----- life cycle ----------------------------------------------------------------------
 
-    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Status {
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Status {
         const C: Call = Call::SetupExperiment;
         if let Err(s) = self.check(C) {
             return s;
         }
         if !start.is_finite() {
-            return self.fail(self.call_name(C), format_args!("startTime = {start} must be finite"));
+            return self.fail(
+                self.call_name(C),
+                format_args!("startTime = {start} must be finite"),
+            );
         }
         if let Some(stop) = stop {
             if !(stop.is_finite() && stop >= start) {
-                return self.fail(self.call_name(C), format_args!("stopTime = {stop} must be finite and >= startTime = {start}"));
+                return self.fail(
+                    self.call_name(C),
+                    format_args!("stopTime = {stop} must be finite and >= startTime = {start}"),
+                );
             }
         }
         if let Some(tol) = tolerance {
             if !(tol.is_finite() && tol > 0.0) {
-                return self.fail(self.call_name(C), format_args!("tolerance = {tol} must be finite and > 0"));
+                return self.fail(
+                    self.call_name(C),
+                    format_args!("tolerance = {tol} must be finite and > 0"),
+                );
             }
         }
         self.env.start_time = start;
@@ -398,7 +469,12 @@ impl<M: Model> Instance<M> {
 
     /// fmi3EnterInitializationMode: the experiment and Initialization Mode in one call (FMI
     /// 2.0 takes the experiment with fmi2SetupExperiment first).
-    pub fn enter_initialization_with(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Status {
+    pub fn enter_initialization_with(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Status {
         let s = self.setup_experiment(tolerance, start, stop);
         if s >= Status::Error {
             return s;
@@ -422,7 +498,10 @@ impl<M: Model> Instance<M> {
         }
         if let Err(f) = self.model.exit_initialization(&self.env) {
             // The instance stays in Initialization Mode: the importer can fix the parameters.
-            return self.fail(self.call_name(C), format_args!("the model cannot be initialized: {}", f.message));
+            return self.fail(
+                self.call_name(C),
+                format_args!("the model cannot be initialized: {}", f.message),
+            );
         }
         // Model Exchange and Co-Simulation with eventModeUsed go to Event Mode, Co-Simulation
         // without it to Step Mode (stepComplete).
@@ -457,11 +536,22 @@ impl<M: Model> Instance<M> {
     // ----- FMU state -----------------------------------------------------------------------
 
     fn snapshot(&self) -> Snapshot<M> {
-        Snapshot { mode: self.env.mode, start_time: self.env.start_time, time: self.env.time, stop_time: self.env.stop_time, model: self.model.snapshot() }
+        Snapshot {
+            mode: self.env.mode,
+            start_time: self.env.start_time,
+            time: self.env.time,
+            stop_time: self.env.stop_time,
+            model: self.model.snapshot(),
+        }
     }
 
     fn unknown_state(&self, call: Call, key: usize) -> Status {
-        self.fail(self.call_name(call), format_args!("FMU state {key:#x} was not created by this instance or was already freed"))
+        self.fail(
+            self.call_name(call),
+            format_args!(
+                "FMU state {key:#x} was not created by this instance or was already freed"
+            ),
+        )
     }
 
     /// fmi2GetFMUstate: a new state, or `into` (a state of ours) overwritten.
@@ -469,7 +559,9 @@ impl<M: Model> Instance<M> {
         const C: Call = Call::GetFMUstate;
         self.check(C)?;
         let s = self.snapshot();
-        self.states.put(s, into).ok_or_else(|| self.unknown_state(C, into.unwrap_or(0)))
+        self.states
+            .put(s, into)
+            .ok_or_else(|| self.unknown_state(C, into.unwrap_or(0)))
     }
 
     pub fn set_fmu_state(&mut self, key: usize) -> Status {
@@ -477,7 +569,9 @@ impl<M: Model> Instance<M> {
         if let Err(s) = self.check(C) {
             return s;
         }
-        let Some(s) = self.states.get(key).cloned() else { return self.unknown_state(C, key) };
+        let Some(s) = self.states.get(key).cloned() else {
+            return self.unknown_state(C, key);
+        };
         if !self.may_be_in(s.mode) {
             return self.fail(self.call_name(C), format_args!("the state was saved in state {} of the other interface type; this instance is {}", s.mode.name_in(self.env.standard), self.env.interface.name()));
         }
@@ -504,7 +598,10 @@ impl<M: Model> Instance<M> {
     pub fn serialized_size(&self, key: usize) -> Result<usize, Status> {
         const C: Call = Call::SerializedFMUstateSize;
         self.check(C)?;
-        self.states.get(key).map(|s| s.to_bytes().len()).ok_or_else(|| self.unknown_state(C, key))
+        self.states
+            .get(key)
+            .map(|s| s.to_bytes().len())
+            .ok_or_else(|| self.unknown_state(C, key))
     }
 
     pub fn serialize(&self, key: usize, out: &mut [u8]) -> Status {
@@ -512,10 +609,19 @@ impl<M: Model> Instance<M> {
         if let Err(s) = self.check(C) {
             return s;
         }
-        let Some(s) = self.states.get(key) else { return self.unknown_state(C, key) };
+        let Some(s) = self.states.get(key) else {
+            return self.unknown_state(C, key);
+        };
         let bytes = s.to_bytes();
         if out.len() < bytes.len() {
-            return self.fail(self.call_name(C), format_args!("buffer of {} bytes is smaller than the {} bytes of fmi2SerializedFMUstateSize", out.len(), bytes.len()));
+            return self.fail(
+                self.call_name(C),
+                format_args!(
+                    "buffer of {} bytes is smaller than the {} bytes of fmi2SerializedFMUstateSize",
+                    out.len(),
+                    bytes.len()
+                ),
+            );
         }
         out[..bytes.len()].copy_from_slice(&bytes);
         Status::Ok
@@ -525,6 +631,8 @@ impl<M: Model> Instance<M> {
         const C: Call = Call::DeSerializeFMUstate;
         self.check(C)?;
         let s = Snapshot::<M>::from_bytes(bytes).map_err(|e| self.fail(self.call_name(C), e))?;
-        self.states.put(s, into).ok_or_else(|| self.unknown_state(C, into.unwrap_or(0)))
+        self.states
+            .put(s, into)
+            .ok_or_else(|| self.unknown_state(C, into.unwrap_or(0)))
     }
 }

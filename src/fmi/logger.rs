@@ -7,15 +7,26 @@ use super::Status;
 
 /// Log categories declared in the model description.
 pub const CATEGORIES: &[(&str, &str)] = &[
-    ("logEvents", "Instantiation, initialization, contact (state) events and time events"),
+    (
+        "logEvents",
+        "Instantiation, initialization, contact (state) events and time events",
+    ),
     ("logStatusWarning", "Calls that returned fmi2Warning"),
     ("logStatusDiscard", "Calls that returned fmi2Discard"),
-    ("logStatusError", "Calls that returned fmi2Error, with the reason (always reported)"),
+    (
+        "logStatusError",
+        "Calls that returned fmi2Error, with the reason (always reported)",
+    ),
     ("logAll", "Everything"),
 ];
 
 /// FMI 3.0's logMessage callback (not variadic: the message is final text).
-pub type Fmi3LogMessage = unsafe extern "C" fn(env: *mut c_void, status: i32, category: *const c_char, message: *const c_char);
+pub type Fmi3LogMessage = unsafe extern "C" fn(
+    env: *mut c_void,
+    status: i32,
+    category: *const c_char,
+    message: *const c_char,
+);
 
 #[derive(Clone, Copy)]
 enum Sink {
@@ -32,13 +43,25 @@ pub struct Logger {
 }
 
 impl Logger {
-    pub fn new(callback: Option<fmi2CallbackLogger>, env: *mut c_void, instance_name: &str) -> Self {
-        Self { callback: callback.map(Sink::Fmi2), env, name: to_cstring(instance_name) }
+    pub fn new(
+        callback: Option<fmi2CallbackLogger>,
+        env: *mut c_void,
+        instance_name: &str,
+    ) -> Self {
+        Self {
+            callback: callback.map(Sink::Fmi2),
+            env,
+            name: to_cstring(instance_name),
+        }
     }
 
     /// FMI 3.0's logger (the instance environment pointer is passed back with each message).
     pub fn fmi3(callback: Option<Fmi3LogMessage>, env: *mut c_void, instance_name: &str) -> Self {
-        Self { callback: callback.map(Sink::Fmi3), env, name: to_cstring(instance_name) }
+        Self {
+            callback: callback.map(Sink::Fmi3),
+            env,
+            name: to_cstring(instance_name),
+        }
     }
 
     /// A logger that drops every message (for tests of the safe layer).
@@ -57,7 +80,15 @@ impl Logger {
                 let msg = to_cstring(&message.replace('%', "%%"));
                 // SAFETY: the importer promised a callback of this signature valid for the
                 // instance's lifetime; every pointer passed is a NUL-terminated string we own.
-                unsafe { cb(self.env, self.name.as_ptr(), status as fmi2Status, cat.as_ptr(), msg.as_ptr()) }
+                unsafe {
+                    cb(
+                        self.env,
+                        self.name.as_ptr(),
+                        status as fmi2Status,
+                        cat.as_ptr(),
+                        msg.as_ptr(),
+                    )
+                }
             }
             Sink::Fmi3(cb) => {
                 let msg = to_cstring(message);

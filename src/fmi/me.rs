@@ -1,7 +1,7 @@
 //! The Model Exchange calls (standard section 3.2), and the directional derivatives that both
 //! interface types provide.
 
-use super::instance::{Call, Instance, InputWatch};
+use super::instance::{Call, InputWatch, Instance};
 use super::model::{EventInfo, Model};
 use super::variables::{Causality, VarType};
 use super::{Interface, Mode, Status};
@@ -11,7 +11,10 @@ impl<M: Model> Instance<M> {
         if n == expected {
             Ok(())
         } else {
-            Err(self.fail(self.call_name(call), format_args!("{what} = {n} does not match the model's {expected}")))
+            Err(self.fail(
+                self.call_name(call),
+                format_args!("{what} = {n} does not match the model's {expected}"),
+            ))
         }
     }
 
@@ -29,7 +32,10 @@ impl<M: Model> Instance<M> {
 
     pub fn set_continuous_states(&mut self, x: &[f64]) -> Status {
         const C: Call = Call::SetContinuousStates;
-        if let Err(s) = self.check(C).and_then(|_| self.check_len(C, "nx", x.len(), M::info().n_states())) {
+        if let Err(s) = self
+            .check(C)
+            .and_then(|_| self.check_len(C, "nx", x.len(), M::info().n_states()))
+        {
             return s;
         }
         match self.model.set_continuous_states(&self.env, x) {
@@ -40,7 +46,10 @@ impl<M: Model> Instance<M> {
 
     pub fn get_continuous_states(&mut self, out: &mut [f64]) -> Status {
         const C: Call = Call::GetContinuousStates;
-        if let Err(s) = self.check(C).and_then(|_| self.check_len(C, "nx", out.len(), M::info().n_states())) {
+        if let Err(s) = self
+            .check(C)
+            .and_then(|_| self.check_len(C, "nx", out.len(), M::info().n_states()))
+        {
             return s;
         }
         match self.model.get_continuous_states(&self.env, out) {
@@ -51,7 +60,10 @@ impl<M: Model> Instance<M> {
 
     pub fn get_derivatives(&mut self, out: &mut [f64]) -> Status {
         const C: Call = Call::GetDerivatives;
-        if let Err(s) = self.check(C).and_then(|_| self.check_len(C, "nx", out.len(), M::info().n_states())) {
+        if let Err(s) = self
+            .check(C)
+            .and_then(|_| self.check_len(C, "nx", out.len(), M::info().n_states()))
+        {
             return s;
         }
         match self.model.get_derivatives(&self.env, out) {
@@ -66,7 +78,10 @@ impl<M: Model> Instance<M> {
 
     pub fn get_event_indicators(&mut self, out: &mut [f64]) -> Status {
         const C: Call = Call::GetEventIndicators;
-        if let Err(s) = self.check(C).and_then(|_| self.check_len(C, "ni", out.len(), M::info().n_event_indicators)) {
+        if let Err(s) = self
+            .check(C)
+            .and_then(|_| self.check_len(C, "ni", out.len(), M::info().n_event_indicators))
+        {
             return s;
         }
         match self.model.get_event_indicators(&self.env, out) {
@@ -79,7 +94,10 @@ impl<M: Model> Instance<M> {
     pub fn get_nominals(&mut self, out: &mut [f64]) -> Status {
         const C: Call = Call::GetNominalsOfContinuousStates;
         let info = M::info();
-        if let Err(s) = self.check(C).and_then(|_| self.check_len(C, "nx", out.len(), info.n_states())) {
+        if let Err(s) = self
+            .check(C)
+            .and_then(|_| self.check_len(C, "nx", out.len(), info.n_states()))
+        {
             return s;
         }
         for (o, &vr) in out.iter_mut().zip(&info.states) {
@@ -140,52 +158,112 @@ impl<M: Model> Instance<M> {
 
     /// fmi2GetDirectionalDerivative: unknowns are outputs (and, in Model Exchange, state
     /// derivatives); knowns are inputs (and, in Model Exchange, states).
-    pub fn directional_derivative(&mut self, unknowns: &[u32], knowns: &[u32], seed: &[f64], out: &mut [f64]) -> Status {
-        self.directional_derivative_as(self.call_name(Call::GetDirectionalDerivative), unknowns, knowns, seed, out)
+    pub fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Status {
+        self.directional_derivative_as(
+            self.call_name(Call::GetDirectionalDerivative),
+            unknowns,
+            knowns,
+            seed,
+            out,
+        )
     }
 
     /// The directional derivative, its refusals logged under `name` (FMI 3.0's adjoint
     /// derivative is computed from it and refuses under its own name).
-    pub(crate) fn directional_derivative_as(&mut self, name: &'static str, unknowns: &[u32], knowns: &[u32], seed: &[f64], out: &mut [f64]) -> Status {
+    pub(crate) fn directional_derivative_as(
+        &mut self,
+        name: &'static str,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Status {
         const C: Call = Call::GetDirectionalDerivative;
         if let Err(s) = self.check_as(C, name) {
             return s;
         }
         let info = M::info();
         if !info.capabilities.provides_directional_derivative {
-            return self.fail(name, "not provided by this model (providesDirectionalDerivative = false)");
+            return self.fail(
+                name,
+                "not provided by this model (providesDirectionalDerivative = false)",
+            );
         }
         let me = self.env.interface == Interface::ModelExchange;
         for &vr in unknowns {
-            let ok = info.variable(vr).is_some_and(|v| v.ty == VarType::Real && (v.causality == Causality::Output || (me && v.derivative_of.is_some())));
+            let ok = info.variable(vr).is_some_and(|v| {
+                v.ty == VarType::Real
+                    && (v.causality == Causality::Output || (me && v.derivative_of.is_some()))
+            });
             if !ok {
-                return self.bad_derivative_argument(name, vr, "an unknown", if me { "a Real output or state derivative" } else { "a Real output" });
+                return self.bad_derivative_argument(
+                    name,
+                    vr,
+                    "an unknown",
+                    if me {
+                        "a Real output or state derivative"
+                    } else {
+                        "a Real output"
+                    },
+                );
             }
         }
         for &vr in knowns {
-            let ok = info
-                .variable(vr)
-                .is_some_and(|v| v.ty == VarType::Real && (v.causality == Causality::Input || (me && info.state_index[vr as usize].is_some())));
+            let ok = info.variable(vr).is_some_and(|v| {
+                v.ty == VarType::Real
+                    && (v.causality == Causality::Input
+                        || (me && info.state_index[vr as usize].is_some()))
+            });
             if !ok {
-                return self.bad_derivative_argument(name, vr, "a known", if me { "a Real input or continuous state" } else { "a Real input" });
+                return self.bad_derivative_argument(
+                    name,
+                    vr,
+                    "a known",
+                    if me {
+                        "a Real input or continuous state"
+                    } else {
+                        "a Real input"
+                    },
+                );
             }
         }
         if let Some(i) = seed.iter().position(|v| !v.is_finite()) {
-            return self.fail(name, format_args!("dvKnown[{i}] = {} is not finite", seed[i]));
+            return self.fail(
+                name,
+                format_args!("dvKnown[{i}] = {} is not finite", seed[i]),
+            );
         }
-        match self.model.directional_derivative(&self.env, unknowns, knowns, seed, out) {
+        match self
+            .model
+            .directional_derivative(&self.env, unknowns, knowns, seed, out)
+        {
             Ok(()) => Status::Ok,
             Err(f) => self.fault_as(name, f),
         }
     }
 
     #[cold]
-    fn bad_derivative_argument(&self, name: &'static str, vr: u32, role: &str, wanted: &str) -> Status {
+    fn bad_derivative_argument(
+        &self,
+        name: &'static str,
+        vr: u32,
+        role: &str,
+        wanted: &str,
+    ) -> Status {
         let what = match M::info().variable(vr) {
             Some(v) => format!("{} ({})", v.name, v.causality.text()),
             None => "unknown".into(),
         };
-        self.fail(name, format_args!("value reference {vr} ({what}) cannot be {role}: it must be {wanted}"))
+        self.fail(
+            name,
+            format_args!("value reference {vr} ({what}) cannot be {role}: it must be {wanted}"),
+        )
     }
 
     pub fn n_event_indicators(&self) -> usize {

@@ -11,7 +11,7 @@
 //! - [`variables`], [`xml`]: variable metadata, and what both model descriptions write alike.
 //! - [`api`]: the object-safe view of an instance of any model, which the C symbols call.
 //! - [`boundary`]: the C boundary both standards share (instance pointers, arrays, strings,
-//!   panics, FMU state pointers, picking the model at instantiation) and the [`calls!`]
+//!   panics, FMU state pointers, picking the model at instantiation) and the [`calls!`](crate::calls)
 //!   macro that stamps each C symbol from one row; with the logger callback in [`logger`], the
 //!   only `unsafe` code of the crate.
 //! - [`fmi2`] and [`fmi3`]: each standard's C types, names, model description and C symbols.

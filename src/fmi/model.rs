@@ -10,7 +10,9 @@ use std::path::PathBuf;
 use std::sync::OnceLock;
 
 use super::logger::{Logger, CATEGORIES};
-use super::variables::{fingerprint, guid_from, Causality, UnitDef, Unknown, VarType, Variable, Variability};
+use super::variables::{
+    fingerprint, guid_from, Causality, UnitDef, Unknown, VarType, Variability, Variable,
+};
 use super::{Interface, Mode, Standard, Status};
 
 /// Why a model refused or failed a call. `fatal` moves the instance to the Error state (the
@@ -24,11 +26,17 @@ pub struct Fault {
 impl Fault {
     /// A refused call: nothing changed.
     pub fn refuse(message: impl Into<String>) -> Self {
-        Fault { message: message.into(), fatal: false }
+        Fault {
+            message: message.into(),
+            fatal: false,
+        }
     }
     /// A failure of the model: the instance goes to the Error state.
     pub fn fail(message: impl Into<String>) -> Self {
-        Fault { message: message.into(), fatal: true }
+        Fault {
+            message: message.into(),
+            fatal: true,
+        }
     }
 }
 
@@ -55,7 +63,13 @@ pub struct Env {
 }
 
 impl Env {
-    pub fn new(standard: &'static Standard, interface: Interface, instance_name: &str, logger: Logger, logging_on: bool) -> Self {
+    pub fn new(
+        standard: &'static Standard,
+        interface: Interface,
+        instance_name: &str,
+        logger: Logger,
+        logging_on: bool,
+    ) -> Self {
         Env {
             standard,
             event_mode_used: false,
@@ -74,8 +88,13 @@ impl Env {
 
     pub fn category_enabled(&self, category: &str) -> bool {
         let k = CATEGORIES.iter().position(|(c, _)| *c == category);
-        let all = CATEGORIES.iter().position(|(c, _)| *c == "logAll").expect("logAll is declared");
-        self.logging_on && (k.is_some_and(|k| self.categories & (1 << k) != 0) || self.categories & (1 << all) != 0)
+        let all = CATEGORIES
+            .iter()
+            .position(|(c, _)| *c == "logAll")
+            .expect("logAll is declared");
+        self.logging_on
+            && (k.is_some_and(|k| self.categories & (1 << k) != 0)
+                || self.categories & (1 << all) != 0)
     }
 
     /// Logs `msg` if its category is enabled; errors are always reported, since they explain a
@@ -175,8 +194,15 @@ impl ModelInfo {
         default_experiment: (f64, f64, f64),
         capabilities: Capabilities,
     ) -> Self {
-        let derivatives: Vec<u32> = variables.iter().filter(|v| v.derivative_of.is_some()).map(|v| v.vr).collect();
-        let states: Vec<u32> = derivatives.iter().map(|&d| variables[d as usize].derivative_of.expect("filtered")).collect();
+        let derivatives: Vec<u32> = variables
+            .iter()
+            .filter(|v| v.derivative_of.is_some())
+            .map(|v| v.vr)
+            .collect();
+        let states: Vec<u32> = derivatives
+            .iter()
+            .map(|&d| variables[d as usize].derivative_of.expect("filtered"))
+            .collect();
         let tag = format!("{model_identifier} {version} state-format {state_format}");
         let fp = fingerprint(&tag, &variables);
         let access = variables
@@ -185,11 +211,18 @@ impl ModelInfo {
                 let before = Mode::Instantiated as u8 | Mode::InitializationMode as u8;
                 let settable = match (v.causality, v.variability) {
                     (Causality::Parameter, Variability::Fixed) => before,
-                    (Causality::Parameter, _) => before | Mode::EventMode as u8 | Mode::StepComplete as u8,
-                    (Causality::Input, Variability::Continuous) => {
-                        before | Mode::EventMode as u8 | Mode::ContinuousTimeMode as u8 | Mode::StepComplete as u8
+                    (Causality::Parameter, _) => {
+                        before | Mode::EventMode as u8 | Mode::StepComplete as u8
                     }
-                    (Causality::Input, _) => before | Mode::EventMode as u8 | Mode::StepComplete as u8,
+                    (Causality::Input, Variability::Continuous) => {
+                        before
+                            | Mode::EventMode as u8
+                            | Mode::ContinuousTimeMode as u8
+                            | Mode::StepComplete as u8
+                    }
+                    (Causality::Input, _) => {
+                        before | Mode::EventMode as u8 | Mode::StepComplete as u8
+                    }
                     _ => 0,
                 };
                 (v.ty, settable)
@@ -211,7 +244,12 @@ impl ModelInfo {
             derivatives,
             n_event_indicators,
             event_indicators: (1..=n_event_indicators)
-                .map(|k| (format!("event_indicator{k}"), format!("Event indicator {k}: a state event where it changes sign")))
+                .map(|k| {
+                    (
+                        format!("event_indicator{k}"),
+                        format!("Event indicator {k}: a state event where it changes sign"),
+                    )
+                })
                 .collect(),
             outputs,
             derivative_dependencies,
@@ -246,7 +284,11 @@ impl ModelInfo {
     /// Names and describes the event indicators (FMI 3.0 variables); they do not enter the
     /// FMI 2.0 description or the GUID.
     pub fn with_event_indicators(mut self, names: Vec<(String, String)>) -> Self {
-        assert_eq!(names.len(), self.n_event_indicators, "one name per event indicator");
+        assert_eq!(
+            names.len(),
+            self.n_event_indicators,
+            "one name per event indicator"
+        );
         self.event_indicators = names;
         self
     }
@@ -315,10 +357,22 @@ pub trait Model: Sized {
     }
     /// Input derivatives of the given orders (checked: inputs, 1 ≤ order ≤ the capability; a
     /// model that does not interpolate inputs keeps the default, which the layer never calls).
-    fn set_input_derivatives(&mut self, _env: &Env, _vrs: &[u32], _orders: &[i32], _values: &[f64]) -> ModelResult {
+    fn set_input_derivatives(
+        &mut self,
+        _env: &Env,
+        _vrs: &[u32],
+        _orders: &[i32],
+        _values: &[f64],
+    ) -> ModelResult {
         Err(Fault::refuse("input derivatives are not provided"))
     }
-    fn get_output_derivatives(&mut self, _env: &Env, _vrs: &[u32], _orders: &[i32], _out: &mut [f64]) -> ModelResult {
+    fn get_output_derivatives(
+        &mut self,
+        _env: &Env,
+        _vrs: &[u32],
+        _orders: &[i32],
+        _out: &mut [f64],
+    ) -> ModelResult {
         Err(Fault::refuse("output derivatives are not provided"))
     }
 
@@ -339,7 +393,14 @@ pub trait Model: Sized {
 
     /// `out = J·seed` with J = ∂unknowns/∂knowns at the current point (unknowns: outputs and
     /// state derivatives; knowns: inputs and, in ME, states).
-    fn directional_derivative(&mut self, _env: &Env, _unknowns: &[u32], _knowns: &[u32], _seed: &[f64], _out: &mut [f64]) -> ModelResult {
+    fn directional_derivative(
+        &mut self,
+        _env: &Env,
+        _unknowns: &[u32],
+        _knowns: &[u32],
+        _seed: &[f64],
+        _out: &mut [f64],
+    ) -> ModelResult {
         Err(Fault::refuse("directional derivatives are not provided"))
     }
 
@@ -350,6 +411,9 @@ pub trait Model: Sized {
 }
 
 /// A lazily built, process-wide [`ModelInfo`].
-pub fn info_once(cell: &'static OnceLock<ModelInfo>, build: fn() -> ModelInfo) -> &'static ModelInfo {
+pub fn info_once(
+    cell: &'static OnceLock<ModelInfo>,
+    build: fn() -> ModelInfo,
+) -> &'static ModelInfo {
     cell.get_or_init(build)
 }

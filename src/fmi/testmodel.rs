@@ -11,14 +11,70 @@ use super::variables::{Causality, Initial, UnitDef, Unknown, VarType, Variabilit
 use super::{Interface, Mode, Status};
 
 const UNITS: &[UnitDef] = &[
-    UnitDef { name: "1", kg: 0, m: 0, s: 0, rad: 0, display: &[] },
-    UnitDef { name: "m", kg: 0, m: 1, s: 0, rad: 0, display: &[] },
-    UnitDef { name: "m/s", kg: 0, m: 1, s: -1, rad: 0, display: &[] },
-    UnitDef { name: "m/s2", kg: 0, m: 1, s: -2, rad: 0, display: &[] },
-    UnitDef { name: "N", kg: 1, m: 1, s: -2, rad: 0, display: &[] },
-    UnitDef { name: "kg", kg: 1, m: 0, s: 0, rad: 0, display: &[] },
-    UnitDef { name: "N/m", kg: 1, m: 0, s: -2, rad: 0, display: &[] },
-    UnitDef { name: "N.s/m", kg: 1, m: 0, s: -1, rad: 0, display: &[] },
+    UnitDef {
+        name: "1",
+        kg: 0,
+        m: 0,
+        s: 0,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "m",
+        kg: 0,
+        m: 1,
+        s: 0,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "m/s",
+        kg: 0,
+        m: 1,
+        s: -1,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "m/s2",
+        kg: 0,
+        m: 1,
+        s: -2,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "N",
+        kg: 1,
+        m: 1,
+        s: -2,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "kg",
+        kg: 1,
+        m: 0,
+        s: 0,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "N/m",
+        kg: 1,
+        m: 0,
+        s: -2,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "N.s/m",
+        kg: 1,
+        m: 0,
+        s: -1,
+        rad: 0,
+        display: &[],
+    },
 ];
 
 // Value references.
@@ -37,16 +93,64 @@ fn build() -> ModelInfo {
     use Causality::*;
     use Variability::*;
     let mut v = vec![
-        Variable::real(X, "x", Output, Continuous, Initial::Calculated, "m", "position"),
-        Variable::real(V, "v", Local, Continuous, Initial::Calculated, "m/s", "velocity"),
-        Variable::real(DX, "der(x)", Local, Continuous, Initial::Calculated, "m/s", "derivative of x"),
-        Variable::real(DV, "der(v)", Local, Continuous, Initial::Calculated, "m/s2", "derivative of v"),
+        Variable::real(
+            X,
+            "x",
+            Output,
+            Continuous,
+            Initial::Calculated,
+            "m",
+            "position",
+        ),
+        Variable::real(
+            V,
+            "v",
+            Local,
+            Continuous,
+            Initial::Calculated,
+            "m/s",
+            "velocity",
+        ),
+        Variable::real(
+            DX,
+            "der(x)",
+            Local,
+            Continuous,
+            Initial::Calculated,
+            "m/s",
+            "derivative of x",
+        ),
+        Variable::real(
+            DV,
+            "der(v)",
+            Local,
+            Continuous,
+            Initial::Calculated,
+            "m/s2",
+            "derivative of v",
+        ),
         Variable::real(F, "F", Input, Continuous, Initial::None, "N", "force"),
         Variable::real(M, "m", Parameter, Fixed, Initial::Exact, "kg", "mass"),
         Variable::real(C, "c", Parameter, Fixed, Initial::Exact, "N.s/m", "damping"),
         Variable::real(K, "k", Parameter, Fixed, Initial::Exact, "N/m", "stiffness"),
-        Variable::real(X0, "x0", Parameter, Fixed, Initial::Exact, "m", "start position"),
-        Variable::real(CROSSINGS, "crossings", Output, Discrete, Initial::Calculated, "1", "upward zero crossings of x"),
+        Variable::real(
+            X0,
+            "x0",
+            Parameter,
+            Fixed,
+            Initial::Exact,
+            "m",
+            "start position",
+        ),
+        Variable::real(
+            CROSSINGS,
+            "crossings",
+            Output,
+            Discrete,
+            Initial::Calculated,
+            "1",
+            "upward zero crossings of x",
+        ),
     ];
     v[DX as usize].derivative_of = Some(X);
     v[DV as usize].derivative_of = Some(V);
@@ -54,9 +158,23 @@ fn build() -> ModelInfo {
     for (vr, s) in [(F, 0.0), (M, 1.0), (C, 0.0), (K, 1.0), (X0, 1.0)] {
         v[vr as usize].start = Some(super::variables::Start::Real(s));
     }
-    let outputs = vec![Unknown { vr: X, deps: Some(vec![(X, super::variables::DependencyKind::Constant)]) }, Unknown { vr: CROSSINGS, deps: Some(vec![]) }];
-    let der = vec![Unknown { vr: DX, deps: None }, Unknown { vr: DV, deps: None }];
-    let initial = [X, V, DX, DV, CROSSINGS].map(|vr| Unknown { vr, deps: None }).to_vec();
+    let outputs = vec![
+        Unknown {
+            vr: X,
+            deps: Some(vec![(X, super::variables::DependencyKind::Constant)]),
+        },
+        Unknown {
+            vr: CROSSINGS,
+            deps: Some(vec![]),
+        },
+    ];
+    let der = vec![
+        Unknown { vr: DX, deps: None },
+        Unknown { vr: DV, deps: None },
+    ];
+    let initial = [X, V, DX, DV, CROSSINGS]
+        .map(|vr| Unknown { vr, deps: None })
+        .to_vec();
     ModelInfo::new(
         "Oscillator",
         "damped oscillator",
@@ -70,7 +188,12 @@ fn build() -> ModelInfo {
         der,
         initial,
         (0.0, 10.0, 0.01),
-        Capabilities { max_output_derivative_order: 0, can_interpolate_inputs: false, provides_directional_derivative: true, completed_integrator_step_not_needed: true },
+        Capabilities {
+            max_output_derivative_order: 0,
+            can_interpolate_inputs: false,
+            provides_directional_derivative: true,
+            completed_integrator_step_not_needed: true,
+        },
     )
 }
 
@@ -96,7 +219,12 @@ impl Model for Osc {
         I.get_or_init(build)
     }
     fn new(_env: &Env) -> Self {
-        Osc { p: [1.0, 0.0, 1.0, 1.0], x: [1.0, 0.0], f: 0.0, crossings: 0 }
+        Osc {
+            p: [1.0, 0.0, 1.0, 1.0],
+            x: [1.0, 0.0],
+            f: 0.0,
+            crossings: 0,
+        }
     }
     fn exit_initialization(&mut self, _env: &Env) -> ModelResult {
         self.x = [self.p[3], 0.0];
@@ -173,7 +301,14 @@ impl Model for Osc {
         }
         Ok(EventInfo::default())
     }
-    fn directional_derivative(&mut self, _env: &Env, unknowns: &[u32], knowns: &[u32], seed: &[f64], out: &mut [f64]) -> ModelResult {
+    fn directional_derivative(
+        &mut self,
+        _env: &Env,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> ModelResult {
         let [m, c, k, _] = self.p;
         for (&u, o) in unknowns.iter().zip(out.iter_mut()) {
             *o = knowns
@@ -209,14 +344,27 @@ impl Model for Osc {
             return Err(format!("{} bytes", b.len()));
         }
         let f = |k: usize| f64::from_le_bytes(b[8 * k..8 * k + 8].try_into().unwrap());
-        Ok(Osc { p: [f(0), f(1), f(2), f(3)], x: [f(4), f(5)], f: f(6), crossings: i32::from_le_bytes(b[56..60].try_into().unwrap()) })
+        Ok(Osc {
+            p: [f(0), f(1), f(2), f(3)],
+            x: [f(4), f(5)],
+            f: f(6),
+            crossings: i32::from_le_bytes(b[56..60].try_into().unwrap()),
+        })
     }
 }
 
 type Inst = Instance<Osc>;
 
 fn ready(interface: Interface, c: f64) -> Inst {
-    let mut i = Inst::instantiate(crate::fmi::fmi2::instantiation(Some("osc"), interface, Some(&Osc::info().guid), None, Logger::silent(), false)).unwrap();
+    let mut i = Inst::instantiate(crate::fmi::fmi2::instantiation(
+        Some("osc"),
+        interface,
+        Some(&Osc::info().guid),
+        None,
+        Logger::silent(),
+        false,
+    ))
+    .unwrap();
     assert_eq!(i.set_real(&[C], &[c]), Status::Ok);
     assert_eq!(i.enter_initialization_mode(), Status::Ok);
     assert_eq!(i.exit_initialization_mode(), Status::Ok);
@@ -233,13 +381,32 @@ fn co_simulation_follows_the_analytic_solution() {
     }
     let mut x = [0.0];
     assert_eq!(i.get_real(&[X], &mut x), Status::Ok);
-    assert!((x[0] - 10f64.cos()).abs() < 1e-9, "{} vs {}", x[0], 10f64.cos());
+    assert!(
+        (x[0] - 10f64.cos()).abs() < 1e-9,
+        "{} vs {}",
+        x[0],
+        10f64.cos()
+    );
     let mut n = [0];
     assert_eq!(i.get_integer(&[CROSSINGS], &mut n), Status::Ok);
-    assert_eq!(n[0], 1, "x = cos t crosses zero upward once before t = 10, at 3π/2");
-    assert_eq!(i.set_real_input_derivatives(&[F], &[1], &[1.0]), Status::Error, "the layer refuses what the model does not provide");
-    assert_eq!(i.get_real_output_derivatives(&[X], &[1], &mut [0.0]), Status::Error);
-    assert_eq!(i.set_real(&[M], &[2.0]), Status::Error, "fixed parameter after initialization");
+    assert_eq!(
+        n[0], 1,
+        "x = cos t crosses zero upward once before t = 10, at 3π/2"
+    );
+    assert_eq!(
+        i.set_real_input_derivatives(&[F], &[1], &[1.0]),
+        Status::Error,
+        "the layer refuses what the model does not provide"
+    );
+    assert_eq!(
+        i.get_real_output_derivatives(&[X], &[1], &mut [0.0]),
+        Status::Error
+    );
+    assert_eq!(
+        i.set_real(&[M], &[2.0]),
+        Status::Error,
+        "fixed parameter after initialization"
+    );
 }
 
 /// Model Exchange through the generic layer with a hand-written explicit Euler master and
@@ -265,7 +432,10 @@ fn model_exchange_with_state_events() {
         assert_eq!(i.set_continuous_states(&xp), Status::Ok);
         let mut d2 = [0.0; 2];
         assert_eq!(i.get_derivatives(&mut d2), Status::Ok);
-        x = [x[0] + h / 2.0 * (d[0] + d2[0]), x[1] + h / 2.0 * (d[1] + d2[1])];
+        x = [
+            x[0] + h / 2.0 * (d[0] + d2[0]),
+            x[1] + h / 2.0 * (d[1] + d2[1]),
+        ];
         t += h;
         assert_eq!(i.set_continuous_states(&x), Status::Ok);
         let mut zn = [0.0];
@@ -283,19 +453,32 @@ fn model_exchange_with_state_events() {
     assert_eq!(events.len(), 3, "{events:?}");
     for (k, te) in events.iter().enumerate() {
         let exact = std::f64::consts::FRAC_PI_2 + k as f64 * std::f64::consts::PI;
-        assert!((te - exact).abs() <= 1.01 * h, "event {k} at {te}, exact {exact}");
+        assert!(
+            (te - exact).abs() <= 1.01 * h,
+            "event {k} at {te}, exact {exact}"
+        );
     }
     let mut n = [0];
     assert_eq!(i.get_integer(&[CROSSINGS], &mut n), Status::Ok);
     assert_eq!(n[0], 1);
     assert_eq!(i.set_fmu_state(saved), Status::Ok);
     assert_eq!(i.get_integer(&[CROSSINGS], &mut n), Status::Ok);
-    assert_eq!((n[0], i.time(), i.mode()), (0, 0.0, Mode::ContinuousTimeMode));
+    assert_eq!(
+        (n[0], i.time(), i.mode()),
+        (0, 0.0, Mode::ContinuousTimeMode)
+    );
     // Directional derivative: the Jacobian of [v, -x].
     let mut j = [0.0; 2];
-    assert_eq!(i.directional_derivative(&[DX, DV], &[X], &[1.0], &mut j), Status::Ok);
+    assert_eq!(
+        i.directional_derivative(&[DX, DV], &[X], &[1.0], &mut j),
+        Status::Ok
+    );
     assert_eq!(j, [0.0, -1.0]);
-    assert_eq!(i.do_step(0.0, 0.1), Status::Error, "CS call on an ME instance");
+    assert_eq!(
+        i.do_step(0.0, 0.1),
+        Status::Error,
+        "CS call on an ME instance"
+    );
 }
 
 #[test]
@@ -306,6 +489,10 @@ fn a_state_of_the_other_interface_is_refused() {
     assert_eq!(me.serialize(s, &mut b), Status::Ok);
     let mut cs = ready(Interface::CoSimulation, 0.1);
     let s2 = cs.deserialize(&b, None).unwrap();
-    assert_eq!(cs.set_fmu_state(s2), Status::Error, "EventMode is no Co-Simulation state");
+    assert_eq!(
+        cs.set_fmu_state(s2),
+        Status::Error,
+        "EventMode is no Co-Simulation state"
+    );
     assert_eq!(cs.mode(), Mode::StepComplete);
 }

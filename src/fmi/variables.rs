@@ -103,7 +103,15 @@ pub struct Variable {
 
 impl Variable {
     /// A Real variable; the other attributes are set by the builder's callers.
-    pub fn real(vr: u32, name: impl Into<String>, causality: Causality, variability: Variability, initial: Initial, unit: &'static str, description: impl Into<String>) -> Self {
+    pub fn real(
+        vr: u32,
+        name: impl Into<String>,
+        causality: Causality,
+        variability: Variability,
+        initial: Initial,
+        unit: &'static str,
+        description: impl Into<String>,
+    ) -> Self {
         Variable {
             name: name.into(),
             vr,
@@ -156,7 +164,7 @@ impl Start {
     /// numeric start keeps the GUID it had when starts were all f64.
     fn bits(&self) -> u64 {
         match self {
-            Start::String(s) if s.is_empty() => 0,
+            Start::String("") => 0,
             Start::String(s) => fnv1a(0xcbf2_9ce4_8422_2325, s.as_bytes()),
             x => x.number().expect("numeric").to_bits(),
         }
@@ -187,12 +195,35 @@ pub struct TableBuilder<S> {
 impl<S> TableBuilder<S> {
     /// `display_for`: the display unit of a unit, if any.
     pub fn new(display_for: fn(&str) -> Option<&'static str>) -> Self {
-        TableBuilder { vars: Vec::new(), slots: Vec::new(), display_for }
+        TableBuilder {
+            vars: Vec::new(),
+            slots: Vec::new(),
+            display_for,
+        }
     }
 
     #[allow(clippy::too_many_arguments)]
-    fn push(&mut self, ty: VarType, name: String, causality: Causality, variability: Variability, initial: Initial, start: Option<Start>, unit: &'static str, description: String, slot: S) -> &mut Variable {
-        let mut v = Variable::real(self.vars.len() as u32, name, causality, variability, initial, unit, description);
+    fn push(
+        &mut self,
+        ty: VarType,
+        name: String,
+        causality: Causality,
+        variability: Variability,
+        initial: Initial,
+        start: Option<Start>,
+        unit: &'static str,
+        description: String,
+        slot: S,
+    ) -> &mut Variable {
+        let mut v = Variable::real(
+            self.vars.len() as u32,
+            name,
+            causality,
+            variability,
+            initial,
+            unit,
+            description,
+        );
         v.ty = ty;
         v.start = start;
         if ty == VarType::Real {
@@ -204,23 +235,100 @@ impl<S> TableBuilder<S> {
     }
 
     #[allow(clippy::too_many_arguments)]
-    pub fn real(&mut self, name: impl Into<String>, c: Causality, var: Variability, init: Initial, start: Option<f64>, unit: &'static str, desc: impl Into<String>, slot: S) -> &mut Variable {
-        self.push(VarType::Real, name.into(), c, var, init, start.map(Start::Real), unit, desc.into(), slot)
+    pub fn real(
+        &mut self,
+        name: impl Into<String>,
+        c: Causality,
+        var: Variability,
+        init: Initial,
+        start: Option<f64>,
+        unit: &'static str,
+        desc: impl Into<String>,
+        slot: S,
+    ) -> &mut Variable {
+        self.push(
+            VarType::Real,
+            name.into(),
+            c,
+            var,
+            init,
+            start.map(Start::Real),
+            unit,
+            desc.into(),
+            slot,
+        )
     }
 
     #[allow(clippy::too_many_arguments)]
-    pub fn integer(&mut self, name: impl Into<String>, c: Causality, var: Variability, init: Initial, start: Option<i32>, desc: impl Into<String>, slot: S) -> &mut Variable {
-        self.push(VarType::Integer, name.into(), c, var, init, start.map(Start::Integer), "1", desc.into(), slot)
+    pub fn integer(
+        &mut self,
+        name: impl Into<String>,
+        c: Causality,
+        var: Variability,
+        init: Initial,
+        start: Option<i32>,
+        desc: impl Into<String>,
+        slot: S,
+    ) -> &mut Variable {
+        self.push(
+            VarType::Integer,
+            name.into(),
+            c,
+            var,
+            init,
+            start.map(Start::Integer),
+            "1",
+            desc.into(),
+            slot,
+        )
     }
 
     #[allow(clippy::too_many_arguments)]
-    pub fn boolean(&mut self, name: impl Into<String>, c: Causality, var: Variability, init: Initial, start: Option<bool>, desc: impl Into<String>, slot: S) -> &mut Variable {
-        self.push(VarType::Boolean, name.into(), c, var, init, start.map(Start::Boolean), "1", desc.into(), slot)
+    pub fn boolean(
+        &mut self,
+        name: impl Into<String>,
+        c: Causality,
+        var: Variability,
+        init: Initial,
+        start: Option<bool>,
+        desc: impl Into<String>,
+        slot: S,
+    ) -> &mut Variable {
+        self.push(
+            VarType::Boolean,
+            name.into(),
+            c,
+            var,
+            init,
+            start.map(Start::Boolean),
+            "1",
+            desc.into(),
+            slot,
+        )
     }
 
     #[allow(clippy::too_many_arguments)]
-    pub fn string(&mut self, name: impl Into<String>, c: Causality, var: Variability, init: Initial, start: Option<&'static str>, desc: impl Into<String>, slot: S) -> &mut Variable {
-        self.push(VarType::String, name.into(), c, var, init, start.map(Start::String), "1", desc.into(), slot)
+    pub fn string(
+        &mut self,
+        name: impl Into<String>,
+        c: Causality,
+        var: Variability,
+        init: Initial,
+        start: Option<&'static str>,
+        desc: impl Into<String>,
+        slot: S,
+    ) -> &mut Variable {
+        self.push(
+            VarType::String,
+            name.into(),
+            c,
+            var,
+            init,
+            start.map(Start::String),
+            "1",
+            desc.into(),
+            slot,
+        )
     }
 
     /// The variables so far.
@@ -258,7 +366,10 @@ impl<S: Copy + PartialEq> ModelTables<S> {
 
     /// The value reference of the variable in `slot` (a slot the table has).
     pub fn vr(&self, slot: S) -> u32 {
-        self.slots.iter().position(|x| *x == slot).expect("the slot is in the table") as u32
+        self.slots
+            .iter()
+            .position(|x| *x == slot)
+            .expect("the slot is in the table") as u32
     }
 }
 
@@ -318,11 +429,21 @@ pub fn fingerprint(tag: &str, table: &[Variable]) -> [u64; 2] {
             v.derivative_of
         ));
     }
-    [fnv1a(0xcbf2_9ce4_8422_2325, text.as_bytes()), fnv1a(0x6c62_272e_07bb_0142, text.as_bytes())]
+    [
+        fnv1a(0xcbf2_9ce4_8422_2325, text.as_bytes()),
+        fnv1a(0x6c62_272e_07bb_0142, text.as_bytes()),
+    ]
 }
 
 /// A GUID made from a fingerprint.
 pub fn guid_from(fp: [u64; 2]) -> String {
     let [a, b] = fp;
-    format!("{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}", a >> 32, (a >> 16) & 0xffff, a & 0xffff, b >> 48, b & 0xffff_ffff_ffff)
+    format!(
+        "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
+        a >> 32,
+        (a >> 16) & 0xffff,
+        a & 0xffff,
+        b >> 48,
+        b & 0xffff_ffff_ffff
+    )
 }

@@ -20,7 +20,8 @@ use quick_xml::events::Event;
 use quick_xml::Reader;
 
 use crate::fmi::fmi2::ffi::{
-    fmi2CallbackFunctions, fmi2CoSimulation, fmi2ComponentEnvironment, fmi2EventInfo, fmi2ModelExchange, fmi2Status, fmi2String, fmi2Type,
+    fmi2CallbackFunctions, fmi2CoSimulation, fmi2ComponentEnvironment, fmi2EventInfo,
+    fmi2ModelExchange, fmi2Status, fmi2String, fmi2Type,
 };
 
 /// What failed in the importer, by kind; its text names the file, the model, the call or the
@@ -34,7 +35,11 @@ pub enum Error {
     /// Its binary: it cannot be loaded, or a function is missing.
     Binary(String),
     /// A call that returned a status other than fmi2OK.
-    Status { model: String, call: String, status: i32 },
+    Status {
+        model: String,
+        call: String,
+        status: i32,
+    },
     /// fmi2Instantiate returned NULL (the FMU's log says why).
     Instantiate { model: String },
     /// A variable the FMU does not have.
@@ -47,9 +52,18 @@ pub enum Error {
 impl std::fmt::Display for Error {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            Error::Archive(s) | Error::Description(s) | Error::Binary(s) | Error::Argument(s) => f.write_str(s),
-            Error::Status { model, call, status } => write!(f, "{model}: {call} returned status {status}"),
-            Error::Instantiate { model } => write!(f, "{model}: fmi2Instantiate failed (the log above says why)"),
+            Error::Archive(s) | Error::Description(s) | Error::Binary(s) | Error::Argument(s) => {
+                f.write_str(s)
+            }
+            Error::Status {
+                model,
+                call,
+                status,
+            } => write!(f, "{model}: {call} returned status {status}"),
+            Error::Instantiate { model } => write!(
+                f,
+                "{model}: fmi2Instantiate failed (the log above says why)"
+            ),
             Error::NoVariable { model, name } => write!(f, "{model} has no variable {name}"),
         }
     }
@@ -69,7 +83,14 @@ pub type Result<T = (), E = Error> = std::result::Result<T, E>;
 
 extern "C" {
     /// `logger.c`: formats the message with its arguments and writes it to stderr.
-    fn timbertruck_sim_logger(env: fmi2ComponentEnvironment, instance: fmi2String, status: fmi2Status, category: fmi2String, message: fmi2String, ...);
+    fn timbertruck_sim_logger(
+        env: fmi2ComponentEnvironment,
+        instance: fmi2String,
+        status: fmi2Status,
+        category: fmi2String,
+        message: fmi2String,
+        ...
+    );
 }
 
 /// The callbacks every instance gets: the C logger, the FMU's own memory functions.
@@ -85,7 +106,15 @@ static CALLBACKS: Callbacks = Callbacks(fmi2CallbackFunctions {
 });
 
 type C = *mut c_void;
-type Instantiate = unsafe extern "C" fn(*const c_char, c_int, *const c_char, *const c_char, *const fmi2CallbackFunctions, c_int, c_int) -> C;
+type Instantiate = unsafe extern "C" fn(
+    *const c_char,
+    c_int,
+    *const c_char,
+    *const c_char,
+    *const fmi2CallbackFunctions,
+    c_int,
+    c_int,
+) -> C;
 type Setup = unsafe extern "C" fn(C, c_int, f64, f64, c_int, f64) -> c_int;
 type Simple = unsafe extern "C" fn(C) -> c_int;
 type Free = unsafe extern "C" fn(C);
@@ -157,7 +186,10 @@ pub struct Fmu {
 }
 
 fn attr(e: &quick_xml::events::BytesStart, name: &str) -> Option<String> {
-    e.attributes().flatten().find(|a| a.key.as_ref() == name).map(|a| a.value.to_string())
+    e.attributes()
+        .flatten()
+        .find(|a| a.key.as_ref() == name)
+        .map(|a| a.value.to_string())
 }
 
 /// Fails unless two arrays passed together to the FMU have the same length.
@@ -165,35 +197,49 @@ fn same_len(what: &str, vrs: usize, values: usize) -> Result {
     if vrs == values {
         Ok(())
     } else {
-        Err(Error::Argument(format!("{what}: {vrs} value references but {values} values")))
+        Err(Error::Argument(format!(
+            "{what}: {vrs} value references but {values} values"
+        )))
     }
 }
 
 impl Fmu {
     /// Extracts `path` into `dir` and loads its Co-Simulation binary.
     pub fn load(path: &Path, dir: &Path) -> Result<Fmu> {
-        let file = fs::File::open(path).map_err(|e| Error::Archive(format!("cannot open {}: {e}", path.display())))?;
-        let mut zip = zip::ZipArchive::new(file).map_err(|e| Error::Archive(format!("{} is not an FMU archive: {e}", path.display())))?;
-        zip.extract(dir).map_err(|e| Error::Archive(format!("cannot extract {}: {e}", path.display())))?;
+        let file = fs::File::open(path)
+            .map_err(|e| Error::Archive(format!("cannot open {}: {e}", path.display())))?;
+        let mut zip = zip::ZipArchive::new(file).map_err(|e| {
+            Error::Archive(format!("{} is not an FMU archive: {e}", path.display()))
+        })?;
+        zip.extract(dir)
+            .map_err(|e| Error::Archive(format!("cannot extract {}: {e}", path.display())))?;
         Fmu::open(path, dir, None)
     }
 
     /// Opens an FMU extracted into `dir` (`path`: the archive, for messages); `binary`: another
     /// build of its library instead of the one in `binaries/` (the bench's profiling build).
     pub fn open(path: &Path, dir: &Path, binary: Option<&Path>) -> Result<Fmu> {
-        let xml = fs::read_to_string(dir.join("modelDescription.xml")).map_err(|e| Error::Description(format!("{}: no modelDescription.xml: {e}", path.display())))?;
+        let xml = fs::read_to_string(dir.join("modelDescription.xml")).map_err(|e| {
+            Error::Description(format!("{}: no modelDescription.xml: {e}", path.display()))
+        })?;
         let (mut guid, mut id, mut variables) = (String::new(), String::new(), HashMap::new());
         let mut reader = Reader::from_str(&xml);
         let mut current: Option<(String, u32)> = None;
         loop {
-            match reader.read_event().map_err(|e| Error::Description(format!("{}: modelDescription.xml: {e}", path.display())))? {
+            match reader.read_event().map_err(|e| {
+                Error::Description(format!("{}: modelDescription.xml: {e}", path.display()))
+            })? {
                 Event::Eof => break,
                 Event::Start(e) | Event::Empty(e) => match e.name().as_ref() {
                     "fmiModelDescription" => guid = attr(&e, "guid").unwrap_or_default(),
                     "CoSimulation" => id = attr(&e, "modelIdentifier").unwrap_or_default(),
                     "ScalarVariable" => {
                         let name = attr(&e, "name").unwrap_or_default();
-                        let vr = attr(&e, "valueReference").and_then(|v| v.parse().ok()).ok_or_else(|| Error::Description(format!("{name}: no valueReference")))?;
+                        let vr = attr(&e, "valueReference")
+                            .and_then(|v| v.parse().ok())
+                            .ok_or_else(|| {
+                                Error::Description(format!("{name}: no valueReference"))
+                            })?;
                         current = Some((name, vr));
                     }
                     t @ ("Real" | "Integer" | "Boolean" | "String" | "Enumeration") => {
@@ -214,18 +260,34 @@ impl Fmu {
             }
         }
         if id.is_empty() {
-            return Err(Error::Description(format!("{}: the FMU has no Co-Simulation interface", path.display())));
+            return Err(Error::Description(format!(
+                "{}: the FMU has no Co-Simulation interface",
+                path.display()
+            )));
         }
-        let (platform, ext) = if cfg!(windows) { ("win64", "dll") } else if cfg!(target_os = "macos") { ("darwin64", "dylib") } else { ("linux64", "so") };
-        let bin = binary.map(Path::to_path_buf).unwrap_or_else(|| dir.join("binaries").join(platform).join(format!("{id}.{ext}")));
+        let (platform, ext) = if cfg!(windows) {
+            ("win64", "dll")
+        } else if cfg!(target_os = "macos") {
+            ("darwin64", "dylib")
+        } else {
+            ("linux64", "so")
+        };
+        let bin = binary.map(Path::to_path_buf).unwrap_or_else(|| {
+            dir.join("binaries")
+                .join(platform)
+                .join(format!("{id}.{ext}"))
+        });
         // SAFETY: loading an FMU's binary runs its initialisers, as every importer does.
-        let lib = unsafe { Library::new(&bin) }.map_err(|e| Error::Binary(format!("cannot load {}: {e}", bin.display())))?;
+        let lib = unsafe { Library::new(&bin) }
+            .map_err(|e| Error::Binary(format!("cannot load {}: {e}", bin.display())))?;
         // SAFETY: the symbols are the fmi2 functions, typed with the standard's signatures
         // (fmi2FunctionTypes.h); the pointers are used only while `lib` is loaded (Fmu owns both).
         let fns = unsafe {
             macro_rules! f {
                 ($n:literal) => {
-                    *lib.get($n).map_err(|e| Error::Binary(format!("{}: {e}", String::from_utf8_lossy($n))))?
+                    *lib.get($n).map_err(|e| {
+                        Error::Binary(format!("{}: {e}", String::from_utf8_lossy($n)))
+                    })?
                 };
             }
             Fns {
@@ -249,7 +311,9 @@ impl Fmu {
                 input_derivatives: f!(b"fmi2SetRealInputDerivatives"),
                 me: (|| {
                     Some(MeFns {
-                        enter_continuous_time_mode: *lib.get(b"fmi2EnterContinuousTimeMode").ok()?,
+                        enter_continuous_time_mode: *lib
+                            .get(b"fmi2EnterContinuousTimeMode")
+                            .ok()?,
                         new_discrete_states: *lib.get(b"fmi2NewDiscreteStates").ok()?,
                         set_time: *lib.get(b"fmi2SetTime").ok()?,
                         set_continuous_states: *lib.get(b"fmi2SetContinuousStates").ok()?,
@@ -259,8 +323,19 @@ impl Fmu {
             }
         };
         let res = fs::canonicalize(dir.join("resources")).unwrap_or_else(|_| dir.join("resources"));
-        let resources = CString::new(format!("file://{}", res.display().to_string().replace(' ', "%20"))).map_err(|e| Error::Archive(e.to_string()))?;
-        Ok(Fmu { _lib: lib, fns, guid, model_identifier: id, resources, variables })
+        let resources = CString::new(format!(
+            "file://{}",
+            res.display().to_string().replace(' ', "%20")
+        ))
+        .map_err(|e| Error::Archive(e.to_string()))?;
+        Ok(Fmu {
+            _lib: lib,
+            fns,
+            guid,
+            model_identifier: id,
+            resources,
+            variables,
+        })
     }
 
     /// The folder of the FMU's resources (extracted).
@@ -270,7 +345,13 @@ impl Fmu {
     }
 
     pub fn vr(&self, name: &str) -> Result<u32> {
-        self.variables.get(name).map(|v| v.0).ok_or_else(|| Error::NoVariable { model: self.model_identifier.clone(), name: name.to_string() })
+        self.variables
+            .get(name)
+            .map(|v| v.0)
+            .ok_or_else(|| Error::NoVariable {
+                model: self.model_identifier.clone(),
+                name: name.to_string(),
+            })
     }
 
     pub fn vrs<S: AsRef<str>>(&self, names: &[S]) -> Result<Vec<u32>> {
@@ -295,7 +376,10 @@ impl Fmu {
     /// interface types under one model identifier, as ours does).
     pub fn instantiate_model_exchange(&self, name: &str) -> Result<Instance<'_>> {
         if self.fns.me.is_none() {
-            return Err(Error::Binary(format!("{}: the binary has no Model Exchange functions", self.model_identifier)));
+            return Err(Error::Binary(format!(
+                "{}: the binary has no Model Exchange functions",
+                self.model_identifier
+            )));
         }
         self.instantiate_as(name, fmi2ModelExchange)
     }
@@ -306,11 +390,27 @@ impl Fmu {
         // SAFETY: arguments as the standard requires; the strings live until the call returns
         // (an FMU copies what it keeps); the callbacks are a static, as FMI 2.0 lets an FMU
         // keep their address.
-        let c = unsafe { (self.fns.instantiate)(n.as_ptr(), kind, g.as_ptr(), self.resources.as_ptr(), &CALLBACKS.0, 0, 0) };
+        let c = unsafe {
+            (self.fns.instantiate)(
+                n.as_ptr(),
+                kind,
+                g.as_ptr(),
+                self.resources.as_ptr(),
+                &CALLBACKS.0,
+                0,
+                0,
+            )
+        };
         if c.is_null() {
-            return Err(Error::Instantiate { model: self.model_identifier.clone() });
+            return Err(Error::Instantiate {
+                model: self.model_identifier.clone(),
+            });
         }
-        Ok(Instance { fmu: self, c, terminated: Cell::new(false) })
+        Ok(Instance {
+            fmu: self,
+            c,
+            terminated: Cell::new(false),
+        })
     }
 }
 
@@ -342,12 +442,23 @@ impl<'a> Instance<'a> {
         if status == 0 {
             Ok(())
         } else {
-            Err(Error::Status { model: self.fmu.model_identifier.clone(), call: what.to_string(), status })
+            Err(Error::Status {
+                model: self.fmu.model_identifier.clone(),
+                call: what.to_string(),
+                status,
+            })
         }
     }
 
     fn ty(&self, name: &str) -> Result<(u32, Type)> {
-        self.fmu.variables.get(name).copied().ok_or_else(|| Error::NoVariable { model: self.fmu.model_identifier.clone(), name: name.to_string() })
+        self.fmu
+            .variables
+            .get(name)
+            .copied()
+            .ok_or_else(|| Error::NoVariable {
+                model: self.fmu.model_identifier.clone(),
+                name: name.to_string(),
+            })
     }
 
     /// fmi2SetupExperiment from t = 0 (to `stop` if given: an FMU may size what it builds,
@@ -355,7 +466,16 @@ impl<'a> Instance<'a> {
     pub fn setup(&self, stop: Option<f64>) -> Result {
         // SAFETY (this and every call below): a live instance; arrays of the lengths passed,
         // checked by `same_len` where two arrays go together.
-        self.ok("fmi2SetupExperiment", unsafe { (self.fmu.fns.setup)(self.c, 0, 0.0, 0.0, stop.is_some() as c_int, stop.unwrap_or(0.0)) })
+        self.ok("fmi2SetupExperiment", unsafe {
+            (self.fmu.fns.setup)(
+                self.c,
+                0,
+                0.0,
+                0.0,
+                stop.is_some() as c_int,
+                stop.unwrap_or(0.0),
+            )
+        })
     }
 
     /// Sets named values: Real as they are, Integer rounded, Boolean as ≠ 0.
@@ -366,12 +486,20 @@ impl<'a> Instance<'a> {
                 Type::Real => unsafe { (self.fmu.fns.set_real)(self.c, &vr, 1, v) },
                 Type::Integer | Type::Enumeration => {
                     if v.fract() != 0.0 || !(i32::MIN as f64..=i32::MAX as f64).contains(v) {
-                        return Err(Error::Argument(format!("{name} = {v}: an Integer variable takes a whole number")));
+                        return Err(Error::Argument(format!(
+                            "{name} = {v}: an Integer variable takes a whole number"
+                        )));
                     }
                     unsafe { (self.fmu.fns.set_integer)(self.c, &vr, 1, &(*v as c_int)) }
                 }
-                Type::Boolean => unsafe { (self.fmu.fns.set_boolean)(self.c, &vr, 1, &((*v != 0.0) as c_int)) },
-                Type::String => return Err(Error::Argument(format!("{name}: a String variable is set with set_string"))),
+                Type::Boolean => unsafe {
+                    (self.fmu.fns.set_boolean)(self.c, &vr, 1, &((*v != 0.0) as c_int))
+                },
+                Type::String => {
+                    return Err(Error::Argument(format!(
+                        "{name}: a String variable is set with set_string"
+                    )))
+                }
             };
             self.ok(&format!("setting {name} = {v}"), s)?;
         }
@@ -380,17 +508,24 @@ impl<'a> Instance<'a> {
 
     pub fn set_string(&self, name: &str, value: &str) -> Result {
         let (vr, _) = self.ty(name)?;
-        let v = CString::new(value).map_err(|_| Error::Argument(format!("{name}: the value contains a NUL byte")))?;
+        let v = CString::new(value)
+            .map_err(|_| Error::Argument(format!("{name}: the value contains a NUL byte")))?;
         let p = v.as_ptr();
-        self.ok(&format!("setting {name} = {value:?}"), unsafe { (self.fmu.fns.set_string)(self.c, &vr, 1, &p) })
+        self.ok(&format!("setting {name} = {value:?}"), unsafe {
+            (self.fmu.fns.set_string)(self.c, &vr, 1, &p)
+        })
     }
 
     pub fn enter_initialization(&self) -> Result {
-        self.ok("fmi2EnterInitializationMode", unsafe { (self.fmu.fns.enter)(self.c) })
+        self.ok("fmi2EnterInitializationMode", unsafe {
+            (self.fmu.fns.enter)(self.c)
+        })
     }
 
     pub fn exit_initialization(&self) -> Result {
-        self.ok("fmi2ExitInitializationMode", unsafe { (self.fmu.fns.exit)(self.c) })
+        self.ok("fmi2ExitInitializationMode", unsafe {
+            (self.fmu.fns.exit)(self.c)
+        })
     }
 
     /// Sets up the experiment, sets `values` and initializes.
@@ -404,33 +539,45 @@ impl<'a> Instance<'a> {
     #[inline]
     pub fn get(&self, vrs: &[u32], out: &mut [f64]) -> Result {
         same_len("fmi2GetReal", vrs.len(), out.len())?;
-        self.ok("fmi2GetReal", unsafe { (self.fmu.fns.get_real)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) })
+        self.ok("fmi2GetReal", unsafe {
+            (self.fmu.fns.get_real)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr())
+        })
     }
 
     #[inline]
     pub fn set(&self, vrs: &[u32], values: &[f64]) -> Result {
         same_len("fmi2SetReal", vrs.len(), values.len())?;
-        self.ok("fmi2SetReal", unsafe { (self.fmu.fns.set_real)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) })
+        self.ok("fmi2SetReal", unsafe {
+            (self.fmu.fns.set_real)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr())
+        })
     }
 
     pub fn get_int(&self, vrs: &[u32], out: &mut [c_int]) -> Result {
         same_len("fmi2GetInteger", vrs.len(), out.len())?;
-        self.ok("fmi2GetInteger", unsafe { (self.fmu.fns.get_integer)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) })
+        self.ok("fmi2GetInteger", unsafe {
+            (self.fmu.fns.get_integer)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr())
+        })
     }
 
     pub fn get_bool(&self, vrs: &[u32], out: &mut [c_int]) -> Result {
         same_len("fmi2GetBoolean", vrs.len(), out.len())?;
-        self.ok("fmi2GetBoolean", unsafe { (self.fmu.fns.get_boolean)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) })
+        self.ok("fmi2GetBoolean", unsafe {
+            (self.fmu.fns.get_boolean)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr())
+        })
     }
 
     pub fn set_int(&self, vrs: &[u32], values: &[c_int]) -> Result {
         same_len("fmi2SetInteger", vrs.len(), values.len())?;
-        self.ok("fmi2SetInteger", unsafe { (self.fmu.fns.set_integer)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) })
+        self.ok("fmi2SetInteger", unsafe {
+            (self.fmu.fns.set_integer)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr())
+        })
     }
 
     pub fn set_bool(&self, vrs: &[u32], values: &[c_int]) -> Result {
         same_len("fmi2SetBoolean", vrs.len(), values.len())?;
-        self.ok("fmi2SetBoolean", unsafe { (self.fmu.fns.set_boolean)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) })
+        self.ok("fmi2SetBoolean", unsafe {
+            (self.fmu.fns.set_boolean)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr())
+        })
     }
 
     /// First-order input derivatives.
@@ -444,12 +591,22 @@ impl<'a> Instance<'a> {
             orders = vec![1; vrs.len()];
             &orders
         };
-        self.ok("fmi2SetRealInputDerivatives", unsafe { (self.fmu.fns.input_derivatives)(self.c, vrs.as_ptr(), vrs.len(), orders.as_ptr(), rates.as_ptr()) })
+        self.ok("fmi2SetRealInputDerivatives", unsafe {
+            (self.fmu.fns.input_derivatives)(
+                self.c,
+                vrs.as_ptr(),
+                vrs.len(),
+                orders.as_ptr(),
+                rates.as_ptr(),
+            )
+        })
     }
 
     #[inline]
     pub fn step(&self, t: f64, h: f64) -> Result {
-        self.ok("fmi2DoStep", unsafe { (self.fmu.fns.do_step)(self.c, t, h, 0) })
+        self.ok("fmi2DoStep", unsafe {
+            (self.fmu.fns.do_step)(self.c, t, h, 0)
+        })
     }
 
     pub fn terminate(&self) -> Result {
@@ -459,7 +616,9 @@ impl<'a> Instance<'a> {
 
     pub fn save(&self) -> Result<State<'_>> {
         let mut ptr = std::ptr::null_mut();
-        self.ok("fmi2GetFMUstate", unsafe { (self.fmu.fns.get_state)(self.c, &mut ptr) })?;
+        self.ok("fmi2GetFMUstate", unsafe {
+            (self.fmu.fns.get_state)(self.c, &mut ptr)
+        })?;
         Ok(State { ptr, owner: self })
     }
 
@@ -467,18 +626,28 @@ impl<'a> Instance<'a> {
         if std::ptr::eq(s.owner, self) {
             Ok(())
         } else {
-            Err(Error::Argument(format!("{}: an FMU state belongs to the instance that saved it", self.fmu.model_identifier)))
+            Err(Error::Argument(format!(
+                "{}: an FMU state belongs to the instance that saved it",
+                self.fmu.model_identifier
+            )))
         }
     }
 
     /// Saves into an existing state of this instance (the FMU overwrites it in place).
     pub fn save_into(&self, s: &mut State) -> Result {
         self.owns(s)?;
-        self.ok("fmi2GetFMUstate", unsafe { (self.fmu.fns.get_state)(self.c, &mut s.ptr) })
+        self.ok("fmi2GetFMUstate", unsafe {
+            (self.fmu.fns.get_state)(self.c, &mut s.ptr)
+        })
     }
 
     fn me(&self) -> Result<&MeFns> {
-        self.fmu.fns.me.as_ref().ok_or_else(|| Error::Binary(format!("{}: the binary has no Model Exchange functions", self.fmu.model_identifier)))
+        self.fmu.fns.me.as_ref().ok_or_else(|| {
+            Error::Binary(format!(
+                "{}: the binary has no Model Exchange functions",
+                self.fmu.model_identifier
+            ))
+        })
     }
 
     /// Model Exchange: fmi2NewDiscreteStates once (the event update after initialization),
@@ -486,8 +655,12 @@ impl<'a> Instance<'a> {
     pub fn enter_continuous_time(&self) -> Result {
         let me = self.me()?;
         let mut info = fmi2EventInfo::default();
-        self.ok("fmi2NewDiscreteStates", unsafe { (me.new_discrete_states)(self.c, &mut info) })?;
-        self.ok("fmi2EnterContinuousTimeMode", unsafe { (me.enter_continuous_time_mode)(self.c) })
+        self.ok("fmi2NewDiscreteStates", unsafe {
+            (me.new_discrete_states)(self.c, &mut info)
+        })?;
+        self.ok("fmi2EnterContinuousTimeMode", unsafe {
+            (me.enter_continuous_time_mode)(self.c)
+        })
     }
 
     #[inline]
@@ -497,17 +670,23 @@ impl<'a> Instance<'a> {
 
     #[inline]
     pub fn set_continuous_states(&self, x: &[f64]) -> Result {
-        self.ok("fmi2SetContinuousStates", unsafe { (self.me()?.set_continuous_states)(self.c, x.as_ptr(), x.len()) })
+        self.ok("fmi2SetContinuousStates", unsafe {
+            (self.me()?.set_continuous_states)(self.c, x.as_ptr(), x.len())
+        })
     }
 
     #[inline]
     pub fn get_derivatives(&self, out: &mut [f64]) -> Result {
-        self.ok("fmi2GetDerivatives", unsafe { (self.me()?.get_derivatives)(self.c, out.as_mut_ptr(), out.len()) })
+        self.ok("fmi2GetDerivatives", unsafe {
+            (self.me()?.get_derivatives)(self.c, out.as_mut_ptr(), out.len())
+        })
     }
 
     pub fn restore(&self, s: &State) -> Result {
         self.owns(s)?;
-        self.ok("fmi2SetFMUstate", unsafe { (self.fmu.fns.set_state)(self.c, s.ptr) })
+        self.ok("fmi2SetFMUstate", unsafe {
+            (self.fmu.fns.set_state)(self.c, s.ptr)
+        })
     }
 }
 
@@ -525,7 +704,15 @@ impl Drop for Instance<'_> {
 
 /// A fresh folder for extracting FMUs.
 pub fn scratch_dir(tag: &str) -> Result<PathBuf> {
-    let d = std::env::temp_dir().join(format!("timbertruck-{tag}-{}-{:?}", std::process::id(), std::thread::current().id()).replace(['(', ')'], ""));
-    fs::create_dir_all(&d).map_err(|e| Error::Argument(format!("cannot create {}: {e}", d.display())))?;
+    let d = std::env::temp_dir().join(
+        format!(
+            "timbertruck-{tag}-{}-{:?}",
+            std::process::id(),
+            std::thread::current().id()
+        )
+        .replace(['(', ')'], ""),
+    );
+    fs::create_dir_all(&d)
+        .map_err(|e| Error::Argument(format!("cannot create {}: {e}", d.display())))?;
     Ok(d)
 }

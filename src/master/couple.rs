@@ -26,17 +26,23 @@ use std::sync::Mutex;
 use std::time::Instant;
 
 use super::Result;
-use crate::importer::{scratch_dir, Fmu};
 use super::{cosimulate, Case, History, Scheme};
+use crate::importer::{scratch_dir, Fmu};
 
 fn pairs(part: &str, line: usize) -> Result<Vec<(String, String)>> {
     part.split_whitespace()
-        .map(|kv| kv.split_once('=').map(|(k, v)| (k.to_string(), v.to_string())).ok_or_else(|| format!("line {line}: '{kv}' is not name=value")))
+        .map(|kv| {
+            kv.split_once('=')
+                .map(|(k, v)| (k.to_string(), v.to_string()))
+                .ok_or_else(|| format!("line {line}: '{kv}' is not name=value"))
+        })
         .collect()
 }
 
 fn number(k: &str, v: &str, line: usize) -> Result<f64> {
-    let x: f64 = v.parse().map_err(|_| format!("line {line}: {k} = '{v}' is not a number"))?;
+    let x: f64 = v
+        .parse()
+        .map_err(|_| format!("line {line}: {k} = '{v}' is not a number"))?;
     if x.is_finite() {
         Ok(x)
     } else {
@@ -53,7 +59,10 @@ pub fn parse_cases(text: &str) -> Result<Vec<Case>> {
         }
         let parts: Vec<&str> = raw.split('|').collect();
         if parts.len() != 4 {
-            return Err(format!("line {line}: expected NAME | truck | bridge | run, got {} parts", parts.len()));
+            return Err(format!(
+                "line {line}: expected NAME | truck | bridge | run, got {} parts",
+                parts.len()
+            ));
         }
         let name = parts[0].trim().to_string();
         if name.is_empty() || name.contains(['/', '\\']) {
@@ -65,7 +74,10 @@ pub fn parse_cases(text: &str) -> Result<Vec<Case>> {
                 .map(|(k, v)| if v.starts_with('"') { Err(format!("line {line}: {k} = {v}: text values are for the bridge's String parameters")) } else { Ok((k.clone(), number(&k, &v, line)?)) })
                 .collect()
         };
-        let trucks = parts[1].split(';').map(values).collect::<Result<Vec<_>>>()?;
+        let trucks = parts[1]
+            .split(';')
+            .map(values)
+            .collect::<Result<Vec<_>>>()?;
         // The bridge's settings: numbers, and texts in double quotes (no spaces, | or ;).
         let (mut bridge, mut bridge_texts) = (Vec::new(), Vec::new());
         for (k, v) in pairs(parts[2], line)? {
@@ -74,7 +86,18 @@ pub fn parse_cases(text: &str) -> Result<Vec<Case>> {
                 None => bridge.push((k.clone(), number(&k, &v, line)?)),
             }
         }
-        let mut case = Case { name, trucks, bridge, bridge_texts, h: 1e-3, t_end: f64::NAN, scheme: Scheme::Iterated, window: None, tol: 1e-10, max_iter: 50 };
+        let mut case = Case {
+            name,
+            trucks,
+            bridge,
+            bridge_texts,
+            h: 1e-3,
+            t_end: f64::NAN,
+            scheme: Scheme::Iterated,
+            window: None,
+            tol: 1e-10,
+            max_iter: 50,
+        };
         let (mut from, mut to) = (None, None);
         for (k, v) in pairs(parts[3], line)? {
             match k.as_str() {
@@ -91,10 +114,16 @@ pub fn parse_cases(text: &str) -> Result<Vec<Case>> {
         case.window = match (from, to) {
             (Some(a), Some(b)) if a < b => Some((a, b)),
             (None, None) => None,
-            _ => return Err(format!("line {line}: stats_from and stats_to go together, stats_from < stats_to")),
+            _ => {
+                return Err(format!(
+                    "line {line}: stats_from and stats_to go together, stats_from < stats_to"
+                ))
+            }
         };
         if !(case.h > 0.0) || !(case.t_end > 0.0) || case.max_iter == 0 {
-            return Err(format!("line {line}: h and t_end must be > 0 and max_iter ≥ 1"));
+            return Err(format!(
+                "line {line}: h and t_end must be > 0 and max_iter ≥ 1"
+            ));
         }
         cases.push(case);
     }
@@ -120,7 +149,15 @@ fn write_stats(path: &Path, h: &History, trucks: usize, (from, to): (f64, f64)) 
     for k in 0..trucks {
         for i in 0..4 {
             csv += &match super::window_stats(h, k, i, from, to) {
-                Some(s) => format!("{},{},{:?},{:?},{:?},{:?}\n", k + 1, i + 1, s.max, s.min, s.dlc, s.t_off),
+                Some(s) => format!(
+                    "{},{},{:?},{:?},{:?},{:?}\n",
+                    k + 1,
+                    i + 1,
+                    s.max,
+                    s.min,
+                    s.dlc,
+                    s.t_off
+                ),
                 None => format!("{},{},,,,\n", k + 1, i + 1),
             };
         }
@@ -129,7 +166,14 @@ fn write_stats(path: &Path, h: &History, trucks: usize, (from, to): (f64, f64)) 
 }
 
 /// Runs `cases` on `jobs` threads; each thread loads the two FMUs once.
-pub fn run_cases(cases: &[Case], truck: &Path, bridge: &Path, out: &Path, jobs: usize, quiet: bool) -> Result<(f64, f64)> {
+pub fn run_cases(
+    cases: &[Case],
+    truck: &Path,
+    bridge: &Path,
+    out: &Path,
+    jobs: usize,
+    quiet: bool,
+) -> Result<(f64, f64)> {
     fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
     let next = AtomicUsize::new(0);
     let done = AtomicUsize::new(0);
@@ -142,14 +186,22 @@ pub fn run_cases(cases: &[Case], truck: &Path, bridge: &Path, out: &Path, jobs: 
             s.spawn(move || {
                 let work = || -> Result {
                     let dir = scratch_dir(&format!("couple{j}"))?;
-                    let (tf, bf) = (Fmu::load(truck, &dir.join("truck"))?, Fmu::load(bridge, &dir.join("bridge"))?);
+                    let (tf, bf) = (
+                        Fmu::load(truck, &dir.join("truck"))?,
+                        Fmu::load(bridge, &dir.join("bridge"))?,
+                    );
                     loop {
                         let k = next.fetch_add(1, Ordering::SeqCst);
                         let Some(case) = cases.get(k) else { break };
                         let h = cosimulate(&tf, &bf, case)?;
                         write_history(&out.join(format!("{}.bin", case.name)), &h)?;
                         if let Some(w) = case.window {
-                            write_stats(&out.join(format!("{}.stats.csv", case.name)), &h, case.trucks.len(), w)?;
+                            write_stats(
+                                &out.join(format!("{}.stats.csv", case.name)),
+                                &h,
+                                case.trucks.len(),
+                                w,
+                            )?;
                         }
                         *in_fmus.lock().expect("not poisoned") += h.fmu_step_seconds;
                         let n = done.fetch_add(1, Ordering::SeqCst) + 1;
@@ -173,7 +225,10 @@ pub fn run_cases(cases: &[Case], truck: &Path, bridge: &Path, out: &Path, jobs: 
     if let Some(e) = errors.first() {
         return Err(e.clone());
     }
-    Ok((t0.elapsed().as_secs_f64(), in_fmus.into_inner().expect("not poisoned")))
+    Ok((
+        t0.elapsed().as_secs_f64(),
+        in_fmus.into_inner().expect("not poisoned"),
+    ))
 }
 
 pub const HELP: &str = "timbertruck couple --cases FILE --truck-fmu T.fmu --bridge-fmu B.fmu --out DIR [--jobs N] [--quiet]
@@ -183,16 +238,33 @@ pub const HELP: &str = "timbertruck couple --cases FILE --truck-fmu T.fmu --brid
   (release archive, wheel)";
 
 pub fn cmd(args: &[String]) -> Result {
-    let (mut cases, mut truck, mut bridge, mut out, mut jobs, mut quiet) = (None, None, None, None, std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1), false);
+    let (mut cases, mut truck, mut bridge, mut out, mut jobs, mut quiet) = (
+        None,
+        None,
+        None,
+        None,
+        std::thread::available_parallelism()
+            .map(|n| n.get())
+            .unwrap_or(1),
+        false,
+    );
     let mut it = args.iter();
     while let Some(a) = it.next() {
-        let mut val = || it.next().cloned().ok_or_else(|| format!("{a} needs a value"));
+        let mut val = || {
+            it.next()
+                .cloned()
+                .ok_or_else(|| format!("{a} needs a value"))
+        };
         match a.as_str() {
             "--cases" => cases = Some(PathBuf::from(val()?)),
             "--truck-fmu" => truck = Some(PathBuf::from(val()?)),
             "--bridge-fmu" => bridge = Some(PathBuf::from(val()?)),
             "--out" => out = Some(PathBuf::from(val()?)),
-            "--jobs" => jobs = val()?.parse().map_err(|_| "--jobs takes a whole number".to_string())?,
+            "--jobs" => {
+                jobs = val()?
+                    .parse()
+                    .map_err(|_| "--jobs takes a whole number".to_string())?
+            }
             "--quiet" => quiet = true,
             o => return Err(format!("unknown option {o}\n{HELP}")),
         }
@@ -201,7 +273,8 @@ pub fn cmd(args: &[String]) -> Result {
     let (cases, out) = (need(cases, "--cases")?, need(out, "--out")?);
     let truck = super::bundle::fmu_or_bundled(truck, "--truck-fmu", super::bundle::TRUCK)?;
     let bridge = super::bundle::fmu_or_bundled(bridge, "--bridge-fmu", super::bundle::BRIDGE)?;
-    let text = fs::read_to_string(&cases).map_err(|e| format!("cannot read {}: {e}", cases.display()))?;
+    let text =
+        fs::read_to_string(&cases).map_err(|e| format!("cannot read {}: {e}", cases.display()))?;
     let list = parse_cases(&text)?;
     let (wall, in_fmus) = run_cases(&list, &truck, &bridge, &out, jobs, quiet)?;
     let steps: f64 = list.iter().map(|c| (c.t_end / c.h).round()).sum();
@@ -220,17 +293,42 @@ mod tests {
     fn case_lines_are_parsed_and_checked() {
         let c = parse_cases("# comment\na | Vx=20 tyre_liftoff=1 | L=10 n_modes=4 | h=0.002 t_end=1.5 scheme=jacobi\n").unwrap();
         assert_eq!(c.len(), 1);
-        assert_eq!(c[0].trucks, vec![vec![("Vx".into(), 20.0), ("tyre_liftoff".into(), 1.0)]]);
+        assert_eq!(
+            c[0].trucks,
+            vec![vec![("Vx".into(), 20.0), ("tyre_liftoff".into(), 1.0)]]
+        );
         let two = parse_cases("b | Vx=20 ; Vx=20 x_start=-30 | | t_end=1").unwrap();
         assert_eq!(two[0].trucks.len(), 2);
         assert_eq!(two[0].trucks[1][1], ("x_start".into(), -30.0));
-        assert_eq!((c[0].h, c[0].t_end, c[0].scheme), (0.002, 1.5, Scheme::Jacobi));
-        let m = parse_cases("m | Vx=20 | modes_file=\"/data/bridge.json\" x0=15 | t_end=1").unwrap();
-        assert_eq!((m[0].bridge_texts.clone(), m[0].bridge.clone()), (vec![("modes_file".into(), "/data/bridge.json".into())], vec![("x0".into(), 15.0)]));
-        assert!(parse_cases("m | road=\"x\" | | t_end=1").is_err(), "a text for the truck");
+        assert_eq!(
+            (c[0].h, c[0].t_end, c[0].scheme),
+            (0.002, 1.5, Scheme::Jacobi)
+        );
+        let m =
+            parse_cases("m | Vx=20 | modes_file=\"/data/bridge.json\" x0=15 | t_end=1").unwrap();
+        assert_eq!(
+            (m[0].bridge_texts.clone(), m[0].bridge.clone()),
+            (
+                vec![("modes_file".into(), "/data/bridge.json".into())],
+                vec![("x0".into(), 15.0)]
+            )
+        );
+        assert!(
+            parse_cases("m | road=\"x\" | | t_end=1").is_err(),
+            "a text for the truck"
+        );
         let w = parse_cases("c | | | t_end=1 stats_from=20 stats_to=30").unwrap();
         assert_eq!(w[0].window, Some((20.0, 30.0)));
-        for bad in ["a | | | t_end=1 stats_from=2", "a | | | t_end=1 stats_from=3 stats_to=2", "a | Vx=x | | t_end=1", "a | | | t_end=1 scheme=euler", "a | | |", "a/b | | | t_end=1", "a | | | t_end=1 foo=2", "a | Vx | | t_end=1"] {
+        for bad in [
+            "a | | | t_end=1 stats_from=2",
+            "a | | | t_end=1 stats_from=3 stats_to=2",
+            "a | Vx=x | | t_end=1",
+            "a | | | t_end=1 scheme=euler",
+            "a | | |",
+            "a/b | | | t_end=1",
+            "a | | | t_end=1 foo=2",
+            "a | Vx | | t_end=1",
+        ] {
             assert!(parse_cases(bad).is_err(), "{bad}");
         }
     }

@@ -38,7 +38,9 @@ impl Scheme {
             "jacobi" => Ok(Scheme::Jacobi),
             "gauss-seidel" => Ok(Scheme::GaussSeidel),
             "iterated" => Ok(Scheme::Iterated),
-            o => Err(format!("unknown scheme '{o}': jacobi, gauss-seidel or iterated")),
+            o => Err(format!(
+                "unknown scheme '{o}': jacobi, gauss-seidel or iterated"
+            )),
         }
     }
 }
@@ -74,9 +76,32 @@ pub struct Case {
 /// ([`crate::bridge::modes::ModalBridge::static_deflection`]), for a bridge with the beam's
 /// parameters (L, EI, x0) by the beam's closed form; NaN for any other bridge (and `w_out`
 /// NaN for a bridge without it).
-pub const COLUMNS: [&str; 6] = ["t", "w_mid", "w_mid_static", "w_out", "w_out_static", "iterations"];
-pub const TRUCK_COLUMNS: [&str; 16] =
-    ["F1", "F2", "F3", "F4", "x1", "x2", "x3", "x4", "contact1", "contact2", "contact3", "contact4", "F1_static", "F2_static", "F3_static", "F4_static"];
+pub const COLUMNS: [&str; 6] = [
+    "t",
+    "w_mid",
+    "w_mid_static",
+    "w_out",
+    "w_out_static",
+    "iterations",
+];
+pub const TRUCK_COLUMNS: [&str; 16] = [
+    "F1",
+    "F2",
+    "F3",
+    "F4",
+    "x1",
+    "x2",
+    "x3",
+    "x4",
+    "contact1",
+    "contact2",
+    "contact3",
+    "contact4",
+    "F1_static",
+    "F2_static",
+    "F3_static",
+    "F4_static",
+];
 
 pub struct History {
     /// Column names, in order (see [`COLUMNS`]).
@@ -103,7 +128,9 @@ pub fn column_names(n_trucks: usize) -> Vec<String> {
 }
 
 fn names(prefix: &str, from: usize) -> Vec<String> {
-    (from + 1..=from + 4).map(|i| format!("{prefix}{i}")).collect()
+    (from + 1..=from + 4)
+        .map(|i| format!("{prefix}{i}"))
+        .collect()
 }
 
 /// The value references of one truck and of its four loads on the bridge.
@@ -143,7 +170,8 @@ impl Fmus<'_> {
     fn step(&self, inst: &Instance, t: f64, h: f64) -> Result {
         let t0 = Instant::now();
         let r = inst.step(t, h);
-        self.in_steps.set(self.in_steps.get() + t0.elapsed().as_secs_f64());
+        self.in_steps
+            .set(self.in_steps.get() + t0.elapsed().as_secs_f64());
         Ok(r?)
     }
 
@@ -205,7 +233,14 @@ struct Iteration<'i> {
 impl<'i> Iteration<'i> {
     fn new(n_trucks: usize) -> Self {
         let v = || vec![0.0; 4 * n_trucks];
-        Iteration { states: None, w0: v(), guess: v(), w1: v(), r: v(), r_prev: v() }
+        Iteration {
+            states: None,
+            w0: v(),
+            guess: v(),
+            w1: v(),
+            r: v(),
+            r_prev: v(),
+        }
     }
 
     /// Saves every instance's state (into the states of the previous step, if any).
@@ -218,14 +253,23 @@ impl<'i> Iteration<'i> {
                 Ok(f.bridge.save_into(b)?)
             }
             None => {
-                self.states = Some((f.trucks.iter().map(|tr| tr.save()).collect::<crate::importer::Result<_>>()?, f.bridge.save()?));
+                self.states = Some((
+                    f.trucks
+                        .iter()
+                        .map(|tr| tr.save())
+                        .collect::<crate::importer::Result<_>>()?,
+                    f.bridge.save()?,
+                ));
                 Ok(())
             }
         }
     }
 
     fn restore(&self, f: &Fmus) -> Result {
-        let (ts, b) = self.states.as_ref().expect("saved before the first restore");
+        let (ts, b) = self
+            .states
+            .as_ref()
+            .expect("saved before the first restore");
         for (tr, st) in f.trucks.iter().zip(ts) {
             tr.restore(st)?;
         }
@@ -249,7 +293,13 @@ impl<'i> Iteration<'i> {
         let mut it = 0;
         loop {
             it += 1;
-            for (j, ((tr, w), s)) in f.trucks.iter().zip(&f.wires).zip(sig.iter_mut()).enumerate() {
+            for (j, ((tr, w), s)) in f
+                .trucks
+                .iter()
+                .zip(&f.wires)
+                .zip(sig.iter_mut())
+                .enumerate()
+            {
                 let (w0, guess) = (&self.w0[4 * j..4 * j + 4], &self.guess[4 * j..4 * j + 4]);
                 tr.set(&w.t_z, w0)?;
                 let rates: [f64; 4] = std::array::from_fn(|i| (guess[i] - w0[i]) / h);
@@ -259,7 +309,13 @@ impl<'i> Iteration<'i> {
                 tr.get(&w.t_x, &mut s.x)?;
                 // The bridge steps on the step's mean force at the mean position.
                 let b = &before[j];
-                let mean: [f64; 8] = std::array::from_fn(|i| if i < 4 { (b.f[i] + s.f[i]) / 2.0 } else { (b.x[i - 4] + s.x[i - 4]) / 2.0 });
+                let mean: [f64; 8] = std::array::from_fn(|i| {
+                    if i < 4 {
+                        (b.f[i] + s.f[i]) / 2.0
+                    } else {
+                        (b.x[i - 4] + s.x[i - 4]) / 2.0
+                    }
+                });
                 f.bridge.set(&w.b_fx, &mean)?;
             }
             f.step(&f.bridge, t, h)?;
@@ -314,8 +370,14 @@ impl StaticBridge {
     /// The bridge from its parameters after initialization: its modes file if one is set
     /// (relative names in the bridge FMU's resources, as the FMU reads them), else the beam of
     /// L, EI and x0 if it has them. Also the road coordinates of its middle and of x_out.
-    fn of(bridge: &Fmu, inst: &Instance, texts: &[(String, String)]) -> Result<Option<(StaticBridge, f64, f64)>> {
-        let Ok(vrs) = bridge.vr_array(["L", "EI", "x0"]) else { return Ok(None) };
+    fn of(
+        bridge: &Fmu,
+        inst: &Instance,
+        texts: &[(String, String)],
+    ) -> Result<Option<(StaticBridge, f64, f64)>> {
+        let Ok(vrs) = bridge.vr_array(["L", "EI", "x0"]) else {
+            return Ok(None);
+        };
         let mut v = [0.0; 3];
         inst.get(&vrs, &mut v)?;
         let x_out = match bridge.vr("x_out") {
@@ -326,17 +388,34 @@ impl StaticBridge {
             }
             Err(_) => -1.0,
         };
-        let file = texts.iter().rev().find(|(k, _)| k == "modes_file").map(|(_, v)| v.as_str()).filter(|f| !f.trim().is_empty());
+        let file = texts
+            .iter()
+            .rev()
+            .find(|(k, _)| k == "modes_file")
+            .map(|(_, v)| v.as_str())
+            .filter(|f| !f.trim().is_empty());
         let (sb, length) = match file {
             Some(f) => {
-                let path = crate::truck::road::resolve_profile_path(f, Some(&bridge.resource_dir()));
+                let path =
+                    crate::truck::road::resolve_profile_path(f, Some(&bridge.resource_dir()));
                 let m = crate::bridge::modes::ModalBridge::read(&path)?;
                 let length = m.length();
                 (StaticBridge::Modes(m, v[2]), length)
             }
-            None => (StaticBridge::Beam(crate::bridge::beam::Beam { span: v[0], ei: v[1], x0: v[2], ..crate::bridge::DEFAULT_BEAM }), v[0]),
+            None => (
+                StaticBridge::Beam(crate::bridge::beam::Beam {
+                    span: v[0],
+                    ei: v[1],
+                    x0: v[2],
+                    ..crate::bridge::DEFAULT_BEAM
+                }),
+                v[0],
+            ),
         };
-        let (mid, out) = (crate::bridge::section_position(v[2], length, -1.0), crate::bridge::section_position(v[2], length, x_out));
+        let (mid, out) = (
+            crate::bridge::section_position(v[2], length, -1.0),
+            crate::bridge::section_position(v[2], length, x_out),
+        );
         Ok(Some((sb, mid, out)))
     }
 
@@ -355,9 +434,24 @@ impl StaticBridge {
 /// Axle group `axle` (0..4) of truck `truck` (0-based): its force statistics (the FMU's
 /// definition, [`crate::truck::stats::summarise`]) over the communication points where it
 /// is between road coordinates `from` and `to`; None if it never is.
-pub fn window_stats(h: &History, truck: usize, axle: usize, from: f64, to: f64) -> Option<crate::truck::stats::Summary> {
-    let col = |name: &str| h.names.iter().position(|n| *n == format!("{name}{}@{}", axle + 1, truck + 1)).expect("a column of the history");
-    let st = h.names.iter().position(|n| *n == format!("F{}_static@{}", axle + 1, truck + 1)).expect("a column of the history");
+pub fn window_stats(
+    h: &History,
+    truck: usize,
+    axle: usize,
+    from: f64,
+    to: f64,
+) -> Option<crate::truck::stats::Summary> {
+    let col = |name: &str| {
+        h.names
+            .iter()
+            .position(|n| *n == format!("{name}{}@{}", axle + 1, truck + 1))
+            .expect("a column of the history")
+    };
+    let st = h
+        .names
+        .iter()
+        .position(|n| *n == format!("F{}_static@{}", axle + 1, truck + 1))
+        .expect("a column of the history");
     let (cf, cx, cc, nc) = (col("F"), col("x"), col("contact"), h.columns());
     let (mut t, mut f, mut c) = (Vec::new(), Vec::new(), Vec::new());
     for row in h.rows.chunks_exact(nc) {
@@ -393,7 +487,9 @@ pub fn cosimulate(truck: &Fmu, bridge: &Fmu, case: &Case) -> Result<History> {
     let b_mid = [bridge.vr("w_mid")?];
     let statics_vr = truck.vr_array(["F1_static", "F2_static", "F3_static", "F4_static"])?;
     let f = Fmus {
-        trucks: (0..n_trucks).map(|k| truck.instantiate(&format!("truck{}", k + 1))).collect::<crate::importer::Result<_>>()?,
+        trucks: (0..n_trucks)
+            .map(|k| truck.instantiate(&format!("truck{}", k + 1)))
+            .collect::<crate::importer::Result<_>>()?,
         bridge: bridge.instantiate("bridge")?,
         wires,
         in_steps: std::cell::Cell::new(0.0),
@@ -418,8 +514,15 @@ pub fn cosimulate(truck: &Fmu, bridge: &Fmu, case: &Case) -> Result<History> {
     let reference = StaticBridge::of(bridge, &f.bridge, &case.bridge_texts)?;
     // The static deflections at the middle and at x_out of every truck's static loads.
     let statics_at = |sig: &[Signals]| -> [f64; 2] {
-        let Some((b, mid, out)) = &reference else { return [f64::NAN; 2] };
-        [*mid, *out].map(|at| sig.iter().zip(&statics).map(|(s, st)| b.deflection(at, st, &s.x)).sum())
+        let Some((b, mid, out)) = &reference else {
+            return [f64::NAN; 2];
+        };
+        [*mid, *out].map(|at| {
+            sig.iter()
+                .zip(&statics)
+                .map(|(s, st)| b.deflection(at, st, &s.x))
+                .sum()
+        })
     };
     let b_out = bridge.vr("w_out").ok();
     let mut sig = vec![Signals::default(); n_trucks];
@@ -434,7 +537,11 @@ pub fn cosimulate(truck: &Fmu, bridge: &Fmu, case: &Case) -> Result<History> {
         }
         let [sm, so] = statics_at(sig);
         rows.extend_from_slice(&[k as f64 * case.h, mid[0], sm, out[0], so, it as f64]);
-        for ((s, st), (tr, w)) in sig.iter_mut().zip(&statics).zip(f.trucks.iter().zip(&f.wires)) {
+        for ((s, st), (tr, w)) in sig
+            .iter_mut()
+            .zip(&statics)
+            .zip(f.trucks.iter().zip(&f.wires))
+        {
             tr.get_bool(&w.t_c, &mut s.c)?;
             rows.extend_from_slice(&s.f);
             rows.extend_from_slice(&s.x);
@@ -455,5 +562,10 @@ pub fn cosimulate(truck: &Fmu, bridge: &Fmu, case: &Case) -> Result<History> {
         push(&mut rows, k + 1, it, &mut sig)?;
     }
     drop(iteration);
-    Ok(History { names, rows, fmu_step_seconds: f.in_steps.get(), steps: n })
+    Ok(History {
+        names,
+        rows,
+        fmu_step_seconds: f.in_steps.get(),
+        steps: n,
+    })
 }

@@ -11,9 +11,9 @@ use std::time::Instant;
 pub mod report;
 pub mod run;
 
+use crate::bridge::trafikverket_amplification;
 use crate::importer::{scratch_dir, Fmu, Instance};
 use crate::master::Result;
-use crate::bridge::trafikverket_amplification;
 use crate::truck::road::RoadKind;
 use crate::truck::stats::summarise;
 
@@ -23,7 +23,9 @@ const AXLES: [&str; 4] = ["truck front", "truck rear", "trailer front", "trailer
 fn script_suspension() -> Vec<(&'static str, f64)> {
     use crate::truck::ParamId::*;
     let p = crate::truck::Params::report_script();
-    [Csf, Dsf, Csr, Dsr, Csft, Dsft, Csrt, Dsrt].map(|id| (id.name(), p.get(id))).to_vec()
+    [Csf, Dsf, Csr, Dsr, Csft, Dsft, Csrt, Dsrt]
+        .map(|id| (id.name(), p.get(id)))
+        .to_vec()
 }
 
 /// Axle group offsets behind the vehicle front, m (the model's defaults).
@@ -59,7 +61,9 @@ impl Default for Options {
         Options {
             loads: LOADS.iter().map(|(n, f)| (n.to_string(), *f)).collect(),
             speeds: vec![5.0, 10.0, 15.0, 20.0, 25.0],
-            roads: [RoadKind::Bump, RoadKind::Step].map(|k| (k.name().to_string(), k)).to_vec(),
+            roads: [RoadKind::Bump, RoadKind::Step]
+                .map(|k| (k.name().to_string(), k))
+                .to_vec(),
             liftoff: vec![false, true],
             script_params: false,
             contact_length: 0.0,
@@ -79,7 +83,9 @@ impl Default for Options {
 /// The Python of the plots: the one the `timbertruck` launcher of the wheel runs in
 /// (TIMBERTRUCK_PYTHON), else the system's.
 fn default_python() -> PathBuf {
-    std::env::var_os("TIMBERTRUCK_PYTHON").map(PathBuf::from).unwrap_or_else(|| PathBuf::from(if cfg!(windows) { "python" } else { "python3" }))
+    std::env::var_os("TIMBERTRUCK_PYTHON")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(if cfg!(windows) { "python" } else { "python3" }))
 }
 
 pub const HELP: &str = "timbertruck study [--fmu TimberTruck.fmu] [options]
@@ -101,7 +107,12 @@ pub const HELP: &str = "timbertruck study [--fmu TimberTruck.fmu] [options]
   --histories [N]     also write cases/<case>.csv time histories, every N-th point (default 1)";
 
 fn parse_list<T>(v: &str, what: &str, f: impl Fn(&str) -> Option<T>) -> Result<Vec<T>> {
-    let items: Vec<T> = v.split(',').map(str::trim).filter(|s| !s.is_empty()).map(|s| f(s).ok_or_else(|| format!("{what}: '{s}' is not valid"))).collect::<Result<_>>()?;
+    let items: Vec<T> = v
+        .split(',')
+        .map(str::trim)
+        .filter(|s| !s.is_empty())
+        .map(|s| f(s).ok_or_else(|| format!("{what}: '{s}' is not valid")))
+        .collect::<Result<_>>()?;
     if items.is_empty() {
         return Err(format!("{what}: the list is empty"));
     }
@@ -132,22 +143,48 @@ pub fn parse(args: &[String]) -> Result<Options> {
             o.histories = Some(n);
             continue;
         }
-        let v = it.next().ok_or_else(|| format!("{a} needs a value\n{HELP}"))?;
-        let num = |what: &str| v.parse::<f64>().ok().filter(|x| x.is_finite()).ok_or_else(|| format!("{what} {v}: not a number"));
+        let v = it
+            .next()
+            .ok_or_else(|| format!("{a} needs a value\n{HELP}"))?;
+        let num = |what: &str| {
+            v.parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| format!("{what} {v}: not a number"))
+        };
         match a.as_str() {
             "--loads" => {
                 o.loads = parse_list(v, "--loads", |s| match s {
                     "full" => Some(("FullLoad".into(), 1.0)),
                     "half" => Some(("HalfLoad".into(), 0.5)),
                     "none" | "no" => Some(("NoLoad".into(), 0.0)),
-                    _ => s.parse::<f64>().ok().filter(|f| (0.0..=1.0).contains(f)).map(|f| (format!("Load{f}"), f)),
+                    _ => s
+                        .parse::<f64>()
+                        .ok()
+                        .filter(|f| (0.0..=1.0).contains(f))
+                        .map(|f| (format!("Load{f}"), f)),
                 })
                 .map_err(|e| format!("{e} (use full, half, none or a load fraction in [0, 1])"))?
             }
-            "--speeds" => o.speeds = parse_list(v, "--speeds", |s| s.parse::<f64>().ok().filter(|x| *x > 0.0 && x.is_finite())).map_err(|e| format!("{e} (speeds are m/s, > 0)"))?,
+            "--speeds" => {
+                o.speeds = parse_list(v, "--speeds", |s| {
+                    s.parse::<f64>().ok().filter(|x| *x > 0.0 && x.is_finite())
+                })
+                .map_err(|e| format!("{e} (speeds are m/s, > 0)"))?
+            }
             "--roads" => {
-                o.roads = parse_list(v, "--roads", |s| RoadKind::ALL.into_iter().find(|k| k.name() == s).map(|k| (k.name().to_string(), k)))
-                    .map_err(|e| format!("{e} (roads: {})", RoadKind::ALL.map(RoadKind::name).join(", ")))?
+                o.roads = parse_list(v, "--roads", |s| {
+                    RoadKind::ALL
+                        .into_iter()
+                        .find(|k| k.name() == s)
+                        .map(|k| (k.name().to_string(), k))
+                })
+                .map_err(|e| {
+                    format!(
+                        "{e} (roads: {})",
+                        RoadKind::ALL.map(RoadKind::name).join(", ")
+                    )
+                })?
             }
             "--liftoff" => {
                 o.liftoff = match v.as_str() {
@@ -164,10 +201,42 @@ pub fn parse(args: &[String]) -> Result<Options> {
                     _ => return Err(format!("--params {v}: use table2 or script")),
                 }
             }
-            "--contact-length" => o.contact_length = num("--contact-length").and_then(|x| if x >= 0.0 { Ok(x) } else { Err(format!("--contact-length {x}: must be >= 0")) })?,
-            "--span" => o.span = num("--span").and_then(|x| if x > 0.0 { Ok(x) } else { Err(format!("--span {x}: must be > 0")) })?,
-            "--duration" => o.duration = num("--duration").and_then(|x| if x > 0.0 { Ok(x) } else { Err(format!("--duration {x}: must be > 0")) })?,
-            "--step" => o.step = num("--step").and_then(|x| if x > 0.0 && x <= 0.1 { Ok(x) } else { Err(format!("--step {x}: must be in (0, 0.1] s")) })?,
+            "--contact-length" => {
+                o.contact_length = num("--contact-length").and_then(|x| {
+                    if x >= 0.0 {
+                        Ok(x)
+                    } else {
+                        Err(format!("--contact-length {x}: must be >= 0"))
+                    }
+                })?
+            }
+            "--span" => {
+                o.span = num("--span").and_then(|x| {
+                    if x > 0.0 {
+                        Ok(x)
+                    } else {
+                        Err(format!("--span {x}: must be > 0"))
+                    }
+                })?
+            }
+            "--duration" => {
+                o.duration = num("--duration").and_then(|x| {
+                    if x > 0.0 {
+                        Ok(x)
+                    } else {
+                        Err(format!("--duration {x}: must be > 0"))
+                    }
+                })?
+            }
+            "--step" => {
+                o.step = num("--step").and_then(|x| {
+                    if x > 0.0 && x <= 0.1 {
+                        Ok(x)
+                    } else {
+                        Err(format!("--step {x}: must be in (0, 0.1] s"))
+                    }
+                })?
+            }
             "--out" => o.out = PathBuf::from(v),
             "--profile-file" => o.profile_file = Some(v.clone()),
             "--fmu" => o.fmu = Some(PathBuf::from(v)),
@@ -215,7 +284,12 @@ pub fn settling_time(t: &[f64], f: &[f64]) -> f64 {
     let last = *f.last().unwrap_or(&0.0);
     let (lo, hi) = (last * 0.95, last * 1.05);
     let (lo, hi) = (lo.min(hi), lo.max(hi));
-    t.iter().zip(f).filter(|(_, &v)| v < lo || v > hi).map(|(&t, _)| t).last().unwrap_or(0.0)
+    t.iter()
+        .zip(f)
+        .filter(|(_, &v)| v < lo || v > hi)
+        .map(|(&t, _)| t)
+        .next_back()
+        .unwrap_or(0.0)
 }
 
 struct Case {
@@ -227,14 +301,20 @@ struct Case {
 
 impl Case {
     fn tag(&self) -> String {
-        format!("{}_V{:02}_{}_{}", self.load.0, self.speed.round() as i64, self.road.0, if self.liftoff { "liftoff" } else { "linear" })
+        format!(
+            "{}_V{:02}_{}_{}",
+            self.load.0,
+            self.speed.round() as i64,
+            self.road.0,
+            if self.liftoff { "liftoff" } else { "linear" }
+        )
     }
 }
 
 /// Columns of a case's time history (contact flags as 0/1).
 pub const HISTORY_COLUMNS: [&str; 23] = [
-    "time", "road1", "road2", "road3", "road4", "F1", "F2", "F3", "F4", "x1", "x2", "x3", "x4", "y", "phi1", "Y", "phi2", "w", "phi3", "contact1", "contact2", "contact3",
-    "contact4",
+    "time", "road1", "road2", "road3", "road4", "F1", "F2", "F3", "F4", "x1", "x2", "x3", "x4",
+    "y", "phi1", "Y", "phi2", "w", "phi3", "contact1", "contact2", "contact3", "contact4",
 ];
 
 /// The history as CSV, every `every`-th row (contact flags as true/false).
@@ -261,7 +341,13 @@ fn history_csv(rows: &[f64], every: usize) -> String {
 /// (the column names are in `columns.txt` beside it).
 fn history_bin(rows: &[f64]) -> Vec<u8> {
     let mut b = Vec::with_capacity(16 + 8 * rows.len());
-    for v in [(rows.len() / HISTORY_COLUMNS.len()) as f64, HISTORY_COLUMNS.len() as f64].iter().chain(rows) {
+    for v in [
+        (rows.len() / HISTORY_COLUMNS.len()) as f64,
+        HISTORY_COLUMNS.len() as f64,
+    ]
+    .iter()
+    .chain(rows)
+    {
         b.extend_from_slice(&v.to_le_bytes());
     }
     b
@@ -284,7 +370,11 @@ fn initialize(inst: &Instance, o: &Options, c: &Case) -> Result {
         ("tyre_liftoff".into(), c.liftoff as i32 as f64),
     ];
     if o.script_params {
-        values.extend(script_suspension().into_iter().map(|(n, v)| (n.to_string(), v)));
+        values.extend(
+            script_suspension()
+                .into_iter()
+                .map(|(n, v)| (n.to_string(), v)),
+        );
     }
     inst.set_values(&values)?;
     if let (RoadKind::File, Some(f)) = (c.road.1, &o.profile_file) {
@@ -308,14 +398,34 @@ fn disturbance_x(c: &Case) -> f64 {
 fn run_case(fmu: &Fmu, o: &Options, c: &Case) -> Result<(Vec<AxleResult>, Vec<f64>)> {
     let inst = fmu.instantiate(&c.tag())?;
     initialize(&inst, o, c)?;
-    let names = ["road1", "road2", "road3", "road4", "F1", "F2", "F3", "F4", "x1", "x2", "x3", "x4", "y", "phi1", "Y", "phi2", "w", "phi3"];
+    let names = [
+        "road1", "road2", "road3", "road4", "F1", "F2", "F3", "F4", "x1", "x2", "x3", "x4", "y",
+        "phi1", "Y", "phi2", "w", "phi3",
+    ];
     let vrs = fmu.vrs(&names)?;
     let cvr = fmu.vrs(&["contact1", "contact2", "contact3", "contact4"])?;
     let mut st = [0.0; 8];
-    inst.get(&fmu.vrs(&["F1_static", "F2_static", "F3_static", "F4_static", "F1_static_script", "F2_static_script", "F3_static_script", "F4_static_script"])?, &mut st)?;
+    inst.get(
+        &fmu.vrs(&[
+            "F1_static",
+            "F2_static",
+            "F3_static",
+            "F4_static",
+            "F1_static_script",
+            "F2_static_script",
+            "F3_static_script",
+            "F4_static_script",
+        ])?,
+        &mut st,
+    )?;
     let n = (o.duration / o.step).round() as usize;
     let mut rows: Vec<f64> = Vec::with_capacity((n + 1) * HISTORY_COLUMNS.len());
-    let (mut t, mut f, mut xs, mut contact) = (Vec::with_capacity(n + 1), vec![Vec::with_capacity(n + 1); 4], vec![Vec::with_capacity(n + 1); 4], vec![Vec::with_capacity(n + 1); 4]);
+    fn per_axle<T>(n: usize) -> Vec<Vec<T>> {
+        (0..4).map(|_| Vec::with_capacity(n)).collect()
+    }
+    let mut t: Vec<f64> = Vec::with_capacity(n + 1);
+    let (mut f, mut xs): (Vec<Vec<f64>>, Vec<Vec<f64>>) = (per_axle(n + 1), per_axle(n + 1));
+    let mut contact: Vec<Vec<bool>> = per_axle(n + 1);
     let mut v = vec![0.0; names.len()];
     let mut b = [0; 4];
     for k in 0..=n {
@@ -342,9 +452,18 @@ fn run_case(fmu: &Fmu, o: &Options, c: &Case) -> Result<(Vec<AxleResult>, Vec<f6
         let whole = summarise(&t, &f[i], &contact[i], st[i]);
         // DLC and time without contact once the axle has reached the disturbance: the
         // FMU's statistics (model::stats) over that window of the history.
-        let arrive = t.iter().position(|&tk| tk >= (x_dist + axle_offsets()[i]) / c.speed - 1e-12).unwrap_or(0).min(t.len() - 1);
+        let arrive = t
+            .iter()
+            .position(|&tk| tk >= (x_dist + axle_offsets()[i]) / c.speed - 1e-12)
+            .unwrap_or(0)
+            .min(t.len() - 1);
         let after = summarise(&t[arrive..], &f[i][arrive..], &contact[i][arrive..], st[i]);
-        let on_span = f[i].iter().zip(&xs[i]).filter(|(_, &x)| x >= x_dist && x <= x_dist + o.span).map(|(&v, _)| v).fold(f64::MIN, f64::max);
+        let on_span = f[i]
+            .iter()
+            .zip(&xs[i])
+            .filter(|(_, &x)| x >= x_dist && x <= x_dist + o.span)
+            .map(|(&v, _)| v)
+            .fold(f64::MIN, f64::max);
         out.push(AxleResult {
             static_eq: st[i],
             static_script: st[4 + i],
@@ -366,38 +485,84 @@ fn plot_data(o: &Options) -> PathBuf {
 }
 
 pub fn run(o: &Options) -> Result<Vec<CaseResult>> {
-    let path = crate::master::bundle::fmu_or_bundled(o.fmu.clone(), "--fmu", crate::master::bundle::TRUCK)?;
+    let path = crate::master::bundle::fmu_or_bundled(
+        o.fmu.clone(),
+        "--fmu",
+        crate::master::bundle::TRUCK,
+    )?;
     let dir = scratch_dir("study")?;
     let fmu = Fmu::load(&path, &dir)?;
     let cases: Vec<Case> = o
         .loads
         .iter()
-        .flat_map(|l| o.speeds.iter().flat_map(move |&v| o.roads.iter().flat_map(move |r| o.liftoff.iter().map(move |&lo| Case { load: l.clone(), speed: v, road: r.clone(), liftoff: lo }))))
+        .flat_map(|l| {
+            o.speeds.iter().flat_map(move |&v| {
+                o.roads.iter().flat_map(move |r| {
+                    o.liftoff.iter().map(move |&lo| Case {
+                        load: l.clone(),
+                        speed: v,
+                        road: r.clone(),
+                        liftoff: lo,
+                    })
+                })
+            })
+        })
         .collect();
     fs::create_dir_all(&o.out).map_err(|e| format!("cannot create {}: {e}", o.out.display()))?;
     if o.histories.is_some() {
-        fs::create_dir_all(o.out.join("cases")).map_err(|e| format!("cannot create {}: {e}", o.out.display()))?;
+        fs::create_dir_all(o.out.join("cases"))
+            .map_err(|e| format!("cannot create {}: {e}", o.out.display()))?;
     }
     if o.plots {
-        fs::create_dir_all(plot_data(o)).map_err(|e| format!("cannot create {}: {e}", plot_data(o).display()))?;
-        fs::write(plot_data(o).join("columns.txt"), HISTORY_COLUMNS.join("\n")).map_err(|e| e.to_string())?;
+        fs::create_dir_all(plot_data(o))
+            .map_err(|e| format!("cannot create {}: {e}", plot_data(o).display()))?;
+        fs::write(plot_data(o).join("columns.txt"), HISTORY_COLUMNS.join("\n"))
+            .map_err(|e| e.to_string())?;
     }
     let started = Instant::now();
     let mut results = Vec::new();
     for (k, c) in cases.iter().enumerate() {
         let done = (k * 30) / cases.len().max(1);
-        eprint!("\r[{}{}] {:3}/{} {:40}", "#".repeat(done), ".".repeat(30 - done), k + 1, cases.len(), c.tag());
+        eprint!(
+            "\r[{}{}] {:3}/{} {:40}",
+            "#".repeat(done),
+            ".".repeat(30 - done),
+            k + 1,
+            cases.len(),
+            c.tag()
+        );
         let _ = std::io::stderr().flush();
         let (r, rows) = run_case(&fmu, o, c).map_err(|e| format!("case {}: {e}", c.tag()))?;
         if let Some(every) = o.histories {
-            fs::write(o.out.join("cases").join(format!("{}.csv", c.tag())), history_csv(&rows, every)).map_err(|e| e.to_string())?;
+            fs::write(
+                o.out.join("cases").join(format!("{}.csv", c.tag())),
+                history_csv(&rows, every),
+            )
+            .map_err(|e| e.to_string())?;
         }
         if o.plots {
-            fs::write(plot_data(o).join(format!("{}.bin", c.tag())), history_bin(&rows)).map_err(|e| e.to_string())?;
+            fs::write(
+                plot_data(o).join(format!("{}.bin", c.tag())),
+                history_bin(&rows),
+            )
+            .map_err(|e| e.to_string())?;
         }
-        results.push(CaseResult { tag: c.tag(), load: c.load.0.clone(), speed: c.speed, road: c.road.0.clone(), liftoff: c.liftoff, axles: r });
+        results.push(CaseResult {
+            tag: c.tag(),
+            load: c.load.0.clone(),
+            speed: c.speed,
+            road: c.road.0.clone(),
+            liftoff: c.liftoff,
+            axles: r,
+        });
     }
-    eprintln!("\r[{}] {} cases in {:.2} s{:40}", "#".repeat(30), cases.len(), started.elapsed().as_secs_f64(), "");
+    eprintln!(
+        "\r[{}] {} cases in {:.2} s{:40}",
+        "#".repeat(30),
+        cases.len(),
+        started.elapsed().as_secs_f64(),
+        ""
+    );
     Ok(results)
 }
 
@@ -407,7 +572,15 @@ pub fn cmd(args: &[String]) -> Result {
     let mut summary = String::from(
         "case,load,speed_m_s,road,tyre,axle_group,static_equilibrium_N,static_script_formula_N,peak_N,min_N,amplification,settling_time_s,dlc,time_without_contact_s,peak_on_span_N\n",
     );
-    for CaseResult { tag, load, speed: v, road, liftoff: lo, axles } in &results {
+    for CaseResult {
+        tag,
+        load,
+        speed: v,
+        road,
+        liftoff: lo,
+        axles,
+    } in &results
+    {
         for (i, a) in axles.iter().enumerate() {
             let _ = writeln!(
                 summary,
@@ -433,11 +606,19 @@ pub fn cmd(args: &[String]) -> Result {
     }
     let md = report(&o, &results, &plots);
     fs::write(o.out.join("report.md"), &md).map_err(|e| e.to_string())?;
-    fs::write(o.out.join("report.html"), report::html_page("TimberTruck study", &md)).map_err(|e| e.to_string())?;
+    fs::write(
+        o.out.join("report.html"),
+        report::html_page("TimberTruck study", &md),
+    )
+    .map_err(|e| e.to_string())?;
     println!(
         "wrote {} (summary.csv, report.md, report.html{}, {} plots)",
         o.out.display(),
-        if o.histories.is_some() { ", cases/*.csv" } else { "" },
+        if o.histories.is_some() {
+            ", cases/*.csv"
+        } else {
+            ""
+        },
         plots.len()
     );
     Ok(())
@@ -452,7 +633,12 @@ const PLOTS_EXTRA_MISSING: i32 = 3;
 /// written without them, and the message says what to install; a failure of the plotting
 /// itself is an error.
 fn draw_plots(o: &Options) -> Result<Vec<String>> {
-    let out = std::process::Command::new(&o.python).args(["-m", "timbertruck.plots"]).arg(&o.out).arg(o.span.to_string()).arg(plot_data(o)).output();
+    let out = std::process::Command::new(&o.python)
+        .args(["-m", "timbertruck.plots"])
+        .arg(&o.out)
+        .arg(o.span.to_string())
+        .arg(plot_data(o))
+        .output();
     fs::remove_dir_all(plot_data(o)).ok();
     let skip = |why: String| {
         eprintln!("plots skipped: {why}; they need the timbertruck Python package with its plots extra (pip install \"timbertruck[plots]\"; --python names that Python, --no-plots skips the plots)");
@@ -472,15 +658,27 @@ fn draw_plots(o: &Options) -> Result<Vec<String>> {
     if !out.status.success() {
         return Err(format!("plotting failed: {stderr}"));
     }
-    Ok(String::from_utf8_lossy(&out.stdout).lines().map(str::to_string).collect())
+    Ok(String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .map(str::to_string)
+        .collect())
 }
 
 fn report(o: &Options, results: &[CaseResult], plots: &[String]) -> String {
     let mut r = String::new();
-    let _ = writeln!(r, "# TimberTruck study: load × speed × road through the FMU\n");
+    let _ = writeln!(
+        r,
+        "# TimberTruck study: load × speed × road through the FMU\n"
+    );
     // What an engineer asks first: the largest amplification per load and road, and where.
-    let _ = writeln!(r, "## Largest amplification (peak / static contact force)\n");
-    let _ = writeln!(r, "| load | road | tyre | largest amplification | axle group | speed m/s | peak kN |");
+    let _ = writeln!(
+        r,
+        "## Largest amplification (peak / static contact force)\n"
+    );
+    let _ = writeln!(
+        r,
+        "| load | road | tyre | largest amplification | axle group | speed m/s | peak kN |"
+    );
     let _ = writeln!(r, "|---|---|---|---|---|---|---|");
     for (load, _) in &o.loads {
         for (road, _) in &o.roads {
@@ -488,17 +686,31 @@ fn report(o: &Options, results: &[CaseResult], plots: &[String]) -> String {
                 let worst = results
                     .iter()
                     .filter(|x| &x.load == load && &x.road == road && x.liftoff == lo)
-                    .flat_map(|x| x.axles.iter().enumerate().map(move |(i, a)| (x.speed, i, a)))
+                    .flat_map(|x| {
+                        x.axles
+                            .iter()
+                            .enumerate()
+                            .map(move |(i, a)| (x.speed, i, a))
+                    })
                     .max_by(|a, b| a.2.amplification.total_cmp(&b.2.amplification));
                 if let Some((v, i, a)) = worst {
                     let tyre = if lo { "lift-off" } else { "linear" };
-                    let _ = writeln!(r, "| {load} | {road} | {tyre} | **{:.3}** | {} | {v} | {:.1} |", a.amplification, AXLES[i], a.peak / 1e3);
+                    let _ = writeln!(
+                        r,
+                        "| {load} | {road} | {tyre} | **{:.3}** | {} | {v} | {:.1} |",
+                        a.amplification,
+                        AXLES[i],
+                        a.peak / 1e3
+                    );
                 }
             }
         }
     }
     let _ = writeln!(r);
-    let shown: Vec<&String> = plots.iter().filter(|p| p.contains("AF_vs_speed_")).collect();
+    let shown: Vec<&String> = plots
+        .iter()
+        .filter(|p| p.contains("AF_vs_speed_"))
+        .collect();
     for p in &shown {
         let _ = writeln!(r, "![{p}](plots/{p})\n");
     }
@@ -516,29 +728,59 @@ fn report(o: &Options, results: &[CaseResult], plots: &[String]) -> String {
         o.contact_length,
         o.span
     );
-    let _ = writeln!(r, "\n## Dynamic amplification for bridges (Trafikverket eq. 8-1, report eqs. 1-3)\n");
+    let _ = writeln!(
+        r,
+        "\n## Dynamic amplification for bridges (Trafikverket eq. 8-1, report eqs. 1-3)\n"
+    );
     let lm = (8.0 + 10.0 + 8.0) / 3.0;
     let l = 1.3 * lm;
     let _ = writeln!(r, "D = (180 + 8(v − 10)) / (20 + L) %, v in km/h; the report's bridge: l_m = (8 + 10 + 8)/3 = {lm:.3} m, L = 1.3·l_m = {l:.3} m.");
     let _ = writeln!(r, "For v = 80 km/h: D = 740 / {:.3} = {:.2} % (the report prints the denominator, 31.267, as the result).\n", 20.0 + l, 100.0 * trafikverket_amplification(80.0 / 3.6, l));
     let _ = writeln!(r, "| V m/s | km/h | D % |\n|---|---|---|");
     for v in &o.speeds {
-        let _ = writeln!(r, "| {v} | {:.0} | {:.2} |", v * 3.6, 100.0 * trafikverket_amplification(*v, l));
+        let _ = writeln!(
+            r,
+            "| {v} | {:.0} | {:.2} |",
+            v * 3.6,
+            100.0 * trafikverket_amplification(*v, l)
+        );
     }
     if !plots.is_empty() {
         let _ = writeln!(r, "\n## More plots\n");
-        for p in plots.iter().filter(|p| p.contains("_vs_speed_") && !p.contains("AF_vs_speed_") || p.ends_with("_span.png")) {
+        for p in plots.iter().filter(|p| {
+            p.contains("_vs_speed_") && !p.contains("AF_vs_speed_") || p.ends_with("_span.png")
+        }) {
             let _ = writeln!(r, "![{p}](plots/{p})\n");
         }
         let _ = writeln!(r, "Forces of every case: `plots/<case>_forces.png`.");
     }
-    let _ = writeln!(r, "\n## Every case: amplification (peak / static), linear tyre vs lift-off\n");
+    let _ = writeln!(
+        r,
+        "\n## Every case: amplification (peak / static), linear tyre vs lift-off\n"
+    );
     let _ = writeln!(r, "| load | road | V m/s | axle group | static kN | peak kN (linear) | AF linear | peak kN (lift-off) | AF lift-off | min kN linear | airborne s |");
     let _ = writeln!(r, "|---|---|---|---|---|---|---|---|---|---|---|");
-    for CaseResult { load, speed: v, road, axles, .. } in results.iter().filter(|x| !x.liftoff) {
-        let other = results.iter().find(|y| y.liftoff && &y.load == load && y.speed == *v && &y.road == road);
+    for CaseResult {
+        load,
+        speed: v,
+        road,
+        axles,
+        ..
+    } in results.iter().filter(|x| !x.liftoff)
+    {
+        let other = results
+            .iter()
+            .find(|y| y.liftoff && &y.load == load && y.speed == *v && &y.road == road);
         for (i, a) in axles.iter().enumerate() {
-            let (p2, af2, air) = other.map(|y| (format!("{:.1}", y.axles[i].peak / 1e3), format!("{:.3}", y.axles[i].amplification), format!("{:.3}", y.axles[i].airborne))).unwrap_or_default();
+            let (p2, af2, air) = other
+                .map(|y| {
+                    (
+                        format!("{:.1}", y.axles[i].peak / 1e3),
+                        format!("{:.3}", y.axles[i].amplification),
+                        format!("{:.3}", y.axles[i].airborne),
+                    )
+                })
+                .unwrap_or_default();
             let _ = writeln!(
                 r,
                 "| {load} | {road} | {v} | {} | {:.1} | {:.1} | {:.3} | {p2} | {af2} | {:.1} | {air} |",
@@ -572,7 +814,15 @@ mod tests {
         assert!(a(&["--loads", "2"]).unwrap_err().contains("'2'"));
         assert!(a(&["--liftoff", "maybe"]).is_err());
         assert!(a(&["--span"]).is_err());
-        let o = a(&["--loads", "full,none", "--speeds", "5,25", "--roads", "bump,iso"]).unwrap();
+        let o = a(&[
+            "--loads",
+            "full,none",
+            "--speeds",
+            "5,25",
+            "--roads",
+            "bump,iso",
+        ])
+        .unwrap();
         assert_eq!((o.loads.len(), o.speeds.len(), o.roads.len()), (2, 2, 2));
     }
 }

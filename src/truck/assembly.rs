@@ -3,8 +3,8 @@
 
 use nalgebra::{SMatrix, SVector};
 
-use super::elements::{body_elements, coord, tyre_elements, Element};
 pub use super::elements::NQ;
+use super::elements::{body_elements, coord, tyre_elements, Element};
 use super::params::Params;
 
 /// Number of states, `[q; q̇]`.
@@ -103,13 +103,18 @@ impl Assembly {
     pub fn state_space(&self) -> StateSpace {
         let minv = Mat10::from_diagonal(&self.mass.map(|m| 1.0 / m));
         let mut a = Mat20::zeros();
-        a.fixed_view_mut::<NQ, NQ>(0, NQ).copy_from(&Mat10::identity());
-        a.fixed_view_mut::<NQ, NQ>(NQ, 0).copy_from(&(-minv * self.stiffness));
-        a.fixed_view_mut::<NQ, NQ>(NQ, NQ).copy_from(&(-minv * self.damping));
+        a.fixed_view_mut::<NQ, NQ>(0, NQ)
+            .copy_from(&Mat10::identity());
+        a.fixed_view_mut::<NQ, NQ>(NQ, 0)
+            .copy_from(&(-minv * self.stiffness));
+        a.fixed_view_mut::<NQ, NQ>(NQ, NQ)
+            .copy_from(&(-minv * self.damping));
         let mut b = Mat20x4::zeros();
-        b.fixed_view_mut::<NQ, NU>(NQ, 0).copy_from(&(minv * self.road_stiffness));
+        b.fixed_view_mut::<NQ, NU>(NQ, 0)
+            .copy_from(&(minv * self.road_stiffness));
         let mut e = Mat20x4::zeros();
-        e.fixed_view_mut::<NQ, NU>(NQ, 0).copy_from(&(minv * self.road_damping));
+        e.fixed_view_mut::<NQ, NU>(NQ, 0)
+            .copy_from(&(minv * self.road_damping));
         StateSpace { a, b, e }
     }
 }
@@ -124,7 +129,8 @@ mod tests {
     fn script_minus_k(p: &Params) -> Mat10 {
         let (Csf, Csr, Csd, Cwf, Cwr) = (p.Csf, p.Csr, p.Csd, p.Cwf, p.Cwr);
         let (Csft, Csrt, Cwtf, Cwtr) = (p.Csft, p.Csrt, p.Cwtf, p.Cwtr);
-        let (lf, lr, lft, lrt, a1, a2, lfd, lrd) = (p.lf, p.lr, p.lft, p.lrt, p.a1, p.a2, p.lfd, p.lrd);
+        let (lf, lr, lft, lrt, a1, a2, lfd, lrd) =
+            (p.lf, p.lr, p.lft, p.lrt, p.a1, p.a2, p.lfd, p.lrd);
         #[rustfmt::skip]
         let rows: [[f64; 10]; 10] = [
             [-(Csf+Csr+Csd), Csf, Csr, -Csr*lr+Csf*lf-Csd*a1, 0., 0., 0., 0., Csd, -Csd*lfd],
@@ -145,7 +151,8 @@ mod tests {
     #[allow(non_snake_case)]
     fn script_minus_c(p: &Params) -> Mat10 {
         let (Dsf, Dsr, Dsd, Dsft, Dsrt) = (p.Dsf, p.Dsr, p.Dsd, p.Dsft, p.Dsrt);
-        let (lf, lr, lft, lrt, a1, a2, lfd, lrd) = (p.lf, p.lr, p.lft, p.lrt, p.a1, p.a2, p.lfd, p.lrd);
+        let (lf, lr, lft, lrt, a1, a2, lfd, lrd) =
+            (p.lf, p.lr, p.lft, p.lrt, p.a1, p.a2, p.lfd, p.lrd);
         #[rustfmt::skip]
         let rows: [[f64; 10]; 10] = [
             [-(Dsf+Dsr+Dsd), Dsf, Dsr, -Dsr*lr+Dsf*lf-Dsd*a1, 0., 0., 0., 0., Dsd, -Dsd*lfd],
@@ -166,7 +173,10 @@ mod tests {
         let mut v = Vec::new();
         for base in [Params::default(), Params::report_script()] {
             for lf in [1.0, 0.5, 0.0] {
-                v.push(Params { load_fraction: lf, ..base.clone() });
+                v.push(Params {
+                    load_fraction: lf,
+                    ..base.clone()
+                });
             }
         }
         v
@@ -190,7 +200,9 @@ mod tests {
         for p in cases() {
             let asm = assemble(&p, [true; 4]);
             let d = p.derived();
-            let expect = [d.m_c, p.m_uf, p.m_ur, d.Iy, d.m_ct, p.m_uft, p.m_urt, d.Iyt, p.m_d, d.Iyd];
+            let expect = [
+                d.m_c, p.m_uf, p.m_ur, d.Iy, d.m_ct, p.m_uft, p.m_urt, d.Iyt, p.m_d, d.Iyd,
+            ];
             assert_eq!(asm.mass.as_slice(), &expect);
             // Script B (lines 180-199): rows 12, 13, 16, 17 (1-based) carry Cw/m_u.
             let ss = asm.state_space();

@@ -84,6 +84,9 @@ mod tests {
         assert_eq!(s.toggled(ContactSet::only(2)), ContactSet::ALL);
         assert_eq!(ContactSet::ALL.toggled(ContactSet::ALL), ContactSet::NONE);
         assert!(ContactSet::from_bits(16).is_none() && ContactSet::all_sets().count() == 16);
-        assert_eq!(ContactSet::only(0).union(ContactSet::only(3)).bits(), 0b1001);
+        assert_eq!(
+            ContactSet::only(0).union(ContactSet::only(3)).bits(),
+            0b1001
+        );
     }
 }

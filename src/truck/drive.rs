@@ -1,15 +1,15 @@
 //! Driving along a road: [`RoadInput`], the road under each axle group as a function of time
-//! (the state space's input u(t)); [`advance`], sub-stepping so that the result does not depend
+//! (the state space's input u(t)); [`Drive::step`], sub-stepping so that the result does not depend
 //! on the communication step, under a [`ContactLaw`]: the report's linear tyre, or unilateral
 //! contact with located lift-off and landing events.
 
 use super::assembly::{Vec20, Vec4};
+use super::contact::ContactSet;
 use super::modal_step::Modal;
 use super::params::{Params, Settings};
 use super::road::{self, Profile, RoadKind};
 use super::stats::ForceStats;
-use super::contact::ContactSet;
-use super::truck::Truck;
+use super::vehicle::Truck;
 use super::ModelError;
 
 /// Spacing along the road of the nodes between which the built-in road is interpolated
@@ -74,22 +74,51 @@ pub const HORIZON: f64 = 600.0;
 impl RoadInput {
     /// The road of the parameters and settings, for an experiment from `start_time` (to
     /// `stop_time`, if given); `resource_dir`: where a profile file's name is looked up.
-    pub fn from_settings(p: &Params, st: &Settings, start_time: f64, stop_time: Option<f64>, resource_dir: Option<&std::path::Path>) -> Result<RoadInput, String> {
-        let kind = RoadKind::from_code(st.road_profile).ok_or_else(|| format!("road_profile = {} is not a road", st.road_profile))?;
+    pub fn from_settings(
+        p: &Params,
+        st: &Settings,
+        start_time: f64,
+        stop_time: Option<f64>,
+        resource_dir: Option<&std::path::Path>,
+    ) -> Result<RoadInput, String> {
+        let kind = RoadKind::from_code(st.road_profile)
+            .ok_or_else(|| format!("road_profile = {} is not a road", st.road_profile))?;
         let profile = match kind {
             RoadKind::Flat => Profile::Flat,
-            RoadKind::Bump => Profile::Bump { x: p.bump_x, width: p.bump_width, height: p.bump_height },
-            RoadKind::Step => Profile::Step { x: p.step_x, height: p.step_height },
-            RoadKind::Plank => Profile::Plank { x: p.plank_x, width: p.plank_width, height: p.plank_height },
-            RoadKind::Sine => Profile::Sine { wavelength: p.sine_wavelength, amplitude: p.sine_amplitude },
+            RoadKind::Bump => Profile::Bump {
+                x: p.bump_x,
+                width: p.bump_width,
+                height: p.bump_height,
+            },
+            RoadKind::Step => Profile::Step {
+                x: p.step_x,
+                height: p.step_height,
+            },
+            RoadKind::Plank => Profile::Plank {
+                x: p.plank_x,
+                width: p.plank_width,
+                height: p.plank_height,
+            },
+            RoadKind::Sine => Profile::Sine {
+                wavelength: p.sine_wavelength,
+                amplitude: p.sine_amplitude,
+            },
             // The class, the seed and the road coordinate alone define it (nothing of the run);
             // it is built over the run: from behind the last axle to ahead of the front at the
             // stop time (HORIZON without one).
             RoadKind::Iso8608 => {
-                let duration = stop_time.map(|s| s - start_time).unwrap_or(HORIZON).max(0.0);
+                let duration = stop_time
+                    .map(|s| s - start_time)
+                    .unwrap_or(HORIZON)
+                    .max(0.0);
                 let from = p.x_start - p.s4 - p.contact_length - 1.0;
                 let to = p.x_start + p.Vx * duration + p.contact_length + 1.0;
-                Profile::Iso(road::iso8608(st.iso_class as u32, st.road_seed as u32 as u64, from, to)?)
+                Profile::Iso(road::iso8608(
+                    st.iso_class as u32,
+                    st.road_seed as u32 as u64,
+                    from,
+                    to,
+                )?)
             }
             RoadKind::File => {
                 let path = road::resolve_profile_path(&st.profile_file, resource_dir);
@@ -103,7 +132,11 @@ impl RoadInput {
             x_start: p.x_start,
             t0: start_time,
             offsets: p.axle_offsets(),
-            node_dx: if kind == RoadKind::Iso8608 { ISO_NODE_DX } else { ROAD_DX },
+            node_dx: if kind == RoadKind::Iso8608 {
+                ISO_NODE_DX
+            } else {
+                ROAD_DX
+            },
         })
     }
 
@@ -160,12 +193,18 @@ impl RoadInput {
     /// plank edges, the ends of a bump): the two road nodes around each such point, so that a
     /// Model Exchange solver stops there instead of integrating across it. Sorted, distinct.
     pub fn time_events(&self, until: f64) -> Vec<f64> {
-        let Some(dt) = self.node_dt() else { return Vec::new() };
+        let Some(dt) = self.node_dt() else {
+            return Vec::new();
+        };
         let half = 0.5 * self.contact_length;
         let mut out = Vec::new();
         for b in self.profile.breakpoints() {
             // An enveloping tyre sees a breakpoint from half a contact length ahead to behind.
-            let seen: &[f64] = if half > 0.0 { &[b - half, b + half] } else { &[b] };
+            let seen: &[f64] = if half > 0.0 {
+                &[b - half, b + half]
+            } else {
+                &[b]
+            };
             for &xb in seen {
                 for &s in &self.offsets {
                     // The node interval that holds the breakpoint; a breakpoint on a node (to
@@ -210,7 +249,10 @@ impl RoadInput {
                 if tk >= end - 1e-12 * dt {
                     break;
                 }
-                if tk > t + 1e-12 * dt && (self.kinked(tk) || (on_nodes && (tk + dt).min(end) - last > EVENT_DT * (1.0 + 1e-9))) {
+                if tk > t + 1e-12 * dt
+                    && (self.kinked(tk)
+                        || (on_nodes && (tk + dt).min(end) - last > EVENT_DT * (1.0 + 1e-9)))
+                {
                     if !on_nodes {
                         // The first kink: from here on the step follows the nodes; start again
                         // from the step's beginning so that the nodes before it keep the
@@ -243,11 +285,19 @@ impl RoadInput {
         let mut out = Vec4::zeros();
         if self.node_dt().is_none() {
             // No road to follow (flat, or standing still): the heights at t hold.
-            return Some(if self.profile.is_flat() { out } else { self.road(t) });
+            return Some(if self.profile.is_flat() {
+                out
+            } else {
+                self.road(t)
+            });
         }
         for i in 0..4 {
             let (a, b) = (self.position(t, i), self.position(t + h, i));
-            out[i] = self.profile.level(a.min(b) - self.node_dx, a.max(b) + self.node_dx, self.contact_length)?;
+            out[i] = self.profile.level(
+                a.min(b) - self.node_dx,
+                a.max(b) + self.node_dx,
+                self.contact_length,
+            )?;
         }
         Some(out)
     }
@@ -258,7 +308,9 @@ impl RoadInput {
     fn kinked(&self, tk: f64) -> bool {
         (0..4).any(|i| {
             let x = self.position(tk, i);
-            !self.profile.straight(x - self.node_dx, x + self.node_dx, self.contact_length)
+            !self
+                .profile
+                .straight(x - self.node_dx, x + self.node_dx, self.contact_length)
         })
     }
 }
@@ -266,7 +318,15 @@ impl RoadInput {
 /// Event function of tyre i: in contact, the contact force (lift-off when it turns negative);
 /// off the road, the smaller of k·compression and the force it would carry (landing when both
 /// are positive).
-pub fn event_value(truck: &Truck, x: &Vec20, u: &Vec4, udot: &Vec4, i: usize, in_contact: bool, k: f64) -> f64 {
+pub fn event_value(
+    truck: &Truck,
+    x: &Vec20,
+    u: &Vec4,
+    udot: &Vec4,
+    i: usize,
+    in_contact: bool,
+    k: f64,
+) -> f64 {
     let f = truck.contact_force(x, u, udot, i);
     if in_contact {
         f
@@ -277,7 +337,14 @@ pub fn event_value(truck: &Truck, x: &Vec20, u: &Vec4, udot: &Vec4, i: usize, in
 
 /// The tyres whose event function has changed sign in `mask`: on the road with a tensile force
 /// (lift-off), or off it with the road above the tyre (landing).
-fn triggered(truck: &Truck, x: &Vec20, u: &Vec4, udot: &Vec4, mask: ContactSet, k: &[f64; 4]) -> ContactSet {
+fn triggered(
+    truck: &Truck,
+    x: &Vec20,
+    u: &Vec4,
+    udot: &Vec4,
+    mask: ContactSet,
+    k: &[f64; 4],
+) -> ContactSet {
     let mut hit = ContactSet::NONE;
     for i in 0..4 {
         let on = mask.contains(i);
@@ -333,7 +400,7 @@ pub struct Drive<'a> {
     pub law: ContactLaw,
 }
 
-/// How a communication step is walked (see [`advance`]).
+/// How a communication step is walked (see [`Drive::step`]).
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
 enum Path {
     /// Physical coordinates with the kept exponentials of recurring lengths.
@@ -355,7 +422,11 @@ struct Walk {
 
 impl Default for Walk {
     fn default() -> Self {
-        Walk { modal: false, eta: [Modal::ZERO; 3], x: [Vec20::zeros(); 3] }
+        Walk {
+            modal: false,
+            eta: [Modal::ZERO; 3],
+            x: [Vec20::zeros(); 3],
+        }
     }
 }
 
@@ -366,7 +437,11 @@ struct Held(usize);
 impl Walk {
     /// Starts from the physical state `x` in mode `mask`, into slot `at`.
     fn enter(&mut self, truck: &mut Truck, mask: ContactSet, x: &Vec20, at: Held, path: Path) {
-        let modal = if path == Path::Modal { truck.modal(mask) } else { None };
+        let modal = if path == Path::Modal {
+            truck.modal(mask)
+        } else {
+            None
+        };
         match modal {
             Some(m) => {
                 self.modal = true;
@@ -381,7 +456,10 @@ impl Walk {
 
     fn physical(&self, truck: &mut Truck, mask: ContactSet, at: Held) -> Vec20 {
         if self.modal {
-            truck.modal(mask).expect("modal state of a modal mode").to_physical(&self.eta[at.0])
+            truck
+                .modal(mask)
+                .expect("modal state of a modal mode")
+                .to_physical(&self.eta[at.0])
         } else {
             self.x[at.0]
         }
@@ -399,8 +477,20 @@ impl Walk {
     /// Slot `to` ← the state of slot `from` after τ under the ramp `u0 + u1·τ`. `keep`: τ is a
     /// step length worth keeping the coefficients (or discretisation) of; a bisection's trial
     /// lengths are not.
-    fn after(&mut self, truck: &mut Truck, mask: ContactSet, (from, to): (Held, Held), tau: f64, (u0, u1): (&Vec4, &Vec4), keep: bool) -> Result<(), ModelError> {
-        let non_finite = || ModelError::NonFinite(format!("the state became non-finite over a step of {tau} s"));
+    fn after(
+        &mut self,
+        truck: &mut Truck,
+        mask: ContactSet,
+        (from, to): (Held, Held),
+        tau: f64,
+        (u0, u1): (&Vec4, &Vec4),
+        keep: bool,
+    ) -> Result<(), ModelError> {
+        let non_finite = || {
+            ModelError::NonFinite(format!(
+                "the state became non-finite over a step of {tau} s"
+            ))
+        };
         if self.modal {
             let m = truck.modal(mask).expect("modal state of a modal mode");
             let [a, b, c] = &mut self.eta;
@@ -450,9 +540,21 @@ impl Drive<'_> {
     /// group (a flat road, or a bump road away from the bump) is one exact step of the linear
     /// system; if a tyre would leave the road within it, it is walked instead, with the event
     /// located.
-    pub fn step(&mut self, m: &mut Motion, t: f64, h: f64, inputs: &StepInputs, scratch: &mut Scratch, stats: &mut ForceStats) -> Result<(), ModelError> {
+    pub fn step(
+        &mut self,
+        m: &mut Motion,
+        t: f64,
+        h: f64,
+        inputs: &StepInputs,
+        scratch: &mut Scratch,
+        stats: &mut ForceStats,
+    ) -> Result<(), ModelError> {
         scratch.events.clear();
-        let level = if m.contact == ContactSet::ALL && h <= EVENT_DT { self.road.level_over(t, h) } else { None };
+        let level = if m.contact == ContactSet::ALL && h <= EVENT_DT {
+            self.road.level_over(t, h)
+        } else {
+            None
+        };
         if let Some(road) = level {
             let before = m.x;
             let (u, zdot) = (inputs.z + road, inputs.zdot);
@@ -478,7 +580,14 @@ impl Drive<'_> {
     /// built-in road plus the inputs, if there is one within [t, t + horizon]: located as in a
     /// step (to [`EVENT_RESOLUTION`], on its late side, so the tyre's event function has
     /// changed sign). The contact law is unilateral whatever the drive's.
-    pub fn next_contact_change(&mut self, m: &Motion, t: f64, horizon: f64, inputs: &StepInputs, scratch: &mut Scratch) -> Result<Option<f64>, ModelError> {
+    pub fn next_contact_change(
+        &mut self,
+        m: &Motion,
+        t: f64,
+        horizon: f64,
+        inputs: &StepInputs,
+        scratch: &mut Scratch,
+    ) -> Result<Option<f64>, ModelError> {
         if horizon <= 0.0 {
             return Ok(None);
         }
@@ -486,167 +595,216 @@ impl Drive<'_> {
         // The prediction is not part of the trajectory: its samples go nowhere.
         let mut stats = ForceStats::new(f64::INFINITY, [0.0; 4]);
         scratch.events.clear();
-        let mut ahead = Drive { truck: &mut *self.truck, road: self.road, law: ContactLaw::Unilateral };
+        let mut ahead = Drive {
+            truck: &mut *self.truck,
+            road: self.road,
+            law: ContactLaw::Unilateral,
+        };
         ahead.walk(&mut m, t, horizon, inputs, scratch, &mut stats)?;
         Ok(scratch.events.first().map(|e| e.time))
     }
 
     /// The general step: internal steps at the road nodes, contact events located in time.
-    fn walk(&mut self, m: &mut Motion, t: f64, h: f64, inputs: &StepInputs, scratch: &mut Scratch, stats: &mut ForceStats) -> Result<(), ModelError> {
-        let Drive { truck, road: drive, law } = self;
+    fn walk(
+        &mut self,
+        m: &mut Motion,
+        t: f64,
+        h: f64,
+        inputs: &StepInputs,
+        scratch: &mut Scratch,
+        stats: &mut ForceStats,
+    ) -> Result<(), ModelError> {
+        let Drive {
+            truck,
+            road: drive,
+            law,
+        } = self;
         let (truck, drive, law) = (&mut **truck, *drive, *law);
         let Motion { x, contact: mask } = m;
         let StepInputs { z, zdot } = inputs;
-        let Scratch { boundaries, walk, events } = scratch;
-    let on_nodes = drive.boundaries(t, h, boundaries);
-    let k = [truck.params().Cwf, truck.params().Cwr, truck.params().Cwtf, truck.params().Cwtr];
-    // The road at the internal step boundaries: at road nodes exact, so each is computed once.
-    let input = |tau: f64| drive.road(tau) + z + zdot * (tau - t);
-    let mut u_next = input(t);
-    // A step whose internal steps are all whole node intervals (or, on a flat road, the equal
-    // parts of a step of the size kept) walks in physical coordinates with the kept
-    // exponentials: one matrix-vector product per internal step. A step with a fraction of a
-    // node interval at either end walks in modal coordinates, where a length of its own costs
-    // a few scalar exponentials instead of a matrix exponential.
-    let node_dt = drive.node_dt();
-    let per_node = node_dt.map_or(0.0, |d| 1.0 / d);
-    // The number of node intervals in a length, if it is a whole number of them.
-    let intervals = |len: f64| -> Option<f64> {
-        let r = len * per_node;
-        let k = r.round();
-        (node_dt.is_some() && k >= 1.0 && (r - k).abs() <= 1e-9).then_some(k)
-    };
-    let whole = |len: f64| intervals(len).is_some();
-    // A long step (one doStep over a whole road-only case) with fractions at its ends switches
-    // between the two: modal for the fractions, kept exponentials for the many whole intervals.
-    let mut switching = false;
-    let mut path = match node_dt {
-        Some(_) if on_nodes => {
-            let n_whole = boundaries.windows(2).filter(|w| whole(w[1] - w[0])).count();
-            if n_whole + 1 == boundaries.len() {
-                Path::Recurring
-            } else {
-                switching = n_whole >= SWITCH_ABOVE;
-                Path::Modal
-            }
-        }
-        // Equal parts of the communication step (a flat or straight road).
-        _ => Path::Recurring,
-    };
-    // The length an internal step is stepped with: a whole number of node intervals, or an
-    // equal part of the communication step, as its nominal value (b − a differs from it in the
-    // last bits), so that the kept exponentials and coefficients are those of one length and
-    // a function of it alone; any other length as it is.
-    let parts = boundaries.len() - 1;
-    let part = h / parts as f64;
-    let nominal = |len: f64| -> f64 {
-        match node_dt {
-            Some(d) if on_nodes => intervals(len).map_or(len, |k| k * d),
-            _ => part,
-        }
-    };
-    // Slots: the current state, the end of the internal step tried, a bisection's trial.
-    let (mut cur, mut end, mut trial) = (Held(0), Held(1), Held(2));
-    walk.enter(truck, *mask, x, cur, path);
-    let mut view_a = walk.tyres(truck, *mask, cur);
-    for w in boundaries.windows(2) {
-        let (mut a, b) = (w[0], w[1]);
-        if switching && *mask == ContactSet::ALL {
-            let want = if whole(b - a) { Path::Recurring } else { Path::Modal };
-            if want != path {
-                let x_a = walk.physical(truck, *mask, cur);
-                path = want;
-                walk.enter(truck, *mask, &x_a, cur, path);
-            }
-        }
-        let ua = u_next;
-        u_next = input(b);
-        let u1 = (u_next - ua) / (b - a);
-        let mut ua = ua;
-        for _ in 0..MAX_EVENTS {
-            let dt = b - a;
-            // A whole internal step at its nominal length; the rest of one after an event as is.
-            let len = if a == w[0] { nominal(dt) } else { dt };
-            walk.after(truck, *mask, (cur, end), len, (&ua, &u1), true)?;
-            let view_b = walk.tyres(truck, *mask, end);
-            let ub = ua + u1 * dt;
-            let hit = if law == ContactLaw::Unilateral { triggered(truck, &view_b, &ub, &u1, *mask, &k) } else { ContactSet::NONE };
-            if hit.is_empty() {
-                stats.segment(a, forces(truck, &view_a, &ua, &u1, *mask), b, forces(truck, &view_b, &ub, &u1, *mask), flying(*mask));
-                std::mem::swap(&mut cur, &mut end);
-                view_a = view_b;
-                a = b;
-                break;
-            }
-            if path == Path::Recurring && !walk.modal && truck.modal(*mask).is_some() {
-                // An event: its bisection and what follows it in the step are lengths of their
-                // own, for the modal coordinates. Redo this internal step there.
-                let x_a = walk.physical(truck, *mask, cur);
-                path = Path::Modal;
-                walk.enter(truck, *mask, &x_a, cur, path);
-                continue;
-            }
-            // Bisection on the exact solution: [lo, hi] brackets the first event, whose state
-            // is kept in slot `end`. It runs down to EVENT_RESOLUTION, where a landing's force
-            // rate (up to ~1e7 N/s) moves the force by a few 1e-6 N: a trajectory does not
-            // depend on which internal step held its event.
-            let (mut lo, mut hi) = (0.0, dt);
-            let mut hit_hi = hit;
-            let mut v_hi = view_b;
-            for _ in 0..64 {
-                let mid = 0.5 * (lo + hi);
-                if mid <= lo || mid >= hi {
-                    break;
-                }
-                walk.after(truck, *mask, (cur, trial), mid, (&ua, &u1), false)?;
-                let vm = walk.tyres(truck, *mask, trial);
-                let hm = triggered(truck, &vm, &(ua + u1 * mid), &u1, *mask, &k);
-                if hm.is_empty() {
-                    lo = mid;
+        let Scratch {
+            boundaries,
+            walk,
+            events,
+        } = scratch;
+        let on_nodes = drive.boundaries(t, h, boundaries);
+        let k = [
+            truck.params().Cwf,
+            truck.params().Cwr,
+            truck.params().Cwtf,
+            truck.params().Cwtr,
+        ];
+        // The road at the internal step boundaries: at road nodes exact, so each is computed once.
+        let input = |tau: f64| drive.road(tau) + z + zdot * (tau - t);
+        let mut u_next = input(t);
+        // A step whose internal steps are all whole node intervals (or, on a flat road, the equal
+        // parts of a step of the size kept) walks in physical coordinates with the kept
+        // exponentials: one matrix-vector product per internal step. A step with a fraction of a
+        // node interval at either end walks in modal coordinates, where a length of its own costs
+        // a few scalar exponentials instead of a matrix exponential.
+        let node_dt = drive.node_dt();
+        let per_node = node_dt.map_or(0.0, |d| 1.0 / d);
+        // The number of node intervals in a length, if it is a whole number of them.
+        let intervals = |len: f64| -> Option<f64> {
+            let r = len * per_node;
+            let k = r.round();
+            (node_dt.is_some() && k >= 1.0 && (r - k).abs() <= 1e-9).then_some(k)
+        };
+        let whole = |len: f64| intervals(len).is_some();
+        // A long step (one doStep over a whole road-only case) with fractions at its ends switches
+        // between the two: modal for the fractions, kept exponentials for the many whole intervals.
+        let mut switching = false;
+        let mut path = match node_dt {
+            Some(_) if on_nodes => {
+                let n_whole = boundaries.windows(2).filter(|w| whole(w[1] - w[0])).count();
+                if n_whole + 1 == boundaries.len() {
+                    Path::Recurring
                 } else {
-                    hi = mid;
-                    std::mem::swap(&mut end, &mut trial);
-                    v_hi = vm;
-                    hit_hi = hm;
+                    switching = n_whole >= SWITCH_ABOVE;
+                    Path::Modal
                 }
-                if hi - lo <= EVENT_RESOLUTION {
+            }
+            // Equal parts of the communication step (a flat or straight road).
+            _ => Path::Recurring,
+        };
+        // The length an internal step is stepped with: a whole number of node intervals, or an
+        // equal part of the communication step, as its nominal value (b − a differs from it in the
+        // last bits), so that the kept exponentials and coefficients are those of one length and
+        // a function of it alone; any other length as it is.
+        let parts = boundaries.len() - 1;
+        let part = h / parts as f64;
+        let nominal = |len: f64| -> f64 {
+            match node_dt {
+                Some(d) if on_nodes => intervals(len).map_or(len, |k| k * d),
+                _ => part,
+            }
+        };
+        // Slots: the current state, the end of the internal step tried, a bisection's trial.
+        let (mut cur, mut end, mut trial) = (Held(0), Held(1), Held(2));
+        walk.enter(truck, *mask, x, cur, path);
+        let mut view_a = walk.tyres(truck, *mask, cur);
+        for w in boundaries.windows(2) {
+            let (mut a, b) = (w[0], w[1]);
+            if switching && *mask == ContactSet::ALL {
+                let want = if whole(b - a) {
+                    Path::Recurring
+                } else {
+                    Path::Modal
+                };
+                if want != path {
+                    let x_a = walk.physical(truck, *mask, cur);
+                    path = want;
+                    walk.enter(truck, *mask, &x_a, cur, path);
+                }
+            }
+            let ua = u_next;
+            u_next = input(b);
+            let u1 = (u_next - ua) / (b - a);
+            let mut ua = ua;
+            for _ in 0..MAX_EVENTS {
+                let dt = b - a;
+                // A whole internal step at its nominal length; the rest of one after an event as is.
+                let len = if a == w[0] { nominal(dt) } else { dt };
+                walk.after(truck, *mask, (cur, end), len, (&ua, &u1), true)?;
+                let view_b = walk.tyres(truck, *mask, end);
+                let ub = ua + u1 * dt;
+                let hit = if law == ContactLaw::Unilateral {
+                    triggered(truck, &view_b, &ub, &u1, *mask, &k)
+                } else {
+                    ContactSet::NONE
+                };
+                if hit.is_empty() {
+                    stats.segment(
+                        a,
+                        forces(truck, &view_a, &ua, &u1, *mask),
+                        b,
+                        forces(truck, &view_b, &ub, &u1, *mask),
+                        flying(*mask),
+                    );
+                    std::mem::swap(&mut cur, &mut end);
+                    view_a = view_b;
+                    a = b;
+                    break;
+                }
+                if path == Path::Recurring && !walk.modal && truck.modal(*mask).is_some() {
+                    // An event: its bisection and what follows it in the step are lengths of their
+                    // own, for the modal coordinates. Redo this internal step there.
+                    let x_a = walk.physical(truck, *mask, cur);
+                    path = Path::Modal;
+                    walk.enter(truck, *mask, &x_a, cur, path);
+                    continue;
+                }
+                // Bisection on the exact solution: [lo, hi] brackets the first event, whose state
+                // is kept in slot `end`. It runs down to EVENT_RESOLUTION, where a landing's force
+                // rate (up to ~1e7 N/s) moves the force by a few 1e-6 N: a trajectory does not
+                // depend on which internal step held its event.
+                let (mut lo, mut hi) = (0.0, dt);
+                let mut hit_hi = hit;
+                let mut v_hi = view_b;
+                for _ in 0..64 {
+                    let mid = 0.5 * (lo + hi);
+                    if mid <= lo || mid >= hi {
+                        break;
+                    }
+                    walk.after(truck, *mask, (cur, trial), mid, (&ua, &u1), false)?;
+                    let vm = walk.tyres(truck, *mask, trial);
+                    let hm = triggered(truck, &vm, &(ua + u1 * mid), &u1, *mask, &k);
+                    if hm.is_empty() {
+                        lo = mid;
+                    } else {
+                        hi = mid;
+                        std::mem::swap(&mut end, &mut trial);
+                        v_hi = vm;
+                        hit_hi = hm;
+                    }
+                    if hi - lo <= EVENT_RESOLUTION {
+                        break;
+                    }
+                }
+                let u_hi = ua + u1 * hi;
+                let mut f_hi = forces(truck, &v_hi, &u_hi, &u1, *mask);
+                for (i, f) in f_hi.iter_mut().enumerate() {
+                    // At its event a tyre's force is zero (located to EVENT_RESOLUTION, it is a hair below).
+                    if hit_hi.contains(i) {
+                        *f = 0.0;
+                    }
+                }
+                stats.segment(
+                    a,
+                    forces(truck, &view_a, &ua, &u1, *mask),
+                    a + hi,
+                    f_hi,
+                    flying(*mask),
+                );
+                for i in 0..4 {
+                    if hit_hi.contains(i) {
+                        events.push(ContactEvent {
+                            time: a + hi,
+                            axle: i,
+                            lands: !mask.contains(i),
+                        });
+                    }
+                }
+                // The new contact mode has its own coordinates: through the physical state.
+                let x_hi = walk.physical(truck, *mask, end);
+                *mask = mask.toggled(hit_hi);
+                walk.enter(truck, *mask, &x_hi, cur, path);
+                view_a = walk.tyres(truck, *mask, cur);
+                ua += u1 * hi;
+                a += hi;
+                if b - a <= 1e-12 * h.max(1e-300) {
                     break;
                 }
             }
-            let u_hi = ua + u1 * hi;
-            let mut f_hi = forces(truck, &v_hi, &u_hi, &u1, *mask);
-            for (i, f) in f_hi.iter_mut().enumerate() {
-                // At its event a tyre's force is zero (located to EVENT_RESOLUTION, it is a hair below).
-                if hit_hi.contains(i) {
-                    *f = 0.0;
-                }
-            }
-            stats.segment(a, forces(truck, &view_a, &ua, &u1, *mask), a + hi, f_hi, flying(*mask));
-            for i in 0..4 {
-                if hit_hi.contains(i) {
-                    events.push(ContactEvent { time: a + hi, axle: i, lands: !mask.contains(i) });
-                }
-            }
-            // The new contact mode has its own coordinates: through the physical state.
-            let x_hi = walk.physical(truck, *mask, end);
-            *mask = mask.toggled(hit_hi);
-            walk.enter(truck, *mask, &x_hi, cur, path);
-            view_a = walk.tyres(truck, *mask, cur);
-            ua += u1 * hi;
-            a += hi;
-            if b - a <= 1e-12 * h.max(1e-300) {
-                break;
+            if a < b - 1e-12 * h {
+                // MAX_EVENTS reached without finishing the internal step.
+                *x = walk.physical(truck, *mask, cur);
+                return Err(ModelError::NonFinite(format!("more than {MAX_EVENTS} contact changes within one internal step at t = {a} s (chattering)")));
             }
         }
-        if a < b - 1e-12 * h {
-            // MAX_EVENTS reached without finishing the internal step.
-            *x = walk.physical(truck, *mask, cur);
-            return Err(ModelError::NonFinite(format!("more than {MAX_EVENTS} contact changes within one internal step at t = {a} s (chattering)")));
-        }
+        *x = walk.physical(truck, *mask, cur);
+        Ok(())
     }
-    *x = walk.physical(truck, *mask, cur);
-    Ok(())
-}
 }
 
 /// Model Exchange: how far ahead [`Drive::next_contact_change`] looks, s. The prediction holds
@@ -656,7 +814,13 @@ pub const LOOKAHEAD: f64 = 0.02;
 /// Contact forces in contact set `mask`, N: zero for a tyre off the road.
 #[inline]
 pub fn forces(truck: &Truck, x: &Vec20, u: &Vec4, udot: &Vec4, mask: ContactSet) -> [f64; 4] {
-    std::array::from_fn(|i| if in_contact(mask, i) { truck.contact_force(x, u, udot, i) } else { 0.0 })
+    std::array::from_fn(|i| {
+        if in_contact(mask, i) {
+            truck.contact_force(x, u, udot, i)
+        } else {
+            0.0
+        }
+    })
 }
 
 /// The tyres off the road in `mask`.
@@ -669,7 +833,6 @@ pub fn flying(mask: ContactSet) -> [bool; 4] {
 pub fn in_contact(mask: ContactSet, i: usize) -> bool {
     mask.contains(i)
 }
-
 
 #[cfg(test)]
 mod tests {
@@ -694,14 +857,51 @@ mod tests {
     fn profiles() -> Vec<(&'static str, Profile, f64)> {
         let p = Params::default();
         // A profile file's shape: level, a 25 mm ramp over 0.3 m, level, a 20 mm drop.
-        let file = Tabulated::new(vec![0.0, 8.6, 8.9, 9.5, 9.52, 40.0], vec![0.0, 0.0, 0.025, 0.025, 0.005, 0.005]);
+        let file = Tabulated::new(
+            vec![0.0, 8.6, 8.9, 9.5, 9.52, 40.0],
+            vec![0.0, 0.0, 0.025, 0.025, 0.005, 0.005],
+        );
         vec![
             ("flat", Profile::Flat, ROAD_DX),
-            ("bump", Profile::Bump { x: p.bump_x, width: p.bump_width, height: p.bump_height }, ROAD_DX),
-            ("step", Profile::Step { x: p.step_x - 10.0, height: p.step_height }, ROAD_DX),
-            ("plank", Profile::Plank { x: p.plank_x, width: p.plank_width, height: p.plank_height }, ROAD_DX),
-            ("sine", Profile::Sine { wavelength: p.sine_wavelength, amplitude: p.sine_amplitude }, ROAD_DX),
-            ("iso", Profile::Iso(road::iso8608(6, 11, -30.0, 120.0).unwrap()), ISO_NODE_DX),
+            (
+                "bump",
+                Profile::Bump {
+                    x: p.bump_x,
+                    width: p.bump_width,
+                    height: p.bump_height,
+                },
+                ROAD_DX,
+            ),
+            (
+                "step",
+                Profile::Step {
+                    x: p.step_x - 10.0,
+                    height: p.step_height,
+                },
+                ROAD_DX,
+            ),
+            (
+                "plank",
+                Profile::Plank {
+                    x: p.plank_x,
+                    width: p.plank_width,
+                    height: p.plank_height,
+                },
+                ROAD_DX,
+            ),
+            (
+                "sine",
+                Profile::Sine {
+                    wavelength: p.sine_wavelength,
+                    amplitude: p.sine_amplitude,
+                },
+                ROAD_DX,
+            ),
+            (
+                "iso",
+                Profile::Iso(road::iso8608(6, 11, -30.0, 120.0).unwrap()),
+                ISO_NODE_DX,
+            ),
             ("file", Profile::Table(file), ROAD_DX),
         ]
     }
@@ -714,28 +914,56 @@ mod tests {
 
     /// Drives `truck` over `drive` for `windows` checkpoint intervals of `span` seconds, each
     /// covered by communication steps from `steps` (which sum to `span`).
-    fn run(truck: &mut Truck, drive: &RoadInput, law: ContactLaw, span: f64, windows: usize, mut steps: impl FnMut() -> Vec<f64>) -> Run {
+    fn run(
+        truck: &mut Truck,
+        drive: &RoadInput,
+        law: ContactLaw,
+        span: f64,
+        windows: usize,
+        mut steps: impl FnMut() -> Vec<f64>,
+    ) -> Run {
         // Released 10 mm above its rest on the road: a flat road has dynamics to follow too.
-        let x = truck.at_rest(&(drive.road(0.0) + Vec4::repeat(0.01))).unwrap();
-        let mut m = Motion { x, contact: ContactSet::ALL };
+        let x = truck
+            .at_rest(&(drive.road(0.0) + Vec4::repeat(0.01)))
+            .unwrap();
+        let mut m = Motion {
+            x,
+            contact: ContactSet::ALL,
+        };
         let mut scratch = Scratch::default();
         let mut stats = ForceStats::new(0.0, truck.static_forces());
-        let mut out = Run { at: Vec::new(), events: Vec::new() };
+        let mut out = Run {
+            at: Vec::new(),
+            events: Vec::new(),
+        };
         let zero = StepInputs::default();
         for w in 0..windows {
             let mut t = w as f64 * span;
             let hs = steps();
             for (k, h) in hs.iter().enumerate() {
                 // The window's last step ends exactly on the checkpoint.
-                let h = if k + 1 == hs.len() { (w + 1) as f64 * span - t } else { *h };
+                let h = if k + 1 == hs.len() {
+                    (w + 1) as f64 * span - t
+                } else {
+                    *h
+                };
                 // The general path (what a step takes off a level road).
-                Drive { truck: &mut *truck, road: drive, law }.walk(&mut m, t, h, &zero, &mut scratch, &mut stats).unwrap();
+                Drive {
+                    truck: &mut *truck,
+                    road: drive,
+                    law,
+                }
+                .walk(&mut m, t, h, &zero, &mut scratch, &mut stats)
+                .unwrap();
                 out.events.append(&mut scratch.events);
                 t += h;
             }
             let te = (w + 1) as f64 * span;
             let u = drive.road(te);
-            out.at.push((forces(truck, &m.x, &u, &drive.road_rate(te), m.contact), m.contact));
+            out.at.push((
+                forces(truck, &m.x, &u, &drive.road_rate(te), m.contact),
+                m.contact,
+            ));
         }
         out
     }
@@ -754,8 +982,21 @@ mod tests {
         for (name, profile, node_dx) in profiles() {
             for (load, vx) in [(1.0, 13.89), (0.0, 22.22), (0.0, 10.0)] {
                 for law in [ContactLaw::Linear, ContactLaw::Unilateral] {
-                    let p = Params { load_fraction: load, Vx: vx, Dwr: if load == 0.0 { 800.0 } else { 0.0 }, ..Params::default() };
-                    let drive = RoadInput { profile: profile.clone(), contact_length: if name == "step" { 0.2 } else { 0.0 }, vx, x_start: 0.0, t0: 0.0, offsets: p.axle_offsets(), node_dx };
+                    let p = Params {
+                        load_fraction: load,
+                        Vx: vx,
+                        Dwr: if load == 0.0 { 800.0 } else { 0.0 },
+                        ..Params::default()
+                    };
+                    let drive = RoadInput {
+                        profile: profile.clone(),
+                        contact_length: if name == "step" { 0.2 } else { 0.0 },
+                        vx,
+                        x_start: 0.0,
+                        t0: 0.0,
+                        offsets: p.axle_offsets(),
+                        node_dx,
+                    };
                     // Checkpoints 16 node intervals apart: the reference's steps end on nodes; a
                     // window covered by one or two random steps has a step with fractions at its
                     // ends and more whole intervals than SWITCH_ABOVE between (the switching walk).
@@ -774,17 +1015,29 @@ mod tests {
                     });
                     let f0 = modal.static_forces();
                     for (k, ((fw, mw), (fg, mg))) in want.at.iter().zip(&got.at).enumerate() {
-                        assert_eq!(mw, mg, "{name}, load {load}, {vx} m/s, {law:?}: contact set at checkpoint {k}");
+                        assert_eq!(
+                            mw, mg,
+                            "{name}, load {load}, {vx} m/s, {law:?}: contact set at checkpoint {k}"
+                        );
                         for i in 0..4 {
                             let d = (fw[i] - fg[i]).abs() / f0[i];
                             worst = worst.max(d);
                             assert!(d <= 1e-10, "{name}, load {load}, {vx} m/s, {law:?}: F{} at checkpoint {k} differs by {d:e} of the static load", i + 1);
                         }
                     }
-                    assert_eq!(want.events.len(), got.events.len(), "{name}, load {load}, {vx} m/s, {law:?}: contact events");
+                    assert_eq!(
+                        want.events.len(),
+                        got.events.len(),
+                        "{name}, load {load}, {vx} m/s, {law:?}: contact events"
+                    );
                     for (a, b) in want.events.iter().zip(&got.events) {
                         assert_eq!((a.axle, a.lands), (b.axle, b.lands));
-                        assert!((a.time - b.time).abs() <= 1e-9, "{name}: event at {} vs {}", a.time, b.time);
+                        assert!(
+                            (a.time - b.time).abs() <= 1e-9,
+                            "{name}: event at {} vs {}",
+                            a.time,
+                            b.time
+                        );
                         // An event strictly inside a node interval: located in a fraction.
                         let phase = (b.time * vx / node_dx).fract();
                         if phase > 1e-6 && phase < 1.0 - 1e-6 {
@@ -795,7 +1048,10 @@ mod tests {
             }
         }
         eprintln!("largest difference: {worst:e} of the static load; {lifted_in_a_fraction} contact events inside node intervals");
-        assert!(lifted_in_a_fraction > 10, "the cases must include lift-offs and landings inside fractions");
+        assert!(
+            lifted_in_a_fraction > 10,
+            "the cases must include lift-offs and landings inside fractions"
+        );
     }
 
     /// A minute of ISO road at 25 m/s in 2 ms steps (2.5 node intervals each: a fraction at
@@ -805,26 +1061,53 @@ mod tests {
     #[test]
     fn a_long_run_of_fractional_steps_does_not_drift() {
         let (vx, h) = (25.0, 2e-3);
-        let p = Params { Vx: vx, ..Params::default() };
-        let drive = RoadInput { profile: Profile::Iso(road::iso8608(3, 3, -30.0, 1600.0).unwrap()), contact_length: 0.0, vx, x_start: 0.0, t0: 0.0, offsets: p.axle_offsets(), node_dx: ISO_NODE_DX };
+        let p = Params {
+            Vx: vx,
+            ..Params::default()
+        };
+        let drive = RoadInput {
+            profile: Profile::Iso(road::iso8608(3, 3, -30.0, 1600.0).unwrap()),
+            contact_length: 0.0,
+            vx,
+            x_start: 0.0,
+            t0: 0.0,
+            offsets: p.axle_offsets(),
+            node_dx: ISO_NODE_DX,
+        };
         let mut out = Vec::new();
         for reference in [true, false] {
             let mut truck = Truck::new(p.clone()).unwrap();
             truck.set_reference_stepping(reference);
             let x = truck.at_rest(&drive.road(0.0)).unwrap();
-            let mut m = Motion { x, contact: ContactSet::ALL };
+            let mut m = Motion {
+                x,
+                contact: ContactSet::ALL,
+            };
             let mut scratch = Scratch::default();
             let mut stats = ForceStats::new(0.0, truck.static_forces());
             let zero = StepInputs::default();
             for k in 0..30_000 {
-                Drive { truck: &mut truck, road: &drive, law: ContactLaw::Linear }.walk(&mut m, k as f64 * h, h, &zero, &mut scratch, &mut stats).unwrap();
+                Drive {
+                    truck: &mut truck,
+                    road: &drive,
+                    law: ContactLaw::Linear,
+                }
+                .walk(&mut m, k as f64 * h, h, &zero, &mut scratch, &mut stats)
+                .unwrap();
             }
             let t = 30_000.0 * h;
-            out.push((forces(&truck, &m.x, &drive.road(t), &drive.road_rate(t), m.contact), truck.static_forces()));
+            out.push((
+                forces(&truck, &m.x, &drive.road(t), &drive.road_rate(t), m.contact),
+                truck.static_forces(),
+            ));
         }
         for i in 0..4 {
             let d = (out[0].0[i] - out[1].0[i]).abs() / out[0].1[i];
-            assert!(d < 1e-10, "F{} after 60 s differs by {d:e} of the static load", i + 1);
+            assert!(
+                d < 1e-10,
+                "F{} after 60 s differs by {d:e} of the static load",
+                i + 1
+            );
         }
     }
 }

@@ -56,18 +56,54 @@ pub fn body_elements(p: &Params) -> [Element; 6] {
     use coord::*;
     [
         // eq. 7 / 9 / 11: front spring attachment y − lf·phi1 above axle y1
-        Element { name: "truck front suspension", stiffness: p.Csf, damping: p.Dsf, row: row(&[(Y, 1.0), (PHI1, -p.lf), (Y1, -1.0)]), road: None },
+        Element {
+            name: "truck front suspension",
+            stiffness: p.Csf,
+            damping: p.Dsf,
+            row: row(&[(Y, 1.0), (PHI1, -p.lf), (Y1, -1.0)]),
+            road: None,
+        },
         // eq. 7 / 9 / 12
-        Element { name: "truck rear suspension", stiffness: p.Csr, damping: p.Dsr, row: row(&[(Y, 1.0), (PHI1, p.lr), (Y2, -1.0)]), road: None },
+        Element {
+            name: "truck rear suspension",
+            stiffness: p.Csr,
+            damping: p.Dsr,
+            row: row(&[(Y, 1.0), (PHI1, p.lr), (Y2, -1.0)]),
+            road: None,
+        },
         // eq. 8 / 10 / 13
-        Element { name: "trailer front suspension", stiffness: p.Csft, damping: p.Dsft, row: row(&[(YT, 1.0), (PHI2, -p.lft), (Y3, -1.0)]), road: None },
+        Element {
+            name: "trailer front suspension",
+            stiffness: p.Csft,
+            damping: p.Dsft,
+            row: row(&[(YT, 1.0), (PHI2, -p.lft), (Y3, -1.0)]),
+            road: None,
+        },
         // eq. 8 / 10 / 14
-        Element { name: "trailer rear suspension", stiffness: p.Csrt, damping: p.Dsrt, row: row(&[(YT, 1.0), (PHI2, p.lrt), (Y4, -1.0)]), road: None },
+        Element {
+            name: "trailer rear suspension",
+            stiffness: p.Csrt,
+            damping: p.Dsrt,
+            row: row(&[(YT, 1.0), (PHI2, p.lrt), (Y4, -1.0)]),
+            road: None,
+        },
         // eq. 7 / 9 / 16 / 17: truck joint y + a1·phi1 against drawbar front end w − lfd·phi3
-        Element { name: "drawbar front joint", stiffness: p.Csd, damping: p.Dsd, row: row(&[(Y, 1.0), (PHI1, p.a1), (W, -1.0), (PHI3, p.lfd)]), road: None },
+        Element {
+            name: "drawbar front joint",
+            stiffness: p.Csd,
+            damping: p.Dsd,
+            row: row(&[(Y, 1.0), (PHI1, p.a1), (W, -1.0), (PHI3, p.lfd)]),
+            road: None,
+        },
         // eq. 8 / 10 / 16 / 17: trailer joint Y − a2·phi2 against drawbar rear end w + lrd·phi3
         // (eq. 15 prints w − lrd·phi3; eqs. 8, 16, 17 and the script use this sign)
-        Element { name: "drawbar rear joint", stiffness: p.Csd, damping: p.Dsd, row: row(&[(YT, 1.0), (PHI2, -p.a2), (W, -1.0), (PHI3, -p.lrd)]), road: None },
+        Element {
+            name: "drawbar rear joint",
+            stiffness: p.Csd,
+            damping: p.Dsd,
+            row: row(&[(YT, 1.0), (PHI2, -p.a2), (W, -1.0), (PHI3, -p.lrd)]),
+            road: None,
+        },
     ]
 }
 
@@ -75,7 +111,12 @@ pub fn body_elements(p: &Params) -> [Element; 6] {
 pub fn tyre_elements(p: &Params) -> [Element; 4] {
     let k = [p.Cwf, p.Cwr, p.Cwtf, p.Cwtr];
     let c = [p.Dwf, p.Dwr, p.Dwtf, p.Dwtr];
-    let names = ["truck front tyres", "truck rear tyres", "trailer front tyres", "trailer rear tyres"];
+    let names = [
+        "truck front tyres",
+        "truck rear tyres",
+        "trailer front tyres",
+        "trailer rear tyres",
+    ];
     std::array::from_fn(|i| Element {
         name: names[i],
         stiffness: k[i],

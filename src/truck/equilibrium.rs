@@ -22,14 +22,21 @@ pub fn solve(asm: &Assembly, z0: &Vec4) -> Result<Equilibrium, ModelError> {
     let q0 = solve_spd(asm, &rhs)?;
     let tyre_k: [f64; 4] = std::array::from_fn(|i| asm.road_stiffness[(coord::AXLE[i], i)]);
     let contact_forces = std::array::from_fn(|i| tyre_k[i] * (z0[i] - q0[coord::AXLE[i]]));
-    Ok(Equilibrium { q0, contact_forces, total_weight: -asm.gravity.sum() })
+    Ok(Equilibrium {
+        q0,
+        contact_forces,
+        total_weight: -asm.gravity.sum(),
+    })
 }
 
 /// Solves `K q = rhs`. K is symmetric; Cholesky fails exactly when it is not positive definite
 /// (a free body, a zero or negative stiffness), which is the case to refuse.
 pub fn solve_spd(asm: &Assembly, rhs: &Vec10) -> Result<Vec10, ModelError> {
     let chol = asm.stiffness.cholesky().ok_or_else(|| {
-        ModelError::Singular("the stiffness matrix is not positive definite: some body has no elastic support".into())
+        ModelError::Singular(
+            "the stiffness matrix is not positive definite: some body has no elastic support"
+                .into(),
+        )
     })?;
     let l = chol.l();
     let d = l.diagonal();
@@ -45,7 +52,9 @@ pub fn solve_spd(asm: &Assembly, rhs: &Vec10) -> Result<Vec10, ModelError> {
     if q.iter().all(|v| v.is_finite()) {
         Ok(q)
     } else {
-        Err(ModelError::Singular("the static solution is not finite".into()))
+        Err(ModelError::Singular(
+            "the static solution is not finite".into(),
+        ))
     }
 }
 
@@ -58,7 +67,10 @@ mod tests {
     #[test]
     fn contact_forces_carry_the_whole_weight() {
         for lf in [1.0, 0.5, 0.0] {
-            let p = Params { load_fraction: lf, ..Params::default() };
+            let p = Params {
+                load_fraction: lf,
+                ..Params::default()
+            };
             let asm = assemble(&p, [true; 4]);
             let eq = solve(&asm, &Vec4::zeros()).unwrap();
             let d = p.derived();

@@ -2,7 +2,7 @@
 //!
 //! The modules follow the report's structure: parameters ([`params`], appendix A), elements
 //! ([`elements`], equations 7–17), assembly ([`assembly`]), equilibrium ([`equilibrium`]),
-//! simulation ([`stepper`] and [`modal_step`], two forms of the same exact step; [`truck`];
+//! simulation ([`stepper`] and [`modal_step`], two forms of the same exact step; [`vehicle`];
 //! [`drive`]) and the road cases ([`road`], appendix D).
 #![forbid(unsafe_code)]
 
@@ -18,11 +18,11 @@ pub mod params;
 pub mod road;
 pub mod stats;
 pub mod stepper;
-pub mod truck;
+pub mod vehicle;
 
 pub use assembly::{Vec20, Vec4};
 pub use params::{ParamError, ParamId, Params, Settings};
-pub use truck::Truck;
+pub use vehicle::Truck;
 
 use std::fmt;
 
@@ -39,7 +39,9 @@ impl fmt::Display for ModelError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             ModelError::Param(e) => write!(f, "{e}"),
-            ModelError::Singular(s) | ModelError::Unstable(s) | ModelError::NonFinite(s) => f.write_str(s),
+            ModelError::Singular(s) | ModelError::Unstable(s) | ModelError::NonFinite(s) => {
+                f.write_str(s)
+            }
         }
     }
 }

@@ -18,7 +18,8 @@ pub fn natural_frequencies(asm: &Assembly) -> Option<[f64; 10]> {
         return None;
     }
     let eig = SymmetricEigen::try_new(ks, f64::EPSILON, MAX_ITERATIONS)?;
-    let mut f: [f64; 10] = std::array::from_fn(|i| eig.eigenvalues[i].max(0.0).sqrt() / (2.0 * std::f64::consts::PI));
+    let mut f: [f64; 10] =
+        std::array::from_fn(|i| eig.eigenvalues[i].max(0.0).sqrt() / (2.0 * std::f64::consts::PI));
     f.sort_by(f64::total_cmp);
     Some(f)
 }
@@ -60,7 +61,11 @@ mod tests {
         }
         let asm = assemble(&p, [true; 4]);
         let ev = eigenvalues(&asm.state_space().a).unwrap();
-        let mut f_eig: Vec<f64> = ev.iter().filter(|l| l.im > 0.0).map(|l| l.im / (2.0 * std::f64::consts::PI)).collect();
+        let mut f_eig: Vec<f64> = ev
+            .iter()
+            .filter(|l| l.im > 0.0)
+            .map(|l| l.im / (2.0 * std::f64::consts::PI))
+            .collect();
         f_eig.sort_by(f64::total_cmp);
         let f = natural_frequencies(&asm).unwrap();
         assert_eq!(f_eig.len(), 10);

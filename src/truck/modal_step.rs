@@ -46,11 +46,21 @@ pub struct Modal {
 }
 
 impl Modal {
-    pub const ZERO: Modal = Modal { re: [0.0; NX], im: [0.0; NX], alpha: [0.0; NQ], beta: [0.0; NQ] };
+    pub const ZERO: Modal = Modal {
+        re: [0.0; NX],
+        im: [0.0; NX],
+        alpha: [0.0; NQ],
+        beta: [0.0; NQ],
+    };
 
     /// Whether the first `n` slots and the free motions are finite (the rest is unused).
     pub fn is_finite_in(&self, n: usize) -> bool {
-        self.re[..n].iter().chain(&self.im[..n]).chain(&self.alpha).chain(&self.beta).all(|v| v.is_finite())
+        self.re[..n]
+            .iter()
+            .chain(&self.im[..n])
+            .chain(&self.alpha)
+            .chain(&self.beta)
+            .all(|v| v.is_finite())
     }
 }
 
@@ -131,12 +141,18 @@ impl ModalStepper {
     /// does not converge).
     pub fn new(ss: &StateSpace, bias: &Vec20) -> Option<Self> {
         let lambdas = super::modal::eigenvalues(&ss.a)?;
-        let scale = lambdas.iter().map(|l| l.norm()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+        let scale = lambdas
+            .iter()
+            .map(|l| l.norm())
+            .fold(0.0, f64::max)
+            .max(f64::MIN_POSITIVE);
         let rigid_dirs = rigid_directions(&ss.a)?;
         let m2 = 2 * rigid_dirs.len();
         // The eigenvalues come sorted by modulus: the 2m smallest are the free motions' double
         // zeros (computed as a split pair of size ~√ε·scale, the sensitivity of a Jordan block).
-        if lambdas[..m2].iter().any(|l| l.norm() > 1e-5 * scale) || lambdas[m2..].iter().any(|l| l.norm() <= 1e-5 * scale) {
+        if lambdas[..m2].iter().any(|l| l.norm() > 1e-5 * scale)
+            || lambdas[m2..].iter().any(|l| l.norm() <= 1e-5 * scale)
+        {
             return None;
         }
         // Slots: real eigenvalues and the upper member of each pair. An eigenvalue counts as
@@ -183,11 +199,17 @@ impl ModalStepper {
         // eigenvector, and V's condition number drops from 8.5e3 to 2e2; the inverse and the
         // transformations are computed in that scaling and mapped back exactly (s is rounded
         // to a power of two).
-        let moduli: Vec<f64> = slots.iter().map(|(l, _)| l.norm()).filter(|&m| m > 0.0).collect();
+        let moduli: Vec<f64> = slots
+            .iter()
+            .map(|(l, _)| l.norm())
+            .filter(|&m| m > 0.0)
+            .collect();
         let s_rate = if moduli.is_empty() {
             1.0
         } else {
-            let (lo, hi) = moduli.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), &m| (lo.min(m), hi.max(m)));
+            let (lo, hi) = moduli.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), &m| {
+                (lo.min(m), hi.max(m))
+            });
             (lo * hi).sqrt().log2().round().exp2()
         };
         for c in 0..NX {
@@ -232,7 +254,7 @@ impl ModalStepper {
             let c = NX - m2 + 2 * k;
             jordan[(c, c + 1)] = C64::new(1.0, 0.0);
         }
-        let resid = &ac * &v - &v * jordan;
+        let resid = ac * v - v * jordan;
         if !(norm_inf(&resid) <= 1e-11 * scale * norm_inf(&v)) {
             return None;
         }
@@ -262,9 +284,9 @@ impl ModalStepper {
         };
         let bc = ss.b.map(|a| C64::new(a, 0.0));
         let ec = ss.e.map(|a| C64::new(a, 0.0));
-        let pb = &vinv * bc;
-        let pe = &vinv * ec;
-        let pbias = &vinv * bias.map(|a| C64::new(a, 0.0));
+        let pb = vinv * bc;
+        let pe = vinv * ec;
+        let pbias = vinv * bias.map(|a| C64::new(a, 0.0));
         let mut c = 0;
         for (s, &(l, pair)) in slots.iter().enumerate() {
             m.lam_re[s] = l.re;
@@ -351,7 +373,11 @@ impl ModalStepper {
         for j in 0..NX {
             let xj = x[j];
             let (tr, ti) = (&self.t_re[j][..n], &self.t_im[j][..n]);
-            for ((o, t), (p, u)) in out.re[..n].iter_mut().zip(tr).zip(out.im[..n].iter_mut().zip(ti)) {
+            for ((o, t), (p, u)) in out.re[..n]
+                .iter_mut()
+                .zip(tr)
+                .zip(out.im[..n].iter_mut().zip(ti))
+            {
                 *o += t * xj;
                 *p += u * xj;
             }
@@ -389,7 +415,11 @@ impl ModalStepper {
             acc += self.back_re[s][r] * eta.re[s] + self.back_im[s][r] * eta.im[s];
         }
         for (k, g) in self.rigid.iter().enumerate() {
-            acc += if r < NQ { eta.alpha[k] * g.r[r] } else { eta.beta[k] * g.r[r - NQ] };
+            acc += if r < NQ {
+                eta.alpha[k] * g.r[r]
+            } else {
+                eta.beta[k] * g.r[r - NQ]
+            };
         }
         acc
     }
@@ -416,7 +446,15 @@ impl ModalStepper {
     }
 
     #[inline]
-    fn apply(&self, c: &Coefficients, eta: &Modal, tau: f64, u0: &Vec4, u1: &Vec4, out: &mut Modal) {
+    fn apply(
+        &self,
+        c: &Coefficients,
+        eta: &Modal,
+        tau: f64,
+        u0: &Vec4,
+        u1: &Vec4,
+        out: &mut Modal,
+    ) {
         // Per slot: the forcing g0 = V⁻¹(B u0 + E u1 + b), g1 = V⁻¹B u1, then
         // η' = e η + a1 g0 + a2 g1 — fused in one pass (no forcing arrays to copy).
         let (pbr, pbi, per, pei) = (&self.pb_re, &self.pb_im, &self.pe_re, &self.pe_im);
@@ -500,8 +538,14 @@ impl ModalStepper {
         // |z|² against the bound (the modulus, hypot, is dear). The series of the slots below it
         // run side by side, one Horner term for every slot at a time: a single slot's Horner
         // chain is latency-bound, the slots are independent.
-        let small: [bool; NX] = std::array::from_fn(|s| s < n && zr[s] * zr[s] + zi[s] * zi[s] < SERIES_BELOW * SERIES_BELOW);
-        let r_max = (0..n).filter(|&s| small[s]).map(|s| zr[s] * zr[s] + zi[s] * zi[s]).fold(0.0, f64::max).sqrt();
+        let small: [bool; NX] = std::array::from_fn(|s| {
+            s < n && zr[s] * zr[s] + zi[s] * zi[s] < SERIES_BELOW * SERIES_BELOW
+        });
+        let r_max = (0..n)
+            .filter(|&s| small[s])
+            .map(|s| zr[s] * zr[s] + zi[s] * zi[s])
+            .fold(0.0, f64::max)
+            .sqrt();
         let terms = series_terms(r_max);
         let (mut pr, mut pi) = ([0.0; NX], [0.0; NX]);
         for k in (0..=terms).rev() {
@@ -580,11 +624,24 @@ fn eigenvector(a: &CMat20, l: C64, scale: f64) -> Option<CVec20> {
     // the others (whose eigenvalues are at least a relative 1e-6 away, else the check on V's
     // condition refuses the mode).
     let off = 1e-10 * scale;
-    let mu = if l.im == 0.0 { l + off } else { l + C64::new(off, off) };
+    let mu = if l.im == 0.0 {
+        l + off
+    } else {
+        l + C64::new(off, off)
+    };
     let m = a - CMat20::identity() * mu;
     let lu = m.lu();
     // A start vector with components of every eigenvector.
-    let mut v = CVec20::from_fn(|i, _| C64::new(1.0 + 0.37 * i as f64, if l.im == 0.0 { 0.0 } else { 0.1 * (i as f64).sin() }));
+    let mut v = CVec20::from_fn(|i, _| {
+        C64::new(
+            1.0 + 0.37 * i as f64,
+            if l.im == 0.0 {
+                0.0
+            } else {
+                0.1 * (i as f64).sin()
+            },
+        )
+    });
     for _ in 0..3 {
         v = lu.solve(&v)?;
         let big = v.iter().map(|c| c.norm()).fold(0.0, f64::max);
@@ -592,7 +649,12 @@ fn eigenvector(a: &CMat20, l: C64, scale: f64) -> Option<CVec20> {
             return None;
         }
         // Normalise by the largest component, which also makes a real eigenvector exactly real.
-        let k = v.iter().enumerate().max_by(|a, b| a.1.norm().total_cmp(&b.1.norm())).map(|p| p.0).unwrap_or(0);
+        let k = v
+            .iter()
+            .enumerate()
+            .max_by(|a, b| a.1.norm().total_cmp(&b.1.norm()))
+            .map(|p| p.0)
+            .unwrap_or(0);
         let p = v[k];
         v /= p;
     }
@@ -607,8 +669,12 @@ fn eigenvector(a: &CMat20, l: C64, scale: f64) -> Option<CVec20> {
 /// the 20×10 stack of −M⁻¹K over −M⁻¹C. Unit vectors; `None` if the SVD does not converge.
 fn rigid_directions(a: &Mat20) -> Option<Vec<[f64; NQ]>> {
     let mut stack = nalgebra::DMatrix::<f64>::zeros(2 * NQ, NQ);
-    stack.view_mut((0, 0), (NQ, NQ)).copy_from(&a.fixed_view::<NQ, NQ>(NQ, 0));
-    stack.view_mut((NQ, 0), (NQ, NQ)).copy_from(&a.fixed_view::<NQ, NQ>(NQ, NQ));
+    stack
+        .view_mut((0, 0), (NQ, NQ))
+        .copy_from(&a.fixed_view::<NQ, NQ>(NQ, 0));
+    stack
+        .view_mut((NQ, 0), (NQ, NQ))
+        .copy_from(&a.fixed_view::<NQ, NQ>(NQ, NQ));
     let svd = nalgebra::SVD::try_new(stack, false, true, f64::EPSILON, 10_000)?;
     let vt = svd.v_t?;
     let top = svd.singular_values.iter().cloned().fold(0.0, f64::max);
@@ -624,7 +690,9 @@ fn rigid_directions(a: &Mat20) -> Option<Vec<[f64; NQ]>> {
 
 /// Infinity norm (largest row sum of moduli).
 fn norm_inf(m: &CMat20) -> f64 {
-    (0..NX).map(|i| (0..NX).map(|j| m[(i, j)].norm()).sum::<f64>()).fold(0.0, f64::max)
+    (0..NX)
+        .map(|i| (0..NX).map(|j| m[(i, j)].norm()).sum::<f64>())
+        .fold(0.0, f64::max)
 }
 
 /// The matrix A as the modal form sees it, for tests: V Λ V⁻¹ rebuilt from the stepper.
@@ -665,11 +733,26 @@ mod tests {
     /// a bias, in contact modes with tyres off the road.
     #[test]
     fn modal_step_equals_the_matrix_exponential() {
-        let mut p = Params::default();
-        p.Dwr = 2500.0; // the E·u̇ path
-        for p in [p.clone(), Params { load_fraction: 0.0, ..p.clone() }, Params::report_script()] {
+        let p = Params {
+            Dwr: 2500.0,
+            ..Params::default()
+        }; // the E·u̇ path
+        for p in [
+            p.clone(),
+            Params {
+                load_fraction: 0.0,
+                ..p.clone()
+            },
+            Params::report_script(),
+        ] {
             let ss = assemble(&p, [true; 4]).state_space();
-            let bias = Vec20::from_fn(|i, _| if i >= 10 { -0.3 * (i as f64 - 9.0) } else { 0.0 });
+            let bias = Vec20::from_fn(|i, _| {
+                if i >= 10 {
+                    -0.3 * (i as f64 - 9.0)
+                } else {
+                    0.0
+                }
+            });
             let mut m = ModalStepper::new(&ss, &bias).expect("all tyres down: a modal form");
             let x0 = Vec20::from_fn(|i, _| 1e-3 * ((i as f64) * 0.7).sin());
             let u0 = Vec4::new(0.01, -0.02, 0.005, 0.0);
@@ -721,7 +804,10 @@ mod tests {
         // entry of x (measured 2.3e-13 with every entry of order 1).
         assert!(relative(&back, &x) < 1e-12, "{}", relative(&back, &x));
         for r in 0..NX {
-            assert!((m.component(&m.to_modal(&x), r) - back[r]).abs() < 1e-15, "{r}");
+            assert!(
+                (m.component(&m.to_modal(&x), r) - back[r]).abs() < 1e-15,
+                "{r}"
+            );
         }
         let phi = step_matrix(&mut m, 1e-3);
         let want = Discretisation::new(&ss, &Vec20::zeros(), 1e-3).phi;
@@ -735,15 +821,27 @@ mod tests {
         // (with all off, every body is free): A has a double zero eigenvalue with a single
         // eigenvector (a Jordan block) per such motion. Each mode's step, Jordan blocks
         // included, must equal the matrix exponential.
-        let mut p = Params::default();
-        p.Dwf = 1500.0;
-        let bias = Vec20::from_fn(|i, _| if i >= 10 { -9.81 * (i as f64 - 9.5) / 5.0 } else { 0.0 });
+        let p = Params {
+            Dwf: 1500.0,
+            ..Params::default()
+        };
+        let bias = Vec20::from_fn(|i, _| {
+            if i >= 10 {
+                -9.81 * (i as f64 - 9.5) / 5.0
+            } else {
+                0.0
+            }
+        });
         let x0 = Vec20::from_fn(|i, _| 1e-3 * ((i as f64) * 0.9).cos());
-        let (u0, u1) = (Vec4::new(0.02, -0.01, 0.0, 0.01), Vec4::new(-0.2, 0.4, 0.1, 0.0));
+        let (u0, u1) = (
+            Vec4::new(0.02, -0.01, 0.0, 0.01),
+            Vec4::new(-0.2, 0.4, 0.1, 0.0),
+        );
         for mask in 0..16u8 {
             let contact: [bool; 4] = std::array::from_fn(|i| mask & (1 << i) != 0);
             let ss = assemble(&p, contact).state_space();
-            let mut m = ModalStepper::new(&ss, &bias).unwrap_or_else(|| panic!("{contact:?} has a modal form"));
+            let mut m = ModalStepper::new(&ss, &bias)
+                .unwrap_or_else(|| panic!("{contact:?} has a modal form"));
             assert_eq!(m.free_motions() > 0, mask != 0b1111, "{contact:?}");
             for tau in [1e-5, 3.3e-4, 1e-3, 4e-3] {
                 let d = Discretisation::new(&ss, &bias, tau);
@@ -759,7 +857,12 @@ mod tests {
 
     #[test]
     fn phi_series_meets_the_closed_form_at_the_switch() {
-        for z in [C64::new(0.49, 0.0), C64::new(-0.3, 0.38), C64::new(0.0, -0.499), C64::new(1e-9, 1e-9)] {
+        for z in [
+            C64::new(0.49, 0.0),
+            C64::new(-0.3, 0.38),
+            C64::new(0.0, -0.499),
+            C64::new(1e-9, 1e-9),
+        ] {
             let (p1, p2) = phi_series(z);
             if z.norm() > 0.1 {
                 let e = z.exp();

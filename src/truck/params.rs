@@ -53,7 +53,11 @@ impl fmt::Display for ParamError {
             // A setting that is not a number (a file name): the reason says what is wrong.
             write!(f, "parameter {} refused: {}", self.name, self.reason)
         } else {
-            write!(f, "parameter {} = {} refused: {}", self.name, self.value, self.reason)
+            write!(
+                f,
+                "parameter {} = {} refused: {}",
+                self.name, self.value, self.reason
+            )
         }
     }
 }
@@ -199,16 +203,29 @@ pub struct Settings {
 
 impl Default for Settings {
     fn default() -> Self {
-        Self { road_profile: 0, iso_class: 3, road_seed: 1, tyre_liftoff: true, profile_file: String::new() }
+        Self {
+            road_profile: 0,
+            iso_class: 3,
+            road_seed: 1,
+            tyre_liftoff: true,
+            profile_file: String::new(),
+        }
     }
 }
 
-
 impl Settings {
     pub fn check_int(name: &'static str, v: i32) -> Result<(), ParamError> {
-        let bad = |reason: &str| Err(ParamError { name, value: v as f64, reason: reason.into() });
+        let bad = |reason: &str| {
+            Err(ParamError {
+                name,
+                value: v as f64,
+                reason: reason.into(),
+            })
+        };
         match name {
-            "road_profile" if RoadKind::from_code(v).is_none() => bad(&format!("must be one of {}", RoadKind::codes_text())),
+            "road_profile" if RoadKind::from_code(v).is_none() => {
+                bad(&format!("must be one of {}", RoadKind::codes_text()))
+            }
             "iso_class" if !(1..=8).contains(&v) => bad("must be an ISO 8608 class 1 (A) to 8 (H)"),
             _ => Ok(()),
         }
@@ -218,7 +235,11 @@ impl Settings {
         Self::check_int("road_profile", self.road_profile)?;
         Self::check_int("iso_class", self.iso_class)?;
         if self.road_profile == RoadKind::File.code() && self.profile_file.trim().is_empty() {
-            return Err(ParamError { name: "profile_file", value: f64::NAN, reason: "is empty, but road_profile 6 reads the road from a file".into() });
+            return Err(ParamError {
+                name: "profile_file",
+                value: f64::NAN,
+                reason: "is empty, but road_profile 6 reads the road from a file".into(),
+            });
         }
         Ok(())
     }
@@ -270,13 +291,22 @@ impl Params {
             check_one(id, self.get(id))?;
         }
         // Axle groups follow one another along the vehicle.
-        let s = [(ParamId::s1, self.s1), (ParamId::s2, self.s2), (ParamId::s3, self.s3), (ParamId::s4, self.s4)];
+        let s = [
+            (ParamId::s1, self.s1),
+            (ParamId::s2, self.s2),
+            (ParamId::s3, self.s3),
+            (ParamId::s4, self.s4),
+        ];
         for w in s.windows(2) {
             if w[1].1 < w[0].1 {
                 return Err(ParamError {
                     name: w[1].0.name(),
                     value: w[1].1,
-                    reason: format!("must be >= {} = {} (axle groups are ordered front to rear)", w[0].0.name(), w[0].1),
+                    reason: format!(
+                        "must be >= {} = {} (axle groups are ordered front to rear)",
+                        w[0].0.name(),
+                        w[0].1
+                    ),
                 });
             }
         }
@@ -317,7 +347,11 @@ impl Params {
 }
 
 fn check_one(id: ParamId, value: f64) -> Result<(), ParamError> {
-    id.rule().check(value).map_err(|why| ParamError { name: id.name(), value, reason: why.to_string() })
+    id.rule().check(value).map_err(|why| ParamError {
+        name: id.name(),
+        value,
+        reason: why.to_string(),
+    })
 }
 
 #[cfg(test)]
@@ -326,7 +360,10 @@ mod tests {
 
     #[test]
     fn half_load_reproduces_table_2_masses() {
-        let p = Params { load_fraction: 0.5, ..Params::default() };
+        let p = Params {
+            load_fraction: 0.5,
+            ..Params::default()
+        };
         let d = p.derived();
         assert_eq!(d.m_c, 11000.0);
         assert_eq!(d.m_ct, 13250.0);
@@ -338,7 +375,11 @@ mod tests {
         let d = p.derived();
         // Half vehicle: (12 + 20 + 11 + 31) t / 2 sprung.
         assert_eq!(d.m_c + d.m_ct, 37000.0);
-        let empty = Params { load_fraction: 0.0, ..Params::default() }.derived();
+        let empty = Params {
+            load_fraction: 0.0,
+            ..Params::default()
+        }
+        .derived();
         assert_eq!((empty.m_c, empty.m_ct), (6000.0, 5500.0));
     }
 
@@ -353,7 +394,10 @@ mod tests {
         assert!(p.set_checked(ParamId::Vx, -1.0).is_err());
         assert!(p.set_checked(ParamId::Dsf, 0.0).is_ok());
         assert!(p.set_checked(ParamId::Csf, 0.0).is_err());
-        let p = Params { s3: 1.0, ..Params::default() };
+        let p = Params {
+            s3: 1.0,
+            ..Params::default()
+        };
         assert_eq!(p.validate().unwrap_err().name, "s3");
     }
 

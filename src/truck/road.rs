@@ -154,7 +154,15 @@ pub enum RoadKind {
 }
 
 impl RoadKind {
-    pub const ALL: [RoadKind; 7] = [RoadKind::Flat, RoadKind::Bump, RoadKind::Step, RoadKind::Plank, RoadKind::Sine, RoadKind::Iso8608, RoadKind::File];
+    pub const ALL: [RoadKind; 7] = [
+        RoadKind::Flat,
+        RoadKind::Bump,
+        RoadKind::Step,
+        RoadKind::Plank,
+        RoadKind::Sine,
+        RoadKind::Iso8608,
+        RoadKind::File,
+    ];
 
     /// The value of `road_profile`.
     pub const fn code(self) -> i32 {
@@ -192,7 +200,11 @@ impl RoadKind {
 
     /// "0 flat, 1 speed bump, …, 6 profile file".
     pub fn codes_text() -> String {
-        RoadKind::ALL.iter().map(|k| format!("{} {}", k.code(), k.description())).collect::<Vec<_>>().join(", ")
+        RoadKind::ALL
+            .iter()
+            .map(|k| format!("{} {}", k.code(), k.description()))
+            .collect::<Vec<_>>()
+            .join(", ")
     }
 }
 
@@ -201,13 +213,27 @@ impl RoadKind {
 pub enum Profile {
     Flat,
     /// Half-sine bump starting at `x`.
-    Bump { x: f64, width: f64, height: f64 },
+    Bump {
+        x: f64,
+        width: f64,
+        height: f64,
+    },
     /// Step up by `height` at `x`.
-    Step { x: f64, height: f64 },
+    Step {
+        x: f64,
+        height: f64,
+    },
     /// A plank: up by `height` at `x`, down again at `x + width` (Eurocode's 30 mm plank).
-    Plank { x: f64, width: f64, height: f64 },
+    Plank {
+        x: f64,
+        width: f64,
+        height: f64,
+    },
     /// `amplitude · sin(2π x / wavelength)`.
-    Sine { wavelength: f64, amplitude: f64 },
+    Sine {
+        wavelength: f64,
+        amplitude: f64,
+    },
     /// An ISO 8608 random road.
     Iso(IsoRoad),
     /// Tabulated: a profile file.
@@ -222,16 +248,27 @@ impl Profile {
     pub fn height(&self, x: f64) -> f64 {
         match self {
             Profile::Flat => 0.0,
-            Profile::Bump { x: x0, width, height } => bump(x, *x0, *width, *height),
+            Profile::Bump {
+                x: x0,
+                width,
+                height,
+            } => bump(x, *x0, *width, *height),
             Profile::Step { x: x0, height } => step(x, *x0, *height),
-            Profile::Plank { x: x0, width, height } => {
+            Profile::Plank {
+                x: x0,
+                width,
+                height,
+            } => {
                 if x >= *x0 && x < x0 + width {
                     *height
                 } else {
                     0.0
                 }
             }
-            Profile::Sine { wavelength, amplitude } => amplitude * (2.0 * PI * x / wavelength).sin(),
+            Profile::Sine {
+                wavelength,
+                amplitude,
+            } => amplitude * (2.0 * PI * x / wavelength).sin(),
             Profile::Iso(r) => r.height(x),
             Profile::Table(t) => t.height(x),
         }
@@ -275,7 +312,9 @@ impl Profile {
             Profile::Flat => Some(0.0),
             Profile::Bump { x, width, .. } => (b < *x || a > x + width).then_some(0.0),
             Profile::Step { x, height } => (b < *x).then_some(0.0).or((a > *x).then_some(*height)),
-            Profile::Plank { x, width, height } => (b < *x || a > x + width).then_some(0.0).or((a > *x && b < x + width).then_some(*height)),
+            Profile::Plank { x, width, height } => (b < *x || a > x + width)
+                .then_some(0.0)
+                .or((a > *x && b < x + width).then_some(*height)),
             Profile::Sine { .. } | Profile::Iso(_) | Profile::Table(_) => None,
         }
     }
@@ -284,13 +323,24 @@ impl Profile {
     pub fn integral(&self, x: f64) -> f64 {
         match self {
             Profile::Flat => 0.0,
-            Profile::Bump { x: x0, width, height } => {
+            Profile::Bump {
+                x: x0,
+                width,
+                height,
+            } => {
                 let s = ((x - x0) / width).clamp(0.0, 1.0);
                 height * width / PI * (1.0 - (PI * s).cos())
             }
             Profile::Step { x: x0, height } => height * (x - x0).max(0.0),
-            Profile::Plank { x: x0, width, height } => height * ((x - x0).max(0.0) - (x - x0 - width).max(0.0)),
-            Profile::Sine { wavelength, amplitude } => -amplitude * wavelength / (2.0 * PI) * (2.0 * PI * x / wavelength).cos(),
+            Profile::Plank {
+                x: x0,
+                width,
+                height,
+            } => height * ((x - x0).max(0.0) - (x - x0 - width).max(0.0)),
+            Profile::Sine {
+                wavelength,
+                amplitude,
+            } => -amplitude * wavelength / (2.0 * PI) * (2.0 * PI * x / wavelength).cos(),
             Profile::Iso(r) => r.integral(x),
             Profile::Table(t) => t.integral(x),
         }
@@ -387,7 +437,14 @@ impl PartialEq for IsoRoad {
 
 impl fmt::Debug for IsoRoad {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "IsoRoad {{ class: {}, seed: {}, half blocks {}..{} }}", self.class, self.seed, self.first, self.first + self.halves.len() as i64)
+        write!(
+            f,
+            "IsoRoad {{ class: {}, seed: {}, half blocks {}..{} }}",
+            self.class,
+            self.seed,
+            self.first,
+            self.first + self.halves.len() as i64
+        )
     }
 }
 
@@ -401,7 +458,9 @@ pub fn iso8608(class: u32, seed: u64, x_from: f64, x_to: f64) -> Result<IsoRoad,
     let first = (x_from / half).floor() as i64;
     let last = (x_to / half).floor() as i64 + 1;
     if last - first > 1_000_000 {
-        return Err(format!("an ISO 8608 road over [{x_from}, {x_to}] m: longer than 300 000 km"));
+        return Err(format!(
+            "an ISO 8608 road over [{x_from}, {x_to}] m: longer than 300 000 km"
+        ));
     }
     let mut halves = Vec::with_capacity((last - first + 1) as usize);
     let mut block_before: Option<(i64, Vec<f64>)> = None;
@@ -415,7 +474,14 @@ pub fn iso8608(class: u32, seed: u64, x_from: f64, x_to: f64) -> Result<IsoRoad,
         let next = halves.get(k + 1).map_or(hf.h[ISO_HALF - 1], |n| n.h[0]);
         acc += hf.cum[ISO_HALF - 1] + 0.5 * (hf.h[ISO_HALF - 1] + next) * ISO_DX;
     }
-    Ok(IsoRoad { class, seed, scale: 2f64.powi(class as i32 - 1), first, halves, before })
+    Ok(IsoRoad {
+        class,
+        seed,
+        scale: 2f64.powi(class as i32 - 1),
+        first,
+        halves,
+        before,
+    })
 }
 
 fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
@@ -425,7 +491,11 @@ fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
 
 /// Half block i of `seed`: shared, kept, or computed (from blocks i and i − 1; `block_before`
 /// carries the last block computed to the next half).
-fn iso_half(seed: u64, i: i64, block_before: &mut Option<(i64, Vec<f64>)>) -> Result<Arc<IsoHalf>, String> {
+fn iso_half(
+    seed: u64,
+    i: i64,
+    block_before: &mut Option<(i64, Vec<f64>)>,
+) -> Result<Arc<IsoHalf>, String> {
     let key = (seed, i);
     let found = {
         let mut kept = lock(&ISO_KEPT);
@@ -439,7 +509,9 @@ fn iso_half(seed: u64, i: i64, block_before: &mut Option<(i64, Vec<f64>)>) -> Re
     .or_else(|| {
         let mut live = lock(&ISO_LIVE);
         live.retain(|(_, w)| w.strong_count() > 0);
-        live.iter().find(|(k, _)| *k == key).and_then(|(_, w)| w.upgrade())
+        live.iter()
+            .find(|(k, _)| *k == key)
+            .and_then(|(_, w)| w.upgrade())
     });
     let half = match found {
         Some(h) => h,
@@ -451,8 +523,16 @@ fn iso_half(seed: u64, i: i64, block_before: &mut Option<(i64, Vec<f64>)>) -> Re
             let newer = iso_block(seed, i)?;
             // The cross-fade's windows, computed once per process (a third of a half's cost).
             static WINDOW: std::sync::OnceLock<Vec<(f64, f64)>> = std::sync::OnceLock::new();
-            let window = WINDOW.get_or_init(|| (0..ISO_HALF).map(|u| (PI * u as f64 / ISO_BLOCK as f64).sin_cos()).collect());
-            let h: Vec<f64> = window.iter().enumerate().map(|(u, (sin, cos))| sin * newer[u] + cos * older[u + ISO_HALF]).collect();
+            let window = WINDOW.get_or_init(|| {
+                (0..ISO_HALF)
+                    .map(|u| (PI * u as f64 / ISO_BLOCK as f64).sin_cos())
+                    .collect()
+            });
+            let h: Vec<f64> = window
+                .iter()
+                .enumerate()
+                .map(|(u, (sin, cos))| sin * newer[u] + cos * older[u + ISO_HALF])
+                .collect();
             let mut cum = Vec::with_capacity(ISO_HALF);
             cum.push(0.0);
             for u in 1..ISO_HALF {
@@ -477,14 +557,19 @@ fn iso_block(seed: u64, b: i64) -> Result<Vec<f64>, String> {
     let dn = 1.0 / ISO_BLOCK_LENGTH;
     let gd0 = iso8608_gd0(1);
     // The block's generator: the seed's stream and the block's index, each through SplitMix64.
-    let mut rng = SplitMix64(SplitMix64(seed ^ 0x5444_5452_4f41_4400).next_u64() ^ SplitMix64(b as u64).next_u64()); // "TTROAD"
-    // The half spectrum of a real inverse FFT (realfft: an FFT of m/2 points), bins 0..=m/2:
-    // h_j = X_0 + 2·Re Σ_{0<k<m/2} X_k·e^{2πi k j/m} + X_{m/2}·(−1)^j, so X_k = amp·e^{iφ}/2
-    // gives h_j = Σ amp·cos(2π k j/m + φ).
+    let mut rng = SplitMix64(
+        SplitMix64(seed ^ 0x5444_5452_4f41_4400).next_u64() ^ SplitMix64(b as u64).next_u64(),
+    ); // "TTROAD"
+       // The half spectrum of a real inverse FFT (realfft: an FFT of m/2 points), bins 0..=m/2:
+       // h_j = X_0 + 2·Re Σ_{0<k<m/2} X_k·e^{2πi k j/m} + X_{m/2}·(−1)^j, so X_k = amp·e^{iφ}/2
+       // gives h_j = Σ amp·cos(2π k j/m + φ).
     let mut spectrum = vec![realfft::num_complex::Complex::new(0.0, 0.0); m / 2 + 1];
     // Line k carries the band's variance over [(k − ½)Δn, (k + ½)Δn] (clipped to the band):
     // ∫ Gd0·(n/n0)^−2 dn = Gd0·n0²·(1/a − 1/b), so a block's mean square is the band's exactly.
-    let (k_lo, k_hi) = ((ISO_BAND.0 / dn + 0.5).floor() as usize, ((ISO_BAND.1 / dn + 0.5).floor() as usize).min(m / 2 - 1));
+    let (k_lo, k_hi) = (
+        (ISO_BAND.0 / dn + 0.5).floor() as usize,
+        ((ISO_BAND.1 / dn + 0.5).floor() as usize).min(m / 2 - 1),
+    );
     for (k, bin) in spectrum.iter_mut().enumerate().take(k_hi + 1).skip(k_lo) {
         let a = ((k as f64 - 0.5) * dn).max(ISO_BAND.0);
         let b = ((k as f64 + 0.5) * dn).min(ISO_BAND.1);
@@ -496,7 +581,8 @@ fn iso_block(seed: u64, b: i64) -> Result<Vec<f64>, String> {
     let fft = PLANNER.with(|p| p.borrow_mut().plan_fft_inverse(m));
     let mut g = vec![0.0; m];
     // Fails only on lengths other than the plan's, or bins 0 and m/2 not real (here zero).
-    fft.process(&mut spectrum, &mut g).map_err(|e| format!("the ISO 8608 road of seed {seed}: {e}"))?;
+    fft.process(&mut spectrum, &mut g)
+        .map_err(|e| format!("the ISO 8608 road of seed {seed}: {e}"))?;
     Ok(g)
 }
 
@@ -535,7 +621,10 @@ impl IsoRoad {
     /// ∫ from the start of the road held to x (the end values continued beyond), m².
     pub fn integral(&self, x: f64) -> f64 {
         let n = self.halves.len();
-        let (x0, x1) = (self.first as f64 * ISO_HALF as f64 * ISO_DX, (self.first + n as i64) as f64 * ISO_HALF as f64 * ISO_DX - ISO_DX);
+        let (x0, x1) = (
+            self.first as f64 * ISO_HALF as f64 * ISO_DX,
+            (self.first + n as i64) as f64 * ISO_HALF as f64 * ISO_DX - ISO_DX,
+        );
         if x <= x0 {
             return self.scale * (x - x0) * self.halves[0].h[0];
         }
@@ -547,12 +636,17 @@ impl IsoRoad {
         let half = (j.div_euclid(ISO_HALF as i64) - self.first) as usize;
         let u = j.rem_euclid(ISO_HALF as i64) as usize;
         let (a, b) = (self.at(j), self.at(j + 1));
-        self.scale * (self.before[half] + self.halves[half].cum[u] + ISO_DX * s * (a + 0.5 * s * (b - a)))
+        self.scale
+            * (self.before[half] + self.halves[half].cum[u] + ISO_DX * s * (a + 0.5 * s * (b - a)))
     }
 
     /// Root mean square of the heights held, m.
     pub fn rms(&self) -> f64 {
-        let sum: f64 = self.halves.iter().map(|hf| hf.h.iter().map(|v| v * v).sum::<f64>()).sum();
+        let sum: f64 = self
+            .halves
+            .iter()
+            .map(|hf| hf.h.iter().map(|v| v * v).sum::<f64>())
+            .sum();
         self.scale * (sum / (self.halves.len() * ISO_HALF) as f64).sqrt()
     }
 
@@ -589,7 +683,8 @@ pub fn resolve_profile_path(name: &str, resources: Option<&Path>) -> PathBuf {
 /// coordinates must increase strictly; at least two points.
 pub fn read_profile_file(path: &Path) -> Result<Tabulated, ProfileFileError> {
     let name = path.display();
-    let text = std::fs::read_to_string(path).map_err(|e| ProfileFileError(format!("profile file {name}: cannot be read: {e}")))?;
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| ProfileFileError(format!("profile file {name}: cannot be read: {e}")))?;
     let (mut xs, mut hs) = (Vec::new(), Vec::new());
     for (i, line) in text.lines().enumerate() {
         let line_no = i + 1;
@@ -597,17 +692,25 @@ pub fn read_profile_file(path: &Path) -> Result<Tabulated, ProfileFileError> {
         if t.is_empty() || t.starts_with('#') {
             continue;
         }
-        let cols: Vec<&str> = t.split(|c: char| c == ',' || c == ';' || c.is_whitespace()).filter(|c| !c.is_empty()).collect();
+        let cols: Vec<&str> = t
+            .split(|c: char| c == ',' || c == ';' || c.is_whitespace())
+            .filter(|c| !c.is_empty())
+            .collect();
         if cols.len() != 2 {
             return Err(ProfileFileError(format!("profile file {name}, line {line_no}: expected two columns (x, height), found {}: {t:?}", cols.len())));
         }
         let parse = |s: &str, what: &str| -> Result<f64, ProfileFileError> {
             match s.parse::<f64>() {
                 Ok(v) if v.is_finite() => Ok(v),
-                _ => Err(ProfileFileError(format!("profile file {name}, line {line_no}: {what} {s:?} is not a finite number"))),
+                _ => Err(ProfileFileError(format!(
+                    "profile file {name}, line {line_no}: {what} {s:?} is not a finite number"
+                ))),
             }
         };
-        let (x, h) = (parse(cols[0], "road coordinate")?, parse(cols[1], "height")?);
+        let (x, h) = (
+            parse(cols[0], "road coordinate")?,
+            parse(cols[1], "height")?,
+        );
         if let Some(&prev) = xs.last() {
             if x <= prev {
                 return Err(ProfileFileError(format!(
@@ -622,7 +725,10 @@ pub fn read_profile_file(path: &Path) -> Result<Tabulated, ProfileFileError> {
         hs.push(h);
     }
     if xs.len() < 2 {
-        return Err(ProfileFileError(format!("profile file {name}: needs at least two points, has {}", xs.len())));
+        return Err(ProfileFileError(format!(
+            "profile file {name}: needs at least two points, has {}",
+            xs.len()
+        )));
     }
     Ok(Tabulated::new(xs, hs))
 }
@@ -632,9 +738,19 @@ mod tests {
     #[test]
     fn road_kinds_round_trip_their_codes_and_names() {
         for (k, kind) in RoadKind::ALL.iter().enumerate() {
-            assert_eq!(kind.code(), k as i32, "codes are 0..7 in order: the FMU's road_profile interface");
+            assert_eq!(
+                kind.code(),
+                k as i32,
+                "codes are 0..7 in order: the FMU's road_profile interface"
+            );
             assert_eq!(RoadKind::from_code(kind.code()), Some(*kind));
-            assert_eq!(RoadKind::ALL.iter().filter(|o| o.name() == kind.name()).count(), 1);
+            assert_eq!(
+                RoadKind::ALL
+                    .iter()
+                    .filter(|o| o.name() == kind.name())
+                    .count(),
+                1
+            );
         }
         assert_eq!(RoadKind::from_code(7), None);
         assert_eq!(RoadKind::from_code(-1), None);
@@ -660,17 +776,33 @@ mod tests {
     fn integrals_match_quadrature() {
         let tab = Tabulated::new(vec![0.0, 1.0, 1.5, 4.0], vec![0.0, 0.02, -0.01, 0.05]);
         let profiles = [
-            Profile::Bump { x: 1.0, width: 0.5, height: 0.1 },
-            Profile::Step { x: 1.2, height: 0.03 },
-            Profile::Plank { x: 0.7, width: 0.3, height: 0.03 },
-            Profile::Sine { wavelength: 0.8, amplitude: 0.01 },
+            Profile::Bump {
+                x: 1.0,
+                width: 0.5,
+                height: 0.1,
+            },
+            Profile::Step {
+                x: 1.2,
+                height: 0.03,
+            },
+            Profile::Plank {
+                x: 0.7,
+                width: 0.3,
+                height: 0.03,
+            },
+            Profile::Sine {
+                wavelength: 0.8,
+                amplitude: 0.01,
+            },
             Profile::Table(tab),
         ];
         for p in &profiles {
             let (a, b) = (-0.5, 4.5);
             let n = 200_000;
             let dx = (b - a) / n as f64;
-            let q: f64 = (0..n).map(|k| p.height(a + (k as f64 + 0.5) * dx) * dx).sum();
+            let q: f64 = (0..n)
+                .map(|k| p.height(a + (k as f64 + 0.5) * dx) * dx)
+                .sum();
             let exact = p.integral(b) - p.integral(a);
             assert!((q - exact).abs() < 1e-7, "{p:?}: {q} vs {exact}");
         }
@@ -678,9 +810,18 @@ mod tests {
 
     #[test]
     fn envelope_of_a_sine_is_sinc() {
-        for (lambda, gain) in [(0.24, 0.0), (0.48, 0.6366), (1.0, 0.9079)] {
-            let p = Profile::Sine { wavelength: lambda, amplitude: 1.0 };
-            let peak = (0..2000).map(|k| p.seen(k as f64 * lambda / 2000.0, 0.24).abs()).fold(0.0, f64::max);
+        for (lambda, gain) in [
+            (0.24, 0.0),
+            (0.48, std::f64::consts::FRAC_2_PI),
+            (1.0, 0.9079),
+        ] {
+            let p = Profile::Sine {
+                wavelength: lambda,
+                amplitude: 1.0,
+            };
+            let peak = (0..2000)
+                .map(|k| p.seen(k as f64 * lambda / 2000.0, 0.24).abs())
+                .fold(0.0, f64::max);
             assert!((peak - gain).abs() < 2e-4, "λ = {lambda}: {peak} vs {gain}");
         }
     }
@@ -695,7 +836,11 @@ mod tests {
         let exact = (16e-6 * 0.01 * (1.0 / ISO_BAND.0 - 1.0 / ISO_BAND.1)).sqrt();
         assert!((exact - 3.81e-3).abs() < 0.005e-3, "{exact}");
         let a = iso8608(1, 7, 0.0, 100.0 * ISO_HALF as f64 * ISO_DX).unwrap();
-        assert!((a.rms() / exact - 1.0).abs() < 0.03, "rms {} against {exact}", a.rms());
+        assert!(
+            (a.rms() / exact - 1.0).abs() < 0.03,
+            "rms {} against {exact}",
+            a.rms()
+        );
         let again = iso8608(1, 7, -50.0, 400.0).unwrap();
         let c = iso8608(3, 7, -3000.0, 300.0).unwrap();
         let b = iso8608(1, 8, -50.0, 400.0).unwrap();
@@ -704,8 +849,16 @@ mod tests {
         let mut differ = 0.0f64;
         for k in 0..20_000 {
             let x = k as f64 * 0.0137;
-            assert_eq!(a.height(x), again.height(x), "another stretch built, the same road at {x}");
-            assert_eq!(c.height(x), 4.0 * a.height(x), "class C is exactly 4× class A for the same seed");
+            assert_eq!(
+                a.height(x),
+                again.height(x),
+                "another stretch built, the same road at {x}"
+            );
+            assert_eq!(
+                c.height(x),
+                4.0 * a.height(x),
+                "class C is exactly 4× class A for the same seed"
+            );
             differ = differ.max((b.height(x) - a.height(x)).abs());
         }
         assert!(differ > 1e-3, "another seed is another road");
@@ -718,20 +871,34 @@ mod tests {
         // Across each half block's and block's edge the road is linear between two grid points.
         // No step there: the increment across an edge is of the road's own size (rms of the
         // 20 mm increments over the stretch; a jump of a block's amplitude would be 40×).
-        let steps: Vec<f64> = (-30_000..30_000).map(|k| r.height((k + 1) as f64 * ISO_DX) - r.height(k as f64 * ISO_DX)).collect();
+        let steps: Vec<f64> = (-30_000..30_000)
+            .map(|k| r.height((k + 1) as f64 * ISO_DX) - r.height(k as f64 * ISO_DX))
+            .collect();
         let rms_step = (steps.iter().map(|d| d * d).sum::<f64>() / steps.len() as f64).sqrt();
         for edge in [-2.0 * half, -half, 0.0, half, 2.0 * half] {
             let (a, b) = (r.height(edge - ISO_DX), r.height(edge));
-            assert!((r.height(edge - 0.5 * ISO_DX) - 0.5 * (a + b)).abs() < 1e-15, "{edge}");
-            assert!((a - b).abs() < 5.0 * rms_step, "a jump of {} m at {edge} (increments {rms_step} m rms)", a - b);
+            assert!(
+                (r.height(edge - 0.5 * ISO_DX) - 0.5 * (a + b)).abs() < 1e-15,
+                "{edge}"
+            );
+            assert!(
+                (a - b).abs() < 5.0 * rms_step,
+                "a jump of {} m at {edge} (increments {rms_step} m rms)",
+                a - b
+            );
         }
         // The integral against a fine midpoint sum across a negative stretch and an edge.
         for (lo, hi) in [(-3.0, 2.0), (half - 1.0, half + 1.5), (-700.0, -690.0)] {
             let n = 200_000;
             let dx = (hi - lo) / n as f64;
-            let sum: f64 = (0..n).map(|k| r.height(lo + (k as f64 + 0.5) * dx) * dx).sum();
+            let sum: f64 = (0..n)
+                .map(|k| r.height(lo + (k as f64 + 0.5) * dx) * dx)
+                .sum();
             let exact = r.integral(hi) - r.integral(lo);
-            assert!((sum - exact).abs() < 1e-12, "[{lo}, {hi}]: {sum} vs {exact}");
+            assert!(
+                (sum - exact).abs() < 1e-12,
+                "[{lo}, {hi}]: {sum} vs {exact}"
+            );
         }
         // Beyond what it holds: the end values.
         let far = r.halves.len() as f64 * half + r.first as f64 * half;
@@ -750,14 +917,26 @@ mod tests {
         };
         let ok = read_profile_file(&write("ok.csv", "# x, h\n0, 0\n1.5; 0.01\n3 0.0\n")).unwrap();
         assert!((ok.height(0.75) - 0.005).abs() < 1e-15);
-        let e = read_profile_file(&write("bad.csv", "0,0\n1,abc\n")).unwrap_err().0;
+        let e = read_profile_file(&write("bad.csv", "0,0\n1,abc\n"))
+            .unwrap_err()
+            .0;
         assert!(e.contains("bad.csv, line 2") && e.contains("abc"), "{e}");
-        let e = read_profile_file(&write("order.csv", "0,0\n2,0\n1,0\n")).unwrap_err().0;
-        assert!(e.contains("line 3") && e.contains("does not increase"), "{e}");
-        let e = read_profile_file(&write("cols.csv", "0,0,1\n")).unwrap_err().0;
+        let e = read_profile_file(&write("order.csv", "0,0\n2,0\n1,0\n"))
+            .unwrap_err()
+            .0;
+        assert!(
+            e.contains("line 3") && e.contains("does not increase"),
+            "{e}"
+        );
+        let e = read_profile_file(&write("cols.csv", "0,0,1\n"))
+            .unwrap_err()
+            .0;
         assert!(e.contains("line 1") && e.contains("two columns"), "{e}");
         let e = read_profile_file(&dir.join("missing.csv")).unwrap_err().0;
-        assert!(e.contains("missing.csv") && e.contains("cannot be read"), "{e}");
+        assert!(
+            e.contains("missing.csv") && e.contains("cannot be read"),
+            "{e}"
+        );
         std::fs::remove_dir_all(&dir).ok();
     }
 }

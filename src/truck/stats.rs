@@ -79,7 +79,10 @@ impl ForceStats {
         // Clip to t ≥ from.
         let (ta, fa) = if ta < self.from {
             let s = (self.from - ta) / (tb - ta);
-            (self.from, std::array::from_fn(|i| fa[i] + s * (fb[i] - fa[i])))
+            (
+                self.from,
+                std::array::from_fn(|i| fa[i] + s * (fb[i] - fa[i])),
+            )
         } else {
             (ta, fa)
         };
@@ -137,11 +140,19 @@ impl ForceStats {
 
     /// Largest force of tyre i since `from`, N (the last force before `from` is reached).
     pub fn max(&self, i: usize) -> f64 {
-        if self.max[i].is_finite() { self.max[i] } else { self.last_f[i] }
+        if self.max[i].is_finite() {
+            self.max[i]
+        } else {
+            self.last_f[i]
+        }
     }
 
     pub fn min(&self, i: usize) -> f64 {
-        if self.min[i].is_finite() { self.min[i] } else { self.last_f[i] }
+        if self.min[i].is_finite() {
+            self.min[i]
+        } else {
+            self.last_f[i]
+        }
     }
 }
 
@@ -165,16 +176,36 @@ pub struct Summary {
 /// The statistics of samples `f` (N) at times `t` (s, increasing) with contact flags `contact`
 /// and static force `f_static` (N); NaN figures for no samples.
 pub fn summarise(t: &[f64], f: &[f64], contact: &[bool], f_static: f64) -> Summary {
-    assert!(t.len() == f.len() && t.len() == contact.len(), "summarise: {} times, {} forces, {} contact flags", t.len(), f.len(), contact.len());
+    assert!(
+        t.len() == f.len() && t.len() == contact.len(),
+        "summarise: {} times, {} forces, {} contact flags",
+        t.len(),
+        f.len(),
+        contact.len()
+    );
     let Some(&t0) = t.first() else {
-        return Summary { max: f64::NAN, min: f64::NAN, mean: f64::NAN, std: f64::NAN, dlc: f64::NAN, t_off: f64::NAN };
+        return Summary {
+            max: f64::NAN,
+            min: f64::NAN,
+            mean: f64::NAN,
+            std: f64::NAN,
+            dlc: f64::NAN,
+            t_off: f64::NAN,
+        };
     };
     let mut s = ForceStats::new(t0, [f_static; 4]);
     for k in 0..t.len() {
         let flying = k > 0 && !contact[k - 1] && !contact[k];
         s.sample(t[k], [f[k]; 4], [flying; 4]);
     }
-    Summary { max: s.max(0), min: s.min(0), mean: s.mean(0), std: s.std(0), dlc: s.std(0) / f_static, t_off: s.off[0] }
+    Summary {
+        max: s.max(0),
+        min: s.min(0),
+        mean: s.mean(0),
+        std: s.std(0),
+        dlc: s.std(0) / f_static,
+        t_off: s.off[0],
+    }
 }
 
 /// Time without contact within a segment of length dt (rare: kept out of the loop above).
@@ -204,7 +235,12 @@ mod tests {
         assert!((s.std - 600.0 / 12f64.sqrt()).abs() < 1e-9, "{s:?}");
         assert!((s.dlc - s.std / 1000.0).abs() < 1e-15 && s.max == 1600.0 && s.min == 1000.0);
         // Without contact from the 2nd to the 4th sample: the two segments between them, 1 s.
-        let s = summarise(&t, &[900.0, 0.0, 0.0, 0.0, 900.0], &[true, false, false, false, true], 1000.0);
+        let s = summarise(
+            &t,
+            &[900.0, 0.0, 0.0, 0.0, 900.0],
+            &[true, false, false, false, true],
+            1000.0,
+        );
         assert!((s.t_off - 1.0).abs() < 1e-15, "{s:?}");
         assert!(summarise(&[], &[], &[], 1.0).dlc.is_nan());
     }

@@ -65,7 +65,12 @@ impl Discretisation {
 
     /// Whether every entry is finite (an absurd parameter set can overflow the exponential).
     pub fn is_finite(&self) -> bool {
-        self.phi.iter().chain(self.gamma0.iter()).chain(self.gamma1.iter()).chain(self.offset.iter()).all(|v| v.is_finite())
+        self.phi
+            .iter()
+            .chain(self.gamma0.iter())
+            .chain(self.gamma1.iter())
+            .chain(self.offset.iter())
+            .all(|v| v.is_finite())
     }
 
     /// `x ← Φ x + Γ0 u0 + Γ1 u1 + γ`. Returns false, leaving `x` unchanged, if the result is
@@ -139,7 +144,11 @@ impl StepCache {
 
     #[inline(never)]
     fn get_slow(&mut self, ss: &StateSpace, bias: &Vec20, h: f64) -> &Discretisation {
-        if let Some(i) = self.entries.iter().position(|d| (d.h - h).abs() <= SAME_H * h) {
+        if let Some(i) = self
+            .entries
+            .iter()
+            .position(|d| (d.h - h).abs() <= SAME_H * h)
+        {
             return &self.entries[i];
         }
         let d = Discretisation::new(ss, bias, h);
@@ -188,8 +197,10 @@ mod tests {
 
     #[test]
     fn exponential_step_matches_fine_rk4_with_ramp_inputs() {
-        let mut p = Params::default();
-        p.Dwf = 2000.0; // exercise the E·u̇ path
+        let p = Params {
+            Dwf: 2000.0,
+            ..Params::default()
+        }; // exercise the E·u̇ path
         let ss = assemble(&p, [true; 4]).state_space();
         let x0 = Vec20::from_fn(|i, _| 1e-3 * ((i as f64) * 0.7).sin());
         let u0 = Vec4::new(0.01, -0.02, 0.005, 0.0);
@@ -209,7 +220,10 @@ mod tests {
         let ss = assemble(&Params::default(), [true; 4]).state_space();
         let d = Discretisation::new(&ss, &Vec20::from_fn(|i, _| i as f64), 2e-3);
         let x = Vec20::from_fn(|i, _| (i as f64 * 1.3).cos());
-        let (u0, u1) = (Vec4::new(0.1, 0.2, -0.3, 0.4), Vec4::new(1.0, -2.0, 0.5, 0.0));
+        let (u0, u1) = (
+            Vec4::new(0.1, 0.2, -0.3, 0.4),
+            Vec4::new(1.0, -2.0, 0.5, 0.0),
+        );
         for with_u1 in [false, true] {
             let mut a = Vec20::zeros();
             d.apply(&x, &u0, &u1, with_u1, &mut a);

@@ -17,14 +17,24 @@ pub struct Fmu {
 
 impl Fmu {
     pub fn load(path: &Path) -> Result<Fmu> {
-        let import: Fmi2Import = fmi::import::from_path(path).map_err(|e| format!("cannot import {}: {e}", path.display()))?;
-        let vrs = import.model_description().model_variables.variables.iter().map(|v| (v.name.clone(), v.value_reference)).collect();
+        let import: Fmi2Import = fmi::import::from_path(path)
+            .map_err(|e| format!("cannot import {}: {e}", path.display()))?;
+        let vrs = import
+            .model_description()
+            .model_variables
+            .variables
+            .iter()
+            .map(|v| (v.name.clone(), v.value_reference))
+            .collect();
         Ok(Fmu { import, vrs })
     }
 
     /// The value reference of a variable, from the FMU's modelDescription.xml.
     pub fn vr(&self, name: &str) -> Result<u32> {
-        self.vrs.get(name).copied().ok_or_else(|| format!("the FMU has no variable '{name}'"))
+        self.vrs
+            .get(name)
+            .copied()
+            .ok_or_else(|| format!("the FMU has no variable '{name}'"))
     }
 
     pub fn vrs<const N: usize>(&self, names: [&str; N]) -> Result<[u32; N]> {
@@ -36,7 +46,9 @@ impl Fmu {
     }
 
     pub fn instantiate(&self, name: &str) -> Result<InstanceCS> {
-        self.import.instantiate_cs(name, false, true).map_err(|e| format!("fmi2Instantiate failed: {e}"))
+        self.import
+            .instantiate_cs(name, false, true)
+            .map_err(|e| format!("fmi2Instantiate failed: {e}"))
     }
 }
 
@@ -66,21 +78,32 @@ pub fn simulate(fmu: &Fmu, params: &[(&str, f64)], road: Road, t_end: f64, h: f6
     let f = fmu.vrs(["F1", "F2", "F3", "F4"])?;
     let x = fmu.vrs(["x1", "x2", "x3", "x4"])?;
     let fs = fmu.vrs(["F1_static", "F2_static", "F3_static", "F4_static"])?;
-    let fss = fmu.vrs(["F1_static_script", "F2_static_script", "F3_static_script", "F4_static_script"])?;
+    let fss = fmu.vrs([
+        "F1_static_script",
+        "F2_static_script",
+        "F3_static_script",
+        "F4_static_script",
+    ])?;
     let vx = fmu.vr("Vx")?;
-    inst.setup_experiment(None, 0.0, Some(t_end)).map_err(e("fmi2SetupExperiment"))?;
+    inst.setup_experiment(None, 0.0, Some(t_end))
+        .map_err(e("fmi2SetupExperiment"))?;
     for (name, value) in params {
-        inst.set_real(&[fmu.vr(name)?], &[*value]).map_err(e(&format!("setting {name} = {value}")))?;
+        inst.set_real(&[fmu.vr(name)?], &[*value])
+            .map_err(e(&format!("setting {name} = {value}")))?;
     }
-    inst.enter_initialization_mode().map_err(e("fmi2EnterInitializationMode"))?;
+    inst.enter_initialization_mode()
+        .map_err(e("fmi2EnterInitializationMode"))?;
     let mut pos = [0.0; 4];
     inst.get_real(&x, &mut pos).map_err(e("fmi2GetReal"))?;
     let z0 = pos.map(road);
     inst.set_real(&z, &z0).map_err(e("fmi2SetReal"))?;
-    inst.exit_initialization_mode().map_err(e("fmi2ExitInitializationMode"))?;
+    inst.exit_initialization_mode()
+        .map_err(e("fmi2ExitInitializationMode"))?;
     let mut run = Run::default();
-    inst.get_real(&fs, &mut run.f_static).map_err(e("fmi2GetReal"))?;
-    inst.get_real(&fss, &mut run.f_static_script).map_err(e("fmi2GetReal"))?;
+    inst.get_real(&fs, &mut run.f_static)
+        .map_err(e("fmi2GetReal"))?;
+    inst.get_real(&fss, &mut run.f_static_script)
+        .map_err(e("fmi2GetReal"))?;
     let mut speed = [0.0];
     inst.get_real(&[vx], &mut speed).map_err(e("fmi2GetReal"))?;
     let n = (t_end / h).round() as usize;
@@ -99,7 +122,8 @@ pub fn simulate(fmu: &Fmu, params: &[(&str, f64)], road: Road, t_end: f64, h: f6
         }
         let mid: [f64; 4] = std::array::from_fn(|i| road(pos[i] + speed[0] * h / 2.0));
         inst.set_real(&z, &mid).map_err(e("fmi2SetReal"))?;
-        inst.do_step(t, h, true).map_err(e(&format!("fmi2DoStep at t = {t}")))?;
+        inst.do_step(t, h, true)
+            .map_err(e(&format!("fmi2DoStep at t = {t}")))?;
     }
     inst.terminate().map_err(e("fmi2Terminate"))?;
     Ok(run)

@@ -10,8 +10,8 @@ use std::time::Instant;
 
 use libloading::{Library, Symbol};
 use timbertruck::importer::{scratch_dir, Fmu};
-use timbertruck::truck::fmu::variables::by_name;
 use timbertruck::truck::assembly::{Vec20, Vec4};
+use timbertruck::truck::fmu::variables::by_name;
 use timbertruck::truck::stepper::Discretisation;
 use timbertruck::truck::{Params, Truck};
 
@@ -23,13 +23,28 @@ fn vr(name: &str) -> u32 {
 }
 
 /// Runs one case through the C ABI: returns the number of steps taken.
-fn run_case(fmu: &Fmu, params: &[(u32, f64)], liftoff: bool, steps: usize, h: f64, road: impl Fn(f64) -> f64) -> Result<usize> {
+fn run_case(
+    fmu: &Fmu,
+    params: &[(u32, f64)],
+    liftoff: bool,
+    steps: usize,
+    h: f64,
+    road: impl Fn(f64) -> f64,
+) -> Result<usize> {
     run_road_case(fmu, params, &[], liftoff, steps, h, road).map(|_| steps)
 }
 
 /// [`run_case`] with integer settings (the built-in road) as well: returns the time spent in
 /// the stepping loop alone (instantiation and initialization apart), s.
-fn run_road_case(fmu: &Fmu, params: &[(u32, f64)], ints: &[(u32, i32)], liftoff: bool, steps: usize, h: f64, road: impl Fn(f64) -> f64) -> Result<f64> {
+fn run_road_case(
+    fmu: &Fmu,
+    params: &[(u32, f64)],
+    ints: &[(u32, i32)],
+    liftoff: bool,
+    steps: usize,
+    h: f64,
+    road: impl Fn(f64) -> f64,
+) -> Result<f64> {
     let z: [u32; 4] = [vr("z1"), vr("z2"), vr("z3"), vr("z4")];
     let f: [u32; 4] = [vr("F1"), vr("F2"), vr("F3"), vr("F4")];
     let c = fmu.instantiate("bench")?;
@@ -131,7 +146,12 @@ fn c_floor(n: usize) -> Result<(f64, f64)> {
     std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
     let so = dir.join("libbench_floor.so");
     let cc = std::env::var("CC").unwrap_or_else(|_| "cc".into());
-    crate::util::run(std::process::Command::new(&cc).args(["-O3", "-shared", "-fPIC", "-o"]).arg(&so).arg(&src))?;
+    crate::util::run(
+        std::process::Command::new(&cc)
+            .args(["-O3", "-shared", "-fPIC", "-o"])
+            .arg(&so)
+            .arg(&src),
+    )?;
     let truck = Truck::new(Params::default()).expect("defaults are valid");
     let d = Discretisation::new(truck.state_space(), &Vec20::zeros(), 1e-3);
     let mut m: Vec<f64> = d.phi.as_slice().to_vec();
@@ -178,7 +198,10 @@ fn me_calls(fmu: &Fmu, n: usize) -> Result<(f64, f64)> {
     }) / n as f64;
     let t_rhs = best_time(5, || {
         for k in 0..n {
-            let r = c.set_time(k as f64 * 1e-6).and_then(|_| c.set_continuous_states(&x)).and_then(|_| c.get_derivatives(&mut d));
+            let r = c
+                .set_time(k as f64 * 1e-6)
+                .and_then(|_| c.set_continuous_states(&x))
+                .and_then(|_| c.get_derivatives(&mut d));
             if let Err(e) = r {
                 err = Some(e);
             }
@@ -202,13 +225,27 @@ fn beam_modes_file(path: &std::path::Path, modes: usize, dx: f64) -> Result<()> 
     let list: Vec<String> = (1..=modes)
         .map(|j| {
             let k = j as f64 * std::f64::consts::PI / l;
-            let shape: Vec<String> = x.iter().map(|xi| format!("{:?}", amp * (k * xi).sin())).collect();
-            format!("{{\"f_hz\": {:?}, \"zeta\": {zeta:?}, \"shape\": [{}]}}", k * k * (ei / mu).sqrt() / (2.0 * std::f64::consts::PI), shape.join(","))
+            let shape: Vec<String> = x
+                .iter()
+                .map(|xi| format!("{:?}", amp * (k * xi).sin()))
+                .collect();
+            format!(
+                "{{\"f_hz\": {:?}, \"zeta\": {zeta:?}, \"shape\": [{}]}}",
+                k * k * (ei / mu).sqrt() / (2.0 * std::f64::consts::PI),
+                shape.join(",")
+            )
         })
         .collect();
     let xs: Vec<String> = x.iter().map(|v| format!("{v:?}")).collect();
-    std::fs::write(path, format!("{{\"x_m\": [{}], \"modes\": [{}], \"source\": \"bench\"}}", xs.join(","), list.join(",")))
-        .map_err(|e| format!("cannot write {}: {e}", path.display()))
+    std::fs::write(
+        path,
+        format!(
+            "{{\"x_m\": [{}], \"modes\": [{}], \"source\": \"bench\"}}",
+            xs.join(","),
+            list.join(",")
+        ),
+    )
+    .map_err(|e| format!("cannot write {}: {e}", path.display()))
 }
 
 /// One coupled crossing through the native master, with one truck and with two; best of 5.
@@ -219,13 +256,23 @@ fn coupled_crossing(vx: f64, truck_extra: &[(&str, f64)]) -> Result<Crossing> {
 
 /// The same on the report's beam with `modes` modes, analytic or (`modes_dx`: the grid of the
 /// file) by a modes file of the same modes.
-fn coupled_crossing_on(vx: f64, truck_extra: &[(&str, f64)], modes: usize, modes_dx: Option<f64>) -> Result<Crossing> {
+fn coupled_crossing_on(
+    vx: f64,
+    truck_extra: &[(&str, f64)],
+    modes: usize,
+    modes_dx: Option<f64>,
+) -> Result<Crossing> {
     use timbertruck::importer::{scratch_dir, Fmu};
     use timbertruck::master::{cosimulate, Case, Scheme};
     let dir = scratch_dir("bench")?;
     let truck = Fmu::load(&fmu::fmu_path(), &dir.join("t"))?;
     let bridge = Fmu::load(&fmu::bridge_fmu_path(), &dir.join("b"))?;
-    let v = |pairs: &[(&str, f64)]| pairs.iter().map(|(k, x)| (k.to_string(), *x)).collect::<Vec<_>>();
+    let v = |pairs: &[(&str, f64)]| {
+        pairs
+            .iter()
+            .map(|(k, x)| (k.to_string(), *x))
+            .collect::<Vec<_>>()
+    };
     let case = Case {
         name: "bench".into(),
         trucks: vec![{
@@ -233,7 +280,14 @@ fn coupled_crossing_on(vx: f64, truck_extra: &[(&str, f64)], modes: usize, modes
             t.extend(v(truck_extra));
             t
         }],
-        bridge: v(&[("L", 10.0), ("EI", 2.2e9), ("mu", 5250.0), ("zeta", 0.022), ("x0", 20.0), ("n_modes", modes as f64)]),
+        bridge: v(&[
+            ("L", 10.0),
+            ("EI", 2.2e9),
+            ("mu", 5250.0),
+            ("zeta", 0.022),
+            ("x0", 20.0),
+            ("n_modes", modes as f64),
+        ]),
         bridge_texts: match modes_dx {
             Some(dx) => {
                 let file = dir.join("modes.json");
@@ -297,7 +351,9 @@ fn direct_step(n: usize) -> f64 {
     best_time(5, || {
         for k in 0..n {
             let u = if k as f64 * 1e-3 > 0.5 { 0.03 } else { 0.0 };
-            truck.step(&mut x, &Vec4::repeat(u), &zero, 1e-3).expect("finite");
+            truck
+                .step(&mut x, &Vec4::repeat(u), &zero, 1e-3)
+                .expect("finite");
         }
         black_box(&x);
     }) / n as f64
@@ -357,12 +413,23 @@ fn road_steps(fmu: &Fmu) -> Result<RoadBench> {
     if let Some(e) = err {
         return Err(e);
     }
-    Ok(RoadBench { steps, speeds, cost })
+    Ok(RoadBench {
+        steps,
+        speeds,
+        cost,
+    })
 }
 
 fn print_roads(rb: &RoadBench, c_step: f64) {
     println!("the communication step on the built-in roads through the C ABI (2 s runs crossing the feature, linear tyre), ns per step and × the flat road at the same step:");
-    println!("  {:22} {}", "road, speed", rb.steps.iter().map(|h| format!("{:>22}", format!("h = {} ms", h * 1e3))).collect::<String>());
+    println!(
+        "  {:22} {}",
+        "road, speed",
+        rb.steps
+            .iter()
+            .map(|h| format!("{:>22}", format!("h = {} ms", h * 1e3)))
+            .collect::<String>()
+    );
     let mut worst: f64 = 0.0;
     for (r, (name, _)) in ROADS.iter().enumerate() {
         for (s, v) in rb.speeds.iter().enumerate() {
@@ -372,7 +439,10 @@ fn print_roads(rb: &RoadBench, c_step: f64) {
                     if r > 0 {
                         worst = worst.max(ratio);
                     }
-                    format!("{:>22}", format!("{:.0} ns = {:.2}×", rb.cost[r][s][k] * 1e9, ratio))
+                    format!(
+                        "{:>22}",
+                        format!("{:.0} ns = {:.2}×", rb.cost[r][s][k] * 1e9, ratio)
+                    )
                 })
                 .collect();
             println!("  {:22} {cells}", format!("{name}, {v} m/s"));
@@ -428,7 +498,11 @@ pub fn cmd(args: &[String]) -> Result {
     let roads_only = match args.first().map(String::as_str) {
         None => false,
         Some("roads") => true,
-        Some(a) => return Err(format!("cargo xtask bench takes no arguments but `roads` (got {a})")),
+        Some(a) => {
+            return Err(format!(
+                "cargo xtask bench takes no arguments but `roads` (got {a})"
+            ))
+        }
     };
     fmu::build(false)?;
     // The FMU as an importer loads it (timbertruck::importer); TIMBERTRUCK_LIB points at another
@@ -436,12 +510,18 @@ pub fn cmd(args: &[String]) -> Result {
     let lib_path = std::env::var_os("TIMBERTRUCK_LIB").map(std::path::PathBuf::from);
     let dir = scratch_dir("bench")?;
     let archive = fmu::fmu_path();
-    zip::ZipArchive::new(std::fs::File::open(&archive).map_err(|e| format!("cannot open {}: {e}", archive.display()))?)
-        .and_then(|mut z| z.extract(&dir))
-        .map_err(|e| format!("cannot extract {}: {e}", archive.display()))?;
+    zip::ZipArchive::new(
+        std::fs::File::open(&archive)
+            .map_err(|e| format!("cannot open {}: {e}", archive.display()))?,
+    )
+    .and_then(|mut z| z.extract(&dir))
+    .map_err(|e| format!("cannot extract {}: {e}", archive.display()))?;
     let api = Fmu::open(&archive, &dir, lib_path.as_deref())?;
     // TIMBERTRUCK_BENCH_STEPS shortens the run (for instruction counting under callgrind).
-    let n = std::env::var("TIMBERTRUCK_BENCH_STEPS").ok().and_then(|v| v.parse().ok()).unwrap_or(2_000_000);
+    let n = std::env::var("TIMBERTRUCK_BENCH_STEPS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(2_000_000);
     let (floor_nalgebra, floor_plain, floor_kernel) = floor_per_step(n);
     let floor = floor_nalgebra.min(floor_plain);
     let (c_step, c_matvec) = c_floor(n)?;
@@ -458,7 +538,13 @@ pub fn cmd(args: &[String]) -> Result {
     let mut t_abi = [0.0; 2];
     for (k, liftoff) in [false, true].into_iter().enumerate() {
         t_abi[k] = best_time(5, || {
-            if let Err(e) = run_case(&api, &[], liftoff, n, 1e-3, |t| if t > 0.5 { 0.03 } else { 0.0 }) {
+            if let Err(e) = run_case(&api, &[], liftoff, n, 1e-3, |t| {
+                if t > 0.5 {
+                    0.03
+                } else {
+                    0.0
+                }
+            }) {
                 err = Some(e);
             }
         }) / n as f64;
@@ -478,7 +564,9 @@ pub fn cmd(args: &[String]) -> Result {
                         2 => 0.01 * (2.0 * std::f64::consts::PI * v * t / 10.0).sin(),
                         _ => 0.0,
                     };
-                    if let Err(e) = run_case(&api, &[(load, lf), (speed, v)], false, 8000, 1e-3, road) {
+                    if let Err(e) =
+                        run_case(&api, &[(load, lf), (speed, v)], false, 8000, 1e-3, road)
+                    {
                         err = Some(e);
                     }
                 }
@@ -491,17 +579,43 @@ pub fn cmd(args: &[String]) -> Result {
     println!("exact step, arithmetic floor (Φx + Γu, 20×20 + 20×4):");
     println!("  nalgebra gemv       {:8.1} ns/step", floor_nalgebra * 1e9);
     println!("  plain loops         {:8.1} ns/step", floor_plain * 1e9);
-    println!("  + finiteness check  {:8.1} ns/step (the FMU's Discretisation::step)", floor_kernel * 1e9);
-    println!("  plain C, -O3        {:8.1} ns/step (column-wise 20×24 multiply-add, baseline x86-64)", c_step * 1e9);
-    println!("Truck::step called from Rust: {:8.1} ns/step", t_direct * 1e9);
+    println!(
+        "  + finiteness check  {:8.1} ns/step (the FMU's Discretisation::step)",
+        floor_kernel * 1e9
+    );
+    println!(
+        "  plain C, -O3        {:8.1} ns/step (column-wise 20×24 multiply-add, baseline x86-64)",
+        c_step * 1e9
+    );
+    println!(
+        "Truck::step called from Rust: {:8.1} ns/step",
+        t_direct * 1e9
+    );
     println!("through the C ABI (fmi2SetReal z1..z4, fmi2DoStep h = 1 ms, fmi2GetReal F1..F4):");
-    for (k, what) in ["linear tyre (the report's model)", "unilateral tyre (lift-off checked)"].iter().enumerate() {
-        println!("  {what:36} {:8.1} ns/step = {:.2} million steps/s, {:.2}× the floor", t_abi[k] * 1e9, 1e-6 / t_abi[k], t_abi[k] / floor);
+    for (k, what) in [
+        "linear tyre (the report's model)",
+        "unilateral tyre (lift-off checked)",
+    ]
+    .iter()
+    .enumerate()
+    {
+        println!(
+            "  {what:36} {:8.1} ns/step = {:.2} million steps/s, {:.2}× the floor",
+            t_abi[k] * 1e9,
+            1e-6 / t_abi[k],
+            t_abi[k] / floor
+        );
     }
-    println!("  linear tyre against the plain-C step: {:.2}×", t_abi[0] / c_step);
+    println!(
+        "  linear tyre against the plain-C step: {:.2}×",
+        t_abi[0] / c_step
+    );
     println!("Model Exchange through the C ABI:");
     println!("  fmi2GetDerivatives                   {:8.1} ns = {:.2}× a plain-C 20×20 mat-vec ({:.1} ns)", t_der * 1e9, t_der / c_matvec, c_matvec * 1e9);
-    println!("  fmi2SetTime + SetContinuousStates + GetDerivatives {:8.1} ns", t_rhs * 1e9);
+    println!(
+        "  fmi2SetTime + SetContinuousStates + GetDerivatives {:8.1} ns",
+        t_rhs * 1e9
+    );
     let rb = road_steps(&api)?;
     print_roads(&rb, c_step);
     print_iso_build(iso_road_build());
@@ -548,6 +662,9 @@ pub fn cmd(args: &[String]) -> Result {
             (file.per_step - file.master) / (beam.per_step - beam.master)
         );
     }
-    println!("60-case sweep (3 loads × 5 speeds × 4 roads, 8 s at 1 kHz, one core): {:.3} s", t_sweep);
+    println!(
+        "60-case sweep (3 loads × 5 speeds × 4 roads, 8 s at 1 kHz, one core): {:.3} s",
+        t_sweep
+    );
     Ok(())
 }

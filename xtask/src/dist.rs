@@ -61,15 +61,40 @@ struct Platform {
     command: &'static str,
 }
 
-const LINUX: Platform = Platform { name: "x86_64-linux", wheel_tag: "manylinux2014_x86_64", command: "timbertruck" };
-const WINDOWS: Platform = Platform { name: "x86_64-windows", wheel_tag: "win_amd64", command: "timbertruck.exe" };
+const LINUX: Platform = Platform {
+    name: "x86_64-linux",
+    wheel_tag: "manylinux2014_x86_64",
+    command: "timbertruck",
+};
+const WINDOWS: Platform = Platform {
+    name: "x86_64-windows",
+    wheel_tag: "win_amd64",
+    command: "timbertruck.exe",
+};
 
 /// The `timbertruck` command for Windows (mingw-w64, as the FMU's DLL; no time stamp, see
 /// .cargo/config.toml).
 fn windows_command() -> Result<PathBuf> {
     let dir = target_dir().join("cli");
-    run(cargo().args(["build", "--release", "-p", "timbertruck", "--bin", "timbertruck", "--features", "sim", "--target", WINDOWS_TARGET, "--target-dir"]).arg(&dir))?;
-    let exe = dir.join(WINDOWS_TARGET).join("release").join("timbertruck.exe");
+    run(cargo()
+        .args([
+            "build",
+            "--release",
+            "-p",
+            "timbertruck",
+            "--bin",
+            "timbertruck",
+            "--features",
+            "sim",
+            "--target",
+            WINDOWS_TARGET,
+            "--target-dir",
+        ])
+        .arg(&dir))?;
+    let exe = dir
+        .join(WINDOWS_TARGET)
+        .join("release")
+        .join("timbertruck.exe");
     if exe.is_file() {
         Ok(exe)
     } else {
@@ -86,27 +111,46 @@ fn fmus() -> Result<Vec<Entry>> {
         ("fmi3/TimberTruck.fmu", fmu::fmi3_path("TimberTruck")),
         ("fmi3/Bridge.fmu", fmu::fmi3_path("Bridge")),
     ] {
-        out.push(Entry { name: name.into(), bytes: read(&path)?, exec: false });
+        out.push(Entry {
+            name: name.into(),
+            bytes: read(&path)?,
+            exec: false,
+        });
     }
     Ok(out)
 }
 
 /// The archive's folder: the command, the FMUs, the documents and the example.
 fn archive_entries(command: &Path, platform: &Platform) -> Result<Vec<Entry>> {
-    let mut entries = vec![Entry { name: platform.command.into(), bytes: read(command)?, exec: true }];
+    let mut entries = vec![Entry {
+        name: platform.command.into(),
+        bytes: read(command)?,
+        exec: true,
+    }];
     entries.extend(fmus()?);
     for doc in ["README.md", "CHANGELOG.md", "LICENSE-MIT", "LICENSE-APACHE"] {
-        entries.push(Entry { name: doc.into(), bytes: read(&root().join(doc))?, exec: false });
+        entries.push(Entry {
+            name: doc.into(),
+            bytes: read(&root().join(doc))?,
+            exec: false,
+        });
     }
-    entries.push(Entry { name: "examples/three_span_bridge.py".into(), bytes: read(&root().join("python/examples/three_span_bridge.py"))?, exec: false });
+    entries.push(Entry {
+        name: "examples/three_span_bridge.py".into(),
+        bytes: read(&root().join("python/examples/three_span_bridge.py"))?,
+        exec: false,
+    });
     entries.sort_by(|a, b| a.name.cmp(&b.name));
     Ok(entries)
 }
 
 fn tar_gz(folder: &str, entries: &[Entry], out: &Path) -> Result {
-    let file = fs::File::create(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
+    let file =
+        fs::File::create(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
     // No file name and time 0 in the gzip header: the bytes depend on the contents only.
-    let gz = flate2::GzBuilder::new().mtime(0).write(file, flate2::Compression::best());
+    let gz = flate2::GzBuilder::new()
+        .mtime(0)
+        .write(file, flate2::Compression::best());
     let mut tar = tar::Builder::new(gz);
     for e in entries {
         let mut h = tar::Header::new_gnu();
@@ -116,13 +160,21 @@ fn tar_gz(folder: &str, entries: &[Entry], out: &Path) -> Result {
         h.set_uid(0);
         h.set_gid(0);
         h.set_entry_type(tar::EntryType::Regular);
-        tar.append_data(&mut h, format!("{folder}/{}", e.name), e.bytes.as_slice()).map_err(|e| e.to_string())?;
+        tar.append_data(&mut h, format!("{folder}/{}", e.name), e.bytes.as_slice())
+            .map_err(|e| e.to_string())?;
     }
-    tar.into_inner().and_then(|gz| gz.finish()).map_err(|e| format!("cannot write {}: {e}", out.display()))?.flush().map_err(|e| e.to_string())
+    tar.into_inner()
+        .and_then(|gz| gz.finish())
+        .map_err(|e| format!("cannot write {}: {e}", out.display()))?
+        .flush()
+        .map_err(|e| e.to_string())
 }
 
 fn zip(folder: &str, entries: &[Entry], out: &Path) -> Result {
-    let named: Vec<(String, Vec<u8>, bool)> = entries.iter().map(|e| (format!("{folder}/{}", e.name), e.bytes.clone(), e.exec)).collect();
+    let named: Vec<(String, Vec<u8>, bool)> = entries
+        .iter()
+        .map(|e| (format!("{folder}/{}", e.name), e.bytes.clone(), e.exec))
+        .collect();
     fmu::write_zip(&named, out)
 }
 
@@ -133,7 +185,11 @@ fn stage_package(stage: &Path, command: &Path, platform: &Platform) -> Result {
         fs::remove_dir_all(stage).map_err(|e| format!("cannot remove {}: {e}", stage.display()))?;
     }
     let src = root().join("python");
-    let mut files = vec!["pyproject.toml".to_string(), "setup.py".into(), "README.md".into()];
+    let mut files = vec![
+        "pyproject.toml".to_string(),
+        "setup.py".into(),
+        "README.md".into(),
+    ];
     let pkg = src.join("timbertruck");
     let mut names: Vec<String> = fs::read_dir(&pkg)
         .map_err(|e| format!("cannot list {}: {e}", pkg.display()))?
@@ -155,7 +211,11 @@ fn stage_package(stage: &Path, command: &Path, platform: &Platform) -> Result {
     for doc in ["LICENSE-MIT", "LICENSE-APACHE"] {
         write(doc, &read(&root().join(doc))?, false)?;
     }
-    write(&format!("timbertruck/_bundle/{}", platform.command), &read(command)?, true)?;
+    write(
+        &format!("timbertruck/_bundle/{}", platform.command),
+        &read(command)?,
+        true,
+    )?;
     for e in fmus()? {
         write(&format!("timbertruck/_bundle/{}", e.name), &e.bytes, false)?;
     }
@@ -165,7 +225,11 @@ fn stage_package(stage: &Path, command: &Path, platform: &Platform) -> Result {
 #[cfg(unix)]
 fn set_mode(path: &Path, exec: bool) -> Result {
     use std::os::unix::fs::PermissionsExt;
-    fs::set_permissions(path, fs::Permissions::from_mode(if exec { 0o755 } else { 0o644 })).map_err(|e| e.to_string())
+    fs::set_permissions(
+        path,
+        fs::Permissions::from_mode(if exec { 0o755 } else { 0o644 }),
+    )
+    .map_err(|e| e.to_string())
 }
 
 #[cfg(not(unix))]
@@ -175,25 +239,55 @@ fn set_mode(_: &Path, _: bool) -> Result {
 
 /// The wheel of `platform`, built by setuptools in the pinned venv; returns its path.
 fn wheel(command: &Path, platform: &Platform) -> Result<PathBuf> {
-    let python = pinned_venv("dist-venv", "xtask/dist-requirements.txt", "the wheel's build tools (setuptools)")?.join("python");
+    let python = pinned_venv(
+        "dist-venv",
+        "xtask/dist-requirements.txt",
+        "the wheel's build tools (setuptools)",
+    )?
+    .join("python");
     let stage = target_dir().join("dist-stage").join(platform.name);
     stage_package(&stage, command, platform)?;
-    let out = target_dir().join("dist-stage").join(format!("{}-wheel", platform.name));
+    let out = target_dir()
+        .join("dist-stage")
+        .join(format!("{}-wheel", platform.name));
     if out.exists() {
         fs::remove_dir_all(&out).map_err(|e| e.to_string())?;
     }
     run(Command::new(&python)
-        .args(["-m", "pip", "wheel", "--quiet", "--disable-pip-version-check", "--no-deps", "--no-build-isolation", "--no-cache-dir", "-w"])
+        .args([
+            "-m",
+            "pip",
+            "wheel",
+            "--quiet",
+            "--disable-pip-version-check",
+            "--no-deps",
+            "--no-build-isolation",
+            "--no-cache-dir",
+            "-w",
+        ])
         .arg(&out)
         .arg(&stage)
         .env("SOURCE_DATE_EPOCH", EPOCH.to_string())
         .env("TIMBERTRUCK_WHEEL_PLATFORM", platform.wheel_tag)
         .env("PYTHONHASHSEED", "0"))?;
-    let name = format!("timbertruck-{}-py3-none-{}.whl", version(), platform.wheel_tag);
+    let name = format!(
+        "timbertruck-{}-py3-none-{}.whl",
+        version(),
+        platform.wheel_tag
+    );
     let built = out.join(&name);
     if !built.is_file() {
-        let found: Vec<_> = fs::read_dir(&out).map(|d| d.filter_map(|e| e.ok()).map(|e| e.file_name().to_string_lossy().into_owned()).collect()).unwrap_or_default();
-        return Err(format!("setuptools did not write {name} (found: {})", found.join(", ")));
+        let found: Vec<_> = fs::read_dir(&out)
+            .map(|d| {
+                d.filter_map(|e| e.ok())
+                    .map(|e| e.file_name().to_string_lossy().into_owned())
+                    .collect()
+            })
+            .unwrap_or_default();
+        return Err(format!(
+            "setuptools did not write {name} (found: {})",
+            found.join(", ")
+        ));
     }
     let to = dist_dir().join(&name);
     fs::rename(&built, &to).map_err(|e| e.to_string())?;
@@ -205,7 +299,10 @@ fn sha256_sums(files: &[PathBuf]) -> Result<String> {
     for f in files {
         let digest = Sha256::digest(read(f)?);
         let hex: String = digest.iter().map(|b| format!("{b:02x}")).collect();
-        lines.push(format!("{hex}  {}\n", f.file_name().expect("a file").to_string_lossy()));
+        lines.push(format!(
+            "{hex}  {}\n",
+            f.file_name().expect("a file").to_string_lossy()
+        ));
     }
     lines.sort_by(|a, b| a[66..].cmp(&b[66..]));
     Ok(lines.concat())
@@ -228,7 +325,11 @@ pub fn build() -> Result<Vec<PathBuf>> {
     tar_gz(&folder(&LINUX), &archive_entries(&linux, &LINUX)?, &tgz)?;
     files.push(tgz);
     let zipped = dir.join(format!("{}.zip", folder(&WINDOWS)));
-    zip(&folder(&WINDOWS), &archive_entries(&windows, &WINDOWS)?, &zipped)?;
+    zip(
+        &folder(&WINDOWS),
+        &archive_entries(&windows, &WINDOWS)?,
+        &zipped,
+    )?;
     files.push(zipped);
     files.push(wheel(&linux, &LINUX)?);
     files.push(wheel(&windows, &WINDOWS)?);
@@ -274,7 +375,20 @@ mod tests {
     fn tar_gz_is_reproducible() {
         let dir = std::env::temp_dir().join(format!("tt-tgz-{}", std::process::id()));
         fs::create_dir_all(&dir).unwrap();
-        let entries = || vec![Entry { name: "a".into(), bytes: b"x".to_vec(), exec: true }, Entry { name: "d/b".into(), bytes: b"yz".to_vec(), exec: false }];
+        let entries = || {
+            vec![
+                Entry {
+                    name: "a".into(),
+                    bytes: b"x".to_vec(),
+                    exec: true,
+                },
+                Entry {
+                    name: "d/b".into(),
+                    bytes: b"yz".to_vec(),
+                    exec: false,
+                },
+            ]
+        };
         let (p, q) = (dir.join("p.tar.gz"), dir.join("q.tar.gz"));
         tar_gz("top", &entries(), &p).unwrap();
         std::thread::sleep(std::time::Duration::from_millis(1100));

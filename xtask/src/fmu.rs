@@ -16,11 +16,15 @@ use crate::portable;
 use crate::util::{cargo, root, run, target_dir, Result};
 
 pub fn fmu_path() -> PathBuf {
-    target_dir().join("fmu").join(format!("{MODEL_IDENTIFIER}.fmu"))
+    target_dir()
+        .join("fmu")
+        .join(format!("{MODEL_IDENTIFIER}.fmu"))
 }
 
 pub fn bridge_fmu_path() -> PathBuf {
-    target_dir().join("fmu").join(format!("{}.fmu", bridge::variables::MODEL_IDENTIFIER))
+    target_dir()
+        .join("fmu")
+        .join(format!("{}.fmu", bridge::variables::MODEL_IDENTIFIER))
 }
 
 /// One FMU of the library: its description, where its XML is checked in, its documentation
@@ -78,7 +82,10 @@ pub fn write_model_description() -> Result<String> {
     let (path, text) = (python_version_path(), python_version_module());
     if fs::read_to_string(&path).ok().as_deref() != Some(text.as_str()) {
         fs::write(&path, &text).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-        eprintln!("updated {}", path.strip_prefix(root()).unwrap_or(&path).display());
+        eprintln!(
+            "updated {}",
+            path.strip_prefix(root()).unwrap_or(&path).display()
+        );
     }
     let mut first = None;
     for p in [truck(), bridge_product()] {
@@ -127,7 +134,10 @@ fn write_checked_in(p: &Product, standard: Standard) -> Result<String> {
     if fs::read_to_string(&path).ok().as_deref() != Some(xml.as_str()) {
         fs::create_dir_all(path.parent().expect("has a parent")).map_err(|e| e.to_string())?;
         fs::write(&path, &xml).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-        eprintln!("updated {}", path.strip_prefix(root()).unwrap_or(&path).display());
+        eprintln!(
+            "updated {}",
+            path.strip_prefix(root()).unwrap_or(&path).display()
+        );
     }
     Ok(xml)
 }
@@ -155,18 +165,35 @@ fn lib_target_dir() -> PathBuf {
 /// glibc 2.17, see `portable`) and returns its path.
 fn build_library(target: Option<&str>) -> Result<PathBuf> {
     let portable = target.is_none() && portable::applies();
-    let mut cmd = if portable { portable::zigbuild()? } else { cargo() };
+    let mut cmd = if portable {
+        portable::zigbuild()?
+    } else {
+        cargo()
+    };
     if !portable {
         cmd.arg("build");
     }
-    cmd.args(["--release", "--lib", "-p", "timbertruck", "--target-dir"]).arg(lib_target_dir());
+    cmd.args(["--release", "--lib", "-p", "timbertruck", "--target-dir"])
+        .arg(lib_target_dir());
     if let Some(t) = target {
         cmd.args(["--target", t]);
     }
     run(&mut cmd)?;
     let (dir, os) = match target {
-        Some(t) => (lib_target_dir().join(t).join("release"), if t.contains("windows") { "windows" } else { "linux" }),
-        None if portable => (lib_target_dir().join(portable::LINUX_TARGET).join("release"), "linux"),
+        Some(t) => (
+            lib_target_dir().join(t).join("release"),
+            if t.contains("windows") {
+                "windows"
+            } else {
+                "linux"
+            },
+        ),
+        None if portable => (
+            lib_target_dir()
+                .join(portable::LINUX_TARGET)
+                .join("release"),
+            "linux",
+        ),
         None => (lib_target_dir().join("release"), std::env::consts::OS),
     };
     let lib = lib_file(&dir, os);
@@ -179,15 +206,23 @@ fn build_library(target: Option<&str>) -> Result<PathBuf> {
 
 /// Checks that the win64 cross build can run here, with the fix if not.
 fn check_windows_toolchain() -> Result {
-    let installed = std::process::Command::new("rustup").args(["target", "list", "--installed"]).output();
+    let installed = std::process::Command::new("rustup")
+        .args(["target", "list", "--installed"])
+        .output();
     if let Ok(out) = &installed {
-        if out.status.success() && !String::from_utf8_lossy(&out.stdout).lines().any(|l| l.trim() == WINDOWS_TARGET) {
+        if out.status.success()
+            && !String::from_utf8_lossy(&out.stdout)
+                .lines()
+                .any(|l| l.trim() == WINDOWS_TARGET)
+        {
             return Err(format!(
                 "the Rust target {WINDOWS_TARGET} is not installed, so binaries/win64 cannot be built: run `rustup target add {WINDOWS_TARGET}` (or `bash .ci/setup`), or pass --host-only"
             ));
         }
     }
-    let linker = std::process::Command::new("x86_64-w64-mingw32-gcc").arg("--version").output();
+    let linker = std::process::Command::new("x86_64-w64-mingw32-gcc")
+        .arg("--version")
+        .output();
     if !linker.map(|o| o.status.success()).unwrap_or(false) {
         return Err("the mingw-w64 linker x86_64-w64-mingw32-gcc is missing, so binaries/win64 cannot be built: install Debian's gcc-mingw-w64-x86-64 (or run `bash .ci/setup`), or pass --host-only".into());
     }
@@ -206,11 +241,16 @@ fn host_platform_dir() -> Result<&'static str> {
 /// A documentation page: the template in fmu-build with the variable table filled in.
 fn doc_page(p: &Product) -> Result<String> {
     let path = root().join("fmu-build").join(p.doc_template);
-    let template = fs::read_to_string(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    let template =
+        fs::read_to_string(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
     let mut rows = String::new();
     for v in &p.info.variables {
         let causality = v.causality.xml();
-        let start = v.start.as_ref().map(|s| html_escape(&s.to_string())).unwrap_or_default();
+        let start = v
+            .start
+            .as_ref()
+            .map(|s| html_escape(&s.to_string()))
+            .unwrap_or_default();
         rows.push_str(&format!(
             "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
             html_escape(&v.name),
@@ -228,7 +268,9 @@ fn doc_page(p: &Product) -> Result<String> {
 }
 
 fn html_escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
 }
 
 /// Every file of `dir`, recursively, as (path relative to `dir`, absolute path), sorted.
@@ -244,7 +286,11 @@ fn files_under(dir: &Path) -> Result<Vec<(String, PathBuf)>> {
             if p.is_dir() {
                 stack.push(p);
             } else {
-                let rel = p.strip_prefix(dir).expect("below dir").to_string_lossy().replace('\\', "/");
+                let rel = p
+                    .strip_prefix(dir)
+                    .expect("below dir")
+                    .to_string_lossy()
+                    .replace('\\', "/");
                 out.push((rel, p));
             }
         }
@@ -261,11 +307,23 @@ pub fn archive_entries(binaries: &[(String, PathBuf)]) -> Result<Vec<(String, Ve
 
 /// An archive's entries; `binaries` are (platform folder, file), named here by the product's
 /// model identifier.
-fn product_entries(p: &Product, standard: Standard, binaries: &[(String, PathBuf)]) -> Result<Vec<(String, Vec<u8>, bool)>> {
-    let mut entries = vec![("modelDescription.xml".to_string(), write_checked_in(p, standard)?.into_bytes(), false)];
+fn product_entries(
+    p: &Product,
+    standard: Standard,
+    binaries: &[(String, PathBuf)],
+) -> Result<Vec<(String, Vec<u8>, bool)>> {
+    let mut entries = vec![(
+        "modelDescription.xml".to_string(),
+        write_checked_in(p, standard)?.into_bytes(),
+        false,
+    )];
     for (name, path) in binaries {
         let bytes = fs::read(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
-        entries.push((name.replace(MODEL_IDENTIFIER, p.info.model_identifier), bytes, true));
+        entries.push((
+            name.replace(MODEL_IDENTIFIER, p.info.model_identifier),
+            bytes,
+            true,
+        ));
     }
     let mut page = doc_page(p)?;
     if standard == Standard::Fmi3 {
@@ -276,7 +334,8 @@ fn product_entries(p: &Product, standard: Standard, binaries: &[(String, PathBuf
         for (rel, path) in files_under(&root().join("fmu-build").join(sub))? {
             // The template is filled in above; the folder README is for developers; bridge/
             // is the other FMU's.
-            if rel == "documentation/index.html" || rel == "README.md" || rel.starts_with("bridge/") {
+            if rel == "documentation/index.html" || rel == "README.md" || rel.starts_with("bridge/")
+            {
                 continue;
             }
             entries.push((rel, fs::read(&path).map_err(|e| e.to_string())?, false));
@@ -301,10 +360,15 @@ pub fn write_zip(entries: &[(String, Vec<u8>, bool)], out: &Path) -> Result {
             h.update(bytes);
             h.update([*exec as u8]);
         }
-        h.finalize().iter().map(|b| format!("{b:02x}")).collect::<String>()
+        h.finalize()
+            .iter()
+            .map(|b| format!("{b:02x}"))
+            .collect::<String>()
     };
     // (kept apart, so that the archive's folder holds only what is shipped)
-    let stamp = target_dir().join("zip-entries").join(out.to_string_lossy().replace(['/', '\\', ':'], "_"));
+    let stamp = target_dir()
+        .join("zip-entries")
+        .join(out.to_string_lossy().replace(['/', '\\', ':'], "_"));
     fs::create_dir_all(stamp.parent().expect("has a parent")).map_err(|e| e.to_string())?;
     // the digest and the archive's length: an archive changed by hand is written again
     let recorded = |len: u64| format!("{digest} {len}");
@@ -315,14 +379,16 @@ pub fn write_zip(entries: &[(String, Vec<u8>, bool)], out: &Path) -> Result {
     }
     fs::remove_file(&stamp).ok();
     let tmp = out.with_extension("fmu.partial");
-    let file = fs::File::create(&tmp).map_err(|e| format!("cannot create {}: {e}", tmp.display()))?;
+    let file =
+        fs::File::create(&tmp).map_err(|e| format!("cannot create {}: {e}", tmp.display()))?;
     let mut zip = ZipWriter::new(file);
     for (name, bytes, exec) in entries {
         let opts = SimpleFileOptions::default()
             .compression_method(CompressionMethod::Deflated)
             .last_modified_time(DateTime::default())
             .unix_permissions(if *exec { 0o755 } else { 0o644 });
-        zip.start_file(name.as_str(), opts).map_err(|e| e.to_string())?;
+        zip.start_file(name.as_str(), opts)
+            .map_err(|e| e.to_string())?;
         zip.write_all(bytes).map_err(|e| e.to_string())?;
     }
     zip.finish().map_err(|e| e.to_string())?;
@@ -334,7 +400,10 @@ pub fn write_zip(entries: &[(String, Vec<u8>, bool)], out: &Path) -> Result {
 
 /// The FMI 3.0 archive of an FMU: `target/fmu/fmi3/NAME.fmu`.
 pub fn fmi3_path(model_identifier: &str) -> PathBuf {
-    target_dir().join("fmu").join("fmi3").join(format!("{model_identifier}.fmu"))
+    target_dir()
+        .join("fmu")
+        .join("fmi3")
+        .join(format!("{model_identifier}.fmu"))
 }
 
 /// FMI 3.0's name of an FMI 2.0 platform folder.
@@ -360,8 +429,15 @@ pub fn build(host_only: bool) -> Result<PathBuf> {
     let binaries = |standard: Standard| -> Vec<(String, PathBuf)> {
         libs.iter()
             .map(|(dir, suffix, path)| {
-                let dir = if standard == Standard::Fmi3 { fmi3_platform(dir) } else { dir };
-                (format!("binaries/{dir}/{MODEL_IDENTIFIER}{suffix}"), path.clone())
+                let dir = if standard == Standard::Fmi3 {
+                    fmi3_platform(dir)
+                } else {
+                    dir
+                };
+                (
+                    format!("binaries/{dir}/{MODEL_IDENTIFIER}{suffix}"),
+                    path.clone(),
+                )
             })
             .collect()
     };
@@ -369,13 +445,27 @@ pub fn build(host_only: bool) -> Result<PathBuf> {
         (truck(), Standard::Fmi2, fmu_path()),
         (bridge_product(), Standard::Fmi2, bridge_fmu_path()),
         (truck(), Standard::Fmi3, fmi3_path(MODEL_IDENTIFIER)),
-        (bridge_product(), Standard::Fmi3, fmi3_path(bridge::variables::MODEL_IDENTIFIER)),
+        (
+            bridge_product(),
+            Standard::Fmi3,
+            fmi3_path(bridge::variables::MODEL_IDENTIFIER),
+        ),
     ] {
         let entries = product_entries(&p, standard, &binaries(standard))?;
         write_zip(&entries, &out)?;
         let size = fs::metadata(&out).map(|m| m.len()).unwrap_or(0);
-        let names: Vec<&str> = entries.iter().filter(|e| e.2).map(|e| e.0.as_str()).collect();
-        eprintln!("wrote {} ({} kB, {} entries) with {}", out.display(), size / 1024, entries.len(), names.join(" and "));
+        let names: Vec<&str> = entries
+            .iter()
+            .filter(|e| e.2)
+            .map(|e| e.0.as_str())
+            .collect();
+        eprintln!(
+            "wrote {} ({} kB, {} entries) with {}",
+            out.display(),
+            size / 1024,
+            entries.len(),
+            names.join(" and ")
+        );
     }
     Ok(fmu_path())
 }
@@ -385,7 +475,11 @@ pub fn cmd(args: &[String]) -> Result {
     for a in args {
         match a.as_str() {
             "--host-only" => host_only = true,
-            other => return Err(format!("unknown option {other} (cargo xtask fmu [--host-only])")),
+            other => {
+                return Err(format!(
+                    "unknown option {other} (cargo xtask fmu [--host-only])"
+                ))
+            }
         }
     }
     build(host_only).map(|_| ())
@@ -398,7 +492,11 @@ mod tests {
     /// One version: the Python package's (and so the wheel's metadata) is Cargo.toml's.
     #[test]
     fn python_version_module_is_cargo_version() {
-        assert_eq!(fs::read_to_string(python_version_path()).unwrap(), python_version_module(), "run `cargo xtask md`");
+        assert_eq!(
+            fs::read_to_string(python_version_path()).unwrap(),
+            python_version_module(),
+            "run `cargo xtask md`"
+        );
     }
 
     #[test]
@@ -407,14 +505,22 @@ mod tests {
         fs::create_dir_all(&dir).unwrap();
         let fake_bin = dir.join("lib.so");
         fs::write(&fake_bin, b"\x7fELF not really").unwrap();
-        let entries = archive_entries(&[("binaries/linux64/TimberTruck.so".into(), fake_bin)]).unwrap();
+        let entries =
+            archive_entries(&[("binaries/linux64/TimberTruck.so".into(), fake_bin)]).unwrap();
         let (a, b) = (dir.join("a.fmu"), dir.join("b.fmu"));
         write_zip(&entries, &a).unwrap();
         std::thread::sleep(std::time::Duration::from_millis(1100));
-        write_zip(&archive_entries(&[("binaries/linux64/TimberTruck.so".into(), dir.join("lib.so"))]).unwrap(), &b).unwrap();
+        write_zip(
+            &archive_entries(&[("binaries/linux64/TimberTruck.so".into(), dir.join("lib.so"))])
+                .unwrap(),
+            &b,
+        )
+        .unwrap();
         assert_eq!(fs::read(&a).unwrap(), fs::read(&b).unwrap());
         let names: Vec<_> = entries.iter().map(|e| e.0.as_str()).collect();
-        assert!(names.contains(&"modelDescription.xml") && names.contains(&"documentation/index.html"));
+        assert!(
+            names.contains(&"modelDescription.xml") && names.contains(&"documentation/index.html")
+        );
         fs::remove_dir_all(&dir).ok();
     }
 }

@@ -16,16 +16,26 @@ pub fn cmd(command: &str, args: &[String]) -> Result {
     let python = venv_python()?;
     let mut c = Command::new(&cli);
     // The Python studies' --help names this command and not the options passed here.
-    c.arg(command).env("TIMBERTRUCK_PYTHON", &python).env("TIMBERTRUCK_PROG", format!("cargo xtask {command}"));
+    c.arg(command)
+        .env("TIMBERTRUCK_PYTHON", &python)
+        .env("TIMBERTRUCK_PROG", format!("cargo xtask {command}"));
     if matches!(command, "bridge" | "montecarlo") {
         c.env("TIMBERTRUCK_PASSED", "--fmu,--bridge-fmu");
     }
     if help {
         if matches!(command, "study" | "run") {
             // The Rust commands' help names their --fmu and --python, which this passes.
-            let out = c.args(args).output().map_err(|e| format!("cannot run {}: {e}", cli.display()))?;
-            let text = String::from_utf8_lossy(&out.stdout).replace(&format!("timbertruck {command} [--fmu TimberTruck.fmu]"), &format!("cargo xtask {command}"));
-            for line in text.lines().filter(|l| !l.trim_start().starts_with("--fmu") && !l.trim_start().starts_with("--python")) {
+            let out = c
+                .args(args)
+                .output()
+                .map_err(|e| format!("cannot run {}: {e}", cli.display()))?;
+            let text = String::from_utf8_lossy(&out.stdout).replace(
+                &format!("timbertruck {command} [--fmu TimberTruck.fmu]"),
+                &format!("cargo xtask {command}"),
+            );
+            for line in text.lines().filter(|l| {
+                !l.trim_start().starts_with("--fmu") && !l.trim_start().starts_with("--python")
+            }) {
                 println!("{line}");
             }
             return Ok(());
@@ -36,7 +46,10 @@ pub fn cmd(command: &str, args: &[String]) -> Result {
         // the user's model in, a modes file out: no FMU needed
         return run(c.args(args));
     }
-    let given = |flag: &str| args.iter().any(|a| a == flag || a.starts_with(&format!("{flag}=")));
+    let given = |flag: &str| {
+        args.iter()
+            .any(|a| a == flag || a.starts_with(&format!("{flag}=")))
+    };
     let truck = fmu::build(false)?;
     match command {
         "study" => {

@@ -4,6 +4,7 @@ mod bench;
 mod dist;
 mod fmu;
 mod launch;
+mod lint;
 mod portable;
 mod testcmd;
 mod util;
@@ -16,6 +17,7 @@ const USAGE: &str = "usage: cargo xtask <command>
   dist    the release in target/dist: Linux and Windows archives, wheels, SHA256SUMS
   md      write modelDescription/*.xml (and the Python package's _version.py) from the tables
   test    every test: Rust unit and integration tests, the FMU, the Python (fmpy) tests
+  lint    the style gates: cargo fmt --check, clippy -D warnings, ruff check and format --check
   bench   steps per second through the C ABI, against the arithmetic floor (`bench roads`)
   cli     build the `timbertruck` command and print its path
 The product, built and run with the FMUs (`timbertruck <command> --help` lists the options):
@@ -35,6 +37,7 @@ fn main() -> ExitCode {
         Some(c @ ("run" | "study" | "bridge" | "montecarlo" | "modes")) => launch::cmd(c, rest),
         Some("cli") => launch::cli_path().map(|p| println!("{}", p.display())),
         Some("test") => testcmd::cmd(rest),
+        Some("lint") => lint::cmd(rest),
         Some("bench") => bench::cmd(rest),
         Some("help") | Some("--help") | None => {
             println!("{USAGE}");

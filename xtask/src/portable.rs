@@ -23,11 +23,18 @@ pub fn applies() -> bool {
 
 /// The bin folder of the venv with zig and cargo-zigbuild.
 fn tools() -> Result<PathBuf> {
-    let bin = pinned_venv("zig-venv", "xtask/zig-requirements.txt", &format!("zig and cargo-zigbuild (the glibc {GLIBC} linker of the linux64 binaries)"))?;
+    let bin = pinned_venv(
+        "zig-venv",
+        "xtask/zig-requirements.txt",
+        &format!("zig and cargo-zigbuild (the glibc {GLIBC} linker of the linux64 binaries)"),
+    )?;
     if bin.join("cargo-zigbuild").is_file() {
         Ok(bin)
     } else {
-        Err(format!("{} has no cargo-zigbuild: remove target/zig-venv and run again", bin.display()))
+        Err(format!(
+            "{} has no cargo-zigbuild: remove target/zig-venv and run again",
+            bin.display()
+        ))
     }
 }
 
@@ -46,7 +53,10 @@ pub fn zigbuild() -> Result<Command> {
     // directory when that lies inside the working directory (here: target/zig-venv below the
     // repository), and a build script in another directory (bindgen's, for the master) then
     // cannot find zig's C headers (`stddef.h`).
-    cmd.current_dir(&bin).env("PATH", path).args(["zigbuild", "--manifest-path"]).arg(root().join("Cargo.toml"));
+    cmd.current_dir(&bin)
+        .env("PATH", path)
+        .args(["zigbuild", "--manifest-path"])
+        .arg(root().join("Cargo.toml"));
     cmd.args(["--target", &format!("{LINUX_TARGET}.{GLIBC}")]);
     Ok(cmd)
 }
@@ -60,13 +70,26 @@ pub fn output(target_dir: &Path, file: &str) -> PathBuf {
 /// x86-64, as the Monte Carlo ships it to Dask workers; elsewhere a plain release build.
 pub fn cli() -> Result<PathBuf> {
     let dir = target_dir().join("cli");
-    let args = ["--release", "-p", "timbertruck", "--bin", "timbertruck", "--features", "sim", "--target-dir"];
+    let args = [
+        "--release",
+        "-p",
+        "timbertruck",
+        "--bin",
+        "timbertruck",
+        "--features",
+        "sim",
+        "--target-dir",
+    ];
     let exe = if applies() {
         run(zigbuild()?.args(args).arg(&dir))?;
         output(&dir, "timbertruck")
     } else {
         run(cargo().arg("build").args(args).arg(&dir))?;
-        dir.join("release").join(if cfg!(windows) { "timbertruck.exe" } else { "timbertruck" })
+        dir.join("release").join(if cfg!(windows) {
+            "timbertruck.exe"
+        } else {
+            "timbertruck"
+        })
     };
     if exe.is_file() {
         Ok(exe)

@@ -5,21 +5,42 @@
 use std::path::PathBuf;
 use std::process::Command;
 
-use crate::{dist, fmu};
 use crate::util::{cargo, pinned_venv, root, run, Result};
+use crate::{dist, fmu};
 
 /// The venv of the Python tests and product scripts, with the pins of
 /// tests/python/requirements.txt.
 /// The product's Python package (`python/`) is installed into it editable, as a user's
 /// `pip install -e ./python` would; the tests import it from there.
 pub fn venv_python() -> Result<PathBuf> {
-    let python = pinned_venv("venv", "tests/python/requirements.txt", "the pinned Python packages")?.join("python");
+    let python = pinned_venv(
+        "venv",
+        "tests/python/requirements.txt",
+        "the pinned Python packages",
+    )?
+    .join("python");
     let project = root().join("python/pyproject.toml");
-    let text = std::fs::read_to_string(&project).map_err(|e| format!("cannot read {}: {e}", project.display()))?;
-    let stamp = python.parent().and_then(|b| b.parent()).expect("venv/bin/python").join("timbertruck-package.installed");
+    let text = std::fs::read_to_string(&project)
+        .map_err(|e| format!("cannot read {}: {e}", project.display()))?;
+    let stamp = python
+        .parent()
+        .and_then(|b| b.parent())
+        .expect("venv/bin/python")
+        .join("timbertruck-package.installed");
     if std::fs::read_to_string(&stamp).ok().as_deref() != Some(text.as_str()) {
         // No build isolation: the venv's pinned setuptools builds it, nothing is downloaded.
-        run(Command::new(&python).args(["-m", "pip", "install", "--quiet", "--disable-pip-version-check", "--no-deps", "--no-build-isolation", "-e"]).arg(root().join("python")))?;
+        run(Command::new(&python)
+            .args([
+                "-m",
+                "pip",
+                "install",
+                "--quiet",
+                "--disable-pip-version-check",
+                "--no-deps",
+                "--no-build-isolation",
+                "-e",
+            ])
+            .arg(root().join("python")))?;
         std::fs::write(&stamp, text).map_err(|e| e.to_string())?;
     }
     Ok(python)
@@ -28,13 +49,23 @@ pub fn venv_python() -> Result<PathBuf> {
 /// Builds the release twice and fails unless both give the same bytes; returns its folder.
 fn reproducible_dist() -> Result<std::path::PathBuf> {
     let sums = |files: &[std::path::PathBuf]| -> Result<Vec<(std::path::PathBuf, Vec<u8>)>> {
-        files.iter().map(|f| std::fs::read(f).map(|b| (f.clone(), b)).map_err(|e| e.to_string())).collect()
+        files
+            .iter()
+            .map(|f| {
+                std::fs::read(f)
+                    .map(|b| (f.clone(), b))
+                    .map_err(|e| e.to_string())
+            })
+            .collect()
     };
     let first = sums(&dist::build()?)?;
     let second = sums(&dist::build()?)?;
     for ((f, a), (_, b)) in first.iter().zip(&second) {
         if a != b {
-            return Err(format!("cargo xtask dist is not reproducible: {} differs between two builds", f.display()));
+            return Err(format!(
+                "cargo xtask dist is not reproducible: {} differs between two builds",
+                f.display()
+            ));
         }
     }
     eprintln!("the release was built twice with the same bytes");
@@ -46,7 +77,9 @@ pub fn cmd(args: &[String]) -> Result {
     // The release (which builds the FMUs and the command first), built once for the tests.
     let dist = reproducible_dist()?;
     let fmu = fmu::fmu_path();
-    run(cargo().args(["test", "--workspace"]).env("TIMBERTRUCK_FMU", &fmu))?;
+    run(cargo()
+        .args(["test", "--workspace"])
+        .env("TIMBERTRUCK_FMU", &fmu))?;
     let python = venv_python()?;
     // The master the product ships, for the test that reads its glibc symbol versions.
     let master = crate::portable::cli()?;

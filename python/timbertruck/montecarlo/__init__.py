@@ -31,23 +31,53 @@ for _v in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_v, "1")
 
 from .. import extras  # noqa: E402
-from .cases import Case, approach_time, case_id, chunks, coupling_step, cost, make_cases  # noqa: E402
+from .cases import Case, approach_time, case_id, chunks, cost, coupling_step, make_cases  # noqa: E402
 from .engine import connect, read_done, run  # noqa: E402
 from .plan import AXLES, CLASSES, DEFAULTS, DEFINING, Plan, Refused, parse, validate  # noqa: E402
 from .report import headline, plot, write_report  # noqa: E402
 from .statistics import STAT_COLUMNS, statistics, write_statistics  # noqa: E402
 from .worker import AXLE_COLUMNS, CASE_COLUMNS, COLUMNS, _set_up, run_chunk, unpacked  # noqa: E402
 
-__all__ = ["AXLES", "AXLE_COLUMNS", "CASE_COLUMNS", "CLASSES", "COLUMNS", "DEFAULTS", "DEFINING", "STAT_COLUMNS", "Case", "Plan",
-           "Refused", "_set_up", "approach_time", "case_id", "chunks", "connect", "cost", "coupling_step", "headline", "main",
-           "make_cases", "parse", "plot", "read_done", "run", "run_chunk", "statistics", "unpacked", "validate", "write_report",
-           "write_statistics"]
+__all__ = [
+    "AXLES",
+    "AXLE_COLUMNS",
+    "CASE_COLUMNS",
+    "CLASSES",
+    "COLUMNS",
+    "DEFAULTS",
+    "DEFINING",
+    "STAT_COLUMNS",
+    "Case",
+    "Plan",
+    "Refused",
+    "_set_up",
+    "approach_time",
+    "case_id",
+    "chunks",
+    "connect",
+    "cost",
+    "coupling_step",
+    "headline",
+    "main",
+    "make_cases",
+    "parse",
+    "plot",
+    "read_done",
+    "run",
+    "run_chunk",
+    "statistics",
+    "unpacked",
+    "validate",
+    "write_report",
+    "write_statistics",
+]
 
 
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
     if "--bench" in argv:
         from .bench import bench
+
         bench(argv)
         return 0
     try:

@@ -9,6 +9,7 @@ import shutil
 from .. import vbi
 from .plan import _variables
 
+
 def coupling_step(speed, node):
     """Communication step of a coupled case, s: the whole number of the truck's ISO road node
     intervals (`node`, the FMU's iso_dx, of travel) nearest to 1 ms, so that every step is the
@@ -54,6 +55,7 @@ def approach_time(fmu_path, load):
     road node spacing (iso_dx), m."""
     from fmpy import extract
     from fmpy.fmi2 import FMU2Slave
+
     md, v = _variables(fmu_path)
     d = extract(fmu_path)
     try:
@@ -87,18 +89,21 @@ def make_cases(o, approach, s4):
             for load in o.load_list:
                 for span in o.span_list:
                     a = approach[load]
-                    common = dict(cls=cls, speed=v, load=load, span=span, approach=a, duration=o.duration, liftoff=o.tyre == "liftoff",
-                                  node=o.iso_dx)
+                    common = dict(
+                        cls=cls, speed=v, load=load, span=span, approach=a, duration=o.duration, liftoff=o.tyre == "liftoff", node=o.iso_dx
+                    )
                     if span > 0:
-                        beam = (vbi.Beam.from_modes(o.bridge_fmu, o.bridge_modes, x0=v * a, section=o.section) if o.bridge_modes
-                                else vbi.slab_beam(span, x0=v * a))
+                        beam = (
+                            vbi.Beam.from_modes(o.bridge_fmu, o.bridge_modes, x0=v * a, section=o.section)
+                            if o.bridge_modes
+                            else vbi.slab_beam(span, x0=v * a)
+                        )
                         common.update(beam=beam, t_end=a + (span + s4) / v + 0.1, h=coupling_step(v, o.iso_dx))
                     else:
                         common.update(t_end=a + o.duration)
                     for r in range(1, o.realisations + 1):
                         cases.append(Case(case_id=case_id(cls, v, load, span, r), realisation=r, **common))
     return cases
-
 
 
 def cost(c):

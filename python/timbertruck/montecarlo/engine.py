@@ -21,12 +21,14 @@ from .report import plot, write_report
 from .statistics import statistics, write_statistics
 from .worker import COLUMNS, run_chunk
 
+
 def _payload(o):
     def blob(p):
         if not p:
             return None, None
         b = pathlib.Path(p).read_bytes()
         return b, hashlib.sha256(b).hexdigest()
+
     p = {"system": platform.system(), "machine": platform.machine()}
     for k, path in (("truck", o.fmu), ("bridge", o.bridge_fmu), ("master", o.master), ("modes", o.bridge_modes)):
         p[k], p[f"{k}_sha"] = blob(path)
@@ -74,8 +76,12 @@ class Progress:
         left = (self.total - self.done) / rate if rate > 0 else float("inf")
         width = 30
         fill = int(width * self.done / max(self.total, 1))
-        print(f"\r[{'#' * fill}{'.' * (width - fill)}] {self.done}/{self.total} cases, {rate:.1f} cases/s, {left:.0f} s left   ",
-              end="", file=sys.stderr, flush=True)
+        print(
+            f"\r[{'#' * fill}{'.' * (width - fill)}] {self.done}/{self.total} cases, {rate:.1f} cases/s, {left:.0f} s left   ",
+            end="",
+            file=sys.stderr,
+            flush=True,
+        )
 
     def close(self):
         if not self.quiet:
@@ -85,15 +91,17 @@ class Progress:
 def connect(o):
     """The Dask client of --scheduler (local: an embedded cluster)."""
     from dask.distributed import Client, LocalCluster
+
     if o.scheduler == "local":
-        cluster = LocalCluster(n_workers=o.workers, threads_per_worker=1, processes=True, dashboard_address=None,
-                               silence_logs=40)
+        cluster = LocalCluster(n_workers=o.workers, threads_per_worker=1, processes=True, dashboard_address=None, silence_logs=40)
         return Client(cluster), cluster
     try:
         return Client(o.scheduler, timeout="20s"), None
     except (OSError, TimeoutError) as e:
-        raise Refused(f"cannot reach the Dask scheduler at {o.scheduler} within 20 s ({e}); start one with "
-                      f"`target/venv/bin/dask scheduler` and workers with `target/venv/bin/dask worker {o.scheduler}`")
+        raise Refused(
+            f"cannot reach the Dask scheduler at {o.scheduler} within 20 s ({e}); start one with "
+            f"`target/venv/bin/dask scheduler` and workers with `target/venv/bin/dask worker {o.scheduler}`"
+        ) from e
 
 
 def run(options):
@@ -146,6 +154,7 @@ def run(options):
                     take(run_chunk(payload, part))
             else:
                 from dask.distributed import as_completed
+
                 client, cluster = connect(o)
                 try:
                     # The workers get this package as a zip (a cluster's workers need not have it).

@@ -12,8 +12,19 @@ import pathlib
 from .. import _cli, extras
 
 CLASSES = "ABCDEFGH"
-DEFAULTS = dict(classes="A,B,C", speeds="13.89,19.44,25", loads="0,0.5,1", realisations=20, spans="0,10,20,30", modes_spans="0",
-                duration=30.0, tyre="linear", workers=os.cpu_count() or 1, scheduler="local", out="montecarlo-output")
+DEFAULTS = dict(
+    classes="A,B,C",
+    speeds="13.89,19.44,25",
+    loads="0,0.5,1",
+    realisations=20,
+    spans="0,10,20,30",
+    modes_spans="0",
+    duration=30.0,
+    tyre="linear",
+    workers=os.cpu_count() or 1,
+    scheduler="local",
+    out="montecarlo-output",
+)
 AXLES = range(1, 5)
 # The options that define the results (a resumed run must have the same).
 DEFINING = ("classes", "speeds", "loads", "realisations", "spans", "duration", "tyre", "section")
@@ -27,7 +38,7 @@ def _numbers(text, name, lo=-math.inf, hi=math.inf, lo_open=False):
     try:
         vals = [float(x) for x in str(text).split(",") if x.strip()]
     except ValueError:
-        raise Refused(f"--{name} {text!r}: expected comma-separated numbers")
+        raise Refused(f"--{name} {text!r}: expected comma-separated numbers") from None
     if not vals:
         raise Refused(f"--{name} is empty")
     for v in vals:
@@ -40,23 +51,41 @@ def _numbers(text, name, lo=-math.inf, hi=math.inf, lo_open=False):
 
 def parse(argv):
     from . import __doc__ as doc
+
     a = _cli.parser("timbertruck montecarlo", doc)
-    a.add_argument("--scheduler", default=DEFAULTS["scheduler"],
-                   help="local (an embedded LocalCluster, default), serial (in-process, no Dask) or tcp://HOST:PORT (a running cluster)")
-    a.add_argument("--workers", type=int, default=DEFAULTS["workers"], help="local cluster: worker processes, one thread each (default: cores)")
+    a.add_argument(
+        "--scheduler",
+        default=DEFAULTS["scheduler"],
+        help="local (an embedded LocalCluster, default), serial (in-process, no Dask) or tcp://HOST:PORT (a running cluster)",
+    )
+    a.add_argument(
+        "--workers", type=int, default=DEFAULTS["workers"], help="local cluster: worker processes, one thread each (default: cores)"
+    )
     a.add_argument("--classes", default=DEFAULTS["classes"], help="ISO 8608 road classes, e.g. A,B,C")
     a.add_argument("--speeds", default=DEFAULTS["speeds"], help="speeds, m/s (default 50, 70, 90 km/h)")
     a.add_argument("--loads", default=DEFAULTS["loads"], help="load fractions 0..1")
     a.add_argument("--realisations", type=int, default=DEFAULTS["realisations"], help="road realisations per cell (seeds 1..N)")
-    a.add_argument("--spans", help="bridge spans, m; 0 = road only (axle loads without a bridge); default 0,10,20,30, "
-                   "with --bridge-modes 0 (0 only: the modes file is the bridge)")
-    a.add_argument("--bridge-modes", metavar="FILE", help="the bridge by its modes (the design's JSON; `timbertruck modes` writes it "
-                   "from an OpenSees model) instead of the slab spans")
-    a.add_argument("--section", type=float, help="with --bridge-modes: where the DAF is taken, m along the file's x_m (default: the middle)")
+    a.add_argument(
+        "--spans",
+        help="bridge spans, m; 0 = road only (axle loads without a bridge); default 0,10,20,30, "
+        "with --bridge-modes 0 (0 only: the modes file is the bridge)",
+    )
+    a.add_argument(
+        "--bridge-modes",
+        metavar="FILE",
+        help="the bridge by its modes (the design's JSON; `timbertruck modes` writes it from an OpenSees model) instead of the slab spans",
+    )
+    a.add_argument(
+        "--section", type=float, help="with --bridge-modes: where the DAF is taken, m along the file's x_m (default: the middle)"
+    )
     a.add_argument("--duration", type=float, default=DEFAULTS["duration"], help="length of a road-only case after the approach, s")
     a.add_argument("--tyre", default=DEFAULTS["tyre"], choices=["linear", "liftoff"], help="the report's linear tyre or unilateral contact")
-    _cli.add_inputs(a, "TimberTruck.fmu", "a bridge FMU with the fixture's variable names (ours: Bridge.fmu); needed for spans > 0",
-                    "the `timbertruck` command, the native master (default: the one on PATH); needed for spans > 0")
+    _cli.add_inputs(
+        a,
+        "TimberTruck.fmu",
+        "a bridge FMU with the fixture's variable names (ours: Bridge.fmu); needed for spans > 0",
+        "the `timbertruck` command, the native master (default: the one on PATH); needed for spans > 0",
+    )
     a.add_argument("--out", default=DEFAULTS["out"], help="output directory (a rerun resumes)")
     a.add_argument("--no-plots", action="store_true", help="skip the figures")
     a.add_argument("--quiet", action="store_true", help="no progress bar")
@@ -115,6 +144,7 @@ def validate(o):
 
 def _variables(fmu_path):
     from fmpy import read_model_description
+
     md = read_model_description(fmu_path)
     return md, {v.name: v for v in md.modelVariables}
 
@@ -131,6 +161,7 @@ def _check_modes(o):
     """The modes file and the section, checked before any simulation by the bridge FMU itself
     (the one validator; its message names the problem); the file's JSON."""
     from fmpy import simulate_fmu
+
     _, v = _variables(o.bridge_fmu)
     if "modes_file" not in v or "x_out" not in v:
         raise Refused(f"--bridge-modes needs a bridge FMU with modes_file and x_out (ours: Bridge.fmu); {o.bridge_fmu} has not")
@@ -148,10 +179,17 @@ def _check_modes(o):
             raise Refused(f"--section {o.section:g}: outside the bridge's path, {doc['x_m'][0]:g} to {doc['x_m'][-1]:g} m along x_m")
         start["x_out"] = o.section - (doc["x_m"][0] if doc else 0.0)
     try:
-        simulate_fmu(o.bridge_fmu, stop_time=1e-3, start_values=start, output=["w_out"],
-                     logger=lambda env, name, status, category, message: said.append(message.decode()))
+        simulate_fmu(
+            o.bridge_fmu,
+            stop_time=1e-3,
+            start_values=start,
+            output=["w_out"],
+            logger=lambda env, name, status, category, message: said.append(message.decode()),
+        )
     except Exception:
-        raise Refused(f"--bridge-modes {o.bridge_modes}: " + ("; ".join(m for m in said if "modes_file" in m) or "refused by the bridge FMU"))
+        raise Refused(
+            f"--bridge-modes {o.bridge_modes}: " + ("; ".join(m for m in said if "modes_file" in m) or "refused by the bridge FMU")
+        ) from None
     return doc
 
 

@@ -10,15 +10,19 @@ from .. import vbi
 from .plan import AXLES
 from .statistics import STAT_COLUMNS
 
+
 def plot(out, rows, stats, master=None, by_modes=False):
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+
     figs = []
     spans = sorted({s["span_m"] for s in stats if s["span_m"] > 0})
     classes = sorted({s["class"] for s in stats})
     speeds = sorted({s["speed_m_s"] for s in stats})
     loads = sorted({s["load"] for s in stats})
+
     def per_class(draw, xlabel, ylabel, title, name):
         """One panel per road class, drawn by draw(ax, cls); saved as `name`."""
         fig, axes = plt.subplots(1, len(classes), figsize=(4.5 * len(classes), 3.8), sharey=True, squeeze=False)
@@ -37,8 +41,14 @@ def plot(out, rows, stats, master=None, by_modes=False):
 
     def fractiles(ax, sel, x, label):
         """The median and the 5–95 % fractiles of the DAF statistics `sel` at x."""
-        ax.errorbar(x, [s["p50"] for s in sel], yerr=[[s["p50"] - s["p5"] for s in sel], [s["p95"] - s["p50"] for s in sel]],
-                    marker="o", capsize=3, label=label)
+        ax.errorbar(
+            x,
+            [s["p50"] for s in sel],
+            yerr=[[s["p50"] - s["p5"] for s in sel], [s["p95"] - s["p50"] for s in sel]],
+            marker="o",
+            capsize=3,
+            label=label,
+        )
 
     def daf(cls, **match):
         return [s for s in stats if s["class"] == cls and s["quantity"] == "daf" and all(s[k] == v for k, v in match.items())]
@@ -62,8 +72,11 @@ def plot(out, rows, stats, master=None, by_modes=False):
     def peak_loads(ax, cls):
         for v in speeds:
             for load in loads:
-                x = [max(float(r[f"F_max{i}"]) for i in AXLES) / 1e3 for r in rows
-                     if r["class"] == cls and float(r["speed_m_s"]) == v and float(r["load"]) == load and float(r["span_m"]) == 0]
+                x = [
+                    max(float(r[f"F_max{i}"]) for i in AXLES) / 1e3
+                    for r in rows
+                    if r["class"] == cls and float(r["speed_m_s"]) == v and float(r["load"]) == load and float(r["span_m"]) == 0
+                ]
                 if x:
                     # Empirical distribution: readable for 5 realisations and for 5000.
                     x = np.sort(x)
@@ -72,14 +85,28 @@ def plot(out, rows, stats, master=None, by_modes=False):
     if spans and by_modes:
         # One bridge: the DAF at its section against speed. No eq. 1 line: a continuous
         # bridge's determinant length is the engineer's choice, not its length.
-        per_class(daf_by_speed, "speed, km/h", "DAF at the section",
-                  "DAF at the bridge's section over the realisations: median, 5–95 % bars", "daf_vs_speed.png")
+        per_class(
+            daf_by_speed,
+            "speed, km/h",
+            "DAF at the section",
+            "DAF at the bridge's section over the realisations: median, 5–95 % bars",
+            "daf_vs_speed.png",
+        )
     elif spans:
-        per_class(daf_by_span, "span, m", "midspan DAF",
-                  "Midspan DAF over the realisations: median, 5–95 % bars; dashed: Trafikverket eq. 1 at each speed", "daf_vs_span.png")
-    per_class(peak_loads, "kN", "fraction of realisations ≤ x",
-              "Peak axle-group load (the largest of the four groups' peaks), road only: empirical distribution",
-              "peak_load_distribution.png")
+        per_class(
+            daf_by_span,
+            "span, m",
+            "midspan DAF",
+            "Midspan DAF over the realisations: median, 5–95 % bars; dashed: Trafikverket eq. 1 at each speed",
+            "daf_vs_span.png",
+        )
+    per_class(
+        peak_loads,
+        "kN",
+        "fraction of realisations ≤ x",
+        "Peak axle-group load (the largest of the four groups' peaks), road only: empirical distribution",
+        "peak_load_distribution.png",
+    )
     return figs
 
 
@@ -88,6 +115,7 @@ def headline(stats, daf_name="midspan DAF"):
     midspan DAF (a bridge by modes: at its section; over speeds, loads and spans) and of the
     DLC (over the axle groups too)."""
     import html
+
     lines = []
     for cls in sorted({s["class"] for s in stats}):
         parts = []
@@ -95,8 +123,12 @@ def headline(stats, daf_name="midspan DAF"):
             sel = [s for s in stats if s["class"] == cls and pick(s)]
             if sel:
                 w = max(sel, key=lambda s: s["p95"])
-                where = f"{w['speed_m_s'] * 3.6:.0f} km/h, load {w['load']:g}" + (f", {w['span_m']:g} m span" if w["span_m"] > 0 else ", road only")
-                parts.append(f"{what} <b>{w['p95']:.3f}</b> (95 % fractile; {html.escape(where)}{', ' + w['quantity'] if what == 'DLC' else ''})")
+                where = f"{w['speed_m_s'] * 3.6:.0f} km/h, load {w['load']:g}" + (
+                    f", {w['span_m']:g} m span" if w["span_m"] > 0 else ", road only"
+                )
+                parts.append(
+                    f"{what} <b>{w['p95']:.3f}</b> (95 % fractile; {html.escape(where)}{', ' + w['quantity'] if what == 'DLC' else ''})"
+                )
         lines.append(f"<li>Class {html.escape(cls)}: " + "; ".join(parts) + "</li>")
     return "<h2>Largest figures</h2><ul>" + "".join(lines) + "</ul>\n"
 
@@ -104,19 +136,27 @@ def headline(stats, daf_name="midspan DAF"):
 def bridges(o):
     """The sentence of the report that says what the bridges were."""
     import html
+
     if not o.bridge_modes:
         return "Bridges: a reinforced-concrete slab per span (7 m wide, depth 0.06·L, E = 35 GPa, one wheel line's half; damping by EN 1991-2)."
     d = o.modes_doc
     at = f"{o.section:g} m along x_m" if o.section is not None else f"the middle, {(d['x_m'][0] + d['x_m'][-1]) / 2:g} m along x_m"
-    return (f"Bridge: the {len(d['modes'])} modes of {html.escape(os.path.basename(o.bridge_modes))} "
-            f"({html.escape(str(d.get('source', '')))}), {d['x_m'][-1] - d['x_m'][0]:g} m of path; the DAF at {at}; "
-            f"the static reference the modal static sum of the same modes.")
+    return (
+        f"Bridge: the {len(d['modes'])} modes of {html.escape(os.path.basename(o.bridge_modes))} "
+        f"({html.escape(str(d.get('source', '')))}), {d['x_m'][-1] - d['x_m'][0]:g} m of path; the DAF at {at}; "
+        f"the static reference the modal static sum of the same modes."
+    )
 
 
 def write_report(path, o, stats, figures, n_run, wall, approach):
     import html
-    rows = "".join("<tr>" + "".join(f"<td>{html.escape(f'{s[k]:.4g}' if isinstance(s[k], float) else str(s[k]))}</td>" for k in STAT_COLUMNS) + "</tr>\n"
-                   for s in stats)
+
+    rows = "".join(
+        "<tr>"
+        + "".join(f"<td>{html.escape(f'{s[k]:.4g}' if isinstance(s[k], float) else str(s[k]))}</td>" for k in STAT_COLUMNS)
+        + "</tr>\n"
+        for s in stats
+    )
     head = "".join(f"<th>{k}</th>" for k in STAT_COLUMNS)
     imgs = "".join(f'<p><img src="{f}" alt="{f}" style="max-width:100%"></p>\n' for f in figures)
     ap = ", ".join(f"load {k:g}: {v:g} s" for k, v in approach.items())

@@ -30,9 +30,27 @@ def statistics(rows):
             qs.append((f"DLC{i}", np.array([float(r[f"DLC{i}"]) for r in rs])))
         for name, x in qs:
             p5, p50, p95 = np.percentile(x, [5, 50, 95])
-            out.append(dict(zip(STAT_COLUMNS, [key[0], key[1], key[2], key[3], name, len(x), float(np.mean(x)),
-                                               float(np.std(x, ddof=1)) if len(x) > 1 else 0.0, float(p5), float(p50),
-                                               float(p95), float(np.max(x))])))
+            out.append(
+                dict(
+                    zip(
+                        STAT_COLUMNS,
+                        [
+                            key[0],
+                            key[1],
+                            key[2],
+                            key[3],
+                            name,
+                            len(x),
+                            float(np.mean(x)),
+                            float(np.std(x, ddof=1)) if len(x) > 1 else 0.0,
+                            float(p5),
+                            float(p50),
+                            float(p95),
+                            float(np.max(x)),
+                        ],
+                    )
+                )
+            )
     return out
 
 

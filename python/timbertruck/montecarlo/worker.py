@@ -93,16 +93,22 @@ def _description(path):
     """The model description of an unpacked FMU, parsed once per worker (~30 ms a time)."""
     if path not in _DESCRIPTIONS:
         from fmpy import read_model_description
+
         _DESCRIPTIONS[path] = read_model_description(path)
     return _DESCRIPTIONS[path]
 
 
 def _road_only_chunk(truck_path, cases):
     from fmpy.fmi2 import FMU2Slave
+
     md = _description(truck_path)
     vr = {v.name: v.valueReference for v in md.modelVariables}
     # cases.csv column ← the FMU's statistics output
-    pairs = [(f"{k}{i}", f) for i in AXLES for k, f in (("F_max", f"F{i}_max"), ("F_min", f"F{i}_min"), ("DLC", f"DLC{i}"), ("t_off", f"t_off{i}"))]
+    pairs = [
+        (f"{k}{i}", f)
+        for i in AXLES
+        for k, f in (("F_max", f"F{i}_max"), ("F_min", f"F{i}_min"), ("DLC", f"DLC{i}"), ("t_off", f"t_off{i}"))
+    ]
     names = [p[0] for p in pairs]
     wanted = [vr[p[1]] for p in pairs] + [vr[f"F{i}_static"] for i in AXLES]
     fmu = FMU2Slave(guid=md.guid, unzipDirectory=truck_path, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="mc")
@@ -127,17 +133,38 @@ def _coupled_chunk(truck_file, bridge_file, master, cases, modes_file=None):
         tmp = pathlib.Path(tmp)
         lines = []
         for c in cases:
-            truck = (f"Vx={c.speed!r} load_fraction={c.load!r} tyre_liftoff={int(c.liftoff)} road_profile=5 "
-                     f"iso_class={CLASSES.index(c.cls) + 1} road_seed={c.realisation}")
+            truck = (
+                f"Vx={c.speed!r} load_fraction={c.load!r} tyre_liftoff={int(c.liftoff)} road_profile=5 "
+                f"iso_class={CLASSES.index(c.cls) + 1} road_seed={c.realisation}"
+            )
             b = c.beam
             settings = {k: v for k, v in b.settings().items() if k != "n_modes"}
             if "modes_file" in settings:
                 settings["modes_file"] = modes_file
             bset = " ".join(f'{k}="{v}"' if isinstance(v, str) else f"{k}={v!r}" for k, v in settings.items())
-            lines.append(f"{c.case_id} | {truck} | {bset} | h={c.h!r} t_end={c.t_end!r} scheme=iterated stats_from={b.x0!r} stats_to={b.x0 + b.L!r}")
+            lines.append(
+                f"{c.case_id} | {truck} | {bset} | h={c.h!r} t_end={c.t_end!r} scheme=iterated stats_from={b.x0!r} stats_to={b.x0 + b.L!r}"
+            )
         (tmp / "cases.txt").write_text("\n".join(lines) + "\n")
-        r = subprocess.run([master, "couple", "--cases", str(tmp / "cases.txt"), "--truck-fmu", truck_file, "--bridge-fmu", bridge_file,
-                            "--out", str(tmp / "h"), "--jobs", "1", "--quiet"], capture_output=True, text=True)
+        r = subprocess.run(
+            [
+                master,
+                "couple",
+                "--cases",
+                str(tmp / "cases.txt"),
+                "--truck-fmu",
+                truck_file,
+                "--bridge-fmu",
+                bridge_file,
+                "--out",
+                str(tmp / "h"),
+                "--jobs",
+                "1",
+                "--quiet",
+            ],
+            capture_output=True,
+            text=True,
+        )
         if r.returncode != 0:
             raise RuntimeError(f"the native master failed: {r.stderr.strip()[-2000:]}")
         rows = []
@@ -169,8 +196,10 @@ def run_chunk(payload, cases):
     """What a worker runs: a chunk of cases of one kind. `payload` holds the FMUs' and the
     master's bytes and hashes; they are unpacked once per worker."""
     if platform.system() != payload["system"] or platform.machine() != payload["machine"]:
-        raise RuntimeError(f"this worker is {platform.system()} {platform.machine()}; the run was prepared on "
-                           f"{payload['system']} {payload['machine']} (the FMU binaries and the native master must match)")
+        raise RuntimeError(
+            f"this worker is {platform.system()} {platform.machine()}; the run was prepared on "
+            f"{payload['system']} {payload['machine']} (the FMU binaries and the native master must match)"
+        )
     truck = unpacked(payload["truck"], payload["truck_sha"], "fmu")
     road = [c for c in cases if not c.coupled]
     bridge = [c for c in cases if c.coupled]

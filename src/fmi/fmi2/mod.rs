@@ -78,8 +78,21 @@ pub fn instantiation<'a>(
     logging_on: bool,
 ) -> Instantiation<'a> {
     let resources = match resource_location {
-        Some(uri) => uri::file_uri_to_path(uri).map(Some).map_err(|e| format!("fmi2Instantiate: {e}; resources will not be available")),
-        None => Err("fmi2Instantiate: fmuResourceLocation is NULL; resources will not be available".into()),
+        Some(uri) => uri::file_uri_to_path(uri)
+            .map(Some)
+            .map_err(|e| format!("fmi2Instantiate: {e}; resources will not be available")),
+        None => Err(
+            "fmi2Instantiate: fmuResourceLocation is NULL; resources will not be available".into(),
+        ),
     };
-    Instantiation { standard: &STANDARD, interface, name, token: guid, resources, logger, logging_on, event_mode_used: false }
+    Instantiation {
+        standard: &STANDARD,
+        interface,
+        name,
+        token: guid,
+        resources,
+        logger,
+        logging_on,
+        event_mode_used: false,
+    }
 }

@@ -14,16 +14,20 @@ pub fn file_uri_to_path(uri: &str) -> Result<PathBuf, String> {
         let slash = after.find('/').unwrap_or(after.len());
         let host = &after[..slash];
         if !(host.is_empty() || host.eq_ignore_ascii_case("localhost")) {
-            return Err(format!("resource location '{uri}' names a remote host '{host}'"));
+            return Err(format!(
+                "resource location '{uri}' names a remote host '{host}'"
+            ));
         }
         &after[slash..]
     } else {
         rest
     };
-    let decoded = percent_decode(path).ok_or_else(|| format!("resource location '{uri}' has a malformed percent-escape"))?;
+    let decoded = percent_decode(path)
+        .ok_or_else(|| format!("resource location '{uri}' has a malformed percent-escape"))?;
     // "/C:/x" or "/C|/x" is a Windows drive path.
     let b = decoded.as_bytes();
-    if b.len() >= 3 && b[0] == b'/' && b[1].is_ascii_alphabetic() && (b[2] == b':' || b[2] == b'|') {
+    if b.len() >= 3 && b[0] == b'/' && b[1].is_ascii_alphabetic() && (b[2] == b':' || b[2] == b'|')
+    {
         let mut s = decoded[1..].to_string();
         s.replace_range(1..2, ":");
         return Ok(PathBuf::from(s));
@@ -54,12 +58,30 @@ mod tests {
 
     #[test]
     fn decodes_the_usual_forms() {
-        assert_eq!(file_uri_to_path("file:///tmp/a%20b/resources").unwrap(), PathBuf::from("/tmp/a b/resources"));
-        assert_eq!(file_uri_to_path("file:/tmp/x").unwrap(), PathBuf::from("/tmp/x"));
-        assert_eq!(file_uri_to_path("file://localhost/tmp/x").unwrap(), PathBuf::from("/tmp/x"));
-        assert_eq!(file_uri_to_path("file:///C:/Users/J%C3%B6rg/res").unwrap(), PathBuf::from("C:/Users/Jörg/res"));
-        assert_eq!(file_uri_to_path("file:///d|/x").unwrap(), PathBuf::from("d:/x"));
-        assert_eq!(file_uri_to_path("file:///100%25/x").unwrap(), PathBuf::from("/100%/x"));
+        assert_eq!(
+            file_uri_to_path("file:///tmp/a%20b/resources").unwrap(),
+            PathBuf::from("/tmp/a b/resources")
+        );
+        assert_eq!(
+            file_uri_to_path("file:/tmp/x").unwrap(),
+            PathBuf::from("/tmp/x")
+        );
+        assert_eq!(
+            file_uri_to_path("file://localhost/tmp/x").unwrap(),
+            PathBuf::from("/tmp/x")
+        );
+        assert_eq!(
+            file_uri_to_path("file:///C:/Users/J%C3%B6rg/res").unwrap(),
+            PathBuf::from("C:/Users/Jörg/res")
+        );
+        assert_eq!(
+            file_uri_to_path("file:///d|/x").unwrap(),
+            PathBuf::from("d:/x")
+        );
+        assert_eq!(
+            file_uri_to_path("file:///100%25/x").unwrap(),
+            PathBuf::from("/100%/x")
+        );
         assert!(file_uri_to_path("http://example.org/x").is_err());
         assert!(file_uri_to_path("file://server/share").is_err());
         assert!(file_uri_to_path("file:///bad%2").is_err());

@@ -38,7 +38,10 @@ fn write(info: &ModelInfo) -> io::Result<String> {
         ])
         .write_inner_content(|w| {
             let dd = flag(caps.provides_directional_derivative);
-            let head = [("modelIdentifier", info.model_identifier), ("needsExecutionTool", "false")];
+            let head = [
+                ("modelIdentifier", info.model_identifier),
+                ("needsExecutionTool", "false"),
+            ];
             let tail = [
                 ("canBeInstantiatedOnlyOncePerProcess", "false"),
                 ("canGetAndSetFMUState", "true"),
@@ -50,7 +53,10 @@ fn write(info: &ModelInfo) -> io::Result<String> {
                 ("providesEvaluateDiscreteStates", "false"),
             ];
             let max_order = caps.max_output_derivative_order.to_string();
-            let me = [("needsCompletedIntegratorStep", flag(!caps.completed_integrator_step_not_needed))];
+            let me = [(
+                "needsCompletedIntegratorStep",
+                flag(!caps.completed_integrator_step_not_needed),
+            )];
             let cs = [
                 ("canHandleVariableCommunicationStepSize", "true"),
                 ("maxOutputDerivativeOrder", max_order.as_str()),
@@ -62,65 +68,82 @@ fn write(info: &ModelInfo) -> io::Result<String> {
                 ("hasEventMode", "true"),
             ];
             for (element, own) in [("ModelExchange", &me[..]), ("CoSimulation", &cs[..])] {
-                w.create_element(element).with_attributes(head.iter().chain(own).chain(&tail).copied()).write_empty()?;
+                w.create_element(element)
+                    .with_attributes(head.iter().chain(own).chain(&tail).copied())
+                    .write_empty()?;
             }
             let types = float_types(info);
             write_shared(w, info, true, |w| {
-                w.create_element("TypeDefinitions").write_inner_content(|w| {
-                    for t in &types {
-                        let nominal = t.nominal.map(num);
-                        let mut attrs = vec![("name", t.name.as_str()), ("unit", t.unit)];
-                        if let Some(d) = t.display {
-                            attrs.push(("displayUnit", d));
+                w.create_element("TypeDefinitions")
+                    .write_inner_content(|w| {
+                        for t in &types {
+                            let nominal = t.nominal.map(num);
+                            let mut attrs = vec![("name", t.name.as_str()), ("unit", t.unit)];
+                            if let Some(d) = t.display {
+                                attrs.push(("displayUnit", d));
+                            }
+                            if let Some(n) = &nominal {
+                                attrs.push(("nominal", n.as_str()));
+                            }
+                            w.create_element("Float64Type")
+                                .with_attributes(attrs)
+                                .write_empty()?;
                         }
-                        if let Some(n) = &nominal {
-                            attrs.push(("nominal", n.as_str()));
-                        }
-                        w.create_element("Float64Type").with_attributes(attrs).write_empty()?;
+                        Ok(())
+                    })?;
+                Ok(())
+            })?;
+            w.create_element("ModelVariables")
+                .write_inner_content(|w| {
+                    for v in &info.variables {
+                        write_variable(w, v)?;
+                    }
+                    let time = info.fmi3_time_vr().to_string();
+                    w.create_element("Float64")
+                        .with_attributes([
+                            ("name", "time"),
+                            ("valueReference", time.as_str()),
+                            ("description", "Simulation time"),
+                            ("causality", "independent"),
+                            ("variability", "continuous"),
+                            ("declaredType", "s"),
+                        ])
+                        .write_empty()?;
+                    for (k, (name, description)) in info.event_indicators.iter().enumerate() {
+                        let vr = info.fmi3_event_indicator_vr(k).to_string();
+                        w.create_element("Float64")
+                            .with_attributes([
+                                ("name", name.as_str()),
+                                ("valueReference", vr.as_str()),
+                                ("description", description.as_str()),
+                                ("causality", "local"),
+                                ("variability", "continuous"),
+                            ])
+                            .write_empty()?;
                     }
                     Ok(())
                 })?;
-                Ok(())
-            })?;
-            w.create_element("ModelVariables").write_inner_content(|w| {
-                for v in &info.variables {
-                    write_variable(w, v)?;
-                }
-                let time = info.fmi3_time_vr().to_string();
-                w.create_element("Float64")
-                    .with_attributes([
-                        ("name", "time"),
-                        ("valueReference", time.as_str()),
-                        ("description", "Simulation time"),
-                        ("causality", "independent"),
-                        ("variability", "continuous"),
-                        ("declaredType", "s"),
-                    ])
-                    .write_empty()?;
-                for (k, (name, description)) in info.event_indicators.iter().enumerate() {
-                    let vr = info.fmi3_event_indicator_vr(k).to_string();
-                    w.create_element("Float64")
-                        .with_attributes([
-                            ("name", name.as_str()),
-                            ("valueReference", vr.as_str()),
-                            ("description", description.as_str()),
-                            ("causality", "local"),
-                            ("variability", "continuous"),
-                        ])
-                        .write_empty()?;
-                }
-                Ok(())
-            })?;
-            w.create_element("ModelStructure").write_inner_content(|w| {
-                let by_vr = |vr: u32| ("valueReference", vr.to_string());
-                write_unknowns(w, "Output", &info.outputs, by_vr)?;
-                write_unknowns(w, "ContinuousStateDerivative", &info.derivative_dependencies, by_vr)?;
-                write_unknowns(w, "InitialUnknown", &info.initial_unknowns, by_vr)?;
-                for k in 0..info.n_event_indicators {
-                    w.create_element("EventIndicator").with_attribute(("valueReference", info.fmi3_event_indicator_vr(k).to_string().as_str())).write_empty()?;
-                }
-                Ok(())
-            })?;
+            w.create_element("ModelStructure")
+                .write_inner_content(|w| {
+                    let by_vr = |vr: u32| ("valueReference", vr.to_string());
+                    write_unknowns(w, "Output", &info.outputs, by_vr)?;
+                    write_unknowns(
+                        w,
+                        "ContinuousStateDerivative",
+                        &info.derivative_dependencies,
+                        by_vr,
+                    )?;
+                    write_unknowns(w, "InitialUnknown", &info.initial_unknowns, by_vr)?;
+                    for k in 0..info.n_event_indicators {
+                        w.create_element("EventIndicator")
+                            .with_attribute((
+                                "valueReference",
+                                info.fmi3_event_indicator_vr(k).to_string().as_str(),
+                            ))
+                            .write_empty()?;
+                    }
+                    Ok(())
+                })?;
             Ok(())
         })?;
     let mut s = String::from_utf8(w.into_inner()).expect("quick-xml writes UTF-8");
@@ -146,15 +169,31 @@ impl FloatType {
         if let Some(n) = v.nominal {
             name.push_str(&format!(", nominal {}", num(n)));
         }
-        FloatType { name, unit: v.unit, display: v.display_unit, nominal: v.nominal }
+        FloatType {
+            name,
+            unit: v.unit,
+            display: v.display_unit,
+            nominal: v.nominal,
+        }
     }
 }
 
 /// The distinct Float64Types of the Real variables, in order of first use, and "s" for time.
 fn float_types(info: &ModelInfo) -> Vec<FloatType> {
     let mut out: Vec<FloatType> = Vec::new();
-    let time = FloatType { name: "s".into(), unit: "s", display: None, nominal: None };
-    for t in info.variables.iter().filter(|v| v.ty == VarType::Real).map(FloatType::of).chain(std::iter::once(time)) {
+    let time = FloatType {
+        name: "s".into(),
+        unit: "s",
+        display: None,
+        nominal: None,
+    };
+    for t in info
+        .variables
+        .iter()
+        .filter(|v| v.ty == VarType::Real)
+        .map(FloatType::of)
+        .chain(std::iter::once(time))
+    {
         if !out.iter().any(|o| o.name == t.name) {
             out.push(t);
         }
@@ -183,12 +222,19 @@ fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
             let derivative = v.derivative_of.map(|s| s.to_string());
             let declared = FloatType::of(v).name;
             attrs.push(("declaredType", declared.as_str()));
-            for (name, value) in [("min", &min), ("max", &max), ("start", &start), ("derivative", &derivative)] {
+            for (name, value) in [
+                ("min", &min),
+                ("max", &max),
+                ("start", &start),
+                ("derivative", &derivative),
+            ] {
                 if let Some(x) = value {
                     attrs.push((name, x.as_str()));
                 }
             }
-            w.create_element("Float64").with_attributes(attrs).write_empty()?;
+            w.create_element("Float64")
+                .with_attributes(attrs)
+                .write_empty()?;
         }
         VarType::Integer => {
             let start = match v.start {
@@ -198,13 +244,17 @@ fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
             if let Some(s) = &start {
                 attrs.push(("start", s.as_str()));
             }
-            w.create_element("Int32").with_attributes(attrs).write_empty()?;
+            w.create_element("Int32")
+                .with_attributes(attrs)
+                .write_empty()?;
         }
         VarType::Boolean => {
             if let Some(Start::Boolean(b)) = v.start {
                 attrs.push(("start", flag(b)));
             }
-            w.create_element("Boolean").with_attributes(attrs).write_empty()?;
+            w.create_element("Boolean")
+                .with_attributes(attrs)
+                .write_empty()?;
         }
         VarType::String => {
             // FMI 3.0: a String's start value is an element (arrays have several)
@@ -215,7 +265,12 @@ fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
             let e = w.create_element("String").with_attributes(attrs);
             match start {
                 Some(s) => {
-                    e.write_inner_content(|w| w.create_element("Start").with_attribute(("value", s)).write_empty().map(|_| ()))?;
+                    e.write_inner_content(|w| {
+                        w.create_element("Start")
+                            .with_attribute(("value", s))
+                            .write_empty()
+                            .map(|_| ())
+                    })?;
                 }
                 None => {
                     e.write_empty()?;

@@ -23,8 +23,14 @@ pub const NO_STRUCTURE: &str = "this FMU has no structural parameters";
 /// A get or set of a type this FMU has no variable of: nothing to do for none, refused for any.
 ///
 /// # Safety
-/// As for [`slice`].
-pub unsafe fn no_such_type(inst: &mut Inst, func: &str, ty: &str, vr: *const u32, nvr: usize) -> Status {
+/// As for [`slice()`].
+pub unsafe fn no_such_type(
+    inst: &mut Inst,
+    func: &str,
+    ty: &str,
+    vr: *const u32,
+    nvr: usize,
+) -> Status {
     // SAFETY: the caller's contract.
     match unsafe { slice(vr, nvr) } {
         Some([]) => Status::Ok,
@@ -59,7 +65,7 @@ macro_rules! export_fmi3 {
             ///
             /// # Safety
             /// The strings are NULL or NUL-terminated.
-            unsafe fn instantiate_for(interface: Interface, name: fmi3String, token: fmi3String, resources: fmi3String, logging_on: u8, event_mode_used: bool, env: fmi3InstanceEnvironment, log: Option<fmi3LogMessageCallback>) -> fmi3Instance {
+            unsafe fn instantiate_for(interface: Interface, name: fmi3String, token: fmi3String, resources: fmi3String, logging_on: u8, event_mode_used: bool, (env, log): (fmi3InstanceEnvironment, Option<fmi3LogMessageCallback>)) -> fmi3Instance {
                 // SAFETY: the caller's contract.
                 guarded(|| unsafe {
                     let name = text(name);
@@ -77,7 +83,7 @@ macro_rules! export_fmi3 {
             #[no_mangle]
             pub unsafe extern "C" fn fmi3InstantiateModelExchange(instanceName: fmi3String, instantiationToken: fmi3String, resourcePath: fmi3String, _visible: u8, loggingOn: u8, instanceEnvironment: fmi3InstanceEnvironment, logMessage: Option<fmi3LogMessageCallback>) -> fmi3Instance {
                 // SAFETY: the importer's strings, NULL or NUL-terminated (FMI 3.0's contract).
-                unsafe { instantiate_for(Interface::ModelExchange, instanceName, instantiationToken, resourcePath, loggingOn, false, instanceEnvironment, logMessage) }
+                unsafe { instantiate_for(Interface::ModelExchange, instanceName, instantiationToken, resourcePath, loggingOn, false, (instanceEnvironment, logMessage)) }
             }
 
             #[no_mangle]
@@ -96,7 +102,7 @@ macro_rules! export_fmi3 {
                 _intermediateUpdate: fmi3IntermediateUpdateCallback,
             ) -> fmi3Instance {
                 // SAFETY: as for fmi3InstantiateModelExchange.
-                unsafe { instantiate_for(Interface::CoSimulation, instanceName, instantiationToken, resourcePath, loggingOn, eventModeUsed != 0, instanceEnvironment, logMessage) }
+                unsafe { instantiate_for(Interface::CoSimulation, instanceName, instantiationToken, resourcePath, loggingOn, eventModeUsed != 0, (instanceEnvironment, logMessage)) }
             }
 
             #[no_mangle]

@@ -39,10 +39,18 @@ impl<M: Model> Instance<M> {
         done(self.get_float64_extra(info, vrs, out))
     }
 
-    fn get_float64_extra(&mut self, info: &ModelInfo, vrs: &[u32], out: &mut [f64]) -> Result<Status, Status> {
+    fn get_float64_extra(
+        &mut self,
+        info: &ModelInfo,
+        vrs: &[u32],
+        out: &mut [f64],
+    ) -> Result<Status, Status> {
         self.check(Call::GetReal)?;
         if vrs.len() != out.len() {
-            return Err(self.fail(self.call_name(Call::GetReal), format_args!("nValues = {} for {} value references", out.len(), vrs.len())));
+            return Err(self.fail(
+                self.call_name(Call::GetReal),
+                format_args!("nValues = {} for {} value references", out.len(), vrs.len()),
+            ));
         }
         let n = info.variables.len() as u32;
         let table: Vec<u32> = vrs.iter().copied().filter(|&v| v < n).collect();
@@ -83,7 +91,10 @@ impl<M: Model> Instance<M> {
     fn unknown_vr(&self, vr: u32) -> Status {
         let info = M::info();
         let last = info.fmi3_event_indicator_vr(info.n_event_indicators) - 1;
-        self.fail(self.call_name(Call::GetReal), format_args!("unknown value reference {vr} (this FMU has 0..{last})"))
+        self.fail(
+            self.call_name(Call::GetReal),
+            format_args!("unknown value reference {vr} (this FMU has 0..{last})"),
+        )
     }
 
     /// fmi3SetFloat64: the table's Real variables; time and the event indicators are not
@@ -106,13 +117,28 @@ impl<M: Model> Instance<M> {
 
     /// fmi3GetAdjointDerivative: `out = Jᵀ·seed` (J = ∂unknowns/∂knowns), one directional
     /// derivative per known (a column of J each).
-    pub fn adjoint_derivative(&mut self, unknowns: &[u32], knowns: &[u32], seed: &[f64], out: &mut [f64]) -> Status {
+    pub fn adjoint_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Status {
         const F: &str = "fmi3GetAdjointDerivative";
         if let Err(s) = self.check_as(Call::GetDirectionalDerivative, F) {
             return s;
         }
         if seed.len() != unknowns.len() || out.len() != knowns.len() {
-            return self.fail(F, format_args!("nSeed = {} and nSensitivity = {} must equal nUnknowns = {} and nKnowns = {}", seed.len(), out.len(), unknowns.len(), knowns.len()));
+            return self.fail(
+                F,
+                format_args!(
+                    "nSeed = {} and nSensitivity = {} must equal nUnknowns = {} and nKnowns = {}",
+                    seed.len(),
+                    out.len(),
+                    unknowns.len(),
+                    knowns.len()
+                ),
+            );
         }
         if let Some(i) = seed.iter().position(|s| !s.is_finite()) {
             return self.fail(F, format_args!("seed[{i}] = {} is not finite", seed[i]));

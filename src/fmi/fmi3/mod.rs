@@ -88,6 +88,12 @@ pub const fn call_name(call: Call) -> &'static str {
         GetRealOutputDerivatives => "fmi3GetOutputDerivatives",
         DoStep => "fmi3DoStep",
         // FMI 3.0 has no counterpart; no FMI 3.0 symbol makes these calls.
-        SetRealInputDerivatives | CancelStep | GetStatus | GetRealStatus | GetIntegerStatus | GetBooleanStatus | GetStringStatus => "(no FMI 3.0 function)",
+        SetRealInputDerivatives
+        | CancelStep
+        | GetStatus
+        | GetRealStatus
+        | GetIntegerStatus
+        | GetBooleanStatus
+        | GetStringStatus => "(no FMI 3.0 function)",
     }
 }

@@ -12,8 +12,8 @@ pub mod variables;
 use crate::fmi::model::{Env, EventInfo, Fault, Model, ModelInfo, ModelResult};
 use crate::fmi::Interface;
 use crate::truck::assembly::NQ;
-use crate::truck::drive::{self, ContactLaw, Drive, Motion, RoadInput, StepInputs};
 use crate::truck::contact::ContactSet;
+use crate::truck::drive::{self, ContactLaw, Drive, Motion, RoadInput, StepInputs};
 use crate::truck::elements::coord;
 use crate::truck::stats::ForceStats;
 use crate::truck::{Params, Settings, Truck, Vec20, Vec4};
@@ -72,10 +72,23 @@ struct Built {
 
 impl Built {
     /// The road for the experiment of `env`, and its time events in Model Exchange.
-    fn road(params: &Params, settings: &Settings, env: &Env) -> Result<(RoadInput, Vec<f64>), String> {
-        let road = RoadInput::from_settings(params, settings, env.start_time, env.stop_time, env.resource_dir.as_deref())?;
-        let time_events =
-            if env.interface == Interface::ModelExchange { road.time_events(env.stop_time.unwrap_or(env.start_time + drive::HORIZON)) } else { Vec::new() };
+    fn road(
+        params: &Params,
+        settings: &Settings,
+        env: &Env,
+    ) -> Result<(RoadInput, Vec<f64>), String> {
+        let road = RoadInput::from_settings(
+            params,
+            settings,
+            env.start_time,
+            env.stop_time,
+            env.resource_dir.as_deref(),
+        )?;
+        let time_events = if env.interface == Interface::ModelExchange {
+            road.time_events(env.stop_time.unwrap_or(env.start_time + drive::HORIZON))
+        } else {
+            Vec::new()
+        };
         Ok((road, time_events))
     }
 }
@@ -100,7 +113,12 @@ impl TruckFmu {
                 self.settings.validate().map_err(|e| e.to_string())?;
                 let truck = Truck::new(self.params.clone()).map_err(|e| e.to_string())?;
                 let (road, time_events) = Built::road(&self.params, &self.settings, env)?;
-                self.built = Some(Built { truck, road, experiment, time_events });
+                self.built = Some(Built {
+                    truck,
+                    road,
+                    experiment,
+                    time_events,
+                });
             }
         }
         Ok(())
@@ -128,7 +146,9 @@ impl TruckFmu {
 
     #[inline]
     fn is_built(&self, env: &Env) -> bool {
-        self.built.as_ref().is_some_and(|b| b.experiment == (env.start_time, env.stop_time))
+        self.built
+            .as_ref()
+            .is_some_and(|b| b.experiment == (env.start_time, env.stop_time))
     }
 
     /// Builds the model if needed and, before the first step, places it at rest on the road
@@ -138,9 +158,15 @@ impl TruckFmu {
         if env.before_start() && self.at_rest_pending {
             let b = self.b();
             let road0 = b.road.road(env.start_time);
-            let x = b.truck.at_rest(&(road0 + self.inputs.z)).map_err(|e| e.to_string())?;
+            let x = b
+                .truck
+                .at_rest(&(road0 + self.inputs.z))
+                .map_err(|e| e.to_string())?;
             let f0 = b.truck.static_forces();
-            self.motion = Motion { x, contact: ContactSet::ALL };
+            self.motion = Motion {
+                x,
+                contact: ContactSet::ALL,
+            };
             self.at_rest_pending = false;
             self.stats = ForceStats::new(self.stats_start.max(env.start_time), f0);
             let f = self.forces_now(env);
@@ -151,7 +177,8 @@ impl TruckFmu {
 
     fn ready(&mut self, env: &Env, what: &str) -> ModelResult {
         if !self.is_built(env) || self.at_rest_pending {
-            self.settle(env).map_err(|e| Fault::refuse(format!("{what}: {e}")))?;
+            self.settle(env)
+                .map_err(|e| Fault::refuse(format!("{what}: {e}")))?;
         }
         Ok(())
     }
@@ -169,7 +196,10 @@ impl TruckFmu {
     fn road_now(&self, env: &Env) -> (Vec4, Vec4) {
         let rate = self.external_rate(env);
         match &self.built {
-            Some(b) if !b.road.profile.is_flat() => (b.road.road(env.time) + self.inputs.z, b.road.road_rate(env.time) + rate),
+            Some(b) if !b.road.profile.is_flat() => (
+                b.road.road(env.time) + self.inputs.z,
+                b.road.road_rate(env.time) + rate,
+            ),
             _ => (self.inputs.z, rate),
         }
     }
@@ -196,18 +226,32 @@ impl TruckFmu {
     /// so that the solver is restarted there.
     fn predict_contact_change(&mut self, env: &Env) -> ModelResult<Option<f64>> {
         let t = env.time;
-        let end = env.stop_time.unwrap_or(f64::INFINITY).min(t + drive::LOOKAHEAD);
+        let end = env
+            .stop_time
+            .unwrap_or(f64::INFINITY)
+            .min(t + drive::LOOKAHEAD);
         if end <= t + 1e-12 * t.abs().max(1.0) {
             // At the stop time: nothing ahead.
             self.predicted = None;
             return Ok(None);
         }
-        let inputs = StepInputs { z: self.inputs.z, zdot: self.dz };
+        let inputs = StepInputs {
+            z: self.inputs.z,
+            zdot: self.dz,
+        };
         let Built { truck, road, .. } = self.built.as_mut().expect("settled");
-        let mut drive = Drive { truck, road, law: ContactLaw::Unilateral };
+        let mut drive = Drive {
+            truck,
+            road,
+            law: ContactLaw::Unilateral,
+        };
         let change = drive
             .next_contact_change(&self.motion, t, end - t, &inputs, &mut self.scratch)
-            .map_err(|e| Fault::fail(format!("predicting the next contact change from t = {t} s failed: {e}")))?;
+            .map_err(|e| {
+                Fault::fail(format!(
+                    "predicting the next contact change from t = {t} s failed: {e}"
+                ))
+            })?;
         self.predicted = change.map(|tc| tc + PREDICTION_MARGIN);
         Ok(Some(self.predicted.unwrap_or(end)))
     }
@@ -215,7 +259,8 @@ impl TruckFmu {
     /// Model Exchange: the force statistics sampled at the current point.
     fn sample_stats(&mut self, env: &Env) {
         let f = self.forces_now(env);
-        self.stats.sample(env.time, f, drive::flying(self.motion.contact));
+        self.stats
+            .sample(env.time, f, drive::flying(self.motion.contact));
     }
 
     /// ẋ now, in the current contact set.
@@ -225,7 +270,13 @@ impl TruckFmu {
         self.b_mut().truck.derivative_in_mode(&x, contact, &u, &ud)
     }
 
-    fn value_of(&mut self, env: &Env, slot: Slot, forces: &mut Option<[f64; 4]>, der: &mut Option<Vec20>) -> f64 {
+    fn value_of(
+        &mut self,
+        env: &Env,
+        slot: Slot,
+        forces: &mut Option<[f64; 4]>,
+        der: &mut Option<Vec20>,
+    ) -> f64 {
         if let Slot::Derivative(k) = slot {
             if der.is_none() {
                 *der = Some(self.derivative_now(env));
@@ -240,7 +291,9 @@ impl TruckFmu {
             Slot::InputRate(i) => self.dz[i],
             Slot::Force(i) => f()[i],
             Slot::ForceTotal => f().iter().sum(),
-            Slot::Position(i) => p.x_start + p.Vx * (env.time - env.start_time) - p.axle_offsets()[i],
+            Slot::Position(i) => {
+                p.x_start + p.Vx * (env.time - env.start_time) - p.axle_offsets()[i]
+            }
             Slot::Coord(j) => self.motion.x[j],
             Slot::Velocity(j) => self.motion.x[NQ + j],
             Slot::Param(id) => p.get(id),
@@ -274,7 +327,11 @@ impl TruckFmu {
                     Stat::OffTime => s.off[i],
                 }
             }
-            Slot::Derivative(_) | Slot::Contact(_) | Slot::Int(_) | Slot::Liftoff | Slot::ProfileFile => {
+            Slot::Derivative(_)
+            | Slot::Contact(_)
+            | Slot::Int(_)
+            | Slot::Liftoff
+            | Slot::ProfileFile => {
                 unreachable!("not a Real variable, or handled above")
             }
         }
@@ -286,7 +343,13 @@ impl TruckFmu {
     }
 
     /// ∂unknown/∂known in the current contact set (knowns: inputs z, dz and the states).
-    fn partial(&self, env: &Env, ss: &crate::truck::assembly::StateSpace, unknown: Slot, known: Slot) -> f64 {
+    fn partial(
+        &self,
+        env: &Env,
+        ss: &crate::truck::assembly::StateSpace,
+        unknown: Slot,
+        known: Slot,
+    ) -> f64 {
         let truck = &self.b().truck;
         let on = |i: usize| drive::in_contact(self.motion.contact, i);
         let me = env.interface == Interface::ModelExchange;
@@ -305,7 +368,9 @@ impl TruckFmu {
                     _ => 0.0,
                 }
             }
-            (Slot::ForceTotal, k) => (0..4).map(|i| self.partial(env, ss, Slot::Force(i), k)).sum(),
+            (Slot::ForceTotal, k) => (0..4)
+                .map(|i| self.partial(env, ss, Slot::Force(i), k))
+                .sum(),
             (Slot::Road(i), Slot::Input(m)) if m == i => 1.0,
             (Slot::Coord(j), Slot::Coord(m)) if j == m => 1.0,
             _ => 0.0,
@@ -327,7 +392,10 @@ impl Model for TruckFmu {
             built: None,
             predicted: None,
             last_event_update: f64::NEG_INFINITY,
-            motion: Motion { x: Vec20::zeros(), contact: ContactSet::ALL },
+            motion: Motion {
+                x: Vec20::zeros(),
+                contact: ContactSet::ALL,
+            },
             at_rest_pending: true,
             inputs: StepInputs::default(),
             dz: Vec4::zeros(),
@@ -392,7 +460,11 @@ impl Model for TruckFmu {
     fn set_real(&mut self, env: &Env, vrs: &[u32], values: &[f64]) -> ModelResult {
         let before_start = env.before_start();
         // The common case while stepping: finite road heights only.
-        if vrs.iter().zip(values).all(|(vr, v)| variables::INPUTS.contains(vr) && v.abs() <= MAX_ROAD_HEIGHT) {
+        if vrs
+            .iter()
+            .zip(values)
+            .all(|(vr, v)| variables::INPUTS.contains(vr) && v.abs() <= MAX_ROAD_HEIGHT)
+        {
             for (&vr, &v) in vrs.iter().zip(values) {
                 let i = (vr - variables::INPUTS.start) as usize;
                 self.inputs.z[i] = v;
@@ -414,8 +486,14 @@ impl Model for TruckFmu {
                 Slot::InputRate(_) if !(v.abs() <= MAX_ROAD_RATE) => {
                     return Err(Fault::refuse(format!("input {name} = {v} refused: must be a finite rate within ±{MAX_ROAD_RATE} m/s")));
                 }
-                Slot::Param(id) => id.rule().check(v).map_err(|why| Fault::refuse(format!("parameter {name} = {v} refused: {why}")))?,
-                Slot::StatsStart if !v.is_finite() => return Err(Fault::refuse(format!("parameter {name} = {v} refused: must be a finite time in s"))),
+                Slot::Param(id) => id.rule().check(v).map_err(|why| {
+                    Fault::refuse(format!("parameter {name} = {v} refused: {why}"))
+                })?,
+                Slot::StatsStart if !v.is_finite() => {
+                    return Err(Fault::refuse(format!(
+                        "parameter {name} = {v} refused: must be a finite time in s"
+                    )))
+                }
                 _ => {}
             }
         }
@@ -468,7 +546,9 @@ impl Model for TruckFmu {
             s => unreachable!("Integer variable in slot {s:?}"),
         };
         for (&vr, &x) in vrs.iter().zip(values) {
-            Settings::check_int(k_of(vr).name(), x).map_err(|e| Fault::refuse(format!("parameter {} = {x} refused: {}", e.name, e.reason)))?;
+            Settings::check_int(k_of(vr).name(), x).map_err(|e| {
+                Fault::refuse(format!("parameter {} = {x} refused: {}", e.name, e.reason))
+            })?;
         }
         for (&vr, &x) in vrs.iter().zip(values) {
             *k_of(vr).of(&mut self.settings) = x;
@@ -481,7 +561,10 @@ impl Model for TruckFmu {
 
     fn get_boolean(&mut self, env: &Env, vrs: &[u32], out: &mut [bool]) -> ModelResult {
         let slots = variables::slots();
-        if vrs.iter().any(|&vr| matches!(slots[vr as usize], Slot::Contact(_))) {
+        if vrs
+            .iter()
+            .any(|&vr| matches!(slots[vr as usize], Slot::Contact(_)))
+        {
             self.ready(env, "the model cannot be built from the current parameters")?;
         }
         for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
@@ -495,7 +578,7 @@ impl Model for TruckFmu {
 
     fn set_boolean(&mut self, _env: &Env, vrs: &[u32], values: &[bool]) -> ModelResult {
         // tyre_liftoff is the only settable Boolean.
-        if let Some(&x) = values.iter().take(vrs.len()).last() {
+        if let Some(&x) = values.iter().take(vrs.len()).next_back() {
             self.settings.tyre_liftoff = x;
             self.settings_changed();
         }
@@ -503,12 +586,15 @@ impl Model for TruckFmu {
     }
 
     fn get_string(&mut self, _env: &Env, vrs: &[u32]) -> ModelResult<Vec<String>> {
-        Ok(vrs.iter().map(|_| self.settings.profile_file.clone()).collect())
+        Ok(vrs
+            .iter()
+            .map(|_| self.settings.profile_file.clone())
+            .collect())
     }
 
     fn set_string(&mut self, _env: &Env, vrs: &[u32], values: &[&str]) -> ModelResult {
         // profile_file is the only String.
-        if let Some(x) = values.iter().take(vrs.len()).last() {
+        if let Some(x) = values.iter().take(vrs.len()).next_back() {
             self.settings.profile_file = x.to_string();
             self.settings_changed();
         }
@@ -520,15 +606,30 @@ impl Model for TruckFmu {
     fn do_step(&mut self, env: &Env, h: f64) -> ModelResult {
         let t = env.time;
         if !self.is_built(env) {
-            self.build(env).map_err(|e| Fault::fail(format!("the model cannot be built: {e}")))?;
+            self.build(env)
+                .map_err(|e| Fault::fail(format!("the model cannot be built: {e}")))?;
         }
         let law = self.contact_law();
         let Built { truck, road, .. } = self.built.as_mut().expect("built above");
         Drive { truck, road, law }
-            .step(&mut self.motion, t, h, &self.inputs, &mut self.scratch, &mut self.stats)
+            .step(
+                &mut self.motion,
+                t,
+                h,
+                &self.inputs,
+                &mut self.scratch,
+                &mut self.stats,
+            )
             .map_err(|e| Fault::fail(format!("step from t = {t} s failed: {e}")))?;
         for ev in &self.scratch.events {
-            env.event(|| format!("t = {:.6} s: axle group {} {}", ev.time, ev.axle + 1, if ev.lands { "lands" } else { "leaves the road" }));
+            env.event(|| {
+                format!(
+                    "t = {:.6} s: axle group {} {}",
+                    ev.time,
+                    ev.axle + 1,
+                    if ev.lands { "lands" } else { "leaves the road" }
+                )
+            });
         }
         self.step_events = !self.scratch.events.is_empty();
         self.inputs.advance(h);
@@ -539,12 +640,20 @@ impl Model for TruckFmu {
         self.step_events
     }
 
-    fn set_input_derivatives(&mut self, _env: &Env, vrs: &[u32], _orders: &[i32], values: &[f64]) -> ModelResult {
+    fn set_input_derivatives(
+        &mut self,
+        _env: &Env,
+        vrs: &[u32],
+        _orders: &[i32],
+        values: &[f64],
+    ) -> ModelResult {
         let slots = variables::slots();
         for (&vr, &v) in vrs.iter().zip(values) {
             let name = &variables::table()[vr as usize].name;
             if !matches!(slots[vr as usize], Slot::Input(_)) {
-                return Err(Fault::refuse(format!("{name} takes no input derivatives: they are for the road heights z1..z4")));
+                return Err(Fault::refuse(format!(
+                    "{name} takes no input derivatives: they are for the road heights z1..z4"
+                )));
             }
             if !(v.abs() <= MAX_ROAD_RATE) {
                 return Err(Fault::refuse(format!("derivative of {name} = {v} refused: must be finite and within ±{MAX_ROAD_RATE} m/s")));
@@ -558,7 +667,13 @@ impl Model for TruckFmu {
         Ok(())
     }
 
-    fn get_output_derivatives(&mut self, env: &Env, vrs: &[u32], orders: &[i32], out: &mut [f64]) -> ModelResult {
+    fn get_output_derivatives(
+        &mut self,
+        env: &Env,
+        vrs: &[u32],
+        orders: &[i32],
+        out: &mut [f64],
+    ) -> ModelResult {
         self.ready(env, "the model cannot be built")?;
         let (u, ud) = self.road_now(env);
         let Motion { x, contact } = self.motion;
@@ -568,7 +683,13 @@ impl Model for TruckFmu {
             let order = order as u32;
             let mut fd = || {
                 let d = truck.force_derivatives_in_mode(&x, contact, &u, &ud, order);
-                std::array::from_fn::<f64, 4, _>(|i| if drive::in_contact(contact, i) { d[i] } else { 0.0 })
+                std::array::from_fn::<f64, 4, _>(|i| {
+                    if drive::in_contact(contact, i) {
+                        d[i]
+                    } else {
+                        0.0
+                    }
+                })
             };
             *o = match variables::slots()[vr as usize] {
                 Slot::Force(i) => fd()[i],
@@ -612,7 +733,10 @@ impl Model for TruckFmu {
     fn set_continuous_states(&mut self, _env: &Env, x: &[f64]) -> ModelResult {
         if let Some(k) = x.iter().position(|v| !v.is_finite()) {
             let name = &variables::table()[Self::info().states[k] as usize].name;
-            return Err(Fault::refuse(format!("x[{k}] ({name}) = {} refused: continuous states must be finite", x[k])));
+            return Err(Fault::refuse(format!(
+                "x[{k}] ({name}) = {} refused: continuous states must be finite",
+                x[k]
+            )));
         }
         self.motion.x.as_mut_slice().copy_from_slice(x);
         Ok(())
@@ -639,7 +763,15 @@ impl Model for TruckFmu {
         let f0 = truck.static_forces();
         for (i, o) in out.iter_mut().enumerate() {
             let (k, _) = truck.tyre(i);
-            *o = drive::event_value(truck, &self.motion.x, &u, &ud, i, drive::in_contact(self.motion.contact, i), k) / f0[i];
+            *o = drive::event_value(
+                truck,
+                &self.motion.x,
+                &u,
+                &ud,
+                i,
+                drive::in_contact(self.motion.contact, i),
+                k,
+            ) / f0[i];
         }
         Ok(())
     }
@@ -657,7 +789,14 @@ impl Model for TruckFmu {
                 let e = drive::event_value(truck, &self.motion.x, &u, &ud, i, on, k);
                 if (on && e < 0.0) || (!on && e > 0.0) {
                     self.motion.contact = self.motion.contact.toggled(ContactSet::only(i));
-                    env.event(|| format!("t = {:.6} s: axle group {} {}", env.time, i + 1, if on { "leaves the road" } else { "lands" }));
+                    env.event(|| {
+                        format!(
+                            "t = {:.6} s: axle group {} {}",
+                            env.time,
+                            i + 1,
+                            if on { "leaves the road" } else { "lands" }
+                        )
+                    });
                 }
             }
         }
@@ -669,7 +808,9 @@ impl Model for TruckFmu {
         // A restart is due where the right-hand side changes abruptly: at a road kink or jump, a
         // contact change, and where one was predicted (see `predict_contact_change`).
         let time_events = &self.b().time_events;
-        let restart = time_events.iter().any(|&te| at(te)) || self.motion.contact != contact_before || self.predicted.is_some_and(at);
+        let restart = time_events.iter().any(|&te| at(te))
+            || self.motion.contact != contact_before
+            || self.predicted.is_some_and(at);
         let mut next = time_events.iter().copied().find(|&te| te > env.time + eps);
         if self.settings.tyre_liftoff {
             if let Some(te) = self.predict_contact_change(env)? {
@@ -677,7 +818,11 @@ impl Model for TruckFmu {
             }
         }
         self.last_event_update = env.time;
-        Ok(EventInfo { next_event_time: next, values_changed: restart, ..EventInfo::default() })
+        Ok(EventInfo {
+            next_event_time: next,
+            values_changed: restart,
+            ..EventInfo::default()
+        })
     }
 
     /// Model Exchange samples the force statistics at the importer's accepted steps and events.
@@ -689,13 +834,24 @@ impl Model for TruckFmu {
 
     // ----- both ----------------------------------------------------------------------------
 
-    fn directional_derivative(&mut self, env: &Env, unknowns: &[u32], knowns: &[u32], seed: &[f64], out: &mut [f64]) -> ModelResult {
+    fn directional_derivative(
+        &mut self,
+        env: &Env,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> ModelResult {
         self.ready(env, "the model cannot be built")?;
         let contact = self.motion.contact;
         let ss = self.b_mut().truck.mode_state_space(contact).0.clone();
         let slots = variables::slots();
         for (&u, o) in unknowns.iter().zip(out.iter_mut()) {
-            *o = knowns.iter().zip(seed).map(|(&k, &s)| s * self.partial(env, &ss, slots[u as usize], slots[k as usize])).sum();
+            *o = knowns
+                .iter()
+                .zip(seed)
+                .map(|(&k, &s)| s * self.partial(env, &ss, slots[u as usize], slots[k as usize]))
+                .sum();
         }
         Ok(())
     }
@@ -715,7 +871,12 @@ impl Model for TruckFmu {
     }
 
     fn restore(&mut self, env: &Env, s: &TruckSnapshot) {
-        if self.built.as_ref().is_some_and(|b| *b.truck.params() != s.params) || self.settings != s.settings {
+        if self
+            .built
+            .as_ref()
+            .is_some_and(|b| *b.truck.params() != s.params)
+            || self.settings != s.settings
+        {
             self.built = None;
         }
         self.params = s.params.clone();

@@ -43,10 +43,32 @@ fn stats_values(s: &ForceStats) -> Vec<f64> {
 
 fn stats_from(v: &[f64]) -> Result<ForceStats, String> {
     let four = |o: usize| -> [f64; 4] { std::array::from_fn(|i| v[o + i]) };
-    let s = ForceStats { from: v[0], reference: four(1), last_t: v[5], last_f: four(6), time: v[10], max: four(11), min: four(15), s1: four(19), s2: four(23), off: four(27) };
+    let s = ForceStats {
+        from: v[0],
+        reference: four(1),
+        last_t: v[5],
+        last_f: four(6),
+        time: v[10],
+        max: four(11),
+        min: four(15),
+        s1: four(19),
+        s2: four(23),
+        off: four(27),
+    };
     // ±∞ peaks mean "no sample yet", NaN last_t "no sample yet"; everything else is finite.
-    let finite = [s.from, s.time].iter().chain(&s.reference).chain(&s.last_f).chain(&s.s1).chain(&s.s2).chain(&s.off).all(|x| x.is_finite());
-    if !finite || s.max.iter().chain(&s.min).any(|x| x.is_nan()) || !(s.time >= 0.0) || s.s2.iter().chain(&s.off).any(|&x| x < 0.0) {
+    let finite = [s.from, s.time]
+        .iter()
+        .chain(&s.reference)
+        .chain(&s.last_f)
+        .chain(&s.s1)
+        .chain(&s.s2)
+        .chain(&s.off)
+        .all(|x| x.is_finite());
+    if !finite
+        || s.max.iter().chain(&s.min).any(|x| x.is_nan())
+        || !(s.time >= 0.0)
+        || s.s2.iter().chain(&s.off).any(|&x| x < 0.0)
+    {
         return Err("the force statistics are not finite or negative where they cannot be".into());
     }
     Ok(s)
@@ -64,7 +86,11 @@ pub fn encode(s: &TruckSnapshot, b: &mut Vec<u8>) {
         b.extend_from_slice(&v.to_le_bytes());
     }
     b.extend_from_slice(&[s.contact.bits(), s.settings.tyre_liftoff as u8, 0, 0]);
-    for v in [s.settings.road_profile, s.settings.iso_class, s.settings.road_seed] {
+    for v in [
+        s.settings.road_profile,
+        s.settings.iso_class,
+        s.settings.road_seed,
+    ] {
         b.extend_from_slice(&v.to_le_bytes());
     }
     b.extend_from_slice(&(s.settings.profile_file.len() as u32).to_le_bytes());
@@ -78,13 +104,20 @@ pub fn encode(s: &TruckSnapshot, b: &mut Vec<u8>) {
 /// Reads and checks the truck's bytes; every refusal says what is wrong.
 pub fn decode(bytes: &[u8]) -> Result<TruckSnapshot, String> {
     if bytes.len() < FIXED + STATS {
-        return Err(format!("the truck's part has {} bytes, at least {} expected", bytes.len(), FIXED + STATS));
+        return Err(format!(
+            "the truck's part has {} bytes, at least {} expected",
+            bytes.len(),
+            FIXED + STATS
+        ));
     }
     let rd_u32 = |o: usize| u32::from_le_bytes(bytes[o..o + 4].try_into().expect("4 bytes"));
     let rd_i32 = |o: usize| i32::from_le_bytes(bytes[o..o + 4].try_into().expect("4 bytes"));
     let count = rd_u32(0) as usize;
     if count != ParamId::ALL.len() {
-        return Err(format!("it holds {count} parameters, this FMU has {}", ParamId::ALL.len()));
+        return Err(format!(
+            "it holds {count} parameters, this FMU has {}",
+            ParamId::ALL.len()
+        ));
     }
     let mut o = 8;
     let mut f = || {
@@ -114,19 +147,55 @@ pub fn decode(bytes: &[u8]) -> Result<TruckSnapshot, String> {
     if o + 20 + len + STATS != bytes.len() {
         return Err("profile_file length does not match the buffer".into());
     }
-    let profile_file = std::str::from_utf8(&bytes[o + 20..o + 20 + len]).map_err(|_| "profile_file is not UTF-8".to_string())?.to_string();
-    let settings = Settings { road_profile, iso_class, road_seed, tyre_liftoff: liftoff, profile_file };
-    settings.validate().or_else(|e| if e.name == "profile_file" { Ok(()) } else { Err(e) }).map_err(|e| e.to_string())?;
+    let profile_file = std::str::from_utf8(&bytes[o + 20..o + 20 + len])
+        .map_err(|_| "profile_file is not UTF-8".to_string())?
+        .to_string();
+    let settings = Settings {
+        road_profile,
+        iso_class,
+        road_seed,
+        tyre_liftoff: liftoff,
+        profile_file,
+    };
+    settings
+        .validate()
+        .or_else(|e| {
+            if e.name == "profile_file" {
+                Ok(())
+            } else {
+                Err(e)
+            }
+        })
+        .map_err(|e| e.to_string())?;
     params.validate().map_err(|e| e.to_string())?;
-    if let Some(i) = x.iter().chain(&z).chain(&zdot).chain(&dz).position(|v| !v.is_finite()) {
+    if let Some(i) = x
+        .iter()
+        .chain(&z)
+        .chain(&zdot)
+        .chain(&dz)
+        .position(|v| !v.is_finite())
+    {
         return Err(format!("value {i} of the state vector is not finite"));
     }
     let tail = &bytes[o + 20 + len..];
-    let values: Vec<f64> = tail.chunks_exact(8).map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes"))).collect();
+    let values: Vec<f64> = tail
+        .chunks_exact(8)
+        .map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes")))
+        .collect();
     let stats_start = values[0];
     if !stats_start.is_finite() {
         return Err(format!("stats_start = {stats_start} is not finite"));
     }
     let stats = stats_from(&values[1..])?;
-    Ok(TruckSnapshot { params, settings, contact, x, z, zdot, dz, stats_start, stats })
+    Ok(TruckSnapshot {
+        params,
+        settings,
+        contact,
+        x,
+        z,
+        zdot,
+        dz,
+        stats_start,
+        stats,
+    })
 }

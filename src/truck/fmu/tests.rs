@@ -12,11 +12,21 @@ use crate::fmi::{Interface, Mode, Status};
 type Inst = Instance<TruckFmu>;
 
 fn vr(name: &str) -> u32 {
-    by_name(name).unwrap_or_else(|| panic!("no variable {name}")).vr
+    by_name(name)
+        .unwrap_or_else(|| panic!("no variable {name}"))
+        .vr
 }
 
 fn new(interface: Interface) -> Inst {
-    Inst::instantiate(crate::fmi::fmi2::instantiation(Some("t"), interface, Some(guid()), Some("file:///tmp/x%20y"), Logger::silent(), false)).unwrap()
+    Inst::instantiate(crate::fmi::fmi2::instantiation(
+        Some("t"),
+        interface,
+        Some(guid()),
+        Some("file:///tmp/x%20y"),
+        Logger::silent(),
+        false,
+    ))
+    .unwrap()
 }
 
 fn ready(interface: Interface) -> Inst {
@@ -38,13 +48,19 @@ fn get(i: &mut Inst, names: &[&str]) -> Vec<f64> {
 /// of the binary and of the XML cannot drift apart.
 #[test]
 fn checked_in_model_description_is_current() {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription/modelDescription.xml");
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/modelDescription/modelDescription.xml"
+    );
     let on_disk = std::fs::read_to_string(path).unwrap_or_default();
     assert!(
         on_disk == model_description_xml(),
         "modelDescription/modelDescription.xml is out of date: run `cargo xtask fmu` (or `cargo xtask md`) and commit it"
     );
-    let path3 = concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription/fmi3/modelDescription.xml");
+    let path3 = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/modelDescription/fmi3/modelDescription.xml"
+    );
     assert!(
         std::fs::read_to_string(path3).unwrap_or_default() == super::model_description_xml3(),
         "modelDescription/fmi3/modelDescription.xml is out of date: run `cargo xtask md` and commit it"
@@ -55,21 +71,64 @@ fn checked_in_model_description_is_current() {
 fn every_variable_appears_once_with_its_reference() {
     let xml = model_description_xml();
     for v in table() {
-        let needle = format!("name=\"{}\" valueReference=\"{}\"", v.name.replace('(', "(").replace(')', ")"), v.vr);
+        let needle = format!("name=\"{}\" valueReference=\"{}\"", v.name, v.vr);
         assert_eq!(xml.matches(&needle).count(), 1, "{needle}");
     }
     assert!(xml.contains(guid()));
     assert!(xml.contains("<ModelExchange") && xml.contains("<CoSimulation"));
-    assert_eq!(xml.matches("<Unknown index=").count(), table().iter().filter(|v| v.causality == crate::fmi::variables::Causality::Output).count() + 20 + table().iter().filter(|v| v.initial == crate::fmi::variables::Initial::Calculated).count());
+    assert_eq!(
+        xml.matches("<Unknown index=").count(),
+        table()
+            .iter()
+            .filter(|v| v.causality == crate::fmi::variables::Causality::Output)
+            .count()
+            + 20
+            + table()
+                .iter()
+                .filter(|v| v.initial == crate::fmi::variables::Initial::Calculated)
+                .count()
+    );
 }
 
 #[test]
 fn instantiate_checks_arguments() {
     let g = guid();
-    assert!(Inst::instantiate(crate::fmi::fmi2::instantiation(None, Interface::CoSimulation, Some(g), None, Logger::silent(), false)).is_none());
-    assert!(Inst::instantiate(crate::fmi::fmi2::instantiation(Some("a"), Interface::CoSimulation, Some("{wrong}"), None, Logger::silent(), false)).is_none());
-    assert!(Inst::instantiate(crate::fmi::fmi2::instantiation(Some("a"), Interface::ModelExchange, None, None, Logger::silent(), false)).is_none());
-    let i = Inst::instantiate(crate::fmi::fmi2::instantiation(Some("a"), Interface::ModelExchange, Some(g), Some("file:///tmp/x%20y"), Logger::silent(), false)).unwrap();
+    assert!(Inst::instantiate(crate::fmi::fmi2::instantiation(
+        None,
+        Interface::CoSimulation,
+        Some(g),
+        None,
+        Logger::silent(),
+        false
+    ))
+    .is_none());
+    assert!(Inst::instantiate(crate::fmi::fmi2::instantiation(
+        Some("a"),
+        Interface::CoSimulation,
+        Some("{wrong}"),
+        None,
+        Logger::silent(),
+        false
+    ))
+    .is_none());
+    assert!(Inst::instantiate(crate::fmi::fmi2::instantiation(
+        Some("a"),
+        Interface::ModelExchange,
+        None,
+        None,
+        Logger::silent(),
+        false
+    ))
+    .is_none());
+    let i = Inst::instantiate(crate::fmi::fmi2::instantiation(
+        Some("a"),
+        Interface::ModelExchange,
+        Some(g),
+        Some("file:///tmp/x%20y"),
+        Logger::silent(),
+        false,
+    ))
+    .unwrap();
     assert_eq!(i.resource_dir().unwrap(), &PathBuf::from("/tmp/x y"));
     assert_eq!(i.interface(), Interface::ModelExchange);
 }
@@ -85,7 +144,11 @@ fn call_sequence_is_enforced() {
     assert_eq!(i.setup_experiment(None, 0.0, None), Status::Error);
     assert_eq!(i.exit_initialization_mode(), Status::Ok);
     assert_eq!(i.mode(), Mode::StepComplete);
-    assert_eq!(i.set_time(0.5), Status::Error, "a Model Exchange call on a CS instance");
+    assert_eq!(
+        i.set_time(0.5),
+        Status::Error,
+        "a Model Exchange call on a CS instance"
+    );
     assert_eq!(i.do_step(0.0, 1e-3), Status::Ok);
     assert_eq!(i.terminate(), Status::Ok);
     assert_eq!(i.do_step(1e-3, 1e-3), Status::Error);
@@ -96,12 +159,24 @@ fn call_sequence_is_enforced() {
     assert_eq!(m.enter_initialization_mode(), Status::Ok);
     assert_eq!(m.exit_initialization_mode(), Status::Ok);
     assert_eq!(m.mode(), Mode::EventMode);
-    assert_eq!(m.do_step(0.0, 1e-3), Status::Error, "a CS call on an ME instance");
-    assert_eq!(m.set_continuous_states(&[0.0; 20]), Status::Error, "only in continuous-time mode");
+    assert_eq!(
+        m.do_step(0.0, 1e-3),
+        Status::Error,
+        "a CS call on an ME instance"
+    );
+    assert_eq!(
+        m.set_continuous_states(&[0.0; 20]),
+        Status::Error,
+        "only in continuous-time mode"
+    );
     assert!(m.new_discrete_states().is_ok());
     assert_eq!(m.enter_continuous_time_mode(), Status::Ok);
     assert!(m.new_discrete_states().is_err(), "only in event mode");
-    assert_eq!(m.set_continuous_states(&[0.0; 19]), Status::Error, "wrong nx");
+    assert_eq!(
+        m.set_continuous_states(&[0.0; 19]),
+        Status::Error,
+        "wrong nx"
+    );
     assert_eq!(m.set_continuous_states(&[0.0; 20]), Status::Ok);
     assert_eq!(m.enter_event_mode(), Status::Ok);
     assert_eq!(m.terminate(), Status::Ok);
@@ -115,14 +190,30 @@ fn refused_sets_change_nothing() {
     assert_eq!(get(&mut i, &["z1"]), [0.0]);
     assert_eq!(i.set_real(&[z1], &[0.01]), Status::Ok);
     assert_eq!(i.set_real(&[z1, z1], &[0.02, 2e3]), Status::Error);
-    assert_eq!(get(&mut i, &["z1"]), [0.01], "the refused call left z1 as it was");
-    assert_eq!(i.set_real(&[csf], &[1.0]), Status::Error, "fixed parameter after initialization");
+    assert_eq!(
+        get(&mut i, &["z1"]),
+        [0.01],
+        "the refused call left z1 as it was"
+    );
+    assert_eq!(
+        i.set_real(&[csf], &[1.0]),
+        Status::Error,
+        "fixed parameter after initialization"
+    );
     assert_eq!(get(&mut i, &["Csf"]), [200e3]);
-    assert_eq!(i.set_real(&[f1], &[1.0]), Status::Error, "outputs cannot be set");
+    assert_eq!(
+        i.set_real(&[f1], &[1.0]),
+        Status::Error,
+        "outputs cannot be set"
+    );
     assert_eq!(i.set_real(&[99_999], &[1.0]), Status::Error);
     assert_eq!(i.do_step(0.0, 0.0), Status::Error);
     assert_eq!(i.do_step(0.0, -1e-3), Status::Error);
-    assert_eq!(i.do_step(0.5, 1e-3), Status::Error, "communication point mismatch");
+    assert_eq!(
+        i.do_step(0.5, 1e-3),
+        Status::Error,
+        "communication point mismatch"
+    );
     assert_eq!(i.do_step(1e-13, 1e-3), Status::Ok, "rounding is accepted");
     assert_eq!(i.mode(), Mode::StepComplete);
 }
@@ -134,7 +225,11 @@ fn parameters_are_checked_when_set_and_when_initializing() {
     assert_eq!(i.set_real(&[vr("load_fraction")], &[2.0]), Status::Error);
     assert_eq!(i.set_real(&[vr("s2")], &[30.0]), Status::Ok, "valid alone");
     assert_eq!(i.enter_initialization_mode(), Status::Ok);
-    assert_eq!(i.exit_initialization_mode(), Status::Error, "s2 > s3 is refused at initialization");
+    assert_eq!(
+        i.exit_initialization_mode(),
+        Status::Error,
+        "s2 > s3 is refused at initialization"
+    );
     assert_eq!(i.mode(), Mode::InitializationMode);
     assert_eq!(i.set_real(&[vr("s2")], &[6.835]), Status::Ok);
     assert_eq!(i.exit_initialization_mode(), Status::Ok);
@@ -183,11 +278,25 @@ fn state_round_trip_is_bit_identical() {
 fn state_round_trip_across_fractional_steps_is_bit_identical() {
     let mut i = new(Interface::CoSimulation);
     assert_eq!(i.set_integer(&[vr("road_profile")], &[1]), Status::Ok);
-    assert_eq!(i.set_real(&[vr("Vx"), vr("load_fraction"), vr("bump_x")], &[13.89, 0.0, 13.89 * 0.5 - 1.365]), Status::Ok);
+    assert_eq!(
+        i.set_real(
+            &[vr("Vx"), vr("load_fraction"), vr("bump_x")],
+            &[13.89, 0.0, 13.89 * 0.5 - 1.365]
+        ),
+        Status::Ok
+    );
     assert_eq!(i.setup_experiment(None, 0.0, Some(3.0)), Status::Ok);
     assert_eq!(i.enter_initialization_mode(), Status::Ok);
     assert_eq!(i.exit_initialization_mode(), Status::Ok);
-    let f = [vr("F1"), vr("F2"), vr("F3"), vr("F4"), vr("F1_max"), vr("t_off1"), vr("t_off2")];
+    let f = [
+        vr("F1"),
+        vr("F2"),
+        vr("F3"),
+        vr("F4"),
+        vr("F1_max"),
+        vr("t_off1"),
+        vr("t_off2"),
+    ];
     let h = 7e-4;
     let mut t = 0.0;
     for _ in 0..700 {
@@ -196,7 +305,10 @@ fn state_round_trip_across_fractional_steps_is_bit_identical() {
     }
     // 0.49 s: the front axle group is on the bump, between two nodes.
     let node = (t * 13.89 / crate::truck::drive::ROAD_DX).fract();
-    assert!(node > 0.01 && node < 0.99, "the state is taken between two nodes ({node})");
+    assert!(
+        node > 0.01 && node < 0.99,
+        "the state is taken between two nodes ({node})"
+    );
     let s = i.get_fmu_state(None).unwrap();
     let t_saved = t;
     let mut a = Vec::new();
@@ -207,7 +319,10 @@ fn state_round_trip_across_fractional_steps_is_bit_identical() {
         assert_eq!(i.get_real(&f, &mut out), Status::Ok);
         a.push(out);
     }
-    assert!(a.last().unwrap()[5] + a.last().unwrap()[6] > 0.0, "the unladen truck should lift off on the bump");
+    assert!(
+        a.last().unwrap()[5] + a.last().unwrap()[6] > 0.0,
+        "the unladen truck should lift off on the bump"
+    );
     let mut bytes = vec![0u8; i.serialized_size(s).unwrap()];
     assert_eq!(i.serialize(s, &mut bytes), Status::Ok);
     let s2 = i.deserialize(&bytes, None).unwrap();
@@ -244,7 +359,19 @@ fn level_stretches_of_a_road_step_like_a_raised_flat_road() {
         let mut i = new(Interface::CoSimulation);
         assert_eq!(i.set_integer(&[vr("road_profile")], &[road]), Status::Ok);
         let x = 13.89 * 0.5 - 1.365;
-        assert_eq!(i.set_real(&[vr("Vx"), vr("load_fraction"), vr("bump_x"), vr("step_x"), vr("plank_x")], &[13.89, load, x, x, x]), Status::Ok);
+        assert_eq!(
+            i.set_real(
+                &[
+                    vr("Vx"),
+                    vr("load_fraction"),
+                    vr("bump_x"),
+                    vr("step_x"),
+                    vr("plank_x")
+                ],
+                &[13.89, load, x, x, x]
+            ),
+            Status::Ok
+        );
         assert_eq!(i.setup_experiment(None, 0.0, Some(2.1)), Status::Ok);
         assert_eq!(i.enter_initialization_mode(), Status::Ok);
         assert_eq!(i.exit_initialization_mode(), Status::Ok);
@@ -260,7 +387,12 @@ fn level_stretches_of_a_road_step_like_a_raised_flat_road() {
     };
     for road in [1, 2, 3] {
         for load in [1.0, 0.0] {
-            let f0 = Truck::new(crate::truck::Params { load_fraction: load, ..Default::default() }).unwrap().static_forces();
+            let f0 = Truck::new(crate::truck::Params {
+                load_fraction: load,
+                ..Default::default()
+            })
+            .unwrap()
+            .static_forces();
             let fine = run(road, load, 0.7e-3, 10);
             let long = run(road, load, 7e-3, 1);
             assert_eq!(fine.len(), long.len());
@@ -285,7 +417,10 @@ fn every_single_byte_corruption_of_a_state_is_refused() {
     for k in 0..b.len() {
         let mut c = b.clone();
         c[k] ^= 0x5a;
-        assert!(i.deserialize(&c, None).is_err(), "flipping byte {k} was not detected");
+        assert!(
+            i.deserialize(&c, None).is_err(),
+            "flipping byte {k} was not detected"
+        );
     }
     for n in [0, 7, 31, 32, b.len() - 1] {
         assert!(i.deserialize(&b[..n], None).is_err(), "{n} bytes");
@@ -296,8 +431,16 @@ fn every_single_byte_corruption_of_a_state_is_refused() {
 #[test]
 fn snapshot_payload_round_trips() {
     let s = TruckSnapshot {
-        params: Params { load_fraction: 0.5, Vx: 12.5, ..Params::default() },
-        settings: Settings { road_profile: 6, profile_file: "roads/E4 km 12.csv".into(), ..Settings::default() },
+        params: Params {
+            load_fraction: 0.5,
+            Vx: 12.5,
+            ..Params::default()
+        },
+        settings: Settings {
+            road_profile: 6,
+            profile_file: "roads/E4 km 12.csv".into(),
+            ..Settings::default()
+        },
         contact: crate::truck::contact::ContactSet::from_bits(0b1011).unwrap(),
         x: std::array::from_fn(|i| i as f64 * 1e-3 - 0.004),
         z: [0.01, 0.0, -0.02, 0.03],
@@ -333,7 +476,9 @@ fn model_exchange_derivatives_are_the_state_space_model() {
     assert_eq!(m.set_real(&[vr("z2")], &[0.01]), Status::Ok);
     assert!(m.new_discrete_states().is_ok());
     assert_eq!(m.enter_continuous_time_mode(), Status::Ok);
-    let mut x: Vec<f64> = (0..20).map(|k| 1e-3 * ((k * 7 % 11) as f64 - 5.0)).collect();
+    let mut x: Vec<f64> = (0..20)
+        .map(|k| 1e-3 * ((k * 7 % 11) as f64 - 5.0))
+        .collect();
     x[NQ + 1] = 0.05;
     assert_eq!(m.set_continuous_states(&x), Status::Ok);
     let mut d = vec![0.0; 20];
@@ -344,10 +489,21 @@ fn model_exchange_derivatives_are_the_state_space_model() {
     let ss = truck.state_space();
     let expect = ss.a * xv + ss.b * Vec4::new(0.0, 0.01, 0.0, 0.0);
     for k in 0..20 {
-        assert!((d[k] - expect[k]).abs() <= 1e-12 * expect[k].abs().max(1.0), "{k}: {} vs {}", d[k], expect[k]);
+        assert!(
+            (d[k] - expect[k]).abs() <= 1e-12 * expect[k].abs().max(1.0),
+            "{k}: {} vs {}",
+            d[k],
+            expect[k]
+        );
     }
     // The derivative variables read the same values.
-    let names: Vec<String> = (0..20).map(|k| table()[Inst::info_of().derivatives[k] as usize].name.clone()).collect();
+    let names: Vec<String> = (0..20)
+        .map(|k| {
+            table()[Inst::info_of().derivatives[k] as usize]
+                .name
+                .clone()
+        })
+        .collect();
     let refs: Vec<&str> = names.iter().map(String::as_str).collect();
     assert_eq!(get(&mut m, &refs), d);
 }
@@ -368,11 +524,21 @@ fn nan_states_are_refused_with_the_state_named() {
     assert_eq!(m.set_continuous_states(&x), Status::Error);
     let mut back = [1.0; 20];
     assert_eq!(m.get_continuous_states(&mut back), Status::Ok);
-    assert!(back.iter().all(|v| *v == 0.0), "the refused call changed nothing");
+    assert!(
+        back.iter().all(|v| *v == 0.0),
+        "the refused call changed nothing"
+    );
     let mut ind = [0.0; 4];
     assert_eq!(m.get_event_indicators(&mut ind), Status::Ok);
-    assert!(ind.iter().all(|v| (*v - 1.0).abs() < 1e-12), "at rest every tyre carries its static load: {ind:?}");
-    assert_eq!(m.get_event_indicators(&mut [0.0; 3]), Status::Error, "wrong ni");
+    assert!(
+        ind.iter().all(|v| (*v - 1.0).abs() < 1e-12),
+        "at rest every tyre carries its static load: {ind:?}"
+    );
+    assert_eq!(
+        m.get_event_indicators(&mut [0.0; 3]),
+        Status::Error,
+        "wrong ni"
+    );
 }
 
 #[test]
@@ -418,8 +584,14 @@ fn time_events_bracket_the_step_under_every_axle() {
         let (a, b) = (g[0], g[g.len() - 1]);
         let on_node = ((tau / dt) - (tau / dt).round()).abs() < 1e-6;
         assert_eq!(g.len(), if on_node { 3 } else { 2 }, "axle {i}: {g:?}");
-        assert!(a < tau - 0.5 * dt && tau + 0.5 * dt < b + 1e-12 || !on_node && a <= tau && tau <= b, "axle {i}: {tau} not inside {g:?}");
-        assert!((b - a - (g.len() - 1) as f64 * dt).abs() < 1e-9, "axle {i}: node spacing {g:?}");
+        assert!(
+            a < tau - 0.5 * dt && tau + 0.5 * dt < b + 1e-12 || !on_node && a <= tau && tau <= b,
+            "axle {i}: {tau} not inside {g:?}"
+        );
+        assert!(
+            (b - a - (g.len() - 1) as f64 * dt).abs() < 1e-9,
+            "axle {i}: node spacing {g:?}"
+        );
     }
 }
 
@@ -441,14 +613,26 @@ fn inputs_changed_behind_the_solver_restart_it() {
     assert_eq!(m.set_time(0.01), Status::Ok);
     assert_eq!(m.get_derivatives(&mut d), Status::Ok);
     assert_eq!(m.set_time(0.005), Status::Ok);
-    assert_eq!(m.set_real(&[vr("z1")], &[0.01]), Status::Ok, "the same value is no change");
+    assert_eq!(
+        m.set_real(&[vr("z1")], &[0.01]),
+        Status::Ok,
+        "the same value is no change"
+    );
     assert_eq!(m.completed_integrator_step().unwrap(), (false, false));
     assert_eq!(m.set_real(&[vr("z1")], &[0.02]), Status::Ok);
-    assert_eq!(m.completed_integrator_step().unwrap(), (true, false), "a step event for the restart");
+    assert_eq!(
+        m.completed_integrator_step().unwrap(),
+        (true, false),
+        "a step event for the restart"
+    );
     assert_eq!(m.enter_event_mode(), Status::Ok);
     assert!(m.new_discrete_states().unwrap().values_changed);
     assert_eq!(m.enter_continuous_time_mode(), Status::Ok);
-    assert_eq!(m.completed_integrator_step().unwrap(), (false, false), "once");
+    assert_eq!(
+        m.completed_integrator_step().unwrap(),
+        (false, false),
+        "once"
+    );
 }
 
 /// fmi2GetDirectionalDerivative against the Jacobian's definition: central differences of
@@ -478,39 +662,86 @@ fn directional_derivatives_are_the_jacobian() {
     let e = 1e-6;
     for c in 0..20 {
         let (mut out, mut fout) = (vec![0.0; 20], vec![0.0; forces.len()]);
-        assert_eq!(m.directional_derivative(&info.derivatives, &[info.states[c]], &[1.0], &mut out), Status::Ok);
-        assert_eq!(m.directional_derivative(&forces, &[info.states[c]], &[1.0], &mut fout), Status::Ok);
+        assert_eq!(
+            m.directional_derivative(&info.derivatives, &[info.states[c]], &[1.0], &mut out),
+            Status::Ok
+        );
+        assert_eq!(
+            m.directional_derivative(&forces, &[info.states[c]], &[1.0], &mut fout),
+            Status::Ok
+        );
         let ((dp, fp), (dm, fm)) = (at(c, e), at(c, -e));
         let scale = out.iter().chain(&fout).fold(1.0f64, |a, v| a.max(v.abs()));
         for r in 0..20 {
             let q = (dp[r] - dm[r]) / (2.0 * e);
-            assert!((out[r] - q).abs() <= 1e-8 * scale, "∂ẋ{r}/∂x{c}: {} vs the difference quotient {q}", out[r]);
+            assert!(
+                (out[r] - q).abs() <= 1e-8 * scale,
+                "∂ẋ{r}/∂x{c}: {} vs the difference quotient {q}",
+                out[r]
+            );
         }
         for r in 0..forces.len() {
             let q = (fp[r] - fm[r]) / (2.0 * e);
-            assert!((fout[r] - q).abs() <= 1e-8 * scale, "∂F/∂x{c} ({r}): {} vs {q}", fout[r]);
+            assert!(
+                (fout[r] - q).abs() <= 1e-8 * scale,
+                "∂F/∂x{c} ({r}): {} vs {q}",
+                fout[r]
+            );
         }
     }
     // Inputs: ∂F2/∂z2 is the tyre stiffness (report eq. A: F = k_w (z − y)), and seeds scale.
     let mut df = [0.0; 1];
-    assert_eq!(m.directional_derivative(&[vr("F2")], &[vr("z2")], &[1.0], &mut df), Status::Ok);
+    assert_eq!(
+        m.directional_derivative(&[vr("F2")], &[vr("z2")], &[1.0], &mut df),
+        Status::Ok
+    );
     assert_eq!(df[0], Params::default().Cwr);
-    assert_eq!(m.directional_derivative(&[vr("F2")], &[vr("y2")], &[2.0], &mut df), Status::Ok);
+    assert_eq!(
+        m.directional_derivative(&[vr("F2")], &[vr("y2")], &[2.0], &mut df),
+        Status::Ok
+    );
     assert_eq!(df[0], -2.0 * Params::default().Cwr);
-    assert_eq!(m.directional_derivative(&[vr("F2")], &[vr("Csf")], &[1.0], &mut df), Status::Error, "a parameter is no known");
-    assert_eq!(m.directional_derivative(&[vr("z1")], &[vr("z2")], &[1.0], &mut df), Status::Error, "an input is no unknown");
+    assert_eq!(
+        m.directional_derivative(&[vr("F2")], &[vr("Csf")], &[1.0], &mut df),
+        Status::Error,
+        "a parameter is no known"
+    );
+    assert_eq!(
+        m.directional_derivative(&[vr("z1")], &[vr("z2")], &[1.0], &mut df),
+        Status::Error,
+        "an input is no unknown"
+    );
     let mut cs = ready(Interface::CoSimulation);
-    assert_eq!(cs.directional_derivative(&[vr("F3")], &[vr("z3")], &[1.0], &mut df), Status::Ok);
+    assert_eq!(
+        cs.directional_derivative(&[vr("F3")], &[vr("z3")], &[1.0], &mut df),
+        Status::Ok
+    );
     assert_eq!(df[0], Params::default().Cwtf);
-    assert_eq!(cs.directional_derivative(&[vr("F3")], &[vr("y3")], &[1.0], &mut df), Status::Error, "no states in CS");
+    assert_eq!(
+        cs.directional_derivative(&[vr("F3")], &[vr("y3")], &[1.0], &mut df),
+        Status::Error,
+        "no states in CS"
+    );
 }
 
 /// An ISO road case set up for the statistics tests: class C, seed 3, stats from 1 s.
 fn iso_case(liftoff: bool, load: f64) -> Inst {
     let mut i = new(Interface::CoSimulation);
-    assert_eq!(i.set_integer(&[vr("road_profile"), vr("iso_class"), vr("road_seed")], &[5, 5, 3]), Status::Ok);
+    assert_eq!(
+        i.set_integer(
+            &[vr("road_profile"), vr("iso_class"), vr("road_seed")],
+            &[5, 5, 3]
+        ),
+        Status::Ok
+    );
     assert_eq!(i.set_boolean(&[vr("tyre_liftoff")], &[liftoff]), Status::Ok);
-    assert_eq!(i.set_real(&[vr("stats_start"), vr("load_fraction"), vr("Vx")], &[1.0, load, 25.0]), Status::Ok);
+    assert_eq!(
+        i.set_real(
+            &[vr("stats_start"), vr("load_fraction"), vr("Vx")],
+            &[1.0, load, 25.0]
+        ),
+        Status::Ok
+    );
     assert_eq!(i.setup_experiment(None, 0.0, Some(3.0)), Status::Ok);
     assert_eq!(i.enter_initialization_mode(), Status::Ok);
     assert_eq!(i.exit_initialization_mode(), Status::Ok);
@@ -518,8 +749,31 @@ fn iso_case(liftoff: bool, load: f64) -> Inst {
 }
 
 const STAT_NAMES: [&str; 25] = [
-    "F1_max", "F2_max", "F3_max", "F4_max", "F1_min", "F2_min", "F3_min", "F4_min", "F1_mean", "F2_mean", "F3_mean", "F4_mean", "F1_std", "F2_std",
-    "F3_std", "F4_std", "DLC1", "DLC2", "DLC3", "DLC4", "t_off1", "t_off2", "t_off3", "t_off4", "stats_time",
+    "F1_max",
+    "F2_max",
+    "F3_max",
+    "F4_max",
+    "F1_min",
+    "F2_min",
+    "F3_min",
+    "F4_min",
+    "F1_mean",
+    "F2_mean",
+    "F3_mean",
+    "F4_mean",
+    "F1_std",
+    "F2_std",
+    "F3_std",
+    "F4_std",
+    "DLC1",
+    "DLC2",
+    "DLC3",
+    "DLC4",
+    "t_off1",
+    "t_off2",
+    "t_off3",
+    "t_off4",
+    "stats_time",
 ];
 
 /// One 3 s doStep gives the statistics of 4 ms steps (at 25 m/s the ISO road's 20 mm nodes are
@@ -536,15 +790,33 @@ fn force_statistics_do_not_depend_on_the_communication_step() {
             assert_eq!(four.do_step(k as f64 * 4e-3, 4e-3), Status::Ok);
         }
         let b = get(&mut four, &STAT_NAMES);
-        let f0 = get(&mut four, &["F1_static", "F2_static", "F3_static", "F4_static"]);
+        let f0 = get(
+            &mut four,
+            &["F1_static", "F2_static", "F3_static", "F4_static"],
+        );
         for (k, name) in STAT_NAMES.iter().enumerate() {
-            let scale = if name.starts_with("DLC") { 1.0 } else if name.starts_with('s') { 1e-3 } else { f0[k % 4] };
+            let scale = if name.starts_with("DLC") {
+                1.0
+            } else if name.starts_with('s') {
+                1e-3
+            } else {
+                f0[k % 4]
+            };
             // The time without contact sums the intervals between located lift-offs and
             // landings; the two runs reach each of them from other step starts, so each is
             // located to other roundings: 1.0e-12 s apart over this road's events (measured),
             // bound 3e-12 s.
-            let bound = if name.starts_with("t_off") { 3e-12 } else { 1e-9 * scale };
-            assert!((a[k] - b[k]).abs() <= bound, "{name} (lift-off {liftoff}): one step {} vs 4 ms steps {}", a[k], b[k]);
+            let bound = if name.starts_with("t_off") {
+                3e-12
+            } else {
+                1e-9 * scale
+            };
+            assert!(
+                (a[k] - b[k]).abs() <= bound,
+                "{name} (lift-off {liftoff}): one step {} vs 4 ms steps {}",
+                a[k],
+                b[k]
+            );
         }
         assert!((a[24] - 2.0).abs() < 1e-9, "stats_time {}", a[24]);
         let mut fine = iso_case(liftoff, 0.0);
@@ -564,23 +836,55 @@ fn force_statistics_do_not_depend_on_the_communication_step() {
             let hmax = col.iter().copied().fold(f64::MIN, f64::max);
             let hmin = col.iter().copied().fold(f64::MAX, f64::min);
             let range = hmax - hmin;
-            assert!((a[i] - hmax).abs() < 0.01 * range, "F{}_max {} vs 1 kHz history {hmax}", i + 1, a[i]);
-            assert!((a[4 + i] - hmin).abs() < 0.01 * range, "F{}_min {} vs 1 kHz history {hmin}", i + 1, a[4 + i]);
+            assert!(
+                (a[i] - hmax).abs() < 0.01 * range,
+                "F{}_max {} vs 1 kHz history {hmax}",
+                i + 1,
+                a[i]
+            );
+            assert!(
+                (a[4 + i] - hmin).abs() < 0.01 * range,
+                "F{}_min {} vs 1 kHz history {hmin}",
+                i + 1,
+                a[4 + i]
+            );
             // Trapezoidal mean and std of the 1 kHz history.
             let n = col.len() - 1;
             let mean = (0..n).map(|k| 0.5 * (col[k] + col[k + 1])).sum::<f64>() / n as f64;
-            let ms = (0..n).map(|k| ((col[k] - mean).powi(2) + (col[k + 1] - mean).powi(2)) * 0.5).sum::<f64>() / n as f64;
+            let ms = (0..n)
+                .map(|k| ((col[k] - mean).powi(2) + (col[k + 1] - mean).powi(2)) * 0.5)
+                .sum::<f64>()
+                / n as f64;
             let std = ms.sqrt();
-            assert!((a[8 + i] - mean).abs() < 1e-3 * std, "F{}_mean {} vs {mean}", i + 1, a[8 + i]);
-            assert!((a[12 + i] - std).abs() < 0.01 * std, "F{}_std {} vs {std}", i + 1, a[12 + i]);
+            assert!(
+                (a[8 + i] - mean).abs() < 1e-3 * std,
+                "F{}_mean {} vs {mean}",
+                i + 1,
+                a[8 + i]
+            );
+            assert!(
+                (a[12 + i] - std).abs() < 0.01 * std,
+                "F{}_std {} vs {std}",
+                i + 1,
+                a[12 + i]
+            );
             assert!((a[16 + i] - a[12 + i] / f0[i]).abs() < 1e-15);
         }
         let off: f64 = a[20..24].iter().sum();
         if liftoff {
-            assert!(off > 0.0, "the unladen truck on class E at 25 m/s should lift off");
-            assert!(a[4..8].iter().all(|&m| m >= 0.0), "a lift-off tyre never pulls");
+            assert!(
+                off > 0.0,
+                "the unladen truck on class E at 25 m/s should lift off"
+            );
+            assert!(
+                a[4..8].iter().all(|&m| m >= 0.0),
+                "a lift-off tyre never pulls"
+            );
         } else {
-            assert!(a[4..8].iter().any(|&m| m < 0.0) && off > 0.0, "the linear tyre goes into tension there");
+            assert!(
+                a[4..8].iter().any(|&m| m < 0.0) && off > 0.0,
+                "the linear tyre goes into tension there"
+            );
         }
     }
 }

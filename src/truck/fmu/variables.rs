@@ -9,7 +9,10 @@
 use std::sync::OnceLock;
 
 use crate::fmi::model::{Capabilities, ModelInfo};
-use crate::fmi::variables::{Causality, DependencyKind, Initial, ModelTables, TableBuilder, UnitDef, Unknown, Variability, Variable};
+use crate::fmi::variables::{
+    Causality, DependencyKind, Initial, ModelTables, TableBuilder, UnitDef, Unknown, Variability,
+    Variable,
+};
 use crate::truck::assembly::{assemble, NQ};
 use crate::truck::elements::coord;
 use crate::truck::params::{ParamId, Params, Rule, Settings};
@@ -94,7 +97,14 @@ pub enum Stat {
 }
 
 impl Stat {
-    pub const ALL: [Stat; 6] = [Stat::Max, Stat::Min, Stat::Mean, Stat::Std, Stat::Dlc, Stat::OffTime];
+    pub const ALL: [Stat; 6] = [
+        Stat::Max,
+        Stat::Min,
+        Stat::Mean,
+        Stat::Std,
+        Stat::Dlc,
+        Stat::OffTime,
+    ];
 
     /// (name of axle group i's variable, unit, description).
     fn variable(self, i: usize) -> (String, &'static str, String) {
@@ -121,7 +131,11 @@ pub enum IntSetting {
 }
 
 impl IntSetting {
-    pub const ALL: [IntSetting; 3] = [IntSetting::RoadProfile, IntSetting::IsoClass, IntSetting::RoadSeed];
+    pub const ALL: [IntSetting; 3] = [
+        IntSetting::RoadProfile,
+        IntSetting::IsoClass,
+        IntSetting::RoadSeed,
+    ];
 
     pub const fn name(self) -> &'static str {
         match self {
@@ -164,13 +178,27 @@ pub enum Derived {
 }
 
 impl Derived {
-    pub const ALL: [Derived; 5] = [Derived::Mc, Derived::Mct, Derived::Iy, Derived::Iyt, Derived::Iyd];
+    pub const ALL: [Derived; 5] = [
+        Derived::Mc,
+        Derived::Mct,
+        Derived::Iy,
+        Derived::Iyt,
+        Derived::Iyd,
+    ];
 
     /// (name, unit, description).
     fn variable(self) -> (&'static str, &'static str, &'static str) {
         match self {
-            Derived::Mc => ("m_c", "kg", "Truck sprung half-mass (kerb_truck + load_fraction·payload_truck)/2"),
-            Derived::Mct => ("m_ct", "kg", "Trailer sprung half-mass (kerb_trailer + load_fraction·payload_trailer)/2"),
+            Derived::Mc => (
+                "m_c",
+                "kg",
+                "Truck sprung half-mass (kerb_truck + load_fraction·payload_truck)/2",
+            ),
+            Derived::Mct => (
+                "m_ct",
+                "kg",
+                "Trailer sprung half-mass (kerb_trailer + load_fraction·payload_trailer)/2",
+            ),
             Derived::Iy => ("Iy", "kg.m2", "Truck pitch inertia m_c(lf² + lr²)/2"),
             Derived::Iyt => ("Iyt", "kg.m2", "Trailer pitch inertia m_ct(lft² + lrt²)/2"),
             Derived::Iyd => ("Iyd", "kg.m2", "Drawbar pitch inertia m_d(lfd² + lrd²)/2"),
@@ -179,21 +207,126 @@ impl Derived {
 }
 
 pub const UNITS: &[UnitDef] = &[
-    UnitDef { name: "1", kg: 0, m: 0, s: 0, rad: 0, display: &[("%", 100.0)] },
-    UnitDef { name: "m", kg: 0, m: 1, s: 0, rad: 0, display: &[("mm", 1000.0)] },
-    UnitDef { name: "rad", kg: 0, m: 0, s: 0, rad: 1, display: &[("deg", 57.295_779_513_082_32)] },
-    UnitDef { name: "N", kg: 1, m: 1, s: -2, rad: 0, display: &[("kN", 1e-3)] },
-    UnitDef { name: "N/m", kg: 1, m: 0, s: -2, rad: 0, display: &[("kN/mm", 1e-6)] },
-    UnitDef { name: "N.s/m", kg: 1, m: 0, s: -1, rad: 0, display: &[("kN.s/m", 1e-3)] },
-    UnitDef { name: "kg", kg: 1, m: 0, s: 0, rad: 0, display: &[("t", 1e-3)] },
-    UnitDef { name: "kg.m2", kg: 1, m: 2, s: 0, rad: 0, display: &[] },
-    UnitDef { name: "m/s", kg: 0, m: 1, s: -1, rad: 0, display: &[("km/h", 3.6)] },
-    UnitDef { name: "m/s2", kg: 0, m: 1, s: -2, rad: 0, display: &[] },
-    UnitDef { name: "Hz", kg: 0, m: 0, s: -1, rad: 0, display: &[] },
-    UnitDef { name: "s", kg: 0, m: 0, s: 1, rad: 0, display: &[] },
-    UnitDef { name: "1/s", kg: 0, m: 0, s: -1, rad: 0, display: &[] },
-    UnitDef { name: "rad/s", kg: 0, m: 0, s: -1, rad: 1, display: &[("deg/s", 57.295_779_513_082_32)] },
-    UnitDef { name: "rad/s2", kg: 0, m: 0, s: -2, rad: 1, display: &[] },
+    UnitDef {
+        name: "1",
+        kg: 0,
+        m: 0,
+        s: 0,
+        rad: 0,
+        display: &[("%", 100.0)],
+    },
+    UnitDef {
+        name: "m",
+        kg: 0,
+        m: 1,
+        s: 0,
+        rad: 0,
+        display: &[("mm", 1000.0)],
+    },
+    UnitDef {
+        name: "rad",
+        kg: 0,
+        m: 0,
+        s: 0,
+        rad: 1,
+        display: &[("deg", 57.295_779_513_082_32)],
+    },
+    UnitDef {
+        name: "N",
+        kg: 1,
+        m: 1,
+        s: -2,
+        rad: 0,
+        display: &[("kN", 1e-3)],
+    },
+    UnitDef {
+        name: "N/m",
+        kg: 1,
+        m: 0,
+        s: -2,
+        rad: 0,
+        display: &[("kN/mm", 1e-6)],
+    },
+    UnitDef {
+        name: "N.s/m",
+        kg: 1,
+        m: 0,
+        s: -1,
+        rad: 0,
+        display: &[("kN.s/m", 1e-3)],
+    },
+    UnitDef {
+        name: "kg",
+        kg: 1,
+        m: 0,
+        s: 0,
+        rad: 0,
+        display: &[("t", 1e-3)],
+    },
+    UnitDef {
+        name: "kg.m2",
+        kg: 1,
+        m: 2,
+        s: 0,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "m/s",
+        kg: 0,
+        m: 1,
+        s: -1,
+        rad: 0,
+        display: &[("km/h", 3.6)],
+    },
+    UnitDef {
+        name: "m/s2",
+        kg: 0,
+        m: 1,
+        s: -2,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "Hz",
+        kg: 0,
+        m: 0,
+        s: -1,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "s",
+        kg: 0,
+        m: 0,
+        s: 1,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "1/s",
+        kg: 0,
+        m: 0,
+        s: -1,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "rad/s",
+        kg: 0,
+        m: 0,
+        s: -1,
+        rad: 1,
+        display: &[("deg/s", 57.295_779_513_082_32)],
+    },
+    UnitDef {
+        name: "rad/s2",
+        kg: 0,
+        m: 0,
+        s: -2,
+        rad: 1,
+        display: &[],
+    },
 ];
 
 const AXLE_NAMES: [&str; 4] = ["truck front", "truck rear", "trailer front", "trailer rear"];
@@ -201,15 +334,40 @@ const AXLE_NAMES: [&str; 4] = ["truck front", "truck rear", "trailer front", "tr
 /// The coordinates in the interface order, with their index into the model's q.
 pub const COORDS: [(&str, usize, &str, &str); 10] = [
     ("y", 0, "m", "Truck body heave at its CoG, upward positive"),
-    ("phi1", 3, "rad", "Truck body pitch, positive nose down (front end lowered)"),
-    ("Y", 4, "m", "Trailer body heave at its CoG, upward positive"),
+    (
+        "phi1",
+        3,
+        "rad",
+        "Truck body pitch, positive nose down (front end lowered)",
+    ),
+    (
+        "Y",
+        4,
+        "m",
+        "Trailer body heave at its CoG, upward positive",
+    ),
     ("phi2", 7, "rad", "Trailer body pitch, positive nose down"),
     ("w", 8, "m", "Drawbar heave at its CoG, upward positive"),
     ("phi3", 9, "rad", "Drawbar pitch, positive nose down"),
-    ("y1", 1, "m", "Truck front axle group heave, upward positive"),
+    (
+        "y1",
+        1,
+        "m",
+        "Truck front axle group heave, upward positive",
+    ),
     ("y2", 2, "m", "Truck rear axle group heave, upward positive"),
-    ("y3", 5, "m", "Trailer front axle group heave, upward positive"),
-    ("y4", 6, "m", "Trailer rear axle group heave, upward positive"),
+    (
+        "y3",
+        5,
+        "m",
+        "Trailer front axle group heave, upward positive",
+    ),
+    (
+        "y4",
+        6,
+        "m",
+        "Trailer rear axle group heave, upward positive",
+    ),
 ];
 
 fn display_for(unit: &str) -> Option<&'static str> {
@@ -222,10 +380,12 @@ fn display_for(unit: &str) -> Option<&'static str> {
     }
 }
 
-
 /// The COORDS entry of coordinate q_j.
 fn coord_by_index(j: usize) -> (&'static str, usize, &'static str, &'static str) {
-    *COORDS.iter().find(|c| c.1 == j).expect("every coordinate is listed")
+    *COORDS
+        .iter()
+        .find(|c| c.1 == j)
+        .expect("every coordinate is listed")
 }
 
 fn build() -> (Vec<Variable>, Vec<Slot>) {
@@ -261,7 +421,16 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
             Slot::Force(i),
         );
     }
-    t.real("F_total", Output, Continuous, Initial::Calculated, None, "N", "Sum of the four contact forces, positive in compression", Slot::ForceTotal);
+    t.real(
+        "F_total",
+        Output,
+        Continuous,
+        Initial::Calculated,
+        None,
+        "N",
+        "Sum of the four contact forces, positive in compression",
+        Slot::ForceTotal,
+    );
     for i in 0..4 {
         t.real(
             format!("x{}", i + 1),
@@ -270,12 +439,26 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
             Initial::Calculated,
             None,
             "m",
-            format!("Road coordinate of the {} axle group: x_start + Vx·(t − t_start) − s{}", AXLE_NAMES[i], i + 1),
+            format!(
+                "Road coordinate of the {} axle group: x_start + Vx·(t − t_start) − s{}",
+                AXLE_NAMES[i],
+                i + 1
+            ),
             Slot::Position(i),
         );
     }
     for (name, j, unit, desc) in COORDS {
-        t.real(name, Output, Continuous, Initial::Calculated, None, unit, format!("{desc}, from static equilibrium on a flat road"), Slot::Coord(j)).nominal = Some(if unit == "rad" { 1e-3 } else { 1e-2 });
+        t.real(
+            name,
+            Output,
+            Continuous,
+            Initial::Calculated,
+            None,
+            unit,
+            format!("{desc}, from static equilibrium on a flat road"),
+            Slot::Coord(j),
+        )
+        .nominal = Some(if unit == "rad" { 1e-3 } else { 1e-2 });
     }
     for i in 0..4 {
         t.real(
@@ -301,7 +484,16 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
         );
     }
     for &id in ParamId::ALL {
-        let var = t.real(id.name(), Parameter, Fixed, Initial::Exact, Some(id.default_value()), id.unit(), id.description(), Slot::Param(id));
+        let var = t.real(
+            id.name(),
+            Parameter,
+            Fixed,
+            Initial::Exact,
+            Some(id.default_value()),
+            id.unit(),
+            id.description(),
+            Slot::Param(id),
+        );
         match id.rule() {
             Rule::Positive | Rule::NonNegative => var.min = Some(0.0),
             Rule::Fraction => {
@@ -312,7 +504,15 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
         }
     }
     for k in IntSetting::ALL {
-        t.integer(k.name(), Parameter, Fixed, Initial::Exact, Some(k.default_value()), k.description(), Slot::Int(k));
+        t.integer(
+            k.name(),
+            Parameter,
+            Fixed,
+            Initial::Exact,
+            Some(k.default_value()),
+            k.description(),
+            Slot::Int(k),
+        );
     }
     t.boolean("tyre_liftoff", Parameter, Fixed, Initial::Exact, Some(true),
         "Unilateral tyre contact: a tyre whose contact force would turn tensile leaves the road and lands again (false: the report's linear tyre)", Slot::Liftoff);
@@ -320,7 +520,16 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
         "Road profile file of road_profile 6: CSV of road coordinate (m) and height (m); an absolute path or a name in the FMU's resources folder", Slot::ProfileFile);
     for d in Derived::ALL {
         let (name, unit, desc) = d.variable();
-        t.real(name, CalculatedParameter, Fixed, Initial::Calculated, None, unit, desc, Slot::Derived(d));
+        t.real(
+            name,
+            CalculatedParameter,
+            Fixed,
+            Initial::Calculated,
+            None,
+            unit,
+            desc,
+            Slot::Derived(d),
+        );
     }
     for i in 0..4 {
         t.real(
@@ -357,7 +566,10 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
             Initial::Calculated,
             None,
             "Hz",
-            format!("Undamped natural frequency {} of 10 (ascending), all tyres in contact", k + 1),
+            format!(
+                "Undamped natural frequency {} of 10 (ascending), all tyres in contact",
+                k + 1
+            ),
             Slot::NaturalFrequency(k),
         );
     }
@@ -379,7 +591,10 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
             Initial::Calculated,
             None,
             "1/s",
-            format!("Imaginary part of eigenvalue {} of 20 of the state matrix A", k + 1),
+            format!(
+                "Imaginary part of eigenvalue {} of 20 of the state matrix A",
+                k + 1
+            ),
             Slot::EigenIm(k),
         );
     }
@@ -406,12 +621,30 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
     for j in 0..NQ {
         let (name, _, unit, desc) = coord_by_index(j);
         let vunit = if unit == "rad" { "rad/s" } else { "m/s" };
-        t.real(format!("{name}_dot"), Local, Continuous, Initial::Calculated, None, vunit, format!("Rate of {name} ({desc})"), Slot::Velocity(j)).nominal = Some(if unit == "rad" { 1e-2 } else { 1e-1 });
+        t.real(
+            format!("{name}_dot"),
+            Local,
+            Continuous,
+            Initial::Calculated,
+            None,
+            vunit,
+            format!("Rate of {name} ({desc})"),
+            Slot::Velocity(j),
+        )
+        .nominal = Some(if unit == "rad" { 1e-2 } else { 1e-1 });
     }
     // State derivatives in state-vector order x = [q; q̇]: this order is the ME state vector.
     for k in 0..2 * NQ {
-        let want = if k < NQ { Slot::Coord(k) } else { Slot::Velocity(k - NQ) };
-        let state = t.slots().iter().position(|s| *s == want).expect("states are in the table");
+        let want = if k < NQ {
+            Slot::Coord(k)
+        } else {
+            Slot::Velocity(k - NQ)
+        };
+        let state = t
+            .slots()
+            .iter()
+            .position(|s| *s == want)
+            .expect("states are in the table");
         let (sname, sunit) = (t.variables()[state].name.clone(), t.variables()[state].unit);
         let unit = match sunit {
             "m" => "m/s",
@@ -419,7 +652,17 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
             "m/s" => "m/s2",
             _ => "rad/s2",
         };
-        t.real(format!("der({sname})"), Local, Continuous, Initial::Calculated, None, unit, format!("Time derivative of {sname}"), Slot::Derivative(k)).derivative_of = Some(state as u32);
+        t.real(
+            format!("der({sname})"),
+            Local,
+            Continuous,
+            Initial::Calculated,
+            None,
+            unit,
+            format!("Time derivative of {sname}"),
+            Slot::Derivative(k),
+        )
+        .derivative_of = Some(state as u32);
     }
     // Force statistics at the model's internal resolution (one doStep per case is enough).
     t.real("stats_start", Parameter, Fixed, Initial::Exact, Some(0.0), "s",
@@ -430,14 +673,26 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
             t.real(name, Output, Continuous, Initial::Calculated, None, unit, format!("{desc}. Sampled at every internal step (road nodes 5 mm apart, contact events, at most 1 ms apart; linear in between), not only at communication points"), Slot::Stat(stat, i));
         }
     }
-    t.real("stats_time", Output, Continuous, Initial::Calculated, None, "s", "Time covered by the force statistics, s: max(0, t − max(stats_start, start time))", Slot::StatsTime);
+    t.real(
+        "stats_time",
+        Output,
+        Continuous,
+        Initial::Calculated,
+        None,
+        "s",
+        "Time covered by the force statistics, s: max(0, t − max(stats_start, start time))",
+        Slot::StatsTime,
+    );
     t.real("iso_dx", CalculatedParameter, Fixed, Initial::Calculated, None, "m",
         "Node spacing of the ISO 8608 road (road_profile 5), m: its heights are linear between nodes, so a communication step of whole node intervals (iso_dx/Vx) is the cheapest", Slot::IsoNodeSpacing);
     t.finish()
 }
 
 fn vr_of(slots: &[Slot], s: Slot) -> u32 {
-    slots.iter().position(|x| *x == s).expect("slot is in the table") as u32
+    slots
+        .iter()
+        .position(|x| *x == s)
+        .expect("slot is in the table") as u32
 }
 
 /// ModelStructure. Dependencies are structural: a coefficient that is zero for the default
@@ -447,8 +702,21 @@ fn structure(v: &[Variable], slots: &[Slot]) -> (Vec<Unknown>, Vec<Unknown>, Vec
     use DependencyKind::*;
     let input = |i| vr_of(slots, Slot::Input(i));
     let rate = |i| vr_of(slots, Slot::InputRate(i));
-    let state = |k: usize| if k < NQ { vr_of(slots, Slot::Coord(k)) } else { vr_of(slots, Slot::Velocity(k - NQ)) };
-    let tyre = |i: usize| vec![(input(i), Dependent), (rate(i), Dependent), (state(coord::AXLE[i]), Dependent), (state(NQ + coord::AXLE[i]), Dependent)];
+    let state = |k: usize| {
+        if k < NQ {
+            vr_of(slots, Slot::Coord(k))
+        } else {
+            vr_of(slots, Slot::Velocity(k - NQ))
+        }
+    };
+    let tyre = |i: usize| {
+        vec![
+            (input(i), Dependent),
+            (rate(i), Dependent),
+            (state(coord::AXLE[i]), Dependent),
+            (state(NQ + coord::AXLE[i]), Dependent),
+        ]
+    };
     let outputs = v
         .iter()
         .zip(slots)
@@ -462,7 +730,10 @@ fn structure(v: &[Variable], slots: &[Slot]) -> (Vec<Unknown>, Vec<Unknown>, Vec
                 _ => Vec::new(),
             };
             deps.sort_by_key(|d| d.0);
-            Unknown { vr: var.vr, deps: Some(deps) }
+            Unknown {
+                vr: var.vr,
+                deps: Some(deps),
+            }
         })
         .collect();
     // Structural pattern of A, B and E: every element damped, every tyre in contact.
@@ -490,11 +761,21 @@ fn structure(v: &[Variable], slots: &[Slot]) -> (Vec<Unknown>, Vec<Unknown>, Vec
                 }
             }
             deps.sort_by_key(|d| d.0);
-            Unknown { vr: der, deps: Some(deps) }
+            Unknown {
+                vr: der,
+                deps: Some(deps),
+            }
         })
         .collect();
     // An initial unknown may depend on every parameter and input: no dependencies attribute.
-    let initial = v.iter().filter(|var| var.initial == Initial::Calculated).map(|var| Unknown { vr: var.vr, deps: None }).collect();
+    let initial = v
+        .iter()
+        .filter(|var| var.initial == Initial::Calculated)
+        .map(|var| Unknown {
+            vr: var.vr,
+            deps: None,
+        })
+        .collect();
     (outputs, derivatives, initial)
 }
 
@@ -536,7 +817,10 @@ fn tables() -> &'static ModelTables<Slot> {
     static T: OnceLock<ModelTables<Slot>> = OnceLock::new();
     T.get_or_init(|| {
         let (v, slots) = build();
-        ModelTables { info: build_info(v, &slots), slots }
+        ModelTables {
+            info: build_info(v, &slots),
+            slots,
+        }
     })
 }
 
@@ -593,15 +877,61 @@ mod tests {
         for (i, v) in t.iter().enumerate() {
             assert_eq!(v.vr as usize, i);
             assert!(names.insert(v.name.clone()), "duplicate name {}", v.name);
-            assert!(!v.description.is_empty() && !v.unit.is_empty(), "{}", v.name);
-            assert!(UNITS.iter().any(|u| u.name == v.unit), "unit {} of {} is not defined", v.unit, v.name);
+            assert!(
+                !v.description.is_empty() && !v.unit.is_empty(),
+                "{}",
+                v.name
+            );
+            assert!(
+                UNITS.iter().any(|u| u.name == v.unit),
+                "unit {} of {} is not defined",
+                v.unit,
+                v.name
+            );
             match v.causality {
                 Causality::Input | Causality::Parameter => assert!(v.start.is_some()),
                 _ => assert!(v.start.is_none()),
             }
         }
         // The names of the interface contract.
-        for n in ["z1", "z4", "F1", "F4", "x1", "x4", "y", "phi1", "Y", "phi2", "w", "phi3", "y1", "y4", "Csf", "Dsd", "Cwf", "Dwtr", "m_uf", "m_d", "lf", "lrd", "kerb_truck", "payload_trailer", "load_fraction", "Vx", "s1", "s4", "x_start", "m_c", "m_ct", "Iy", "Iyt", "Iyd", "F1_static", "F4_static"] {
+        for n in [
+            "z1",
+            "z4",
+            "F1",
+            "F4",
+            "x1",
+            "x4",
+            "y",
+            "phi1",
+            "Y",
+            "phi2",
+            "w",
+            "phi3",
+            "y1",
+            "y4",
+            "Csf",
+            "Dsd",
+            "Cwf",
+            "Dwtr",
+            "m_uf",
+            "m_d",
+            "lf",
+            "lrd",
+            "kerb_truck",
+            "payload_trailer",
+            "load_fraction",
+            "Vx",
+            "s1",
+            "s4",
+            "x_start",
+            "m_c",
+            "m_ct",
+            "Iy",
+            "Iyt",
+            "Iyd",
+            "F1_static",
+            "F4_static",
+        ] {
             assert!(by_name(n).is_some(), "{n} missing");
         }
         assert!(guid().starts_with('{') && guid().len() == 38);
@@ -622,7 +952,11 @@ mod tests {
         let info = info();
         assert_eq!(info.n_states(), 2 * NQ);
         for (k, (&s, &d)) in info.states.iter().zip(&info.derivatives).enumerate() {
-            let want = if k < NQ { Slot::Coord(k) } else { Slot::Velocity(k - NQ) };
+            let want = if k < NQ {
+                Slot::Coord(k)
+            } else {
+                Slot::Velocity(k - NQ)
+            };
             assert_eq!(slots()[s as usize], want);
             assert_eq!(slots()[d as usize], Slot::Derivative(k));
             assert_eq!(table()[d as usize].derivative_of, Some(s));
@@ -634,14 +968,25 @@ mod tests {
     fn derivative_dependencies_follow_the_equations() {
         let info = info();
         let names = |k: usize| -> Vec<String> {
-            info.derivative_dependencies[k].deps.as_ref().unwrap().iter().map(|(vr, _)| table()[*vr as usize].name.clone()).collect()
+            info.derivative_dependencies[k]
+                .deps
+                .as_ref()
+                .unwrap()
+                .iter()
+                .map(|(vr, _)| table()[*vr as usize].name.clone())
+                .collect()
         };
         // der(y1) = y1_dot; der(y1_dot) couples truck heave, pitch, y1 and its tyre input.
         assert_eq!(names(coord::Y1), ["y1_dot"]);
         let d = names(NQ + coord::Y1);
-        for n in ["z1", "dz1", "y", "phi1", "y1", "y_dot", "phi1_dot", "y1_dot"] {
+        for n in [
+            "z1", "dz1", "y", "phi1", "y1", "y_dot", "phi1_dot", "y1_dot",
+        ] {
             assert!(d.contains(&n.to_string()), "der(y1_dot) lacks {n}: {d:?}");
         }
-        assert!(!d.contains(&"z2".to_string()) && !d.contains(&"Y".to_string()), "{d:?}");
+        assert!(
+            !d.contains(&"z2".to_string()) && !d.contains(&"Y".to_string()),
+            "{d:?}"
+        );
     }
 }

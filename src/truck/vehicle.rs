@@ -6,8 +6,8 @@
 use nalgebra::{Complex, SMatrix, SVector};
 
 use super::assembly::{assemble, Assembly, StateSpace, Vec10, Vec20, Vec4};
-use super::elements::NQ;
 use super::elements::coord;
+use super::elements::NQ;
 use super::equilibrium::{self, Equilibrium};
 use super::modal;
 use super::modal_step::{Modal, ModalStepper};
@@ -66,18 +66,31 @@ impl Truck {
         let asm = assemble(&params, [true; 4]);
         let equilibrium = equilibrium::solve(&asm, &Vec4::zeros())?;
         let ss = asm.state_space();
-        let unusable = || ModelError::NonFinite("the state matrix is not finite or has no computable eigenvalues: check the masses and stiffnesses".into());
+        let unusable = || {
+            ModelError::NonFinite("the state matrix is not finite or has no computable eigenvalues: check the masses and stiffnesses".into())
+        };
         let eigenvalues = modal::eigenvalues(&ss.a).ok_or_else(unusable)?;
-        let worst = eigenvalues.iter().map(|l| l.re).fold(f64::NEG_INFINITY, f64::max);
+        let worst = eigenvalues
+            .iter()
+            .map(|l| l.re)
+            .fold(f64::NEG_INFINITY, f64::max);
         let scale = eigenvalues.iter().map(|l| l.norm()).fold(0.0, f64::max);
         if !(worst <= 1e-9 * scale) {
-            return Err(ModelError::Unstable(format!("an eigenvalue has real part {worst:.3e} 1/s > 0")));
+            return Err(ModelError::Unstable(format!(
+                "an eigenvalue has real part {worst:.3e} 1/s > 0"
+            )));
         }
         let frequencies = modal::natural_frequencies(&asm).ok_or_else(unusable)?;
         let mut rhs_lower = SMatrix::<f64, NQ, { 2 * NQ + 8 }>::zeros();
-        rhs_lower.fixed_view_mut::<NQ, { 2 * NQ }>(0, 0).copy_from(&ss.a.fixed_view::<NQ, { 2 * NQ }>(NQ, 0));
-        rhs_lower.fixed_view_mut::<NQ, 4>(0, 2 * NQ).copy_from(&ss.b.fixed_view::<NQ, 4>(NQ, 0));
-        rhs_lower.fixed_view_mut::<NQ, 4>(0, 2 * NQ + 4).copy_from(&ss.e.fixed_view::<NQ, 4>(NQ, 0));
+        rhs_lower
+            .fixed_view_mut::<NQ, { 2 * NQ }>(0, 0)
+            .copy_from(&ss.a.fixed_view::<NQ, { 2 * NQ }>(NQ, 0));
+        rhs_lower
+            .fixed_view_mut::<NQ, 4>(0, 2 * NQ)
+            .copy_from(&ss.b.fixed_view::<NQ, 4>(NQ, 0));
+        rhs_lower
+            .fixed_view_mut::<NQ, 4>(0, 2 * NQ + 4)
+            .copy_from(&ss.e.fixed_view::<NQ, 4>(NQ, 0));
         let p = &params;
         let mut truck = Self {
             rhs_lower,
@@ -162,9 +175,18 @@ impl Truck {
     }
 
     #[inline]
-    fn advance(&mut self, x: &mut Vec20, z: &Vec4, zdot: &Vec4, ramp: bool, h: f64) -> Result<(), ModelError> {
+    fn advance(
+        &mut self,
+        x: &mut Vec20,
+        z: &Vec4,
+        zdot: &Vec4,
+        ramp: bool,
+        h: f64,
+    ) -> Result<(), ModelError> {
         if !(h > 0.0 && h.is_finite()) {
-            return Err(ModelError::NonFinite(format!("step size {h} s must be positive and finite")));
+            return Err(ModelError::NonFinite(format!(
+                "step size {h} s must be positive and finite"
+            )));
         }
         let d = self.cache.get(&self.ss, &self.bias, h);
         if d.step(x, z, zdot, ramp) {
@@ -172,7 +194,9 @@ impl Truck {
         } else if !d.is_finite() {
             Err(ModelError::NonFinite(format!("the exact discretisation for a step of {h} s is not finite: check the parameters (masses, stiffnesses)")))
         } else {
-            Err(ModelError::NonFinite(format!("the state became non-finite over a step of {h} s")))
+            Err(ModelError::NonFinite(format!(
+                "the state became non-finite over a step of {h} s"
+            )))
         }
     }
 
@@ -188,7 +212,11 @@ impl Truck {
                     bias[NQ + j] = -self.equilibrium.contact_forces[i] / asm.mass[j];
                 }
             }
-            self.lifted[k] = Some(Box::new(ModeModel { ss: asm.state_space(), bias, cache: StepCache::default() }));
+            self.lifted[k] = Some(Box::new(ModeModel {
+                ss: asm.state_space(),
+                bias,
+                cache: StepCache::default(),
+            }));
         }
         self.lifted[k].as_mut().expect("built above")
     }
@@ -230,7 +258,9 @@ impl Truck {
     #[inline]
     pub fn tyre_view(&mut self, mask: ContactSet, eta: &Modal) -> Vec20 {
         let damped = self.tyre_c.map(|c| c != 0.0);
-        let m = self.modal(mask).expect("a modal state exists only for a mode with a modal form");
+        let m = self
+            .modal(mask)
+            .expect("a modal state exists only for a mode with a modal form");
         let mut v = Vec20::zeros();
         for (i, j) in coord::AXLE.into_iter().enumerate() {
             v[j] = m.component(eta, j);
@@ -243,25 +273,43 @@ impl Truck {
 
     /// Advances `x` by `h` in contact mode `mask` (bit i: tyre i on the road) with road heights
     /// `u0 + u1·τ`, exactly. `x` is unchanged on error.
-    pub fn step_in_mode(&mut self, x: &mut Vec20, mask: ContactSet, u0: &Vec4, u1: &Vec4, h: f64) -> Result<(), ModelError> {
+    pub fn step_in_mode(
+        &mut self,
+        x: &mut Vec20,
+        mask: ContactSet,
+        u0: &Vec4,
+        u1: &Vec4,
+        h: f64,
+    ) -> Result<(), ModelError> {
         if mask == ContactSet::ALL {
             return self.step(x, u0, u1, h);
         }
         if !(h > 0.0 && h.is_finite()) {
-            return Err(ModelError::NonFinite(format!("step size {h} s must be positive and finite")));
+            return Err(ModelError::NonFinite(format!(
+                "step size {h} s must be positive and finite"
+            )));
         }
         let m = self.mode_model(mask);
         let d = m.cache.get(&m.ss, &m.bias, h);
         if d.step(x, u0, u1, true) {
             Ok(())
         } else {
-            Err(ModelError::NonFinite(format!("the state became non-finite over a step of {h} s")))
+            Err(ModelError::NonFinite(format!(
+                "the state became non-finite over a step of {h} s"
+            )))
         }
     }
 
     /// The state after `tau` seconds in mode `mask` from `x`, without caching the
     /// discretisation (for locating contact events).
-    pub fn state_after(&mut self, x: &Vec20, mask: ContactSet, u0: &Vec4, u1: &Vec4, tau: f64) -> Vec20 {
+    pub fn state_after(
+        &mut self,
+        x: &Vec20,
+        mask: ContactSet,
+        u0: &Vec4,
+        u1: &Vec4,
+        tau: f64,
+    ) -> Vec20 {
         let (ss, bias) = if mask == ContactSet::ALL {
             (self.ss.clone(), self.bias)
         } else {
@@ -290,7 +338,13 @@ impl Truck {
     }
 
     /// `ẋ` in contact mode `mask`.
-    pub fn derivative_in_mode(&mut self, x: &Vec20, mask: ContactSet, u: &Vec4, udot: &Vec4) -> Vec20 {
+    pub fn derivative_in_mode(
+        &mut self,
+        x: &Vec20,
+        mask: ContactSet,
+        u: &Vec4,
+        udot: &Vec4,
+    ) -> Vec20 {
         if mask == ContactSet::ALL {
             return self.derivative(x, u, udot);
         }
@@ -300,7 +354,14 @@ impl Truck {
 
     /// d^k F_i / dt^k (k = 1, 2) in contact mode `mask`, for inputs linear in time; the value
     /// for a tyre off the road is meaningless (its force is zero).
-    pub fn force_derivatives_in_mode(&mut self, x: &Vec20, mask: ContactSet, u: &Vec4, udot: &Vec4, order: u32) -> [f64; 4] {
+    pub fn force_derivatives_in_mode(
+        &mut self,
+        x: &Vec20,
+        mask: ContactSet,
+        u: &Vec4,
+        udot: &Vec4,
+        order: u32,
+    ) -> [f64; 4] {
         if mask == ContactSet::ALL {
             return self.force_derivatives(x, u, udot, order);
         }
@@ -327,7 +388,9 @@ impl Truck {
     #[inline]
     pub fn contact_force(&self, x: &Vec20, u: &Vec4, udot: &Vec4, i: usize) -> f64 {
         let j = coord::AXLE[i];
-        self.equilibrium.contact_forces[i] + self.tyre_k[i] * (u[i] - x[j]) + self.tyre_c[i] * (udot[i] - x[NQ + j])
+        self.equilibrium.contact_forces[i]
+            + self.tyre_k[i] * (u[i] - x[j])
+            + self.tyre_c[i] * (udot[i] - x[NQ + j])
     }
 
     /// Tyre contact forces F1..F4, N, positive in compression (static + dynamic).
@@ -395,7 +458,8 @@ mod tests {
         let mut x = t.at_rest(&Vec4::zeros()).unwrap();
         let f0 = t.static_forces();
         for _ in 0..60_000 {
-            t.step(&mut x, &Vec4::zeros(), &Vec4::zeros(), 1e-3).unwrap();
+            t.step(&mut x, &Vec4::zeros(), &Vec4::zeros(), 1e-3)
+                .unwrap();
         }
         let f = t.contact_forces(&x, &Vec4::zeros(), &Vec4::zeros());
         for i in 0..4 {
@@ -414,7 +478,12 @@ mod tests {
         let f = t.contact_forces(&x, &z, &Vec4::zeros());
         let f0 = t.static_forces();
         for i in 0..4 {
-            assert!((f[i] - f0[i]).abs() < 1e-6 * f0[i], "{i}: {} vs {}", f[i], f0[i]);
+            assert!(
+                (f[i] - f0[i]).abs() < 1e-6 * f0[i],
+                "{i}: {} vs {}",
+                f[i],
+                f0[i]
+            );
         }
         let rest = t.at_rest(&z).unwrap();
         let dev = (rest - x).abs().max();
@@ -423,20 +492,30 @@ mod tests {
 
     #[test]
     fn refuses_bad_parameters_and_non_positive_steps() {
-        let e = Truck::new(Params { m_ur: -1.0, ..Params::default() }).unwrap_err();
+        let e = Truck::new(Params {
+            m_ur: -1.0,
+            ..Params::default()
+        })
+        .unwrap_err();
         assert!(e.to_string().contains("m_ur = -1"), "{e}");
         let mut t = Truck::new(Params::default()).unwrap();
         let mut x = Vec20::zeros();
         assert!(t.step(&mut x, &Vec4::zeros(), &Vec4::zeros(), 0.0).is_err());
-        assert!(t.step(&mut x, &Vec4::zeros(), &Vec4::zeros(), f64::NAN).is_err());
-        assert!(t.step(&mut x, &Vec4::repeat(f64::INFINITY), &Vec4::zeros(), 1e-3).is_err());
+        assert!(t
+            .step(&mut x, &Vec4::zeros(), &Vec4::zeros(), f64::NAN)
+            .is_err());
+        assert!(t
+            .step(&mut x, &Vec4::repeat(f64::INFINITY), &Vec4::zeros(), 1e-3)
+            .is_err());
         assert_eq!(x, Vec20::zeros());
     }
 
     #[test]
     fn force_derivatives_match_finite_differences() {
-        let mut p = Params::default();
-        p.Dwr = 3000.0;
+        let p = Params {
+            Dwr: 3000.0,
+            ..Params::default()
+        };
         let mut t = Truck::new(p).unwrap();
         let mut x = Vec20::zeros();
         let z = Vec4::new(0.01, 0.02, -0.01, 0.0);
@@ -457,8 +536,16 @@ mod tests {
         for i in 0..4 {
             let fd1 = (-3.0 * f0[i] + 4.0 * f1[i] - f2[i]) / (2.0 * h);
             let fd2 = (f0[i] - 2.0 * f1[i] + f2[i]) / (h * h);
-            assert!((fd1 - d1[i]).abs() <= 1e-4 * d1[i].abs().max(1e3), "{i}: {fd1} vs {}", d1[i]);
-            assert!((fd2 - d2[i]).abs() <= 2e-2 * d2[i].abs().max(1e5), "{i}: {fd2} vs {}", d2[i]);
+            assert!(
+                (fd1 - d1[i]).abs() <= 1e-4 * d1[i].abs().max(1e3),
+                "{i}: {fd1} vs {}",
+                d1[i]
+            );
+            assert!(
+                (fd2 - d2[i]).abs() <= 2e-2 * d2[i].abs().max(1e5),
+                "{i}: {fd2} vs {}",
+                d2[i]
+            );
         }
     }
 }
