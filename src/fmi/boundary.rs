@@ -324,6 +324,42 @@ pub unsafe fn set<T>(
     }
 }
 
+/// An input array of the importer's length, NULL refused with `what` named.
+///
+/// # Safety
+/// As for [`slice()`].
+pub unsafe fn array_in<T>(
+    inst: &mut Inst,
+    func: &str,
+    what: &str,
+    (p, n): (*const T, usize),
+    f: impl FnOnce(&mut Inst, &[T]) -> Status,
+) -> Status {
+    // SAFETY: the caller's contract.
+    match unsafe { slice(p, n) } {
+        Some(x) => f(inst, x),
+        None => null_arg(inst, func, what),
+    }
+}
+
+/// An output array of the importer's length, NULL refused with `what` named.
+///
+/// # Safety
+/// As for [`slice_mut`].
+pub unsafe fn array_out<T>(
+    inst: &mut Inst,
+    func: &str,
+    what: &str,
+    (p, n): (*mut T, usize),
+    f: impl FnOnce(&mut Inst, &mut [T]) -> Status,
+) -> Status {
+    // SAFETY: the caller's contract.
+    match unsafe { slice_mut(p, n) } {
+        Some(out) => f(inst, out),
+        None => null_arg(inst, func, what),
+    }
+}
+
 /// Every variable is a scalar: FMI 3.0's nValues must equal nValueReferences (FMI 2.0 passes
 /// one length for both).
 fn scalars(inst: &Inst, func: &str, nvr: usize, n_values: usize) -> Result<(), Status> {
@@ -379,6 +415,31 @@ pub unsafe fn put<T>(inst: &Inst, func: &str, what: &str, p: *mut T, v: T) -> St
     // SAFETY: non-null, writable by the caller's contract.
     unsafe { *p = v };
     Status::Ok
+}
+
+/// fmi2CompletedIntegratorStep / fmi3CompletedIntegratorStep: enterEventMode and
+/// terminateSimulation written in the standard's Boolean type.
+///
+/// # Safety
+/// Both pointers are NULL or writable.
+pub unsafe fn completed_integrator_step<T: From<bool>>(
+    inst: &mut Inst,
+    func: &str,
+    enter_event_mode: *mut T,
+    terminate: *mut T,
+) -> Status {
+    if enter_event_mode.is_null() || terminate.is_null() {
+        return null_arg(inst, func, "enterEventMode or terminateSimulation");
+    }
+    match inst.completed_integrator_step() {
+        // SAFETY: both checked for NULL above, writable by the caller's contract.
+        Ok((event, stop)) => unsafe {
+            *enter_event_mode = T::from(event);
+            *terminate = T::from(stop);
+            Status::Ok
+        },
+        Err(s) => s,
+    }
 }
 
 // ----- instantiation ---------------------------------------------------------------------------

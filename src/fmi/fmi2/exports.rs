@@ -135,10 +135,7 @@ macro_rules! export_fmi2 {
             }
 
             $crate::calls! { fmi2Component => fmi2Status;
-                fn fmi2SetDebugLogging(loggingOn: fmi2Boolean, nCategories: usize, categories: *const fmi2String) |i, F| match slice(categories, nCategories) {
-                    Some(cats) => i.set_debug_logging(loggingOn != fmi2False, &cats.iter().map(|&p| text(p)).collect::<Vec<_>>()),
-                    None => null_arg(i, F, "categories"),
-                };
+                fn fmi2SetDebugLogging(loggingOn: fmi2Boolean, nCategories: usize, categories: *const fmi2String) |i, F| array_in(i, F, "categories", (categories, nCategories), |i, c| i.set_debug_logging(loggingOn != fmi2False, &c.iter().map(|&p| text(p)).collect::<Vec<_>>()));
 
                 // ----- initialization, termination, reset ---------------------------------------
                 fn fmi2SetupExperiment(toleranceDefined: fmi2Boolean, tolerance: fmi2Real, startTime: fmi2Real, stopTimeDefined: fmi2Boolean, stopTime: fmi2Real) |i|
@@ -210,36 +207,13 @@ macro_rules! export_fmi2 {
                     }
                 };
                 fn fmi2EnterContinuousTimeMode() |i| i.enter_continuous_time_mode();
-                fn fmi2CompletedIntegratorStep(_noSetFMUStatePriorToCurrentPoint: fmi2Boolean, enterEventMode: *mut fmi2Boolean, terminateSimulation: *mut fmi2Boolean) |i, F| {
-                    if enterEventMode.is_null() || terminateSimulation.is_null() {
-                        return null_arg(i, F, "enterEventMode or terminateSimulation");
-                    }
-                    match i.completed_integrator_step() {
-                        Ok((event, terminate)) => put(i, F, "enterEventMode", enterEventMode, event as fmi2Boolean).max(put(i, F, "terminateSimulation", terminateSimulation, terminate as fmi2Boolean)),
-                        Err(s) => s,
-                    }
-                };
+                fn fmi2CompletedIntegratorStep(_noSetFMUStatePriorToCurrentPoint: fmi2Boolean, enterEventMode: *mut fmi2Boolean, terminateSimulation: *mut fmi2Boolean) |i, F| completed_integrator_step(i, F, enterEventMode, terminateSimulation);
                 fn fmi2SetTime(time: fmi2Real) |i| i.set_time(time);
-                fn fmi2SetContinuousStates(x: *const fmi2Real, nx: usize) |i, F| match slice(x, nx) {
-                    Some(x) => i.set_continuous_states(x),
-                    None => null_arg(i, F, "x"),
-                };
-                fn fmi2GetDerivatives(derivatives: *mut fmi2Real, nx: usize) |i, F| match slice_mut(derivatives, nx) {
-                    Some(out) => i.get_derivatives(out),
-                    None => null_arg(i, F, "derivatives"),
-                };
-                fn fmi2GetEventIndicators(eventIndicators: *mut fmi2Real, ni: usize) |i, F| match slice_mut(eventIndicators, ni) {
-                    Some(out) => i.get_event_indicators(out),
-                    None => null_arg(i, F, "eventIndicators"),
-                };
-                fn fmi2GetContinuousStates(x: *mut fmi2Real, nx: usize) |i, F| match slice_mut(x, nx) {
-                    Some(out) => i.get_continuous_states(out),
-                    None => null_arg(i, F, "x"),
-                };
-                fn fmi2GetNominalsOfContinuousStates(x_nominal: *mut fmi2Real, nx: usize) |i, F| match slice_mut(x_nominal, nx) {
-                    Some(out) => i.get_nominals(out),
-                    None => null_arg(i, F, "x_nominal"),
-                };
+                fn fmi2SetContinuousStates(x: *const fmi2Real, nx: usize) |i, F| array_in(i, F, "x", (x, nx), |i, x| i.set_continuous_states(x));
+                fn fmi2GetDerivatives(derivatives: *mut fmi2Real, nx: usize) |i, F| array_out(i, F, "derivatives", (derivatives, nx), |i, o| i.get_derivatives(o));
+                fn fmi2GetEventIndicators(eventIndicators: *mut fmi2Real, ni: usize) |i, F| array_out(i, F, "eventIndicators", (eventIndicators, ni), |i, o| i.get_event_indicators(o));
+                fn fmi2GetContinuousStates(x: *mut fmi2Real, nx: usize) |i, F| array_out(i, F, "x", (x, nx), |i, o| i.get_continuous_states(o));
+                fn fmi2GetNominalsOfContinuousStates(x_nominal: *mut fmi2Real, nx: usize) |i, F| array_out(i, F, "x_nominal", (x_nominal, nx), |i, o| i.get_nominals(o));
             }
         }
     };

@@ -133,10 +133,7 @@ macro_rules! export_fmi3 {
             }
 
             $crate::calls! { fmi3Instance => fmi3Status;
-                fn fmi3SetDebugLogging(loggingOn: u8, nCategories: usize, categories: *const fmi3String) |i, F| match slice(categories, nCategories) {
-                    Some(cats) => i.set_debug_logging(loggingOn != 0, &cats.iter().map(|&p| text(p)).collect::<Vec<_>>()),
-                    None => null_arg(i, F, "categories"),
-                };
+                fn fmi3SetDebugLogging(loggingOn: u8, nCategories: usize, categories: *const fmi3String) |i, F| array_in(i, F, "categories", (categories, nCategories), |i, c| i.set_debug_logging(loggingOn != 0, &c.iter().map(|&p| text(p)).collect::<Vec<_>>()));
 
                 // ----- initialization, events, termination -------------------------------------
                 fn fmi3EnterInitializationMode(toleranceDefined: u8, tolerance: fmi3Float64, startTime: fmi3Float64, stopTimeDefined: u8, stopTime: fmi3Float64) |i|
@@ -241,45 +238,19 @@ macro_rules! export_fmi3 {
                     }
                 };
                 fn fmi3EnterContinuousTimeMode() |i| i.enter_continuous_time_mode();
-                fn fmi3CompletedIntegratorStep(_noSetFMUStatePriorToCurrentPoint: u8, enterEventMode: *mut u8, terminateSimulation: *mut u8) |i, F| {
-                    if enterEventMode.is_null() || terminateSimulation.is_null() {
-                        return null_arg(i, F, "enterEventMode or terminateSimulation");
-                    }
-                    match i.completed_integrator_step() {
-                        Ok((event, stop)) => put(i, F, "enterEventMode", enterEventMode, event as u8).max(put(i, F, "terminateSimulation", terminateSimulation, stop as u8)),
-                        Err(s) => s,
-                    }
-                };
+                fn fmi3CompletedIntegratorStep(_noSetFMUStatePriorToCurrentPoint: u8, enterEventMode: *mut u8, terminateSimulation: *mut u8) |i, F| completed_integrator_step(i, F, enterEventMode, terminateSimulation);
                 fn fmi3SetTime(time: fmi3Float64) |i| i.set_time(time);
-                fn fmi3SetContinuousStates(x: *const fmi3Float64, n: usize) |i, F| match slice(x, n) {
-                    Some(x) => i.set_continuous_states(x),
-                    None => null_arg(i, F, "continuousStates"),
-                };
-                fn fmi3GetContinuousStateDerivatives(derivatives: *mut fmi3Float64, n: usize) |i, F| match slice_mut(derivatives, n) {
-                    Some(out) => i.get_derivatives(out),
-                    None => null_arg(i, F, "derivatives"),
-                };
-                fn fmi3GetEventIndicators(indicators: *mut fmi3Float64, n: usize) |i, F| match slice_mut(indicators, n) {
-                    Some(out) => i.get_event_indicators(out),
-                    None => null_arg(i, F, "eventIndicators"),
-                };
-                fn fmi3GetContinuousStates(x: *mut fmi3Float64, n: usize) |i, F| match slice_mut(x, n) {
-                    Some(out) => i.get_continuous_states(out),
-                    None => null_arg(i, F, "continuousStates"),
-                };
-                fn fmi3GetNominalsOfContinuousStates(nominals: *mut fmi3Float64, n: usize) |i, F| match slice_mut(nominals, n) {
-                    Some(out) => i.get_nominals(out),
-                    None => null_arg(i, F, "nominals"),
-                };
+                fn fmi3SetContinuousStates(x: *const fmi3Float64, n: usize) |i, F| array_in(i, F, "continuousStates", (x, n), |i, x| i.set_continuous_states(x));
+                fn fmi3GetContinuousStateDerivatives(derivatives: *mut fmi3Float64, n: usize) |i, F| array_out(i, F, "derivatives", (derivatives, n), |i, o| i.get_derivatives(o));
+                fn fmi3GetEventIndicators(indicators: *mut fmi3Float64, n: usize) |i, F| array_out(i, F, "eventIndicators", (indicators, n), |i, o| i.get_event_indicators(o));
+                fn fmi3GetContinuousStates(x: *mut fmi3Float64, n: usize) |i, F| array_out(i, F, "continuousStates", (x, n), |i, o| i.get_continuous_states(o));
+                fn fmi3GetNominalsOfContinuousStates(nominals: *mut fmi3Float64, n: usize) |i, F| array_out(i, F, "nominals", (nominals, n), |i, o| i.get_nominals(o));
                 fn fmi3GetNumberOfEventIndicators(n: *mut usize) |i, F| put(i, F, "nEventIndicators", n, i.n_event_indicators());
                 fn fmi3GetNumberOfContinuousStates(n: *mut usize) |i, F| put(i, F, "nContinuousStates", n, i.n_continuous_states());
 
                 // ----- Co-Simulation -----------------------------------------------------------
                 fn fmi3GetOutputDerivatives(vr: *const fmi3ValueReference, nvr: usize, orders: *const fmi3Int32, values: *mut fmi3Float64, nValues: usize) |i, F|
-                    get(i, F, "valueReferences, orders or values", (vr, nvr), (values, nValues), |i, v, out| match slice(orders, nvr) {
-                        Some(o) => i.get_real_output_derivatives(v, o, out),
-                        None => null_arg(i, F, "valueReferences, orders or values"),
-                    });
+                    get(i, F, "valueReferences, orders or values", (vr, nvr), (values, nValues), |i, v, out| array_in(i, F, "valueReferences, orders or values", (orders, nvr), |i, o| i.get_real_output_derivatives(v, o, out)));
                 fn fmi3DoStep(currentCommunicationPoint: fmi3Float64, communicationStepSize: fmi3Float64, _noSetFMUStatePriorToCurrentPoint: u8, eventHandlingNeeded: *mut u8, terminateSimulation: *mut u8, earlyReturn: *mut u8, lastSuccessfulTime: *mut fmi3Float64) |i, F| {
                     if eventHandlingNeeded.is_null() || terminateSimulation.is_null() || earlyReturn.is_null() || lastSuccessfulTime.is_null() {
                         return null_arg(i, F, "eventHandlingNeeded, terminateSimulation, earlyReturn or lastSuccessfulTime");
