@@ -129,9 +129,7 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
         let (k, a) = (i / 4 + 1, i % 4 + 1);
         t.real(
             format!("F{}", i + 1),
-            Input,
-            Continuous,
-            Initial::None,
+            (Input, Continuous, Initial::None),
             Some(0.0),
             "N",
             format!(
@@ -144,9 +142,7 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
     for i in 0..N_LOADS {
         t.real(
             format!("x{}", i + 1),
-            Input,
-            Continuous,
-            Initial::None,
+            (Input, Continuous, Initial::None),
             Some(OFF_SPAN),
             "m",
             format!(
@@ -157,18 +153,16 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
         );
     }
     for i in 0..N_LOADS {
-        t.real(format!("w{}", i + 1), Output, Continuous, Initial::Calculated, None, "m",
+        t.real(format!("w{}", i + 1), (Output, Continuous, Initial::Calculated), None, "m",
             format!("Deck displacement under load {}, m, upward positive (for the truck's z; 0 off the span)", i + 1), Slot::Deck(i));
     }
-    t.real("w_mid", Output, Continuous, Initial::Calculated, None, "m", "Deflection at the middle of the bridge (the beam's midspan, a modes file's middle of x_m), m, downward positive", Slot::MidDeflection);
-    t.real("M_mid", Output, Continuous, Initial::Calculated, None, "N.m",
+    t.real("w_mid", (Output, Continuous, Initial::Calculated), None, "m", "Deflection at the middle of the bridge (the beam's midspan, a modes file's middle of x_m), m, downward positive", Slot::MidDeflection);
+    t.real("M_mid", (Output, Continuous, Initial::Calculated), None, "N.m",
         "Midspan bending moment, N·m, sagging positive: the exact static moment of the current loads plus the modal dynamic part (mode-acceleration method); the beam only (0 for a bridge by modes, whose file gives no curvature)", Slot::MidMoment);
     let b = DEFAULT_BEAM;
     t.real(
         "L",
-        Parameter,
-        Fixed,
-        Initial::Exact,
+        (Parameter, Fixed, Initial::Exact),
         Some(b.span),
         "m",
         "Span, m",
@@ -176,9 +170,7 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
     );
     t.real(
         "EI",
-        Parameter,
-        Fixed,
-        Initial::Exact,
+        (Parameter, Fixed, Initial::Exact),
         Some(b.ei),
         "N.m2",
         "Bending stiffness of the beam that carries one wheel line, N·m²",
@@ -186,9 +178,7 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
     );
     t.real(
         "mu",
-        Parameter,
-        Fixed,
-        Initial::Exact,
+        (Parameter, Fixed, Initial::Exact),
         Some(b.mu),
         "kg/m",
         "Mass per length of that beam, kg/m",
@@ -196,9 +186,7 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
     );
     t.real(
         "zeta",
-        Parameter,
-        Fixed,
-        Initial::Exact,
+        (Parameter, Fixed, Initial::Exact),
         Some(b.zeta),
         "1",
         "Modal damping ratio of every mode",
@@ -206,9 +194,7 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
     );
     t.real(
         "x0",
-        Parameter,
-        Fixed,
-        Initial::Exact,
+        (Parameter, Fixed, Initial::Exact),
         Some(b.x0),
         "m",
         "Road coordinate of the left support, m",
@@ -216,33 +202,27 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
     );
     t.integer(
         "n_modes",
-        Parameter,
-        Fixed,
-        Initial::Exact,
+        (Parameter, Fixed, Initial::Exact),
         Some(b.modes as i32),
         format!("Number of modes, 1 to {MAX_MODES}"),
         Slot::Modes,
     );
     t.real(
         "f1",
-        CalculatedParameter,
-        Fixed,
-        Initial::Calculated,
+        (CalculatedParameter, Fixed, Initial::Calculated),
         None,
         "Hz",
         "First natural frequency, Hz",
         Slot::F1,
     );
-    t.string("modes_file", Parameter, Fixed, Initial::Exact, Some(""),
+    t.string("modes_file", (Parameter, Fixed, Initial::Exact), Some(""),
         "The bridge given by its modes instead of the beam: a JSON file of positions x_m along the wheel path and per mode f_hz, zeta and a mass-normalised vertical shape (upward) there (see the documentation); an absolute path or a name in the FMU's resources; x0 is the road coordinate of x_m[0]. Empty: the beam of L, EI, mu, zeta, n_modes",
         Slot::ModesFile);
-    t.real("x_out", Parameter, Fixed, Initial::Exact, Some(-1.0), "m",
+    t.real("x_out", (Parameter, Fixed, Initial::Exact), Some(-1.0), "m",
         "Where w_out is read: distance along the bridge from its start (the beam's left support, a modes file's x_m[0]), m; negative: the middle", Slot::XOut);
     t.real(
         "w_out",
-        Output,
-        Continuous,
-        Initial::Calculated,
+        (Output, Continuous, Initial::Calculated),
         None,
         "m",
         "Deflection at x_out, m, downward positive",
@@ -251,9 +231,7 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
     for k in 0..MAX_MODES {
         t.real(
             format!("q{}", k + 1),
-            Local,
-            Continuous,
-            Initial::Calculated,
+            (Local, Continuous, Initial::Calculated),
             None,
             "m",
             format!(
@@ -268,9 +246,7 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
     for k in 0..MAX_MODES {
         t.real(
             format!("q{}_dot", k + 1),
-            Local,
-            Continuous,
-            Initial::Calculated,
+            (Local, Continuous, Initial::Calculated),
             None,
             "m/s",
             format!("Rate of modal coordinate {}", k + 1),
@@ -291,9 +267,7 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
             .expect("states first") as u32;
         t.real(
             format!("der({state})"),
-            Local,
-            Continuous,
-            Initial::Calculated,
+            (Local, Continuous, Initial::Calculated),
             None,
             if k < MAX_MODES { "m/s" } else { "m/s2" },
             format!("Time derivative of {state}"),
@@ -386,18 +360,16 @@ fn tables() -> &'static ModelTables<Slot> {
         let (v, slots) = build();
         let (outputs, derivatives, initial) = structure(&v, &slots);
         let info = ModelInfo::new(
-            MODEL_IDENTIFIER,
-            "Simply supported Euler-Bernoulli beam by modal superposition under up to 32 moving loads (8 trucks), for coupling with TimberTruck",
-            env!("CARGO_PKG_VERSION"),
-            *b"TTBRIDGE",
-            // 2: x_out, modes_file and its JSON text added.
-            2,
-            v,
-            UNITS,
+            (
+                MODEL_IDENTIFIER,
+                "Simply supported Euler-Bernoulli beam by modal superposition under up to 32 moving loads (8 trucks), for coupling with TimberTruck",
+                env!("CARGO_PKG_VERSION"),
+            ),
+            // state format 2: x_out, modes_file and its JSON text added.
+            (*b"TTBRIDGE", 2),
+            (v, UNITS),
             0,
-            outputs,
-            derivatives,
-            initial,
+            (outputs, derivatives, initial),
             (0.0, 3.0, 1e-3),
             Capabilities {
                 max_output_derivative_order: 0,

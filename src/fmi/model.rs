@@ -177,20 +177,21 @@ pub struct ModelInfo {
 
 impl ModelInfo {
     /// Completes the static description: fingerprint, GUID and the access tables the layer
-    /// checks calls against.
-    #[allow(clippy::too_many_arguments)]
+    /// checks calls against. The arguments in the groups they come in: who the model is
+    /// (identifier, description, version), how its FMU states are tagged (8 magic bytes, the
+    /// payload's format version), its table (variables, units), its event indicators, its
+    /// ModelStructure (outputs, derivatives, initial unknowns), the default experiment and
+    /// its capabilities.
     pub fn new(
-        model_identifier: &'static str,
-        description: &'static str,
-        version: &'static str,
-        state_magic: [u8; 8],
-        state_format: u32,
-        variables: Vec<Variable>,
-        units: &'static [UnitDef],
+        (model_identifier, description, version): (&'static str, &'static str, &'static str),
+        (state_magic, state_format): ([u8; 8], u32),
+        (variables, units): (Vec<Variable>, &'static [UnitDef]),
         n_event_indicators: usize,
-        outputs: Vec<Unknown>,
-        derivative_dependencies: Vec<Unknown>,
-        initial_unknowns: Vec<Unknown>,
+        (outputs, derivative_dependencies, initial_unknowns): (
+            Vec<Unknown>,
+            Vec<Unknown>,
+            Vec<Unknown>,
+        ),
         default_experiment: (f64, f64, f64),
         capabilities: Capabilities,
     ) -> Self {

@@ -176,17 +176,11 @@ fn build() -> ModelInfo {
         .map(|vr| Unknown { vr, deps: None })
         .to_vec();
     ModelInfo::new(
-        "Oscillator",
-        "damped oscillator",
-        "1",
-        *b"OSCILLAT",
+        ("Oscillator", "damped oscillator", "1"),
+        (*b"OSCILLAT", 1),
+        (v, UNITS),
         1,
-        v,
-        UNITS,
-        1,
-        outputs,
-        der,
-        initial,
+        (outputs, der, initial),
         (0.0, 10.0, 0.01),
         Capabilities {
             max_output_derivative_order: 0,

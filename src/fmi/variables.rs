@@ -192,6 +192,10 @@ pub struct TableBuilder<S> {
     display_for: fn(&str) -> Option<&'static str>,
 }
 
+/// What a variable is for: its causality, variability and initial attribute, which the
+/// builder's calls take together.
+pub type Role = (Causality, Variability, Initial);
+
 impl<S> TableBuilder<S> {
     /// `display_for`: the display unit of a unit, if any.
     pub fn new(display_for: fn(&str) -> Option<&'static str>) -> Self {
@@ -202,16 +206,12 @@ impl<S> TableBuilder<S> {
         }
     }
 
-    #[allow(clippy::too_many_arguments)]
     fn push(
         &mut self,
-        ty: VarType,
+        (ty, unit): (VarType, &'static str),
         name: String,
-        causality: Causality,
-        variability: Variability,
-        initial: Initial,
+        (causality, variability, initial): Role,
         start: Option<Start>,
-        unit: &'static str,
         description: String,
         slot: S,
     ) -> &mut Variable {
@@ -234,98 +234,74 @@ impl<S> TableBuilder<S> {
         self.vars.last_mut().expect("just pushed")
     }
 
-    #[allow(clippy::too_many_arguments)]
     pub fn real(
         &mut self,
         name: impl Into<String>,
-        c: Causality,
-        var: Variability,
-        init: Initial,
+        role: Role,
         start: Option<f64>,
         unit: &'static str,
         desc: impl Into<String>,
         slot: S,
     ) -> &mut Variable {
         self.push(
-            VarType::Real,
+            (VarType::Real, unit),
             name.into(),
-            c,
-            var,
-            init,
+            role,
             start.map(Start::Real),
-            unit,
             desc.into(),
             slot,
         )
     }
 
-    #[allow(clippy::too_many_arguments)]
     pub fn integer(
         &mut self,
         name: impl Into<String>,
-        c: Causality,
-        var: Variability,
-        init: Initial,
+        role: Role,
         start: Option<i32>,
         desc: impl Into<String>,
         slot: S,
     ) -> &mut Variable {
         self.push(
-            VarType::Integer,
+            (VarType::Integer, "1"),
             name.into(),
-            c,
-            var,
-            init,
+            role,
             start.map(Start::Integer),
-            "1",
             desc.into(),
             slot,
         )
     }
 
-    #[allow(clippy::too_many_arguments)]
     pub fn boolean(
         &mut self,
         name: impl Into<String>,
-        c: Causality,
-        var: Variability,
-        init: Initial,
+        role: Role,
         start: Option<bool>,
         desc: impl Into<String>,
         slot: S,
     ) -> &mut Variable {
         self.push(
-            VarType::Boolean,
+            (VarType::Boolean, "1"),
             name.into(),
-            c,
-            var,
-            init,
+            role,
             start.map(Start::Boolean),
-            "1",
             desc.into(),
             slot,
         )
     }
 
-    #[allow(clippy::too_many_arguments)]
     pub fn string(
         &mut self,
         name: impl Into<String>,
-        c: Causality,
-        var: Variability,
-        init: Initial,
+        role: Role,
         start: Option<&'static str>,
         desc: impl Into<String>,
         slot: S,
     ) -> &mut Variable {
         self.push(
-            VarType::String,
+            (VarType::String, "1"),
             name.into(),
-            c,
-            var,
-            init,
+            role,
             start.map(Start::String),
-            "1",
             desc.into(),
             slot,
         )

@@ -395,9 +395,9 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
     for i in 0..4 {
         let z = t.real(
             format!("z{}", i + 1),
-            Input,
+            (Input,
             Continuous,
-            Initial::None,
+            Initial::None),
             Some(0.0),
             "m",
             format!(
@@ -412,9 +412,9 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
     for i in 0..4 {
         t.real(
             format!("F{}", i + 1),
-            Output,
+            (Output,
             Continuous,
-            Initial::Calculated,
+            Initial::Calculated),
             None,
             "N",
             format!("Tyre contact force of the {} axle group on the road, positive in compression (static + dynamic)", AXLE_NAMES[i]),
@@ -423,9 +423,7 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
     }
     t.real(
         "F_total",
-        Output,
-        Continuous,
-        Initial::Calculated,
+        (Output, Continuous, Initial::Calculated),
         None,
         "N",
         "Sum of the four contact forces, positive in compression",
@@ -434,9 +432,7 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
     for i in 0..4 {
         t.real(
             format!("x{}", i + 1),
-            Output,
-            Continuous,
-            Initial::Calculated,
+            (Output, Continuous, Initial::Calculated),
             None,
             "m",
             format!(
@@ -450,9 +446,7 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
     for (name, j, unit, desc) in COORDS {
         t.real(
             name,
-            Output,
-            Continuous,
-            Initial::Calculated,
+            (Output, Continuous, Initial::Calculated),
             None,
             unit,
             format!("{desc}, from static equilibrium on a flat road"),
@@ -463,9 +457,9 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
     for i in 0..4 {
         t.real(
             format!("road{}", i + 1),
-            Output,
+            (Output,
             Continuous,
-            Initial::Calculated,
+            Initial::Calculated),
             None,
             "m",
             format!("Road height under the {} axle group as its tyre sees it (built-in road, averaged over contact_length) plus z{}", AXLE_NAMES[i], i + 1),
@@ -475,9 +469,9 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
     for i in 0..4 {
         t.boolean(
             format!("contact{}", i + 1),
-            Output,
+            (Output,
             Discrete,
-            Initial::Calculated,
+            Initial::Calculated),
             None,
             format!("Whether the {} axle group's tyres touch the road (false while it flies after a lift-off)", AXLE_NAMES[i]),
             Slot::Contact(i),
@@ -486,9 +480,7 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
     for &id in ParamId::ALL {
         let var = t.real(
             id.name(),
-            Parameter,
-            Fixed,
-            Initial::Exact,
+            (Parameter, Fixed, Initial::Exact),
             Some(id.default_value()),
             id.unit(),
             id.description(),
@@ -506,25 +498,21 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
     for k in IntSetting::ALL {
         t.integer(
             k.name(),
-            Parameter,
-            Fixed,
-            Initial::Exact,
+            (Parameter, Fixed, Initial::Exact),
             Some(k.default_value()),
             k.description(),
             Slot::Int(k),
         );
     }
-    t.boolean("tyre_liftoff", Parameter, Fixed, Initial::Exact, Some(true),
+    t.boolean("tyre_liftoff", (Parameter, Fixed, Initial::Exact), Some(true),
         "Unilateral tyre contact: a tyre whose contact force would turn tensile leaves the road and lands again (false: the report's linear tyre)", Slot::Liftoff);
-    t.string("profile_file", Parameter, Fixed, Initial::Exact, Some(""),
+    t.string("profile_file", (Parameter, Fixed, Initial::Exact), Some(""),
         "Road profile file of road_profile 6: CSV of road coordinate (m) and height (m); an absolute path or a name in the FMU's resources folder", Slot::ProfileFile);
     for d in Derived::ALL {
         let (name, unit, desc) = d.variable();
         t.real(
             name,
-            CalculatedParameter,
-            Fixed,
-            Initial::Calculated,
+            (CalculatedParameter, Fixed, Initial::Calculated),
             None,
             unit,
             desc,
@@ -534,9 +522,9 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
     for i in 0..4 {
         t.real(
             format!("F{}_static", i + 1),
-            CalculatedParameter,
+            (CalculatedParameter,
             Fixed,
-            Initial::Calculated,
+            Initial::Calculated),
             None,
             "N",
             format!("Static contact force of the {} axle group on a flat road, from the equilibrium K·q0 = f_g", AXLE_NAMES[i]),
@@ -546,9 +534,9 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
     for i in 0..4 {
         t.real(
             format!("F{}_static_script", i + 1),
-            CalculatedParameter,
+            (CalculatedParameter,
             Fixed,
-            Initial::Calculated,
+            Initial::Calculated),
             None,
             "N",
             format!(
@@ -561,9 +549,7 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
     for k in 0..10 {
         t.real(
             format!("f_n{}", k + 1),
-            CalculatedParameter,
-            Fixed,
-            Initial::Calculated,
+            (CalculatedParameter, Fixed, Initial::Calculated),
             None,
             "Hz",
             format!(
@@ -576,9 +562,9 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
     for k in 0..20 {
         t.real(
             format!("eig_re{:02}", k + 1),
-            CalculatedParameter,
+            (CalculatedParameter,
             Fixed,
-            Initial::Calculated,
+            Initial::Calculated),
             None,
             "1/s",
             format!("Real part of eigenvalue {} of 20 of the state matrix A (sorted by modulus, then imaginary part)", k + 1),
@@ -586,9 +572,7 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
         );
         t.real(
             format!("eig_im{:02}", k + 1),
-            CalculatedParameter,
-            Fixed,
-            Initial::Calculated,
+            (CalculatedParameter, Fixed, Initial::Calculated),
             None,
             "1/s",
             format!(
@@ -602,9 +586,9 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
     for i in 0..4 {
         let d = t.real(
             format!("dz{}", i + 1),
-            Input,
+            (Input,
             Continuous,
-            Initial::None,
+            Initial::None),
             Some(0.0),
             "m/s",
             format!(
@@ -623,9 +607,7 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
         let vunit = if unit == "rad" { "rad/s" } else { "m/s" };
         t.real(
             format!("{name}_dot"),
-            Local,
-            Continuous,
-            Initial::Calculated,
+            (Local, Continuous, Initial::Calculated),
             None,
             vunit,
             format!("Rate of {name} ({desc})"),
@@ -654,9 +636,7 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
         };
         t.real(
             format!("der({sname})"),
-            Local,
-            Continuous,
-            Initial::Calculated,
+            (Local, Continuous, Initial::Calculated),
             None,
             unit,
             format!("Time derivative of {sname}"),
@@ -665,25 +645,23 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
         .derivative_of = Some(state as u32);
     }
     // Force statistics at the model's internal resolution (one doStep per case is enough).
-    t.real("stats_start", Parameter, Fixed, Initial::Exact, Some(0.0), "s",
+    t.real("stats_start", (Parameter, Fixed, Initial::Exact), Some(0.0), "s",
         "Time from which the force statistics (F1_max ... t_off4, stats_time) accumulate, s; before it they hold the current force", Slot::StatsStart);
     for stat in Stat::ALL {
         for i in 0..4 {
             let (name, unit, desc) = stat.variable(i);
-            t.real(name, Output, Continuous, Initial::Calculated, None, unit, format!("{desc}. Sampled at every internal step (road nodes 5 mm apart, contact events, at most 1 ms apart; linear in between), not only at communication points"), Slot::Stat(stat, i));
+            t.real(name, (Output, Continuous, Initial::Calculated), None, unit, format!("{desc}. Sampled at every internal step (road nodes 5 mm apart, contact events, at most 1 ms apart; linear in between), not only at communication points"), Slot::Stat(stat, i));
         }
     }
     t.real(
         "stats_time",
-        Output,
-        Continuous,
-        Initial::Calculated,
+        (Output, Continuous, Initial::Calculated),
         None,
         "s",
         "Time covered by the force statistics, s: max(0, t − max(stats_start, start time))",
         Slot::StatsTime,
     );
-    t.real("iso_dx", CalculatedParameter, Fixed, Initial::Calculated, None, "m",
+    t.real("iso_dx", (CalculatedParameter, Fixed, Initial::Calculated), None, "m",
         "Node spacing of the ISO 8608 road (road_profile 5), m: its heights are linear between nodes, so a communication step of whole node intervals (iso_dx/Vx) is the cheapest", Slot::IsoNodeSpacing);
     t.finish()
 }
@@ -782,17 +760,15 @@ fn structure(v: &[Variable], slots: &[Slot]) -> (Vec<Unknown>, Vec<Unknown>, Vec
 fn build_info(v: Vec<Variable>, slots: &[Slot]) -> ModelInfo {
     let (outputs, derivatives, initial) = structure(&v, slots);
     ModelInfo::new(
-        MODEL_IDENTIFIER,
-        "Dynamic tyre contact forces of a timber truck + drawbar + trailer (half vehicle, 20-state linear model of the TME180 2025 report) for bridge studies",
-        env!("CARGO_PKG_VERSION"),
-        *b"TTRUCKS\0",
-        STATE_FORMAT,
-        v,
-        UNITS,
+        (
+            MODEL_IDENTIFIER,
+            "Dynamic tyre contact forces of a timber truck + drawbar + trailer (half vehicle, 20-state linear model of the TME180 2025 report) for bridge studies",
+            env!("CARGO_PKG_VERSION"),
+        ),
+        (*b"TTRUCKS\0", STATE_FORMAT),
+        (v, UNITS),
         4,
-        outputs,
-        derivatives,
-        initial,
+        (outputs, derivatives, initial),
         (0.0, DEFAULT_STOP_TIME, DEFAULT_STEP_SIZE),
         Capabilities {
             max_output_derivative_order: MAX_OUTPUT_DERIVATIVE_ORDER,
