@@ -190,14 +190,11 @@ fn stage_package(stage: &Path, command: &Path, platform: &Platform) -> Result {
         "setup.py".into(),
         "README.md".into(),
     ];
-    let pkg = src.join("timbertruck");
-    let mut names: Vec<String> = fs::read_dir(&pkg)
-        .map_err(|e| format!("cannot list {}: {e}", pkg.display()))?
-        .filter_map(|e| e.ok().map(|e| e.file_name().to_string_lossy().into_owned()))
-        .filter(|n| n.ends_with(".py"))
-        .collect();
+    // The package's modules, its subpackages' too (timbertruck/montecarlo/), in sorted order.
+    let mut names = Vec::new();
+    package_modules(&src, "timbertruck", &mut names)?;
     names.sort();
-    files.extend(names.into_iter().map(|n| format!("timbertruck/{n}")));
+    files.extend(names);
     let write = |rel: &str, bytes: &[u8], exec: bool| -> Result {
         let to = stage.join(rel);
         fs::create_dir_all(to.parent().expect("has a parent")).map_err(|e| e.to_string())?;
@@ -218,6 +215,25 @@ fn stage_package(stage: &Path, command: &Path, platform: &Platform) -> Result {
     )?;
     for e in fmus()? {
         write(&format!("timbertruck/_bundle/{}", e.name), &e.bytes, false)?;
+    }
+    Ok(())
+}
+
+/// The `.py` files under `src/rel`, as paths relative to `src` with `/`; caches and the bundle
+/// are not the package's sources.
+fn package_modules(src: &Path, rel: &str, out: &mut Vec<String>) -> Result {
+    let dir = src.join(rel);
+    for e in fs::read_dir(&dir).map_err(|e| format!("cannot list {}: {e}", dir.display()))? {
+        let e = e.map_err(|e| e.to_string())?;
+        let name = e.file_name().to_string_lossy().into_owned();
+        let path = format!("{rel}/{name}");
+        if e.file_type().map_err(|e| e.to_string())?.is_dir() {
+            if name != "__pycache__" && name != "_bundle" {
+                package_modules(src, &path, out)?;
+            }
+        } else if name.ends_with(".py") {
+            out.push(path);
+        }
     }
     Ok(())
 }
