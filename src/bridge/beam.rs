@@ -132,6 +132,108 @@ impl Beam {
     }
 }
 
+/// A load effect of the beam, with the conventions of structural analysis: a moment sagging
+/// positive, a shear V = dM/dx (so V = R_left just right of the left support), a reaction
+/// upward positive. Sections are at ξ from the left support, m.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum BeamEffect {
+    Moment(f64),
+    Shear(f64),
+    LeftReaction,
+    RightReaction,
+}
+
+/// The beam's effects, at most [`super::modes::MAX_EFFECTS`]: with `sections` = 0 the moment
+/// and the shear at ξ = `section` and both reactions; with `sections` = N ≥ 1 the moment at N
+/// sections ξ_k = k·L/(N + 1), k = 1..N (an envelope along the span).
+pub fn beam_effects(span: f64, section: f64, sections: usize) -> Vec<BeamEffect> {
+    if sections == 0 {
+        vec![
+            BeamEffect::Moment(section),
+            BeamEffect::Shear(section),
+            BeamEffect::LeftReaction,
+            BeamEffect::RightReaction,
+        ]
+    } else {
+        (1..=sections)
+            .map(|k| BeamEffect::Moment(k as f64 * span / (sections + 1) as f64))
+            .collect()
+    }
+}
+
+impl BeamEffect {
+    /// The name in the reports: M_out, V_out, R_left, R_right, or M_x<ξ> on an envelope.
+    pub fn name(&self, envelope: bool) -> String {
+        match self {
+            BeamEffect::Moment(s) if envelope => format!("M_x{}", (s * 1e3).round() / 1e3),
+            BeamEffect::Moment(_) => "M_out".into(),
+            BeamEffect::Shear(_) => "V_out".into(),
+            BeamEffect::LeftReaction => "R_left".into(),
+            BeamEffect::RightReaction => "R_right".into(),
+        }
+    }
+
+    pub fn kind(&self) -> super::modes::Kind {
+        use super::modes::Kind;
+        match self {
+            BeamEffect::Moment(_) => Kind::Moment,
+            BeamEffect::Shear(_) => Kind::Shear,
+            _ => Kind::Reaction,
+        }
+    }
+
+    pub fn unit(&self) -> &'static str {
+        match self {
+            BeamEffect::Moment(_) => "N.m",
+            _ => "N",
+        }
+    }
+
+    /// The section's ξ (the reactions': their support's).
+    pub fn at(&self, span: f64) -> f64 {
+        match *self {
+            BeamEffect::Moment(s) | BeamEffect::Shear(s) => s,
+            BeamEffect::LeftReaction => 0.0,
+            BeamEffect::RightReaction => span,
+        }
+    }
+
+    /// The closed-form static influence: the effect of 1 N pressing down at road coordinate
+    /// x (0 off the span). A load at a from the left support, b = L − a: R_left = b/L,
+    /// R_right = a/L; at section s, M = a·(L − s)/L for a ≤ s and s·b/L beyond, V = −a/L for
+    /// a < s and b/L from s on (a load on the section counts as right of it).
+    pub fn influence(&self, beam: &Beam, x: f64) -> f64 {
+        let (l, a) = (beam.span, x - beam.x0);
+        if !(0.0..=l).contains(&a) {
+            return 0.0;
+        }
+        let b = l - a;
+        match *self {
+            BeamEffect::Moment(s) if a <= s => a * (l - s) / l,
+            BeamEffect::Moment(s) => s * b / l,
+            BeamEffect::Shear(s) if a < s => -a / l,
+            BeamEffect::Shear(_) => b / l,
+            BeamEffect::LeftReaction => b / l,
+            BeamEffect::RightReaction => a / l,
+        }
+    }
+
+    /// The effect with the beam displaced by mode j's sine (q_j = 1 m downward at its
+    /// crest), k = jπ/L: M = EI·k²·sin(k·s), V = EI·k³·cos(k·s), R_left = V(0), R_right =
+    /// −V(L).
+    pub fn modal(&self, beam: &Beam, j: usize) -> f64 {
+        let k = j as f64 * PI / beam.span;
+        let (m, v) = (beam.ei * k * k, beam.ei * k * k * k);
+        match *self {
+            BeamEffect::Moment(s) if (0.0..=beam.span).contains(&s) => m * (k * s).sin(),
+            BeamEffect::Shear(s) if (0.0..=beam.span).contains(&s) => v * (k * s).cos(),
+            BeamEffect::Moment(_) | BeamEffect::Shear(_) => 0.0,
+            BeamEffect::LeftReaction => v,
+            BeamEffect::RightReaction => -v * (j as f64 * PI).cos(),
+        }
+    }
+}
+
 /// One exact step of a modal oscillator q̈ + 2ζωq̇ + ω²q = force (held over h): underdamped,
 /// critically damped or overdamped.
 pub fn step_mode(w: f64, z: f64, q: &mut f64, qd: &mut f64, force: f64, h: f64) {

@@ -7,7 +7,17 @@
 //! displacement under each load `w1..w{4N}` (m, **upward**, ready for the truck's z) out, with
 //! direct feedthrough from the positions; `w_mid` (m, downward) and `M_mid` (N·m, sagging,
 //! mode-acceleration method). Truck k's axle group i is load 4(k−1)+i; unused loads stay at
-//! zero force (and far off the span). The names of the first four loads and of the parameters
+//! zero force (and far off the span).
+//!
+//! Load effects `effect1..effect8` (the design's "Load effects and wheel lines in a modes
+//! file"), by the mode-acceleration method, exact in statics whatever the number of modes:
+//! E = Σ_i IL(x_i)·F_i + Σ_j e_j·(q_j − q_j,qs), q_j,qs = Q_j/ω_j² the quasi-static modal
+//! coordinate of the same loads. A modes file gives its effects (names, influence lines
+//! IL, each mode's value e_j); the beam's are, by `sections`, the moment and the shear at
+//! x_out and both reactions, or the moment at N sections, with closed-form influence lines
+//! ([`beam::BeamEffect`]). On a file with two wheel lines each line carries half of each
+//! load, and w1..w32 are the mean of the lines' displacements (the half vehicle has no
+//! roll). The names of the first four loads and of the parameters
 //! are those of the pythonfmu bridge in the tests, so either bridge plugs into the same master.
 
 pub mod beam;
@@ -18,8 +28,9 @@ use crate::fmi::model::{Env, EventInfo, Fault, Model, ModelInfo, ModelResult};
 use std::sync::Arc;
 
 use beam::Beam;
+use beam::BeamEffect;
 use modes::ModalBridge;
-use variables::{Slot, MAX_MODES, N_LOADS};
+use variables::{Slot, MAX_EFFECTS, MAX_MODES, N_LOADS};
 
 pub use variables::N_TRUCKS;
 
@@ -42,6 +53,8 @@ pub struct BridgeFmu {
     by_modes: Option<Arc<ModalBridge>>,
     /// Where `w_out` is read: distance along the path from its start, m (negative: the middle).
     x_out: f64,
+    /// The beam's effects: 0, M and V at x_out and the reactions; N, the moment at N sections.
+    sections: usize,
     loads: [f64; N_LOADS],
     positions: [f64; N_LOADS],
     /// Modal coordinates and their rates; modes above `n_modes()` stay at zero. The beam's are
@@ -159,10 +172,71 @@ impl BridgeFmu {
         }
     }
 
+    /// The beam's effect k (0-based), if it has one.
+    fn beam_effect(&self, k: usize) -> Option<BeamEffect> {
+        // ξ from x_out itself: through the road coordinate it could round off the section
+        // by an ulp, and a load on the section would then fall on the shear's other side
+        let section = section_position(0.0, self.beam.span, self.x_out);
+        beam::beam_effects(self.beam.span, section, self.sections)
+            .get(k)
+            .copied()
+    }
+
+    /// Load effect k by the mode-acceleration method: the exact static value of the current
+    /// loads plus each mode's effect times its dynamic part (its coordinate less the
+    /// quasi-static one of the same loads).
+    fn effect(&self, k: usize, forces: &mut Option<[f64; MAX_MODES]>) -> f64 {
+        let n = self.n_modes();
+        let on = |k: usize| -> bool {
+            match &self.by_modes {
+                Some(m) => k < m.effects.len(),
+                None => self.beam_effect(k).is_some(),
+            }
+        };
+        if !on(k) {
+            return 0.0;
+        }
+        let f = *forces.get_or_insert_with(|| self.modal_forces());
+        let dynamic_part = |j: usize| self.q[j] - f[j] / self.mode(j).0.powi(2);
+        match &self.by_modes {
+            Some(m) => {
+                let loads = self.loads.iter().zip(&self.positions);
+                let stat: f64 = loads
+                    .filter(|(fi, _)| **fi != 0.0)
+                    .filter_map(|(fi, &x)| {
+                        m.locate(self.path_position(x))
+                            .map(|p| fi * m.influence_at(k, &p))
+                    })
+                    .sum();
+                stat + (0..n)
+                    .map(|j| m.modes[j].effects[k] * dynamic_part(j))
+                    .sum::<f64>()
+            }
+            None => {
+                let e = self.beam_effect(k).expect("checked");
+                let stat: f64 = self
+                    .loads
+                    .iter()
+                    .zip(&self.positions)
+                    .map(|(fi, &x)| fi * e.influence(&self.beam, x))
+                    .sum();
+                stat + (0..n)
+                    .map(|j| e.modal(&self.beam, j + 1) * dynamic_part(j))
+                    .sum::<f64>()
+            }
+        }
+    }
+
     /// Reads `modes_file` (relative: in the FMU's resources), or drops it when empty.
     fn load_modes(&mut self, env: &Env) -> ModelResult {
         if self.modes_file.trim().is_empty() {
             self.by_modes = None;
+            if self.x_out > self.beam.span {
+                return Err(Fault::refuse(format!(
+                    "x_out = {} refused: beyond the beam's span L = {} m",
+                    self.x_out, self.beam.span
+                )));
+            }
             return Ok(());
         }
         let path =
@@ -219,6 +293,8 @@ impl BridgeFmu {
             Slot::Qd(k) => self.qd[k],
             Slot::Der(k) => self.derivative(k, forces),
             Slot::Modes => self.n_modes() as f64,
+            Slot::Sections => self.sections as f64,
+            Slot::Effect(k) => self.effect(k, forces),
             Slot::ModesFile => 0.0,
         }
     }
@@ -259,6 +335,7 @@ impl Model for BridgeFmu {
             modes_file: String::new(),
             by_modes: None,
             x_out: -1.0,
+            sections: 0,
             loads: [0.0; N_LOADS],
             positions: [OFF_SPAN; N_LOADS],
             q: [0.0; MAX_MODES],
@@ -337,8 +414,14 @@ impl Model for BridgeFmu {
         Ok(())
     }
 
-    fn get_integer(&mut self, _env: &Env, _vrs: &[u32], out: &mut [i32]) -> ModelResult {
-        out.fill(self.n_modes() as i32);
+    fn get_integer(&mut self, _env: &Env, vrs: &[u32], out: &mut [i32]) -> ModelResult {
+        let slots = variables::slots();
+        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
+            *o = match slots[vr as usize] {
+                Slot::Sections => self.sections as i32,
+                _ => self.n_modes() as i32,
+            };
+        }
         Ok(())
     }
 
@@ -355,17 +438,27 @@ impl Model for BridgeFmu {
     }
 
     fn set_integer(&mut self, _env: &Env, vrs: &[u32], values: &[i32]) -> ModelResult {
-        if let Some(&bad) = values
-            .iter()
-            .take(vrs.len())
-            .find(|v| !(1..=MAX_MODES as i32).contains(v))
-        {
-            return Err(Fault::refuse(format!(
-                "n_modes = {bad} refused: must be 1 to {MAX_MODES}"
-            )));
+        let slots = variables::slots();
+        for (&vr, &v) in vrs.iter().zip(values) {
+            match slots[vr as usize] {
+                Slot::Sections if !(0..=MAX_EFFECTS as i32).contains(&v) => {
+                    return Err(Fault::refuse(format!(
+                        "sections = {v} refused: must be 0 (M, V at x_out and the reactions) to {MAX_EFFECTS}"
+                    )))
+                }
+                Slot::Modes if !(1..=MAX_MODES as i32).contains(&v) => {
+                    return Err(Fault::refuse(format!(
+                        "n_modes = {v} refused: must be 1 to {MAX_MODES}"
+                    )))
+                }
+                _ => {}
+            }
         }
-        if let Some(&v) = values.iter().take(vrs.len()).next_back() {
-            self.beam.modes = v as usize;
+        for (&vr, &v) in vrs.iter().zip(values) {
+            match slots[vr as usize] {
+                Slot::Sections => self.sections = v as usize,
+                _ => self.beam.modes = v as usize,
+            }
         }
         Ok(())
     }
@@ -427,7 +520,7 @@ impl Model for BridgeFmu {
     }
 
     /// Span, EI, μ, ζ, x0 (f64), modes (u32), then loads, positions, q, q̇ (f64 each), x_out
-    /// (f64), then modes_file and the modes file's JSON (each a u32 length and UTF-8 bytes; the
+    /// (f64), sections (u32), then modes_file and the modes file's JSON (each a u32 length and UTF-8 bytes; the
     /// JSON empty for the beam), so that a state restores without the file.
     fn encode(s: &BridgeFmu, out: &mut Vec<u8>) {
         let b = &s.beam;
@@ -439,6 +532,7 @@ impl Model for BridgeFmu {
             out.extend_from_slice(&v.to_le_bytes());
         }
         out.extend_from_slice(&s.x_out.to_le_bytes());
+        out.extend_from_slice(&(s.sections as u32).to_le_bytes());
         for text in [
             s.modes_file.as_str(),
             s.by_modes.as_ref().map_or("", |m| m.text.as_str()),
@@ -450,15 +544,20 @@ impl Model for BridgeFmu {
 
     fn decode(bytes: &[u8]) -> Result<BridgeFmu, String> {
         let fixed = 5 * 8 + 4 + 8 * (2 * N_LOADS + 2 * MAX_MODES);
-        if bytes.len() < fixed + 8 + 8 {
+        if bytes.len() < fixed + 12 + 8 {
             return Err(format!(
                 "the bridge's part has {} bytes, at least {} expected",
                 bytes.len(),
-                fixed + 16
+                fixed + 20
             ));
         }
         let x_out = f64::from_le_bytes(bytes[fixed..fixed + 8].try_into().expect("8 bytes"));
-        let mut at = fixed + 8;
+        let sections =
+            u32::from_le_bytes(bytes[fixed + 8..fixed + 12].try_into().expect("4 bytes")) as usize;
+        if sections > MAX_EFFECTS {
+            return Err(format!("invalid sections {sections}"));
+        }
+        let mut at = fixed + 12;
         let mut text = || -> Result<String, String> {
             let n = bytes
                 .get(at..at + 4)
@@ -515,6 +614,7 @@ impl Model for BridgeFmu {
             modes_file,
             by_modes,
             x_out,
+            sections,
             loads: std::array::from_fn(g),
             positions: std::array::from_fn(|i| g(N_LOADS + i)),
             q: std::array::from_fn(|i| g(2 * N_LOADS + i)),

@@ -42,7 +42,10 @@ fn checked_in_model_description_is_current() {
         std::fs::read_to_string(path3).unwrap_or_default() == super::model_description_xml3(),
         "modelDescription/fmi3/Bridge.xml is out of date: run `cargo xtask md`"
     );
-    assert_eq!(table().len(), 3 * N_LOADS + 2 + 7 + 3 + 4 * MAX_MODES);
+    assert_eq!(
+        table().len(),
+        3 * N_LOADS + 2 + 7 + 3 + 4 * MAX_MODES + MAX_EFFECTS + 1
+    );
 }
 
 /// A load parked at midspan: the beam settles to the closed-form static deflection and
@@ -382,5 +385,258 @@ fn the_modal_static_sum_converges_to_the_beams_closed_form() {
         0.0,
         "loads off the path"
     );
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// The beam's effects by equilibrium of the part left of the section (written here, apart
+/// from the influence lines the FMU uses): R_left = Σ F·(L − a)/L, R_right = ΣF − R_left,
+/// M(s) = R_left·s − Σ_{a<s} F·(s − a), V(s) = R_left − Σ_{a<s} F (a load on the section
+/// counts as right of it).
+fn by_equilibrium(b: &Beam, s: f64, f: &[f64], x: &[f64]) -> [f64; 4] {
+    let on: Vec<(f64, f64)> = f
+        .iter()
+        .zip(x)
+        .map(|(&f, &x)| (f, x - b.x0))
+        .filter(|(_, a)| (0.0..=b.span).contains(a))
+        .collect();
+    let rl: f64 = on.iter().map(|(f, a)| f * (b.span - a) / b.span).sum();
+    let total: f64 = on.iter().map(|(f, _)| f).sum();
+    let left = on.iter().filter(|(_, a)| *a < s);
+    let m = rl * s - left.clone().map(|(f, a)| f * (s - a)).sum::<f64>();
+    let v = rl - left.map(|(f, _)| f).sum::<f64>();
+    [m, v, rl, total - rl]
+}
+
+/// The truck's four axle groups crawling over the beam (0.25 m per 1 s step, the beam
+/// critically damped, so that each step ends settled: the static limit): moment and shear
+/// at x_out and both reactions equal equilibrium's to 1e-12 of their peak (measured 4e-16:
+/// rounding; a step leaves e^(−ω₁h) = e^(−64) of the change unsettled), the reactions sum to
+/// the loads on the span; with `sections` = 3 the moments at the quarter points. The
+/// mode-displacement sum of the same 10 modes (Σ e_j·q_j, from the FMU's q_j) misses the
+/// moment by 3.2 % and the shear and the reactions by 60 % (measured) — what the
+/// mode-acceleration method is for.
+#[test]
+fn beam_effects_at_crawl_speed_equal_statics() {
+    let b = DEFAULT_BEAM;
+    let f = [6.0e4, 1.3e5, 1.2e5, 1.1e5];
+    let behind = [0.0, 3.8, 9.5, 13.0];
+    for sections in [0, 3] {
+        let mut i = Inst::instantiate(crate::fmi::fmi2::instantiation(
+            Some("c"),
+            Interface::CoSimulation,
+            Some(&info().guid),
+            None,
+            Logger::silent(),
+            false,
+        ))
+        .unwrap();
+        assert_eq!(
+            i.set_real(&[vr("zeta"), vr("x_out")], &[1.0, 3.7]),
+            Status::Ok
+        );
+        assert_eq!(i.set_integer(&[vr("sections")], &[sections]), Status::Ok);
+        assert_eq!(i.enter_initialization_mode(), Status::Ok);
+        assert_eq!(i.exit_initialization_mode(), Status::Ok);
+        let loads: Vec<u32> = (1..=4).map(|k| vr(&format!("F{k}"))).collect();
+        let xs: Vec<u32> = (1..=4).map(|k| vr(&format!("x{k}"))).collect();
+        let effects: Vec<u32> = (1..=4).map(|k| vr(&format!("effect{k}"))).collect();
+        let qs: Vec<u32> = (1..=b.modes).map(|k| vr(&format!("q{k}"))).collect();
+        assert_eq!(i.set_real(&loads, &f), Status::Ok);
+        let (mut worst, mut peak) = ([0.0f64; 4], [0.0f64; 4]);
+        let mut modal_sum_worst = [0.0f64; 4];
+        let mut sum_worst = 0.0f64;
+        for k in 0..130 {
+            let front = b.x0 - 1.0 + 0.25 * k as f64;
+            let x = behind.map(|d| front - d);
+            assert_eq!(i.set_real(&xs, &x), Status::Ok);
+            assert_eq!(i.do_step(k as f64, 1.0), Status::Ok);
+            let (mut e, mut q) = ([0.0; 4], vec![0.0; b.modes]);
+            assert_eq!(i.get_real(&effects, &mut e), Status::Ok);
+            assert_eq!(i.get_real(&qs, &mut q), Status::Ok);
+            let expected = if sections == 0 {
+                by_equilibrium(&b, 3.7, &f, &x)
+            } else {
+                [2.5, 5.0, 7.5, -1.0].map(|s| {
+                    if s < 0.0 {
+                        0.0
+                    } else {
+                        by_equilibrium(&b, s, &f, &x)[0]
+                    }
+                })
+            };
+            for c in 0..4 {
+                worst[c] = worst[c].max((e[c] - expected[c]).abs());
+                peak[c] = peak[c].max(expected[c].abs());
+            }
+            if sections == 0 {
+                let on: f64 = f
+                    .iter()
+                    .zip(&x)
+                    .filter(|(_, x)| (b.x0..=b.x0 + b.span).contains(*x))
+                    .map(|(f, _)| f)
+                    .sum();
+                sum_worst = sum_worst.max((e[2] + e[3] - on).abs());
+                for (c, eff) in beam::beam_effects(b.span, 3.7, 0).iter().enumerate() {
+                    let plain: f64 = (0..b.modes).map(|j| eff.modal(&b, j + 1) * q[j]).sum();
+                    modal_sum_worst[c] = modal_sum_worst[c].max((plain - expected[c]).abs());
+                }
+            }
+        }
+        for c in 0..4 {
+            eprintln!(
+                "sections {sections}, effect{}: {:.1e} of its peak {:.4e}{}",
+                c + 1,
+                worst[c] / peak[c].max(1e-300),
+                peak[c],
+                if sections == 0 {
+                    format!(
+                        "; the mode-displacement sum {:.1e}",
+                        modal_sum_worst[c] / peak[c]
+                    )
+                } else {
+                    String::new()
+                }
+            );
+            assert!(
+                worst[c] <= 1e-12 * peak[c],
+                "effect{}: {:e}",
+                c + 1,
+                worst[c]
+            );
+        }
+        if sections == 0 {
+            assert!(peak.iter().all(|p| *p > 1e4), "{peak:?}");
+            assert!(sum_worst <= 1e-12 * f.iter().sum::<f64>(), "{sum_worst}");
+            assert!(modal_sum_worst[0] > 1e-2 * peak[0], "{modal_sum_worst:?}");
+            for c in 1..4 {
+                assert!(modal_sum_worst[c] > 0.3 * peak[c], "{modal_sum_worst:?}");
+            }
+        } else {
+            assert_eq!(
+                (worst[3], peak[3]),
+                (0.0, 0.0),
+                "effect4 unused with 3 sections"
+            );
+        }
+    }
+}
+
+/// A modes file of the beam's own modes with its four effects (influence lines and modal
+/// values from the closed forms, on a 1 cm grid, the section on a node) gives the beam's
+/// effects over a 20 m/s crossing of two loads: within 1e-13 of each effect's peak (measured
+/// 2.3e-15, rounding: the moment's influence line is linear between nodes, and the spline of
+/// a sine on a 1 cm grid is within 2e-9 of it for the tenth mode; the shear away from its section's jump, which the file's linear interpolation
+/// spreads over the 1 cm beside it). Two wheel lines (the file's lines at 1.5 and 0.5 times
+/// the shape, and the influence lines likewise) give the same as one: the mean is what the
+/// half vehicle meets.
+#[test]
+fn effects_from_a_modes_file_equal_the_beams() {
+    let b = DEFAULT_BEAM;
+    let dir = std::env::temp_dir().join(format!("tt-effects-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let section = 3.3;
+    let effects = beam::beam_effects(b.span, section, 0);
+    let n = 1000;
+    let x: Vec<f64> = (0..=n).map(|i| i as f64 * b.span / n as f64).collect();
+    let amp = (2.0 / (b.mu * b.span)).sqrt();
+    let write = |name: &str, two_lines: bool| -> String {
+        let rows = |v: Vec<f64>| -> String {
+            if two_lines {
+                let (a, c): (Vec<f64>, Vec<f64>) = v.iter().map(|y| (1.5 * y, 0.5 * y)).unzip();
+                format!("[{a:?}, {c:?}]")
+            } else {
+                format!("{v:?}")
+            }
+        };
+        let modes: Vec<String> = (1..=b.modes)
+            .map(|j| {
+                let shape: Vec<f64> = x
+                    .iter()
+                    .map(|x| amp * (j as f64 * std::f64::consts::PI * x / b.span).sin())
+                    .collect();
+                // upward shape amp·sin: the beam's downward coordinate is −amp per unit η
+                let values: Vec<f64> = effects.iter().map(|e| -amp * e.modal(&b, j)).collect();
+                format!(
+                    "{{\"f_hz\": {:?}, \"zeta\": {:?}, \"shape\": {}, \"effects\": {values:?}}}",
+                    b.omega(j) / (2.0 * std::f64::consts::PI),
+                    b.zeta,
+                    rows(shape)
+                )
+            })
+            .collect();
+        let eff: Vec<String> = effects
+            .iter()
+            .map(|e| {
+                let il: Vec<f64> = x.iter().map(|p| e.influence(&b, b.x0 + p)).collect();
+                format!(
+                    "{{\"name\": \"{}\", \"kind\": \"{}\", \"unit\": \"{}\", \"influence\": {}}}",
+                    e.name(false),
+                    e.kind().name(),
+                    e.unit(),
+                    rows(il)
+                )
+            })
+            .collect();
+        let lines = if two_lines {
+            "\"lines\": [{\"name\": \"left\", \"y_m\": 1.0}, {\"name\": \"right\", \"y_m\": -1.0}], "
+        } else {
+            ""
+        };
+        let path = dir.join(name);
+        std::fs::write(
+            &path,
+            format!(
+                "{{\"x_m\": {x:?}, {lines}\"modes\": [{}], \"effects\": [{}]}}",
+                modes.join(","),
+                eff.join(",")
+            ),
+        )
+        .unwrap();
+        path.to_str().unwrap().to_string()
+    };
+    let (one, two) = (write("one.json", false), write("two.json", true));
+    let (mut m1, st) = with_modes(&one, section);
+    assert_eq!(st, Status::Ok);
+    let (mut m2, st) = with_modes(&two, section);
+    assert_eq!(st, Status::Ok);
+    let (mut beam_fmu, st) = with_modes("", section);
+    assert_eq!(st, Status::Ok);
+    let outs: Vec<u32> = (1..=4).map(|k| vr(&format!("effect{k}"))).collect();
+    let (mut worst, mut peak, mut lines_worst) = ([0.0f64; 4], [0.0f64; 4], 0.0f64);
+    let (v, h) = (20.0, 1e-3);
+    for k in 0..1200 {
+        let t = k as f64 * h;
+        let x = [b.x0 - 2.0 + v * t, b.x0 - 6.0 + v * t];
+        for inst in [&mut m1, &mut m2, &mut beam_fmu] {
+            let ins = [vr("F1"), vr("F2"), vr("x1"), vr("x2")];
+            assert_eq!(inst.set_real(&ins, &[1.2e5, 8e4, x[0], x[1]]), Status::Ok);
+            assert_eq!(inst.do_step(t, h), Status::Ok);
+        }
+        let (mut a, mut a2, mut c) = ([0.0; 4], [0.0; 4], [0.0; 4]);
+        assert_eq!(m1.get_real(&outs, &mut a), Status::Ok);
+        assert_eq!(m2.get_real(&outs, &mut a2), Status::Ok);
+        assert_eq!(beam_fmu.get_real(&outs, &mut c), Status::Ok);
+        let near_the_jump = x.iter().any(|p| (p - b.x0 - section).abs() < 0.011);
+        for i in 0..4 {
+            if !(i == 1 && near_the_jump) {
+                worst[i] = worst[i].max((a[i] - c[i]).abs());
+            }
+            peak[i] = peak[i].max(c[i].abs());
+            lines_worst = lines_worst.max((a2[i] - a[i]).abs() / peak[i].max(1.0));
+        }
+    }
+    for i in 0..4 {
+        eprintln!(
+            "effect{} from the file vs the beam: {:.1e} of the peak {:.4e}",
+            i + 1,
+            worst[i] / peak[i],
+            peak[i]
+        );
+        assert!(
+            peak[i] > 1e4 && worst[i] <= 1e-13 * peak[i],
+            "{i}: {worst:?} {peak:?}"
+        );
+    }
+    assert!(lines_worst < 1e-12, "two lines vs one: {lines_worst:e}");
     std::fs::remove_dir_all(&dir).ok();
 }

@@ -16,6 +16,8 @@ pub const N_LOADS: usize = 4 * N_TRUCKS;
 /// Modes the bridge can use (n_modes, or the modes of a modes file, ≤ this); the Model
 /// Exchange state has 2·MAX_MODES entries (those above the bridge's modes stay zero).
 pub const MAX_MODES: usize = super::modes::MAX_FILE_MODES;
+/// Load effects (outputs effect1..effect8).
+pub const MAX_EFFECTS: usize = super::modes::MAX_EFFECTS;
 
 pub const MODEL_IDENTIFIER: &str = "Bridge";
 
@@ -43,6 +45,10 @@ pub enum Slot {
     Qd(usize),
     /// Derivative of state k of [q; q̇].
     Der(usize),
+    /// Load effect k (0-based): effect1..effect8.
+    Effect(usize),
+    /// sections: the beam's effects (0: M, V at x_out and the reactions; N: M at N sections).
+    Sections,
 }
 
 const UNITS: &[UnitDef] = &[
@@ -216,7 +222,7 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
         Slot::F1,
     );
     t.string("modes_file", (Parameter, Fixed, Initial::Exact), Some(""),
-        "The bridge given by its modes instead of the beam: a JSON file of positions x_m along the wheel path and per mode f_hz, zeta and a mass-normalised vertical shape (upward) there (see the documentation); an absolute path or a name in the FMU's resources; x0 is the road coordinate of x_m[0]. Empty: the beam of L, EI, mu, zeta, n_modes",
+        "The bridge given by its modes instead of the beam: a JSON file of positions x_m along the wheel path and per mode f_hz, zeta and a mass-normalised vertical shape (upward) there, optionally two wheel lines (lines) and up to 8 load effects (effects: name, kind, unit, influence line; per mode its value) (see the documentation); an absolute path or a name in the FMU's resources; x0 is the road coordinate of x_m[0]. Empty: the beam of L, EI, mu, zeta, n_modes",
         Slot::ModesFile);
     t.real("x_out", (Parameter, Fixed, Initial::Exact), Some(-1.0), "m",
         "Where w_out is read: distance along the bridge from its start (the beam's left support, a modes file's x_m[0]), m; negative: the middle", Slot::XOut);
@@ -275,6 +281,35 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
         )
         .derivative_of = Some(svr);
     }
+    // Appended, so that the value references of the variables before them stay.
+    for k in 0..MAX_EFFECTS {
+        t.real(
+            format!("effect{}", k + 1),
+            (Output, Continuous, Initial::Calculated),
+            None,
+            // no declared unit: the effect's own (a file's `unit`; the beam's N·m or N)
+            "",
+            format!(
+                "Load effect {} by the mode-acceleration method (exact in statics: Σ influence·F plus the modes' dynamic part): a modes file's effects[{k}] in its unit and sign convention (0 if it has fewer); the beam's {}; see the documentation",
+                k + 1,
+                match k {
+                    0 => "M_out: bending moment at x_out, N·m, sagging positive (sections = N: the moment at the first of N sections)",
+                    1 => "V_out: shear force at x_out, N, V = dM/dx (sections = N: the moment at the second section)",
+                    2 => "R_left: left support reaction, N, upward (sections = N: the moment at the third section)",
+                    3 => "R_right: right support reaction, N, upward (sections = N: the moment at the fourth section)",
+                    _ => "0 (sections = N: the moment at a further section, N·m)",
+                }
+            ),
+            Slot::Effect(k),
+        );
+    }
+    t.integer(
+        "sections",
+        (Parameter, Fixed, Initial::Exact),
+        Some(0),
+        format!("The beam's effects: 0, M_out and V_out at x_out, R_left and R_right (effect1..effect4); 1 to {MAX_EFFECTS}, the sagging moment at that many sections k·L/(N+1) of the span (effect1..effectN, an envelope). A modes file gives its own effects"),
+        Slot::Sections,
+    );
     let (mut v, slots) = t.finish();
     for x in v.iter_mut() {
         match x.name.as_str() {
@@ -286,6 +321,10 @@ fn build() -> (Vec<Variable>, Vec<Slot>) {
             "n_modes" => {
                 x.min = Some(1.0);
                 x.max = Some(MAX_MODES as f64);
+            }
+            "sections" => {
+                x.min = Some(0.0);
+                x.max = Some(MAX_EFFECTS as f64);
             }
             _ => {}
         }
@@ -307,7 +346,7 @@ fn structure(v: &[Variable], slots: &[Slot]) -> (Vec<Unknown>, Vec<Unknown>, Vec
             let mut deps = Vec::new();
             match s {
                 Slot::Deck(i) => deps.push((vr(Slot::Position(i)), Dependent)),
-                Slot::MidMoment => deps.extend((0..N_LOADS).flat_map(|i| {
+                Slot::MidMoment | Slot::Effect(_) => deps.extend((0..N_LOADS).flat_map(|i| {
                     [
                         (vr(Slot::Load(i)), Dependent),
                         (vr(Slot::Position(i)), Dependent),
@@ -362,11 +401,11 @@ fn tables() -> &'static ModelTables<Slot> {
         let info = ModelInfo::new(
             (
                 MODEL_IDENTIFIER,
-                "Simply supported Euler-Bernoulli beam by modal superposition under up to 32 moving loads (8 trucks), for coupling with TimberTruck",
+                "Simply supported Euler-Bernoulli beam, or a bridge given by the modes and load effects of its finite-element model, by modal superposition under up to 32 moving loads (8 trucks), for coupling with TimberTruck",
                 env!("CARGO_PKG_VERSION"),
             ),
-            // state format 2: x_out, modes_file and its JSON text added.
-            (*b"TTBRIDGE", 2),
+            // state format 2: x_out, modes_file and its JSON text added; 3: sections.
+            (*b"TTBRIDGE", 3),
             (v, UNITS),
             0,
             (outputs, derivatives, initial),

@@ -153,7 +153,10 @@ fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
             if let Some(d) = &derivative {
                 r.push(("derivative", d.as_str()));
             }
-            r.push(("unit", v.unit));
+            // (no unit: a quantity whose unit depends on the configuration)
+            if !v.unit.is_empty() {
+                r.push(("unit", v.unit));
+            }
             if let Some(d) = v.display_unit {
                 r.push(("displayUnit", d));
             }

@@ -190,7 +190,7 @@ fn float_types(info: &ModelInfo) -> Vec<FloatType> {
     for t in info
         .variables
         .iter()
-        .filter(|v| v.ty == VarType::Real)
+        .filter(|v| v.ty == VarType::Real && !v.unit.is_empty())
         .map(FloatType::of)
         .chain(std::iter::once(time))
     {
@@ -220,8 +220,12 @@ fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
             let start = v.start.as_ref().and_then(Start::number).map(num);
             let (min, max) = (v.min.map(num), v.max.map(num));
             let derivative = v.derivative_of.map(|s| s.to_string());
+            // A variable without a unit (a quantity whose unit depends on the model's
+            // configuration, e.g. a bridge's load effects) has no declared type.
             let declared = FloatType::of(v).name;
-            attrs.push(("declaredType", declared.as_str()));
+            if !v.unit.is_empty() {
+                attrs.push(("declaredType", declared.as_str()));
+            }
             for (name, value) in [
                 ("min", &min),
                 ("max", &max),
