@@ -66,6 +66,16 @@ def parse(argv):
         help="m, the L of Trafikverket's eq. 1 in the report's comparison (default: the span; for a bridge by "
         "modes its path length, which is no determinant length of a continuous bridge: give yours)",
     )
+    a.add_argument(
+        "--envelope",
+        type=int,
+        nargs="?",
+        const=7,
+        metavar="N",
+        help="the envelope of the bending moment along the span: on the beam the moment at N sections k·L/(N+1) "
+        "(1 to 8, default 7) instead of its M, V and reactions; on a bridge by modes the file's moment effects "
+        "that give at_m (N is not used); writes envelope.csv and envelope.png",
+    )
     a.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="parallel processes (default: the CPU count)")
     a.add_argument("--trucks", type=int, default=1, help="trucks in a convoy, all at one speed (default 1; up to 8)")
     a.add_argument(
@@ -133,6 +143,8 @@ def parse(argv):
         fail(f"--modes: {o.modes} must be at least 1")
     if o.jobs < 1:
         fail(f"--jobs: {o.jobs} must be at least 1")
+    if o.envelope is not None and not 1 <= o.envelope <= vbi.MAX_EFFECTS:
+        fail(f"--envelope {o.envelope}: 1 to {vbi.MAX_EFFECTS} sections (Bridge.fmu's effect1..effect{vbi.MAX_EFFECTS})")
     if o.determinant_length is not None and not (o.determinant_length > 0 and math.isfinite(o.determinant_length)):
         fail(f"--determinant-length: {o.determinant_length} must be > 0 m")
     if not 1 <= o.trucks <= 8:
@@ -146,7 +158,10 @@ def parse(argv):
         if not (math.isfinite(hw) and hw >= min_headway):
             fail(f"--headways: {h} m is shorter than a truck ({min_headway:.3f} m, front axle to front axle)")
         headways.append(hw)
-    o.bridge_has_n_modes = "n_modes" in {v.name for v in read_model_description(o.bridge_fmu).modelVariables}
+    names = {v.name for v in read_model_description(o.bridge_fmu).modelVariables}
+    o.bridge_has_n_modes = "n_modes" in names
+    if o.envelope is not None and not o.bridge_modes and "sections" not in names:
+        fail(f"--envelope on a beam needs a bridge FMU with the parameter sections (ours: Bridge.fmu); {o.bridge_fmu} has not")
     o.headways = headways if o.trucks > 1 else [0.0]
     o.loads, o.speeds, o.decks = loads, speeds, decks
     o.tyres = {"off": [False], "on": [True], "both": [False, True]}[o.liftoff]
@@ -181,6 +196,9 @@ def summarize(r, stats, h):
         "max_dynamic_mm": 1e3 * float(np.max(dyn)),
         "max_static_mm": 1e3 * float(np.max(stat)),
         "daf": vbi.daf(r),
+        # per load effect: (dynamic extreme, static extreme, DAF), and the histories' extremes
+        "effects": vbi.effect_figures(r),
+        "effect_range": {n: (float(np.max(d)), float(np.max(st)), float(np.min(d)), float(np.min(st))) for n, (d, st) in r.effects.items()},
         "max_force_on_span_kN": [1e-3 * s["F_max"] if s else 0.0 for s in on],
         "time_off_deck_ms": [1e3 * s["t_off"] if s else 0.0 for s in on],
         "iterations": max(r.iterations, default=1),
@@ -270,8 +288,10 @@ def run(o):
     out.mkdir(parents=True, exist_ok=True)
     if o.bridge_modes:
         beam = vbi.Beam.from_modes(o.bridge_fmu, o.bridge_modes, section=o.section)
+        if o.envelope is not None and not beam.envelope_sections():
+            sys.exit(f"--envelope: {o.bridge_modes} has no moment effects with at_m (their sections along x_m)")
     else:
-        beam = vbi.Beam(L=o.span, EI=o.EI, mu=o.mu, zeta=o.zeta, modes=o.modes, section=o.section)
+        beam = vbi.Beam(L=o.span, EI=o.EI, mu=o.mu, zeta=o.zeta, modes=o.modes, section=o.section, sections=o.envelope or 0)
     if o.platoon:
         return platoon(o, out, beam if o.bridge_modes else None)
     cases = [(ln, lf, v, d, lo, hw) for d in o.decks for ln, lf in o.loads for v in o.speeds for lo in o.tyres for hw in o.headways]
@@ -279,7 +299,8 @@ def run(o):
     rows = native(o, beam, cases, out)
     print(f"\n{len(cases)} coupled runs in {time.time() - t0:.2f} s (native master)", file=sys.stderr)
     write_csv(out / "daf.csv", rows, beam)
-    write_report(out / "daf.md", rows, beam, o)
+    envelope = write_envelope(out / "envelope.csv", rows, beam) if o.envelope is not None else None
+    write_report(out / "daf.md", rows, beam, o, envelope)
     # the same system as an SSP archive, to open in OMSimulator, libcosim or fmpy
     # (a convoy: its first headway)
     if beam.modes_file:
@@ -290,6 +311,8 @@ def run(o):
         vbi.build_ssp(o.fmu, o.bridge_fmu, out / "TruckOnBridge.ssp", ssd)
     if not o.no_plots:
         plot(out, rows, o)
+        if envelope:
+            plot_envelope(out, envelope, beam)
     print(f"wrote {out / 'daf.md'}, {out / 'daf.csv'}" + ("" if beam.modes_file else f" and {out / 'TruckOnBridge.ssp'}"))
     return rows
 
@@ -449,9 +472,16 @@ def section_m(beam):
     return beam.path_start + (beam.L / 2 if beam.section is None else beam.section)
 
 
+def effect_names(rows):
+    """The load effects of the runs, in the bridge's order (none for a bridge without)."""
+    return list(rows[0].get("effects", {})) if rows else []
+
+
 def write_csv(path, rows, beam=None):
-    """daf.csv; the deflection columns (named midspan for the beam) are at section_m."""
+    """daf.csv; the deflection columns (named midspan for the beam) are at section_m; then per
+    load effect NAME its dynamic and static extremes and DAF (the design's definition)."""
     sec = section_m(beam) if beam is not None else float("nan")
+    names = effect_names(rows)
     with open(path, "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(
@@ -470,6 +500,7 @@ def write_csv(path, rows, beam=None):
                 *[f"max_F{i}_on_span_kN" for i in range(1, 5)],
                 *[f"off_deck_{i}_ms" for i in range(1, 5)],
                 "max_iterations",
+                *[f"{n}_{k}" for n in names for k in ("max_dynamic", "max_static", "daf")],
             ]
         )
         for r in rows:
@@ -489,8 +520,48 @@ def write_csv(path, rows, beam=None):
                     *[f"{x:.4f}" for x in r["max_force_on_span_kN"]],
                     *[f"{x:.1f}" for x in r["time_off_deck_ms"]],
                     r["iterations"],
+                    *[f"{v:.9g}" for n in names for v in r["effects"][n]],
                 ]
             )
+
+
+def write_envelope(path, rows, beam):
+    """envelope.csv: per section the extreme moments over every run, dynamic and static
+    (largest and smallest); returns its rows."""
+    env = []
+    for name, at in beam.envelope_sections():
+        hi_d, hi_s, lo_d, lo_s = (f(r["effect_range"][name][k] for r in rows) for k, f in enumerate((max, max, min, min)))
+        env.append(dict(name=name, section_m=beam.path_start + at, max_dynamic=hi_d, max_static=hi_s, min_dynamic=lo_d, min_static=lo_s))
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["effect", "section_m", "max_dynamic_N.m", "max_static_N.m", "min_dynamic_N.m", "min_static_N.m"])
+        for e in env:
+            w.writerow(
+                [e["name"], f"{e['section_m']:g}", *[f"{e[k]:.9g}" for k in ("max_dynamic", "max_static", "min_dynamic", "min_static")]]
+            )
+    return env
+
+
+def plot_envelope(out, env, beam):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    x = [e["section_m"] for e in env]
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax.plot(x, [1e-3 * e["max_dynamic"] for e in env], "-o", label="largest, dynamic")
+    ax.plot(x, [1e-3 * e["max_static"] for e in env], "--o", label="largest, static")
+    ax.plot(x, [1e-3 * e["min_dynamic"] for e in env], "-s", label="smallest, dynamic")
+    ax.plot(x, [1e-3 * e["min_static"] for e in env], "--s", label="smallest, static")
+    ax.set_xlabel("section, m" + (" along x_m" if beam.modes_file else " from the left support"))
+    ax.set_ylabel("bending moment, kN·m (sagging +)")
+    ax.set_title("moment envelope over every run")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out / "envelope.png", dpi=120)
+    plt.close(fig)
 
 
 def headline(rows, o, where="midspan"):
@@ -514,7 +585,68 @@ def headline(rows, o, where="midspan"):
     return lines
 
 
-def write_report(path, rows, beam, o):
+def effect_lines(rows, o, beam, envelope):
+    """daf.md's part on the load effects: the largest DAF of each, then per deck the DAF of
+    each effect by load, tyre and speed; the envelope."""
+    names = effect_names(rows)
+    if not names:
+        return []
+    kinds = beam.effect_kinds()
+    lines = [
+        "## Load effects",
+        "",
+        "DAF of an effect = its dynamic extreme over the crossing, taken in the direction of its static extreme, over that "
+        "static extreme (the static axle loads at the same positions through the effect's influence line); the dynamic "
+        "value by the mode-acceleration method, exact in statics.",
+        "",
+        "| effect | kind | largest DAF | at | static extreme | dynamic extreme |",
+        "|---|---|---|---|---|---|",
+    ]
+    for n in names:
+        ok = [r for r in rows if math.isfinite(r["effects"][n][2])]
+        kind, unit = kinds.get(n, ("other", ""))
+        if not ok:
+            lines.append(f"| {n} | {kind} | – | not reached by the loads | | |")
+            continue
+        r = max(ok, key=lambda x: x["effects"][n][2])
+        dyn, st, d = r["effects"][n]
+        lines.append(
+            f"| {n} | {kind} | **{d:.3f}** | {r['deck']} deck, {r['load']}, {r['speed']:g} m/s, {r['tyre']} tyre | {st:.4g} {unit} | {dyn:.4g} {unit} |"
+        )
+    lines.append("")
+    for d in o.decks:
+        lines += [f"### {d} deck: DAF of each effect", "", "| effect | load, tyre | " + " | ".join(f"{v:g} m/s" for v in o.speeds) + " |"]
+        lines.append("|---|---|" + "---|" * len(o.speeds))
+        for n in names:
+            for ln, _ in o.loads:
+                for tyre in sorted({r["tyre"] for r in rows}):
+                    cells = []
+                    for v in o.speeds:
+                        sel = [r for r in rows if r["deck"] == d and r["load"] == ln and r["speed"] == v and r["tyre"] == tyre]
+                        cells.append(" / ".join(f"{r['effects'][n][2]:.4f}" for r in sel))
+                    lines.append(f"| {n} | {ln}, {tyre} | " + " | ".join(cells) + " |")
+        lines.append("")
+    if envelope:
+        lines += [
+            "## Moment envelope",
+            "",
+            "The extreme bending moments (sagging positive) at each section over every run, dynamic and static, kN·m.",
+            "",
+            "| section | at, m | largest dynamic | largest static | smallest dynamic | smallest static |",
+            "|---|---|---|---|---|---|",
+        ]
+        for e in envelope:
+            vals = " | ".join(f"{1e-3 * e[k]:.1f}" for k in ("max_dynamic", "max_static", "min_dynamic", "min_static"))
+            lines.append(f"| {e['name']} | {e['section_m']:g} | {vals} |")
+        lines.append("")
+        if not o.no_plots:
+            lines += ["![moment envelope](envelope.png)", ""]
+    if not o.no_plots:
+        lines += [f"![DAF of {n} against speed](daf_effect_{n}.png)" for n in names] + [""]
+    return lines
+
+
+def write_report(path, rows, beam, o, envelope=None):
     length = o.determinant_length if o.determinant_length is not None else beam.L
     tv = dict(zip(o.speeds, vbi.trafikverket_daf(o.master, o.speeds, length)[:, 0]))
     for r in rows:
@@ -577,6 +709,7 @@ def write_report(path, rows, beam, o):
             "",
         ]
     lines += ['"off N ms": the most time any axle group spent without contact while on the span (lift-off tyre).', ""]
+    lines += effect_lines(rows, o, beam, envelope)
     path.write_text("\n".join(lines))
 
 
@@ -604,6 +737,26 @@ def plot(out, rows, o):
         ax.legend(fontsize=8)
         fig.tight_layout()
         fig.savefig(out / f"daf_{d}.png", dpi=120)
+        plt.close(fig)
+    for n in effect_names(rows):
+        fig, ax = plt.subplots(figsize=(6, 4))
+        tyre = "lift-off" if True in o.tyres else "linear"
+        for d in o.decks:
+            for ln, _ in o.loads:
+                pts = [
+                    (r["speed"], r["effects"][n][2])
+                    for r in rows
+                    if r["deck"] == d and r["load"] == ln and r["tyre"] == tyre and r["headway"] == o.headways[0]
+                ]
+                if pts:
+                    ax.plot(*zip(*pts), marker="o", label=f"{d}, {ln}")
+        ax.set_xlabel("speed, m/s")
+        ax.set_ylabel(f"DAF of {n}")
+        ax.set_title(f"{n} ({tyre} tyre)")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(out / f"daf_effect_{n}.png", dpi=120)
         plt.close(fig)
 
 

@@ -22,6 +22,21 @@ from dataclasses import dataclass, field
 import numpy as np
 
 SCHEMES = ("jacobi", "gauss-seidel", "iterated")
+# Bridge.fmu's effects of the beam (`sections` = 0), in the order of effect1..effect4: the
+# moment and the shear at x_out, the reactions (the master's history names them so).
+BEAM_EFFECTS = ("M_out", "V_out", "R_left", "R_right")
+MAX_EFFECTS = 8  # effect1..effect8
+
+
+def beam_section_names(L: float, n: int) -> list:
+    """Bridge.fmu's names of the beam's moments at n sections k·L/(n + 1) (`sections` = n)."""
+    return [f"M_x{_short(round(k * L / (n + 1), 3))}" for k in range(1, n + 1)]
+
+
+def _short(x: float) -> str:
+    # Rust's `{}` of an f64: the shortest text that reads back, without a trailing ".0"
+    t = repr(float(x))
+    return t[:-2] if t.endswith(".0") else t
 
 
 def axle_offsets(fmu_path) -> list:
@@ -50,6 +65,34 @@ class Beam:
     f1_hz: float | None = None
     section: float | None = None
     path_start: float = 0.0  # x_m[0] of a modes file (its coordinates along the path), m
+    # the beam's effects (Bridge.fmu's `sections`): 0, M and V at the section and the
+    # reactions; n, the moment at n sections (an envelope)
+    sections: int = 0
+    # a modes file's effects: [(name, kind, unit, at_m or None)]
+    file_effects: tuple = ()
+
+    def effect_names(self) -> list:
+        """The names of the effects Bridge.fmu gives for this bridge (effect1, effect2, …)."""
+        if self.modes_file:
+            return [e[0] for e in self.file_effects]
+        return beam_section_names(self.L, self.sections) if self.sections else list(BEAM_EFFECTS)
+
+    def effect_kinds(self) -> dict:
+        """name → (kind, unit)."""
+        if self.modes_file:
+            return {e[0]: (e[1], e[2]) for e in self.file_effects}
+        if self.sections:
+            return {n: ("moment", "N.m") for n in self.effect_names()}
+        return dict(zip(BEAM_EFFECTS, [("moment", "N.m"), ("shear", "N"), ("reaction", "N"), ("reaction", "N")]))
+
+    def envelope_sections(self) -> list:
+        """[(name, section m along the path)] of the moments along the span: the beam's
+        sections, or a modes file's moment effects that give `at_m`."""
+        if self.modes_file:
+            return [(e[0], e[3]) for e in self.file_effects if e[1] == "moment" and e[3] is not None]
+        if not self.sections:
+            return []
+        return list(zip(self.effect_names(), [k * self.L / (self.sections + 1) for k in range(1, self.sections + 1)]))
 
     @classmethod
     def from_fmu(cls, bridge_fmu, **overrides) -> "Beam":
@@ -73,6 +116,7 @@ class Beam:
         d = json.loads(open(modes_file).read())
         x = d["x_m"]
         at = None if section is None else section - x[0]
+        effects = tuple((e["name"], e["kind"], e["unit"], e.get("at_m")) for e in d.get("effects", []))
         return cls.from_fmu(
             bridge_fmu,
             L=x[-1] - x[0],
@@ -82,6 +126,7 @@ class Beam:
             f1_hz=float(d["modes"][0]["f_hz"]),
             section=at,
             path_start=float(x[0]),
+            file_effects=effects,
         )
 
     def omega(self) -> np.ndarray:
@@ -100,6 +145,8 @@ class Beam:
             s["modes_file"] = self.modes_file
         if self.section is not None:
             s["x_out"] = self.section
+        if self.sections:
+            s["sections"] = self.sections
         return s
 
     def case_settings(self) -> str:
@@ -278,6 +325,9 @@ class Result:
     # bridge without w_out)
     w_out: np.ndarray = None
     w_out_static: np.ndarray = None
+    # the bridge's load effects: name → (dynamic, static) histories (the master's
+    # effect:NAME and effect:NAME_static columns; none for a bridge without effects)
+    effects: dict = field(default_factory=dict)
 
 
 def read_history(path) -> dict:
@@ -309,6 +359,7 @@ def history_result(h: dict, truck: int = 0) -> Result:
         h["w_mid_static"],
         h["w_out"],
         h["w_out_static"],
+        {n[7:]: (h[n], h[n + "_static"]) for n in h if n.startswith("effect:") and not n.endswith("_static")},
     )
 
 
@@ -332,6 +383,26 @@ def section(result: Result):
     if result.w_out is not None and np.all(np.isfinite(result.w_out)) and np.all(np.isfinite(result.w_out_static)):
         return result.w_out, result.w_out_static
     return result.w_mid, result.w_mid_static
+
+
+def effect_daf(dynamic, static):
+    """(dynamic extreme, static extreme, DAF) of an effect over the crossing (the design's
+    definition): the static extreme is its value of largest magnitude, with its sign s; the
+    dynamic extreme is taken in that direction, s·max(s·E); DAF = dynamic over static
+    extreme (NaN for an effect the loads never reach)."""
+    dynamic, static = np.asarray(dynamic, float), np.asarray(static, float)
+    k = int(np.argmax(np.abs(static)))
+    st = float(static[k])
+    if st == 0.0:
+        return float("nan"), 0.0, float("nan")
+    s = 1.0 if st > 0 else -1.0
+    dyn = s * float(np.max(s * dynamic))
+    return dyn, st, dyn / st
+
+
+def effect_figures(result: Result) -> dict:
+    """name → (dynamic extreme, static extreme, DAF) of each load effect of a run."""
+    return {name: effect_daf(d, s) for name, (d, s) in result.effects.items()}
 
 
 def daf(result: Result) -> float:

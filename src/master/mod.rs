@@ -76,6 +76,12 @@ pub struct Case {
 /// ([`crate::bridge::modes::ModalBridge::static_deflection`]), for a bridge with the beam's
 /// parameters (L, EI, x0) by the beam's closed form; NaN for any other bridge (and `w_out`
 /// NaN for a bridge without it).
+///
+/// Then, for a bridge with load effects (Bridge.fmu's `effect1..effect8`) whose static
+/// references the master knows (ours, beam or modes file), per effect NAME (the file's
+/// names; the beam's M_out, V_out, R_left, R_right or M_x<ξ>) `effect:NAME`, its dynamic
+/// value, and `effect:NAME_static`, that of the trucks' static axle loads at the same
+/// positions from its influence line (see [`effect_columns`]).
 pub const COLUMNS: [&str; 6] = [
     "t",
     "w_mid",
@@ -359,9 +365,22 @@ impl<'i> Iteration<'i> {
     }
 }
 
+/// The history's columns of effects named `names`: `effect:NAME` and `effect:NAME_static`.
+pub fn effect_columns(names: &[String]) -> Vec<String> {
+    names
+        .iter()
+        .flat_map(|n| [format!("effect:{n}"), format!("effect:{n}_static")])
+        .collect()
+}
+
 /// What the static references are computed from.
 enum StaticBridge {
-    Beam(crate::bridge::beam::Beam),
+    /// The beam and its effects (by `sections`, an envelope when > 0).
+    Beam(
+        crate::bridge::beam::Beam,
+        Vec<crate::bridge::beam::BeamEffect>,
+        bool,
+    ),
     /// The modes, the road coordinate of x_m[0].
     Modes(crate::bridge::modes::ModalBridge, f64),
 }
@@ -402,15 +421,26 @@ impl StaticBridge {
                 let length = m.length();
                 (StaticBridge::Modes(m, v[2]), length)
             }
-            None => (
-                StaticBridge::Beam(crate::bridge::beam::Beam {
+            None => {
+                // the beam's effects as Bridge.fmu defines them from x_out and `sections`
+                let sections = match bridge.vr("sections") {
+                    Ok(vr) => {
+                        let mut n = [0];
+                        inst.get_int(&[vr], &mut n)?;
+                        n[0].max(0) as usize
+                    }
+                    Err(_) => 0,
+                };
+                let section = crate::bridge::section_position(0.0, v[0], x_out);
+                let effects = crate::bridge::beam::beam_effects(v[0], section, sections);
+                let beam = crate::bridge::beam::Beam {
                     span: v[0],
                     ei: v[1],
                     x0: v[2],
                     ..crate::bridge::DEFAULT_BEAM
-                }),
-                v[0],
-            ),
+                };
+                (StaticBridge::Beam(beam, effects, sections > 0), v[0])
+            }
         };
         let (mid, out) = (
             crate::bridge::section_position(v[2], length, -1.0),
@@ -419,10 +449,33 @@ impl StaticBridge {
         Ok(Some((sb, mid, out)))
     }
 
+    /// The names of its load effects, in the order of effect1, effect2, ….
+    fn effect_names(&self) -> Vec<String> {
+        match self {
+            StaticBridge::Beam(_, e, envelope) => e.iter().map(|e| e.name(*envelope)).collect(),
+            StaticBridge::Modes(m, _) => m.effects.iter().map(|e| e.name.clone()).collect(),
+        }
+    }
+
+    /// The static value of effect k of loads `f` at road coordinates `x` (its influence line).
+    fn effect(&self, k: usize, f: &[f64], x: &[f64]) -> f64 {
+        match self {
+            StaticBridge::Beam(b, e, _) => f
+                .iter()
+                .zip(x)
+                .map(|(fi, &xi)| fi * e[k].influence(b, xi))
+                .sum(),
+            StaticBridge::Modes(m, x0) => {
+                let path: Vec<f64> = x.iter().map(|&p| m.path_coordinate(*x0, p)).collect();
+                m.static_effect(k, f, &path)
+            }
+        }
+    }
+
     /// The static deflection at road coordinate `at` of loads `f` at road coordinates `x`.
     fn deflection(&self, at: f64, f: &[f64], x: &[f64]) -> f64 {
         match self {
-            StaticBridge::Beam(b) => b.static_deflection(at, f, x),
+            StaticBridge::Beam(b, ..) => b.static_deflection(at, f, x),
             StaticBridge::Modes(m, x0) => {
                 let path: Vec<f64> = x.iter().map(|&p| m.path_coordinate(*x0, p)).collect();
                 m.static_deflection(m.path_coordinate(*x0, at), f, &path)
@@ -525,9 +578,21 @@ pub fn cosimulate(truck: &Fmu, bridge: &Fmu, case: &Case) -> Result<History> {
         })
     };
     let b_out = bridge.vr("w_out").ok();
+    // The load effects: those the bridge outputs and whose static references are known.
+    let effect_names = match &reference {
+        Some((b, ..)) if bridge.vr("effect1").is_ok() => b.effect_names(),
+        _ => Vec::new(),
+    };
+    let b_effects = bridge.vrs(
+        &(1..=effect_names.len())
+            .map(|k| format!("effect{k}"))
+            .collect::<Vec<_>>(),
+    )?;
+    let mut effects = vec![0.0; b_effects.len()];
     let mut sig = vec![Signals::default(); n_trucks];
     f.read(&mut sig, true)?;
-    let names = column_names(n_trucks);
+    let mut names = column_names(n_trucks);
+    names.extend(effect_columns(&effect_names));
     let mut rows = Vec::with_capacity((n + 1) * names.len());
     let (mut mid, mut out) = ([0.0], [f64::NAN]);
     let mut push = |rows: &mut Vec<f64>, k: usize, it: usize, sig: &mut [Signals]| -> Result {
@@ -547,6 +612,18 @@ pub fn cosimulate(truck: &Fmu, bridge: &Fmu, case: &Case) -> Result<History> {
             rows.extend_from_slice(&s.x);
             rows.extend(s.c.iter().map(|&c| c as f64));
             rows.extend_from_slice(st);
+        }
+        if !b_effects.is_empty() {
+            f.bridge.get(&b_effects, &mut effects)?;
+            let (b, ..) = reference.as_ref().expect("effects only with a reference");
+            for (k, e) in effects.iter().enumerate() {
+                let stat: f64 = sig
+                    .iter()
+                    .zip(&statics)
+                    .map(|(s, st)| b.effect(k, st, &s.x))
+                    .sum();
+                rows.extend_from_slice(&[*e, stat]);
+            }
         }
         Ok(())
     };

@@ -19,7 +19,7 @@ from .cases import approach_time, chunks, make_cases
 from .plan import Plan, Refused
 from .report import plot, write_report
 from .statistics import statistics, write_statistics
-from .worker import COLUMNS, run_chunk
+from .worker import columns, run_chunk
 
 
 def _payload(o):
@@ -29,7 +29,7 @@ def _payload(o):
         b = pathlib.Path(p).read_bytes()
         return b, hashlib.sha256(b).hexdigest()
 
-    p = {"system": platform.system(), "machine": platform.machine()}
+    p = {"system": platform.system(), "machine": platform.machine(), "effects": tuple(o.effects)}
     for k, path in (("truck", o.fmu), ("bridge", o.bridge_fmu), ("master", o.master), ("modes", o.bridge_modes)):
         p[k], p[f"{k}_sha"] = blob(path)
     return p
@@ -45,8 +45,9 @@ def _package_zip(folder):
     return str(z)
 
 
-def read_done(path):
-    """Rows already in cases.csv (a torn last line from an interrupted run is dropped)."""
+def read_done(path, names):
+    """Rows already in cases.csv with the columns `names` (a torn last line from an
+    interrupted run is dropped)."""
     done = {}
     if not path.is_file():
         return done
@@ -56,7 +57,7 @@ def read_done(path):
         lines = lines[:-1]
     rows = list(csv.DictReader(lines))
     for r in rows:
-        if None not in r and all(r.get(k) is not None for k in COLUMNS):
+        if None not in r and all(r.get(k) is not None for k in names):
             done[r["case_id"]] = r
     return done
 
@@ -126,13 +127,14 @@ def run(options):
             raise Refused(f"{out} holds a run with other {diff}: give another --out (or delete it) to start afresh")
     sig_path.write_text(json.dumps(signature, indent=1) + "\n")
     cases = make_cases(o, approach, vbi.axle_offsets(o.fmu)[3])
-    done = read_done(csv_path)
+    names = columns(o.effects)
+    done = read_done(csv_path, names)
     todo = [c for c in cases if c.case_id not in done]
     prog = Progress(len(cases), len(cases) - len(todo), o.quiet)
     t0 = time.perf_counter()
     fresh = not csv_path.is_file() or not done
     with open(csv_path, "w" if fresh else "a", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=COLUMNS, lineterminator="\n")
+        w = csv.DictWriter(fh, fieldnames=names, lineterminator="\n")
         if fresh:
             w.writeheader()
         elif not csv_path.read_text().endswith("\n"):
@@ -174,7 +176,7 @@ def run(options):
     ordered = [done[c.case_id] for c in cases]
     tmp = csv_path.with_suffix(".tmp")
     with open(tmp, "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=COLUMNS, lineterminator="\n")
+        w = csv.DictWriter(fh, fieldnames=names, lineterminator="\n")
         w.writeheader()
         w.writerows(ordered)
     os.replace(tmp, csv_path)

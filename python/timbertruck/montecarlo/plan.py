@@ -9,7 +9,7 @@ import math
 import os
 import pathlib
 
-from .. import _cli, extras
+from .. import _cli, extras, vbi
 
 CLASSES = "ABCDEFGH"
 DEFAULTS = dict(
@@ -140,6 +140,17 @@ def validate(o):
         if not o.master:
             raise Refused("spans > 0 need the native master (--master)")
         _check_bridge(o.bridge_fmu)
+    o.effects = _effects(o)
+
+
+def _effects(o):
+    """The bridge's load effects that cases.csv reports: Bridge.fmu's (a modes file's own, or
+    the slab's M and V at midspan and reactions); none for a bridge FMU without effect1."""
+    if not any(s > 0 for s in o.span_list) or "effect1" not in _variables(o.bridge_fmu)[1]:
+        return ()
+    if o.modes_doc is not None:
+        return tuple(e["name"] for e in o.modes_doc.get("effects", []))
+    return vbi.BEAM_EFFECTS
 
 
 def _variables(fmu_path):
@@ -220,6 +231,8 @@ class Plan:
     out: str
     no_plots: bool
     quiet: bool
+    # the bridge's load effects (their columns in cases.csv)
+    effects: tuple
     iso_dx: float
 
     @classmethod

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import os
 
 import numpy as np
@@ -119,8 +120,12 @@ def headline(stats, daf_name="midspan DAF"):
     lines = []
     for cls in sorted({s["class"] for s in stats}):
         parts = []
-        for what, pick in ((daf_name, lambda s: s["quantity"] == "daf"), ("DLC", lambda s: s["quantity"].startswith("DLC"))):
-            sel = [s for s in stats if s["class"] == cls and pick(s)]
+        effects = sorted({s["quantity"] for s in stats if s["quantity"].endswith("_daf")})
+        picks = [(daf_name, lambda s: s["quantity"] == "daf")]
+        picks += [(f"DAF of {q[:-4]}", lambda s, q=q: s["quantity"] == q) for q in effects]
+        picks.append(("DLC", lambda s: s["quantity"].startswith("DLC")))
+        for what, pick in picks:
+            sel = [s for s in stats if s["class"] == cls and pick(s) and math.isfinite(s["p95"])]
             if sel:
                 w = max(sel, key=lambda s: s["p95"])
                 where = f"{w['speed_m_s'] * 3.6:.0f} km/h, load {w['load']:g}" + (

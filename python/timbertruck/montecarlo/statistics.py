@@ -14,8 +14,10 @@ STAT_COLUMNS = ["class", "speed_m_s", "load", "span_m", "quantity", "n", "mean",
 
 def statistics(rows):
     """Per cell (class, speed, load, span) over the realisations: n, mean, sample std, the
-    5/50/95 % fractiles (linear interpolation, numpy's default) and the max of the DAF (spans)
-    and of the peak axle load (the largest of the four groups' peaks), N."""
+    5/50/95 % fractiles (linear interpolation, numpy's default) and the max of the DAF (spans),
+    of each load effect's DAF (NAME_daf) and of the peak axle load (the largest of the four
+    groups' peaks), N."""
+    effects = [k for k in (rows[0] if rows else {}) if k.endswith("_daf")]
     cells = {}
     for r in rows:
         key = (r["class"], float(r["speed_m_s"]), float(r["load"]), float(r["span_m"]))
@@ -26,6 +28,7 @@ def statistics(rows):
         qs = [("peak_axle_load_N", peak)]
         if key[3] > 0:
             qs.append(("daf", np.array([float(r["daf"]) for r in rs])))
+            qs += [(k, np.array([float(r[k]) for r in rs])) for k in effects]
         for i in AXLES:
             qs.append((f"DLC{i}", np.array([float(r[f"DLC{i}"]) for r in rs])))
         for name, x in qs:

@@ -24,6 +24,13 @@ from .plan import AXLES, CLASSES
 CASE_COLUMNS = ["case_id", "class", "speed_m_s", "load", "realisation", "span_m"]
 AXLE_COLUMNS = [f"{k}{i}" for i in AXLES for k in ("F_max", "F_min", "DLC", "t_off")]
 COLUMNS = CASE_COLUMNS + AXLE_COLUMNS + ["F_static_max", "daf"]
+EFFECT_FIGURES = ("max_dynamic", "max_static", "daf")
+
+
+def columns(effects=()):
+    """cases.csv's columns: COLUMNS, then per load effect of the bridge NAME_max_dynamic,
+    NAME_max_static and NAME_daf (the design's definition; empty for road-only cases)."""
+    return COLUMNS + [f"{n}_{k}" for n in effects for k in EFFECT_FIGURES]
 
 
 _UNPACKED = {}
@@ -98,7 +105,7 @@ def _description(path):
     return _DESCRIPTIONS[path]
 
 
-def _road_only_chunk(truck_path, cases):
+def _road_only_chunk(truck_path, cases, effects=()):
     from fmpy.fmi2 import FMU2Slave
 
     md = _description(truck_path)
@@ -120,13 +127,13 @@ def _road_only_chunk(truck_path, cases):
             row = dict(zip(names, v[:16]))
             row["F_static_max"] = max(v[16:])
             row["daf"] = ""
-            rows.append(_row(c, row))
+            rows.append(_row(c, row, effects))
     finally:
         fmu.freeInstance()
     return rows
 
 
-def _coupled_chunk(truck_file, bridge_file, master, cases, modes_file=None):
+def _coupled_chunk(truck_file, bridge_file, master, cases, modes_file=None, effects=()):
     """Cases with a bridge: one call of the native master for the chunk (a bridge by modes
     reads the worker's copy of the file)."""
     with tempfile.TemporaryDirectory(dir=_cache_dir()) as tmp:
@@ -177,14 +184,17 @@ def _coupled_chunk(truck_file, bridge_file, master, cases, modes_file=None):
             for i in AXLES:
                 s = st[(1, i)]
                 row.update({f"F_max{i}": s["F_max"], f"F_min{i}": s["F_min"], f"DLC{i}": s["DLC"], f"t_off{i}": s["t_off"]})
-            rows.append(_row(c, row))
+            figures = vbi.effect_figures(res)
+            for n in effects:
+                row.update(zip((f"{n}_{k}" for k in EFFECT_FIGURES), figures[n]))
+            rows.append(_row(c, row, effects))
         return rows
 
 
-def _row(c, figures):
+def _row(c, figures, effects=()):
     row = {"case_id": c.case_id, "class": c.cls, "speed_m_s": c.speed, "load": c.load, "realisation": c.realisation, "span_m": c.span}
     row.update(figures)
-    return {k: _fmt(row[k]) for k in COLUMNS}
+    return {k: _fmt(row.get(k, "")) for k in columns(effects)}
 
 
 def _fmt(v):
@@ -203,11 +213,12 @@ def run_chunk(payload, cases):
     truck = unpacked(payload["truck"], payload["truck_sha"], "fmu")
     road = [c for c in cases if not c.coupled]
     bridge = [c for c in cases if c.coupled]
-    rows = _road_only_chunk(truck, road) if road else []
+    effects = payload.get("effects", ())
+    rows = _road_only_chunk(truck, road, effects) if road else []
     if bridge:
         tf = unpacked(payload["truck"], payload["truck_sha"], "file")
         bf = unpacked(payload["bridge"], payload["bridge_sha"], "file")
         master = unpacked(payload["master"], payload["master_sha"], "file")
         modes = unpacked(payload["modes"], payload["modes_sha"], "file") if payload["modes"] else None
-        rows += _coupled_chunk(tf, bf, master, bridge, modes)
+        rows += _coupled_chunk(tf, bf, master, bridge, modes, effects)
     return rows
