@@ -33,9 +33,24 @@ def continuous_beam_frequencies(spans, ei, mu, n):
     ends; the determinant of those 4·spans conditions vanishes at ω = β²√(EI/μ). (C and D are
     scaled by 1/cosh βL, which keeps the entries O(1) and moves no zero.)"""
     spans = [float(s) for s in spans]
-    ns = len(spans)
 
     def det(beta):
+        return np.linalg.det(conditions(spans, beta))
+
+    betas, db = [], 0.002 / max(spans)
+    b, d0 = db / 2, det(db / 2)
+    while len(betas) < n:
+        d1 = det(b + db)
+        if d0 * d1 < 0:
+            betas.append(brentq(det, b, b + db, xtol=1e-15))
+        b, d0 = b + db, d1
+    return np.array([beta ** 2 * math.sqrt(ei / mu) / (2 * math.pi) for beta in betas])
+
+
+def conditions(spans, beta):
+    """The 4·spans conditions of `continuous_beam_frequencies` on (A, B, C, D) per span."""
+    ns = len(spans)
+    if True:
         a = np.zeros((4 * ns, 4 * ns))
         r = 0
         for i, span in enumerate(spans):
@@ -59,16 +74,28 @@ def continuous_beam_frequencies(spans, ei, mu, n):
                 a[r, k:k + 4] = [-s, -c, sh, ch]                   # w'' continuous over the pier
                 a[r, k + 5], a[r, k + 7] = 1.0, -e1
                 r += 1
-        return np.linalg.det(a)
+        return a
 
-    betas, db = [], 0.002 / max(spans)
-    b, d0 = db / 2, det(db / 2)
-    while len(betas) < n:
-        d1 = det(b + db)
-        if d0 * d1 < 0:
-            betas.append(brentq(det, b, b + db, xtol=1e-15))
-        b, d0 = b + db, d1
-    return np.array([beta ** 2 * math.sqrt(ei / mu) / (2 * math.pi) for beta in betas])
+
+def continuous_beam_mode(spans, ei, mu, f_hz):
+    """The closed-form mode of frequency f_hz: its shape w(x) and curvature w''(x) (callables
+    of x along the beam), mass-normalised (∫μw² dx = 1); the sign is arbitrary."""
+    beta = (2 * math.pi * f_hz / math.sqrt(ei / mu)) ** 0.5
+    beta = brentq(lambda b: np.linalg.det(conditions(spans, b)), beta * (1 - 1e-6), beta * (1 + 1e-6), xtol=1e-15)
+    coef = np.linalg.svd(conditions(spans, beta))[2][-1]
+    starts = np.concatenate([[0.0], np.cumsum(spans)])
+
+    def parts(x, d2):
+        i = min(int(np.searchsorted(starts, x, side="right")) - 1, len(spans) - 1)
+        s, e = beta * (x - starts[i]), 1.0 / math.cosh(beta * spans[i])
+        a, b, c, d = coef[4 * i:4 * i + 4]
+        if d2:
+            return beta ** 2 * (-a * math.sin(s) - b * math.cos(s) + e * (c * math.sinh(s) + d * math.cosh(s)))
+        return a * math.sin(s) + b * math.cos(s) + e * (c * math.sinh(s) + d * math.cosh(s))
+
+    grid = np.linspace(0.0, sum(spans), 20001)
+    norm = math.sqrt(np.trapezoid([mu * parts(x, False) ** 2 for x in grid], grid))
+    return (lambda x: parts(x, False) / norm), (lambda x: parts(x, True) / norm)
 
 
 def beam_script(spans, ei, mu, element=0.25, ndm=2, lateral_ratio=0.3, torsion=True):
@@ -246,3 +273,49 @@ def test_a_model_that_moves_as_a_rigid_body_is_refused(tmp_path):
     one_support = beam_script((10.0,), EI, MU).replace("on = any(abs(xi - s) < 1e-9 for s in sup)", "on = t == 1")
     r, _ = run_modes(tmp_path, one_support, "--nodes", nodes_of((10.0,)), "--modes", "2", "--zeta", "0")
     assert r.returncode == 2 and ("rigid" in r.stderr), r.stderr
+
+
+def test_load_effects_against_pycba_and_the_closed_form_modes(tmp_path):
+    """`--moment`, `--shear`, `--reaction` on a two-span continuous beam (12 + 16 m): the
+    influence lines of the hogging moment over the pier, the moment and the shear at the
+    second span's x = 20 m and the pier's reaction against pycba's (PyPI's continuous beam
+    analysis); each mode's value of the moments against EI·φ'' of the closed-form mode."""
+    pycba = pytest.importorskip("pycba", reason="pycba is not installed (tests/python/requirements.txt)")
+    spans = (12.0, 16.0)
+    r, doc = run_modes(
+        tmp_path, beam_script(spans, EI, MU), "--nodes", nodes_of(spans), "--modes", "6", "--zeta", "0.02",
+        "--moment", "M_pier=48:j", "--moment", "80:j", "--shear", "80:j", "--reaction", "49",
+    )
+    assert r.returncode == 0, r.stderr
+    names = [e["name"] for e in doc["effects"]]
+    assert names == ["M_pier", "M_e80j", "V_e80j", "R_n49"], names
+    assert [e["kind"] for e in doc["effects"]] == ["moment", "moment", "shear", "reaction"]
+    assert doc["effects"][0]["at_m"] == 12.0 and doc["effects"][1]["at_m"] == 20.0 and "at_m" not in doc["effects"][2]
+    x = np.array(doc["x_m"])
+    ils = pycba.InfluenceLines(list(spans), EI, [-1, 0, -1, 0, -1, 0])
+    ils.create_ils(step=0.25)
+    for e, (poi, quantity) in zip(doc["effects"], [(12.0, "M"), (20.0, "M"), (20.0, "V"), (12.0, "R")]):
+        at, theirs = ils.get_il(poi, quantity)
+        ours = np.interp(at, x, e["influence"])
+        err = float(np.max(np.abs(ours - theirs))) / float(np.max(np.abs(theirs)))
+        print(f"\n{e['name']}: influence line against pycba's {quantity} at {poi} m: {err:.1e} of its peak")
+        # Both exact at the nodes for an Euler–Bernoulli beam: 3e-12 measured (the solves'
+        # rounding; pycba's shear takes a load on the section as right of it, as the end j
+        # of the element left of it does).
+        assert err < 1e-9, e["name"]
+    # The hogging moment over the pier under a load in the first span: 1.76 N·m per N at most.
+    assert min(doc["effects"][0]["influence"]) < -1.7
+    for k, m in enumerate(doc["modes"]):
+        w, w2 = continuous_beam_mode(spans, EI, MU, m["f_hz"])
+        sign = 1.0 if w(x[np.argmax(np.abs(m["shape"]))]) * max(m["shape"], key=abs) > 0 else -1.0
+        for e, at in ((0, 12.0), (1, 20.0)):
+            exact = sign * EI * w2(at)
+            scale = EI * max(abs(w2(s)) for s in np.linspace(0, 28, 281))
+            err = abs(m["effects"][e] - exact) / scale
+            print(f"mode {k + 1} ({m['f_hz']:.3f} Hz), {doc['effects'][e]['name']}: {m['effects'][e]:.6g} vs EI·φ'' {exact:.6g}: {err:.1e}")
+            # The lumped-mass model's moment is piecewise linear between its nodes' inertial
+            # point loads, the beam's is smooth: they differ at a node within a span by about
+            # (βh)²/12 of the mode's moments, h = 0.25 m (measured 2.6e-4 on the first mode to
+            # 1.8e-3 on the fifth, 0.09 and 0.08 of (βh)²), less over the pier (1e-8 to 2e-6).
+            beta_h = 0.25 * math.sqrt(2 * math.pi * m["f_hz"] / math.sqrt(EI / MU))
+            assert err < beta_h ** 2 / 8, (k, e, err, beta_h)
