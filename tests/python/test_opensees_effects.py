@@ -218,3 +218,87 @@ def test_hogging_moment_over_the_pier_against_a_direct_opensees_coupling(
         # mode-displacement sum 7.1e-2 with 10 modes and 3.2e-2 with 20.
         assert err <= 5e-3, (n, err)
         assert md > 2 * err, (n, err, md)
+
+
+def half_deck_script(tmp):
+    """One girder of the example alone (its supports, elements and mass): half of the
+    symmetric deck. Its lateral inertia is 5× the vertical (alone, nothing holds it
+    sideways; equal inertias would give each vertical mode a lateral twin of the same
+    frequency, which the eigen solver mixes)."""
+    p = tmp / "half_deck.py"
+    p.write_text(
+        f"import sys\nsys.path.insert(0, {str(GRILLAGE.parent)!r})\nimport openseespy.opensees as ops\nimport two_girder_grillage as g\n"
+        "ops.wipe()\nops.model('basic', '-ndm', 3, '-ndf', 6)\nn = round(g.SPAN / g.ELEMENT)\n"
+        "for i in range(n + 1):\n    ops.node(i + 1, i * g.ELEMENT, g.SPACING / 2, 0.0)\n"
+        "ops.fix(1, 1, 1, 1, 1, 0, 0)\nops.fix(n + 1, 0, 1, 1, 1, 0, 0)\nops.geomTransf('Linear', 1, 0.0, 0.0, 1.0)\n"
+        "for i in range(1, n + 1):\n"
+        "    ops.element('elasticBeamColumn', i, i, i + 1, g.GIRDER_A, g.E, g.G, g.GIRDER_J, g.GIRDER_I, 5 * g.GIRDER_I, 1, '-mass', g.GIRDER_MASS)\n"
+    )
+    return p
+
+
+def moving_loads(bridge_fmu, modes_file, scale, t_end=2.0):
+    """Bridge.fmu on `modes_file` under two loads (120 and 80 kN × scale, 4 m apart) crossing at
+    20 m/s: the times, w1 and effect1 at each 1 ms communication point."""
+    from fmpy import simulate_fmu
+
+    t = np.arange(0.0, t_end + H / 2, H)
+    signals = np.zeros(len(t), dtype=[("time", float), ("F1", float), ("F2", float), ("x1", float), ("x2", float)])
+    signals["time"], signals["F1"], signals["F2"] = t, 1.2e5 * scale, 8e4 * scale
+    signals["x1"], signals["x2"] = X0 - 1.0 + 20.0 * t, X0 - 5.0 + 20.0 * t
+    r = simulate_fmu(
+        bridge_fmu, stop_time=t_end, output_interval=H, start_values={"modes_file": modes_file, "x0": X0}, input=signals,
+        output=["w1", "effect1"],
+    )
+    return r["w1"], r["effect1"]
+
+
+def test_a_symmetric_grillage_with_mirror_lines_equals_one_line_on_half_the_deck(tmp_path, our_bridge_fmu):
+    full, _, _ = modes.extract(GRILLAGE, None, 24, ZETA, lines=["1:41", "101:141"], effects=[("moment", "G1_mid=20:j")])
+    # the modes the mirror lines excite: those whose lines move alike (the others' mean is 0)
+    symmetric = [m for m in full["modes"] if abs(np.mean(m["shape"], axis=0)).max() > 1e-6 * abs(np.asarray(m["shape"])).max()]
+    half, _, _ = modes.extract(half_deck_script(tmp_path), "1:41", len(symmetric), ZETA, effects=[("moment", "G1_mid=20:j")])
+    for a, b in zip(symmetric, half["modes"]):
+        assert abs(a["f_hz"] / b["f_hz"] - 1) < 1e-9, (a["f_hz"], b["f_hz"])
+    paths = []
+    for name, doc in (("full", full), ("half", half)):
+        p = tmp_path / f"{name}.json"
+        p.write_text(json.dumps(doc))
+        paths.append(str(p))
+    w_full, m_full = moving_loads(our_bridge_fmu, paths[0], 1.0)
+    w_half, m_half = moving_loads(our_bridge_fmu, paths[1], 0.5)
+    dw = float(np.max(np.abs(w_full - w_half)) / np.max(np.abs(w_half)))
+    dm = float(np.max(np.abs(m_full - m_half)) / np.max(np.abs(m_half)))
+    print(f"\n{len(full['modes'])} modes of the deck, {len(symmetric)} of them symmetric = the half deck's: "
+          f"w1 {dw:.1e}, girder 1's midspan moment {dm:.1e} of their peaks apart; peak moment {np.max(m_half) / 1e3:.1f} kN·m")
+    assert np.max(m_half) > 1e5
+    # the same structure twice (the cross beams of a symmetric deck under a symmetric load carry
+    # nothing); measured 2.7e-11 and 2.0e-11: the eigen solutions' rounding
+    assert dw < 1e-9 and dm < 1e-9, (dw, dm)
+
+
+def test_an_asymmetric_grillage_on_two_lines_against_a_direct_opensees_coupling(
+    tmp_path, master, fmu_path, our_bridge_fmu, model_description, unzipped
+):
+    script = grillage_script(tmp_path, 0.5)
+    kw = dict(lines=["1:41", "101:141"], effects=[("moment", "G1_mid=20:j"), ("moment", "G2_mid=120:j")])
+    plain, _, _ = modes.extract(script, None, 20, ZETA, **kw)
+    f = [m["f_hz"] for m in plain["modes"]]
+    damping = rayleigh(f[0], f[3], ZETA)
+    zetas = [damping[0] / (4 * math.pi * fj) + damping[1] * math.pi * fj for fj in f]
+    doc, _, _ = modes.extract(script, None, 20, zetas, **kw)
+    path = tmp_path / "asymmetric.json"
+    path.write_text(json.dumps(doc))
+    r = product_run(master, fmu_path, our_bridge_fmu, str(path))
+    deck = Deck(script, [list(range(1, 42)), list(range(101, 142))], 0.5, damping)
+    theirs = direct_run(model_description, unzipped, deck, r.t[-1], [lambda: sagging_at_end_j(20, 3), lambda: sagging_at_end_j(120, 3)])
+    for k, name in enumerate(("G1_mid", "G2_mid")):
+        ours = r.effects[name][0]
+        peak = float(np.max(np.abs(theirs[:, k])))
+        err = float(np.max(np.abs(ours - theirs[:, k]))) / peak
+        print(f"\n{name}: peak {peak / 1e3:.1f} kN·m (OpenSees), {np.max(ours) / 1e3:.1f} kN·m (modes file); {err:.2e} of the peak apart")
+        # The issue allows 1 %; measured 2.3e-3 (girder 1) and 3.0e-3 (girder 2), the load's
+        # half-step lag as on the two-span beam.
+        assert err <= 5e-3, (name, err)
+    # the stiffer girder carries more
+    assert np.max(r.effects["G1_mid"][0]) > 1.1 * np.max(r.effects["G2_mid"][0])
