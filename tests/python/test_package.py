@@ -46,6 +46,36 @@ def test_help_shows_the_users_options_only(master):
     assert "--fmu" in r.stdout
 
 
+def test_the_readme_commands_for_the_grillage_run(fmu_path, our_bridge_fmu, master, tmp_path):
+    """The README's grillage commands (load effects, two wheel lines), as written, and the
+    figures it quotes."""
+    import csv
+    import json
+    import shlex
+
+    text = (ROOT / "README.md").read_text()
+    block = re.search(r"<!-- commands: tests/python/test_package.py runs these \(grillage\) -->\n```sh\n(.*?)```", text, re.S).group(1)
+    env = {**os.environ, "TIMBERTRUCK_PYTHON": sys.executable}
+    commands = [shlex.split(line) for line in block.strip().splitlines()]
+    assert [c[:3] for c in commands] == [["cargo", "xtask", "modes"], ["cargo", "xtask", "bridge"]]
+    for c in commands:
+        args = [str(ROOT / a) if a.startswith("python/examples/") else a for a in c[3:]]
+        fmus = [] if c[2] == "modes" else ["--fmu", fmu_path, "--bridge-fmu", our_bridge_fmu]
+        r = subprocess.run([master, c[2], *fmus, *args], cwd=tmp_path, capture_output=True, text=True, env=env, timeout=900)
+        assert r.returncode == 0, (c, r.stderr[-3000:])
+    doc = json.loads((tmp_path / "grillage.json").read_text())
+    assert [e["name"] for e in doc["effects"]] == ["G1_mid", "G2_mid", "R1_left"] and len(doc["lines"]) == 2
+    rows = list(csv.DictReader(open(tmp_path / "grillage-output" / "daf.csv")))
+    best = {n: max(float(r[f"{n}_daf"]) for r in rows) for n in ("G1_mid", "G2_mid", "R1_left")}
+    # as the README says: 1.13 for the girders' moments, 2.06 for the bearing (empty truck, joint)
+    assert round(best["G1_mid"], 2) == round(best["G2_mid"], 2) == 1.13, best
+    worst = max(rows, key=lambda r: float(r["R1_left_daf"]))
+    assert round(best["R1_left"], 2) == 2.06 and (worst["deck"], worst["load"]) == ("joint", "none"), worst
+    md = (tmp_path / "grillage-output" / "daf.md").read_text()
+    assert "## Load effects" in md and "| G1_mid | moment | **1.132** |" in md
+    assert {f"daf_effect_{n}.png" for n in best} <= {p.name for p in (tmp_path / "grillage-output").glob("*.png")}
+
+
 def test_the_readme_commands_for_your_bridge_run(fmu_path, our_bridge_fmu, master, tmp_path):
     """The README's "Your bridge" commands, as written, through the `timbertruck` command (what
     `cargo xtask` starts, with the FMUs it passes), and the figures the README quotes."""
