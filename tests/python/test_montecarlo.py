@@ -128,6 +128,15 @@ def test_a_span_row_against_its_history(fmu_path, our_bridge_fmu, serial, tmp_pa
     r = cp.history_result(cp.read_history(tmp_path / "h" / "c.bin"))
     static = cp.static_midspan(b, r.static_loads[None, :], r.x)
     assert float(row["daf"]) == pytest.approx(np.max(r.w_mid) / np.max(static), rel=1e-12)
+    # The load effects' columns: the reactions' static extremes from statics written here,
+    # the dynamic extremes from the history's effect columns, the DAF their ratio.
+    a = np.where((r.x >= b.x0) & (r.x <= b.x0 + b.L), r.x - b.x0, np.nan)
+    for name, share in (("R_left", (b.L - a) / b.L), ("R_right", a / b.L)):
+        st = np.nansum(share * r.static_loads[None, :], axis=1)
+        assert float(row[f"{name}_max_static"]) == pytest.approx(np.max(st), rel=1e-12), name
+        assert float(row[f"{name}_max_dynamic"]) == np.max(r.effects[name][0])
+        assert float(row[f"{name}_daf"]) == float(row[f"{name}_max_dynamic"]) / float(row[f"{name}_max_static"])
+    assert set(r.effects) == {"M_out", "V_out", "R_left", "R_right"}
     for i in range(4):
         on = (r.x[:, i] >= b.x0) & (r.x[:, i] <= b.x0 + b.L)
         t, f = r.t[on], r.F[on, i]
@@ -304,7 +313,9 @@ def test_a_bridge_by_modes_equals_the_slab_it_describes(fmu_path, our_bridge_fmu
     a, b = read(slab / "cases.csv"), read(modes / "cases.csv")
     # (--spans 0 by default beside a modes file: the road-only cases, the same text)
     assert [x["case_id"] for x in a] == [x["case_id"] for x in b] == [f"B_v20_l1_s{s}_r{r}" for s in (0, 10) for r in (1, 2)]
-    assert a[:2] == b[:2]
+    # (the slab's rows have its effects' columns, the file without effects none)
+    assert [{k: x[k] for k in mc.COLUMNS} for x in a[:2]] == [{k: x[k] for k in mc.COLUMNS} for x in b[:2]]
+    assert "R_left_daf" in a[0] and "R_left_daf" not in b[0]
     a, b = a[2:], b[2:]
     worst_f, worst_daf = 0.0, 0.0
     for x, y in zip(a, b):
