@@ -29,7 +29,7 @@ WINDOWS_WHEEL = f"timbertruck-{VERSION}-py3-none-win_amd64.whl"
 LINUX_ARCHIVE = f"timbertruck-{VERSION}-x86_64-linux.tar.gz"
 WINDOWS_ARCHIVE = f"timbertruck-{VERSION}-x86_64-windows.zip"
 FMUS = ["TimberTruck.fmu", "Bridge.fmu", "fmi3/TimberTruck.fmu", "fmi3/Bridge.fmu"]
-DOCS = ["README.md", "CHANGELOG.md", "LICENSE-MIT", "LICENSE-APACHE", "examples/three_span_bridge.py"]
+DOCS = ["README.md", "CHANGELOG.md", "LICENSE-MIT", "LICENSE-APACHE", "examples/three_span_bridge.py", "examples/two_girder_grillage.py"]
 # The developers' tools a user does not have.
 DEV_TOOLS = ("cargo", "rustc", "rustup", "zig", "cargo-zigbuild")
 

@@ -135,11 +135,14 @@ fn archive_entries(command: &Path, platform: &Platform) -> Result<Vec<Entry>> {
             exec: false,
         });
     }
-    entries.push(Entry {
-        name: "examples/three_span_bridge.py".into(),
-        bytes: read(&root().join("python/examples/three_span_bridge.py"))?,
-        exec: false,
-    });
+    // the README's OpenSees examples (Your bridge; Load effects and two wheel lines)
+    for example in ["three_span_bridge.py", "two_girder_grillage.py"] {
+        entries.push(Entry {
+            name: format!("examples/{example}"),
+            bytes: read(&root().join("python/examples").join(example))?,
+            exec: false,
+        });
+    }
     entries.sort_by(|a, b| a.name.cmp(&b.name));
     Ok(entries)
 }
