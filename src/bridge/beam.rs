@@ -147,17 +147,22 @@ pub enum BeamEffect {
 /// and the shear at ξ = `section` and both reactions; with `sections` = N ≥ 1 the moment at N
 /// sections ξ_k = k·L/(N + 1), k = 1..N (an envelope along the span).
 pub fn beam_effects(span: f64, section: f64, sections: usize) -> Vec<BeamEffect> {
-    if sections == 0 {
-        vec![
-            BeamEffect::Moment(section),
-            BeamEffect::Shear(section),
-            BeamEffect::LeftReaction,
-            BeamEffect::RightReaction,
-        ]
-    } else {
-        (1..=sections)
-            .map(|k| BeamEffect::Moment(k as f64 * span / (sections + 1) as f64))
-            .collect()
+    (0..super::modes::MAX_EFFECTS)
+        .map_while(|k| beam_effect(span, section, sections, k))
+        .collect()
+}
+
+/// Effect k (0-based) of [`beam_effects`], without building the list (Bridge.fmu asks for it
+/// at every output).
+pub fn beam_effect(span: f64, section: f64, sections: usize, k: usize) -> Option<BeamEffect> {
+    match (sections, k) {
+        (0, 0) => Some(BeamEffect::Moment(section)),
+        (0, 1) => Some(BeamEffect::Shear(section)),
+        (0, 2) => Some(BeamEffect::LeftReaction),
+        (0, 3) => Some(BeamEffect::RightReaction),
+        (0, _) => None,
+        (n, k) if k < n => Some(BeamEffect::Moment((k + 1) as f64 * span / (n + 1) as f64)),
+        _ => None,
     }
 }
 

@@ -177,9 +177,7 @@ impl BridgeFmu {
         // ξ from x_out itself: through the road coordinate it could round off the section
         // by an ulp, and a load on the section would then fall on the shear's other side
         let section = section_position(0.0, self.beam.span, self.x_out);
-        beam::beam_effects(self.beam.span, section, self.sections)
-            .get(k)
-            .copied()
+        beam::beam_effect(self.beam.span, section, self.sections, k)
     }
 
     /// Load effect k by the mode-acceleration method: the exact static value of the current

@@ -465,10 +465,15 @@ impl StaticBridge {
                 .zip(x)
                 .map(|(fi, &xi)| fi * e[k].influence(b, xi))
                 .sum(),
-            StaticBridge::Modes(m, x0) => {
-                let path: Vec<f64> = x.iter().map(|&p| m.path_coordinate(*x0, p)).collect();
-                m.static_effect(k, f, &path)
-            }
+            // (the path coordinates one by one: this runs at every communication point)
+            StaticBridge::Modes(m, x0) => f
+                .iter()
+                .zip(x)
+                .filter_map(|(fi, &xi)| {
+                    m.locate(m.path_coordinate(*x0, xi))
+                        .map(|p| fi * m.influence_at(k, &p))
+                })
+                .sum(),
         }
     }
 
