@@ -63,8 +63,12 @@ def test_both_validate_and_keep_the_fmi2_variables(fmu_path, our_bridge_fmu, fmi
                 (v.valueReference, types[v.type], v.causality, v.variability, v.description), v.name
             assert str(w.start) == str(v.start), (v.name, v.start, w.start)
             if v.type == "Real":
-                # unit, display unit and nominal from the Float64 variable's declared type
+                # unit, display unit and nominal from the Float64 variable's declared type; a
+                # variable without a unit (the bridge's load effects) has none in either
                 t = w.declaredType
+                if v.unit is None:
+                    assert t is None and v.name.startswith("effect"), v.name
+                    continue
                 assert (t.unit, t.displayUnit, t.nominal) == (v.unit, v.displayUnit, v.nominal), (v.name, t)
         n = len(md2.modelVariables)
         assert v3["time"].causality == "independent" and v3["time"].valueReference == n
