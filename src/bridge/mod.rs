@@ -61,6 +61,25 @@ pub struct BridgeFmu {
     /// midspan-scaled deflections (m, downward), a modes file's mass-normalised (m·√kg).
     q: [f64; MAX_MODES],
     qd: [f64; MAX_MODES],
+    /// Derived at initialization (and on a decoded state) from the parameters, so that an
+    /// output does not recompute them: each mode's ω² and its value of each effect (shared:
+    /// an FMU state, taken at every iteration of the master, copies a pointer, not 7 kB).
+    derived: Arc<Derived>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+struct Derived {
+    omega2: [f64; MAX_MODES],
+    effects: [[f64; MAX_EFFECTS]; MAX_MODES],
+}
+
+impl Default for Derived {
+    fn default() -> Self {
+        Derived {
+            omega2: [0.0; MAX_MODES],
+            effects: [[0.0; MAX_EFFECTS]; MAX_MODES],
+        }
+    }
 }
 
 /// The defaults: one wheel line's share of the report's 10 m bridge (half of a 7 m × 0.6 m
@@ -131,13 +150,28 @@ impl BridgeFmu {
     fn modal_forces(&self) -> [f64; MAX_MODES] {
         let n = self.n_modes();
         match &self.by_modes {
-            None => std::array::from_fn(|k| {
-                if k < n {
-                    self.beam.modal_force(k + 1, &self.loads, &self.positions)
-                } else {
-                    0.0
+            // Each load on the span once, its sines sin(jθ) by the recurrence
+            // sin(jθ) = 2·cos θ·sin((j−1)θ) − sin((j−2)θ): one sin_cos per load instead of a sin
+            // per mode (this runs at every step and every output of the effects); within 2e-14
+            // of the largest force of Beam::modal_force's sines over 100 modes (its test).
+            None => {
+                let b = &self.beam;
+                let scale = 2.0 / (b.mu * b.span);
+                let mut f = [0.0; MAX_MODES];
+                for (load, &x) in self.loads.iter().zip(&self.positions) {
+                    let xi = x - b.x0;
+                    if *load == 0.0 || !(0.0..=b.span).contains(&xi) {
+                        continue;
+                    }
+                    let (s1, c1) = (std::f64::consts::PI * xi / b.span).sin_cos();
+                    let (mut prev, mut sine) = (0.0, s1);
+                    for fk in f.iter_mut().take(n) {
+                        *fk += scale * load * sine;
+                        (prev, sine) = (sine, 2.0 * c1 * sine - prev);
+                    }
                 }
-            }),
+                f
+            }
             Some(m) => {
                 let mut f = [0.0; MAX_MODES];
                 for (load, &x) in self.loads.iter().zip(&self.positions) {
@@ -180,6 +214,23 @@ impl BridgeFmu {
         beam::beam_effect(self.beam.span, section, self.sections, k)
     }
 
+    /// Fills [`Derived`] from the parameters and the modes file.
+    fn derive(&mut self) {
+        let mut d = Derived::default();
+        for j in 0..self.n_modes() {
+            d.omega2[j] = self.mode(j).0.powi(2);
+            for k in 0..MAX_EFFECTS {
+                d.effects[j][k] = match &self.by_modes {
+                    Some(m) => m.modes[j].effects.get(k).copied().unwrap_or(0.0),
+                    None => self
+                        .beam_effect(k)
+                        .map_or(0.0, |e| e.modal(&self.beam, j + 1)),
+                };
+            }
+        }
+        self.derived = Arc::new(d);
+    }
+
     /// Load effect k by the mode-acceleration method: the exact static value of the current
     /// loads plus each mode's effect times its dynamic part (its coordinate less the
     /// quasi-static one of the same loads).
@@ -194,8 +245,11 @@ impl BridgeFmu {
         if !on(k) {
             return 0.0;
         }
-        let f = *forces.get_or_insert_with(|| self.modal_forces());
-        let dynamic_part = |j: usize| self.q[j] - f[j] / self.mode(j).0.powi(2);
+        let f = forces.get_or_insert_with(|| self.modal_forces());
+        let d = &self.derived;
+        let dynamic: f64 = (0..n)
+            .map(|j| d.effects[j][k] * (self.q[j] - f[j] / d.omega2[j]))
+            .sum();
         match &self.by_modes {
             Some(m) => {
                 let loads = self.loads.iter().zip(&self.positions);
@@ -206,9 +260,7 @@ impl BridgeFmu {
                             .map(|p| fi * m.influence_at(k, &p))
                     })
                     .sum();
-                stat + (0..n)
-                    .map(|j| m.modes[j].effects[k] * dynamic_part(j))
-                    .sum::<f64>()
+                stat + dynamic
             }
             None => {
                 let e = self.beam_effect(k).expect("checked");
@@ -218,9 +270,7 @@ impl BridgeFmu {
                     .zip(&self.positions)
                     .map(|(fi, &x)| fi * e.influence(&self.beam, x))
                     .sum();
-                stat + (0..n)
-                    .map(|j| e.modal(&self.beam, j + 1) * dynamic_part(j))
-                    .sum::<f64>()
+                stat + dynamic
             }
         }
     }
@@ -338,6 +388,7 @@ impl Model for BridgeFmu {
             positions: [OFF_SPAN; N_LOADS],
             q: [0.0; MAX_MODES],
             qd: [0.0; MAX_MODES],
+            derived: Arc::default(),
         }
     }
 
@@ -345,6 +396,7 @@ impl Model for BridgeFmu {
     /// a modes file is read and checked here.
     fn exit_initialization(&mut self, env: &Env) -> ModelResult {
         self.load_modes(env)?;
+        self.derive();
         self.q = [0.0; MAX_MODES];
         self.qd = [0.0; MAX_MODES];
         Ok(())
@@ -513,8 +565,32 @@ impl Model for BridgeFmu {
         self.clone()
     }
 
+    /// Field by field, in place (the master restores a state at every iteration: a clone and
+    /// a move would copy the 2 kB twice); the destructuring names every field, so that a new
+    /// one cannot be forgotten.
     fn restore(&mut self, _env: &Env, s: &BridgeFmu) {
-        *self = s.clone();
+        let BridgeFmu {
+            beam,
+            modes_file,
+            by_modes,
+            x_out,
+            sections,
+            loads,
+            positions,
+            q,
+            qd,
+            derived,
+        } = s;
+        self.beam = *beam;
+        self.modes_file.clone_from(modes_file);
+        self.by_modes.clone_from(by_modes);
+        self.x_out = *x_out;
+        self.sections = *sections;
+        self.loads = *loads;
+        self.positions = *positions;
+        self.q = *q;
+        self.qd = *qd;
+        self.derived.clone_from(derived);
     }
 
     /// Span, EI, μ, ζ, x0 (f64), modes (u32), then loads, positions, q, q̇ (f64 each), x_out
@@ -607,7 +683,7 @@ impl Model for BridgeFmu {
         if !(1..=MAX_MODES).contains(&modes) || !valid {
             return Err(format!("invalid beam {beam:?}"));
         }
-        let s = BridgeFmu {
+        let mut s = BridgeFmu {
             beam,
             modes_file,
             by_modes,
@@ -617,6 +693,7 @@ impl Model for BridgeFmu {
             positions: std::array::from_fn(|i| g(N_LOADS + i)),
             q: std::array::from_fn(|i| g(2 * N_LOADS + i)),
             qd: std::array::from_fn(|i| g(2 * N_LOADS + MAX_MODES + i)),
+            derived: Arc::default(),
         };
         if s.loads
             .iter()
@@ -627,6 +704,7 @@ impl Model for BridgeFmu {
         {
             return Err("a value is not finite".into());
         }
+        s.derive();
         Ok(s)
     }
 }

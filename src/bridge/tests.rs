@@ -640,3 +640,34 @@ fn effects_from_a_modes_file_equal_the_beams() {
     assert!(lines_worst < 1e-12, "two lines vs one: {lines_worst:e}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// The beam's modal forces by the sine recurrence equal the sum of sines (`Beam::modal_force`)
+/// for all 100 modes, loads near the supports and inside: within 3e-14 of the largest
+/// possible force 2/(μL)·Σ|F| (measured 1.8e-14, the recurrence's rounding grown over 100
+/// terms; 10 modes, the default, stay at a few ulps).
+#[test]
+fn the_sine_recurrence_gives_the_modal_forces() {
+    let env = Env::new(
+        &crate::fmi::fmi2::STANDARD,
+        Interface::CoSimulation,
+        "t",
+        Logger::silent(),
+        false,
+    );
+    let mut b = BridgeFmu::new(&env);
+    b.beam.modes = MAX_MODES;
+    let x = [20.0 + 1e-6, 20.013, 23.7, 29.999_99, 30.0, 19.0];
+    let f = [1e5, -3e4, 7e4, 2e5, 5e4, 9e4];
+    b.loads[..6].copy_from_slice(&f);
+    b.positions[..6].copy_from_slice(&x);
+    let ours = b.modal_forces();
+    let bound = 2.0 / (b.beam.mu * b.beam.span) * f.iter().map(|v| v.abs()).sum::<f64>();
+    let worst = (0..MAX_MODES)
+        .map(|k| (ours[k] - b.beam.modal_force(k + 1, &b.loads, &b.positions)).abs())
+        .fold(0.0, f64::max);
+    eprintln!(
+        "sine recurrence vs sines: {:.1e} of the bound",
+        worst / bound
+    );
+    assert!(worst <= 3e-14 * bound, "{worst:e}");
+}
