@@ -638,6 +638,51 @@ fn effects_from_a_modes_file_equal_the_beams() {
         );
     }
     assert!(lines_worst < 1e-12, "two lines vs one: {lines_worst:e}");
+    // An FMU state of the two-line file carries its effects: restored into an instance that
+    // never read the file, the next step's effects are the same bits.
+    let st = m2.get_fmu_state(None).unwrap();
+    let mut bytes = vec![0; m2.serialized_size(st).unwrap()];
+    assert_eq!(m2.serialize(st, &mut bytes), Status::Ok);
+    let mut fresh = ready(Interface::CoSimulation);
+    let st2 = fresh.deserialize(&bytes, None).unwrap();
+    assert_eq!(fresh.set_fmu_state(st2), Status::Ok);
+    let (mut a, mut c) = ([0.0; 4], [0.0; 4]);
+    for inst in [&mut m2, &mut fresh] {
+        assert_eq!(inst.do_step(1.2, h), Status::Ok);
+    }
+    assert_eq!(m2.get_real(&outs, &mut a), Status::Ok);
+    assert_eq!(fresh.get_real(&outs, &mut c), Status::Ok);
+    assert_eq!(a.map(f64::to_bits), c.map(f64::to_bits));
+    // Model Exchange: the effects of the same states and inputs are the CS instance's.
+    let mut me = Inst::instantiate(crate::fmi::fmi2::instantiation(
+        Some("me"),
+        Interface::ModelExchange,
+        Some(&info().guid),
+        None,
+        Logger::silent(),
+        false,
+    ))
+    .unwrap();
+    assert_eq!(
+        me.set_string(&[vr("modes_file")], &[Some(two.as_str())]),
+        Status::Ok
+    );
+    assert_eq!(me.set_real(&[vr("x_out")], &[section]), Status::Ok);
+    assert_eq!(me.enter_initialization_mode(), Status::Ok);
+    assert_eq!(me.exit_initialization_mode(), Status::Ok);
+    assert!(me.new_discrete_states().is_ok());
+    assert_eq!(me.enter_continuous_time_mode(), Status::Ok);
+    let ins = [vr("F1"), vr("F2"), vr("x1"), vr("x2")];
+    let mut u = [0.0; 4];
+    assert_eq!(m2.get_real(&ins, &mut u), Status::Ok);
+    // (a CS instance has no fmi2GetContinuousStates: its states as the variables q, q_dot)
+    let states: Vec<u32> = info().states.to_vec();
+    let mut x = vec![0.0; states.len()];
+    assert_eq!(m2.get_real(&states, &mut x), Status::Ok);
+    assert_eq!(me.set_real(&ins, &u), Status::Ok);
+    assert_eq!(me.set_continuous_states(&x), Status::Ok);
+    assert_eq!(me.get_real(&outs, &mut c), Status::Ok);
+    assert_eq!(a.map(f64::to_bits), c.map(f64::to_bits));
     std::fs::remove_dir_all(&dir).ok();
 }
 

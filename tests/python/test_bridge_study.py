@@ -118,3 +118,45 @@ def test_bad_options_fail_before_any_simulation(master, fmu_path, bridge_fmu, tm
                        capture_output=True, text=True)
     assert r.returncode == 2 and message in r.stderr, r.stderr
     assert not (tmp_path / "x").exists()
+
+
+def test_load_effects_and_the_moment_envelope(master, fmu_path, our_bridge_fmu, tmp_path):
+    """`--envelope 3` on the beam: the moment at the quarter points. The master's static
+    moment history equals equilibrium's of the static axle loads at the history's positions
+    (written here); envelope.csv holds the extremes over the runs of those and of the dynamic
+    moments; daf.csv's NAME_daf is the design's DAF of each run's histories."""
+    from timbertruck import vbi
+
+    out = tmp_path / "env"
+    grid = ["--loads", "full", "--speeds", "15,25", "--decks", "smooth,joint", "--liftoff", "off"]
+    r = subprocess.run([master, "bridge", "--fmu", fmu_path, "--bridge-fmu", our_bridge_fmu, "--out", str(out), *grid,
+                        "--envelope", "3", "--no-plots"], capture_output=True, text=True, env={**os.environ, "TIMBERTRUCK_PYTHON": sys.executable})
+    assert r.returncode == 0, r.stderr
+    env = list(csv.DictReader(open(out / "envelope.csv")))
+    rows = list(csv.DictReader(open(out / "daf.csv")))
+    names = ["M_x2.5", "M_x5", "M_x7.5"]
+    assert [e["effect"] for e in env] == names and [e["section_m"] for e in env] == ["2.5", "5", "7.5"]
+    beam = vbi.Beam.from_fmu(our_bridge_fmu, sections=3)
+    runs = [(f"c{k}", beam, bs.convoy(bs.deck_truck(beam, 1.0, v, d, False), 1, 0.0), 1e-3, "iterated")
+            for k, (d, v) in enumerate([(d, v) for d in ("smooth", "joint") for v in (15.0, 25.0)])]
+    res = bs.run_native(master, fmu_path, our_bridge_fmu, 1, runs)
+    extremes = {n: [-np.inf, -np.inf, np.inf, np.inf] for n in names}
+    for (name, *_), row in zip(runs, rows):
+        h = res[name][0][0]
+        a = h.x - beam.x0
+        for n, s in zip(names, (2.5, 5.0, 7.5)):
+            on = (a >= 0) & (a <= beam.L)
+            il = np.where(a <= s, a * (beam.L - s) / beam.L, s * (beam.L - a) / beam.L)
+            static = np.sum(np.where(on, il * h.static_loads[None, :], 0.0), axis=1)
+            dyn, st = h.effects[n]
+            assert np.max(np.abs(st - static)) <= 1e-9 * np.max(static), n
+            assert float(row[f"{n}_daf"]) == pytest.approx(vbi.effect_daf(dyn, st)[2], rel=1e-8)
+            e = extremes[n]
+            extremes[n] = [max(e[0], dyn.max()), max(e[1], st.max()), min(e[2], dyn.min()), min(e[3], st.min())]
+    for e in env:
+        got = [float(e[k]) for k in ("max_dynamic_N.m", "max_static_N.m", "min_dynamic_N.m", "min_static_N.m")]
+        assert got == pytest.approx(extremes[e["effect"]], rel=1e-8, abs=1e-6), e
+    # the largest static moment of the 74 t truck near midspan, and amplified by the joint
+    assert float(env[1]["max_static_N.m"]) > 3e5 and float(env[1]["max_dynamic_N.m"]) > float(env[1]["max_static_N.m"])
+    md = (out / "daf.md").read_text()
+    assert "## Moment envelope" in md and "| M_x5 | 5 |" in md
