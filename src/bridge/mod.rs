@@ -378,7 +378,7 @@ impl Model for BridgeFmu {
     }
 
     fn new(_env: &Env) -> Self {
-        BridgeFmu {
+        let mut b = BridgeFmu {
             beam: DEFAULT_BEAM,
             modes_file: String::new(),
             by_modes: None,
@@ -389,7 +389,10 @@ impl Model for BridgeFmu {
             q: [0.0; MAX_MODES],
             qd: [0.0; MAX_MODES],
             derived: Arc::default(),
-        }
+        };
+        // (outputs may be read before initialization ends: the derived values from the start)
+        b.derive();
+        b
     }
 
     /// The bridge starts at rest and unloaded (the loads come from the truck's first outputs);
@@ -461,6 +464,13 @@ impl Model for BridgeFmu {
                 _ => unreachable!("checked above"),
             }
         }
+        // A parameter (not an input) changes what is derived from it.
+        if vrs
+            .iter()
+            .any(|&vr| !matches!(slots[vr as usize], Slot::Load(_) | Slot::Position(_)))
+        {
+            self.derive();
+        }
         Ok(())
     }
 
@@ -510,6 +520,7 @@ impl Model for BridgeFmu {
                 _ => self.beam.modes = v as usize,
             }
         }
+        self.derive();
         Ok(())
     }
 

@@ -716,3 +716,56 @@ fn the_sine_recurrence_gives_the_modal_forces() {
     );
     assert!(worst <= 3e-14 * bound, "{worst:e}");
 }
+
+fn ready_for_initialization() -> Inst {
+    let mut i = Inst::instantiate(crate::fmi::fmi2::instantiation(
+        Some("i"),
+        Interface::CoSimulation,
+        Some(&info().guid),
+        None,
+        Logger::silent(),
+        false,
+    ))
+    .unwrap();
+    assert_eq!(i.enter_initialization_mode(), Status::Ok);
+    i
+}
+
+/// Outputs may be read in Initialization Mode, before the derived values of a normal start:
+/// the effects are finite there, and follow a parameter set there (found by the FMI 3.0
+/// call-sequence fuzzer: a NaN from ω² not yet derived).
+#[test]
+fn effects_are_finite_before_initialization_ends() {
+    let mut i = Inst::instantiate(crate::fmi::fmi2::instantiation(
+        Some("e"),
+        Interface::CoSimulation,
+        Some(&info().guid),
+        None,
+        Logger::silent(),
+        false,
+    ))
+    .unwrap();
+    let effects: Vec<u32> = (1..=MAX_EFFECTS)
+        .map(|k| vr(&format!("effect{k}")))
+        .collect();
+    let mut e = [0.0; MAX_EFFECTS];
+    // as instantiated, no parameter set
+    let mut plain = ready_for_initialization();
+    assert_eq!(
+        plain.set_real(&[vr("F1"), vr("x1")], &[1e5, 24.0]),
+        Status::Ok
+    );
+    assert_eq!(plain.get_real(&effects, &mut e), Status::Ok);
+    assert!(e.iter().all(|v| v.is_finite()), "{e:?}");
+    // a parameter set before: followed
+    assert_eq!(i.set_integer(&[vr("n_modes")], &[30]), Status::Ok);
+    assert_eq!(i.enter_initialization_mode(), Status::Ok);
+    assert_eq!(i.set_real(&[vr("F1"), vr("x1")], &[1e5, 24.0]), Status::Ok);
+    assert_eq!(i.get_real(&effects, &mut e), Status::Ok);
+    assert!(e.iter().all(|v| v.is_finite()), "{e:?}");
+    // at rest (q = 0) the moment at midspan is the static one less the 30 modes' quasi-static
+    // part: the residual of the truncated modal sum, small against the static moment
+    let b = DEFAULT_BEAM;
+    let m0 = by_equilibrium(&b, b.span / 2.0, &[1e5], &[24.0])[0];
+    assert!(e[0].abs() < 1e-2 * m0, "{} vs {m0}", e[0]);
+}
