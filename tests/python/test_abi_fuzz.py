@@ -59,6 +59,11 @@ def test_random_fmi3_call_sequences(fmu_path, tmp_path):
     seconds = float(os.environ.get("FUZZ_SECONDS", "20"))
     wanted = os.environ.get("FUZZ_FIRST_SEED", "1000")
     first = int(time.time()) % 1_000_000 * 1000 if wanted == "random" else int(wanted)
+    # Seeds that once failed run first, whatever the machine's speed: 1092, a NaN load effect
+    # of Bridge.fmu read in Initialization Mode (its derived values not yet computed).
+    regressions = [sys.executable, str(HERE / "fuzz_driver3.py"), str(lib), str(tmp_path), "0", "0", "1092"]
+    r = subprocess.run(regressions, capture_output=True, text=True, cwd=HERE, timeout=300)
+    assert r.returncode == 0 and r.stdout.startswith("sequences 1 "), f"{r.stdout}\n{r.stderr[-3000:]}"
     cmd = [sys.executable, str(HERE / "fuzz_driver3.py"), str(lib), str(tmp_path), str(first), str(seconds)]
     r = subprocess.run(cmd, capture_output=True, text=True, cwd=HERE, timeout=seconds + 300)
     last_seed = [line for line in r.stderr.splitlines() if line.startswith("seed ")][-1:] or ["(none)"]
