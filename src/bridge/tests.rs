@@ -354,7 +354,11 @@ fn a_bad_modes_file_is_refused_at_initialization() {
     );
     assert_eq!(with_modes(good.to_str().unwrap(), 10.0).1, Status::Ok);
     // the beam's section too: x_out beyond its 10 m span is refused
-    assert_eq!(with_modes("", 10.5).1, Status::Error, "x_out beyond the beam");
+    assert_eq!(
+        with_modes("", 10.5).1,
+        Status::Error,
+        "x_out beyond the beam"
+    );
     assert_eq!(with_modes("", 10.0).1, Status::Ok);
     std::fs::remove_dir_all(&dir).ok();
 }
