@@ -12,16 +12,21 @@ fn vr(n: &str) -> u32 {
     by_name(n).unwrap().vr
 }
 
-fn ready(interface: Interface) -> Inst {
-    let mut i = Inst::instantiate(crate::fmi::fmi2::instantiation(
-        Some("b"),
+/// A fresh instance of the bridge, not yet initialized.
+fn instance(name: &str, interface: Interface) -> Inst {
+    Inst::instantiate(crate::fmi::fmi2::instantiation(
+        Some(name),
         interface,
         Some(&info().guid),
         None,
         Logger::silent(),
         false,
     ))
-    .unwrap();
+    .unwrap()
+}
+
+fn ready(interface: Interface) -> Inst {
+    let mut i = instance("b", interface);
     assert_eq!(i.enter_initialization_mode(), Status::Ok);
     assert_eq!(i.exit_initialization_mode(), Status::Ok);
     i
@@ -159,15 +164,7 @@ fn model_exchange_follows_co_simulation() {
 
 #[test]
 fn bad_values_are_refused_and_states_round_trip() {
-    let mut i = Inst::instantiate(crate::fmi::fmi2::instantiation(
-        Some("b"),
-        Interface::CoSimulation,
-        Some(&info().guid),
-        None,
-        Logger::silent(),
-        false,
-    ))
-    .unwrap();
+    let mut i = instance("b", Interface::CoSimulation);
     assert_eq!(i.set_real(&[vr("EI")], &[-1.0]), Status::Error);
     assert_eq!(i.set_real(&[vr("zeta")], &[f64::NAN]), Status::Error);
     assert_eq!(i.set_integer(&[vr("n_modes")], &[0]), Status::Error);
@@ -238,15 +235,7 @@ fn beam_as_modes_file(b: &Beam, dx: f64, path: &std::path::Path) {
 }
 
 fn with_modes(file: &str, x_out: f64) -> (Inst, Status) {
-    let mut i = Inst::instantiate(crate::fmi::fmi2::instantiation(
-        Some("m"),
-        Interface::CoSimulation,
-        Some(&info().guid),
-        None,
-        Logger::silent(),
-        false,
-    ))
-    .unwrap();
+    let mut i = instance("m", Interface::CoSimulation);
     assert_eq!(i.set_string(&[vr("modes_file")], &[Some(file)]), Status::Ok);
     assert_eq!(i.set_real(&[vr("x_out")], &[x_out]), Status::Ok);
     assert_eq!(i.enter_initialization_mode(), Status::Ok);
@@ -428,15 +417,7 @@ fn beam_effects_at_crawl_speed_equal_statics() {
     let f = [6.0e4, 1.3e5, 1.2e5, 1.1e5];
     let behind = [0.0, 3.8, 9.5, 13.0];
     for sections in [0, 3] {
-        let mut i = Inst::instantiate(crate::fmi::fmi2::instantiation(
-            Some("c"),
-            Interface::CoSimulation,
-            Some(&info().guid),
-            None,
-            Logger::silent(),
-            false,
-        ))
-        .unwrap();
+        let mut i = instance("c", Interface::CoSimulation);
         assert_eq!(
             i.set_real(&[vr("zeta"), vr("x_out")], &[1.0, 3.7]),
             Status::Ok
@@ -661,15 +642,7 @@ fn effects_from_a_modes_file_equal_the_beams() {
     assert_eq!(fresh.get_real(&outs, &mut c), Status::Ok);
     assert_eq!(a.map(f64::to_bits), c.map(f64::to_bits));
     // Model Exchange: the effects of the same states and inputs are the CS instance's.
-    let mut me = Inst::instantiate(crate::fmi::fmi2::instantiation(
-        Some("me"),
-        Interface::ModelExchange,
-        Some(&info().guid),
-        None,
-        Logger::silent(),
-        false,
-    ))
-    .unwrap();
+    let mut me = instance("me", Interface::ModelExchange);
     assert_eq!(
         me.set_string(&[vr("modes_file")], &[Some(two.as_str())]),
         Status::Ok
@@ -725,15 +698,7 @@ fn the_sine_recurrence_gives_the_modal_forces() {
 }
 
 fn ready_for_initialization() -> Inst {
-    let mut i = Inst::instantiate(crate::fmi::fmi2::instantiation(
-        Some("i"),
-        Interface::CoSimulation,
-        Some(&info().guid),
-        None,
-        Logger::silent(),
-        false,
-    ))
-    .unwrap();
+    let mut i = instance("i", Interface::CoSimulation);
     assert_eq!(i.enter_initialization_mode(), Status::Ok);
     i
 }
@@ -743,15 +708,7 @@ fn ready_for_initialization() -> Inst {
 /// call-sequence fuzzer: a NaN from ω² not yet derived).
 #[test]
 fn effects_are_finite_before_initialization_ends() {
-    let mut i = Inst::instantiate(crate::fmi::fmi2::instantiation(
-        Some("e"),
-        Interface::CoSimulation,
-        Some(&info().guid),
-        None,
-        Logger::silent(),
-        false,
-    ))
-    .unwrap();
+    let mut i = instance("e", Interface::CoSimulation);
     let effects: Vec<u32> = (1..=MAX_EFFECTS)
         .map(|k| vr(&format!("effect{k}")))
         .collect();
