@@ -178,7 +178,7 @@ fn zip(folder: &str, entries: &[Entry], out: &Path) -> Result {
         .iter()
         .map(|e| (format!("{folder}/{}", e.name), e.bytes.clone(), e.exec))
         .collect();
-    fmu::write_zip(&named, out)
+    fmu::write_zip(&named, out).map(|_| ())
 }
 
 /// Copies `python/` (the package, its pyproject, setup.py and README) into `stage`, without
@@ -262,6 +262,7 @@ fn wheel(command: &Path, platform: &Platform) -> Result<PathBuf> {
         "dist-venv",
         "xtask/dist-requirements.txt",
         "the wheel's build tools (setuptools)",
+        None,
     )?
     .join("python");
     let stage = target_dir().join("dist-stage").join(platform.name);

@@ -164,7 +164,14 @@ fn lib_target_dir() -> PathBuf {
 /// Builds the release library for `target` (None: this host; on Linux x86-64 linked against
 /// glibc 2.17, see `portable`) and returns its path.
 fn build_library(target: Option<&str>) -> Result<PathBuf> {
-    let portable = target.is_none() && portable::applies();
+    let mut cmd = library_build(target, target.is_none() && portable::applies())?;
+    run(&mut cmd)?;
+    library_output(target, target.is_none() && portable::applies())
+}
+
+/// The cargo command that builds the release library for `target` (None: this host, linked
+/// against glibc 2.17 if `portable`).
+fn library_build(target: Option<&str>, portable: bool) -> Result<std::process::Command> {
     let mut cmd = if portable {
         portable::zigbuild()?
     } else {
@@ -178,7 +185,11 @@ fn build_library(target: Option<&str>) -> Result<PathBuf> {
     if let Some(t) = target {
         cmd.args(["--target", t]);
     }
-    run(&mut cmd)?;
+    Ok(cmd)
+}
+
+/// Where `library_build` puts the library.
+fn library_output(target: Option<&str>, portable: bool) -> Result<PathBuf> {
     let (dir, os) = match target {
         Some(t) => (
             lib_target_dir().join(t).join("release"),
@@ -346,7 +357,8 @@ fn product_entries(
 }
 
 /// Writes a reproducible zip: sorted entries, fixed time stamps and permissions.
-pub fn write_zip(entries: &[(String, Vec<u8>, bool)], out: &Path) -> Result {
+/// Returns whether it wrote the archive (false: the one there has these entries).
+pub fn write_zip(entries: &[(String, Vec<u8>, bool)], out: &Path) -> Result<bool> {
     fs::create_dir_all(out.parent().expect("has a parent")).map_err(|e| e.to_string())?;
     // The same entries give the same bytes: an archive whose entries did not change is not
     // compressed again (its entries' digest is kept beside it).
@@ -374,7 +386,7 @@ pub fn write_zip(entries: &[(String, Vec<u8>, bool)], out: &Path) -> Result {
     let recorded = |len: u64| format!("{digest} {len}");
     if let (Ok(m), Ok(text)) = (fs::metadata(out), fs::read_to_string(&stamp)) {
         if text == recorded(m.len()) {
-            return Ok(());
+            return Ok(false);
         }
     }
     fs::remove_file(&stamp).ok();
@@ -395,7 +407,7 @@ pub fn write_zip(entries: &[(String, Vec<u8>, bool)], out: &Path) -> Result {
     fs::rename(&tmp, out).map_err(|e| e.to_string())?;
     let len = fs::metadata(out).map_err(|e| e.to_string())?.len();
     fs::write(&stamp, recorded(len)).map_err(|e| e.to_string())?;
-    Ok(())
+    Ok(true)
 }
 
 /// The FMI 3.0 archive of an FMU: `target/fmu/fmi3/NAME.fmu`.
@@ -451,14 +463,27 @@ pub fn build(host_only: bool) -> Result<PathBuf> {
             fmi3_path(bridge::variables::MODEL_IDENTIFIER),
         ),
     ] {
-        let entries = product_entries(&p, standard, &binaries(standard))?;
-        write_zip(&entries, &out)?;
-        let size = fs::metadata(&out).map(|m| m.len()).unwrap_or(0);
-        let names: Vec<&str> = entries
-            .iter()
-            .filter(|e| e.2)
-            .map(|e| e.0.as_str())
-            .collect();
+        write_product(&p, standard, &binaries(standard), &out)?;
+    }
+    Ok(fmu_path())
+}
+
+/// Writes one archive (unless its entries are those of the archive already there) and says so.
+fn write_product(
+    p: &Product,
+    standard: Standard,
+    binaries: &[(String, PathBuf)],
+    out: &Path,
+) -> Result {
+    let entries = product_entries(p, standard, binaries)?;
+    let written = write_zip(&entries, out)?;
+    let size = fs::metadata(out).map(|m| m.len()).unwrap_or(0);
+    let names: Vec<&str> = entries
+        .iter()
+        .filter(|e| e.2)
+        .map(|e| e.0.as_str())
+        .collect();
+    if written {
         eprintln!(
             "wrote {} ({} kB, {} entries) with {}",
             out.display(),
@@ -466,8 +491,41 @@ pub fn build(host_only: bool) -> Result<PathBuf> {
             entries.len(),
             names.join(" and ")
         );
+    } else {
+        eprintln!("{} is up to date", out.display());
     }
-    Ok(fmu_path())
+    Ok(())
+}
+
+/// The FMI 2.0 archives the product's commands run from the repository (`cargo xtask study`,
+/// `run`, `bridge`, a local `montecarlo`): this machine's binary only, linked the ordinary way
+/// (no zig, no win64: those are for the release, `cargo xtask fmu` and `dist`), in
+/// target/fmu/host/. `library` is the host library's cargo build, started by the caller (it
+/// runs beside the command's build); this waits for it. Returns the truck's and the bridge's.
+pub fn host_fmus(library: std::process::Child) -> Result<(PathBuf, PathBuf)> {
+    crate::util::wait(library, "the host library's build")?;
+    let lib = library_output(None, false)?;
+    let dir = host_platform_dir()?;
+    let binaries = vec![(
+        format!(
+            "binaries/{dir}/{MODEL_IDENTIFIER}{}",
+            std::env::consts::DLL_SUFFIX
+        ),
+        lib,
+    )];
+    let folder = target_dir().join("fmu").join("host");
+    let out = |p: &Product| folder.join(format!("{}.fmu", p.info.model_identifier));
+    let (truck, bridge) = (truck(), bridge_product());
+    write_product(&truck, Standard::Fmi2, &binaries, &out(&truck))?;
+    write_product(&bridge, Standard::Fmi2, &binaries, &out(&bridge))?;
+    Ok((out(&truck), out(&bridge)))
+}
+
+/// Starts the host library's plain build (see `host_fmus`).
+pub fn start_host_library() -> Result<std::process::Child> {
+    let mut cmd = library_build(None, false)?;
+    cmd.spawn()
+        .map_err(|e| format!("cannot start {cmd:?}: {e}"))
 }
 
 pub fn cmd(args: &[String]) -> Result {

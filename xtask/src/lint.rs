@@ -27,7 +27,7 @@ pub fn cmd(args: &[String]) -> Result {
         "-D",
         "warnings",
     ]))?;
-    let ruff = venv_python()?.with_file_name("ruff");
+    let ruff = venv_python(Some(&["lint"]))?.with_file_name("ruff");
     let python = root().join("python");
     run(Command::new(&ruff)
         .current_dir(&python)

@@ -27,6 +27,7 @@ fn tools() -> Result<PathBuf> {
         "zig-venv",
         "xtask/zig-requirements.txt",
         &format!("zig and cargo-zigbuild (the glibc {GLIBC} linker of the linux64 binaries)"),
+        None,
     )?;
     if bin.join("cargo-zigbuild").is_file() {
         Ok(bin)
@@ -66,31 +67,42 @@ pub fn output(target_dir: &Path, file: &str) -> PathBuf {
     target_dir.join(LINUX_TARGET).join("release").join(file)
 }
 
+const CLI_ARGS: [&str; 8] = [
+    "--release",
+    "-p",
+    "timbertruck",
+    "--bin",
+    "timbertruck",
+    "--features",
+    "sim",
+    "--target-dir",
+];
+
 /// The `timbertruck` command (the co-simulation master, the study), built portable on Linux
-/// x86-64, as the Monte Carlo ships it to Dask workers; elsewhere a plain release build.
+/// x86-64, as the release ships it (and the Monte Carlo to a cluster's workers); elsewhere a
+/// plain release build.
 pub fn cli() -> Result<PathBuf> {
+    if !applies() {
+        return host_cli();
+    }
     let dir = target_dir().join("cli");
-    let args = [
-        "--release",
-        "-p",
-        "timbertruck",
-        "--bin",
-        "timbertruck",
-        "--features",
-        "sim",
-        "--target-dir",
-    ];
-    let exe = if applies() {
-        run(zigbuild()?.args(args).arg(&dir))?;
-        output(&dir, "timbertruck")
+    run(zigbuild()?.args(CLI_ARGS).arg(&dir))?;
+    found(output(&dir, "timbertruck"))
+}
+
+/// The `timbertruck` command linked the ordinary way, for this machine only: what the product's
+/// commands run from the repository (no zig to install, nothing to cross-link).
+pub fn host_cli() -> Result<PathBuf> {
+    let dir = target_dir().join("cli");
+    run(cargo().arg("build").args(CLI_ARGS).arg(&dir))?;
+    found(dir.join("release").join(if cfg!(windows) {
+        "timbertruck.exe"
     } else {
-        run(cargo().arg("build").args(args).arg(&dir))?;
-        dir.join("release").join(if cfg!(windows) {
-            "timbertruck.exe"
-        } else {
-            "timbertruck"
-        })
-    };
+        "timbertruck"
+    }))
+}
+
+fn found(exe: PathBuf) -> Result<PathBuf> {
     if exe.is_file() {
         Ok(exe)
     } else {

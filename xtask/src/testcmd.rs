@@ -9,14 +9,22 @@ use crate::util::{cargo, pinned_venv, root, run, Result};
 use crate::{dist, fmu};
 
 /// The venv of the Python tests and product scripts, with the pins of
-/// tests/python/requirements.txt.
+/// tests/python/requirements.txt: those tagged with one of `tags` (what a command needs: see
+/// `launch::needs`), or, with None, all of them (the tests).
 /// The product's Python package (`python/`) is installed into it editable, as a user's
 /// `pip install -e ./python` would; the tests import it from there.
-pub fn venv_python() -> Result<PathBuf> {
+pub fn venv_python(tags: Option<&[&str]>) -> Result<PathBuf> {
+    let what = match tags {
+        None => "the pinned Python packages of the tests".to_string(),
+        Some(t) => format!("the pinned Python packages of {}", t.join(", ")),
+    };
+    // `base`: what installing the package itself needs (setuptools)
+    let tags: Option<Vec<&str>> = tags.map(|t| t.iter().copied().chain(["base"]).collect());
     let python = pinned_venv(
         "venv",
         "tests/python/requirements.txt",
-        "the pinned Python packages",
+        &what,
+        tags.as_deref(),
     )?
     .join("python");
     let project = root().join("python/pyproject.toml");
@@ -80,7 +88,7 @@ pub fn cmd(args: &[String]) -> Result {
     run(cargo()
         .args(["test", "--workspace"])
         .env("TIMBERTRUCK_FMU", &fmu))?;
-    let python = venv_python()?;
+    let python = venv_python(None)?;
     // The master the product ships, for the test that reads its glibc symbol versions.
     let master = crate::portable::cli()?;
     run(Command::new(python)
