@@ -83,8 +83,9 @@ def test_the_check_sees_a_binary_linked_on_this_machine():
     # `cargo xtask` itself is linked the ordinary way, against this machine's glibc (2.36 on
     # Debian 12): the check must name what it needs, or it could pass anything.
     import pathlib
-    exe = pathlib.Path(__file__).resolve().parents[2] / "target" / "release" / "xtask"
-    if not exe.is_file():
-        pytest.skip(f"{exe} not built (cargo xtask builds it)")
+    target = pathlib.Path(__file__).resolve().parents[2] / "target"
+    exe = next((p for p in (target / "debug" / "xtask", target / "release" / "xtask") if p.is_file()), None)
+    if exe is None:
+        pytest.skip(f"xtask is not built under {target} (cargo xtask builds it)")
     found = problems(str(exe))
     assert any(p.startswith("GLIBC_2.") for p in found), found

@@ -494,6 +494,15 @@ fn print_iso_build((cold, warm, old): (f64, f64, f64)) {
 }
 
 pub fn cmd(args: &[String]) -> Result {
+    // The floors are this process's own arithmetic: timed in the release build, as the FMU's
+    // binary is built (`cargo xtask` itself runs in the dev profile).
+    if cfg!(debug_assertions) {
+        return crate::util::run(
+            crate::util::cargo()
+                .args(["run", "--quiet", "--release", "-p", "xtask", "--", "bench"])
+                .args(args),
+        );
+    }
     // `cargo xtask bench roads`: the road table alone (with the plain-C floor).
     let roads_only = match args.first().map(String::as_str) {
         None => false,
