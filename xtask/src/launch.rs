@@ -162,9 +162,16 @@ mod tests {
         assert_eq!(names(&["base"]), ["setuptools"]);
         assert_eq!(names(&["lint"]), ["ruff"]);
         let all = pinned_lines(&text, None);
-        assert!(
-            all.len() > 40 && all.iter().all(|l| l.contains("==")),
-            "{all:?}"
-        );
+        // the tests' own tools are in no command's selection
+        assert!(all.iter().all(|l| l.contains("==")), "{all:?}");
+        for tool in ["pytest", "pytest-xdist", "scipy", "auditwheel"] {
+            assert!(
+                all.iter().any(|l| l.starts_with(&format!("{tool}=="))),
+                "{tool}"
+            );
+            for c in ["study", "bridge", "montecarlo", "modes"] {
+                assert!(!names(needs(c)).contains(&tool.to_string()), "{c}: {tool}");
+            }
+        }
     }
 }
