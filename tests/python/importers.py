@@ -7,6 +7,7 @@ environment variable FMUSIM, FMUCHECK or OMSIMULATOR, then in a `shared/tools` f
 the repository; where none is found, the tests that need it skip and say how to get it."""
 
 import csv
+import io
 import os
 import pathlib
 import shutil
@@ -60,14 +61,12 @@ def read_csv(path, prefix=""):
     """A result CSV with a header row; keeps the last row of each repeated time (the state after
     an event); booleans as 0/1."""
     with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    header = [h.strip().strip('"') for h in rows[0]]
-
-    def num(v):
-        v = v.strip()
-        return 1.0 if v == "true" else 0.0 if v == "false" else float(v)
-
-    data = np.array([[num(v) for v in r] for r in rows[1:] if r])
+        header = [h.strip().strip('"') for h in next(csv.reader([f.readline()]))]
+        body = f.read()
+    # numpy's C parser (a row at a time in Python took 8 s of an 11 s case on a 91 MB file)
+    body = body.replace("true", "1").replace("false", "0")
+    data = np.loadtxt(io.StringIO(body), delimiter=",", ndmin=2) if body.strip() else np.zeros((0, len(header)))
+    assert data.shape[1] == len(header), f"{path}: {data.shape[1]} columns, {len(header)} named"
     col = {h: data[:, k] for k, h in enumerate(header)}
     t = col[header[0]]
     keep = np.r_[t[1:] != t[:-1], True]
@@ -100,6 +99,9 @@ def fmusim(fmu, workdir, interface, start_values, stop, interval, solver="cvode"
         cmd += ["--tolerance", repr(tolerance)]
     for k, v in start_values.items():
         cmd += ["--start-value", k, _text(v)]
+    # only what read_csv compares: the whole output set made Euler's 20 µs rows 91 MB a case
+    for name in [f"F{i}" for i in range(1, 5)] + [f"contact{i}" for i in range(1, 5)]:
+        cmd += ["--output-variable", name]
     _run(cmd + list(extra) + [fmu], workdir)
     return read_csv(out)
 

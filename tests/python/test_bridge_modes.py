@@ -28,14 +28,15 @@ def beam_modes_file(path, beam, dx=0.01):
 LOADS = {"F1": 1.2e5, "F2": 8e4}
 
 
-def crossing(fmu, fmi_type, **start):
-    # two loads moving at 20 m/s across the span, as inputs (fmpy interpolates them linearly)
+def crossing(fmu, fmi_type, interval=1e-3, rtol=1e-10, **start):
+    # two loads moving at 20 m/s across the span, as inputs (fmpy interpolates them linearly;
+    # in Model Exchange it holds them over each output `interval`); `rtol`: CVode's
     t = np.linspace(0.0, 1.2, 1201)
     sig = np.zeros(len(t), dtype=[("time", float), ("F1", float), ("F2", float), ("x1", float), ("x2", float)])
     sig["time"], sig["F1"], sig["F2"] = t, LOADS["F1"], LOADS["F2"]
     sig["x1"], sig["x2"] = 18.0 + 20.0 * t, 14.0 + 20.0 * t
-    extra = dict(solver="CVode", relative_tolerance=1e-10) if fmi_type == "ModelExchange" else {}
-    return simulate_fmu(fmu, fmi_type=fmi_type, stop_time=1.2, output_interval=1e-3, input=sig, start_values=start,
+    extra = dict(solver="CVode", relative_tolerance=rtol) if fmi_type == "ModelExchange" else {}
+    return simulate_fmu(fmu, fmi_type=fmi_type, stop_time=1.2, output_interval=interval, input=sig, start_values=start,
                         output=["w_mid", "w_out", "w1", "w2"], **extra)
 
 

@@ -214,8 +214,13 @@ def test_the_bridge_runs_fmi3_as_fmi2(our_bridge_fmu, fmi3_bridge, tmp_path, kin
     from test_bridge_modes import beam_modes_file, crossing
     import coupling as cp
     f = beam_modes_file(tmp_path / "ss10.json", cp.Beam())
+    # The same binary behind two ABIs under the same solver: equal whatever the output interval
+    # and tolerance. In Model Exchange fmpy restarts CVode at every output point (the inputs
+    # change there), and 1 ms at rtol 1e-10 took 64 s for the four runs: 10 ms at 1e-6 there.
+    me = kind == "ModelExchange"
+    solver = dict(interval=1e-2, rtol=1e-6) if me else {}
     for start in ({}, {"modes_file": f, "x_out": 3.3}):
-        a, b = crossing(our_bridge_fmu, kind, **start), crossing(fmi3_bridge, kind, **start)
+        a, b = crossing(our_bridge_fmu, kind, **solver, **start), crossing(fmi3_bridge, kind, **solver, **start)
         peak = np.max(np.abs(a["w_mid"]))
         err = max(np.max(np.abs(a[n] - b[n])) for n in ("w_mid", "w_out", "w1", "w2")) / peak
         assert peak > 1e-3 and err <= 1e-12, (kind, start, err)

@@ -82,8 +82,17 @@ fn reproducible_dist() -> Result<std::path::PathBuf> {
 
 pub fn cmd(args: &[String]) -> Result {
     let pytest_args: Vec<&String> = args.iter().collect();
+    // The Rust tests' build (target/debug) beside the release's (target/lib, target/cli): each
+    // release build ends in a long single-threaded link (fat LTO), which leaves a core free.
+    let mut tests_build = cargo();
+    tests_build.args(["test", "--workspace", "--no-run", "--quiet"]);
+    let tests_build = tests_build
+        .spawn()
+        .map_err(|e| format!("cannot start the Rust tests' build: {e}"))?;
     // The release (which builds the FMUs and the command first), built once for the tests.
-    let dist = reproducible_dist()?;
+    let dist = reproducible_dist();
+    crate::util::wait(tests_build, "the Rust tests' build (cargo test --no-run)")?;
+    let dist = dist?;
     let fmu = fmu::fmu_path();
     run(cargo()
         .args(["test", "--workspace"])
@@ -91,9 +100,20 @@ pub fn cmd(args: &[String]) -> Result {
     let python = venv_python(None)?;
     // The master the product ships, for the test that reads its glibc symbol versions.
     let master = crate::portable::cli()?;
-    run(Command::new(python)
-        .current_dir(root().join("tests/python"))
-        .args(["-m", "pytest", "-q", "-p", "no:cacheprovider"])
+    // Both cores (pytest-xdist): the cases are independent, each FMU instance its own.
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let mut pytest = Command::new(python);
+    pytest.current_dir(root().join("tests/python")).args([
+        "-m",
+        "pytest",
+        "-q",
+        "-p",
+        "no:cacheprovider",
+    ]);
+    if cores > 1 && !args.iter().any(|a| a == "-n" || a.starts_with("-n")) {
+        pytest.args(["-n", &cores.to_string()]);
+    }
+    run(pytest
         .args(pytest_args)
         .env("TIMBERTRUCK_FMU", &fmu)
         .env("TIMBERTRUCK_DIST", &dist)
