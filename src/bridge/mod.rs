@@ -200,9 +200,22 @@ impl BridgeFmu {
                     .map(|k| self.q[k] * m.shape_at(k, &p))
                     .sum()
             }),
-            None => -(0..self.n_modes())
-                .map(|k| self.q[k] * self.beam.shape(k + 1, x))
-                .sum::<f64>(),
+            // the sines by the recurrence of `modal_forces` (a sine per mode and output was
+            // the bridge study's largest single cost)
+            None => {
+                let b = &self.beam;
+                let xi = x - b.x0;
+                if !(0.0..=b.span).contains(&xi) {
+                    return 0.0;
+                }
+                let (s1, c1) = (std::f64::consts::PI * xi / b.span).sin_cos();
+                let (mut prev, mut sine, mut sum) = (0.0, s1, 0.0);
+                for q in self.q.iter().take(self.n_modes()) {
+                    sum += q * sine;
+                    (prev, sine) = (sine, 2.0 * c1 * sine - prev);
+                }
+                -sum
+            }
         }
     }
 

@@ -695,6 +695,20 @@ fn the_sine_recurrence_gives_the_modal_forces() {
         worst / bound
     );
     assert!(worst <= 3e-14 * bound, "{worst:e}");
+    // and the deck's displacement the sum of q_k·sin(kπξ/L), within the same bound of Σ|q_k|
+    // (measured 1e-14), zero off the span
+    for (k, q) in b.q.iter_mut().enumerate() {
+        *q = 1e-3 * ((k as f64 * 0.7).sin() + 0.1);
+    }
+    let bound: f64 = b.q.iter().map(|q| q.abs()).sum();
+    for &x in &x {
+        let sines: f64 = (0..MAX_MODES)
+            .map(|k| b.q[k] * b.beam.shape(k + 1, x))
+            .sum();
+        let d = (b.deck(x) + sines).abs();
+        assert!(d <= 3e-14 * bound, "deck at {x}: {d:e} of {bound:e}");
+    }
+    assert_eq!(b.deck(30.0 + 1e-9), 0.0);
 }
 
 fn ready_for_initialization() -> Inst {
