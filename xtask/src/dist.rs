@@ -330,19 +330,9 @@ fn sha256_sums(files: &[PathBuf]) -> Result<String> {
 
 /// Builds the whole release into `target/dist/` and returns the files written.
 pub fn build() -> Result<Vec<PathBuf>> {
-    // The commands (target/cli) beside the FMUs' libraries (target/lib): two build folders, two
-    // lanes. Each release build ends in a long single-threaded fat-LTO link, which leaves the
-    // other core to the other lane. The zig tools are installed first, once, for both.
-    crate::portable::zigbuild_ready()?;
-    let commands = std::thread::spawn(|| -> Result<(PathBuf, PathBuf)> {
-        Ok((crate::portable::cli()?, windows_command()?))
-    });
-    let fmus = fmu::build(false);
-    let commands = commands
-        .join()
-        .map_err(|_| "the commands' build panicked".to_string())?;
-    fmus?;
-    let (linux, windows) = commands?;
+    fmu::build(false)?;
+    let linux = crate::portable::cli()?;
+    let windows = windows_command()?;
     let dir = dist_dir();
     if dir.exists() {
         fs::remove_dir_all(&dir).map_err(|e| format!("cannot remove {}: {e}", dir.display()))?;

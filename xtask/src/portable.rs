@@ -39,15 +39,6 @@ fn tools() -> Result<PathBuf> {
     }
 }
 
-/// Installs the zig tools if this host builds portable binaries and they are missing (before
-/// builds that run side by side, so that only one installs them).
-pub fn zigbuild_ready() -> Result {
-    if applies() {
-        tools()?;
-    }
-    Ok(())
-}
-
 /// `cargo zigbuild` for `LINUX_TARGET` at glibc `GLIBC`: a cargo command with the tools first
 /// on PATH (cargo finds its `cargo-zigbuild` subcommand there, and that finds zig as the
 /// venv's `python -m ziglang`).
