@@ -77,19 +77,8 @@ const WINDOWS: Platform = Platform {
 fn windows_command() -> Result<PathBuf> {
     let dir = target_dir().join("cli");
     run(cargo()
-        .args([
-            "build",
-            "--release",
-            "-p",
-            "timbertruck",
-            "--bin",
-            "timbertruck",
-            "--features",
-            "sim",
-            "--target",
-            WINDOWS_TARGET,
-            "--target-dir",
-        ])
+        .args(["build", "--target", WINDOWS_TARGET])
+        .args(crate::portable::CLI_ARGS)
         .arg(&dir))?;
     let exe = dir
         .join(WINDOWS_TARGET)

@@ -67,7 +67,8 @@ pub fn output(target_dir: &Path, file: &str) -> PathBuf {
     target_dir.join(LINUX_TARGET).join("release").join(file)
 }
 
-const CLI_ARGS: [&str; 8] = [
+/// The cargo arguments of the `timbertruck` command's release build (then the target folder).
+pub const CLI_ARGS: [&str; 8] = [
     "--release",
     "-p",
     "timbertruck",

@@ -110,7 +110,7 @@ pub fn cmd(args: &[String]) -> Result {
         "-p",
         "no:cacheprovider",
     ]);
-    if cores > 1 && !args.iter().any(|a| a == "-n" || a.starts_with("-n")) {
+    if cores > 1 && !args.iter().any(|a| a.starts_with("-n")) {
         pytest.args(["-n", &cores.to_string()]);
     }
     run(pytest

@@ -28,14 +28,10 @@ pub fn cargo() -> Command {
 /// Runs a command, failing with its description if it does not succeed.
 pub fn run(cmd: &mut Command) -> Result {
     let what = format!("{cmd:?}");
-    let status = cmd
-        .status()
+    let child = cmd
+        .spawn()
         .map_err(|e| format!("cannot start {what}: {e}"))?;
-    if status.success() {
-        Ok(())
-    } else {
-        Err(format!("{what} failed ({status})"))
-    }
+    wait(child, &what)
 }
 
 /// Waits for a child started by the caller, failing with `what` if it does not succeed.
