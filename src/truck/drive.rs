@@ -57,6 +57,21 @@ pub struct RoadInput {
     pub offsets: [f64; 4],
     /// Spacing of the road nodes, m ([`ROAD_DX`], or [`ISO_NODE_DX`] on an ISO road).
     pub node_dx: f64,
+    /// The last road nodes evaluated.
+    pub memo: NodeMemo,
+}
+
+/// The heights at the last two road nodes evaluated, by node index: a step's internal
+/// boundaries, the interpolation at its ends and the outputs after it ask for the same nodes
+/// (an ISO road's height is four table look-ups). A cache of a pure function: what it returns
+/// is what it would compute.
+#[derive(Clone, Debug)]
+pub struct NodeMemo(std::cell::Cell<[(f64, Vec4); 2]>);
+
+impl Default for NodeMemo {
+    fn default() -> Self {
+        NodeMemo(std::cell::Cell::new([(f64::NAN, Vec4::zeros()); 2]))
+    }
 }
 
 /// A contact change found while stepping.
@@ -137,6 +152,7 @@ impl RoadInput {
             } else {
                 ROAD_DX
             },
+            memo: NodeMemo::default(),
         })
     }
 
@@ -165,16 +181,31 @@ impl RoadInput {
                 let (ta, tb) = (self.t0 + k * dt, self.t0 + (k + 1.0) * dt);
                 // At a node (every internal step boundary on a road) one evaluation is enough.
                 if t == ta {
-                    return self.road_exact(ta);
+                    return self.node(k, dt);
                 }
                 if t == tb {
-                    return self.road_exact(tb);
+                    return self.node(k + 1.0, dt);
                 }
                 let s = ((t - ta) / dt).clamp(0.0, 1.0);
-                let (ra, rb) = (self.road_exact(ta), self.road_exact(tb));
+                let (ra, rb) = (self.node(k, dt), self.node(k + 1.0, dt));
                 ra + (rb - ra) * s
             }
         }
+    }
+
+    /// The road under each axle group at node k (time `t0 + k·dt`), m.
+    #[inline]
+    fn node(&self, k: f64, dt: f64) -> Vec4 {
+        let m = self.memo.0.get();
+        if m[0].0 == k {
+            return m[0].1;
+        }
+        if m[1].0 == k {
+            return m[1].1;
+        }
+        let v = self.road_exact(self.t0 + k * dt);
+        self.memo.0.set([(k, v), m[0]]);
+        v
     }
 
     /// Rate of [`RoadInput::road`] at time t (the slope of the segment that starts at or before t), m/s.
@@ -183,8 +214,7 @@ impl RoadInput {
             None => Vec4::zeros(),
             Some(dt) => {
                 let k = ((t - self.t0) / dt).floor();
-                let (ta, tb) = (self.t0 + k * dt, self.t0 + (k + 1.0) * dt);
-                (self.road_exact(tb) - self.road_exact(ta)) / dt
+                (self.node(k + 1.0, dt) - self.node(k, dt)) / dt
             }
         }
     }
@@ -416,6 +446,8 @@ enum Path {
 #[derive(Clone, Debug)]
 struct Walk {
     modal: bool,
+    /// The road's node interval, s: the modal step's fractions of it come from its table.
+    node_dt: Option<f64>,
     eta: [Modal; 3],
     x: [Vec20; 3],
 }
@@ -424,6 +456,7 @@ impl Default for Walk {
     fn default() -> Self {
         Walk {
             modal: false,
+            node_dt: None,
             eta: [Modal::ZERO; 3],
             x: [Vec20::zeros(); 3],
         }
@@ -503,10 +536,10 @@ impl Walk {
                 (2, 1) => (c, b),
                 _ => unreachable!("distinct slots"),
             };
-            if keep {
-                m.step_into(src, tau, u0, u1, dst);
-            } else {
-                m.step_once_into(src, tau, u0, u1, dst);
+            match (keep, self.node_dt) {
+                (true, Some(dt)) => m.step_on_nodes_into(src, tau, dt, u0, u1, dst),
+                (true, None) => m.step_into(src, tau, u0, u1, dst),
+                (false, dt) => m.step_once_into(src, tau, dt, u0, u1, dst),
             }
             if dst.is_finite_in(m.slots()) {
                 Ok(())
@@ -681,6 +714,7 @@ impl Drive<'_> {
         };
         // Slots: the current state, the end of the internal step tried, a bisection's trial.
         let (mut cur, mut end, mut trial) = (Held(0), Held(1), Held(2));
+        walk.node_dt = node_dt;
         walk.enter(truck, *mask, x, cur, path);
         let mut view_a = walk.tyres(truck, *mask, cur);
         for w in boundaries.windows(2) {
@@ -996,6 +1030,7 @@ mod tests {
                         t0: 0.0,
                         offsets: p.axle_offsets(),
                         node_dx,
+                        memo: NodeMemo::default(),
                     };
                     // Checkpoints 16 node intervals apart: the reference's steps end on nodes; a
                     // window covered by one or two random steps has a step with fractions at its
@@ -1073,6 +1108,7 @@ mod tests {
             t0: 0.0,
             offsets: p.axle_offsets(),
             node_dx: ISO_NODE_DX,
+            memo: NodeMemo::default(),
         };
         let mut out = Vec::new();
         for reference in [true, false] {

@@ -68,6 +68,8 @@ impl Modal {
 #[derive(Clone, Debug)]
 struct Coefficients {
     tau: f64,
+    /// The node interval of the table they came from (0: computed exactly).
+    table: f64,
     e_re: [f64; NX],
     e_im: [f64; NX],
     a1_re: [f64; NX],
@@ -83,6 +85,11 @@ const KEPT: usize = 4;
 /// Below this |λτ| the φ functions are summed as series (their closed forms cancel there:
 /// the relative error of φ₂'s is about ε/|λτ|², 6e-15 here).
 const SERIES_BELOW: f64 = 0.2;
+
+/// Entries of a node interval's table of coefficients ([`Fractions`]) after the zero length:
+/// a fraction δ past an entry is then at most dt/32, and its series (at |λδ| ≤ 0.02 on a road
+/// at 1 ms node intervals) needs 6 or 7 terms.
+const FRACTION_ENTRIES: usize = 32;
 
 /// Largest admissible condition number of the eigenvector matrix: the modal step's rounding
 /// error is about this times the machine epsilon relative to the state.
@@ -133,6 +140,32 @@ pub struct ModalStepper {
     /// Which entry of `kept` to replace next (least recently used first).
     age: [u64; KEPT],
     clock: u64,
+    /// The coefficients of the lengths within one road node interval (the fractions of a
+    /// communication step that ends between two nodes), by table.
+    fractions: Option<Box<Fractions>>,
+}
+
+/// The coefficients of every step length in [0, dt) from a table of the exact ones at
+/// `j·dt/N` and the composition of two lengths (first a, then δ):
+///
+/// ```text
+/// e(a+δ) = e(δ) e(a),   a1(a+δ) = e(δ) a1(a) + a1(δ),   a2(a+δ) = e(δ) a2(a) + a2(δ) + a·a1(δ)
+/// ```
+///
+/// with δ ∈ [0, dt/N) by its series (a few terms, as |λδ| is small). A step of a length of its
+/// own then costs a few complex products per slot instead of a complex exponential; and the
+/// result is a function of the length and of dt alone (the table is), so that a step redone
+/// after an FMU state was set again gives the same bits. No term cancels: every one is of the
+/// sign of the whole for small |λ|, and the table's entries are exact to rounding.
+#[derive(Clone, Debug)]
+struct Fractions {
+    dt: f64,
+    /// Entry spacing dt/N and its inverse.
+    ds: f64,
+    per: f64,
+    /// Terms of the series of φ₂ at the largest |λ|·ds.
+    terms: usize,
+    at: Vec<Coefficients>,
 }
 
 impl ModalStepper {
@@ -281,6 +314,7 @@ impl ModalStepper {
             kept: Vec::with_capacity(KEPT),
             age: [0; KEPT],
             clock: 0,
+            fractions: None,
         };
         let bc = ss.b.map(|a| C64::new(a, 0.0));
         let ec = ss.e.map(|a| C64::new(a, 0.0));
@@ -434,14 +468,47 @@ impl ModalStepper {
 
     /// [`ModalStepper::step`] into `out`.
     pub fn step_into(&mut self, eta: &Modal, tau: f64, u0: &Vec4, u1: &Vec4, out: &mut Modal) {
-        let k = self.coefficients(tau);
+        let k = self.coefficients(tau, None);
+        self.apply(&self.kept[k], eta, tau, u0, u1, out);
+    }
+
+    /// [`ModalStepper::step_into`] on a road whose nodes are `dt` apart: a length shorter than
+    /// dt (a fraction of a node interval) takes its coefficients from the table of dt, every
+    /// other as in `step_into`. Kept lengths stay kept either way.
+    pub fn step_on_nodes_into(
+        &mut self,
+        eta: &Modal,
+        tau: f64,
+        dt: f64,
+        u0: &Vec4,
+        u1: &Vec4,
+        out: &mut Modal,
+    ) {
+        let k = self.coefficients(tau, Some(dt));
         self.apply(&self.kept[k], eta, tau, u0, u1, out);
     }
 
     /// [`ModalStepper::step_into`] for a length used once (a bisection's trial), leaving the
-    /// kept coefficients alone.
-    pub fn step_once_into(&self, eta: &Modal, tau: f64, u0: &Vec4, u1: &Vec4, out: &mut Modal) {
-        let c = self.compute(tau);
+    /// kept coefficients alone; `dt`: the road's node interval, as in `step_on_nodes_into`.
+    pub fn step_once_into(
+        &mut self,
+        eta: &Modal,
+        tau: f64,
+        dt: Option<f64>,
+        u0: &Vec4,
+        u1: &Vec4,
+        out: &mut Modal,
+    ) {
+        let c = match dt {
+            Some(dt) if is_fraction(tau, dt) => {
+                self.fractions_of(dt);
+                let mut c = Coefficients::zero(tau);
+                let f = self.fractions.as_deref().expect("built above");
+                f.coefficients(&self.lam_re, &self.lam_im, self.n, tau, &mut c);
+                c
+            }
+            _ => self.compute(tau),
+        };
         self.apply(&c, eta, tau, u0, u1, out);
     }
 
@@ -499,39 +566,55 @@ impl ModalStepper {
         }
     }
 
-    /// The index in `kept` of the coefficients for τ, computed if they are not kept.
-    fn coefficients(&mut self, tau: f64) -> usize {
+    /// The index in `kept` of the coefficients for τ, computed if they are not kept: from the
+    /// table of the node interval `dt` for a fraction of it, else exactly.
+    fn coefficients(&mut self, tau: f64, dt: Option<f64>) -> usize {
         self.clock += 1;
-        // Exact lengths only: the coefficients are then a function of τ alone, whatever was
-        // kept before, so that a step redone after an FMU state was set again gives the same
-        // bits. The caller passes a node interval as its nominal length.
-        if let Some(k) = self.kept.iter().position(|c| c.tau == tau) {
+        let table = match dt {
+            Some(dt) if is_fraction(tau, dt) => {
+                self.fractions_of(dt);
+                dt
+            }
+            _ => 0.0,
+        };
+        // Exact lengths only, and from the same source: the coefficients are then a function
+        // of τ (and dt) alone, whatever was kept before, so that a step redone after an FMU
+        // state was set again gives the same bits. The caller passes a node interval as its
+        // nominal length.
+        if let Some(k) = self
+            .kept
+            .iter()
+            .position(|c| c.tau == tau && c.table == table)
+        {
             self.age[k] = self.clock;
             return k;
         }
-        let c = self.compute(tau);
         let k = if self.kept.len() < KEPT {
-            self.kept.push(c);
+            self.kept.push(Coefficients::zero(tau));
             self.kept.len() - 1
         } else {
-            let k = (0..KEPT).min_by_key(|&k| self.age[k]).expect("KEPT > 0");
-            self.kept[k] = c;
-            k
+            (0..KEPT).min_by_key(|&k| self.age[k]).expect("KEPT > 0")
         };
+        if table > 0.0 {
+            // Into the slot in place (a Coefficients is 1 kB).
+            let f = self.fractions.as_deref().expect("built above");
+            f.coefficients(&self.lam_re, &self.lam_im, self.n, tau, &mut self.kept[k]);
+        } else {
+            self.kept[k] = self.compute(tau);
+        }
         self.age[k] = self.clock;
         k
     }
 
+    /// Builds the table of node interval `dt` if it is not the one held.
+    fn fractions_of(&mut self, dt: f64) {
+        if self.fractions.as_ref().is_none_or(|f| f.dt != dt) {
+            self.fractions = Some(Box::new(Fractions::new(self, dt)));
+        }
+    }
+
     fn compute(&self, tau: f64) -> Coefficients {
-        let mut c = Coefficients {
-            tau,
-            e_re: [0.0; NX],
-            e_im: [0.0; NX],
-            a1_re: [0.0; NX],
-            a1_im: [0.0; NX],
-            a2_re: [0.0; NX],
-            a2_im: [0.0; NX],
-        };
+        let mut c = Coefficients::zero(tau);
         let n = self.n;
         let zr: [f64; NX] = std::array::from_fn(|s| self.lam_re[s] * tau);
         let zi: [f64; NX] = std::array::from_fn(|s| self.lam_im[s] * tau);
@@ -577,6 +660,100 @@ impl ModalStepper {
             c.a2_im[s] = a2.im;
         }
         c
+    }
+}
+
+impl Coefficients {
+    fn zero(tau: f64) -> Self {
+        Coefficients {
+            tau,
+            table: 0.0,
+            e_re: [0.0; NX],
+            e_im: [0.0; NX],
+            a1_re: [0.0; NX],
+            a1_im: [0.0; NX],
+            a2_re: [0.0; NX],
+            a2_im: [0.0; NX],
+        }
+    }
+}
+
+/// Whether τ is a fraction of the node interval dt (shorter than it beyond rounding): a whole
+/// interval is stepped at its nominal length, dt itself.
+#[inline]
+fn is_fraction(tau: f64, dt: f64) -> bool {
+    tau < dt * (1.0 - 1e-9)
+}
+
+impl Fractions {
+    fn new(m: &ModalStepper, dt: f64) -> Self {
+        let ds = dt / FRACTION_ENTRIES as f64;
+        let at = (0..=FRACTION_ENTRIES)
+            .map(|j| m.compute(j as f64 * ds))
+            .collect();
+        let r = (0..m.n)
+            .map(|s| m.lam_re[s].hypot(m.lam_im[s]))
+            .fold(0.0, f64::max)
+            * ds
+            * (1.0 + 1e-9);
+        Fractions {
+            dt,
+            ds,
+            per: 1.0 / ds,
+            terms: series_terms(r.min(SERIES_BELOW)),
+            at,
+        }
+    }
+
+    /// The coefficients of τ ∈ [0, dt) into `c` (see the type's notes), for the stepper's
+    /// eigenvalues `lam_re`, `lam_im` of its `n` slots.
+    fn coefficients(
+        &self,
+        lam_re: &[f64; NX],
+        lam_im: &[f64; NX],
+        n: usize,
+        tau: f64,
+        c: &mut Coefficients,
+    ) {
+        c.tau = tau;
+        c.table = self.dt;
+        let mut j = ((tau * self.per) as usize).min(FRACTION_ENTRIES - 1);
+        // The entry's length as the table computed it; at or before τ.
+        while j > 0 && j as f64 * self.ds > tau {
+            j -= 1;
+        }
+        let a = j as f64 * self.ds;
+        let d = tau - a;
+        let t = &self.at[j];
+        // φ₂(λδ) of every slot side by side (as in `compute`), then the composition.
+        let zr: [f64; NX] = std::array::from_fn(|s| lam_re[s] * d);
+        let zi: [f64; NX] = std::array::from_fn(|s| lam_im[s] * d);
+        let (mut pr, mut pi) = ([0.0; NX], [0.0; NX]);
+        for k in (0..=self.terms).rev() {
+            let ck = INV_FACTORIAL[k + 2];
+            for s in 0..n {
+                let (x, y) = (pr[s], pi[s]);
+                pr[s] = x * zr[s] - y * zi[s] + ck;
+                pi[s] = x * zi[s] + y * zr[s];
+            }
+        }
+        let d2 = d * d;
+        for s in 0..n {
+            // φ₁ = 1 + z φ₂, e^z = 1 + z φ₁; a1(δ) = δ φ₁, a2(δ) = δ² φ₂.
+            let (p1r, p1i) = (1.0 + zr[s] * pr[s] - zi[s] * pi[s], zr[s] * pi[s] + zi[s] * pr[s]);
+            let (er, ei) = (1.0 + zr[s] * p1r - zi[s] * p1i, zr[s] * p1i + zi[s] * p1r);
+            let (b1r, b1i) = (d * p1r, d * p1i);
+            let (b2r, b2i) = (d2 * pr[s], d2 * pi[s]);
+            let (ar, ai) = (t.e_re[s], t.e_im[s]);
+            c.e_re[s] = er * ar - ei * ai;
+            c.e_im[s] = er * ai + ei * ar;
+            let (ar, ai) = (t.a1_re[s], t.a1_im[s]);
+            c.a1_re[s] = er * ar - ei * ai + b1r;
+            c.a1_im[s] = er * ai + ei * ar + b1i;
+            let (ar, ai) = (t.a2_re[s], t.a2_im[s]);
+            c.a2_re[s] = er * ar - ei * ai + b2r + a * b1r;
+            c.a2_im[s] = er * ai + ei * ar + b2i + a * b1i;
+        }
     }
 }
 
@@ -771,6 +948,67 @@ mod tests {
                 assert!(err < 5e-12, "τ = {tau}: relative error {err}");
             }
         }
+    }
+
+    /// A fraction of a node interval from the table ([`Fractions`]) against the exact
+    /// coefficients of its length, over many lengths of every part of the interval (and those
+    /// next to its entries), at the node intervals of an ISO road at 5 and 25 m/s and of the
+    /// 5 mm nodes at 25 m/s; and the table's step against the matrix exponential.
+    #[test]
+    fn fractions_from_the_table_equal_the_exact_coefficients() {
+        let p = Params::default();
+        let ss = assemble(&p, [true; 4]).state_space();
+        let bias = Vec20::zeros();
+        let mut m = ModalStepper::new(&ss, &bias).expect("a modal form");
+        let mut worst: f64 = 0.0;
+        for dt in [4e-3, 8e-4, 2e-4] {
+            m.fractions_of(dt);
+            let f = m.fractions.as_deref().expect("built").clone();
+            let ds = dt / FRACTION_ENTRIES as f64;
+            let mut taus: Vec<f64> = (1..2000).map(|k| dt * k as f64 / 2000.0 * 0.999_999).collect();
+            for j in 1..FRACTION_ENTRIES {
+                let a = j as f64 * ds;
+                taus.extend([a, a * (1.0 - 1e-15), a * (1.0 + 1e-15), a + 1e-3 * ds]);
+            }
+            taus.extend([1e-15, 1e-9 * dt]);
+            for tau in taus {
+                let want = m.compute(tau);
+                let mut got = Coefficients::zero(0.0);
+                f.coefficients(&m.lam_re, &m.lam_im, m.n, tau, &mut got);
+                for s in 0..m.n {
+                    let d = |a: f64, b: f64, c: f64, e: f64| (a - c).hypot(b - e);
+                    let n = |a: f64, b: f64| a.hypot(b);
+                    // Relative to each coefficient's own size: e ~ 1, a1 ~ τ, a2 ~ τ²/2.
+                    let errs = [
+                        d(got.e_re[s], got.e_im[s], want.e_re[s], want.e_im[s])
+                            / n(want.e_re[s], want.e_im[s]),
+                        d(got.a1_re[s], got.a1_im[s], want.a1_re[s], want.a1_im[s])
+                            / n(want.a1_re[s], want.a1_im[s]),
+                        d(got.a2_re[s], got.a2_im[s], want.a2_re[s], want.a2_im[s])
+                            / n(want.a2_re[s], want.a2_im[s]),
+                    ];
+                    for e in errs {
+                        assert!(e < 3e-14, "dt {dt}, τ {tau}, slot {s}: relative error {e}");
+                        worst = worst.max(e);
+                    }
+                }
+            }
+        }
+        // Measured: 1.0e-14 at worst. The exact closed forms themselves lose up to ε/|λτ|
+        // (5e-15 just above the series' switch at |λτ| = 0.2); the table adds a few roundings.
+        assert!(worst > 0.0, "the table reproduces compute() bit for bit: nothing was tested");
+        // The step through the table against the matrix exponential.
+        let (dt, tau) = (8e-4, 3.3e-4);
+        let x0 = Vec20::from_fn(|i, _| 1e-3 * ((i as f64) * 0.7).sin());
+        let (u0, u1) = (Vec4::new(0.01, -0.02, 0.005, 0.0), Vec4::new(0.3, 0.0, -0.1, 0.2));
+        let d = Discretisation::new(&ss, &bias, tau);
+        let mut want = Vec20::zeros();
+        d.apply(&x0, &u0, &u1, true, &mut want);
+        let eta = m.to_modal(&x0);
+        let mut end = Modal::ZERO;
+        m.step_on_nodes_into(&eta, tau, dt, &u0, &u1, &mut end);
+        let err = relative(&m.to_physical(&end), &want);
+        assert!(err < 5e-12, "relative error {err}");
     }
 
     /// The response to a ramp alone over short steps, where the closed forms of φ₁ and φ₂
