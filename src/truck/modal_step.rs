@@ -740,7 +740,10 @@ impl Fractions {
         let d2 = d * d;
         for s in 0..n {
             // φ₁ = 1 + z φ₂, e^z = 1 + z φ₁; a1(δ) = δ φ₁, a2(δ) = δ² φ₂.
-            let (p1r, p1i) = (1.0 + zr[s] * pr[s] - zi[s] * pi[s], zr[s] * pi[s] + zi[s] * pr[s]);
+            let (p1r, p1i) = (
+                1.0 + zr[s] * pr[s] - zi[s] * pi[s],
+                zr[s] * pi[s] + zi[s] * pr[s],
+            );
             let (er, ei) = (1.0 + zr[s] * p1r - zi[s] * p1i, zr[s] * p1i + zi[s] * p1r);
             let (b1r, b1i) = (d * p1r, d * p1i);
             let (b2r, b2i) = (d2 * pr[s], d2 * pi[s]);
@@ -965,7 +968,9 @@ mod tests {
             m.fractions_of(dt);
             let f = m.fractions.as_deref().expect("built").clone();
             let ds = dt / FRACTION_ENTRIES as f64;
-            let mut taus: Vec<f64> = (1..2000).map(|k| dt * k as f64 / 2000.0 * 0.999_999).collect();
+            let mut taus: Vec<f64> = (1..2000)
+                .map(|k| dt * k as f64 / 2000.0 * 0.999_999)
+                .collect();
             for j in 1..FRACTION_ENTRIES {
                 let a = j as f64 * ds;
                 taus.extend([a, a * (1.0 - 1e-15), a * (1.0 + 1e-15), a + 1e-3 * ds]);
@@ -996,11 +1001,17 @@ mod tests {
         }
         // Measured: 1.0e-14 at worst. The exact closed forms themselves lose up to ε/|λτ|
         // (5e-15 just above the series' switch at |λτ| = 0.2); the table adds a few roundings.
-        assert!(worst > 0.0, "the table reproduces compute() bit for bit: nothing was tested");
+        assert!(
+            worst > 0.0,
+            "the table reproduces compute() bit for bit: nothing was tested"
+        );
         // The step through the table against the matrix exponential.
         let (dt, tau) = (8e-4, 3.3e-4);
         let x0 = Vec20::from_fn(|i, _| 1e-3 * ((i as f64) * 0.7).sin());
-        let (u0, u1) = (Vec4::new(0.01, -0.02, 0.005, 0.0), Vec4::new(0.3, 0.0, -0.1, 0.2));
+        let (u0, u1) = (
+            Vec4::new(0.01, -0.02, 0.005, 0.0),
+            Vec4::new(0.3, 0.0, -0.1, 0.2),
+        );
         let d = Discretisation::new(&ss, &bias, tau);
         let mut want = Vec20::zeros();
         d.apply(&x0, &u0, &u1, true, &mut want);

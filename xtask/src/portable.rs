@@ -70,6 +70,18 @@ pub fn output(target_dir: &Path, file: &str) -> PathBuf {
 /// The cargo arguments of the `timbertruck` command's release build (then the target folder).
 pub const CLI_ARGS: [&str; 8] = [
     "--release",
+    HOST_CLI_ARGS[0],
+    HOST_CLI_ARGS[1],
+    HOST_CLI_ARGS[2],
+    HOST_CLI_ARGS[3],
+    HOST_CLI_ARGS[4],
+    HOST_CLI_ARGS[5],
+    HOST_CLI_ARGS[6],
+];
+
+/// The same build in the `command` profile (Cargo.toml: quicker to compile, as quick to run),
+/// for this machine's commands: after `--profile command`.
+const HOST_CLI_ARGS: [&str; 7] = [
     "-p",
     "timbertruck",
     "--bin",
@@ -95,8 +107,11 @@ pub fn cli() -> Result<PathBuf> {
 /// commands run from the repository (no zig to install, nothing to cross-link).
 pub fn host_cli() -> Result<PathBuf> {
     let dir = target_dir().join("cli");
-    run(cargo().arg("build").args(CLI_ARGS).arg(&dir))?;
-    found(dir.join("release").join(if cfg!(windows) {
+    run(cargo()
+        .args(["build", "--profile", "command"])
+        .args(HOST_CLI_ARGS)
+        .arg(&dir))?;
+    found(dir.join("command").join(if cfg!(windows) {
         "timbertruck.exe"
     } else {
         "timbertruck"
