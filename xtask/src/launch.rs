@@ -1,12 +1,13 @@
 //! Thin launchers of the product: `cargo xtask study|run|bridge|montecarlo|modes` build what the
 //! command needs and run the `timbertruck` command with it (and, for the Python studies and the
-//! plots, the pinned venv with the `timbertruck` package installed).
+//! plots, the pinned venv with the `timbertruck` package installed). The study and `run` are the
+//! library's own functions, which xtask links: they run in this process, and need no command.
 //!
 //! What a command needs and no more, so that a first `cargo xtask study` on a fresh clone is a
-//! few minutes: this machine's library and command, linked the ordinary way (the portable linux64
-//! and the win64 builds are the release's: `cargo xtask fmu` and `dist`), and the venv's packages
-//! tagged for the command in tests/python/requirements.txt. The library, the command and the
-//! venv are built side by side. A Monte Carlo on a cluster by address gets the release's FMUs
+//! few minutes: this machine's library (and command), linked the ordinary way (the portable
+//! linux64 and the win64 builds are the release's: `cargo xtask fmu` and `dist`), and the venv's
+//! packages tagged for the command in tests/python/requirements.txt. The library, the command and
+//! the venv are built side by side. A Monte Carlo on a cluster by address gets the release's FMUs
 //! and the portable command instead: those bytes go to other machines' workers.
 
 use std::path::PathBuf;
@@ -53,7 +54,12 @@ pub fn cmd(command: &str, args: &[String]) -> Result {
     };
     let tags = needs(command);
     let venv = std::thread::spawn(move || venv_python(Some(tags)));
-    let cli = if remote {
+    // The study and the single run are the library's own (xtask links it with its `sim`
+    // feature): they run in this process on this machine's FMU and need no command built.
+    let in_process = matches!(command, "study" | "run");
+    let cli = if in_process {
+        Ok(PathBuf::new())
+    } else if remote {
         crate::portable::cli()
     } else {
         crate::portable::host_cli()
@@ -70,6 +76,24 @@ pub fn cmd(command: &str, args: &[String]) -> Result {
             return Err(c.err().or(p.err()).expect("one failed"));
         }
     };
+    if in_process && help {
+        // The options passed here (--fmu, --python) are left out of the help.
+        let text = if command == "study" {
+            timbertruck::study::HELP
+        } else {
+            timbertruck::study::run::HELP
+        }
+        .replace(
+            &format!("timbertruck {command} [--fmu TimberTruck.fmu]"),
+            &format!("cargo xtask {command}"),
+        );
+        for line in text.lines().filter(|l| {
+            !l.trim_start().starts_with("--fmu") && !l.trim_start().starts_with("--python")
+        }) {
+            println!("{line}");
+        }
+        return Ok(());
+    }
     let mut c = Command::new(&cli);
     // The Python studies' --help names this command and not the options passed here.
     c.arg(command)
@@ -79,23 +103,6 @@ pub fn cmd(command: &str, args: &[String]) -> Result {
         c.env("TIMBERTRUCK_PASSED", "--fmu,--bridge-fmu");
     }
     if help {
-        if matches!(command, "study" | "run") {
-            // The Rust commands' help names their --fmu and --python, which this passes.
-            let out = c
-                .args(args)
-                .output()
-                .map_err(|e| format!("cannot run {}: {e}", cli.display()))?;
-            let text = String::from_utf8_lossy(&out.stdout).replace(
-                &format!("timbertruck {command} [--fmu TimberTruck.fmu]"),
-                &format!("cargo xtask {command}"),
-            );
-            for line in text.lines().filter(|l| {
-                !l.trim_start().starts_with("--fmu") && !l.trim_start().starts_with("--python")
-            }) {
-                println!("{line}");
-            }
-            return Ok(());
-        }
         return run(c.args(args));
     }
     if command == "modes" {
@@ -106,26 +113,30 @@ pub fn cmd(command: &str, args: &[String]) -> Result {
         Some(l) => fmu::host_fmus(l)?,
         None => (fmu::build(false)?, fmu::bridge_fmu_path()),
     };
+    let fmu_given = given("--fmu");
+    let with_fmu = |mut a: Vec<String>| {
+        if !fmu_given {
+            a.extend(["--fmu".to_string(), truck.display().to_string()]);
+        }
+        a.extend(args.iter().cloned());
+        a
+    };
     match command {
         "study" => {
-            c.arg("--python").arg(&python);
-            if !given("--fmu") {
-                c.arg("--fmu").arg(&truck);
-            }
+            let a = with_fmu(vec!["--python".into(), python.display().to_string()]);
+            timbertruck::study::cmd(&a)
         }
-        "run" => {
-            c.arg("--fmu").arg(&truck);
-        }
+        "run" => timbertruck::study::run::cmd(&with_fmu(Vec::new())),
         _ => {
-            if !given("--fmu") {
+            if !fmu_given {
                 c.arg("--fmu").arg(&truck);
             }
             if !given("--bridge-fmu") {
                 c.arg("--bridge-fmu").arg(bridge);
             }
+            run(c.args(args))
         }
     }
-    run(c.args(args))
 }
 
 /// The `timbertruck` command the tests run: the release's (`cargo build --features sim`,
