@@ -15,7 +15,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 def master() -> str:
     """The `timbertruck` command (the native master, the study): TIMBERTRUCK_MASTER, set by
     `cargo xtask test`, or the one `cargo xtask cli` built."""
-    path = os.environ.get("TIMBERTRUCK_MASTER") or str(ROOT / "target" / "cli" / "x86_64-unknown-linux-gnu" / "release" / "timbertruck")
+    path = os.environ.get("TIMBERTRUCK_MASTER") or str(ROOT / "target" / "cli" / "x86_64-unknown-linux-gnu" / "command" / "timbertruck")
     if not os.path.isfile(path):
         pytest.skip(f"the timbertruck command ({path}) is not built: run the tests through `cargo xtask test`")
     return path

@@ -82,7 +82,7 @@ fn windows_command() -> Result<PathBuf> {
         .arg(&dir))?;
     let exe = dir
         .join(WINDOWS_TARGET)
-        .join("release")
+        .join(crate::portable::CLI_PROFILE)
         .join("timbertruck.exe");
     if exe.is_file() {
         Ok(exe)

@@ -6,7 +6,7 @@
 //! pinned in `xtask/zig-requirements.txt` and installed from PyPI into `target/zig-venv`.
 
 use std::ffi::OsString;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::Command;
 
 use crate::util::{cargo, pinned_venv, root, run, target_dir, Result};
@@ -62,26 +62,11 @@ pub fn zigbuild() -> Result<Command> {
     Ok(cmd)
 }
 
-/// Where `zigbuild` puts a release artefact named `file`.
-pub fn output(target_dir: &Path, file: &str) -> PathBuf {
-    target_dir.join(LINUX_TARGET).join("release").join(file)
-}
-
-/// The cargo arguments of the `timbertruck` command's release build (then the target folder).
-pub const CLI_ARGS: [&str; 8] = [
-    "--release",
-    HOST_CLI_ARGS[0],
-    HOST_CLI_ARGS[1],
-    HOST_CLI_ARGS[2],
-    HOST_CLI_ARGS[3],
-    HOST_CLI_ARGS[4],
-    HOST_CLI_ARGS[5],
-    HOST_CLI_ARGS[6],
-];
-
-/// The same build in the `command` profile (Cargo.toml: quicker to compile, as quick to run),
-/// for this machine's commands: after `--profile command`.
-const HOST_CLI_ARGS: [&str; 7] = [
+/// The cargo arguments of the `timbertruck` command's build (then the target folder): in the
+/// `command` profile (Cargo.toml), the shipped one as the one built for this machine.
+pub const CLI_ARGS: [&str; 9] = [
+    "--profile",
+    CLI_PROFILE,
     "-p",
     "timbertruck",
     "--bin",
@@ -90,6 +75,9 @@ const HOST_CLI_ARGS: [&str; 7] = [
     "sim",
     "--target-dir",
 ];
+
+/// The command's cargo profile, and so the folder its build lands in.
+pub const CLI_PROFILE: &str = "command";
 
 /// The `timbertruck` command (the co-simulation master, the study), built portable on Linux
 /// x86-64, as the release ships it (and the Monte Carlo to a cluster's workers); elsewhere a
@@ -100,18 +88,15 @@ pub fn cli() -> Result<PathBuf> {
     }
     let dir = target_dir().join("cli");
     run(zigbuild()?.args(CLI_ARGS).arg(&dir))?;
-    found(output(&dir, "timbertruck"))
+    found(dir.join(LINUX_TARGET).join(CLI_PROFILE).join("timbertruck"))
 }
 
 /// The `timbertruck` command linked the ordinary way, for this machine only: what the product's
 /// commands run from the repository (no zig to install, nothing to cross-link).
 pub fn host_cli() -> Result<PathBuf> {
     let dir = target_dir().join("cli");
-    run(cargo()
-        .args(["build", "--profile", "command"])
-        .args(HOST_CLI_ARGS)
-        .arg(&dir))?;
-    found(dir.join("command").join(if cfg!(windows) {
+    run(cargo().arg("build").args(CLI_ARGS).arg(&dir))?;
+    found(dir.join(CLI_PROFILE).join(if cfg!(windows) {
         "timbertruck.exe"
     } else {
         "timbertruck"
