@@ -546,14 +546,12 @@ impl Walk {
             } else {
                 Err(non_finite())
             }
+        } else if keep {
+            // In place in slot `to` (the step checks that the result is finite).
+            self.x[to.0] = self.x[from.0];
+            truck.step_in_mode(&mut self.x[to.0], mask, u0, u1, tau)
         } else {
-            let out = if keep {
-                let mut y = self.x[from.0];
-                truck.step_in_mode(&mut y, mask, u0, u1, tau)?;
-                y
-            } else {
-                truck.state_after(&self.x[from.0], mask, u0, u1, tau)
-            };
+            let out = truck.state_after(&self.x[from.0], mask, u0, u1, tau);
             if out.iter().all(|v| v.is_finite()) {
                 self.x[to.0] = out;
                 Ok(())

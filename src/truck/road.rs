@@ -614,6 +614,15 @@ impl IsoRoad {
 
     pub fn height(&self, x: f64) -> f64 {
         let (j, s) = Self::locate(x);
+        // Both grid points in one half held (all but one interval in 2¹⁴): one look-up of the
+        // half. The same values as `at`, which takes the rest.
+        let half = j.div_euclid(ISO_HALF as i64) - self.first;
+        let u = j.rem_euclid(ISO_HALF as i64) as usize;
+        if let Some(hf) = usize::try_from(half).ok().and_then(|k| self.halves.get(k)) {
+            if let (Some(&a), Some(&b)) = (hf.h.get(u), hf.h.get(u + 1)) {
+                return self.scale * (a + s * (b - a));
+            }
+        }
         let (a, b) = (self.at(j), self.at(j + 1));
         self.scale * (a + s * (b - a))
     }
