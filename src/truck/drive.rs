@@ -886,6 +886,60 @@ mod tests {
         }
     }
 
+    /// The road and its rate with the node memo, asked in any order (at nodes, between them,
+    /// at the same node twice, going back), against the interpolation of `road_exact` at the
+    /// two nodes around each time, computed here without the memo: the same bits.
+    #[test]
+    fn the_memoised_road_is_the_road() {
+        let drive = RoadInput {
+            profile: Profile::Iso(road::iso8608(3, 7, -30.0, 200.0).unwrap()),
+            contact_length: 0.0,
+            vx: 22.22,
+            x_start: 0.0,
+            t0: 0.1,
+            offsets: Params::default().axle_offsets(),
+            node_dx: ISO_NODE_DX,
+            memo: NodeMemo::default(),
+        };
+        let dt = ISO_NODE_DX / 22.22;
+        let mut rng = Rng(7);
+        let mut times = Vec::new();
+        for _ in 0..3000 {
+            let k = (rng.next() * 300.0).floor();
+            let t = match (rng.next() * 4.0) as u32 {
+                0 => drive.t0 + k * dt,
+                1 => drive.t0 + (k + rng.next()) * dt,
+                // the last time again, or its neighbour node
+                2 => times.last().copied().unwrap_or(drive.t0),
+                _ => times.last().map_or(drive.t0, |t: &f64| t + dt),
+            };
+            times.push(t);
+        }
+        for &t in &times {
+            let k = ((t - drive.t0) / dt).floor();
+            let (ta, tb) = (drive.t0 + k * dt, drive.t0 + (k + 1.0) * dt);
+            let (ra, rb) = (drive.road_exact(ta), drive.road_exact(tb));
+            let want = if t == ta {
+                ra
+            } else if t == tb {
+                rb
+            } else {
+                ra + (rb - ra) * ((t - ta) / dt).clamp(0.0, 1.0)
+            };
+            assert_eq!(
+                drive.road(t).map(f64::to_bits),
+                want.map(f64::to_bits),
+                "t = {t}"
+            );
+            let rate = (rb - ra) / dt;
+            assert_eq!(
+                drive.road_rate(t).map(f64::to_bits),
+                rate.map(f64::to_bits),
+                "t = {t}"
+            );
+        }
+    }
+
     fn profiles() -> Vec<(&'static str, Profile, f64)> {
         let p = Params::default();
         // A profile file's shape: level, a 25 mm ramp over 0.3 m, level, a 20 mm drop.
