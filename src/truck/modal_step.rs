@@ -116,6 +116,8 @@ pub struct ModalStepper {
     n: usize,
     lam_re: [f64; NX],
     lam_im: [f64; NX],
+    /// The largest |λ|, 1/s.
+    lam_max: f64,
     /// 1/λ (zero for a zero eigenvalue, whose φ functions are always summed as series).
     inv_re: [f64; NX],
     inv_im: [f64; NX],
@@ -297,6 +299,7 @@ impl ModalStepper {
             n,
             lam_re: [0.0; NX],
             lam_im: [0.0; NX],
+            lam_max: slots.iter().map(|(l, _)| l.norm()).fold(0.0, f64::max),
             inv_re: [0.0; NX],
             inv_im: [0.0; NX],
             t_re: [[0.0; NX]; NX],
@@ -500,7 +503,7 @@ impl ModalStepper {
         out: &mut Modal,
     ) {
         let c = match dt {
-            Some(dt) if is_fraction(tau, dt) => {
+            Some(dt) if self.tabled(tau, dt) => {
                 self.fractions_of(dt);
                 let mut c = Coefficients::zero(tau);
                 let f = self.fractions.as_deref().expect("built above");
@@ -571,7 +574,7 @@ impl ModalStepper {
     fn coefficients(&mut self, tau: f64, dt: Option<f64>) -> usize {
         self.clock += 1;
         let table = match dt {
-            Some(dt) if is_fraction(tau, dt) => {
+            Some(dt) if self.tabled(tau, dt) => {
                 self.fractions_of(dt);
                 dt
             }
@@ -604,6 +607,17 @@ impl ModalStepper {
         }
         self.age[k] = self.clock;
         k
+    }
+
+    /// Whether τ takes its coefficients from the table of node interval dt: a fraction of it,
+    /// and an interval whose entries are close enough for the series between them (|λ|·dt/32
+    /// within [`SERIES_BELOW`] for every slot; with the default truck's |λ| up to 767 1/s: an
+    /// interval up to 8.3 ms, an ISO road's 20 mm nodes at 2.4 m/s or faster, the 5 mm nodes at
+    /// 0.6 m/s). On a slower road every length is computed exactly, as before the table.
+    #[inline]
+    fn tabled(&self, tau: f64, dt: f64) -> bool {
+        is_fraction(tau, dt)
+            && self.lam_max * dt * (1.0 + 1e-9) <= SERIES_BELOW * FRACTION_ENTRIES as f64
     }
 
     /// Builds the table of node interval `dt` if it is not the one held.
@@ -691,11 +705,9 @@ impl Fractions {
         let at = (0..=FRACTION_ENTRIES)
             .map(|j| m.compute(j as f64 * ds))
             .collect();
-        let r = (0..m.n)
-            .map(|s| m.lam_re[s].hypot(m.lam_im[s]))
-            .fold(0.0, f64::max)
-            * ds
-            * (1.0 + 1e-9);
+        // Within SERIES_BELOW (`tabled`): |λδ| < |λ|·ds for every slot.
+        let r = m.lam_max * ds * (1.0 + 1e-9);
+        debug_assert!(r <= SERIES_BELOW, "a table with |λ|·ds = {r}");
         Fractions {
             dt,
             ds,
@@ -964,7 +976,17 @@ mod tests {
         let bias = Vec20::zeros();
         let mut m = ModalStepper::new(&ss, &bias).expect("a modal form");
         let mut worst: f64 = 0.0;
+        // A road too slow for the table (20 mm nodes at 0.1 m/s): its fractions are computed
+        // exactly, the same bits as `compute`.
+        let slow = 0.2;
+        assert!(!m.tabled(0.3 * slow, slow));
+        let k = m.coefficients(0.3 * slow, Some(slow));
+        let exact = m.compute(0.3 * slow);
+        assert_eq!(m.kept[k].e_re, exact.e_re);
+        assert_eq!(m.kept[k].a2_im, exact.a2_im);
+        assert_eq!(m.kept[k].table, 0.0);
         for dt in [4e-3, 8e-4, 2e-4] {
+            assert!(m.tabled(0.5 * dt, dt));
             m.fractions_of(dt);
             let f = m.fractions.as_deref().expect("built").clone();
             let ds = dt / FRACTION_ENTRIES as f64;
