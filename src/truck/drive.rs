@@ -58,7 +58,7 @@ pub struct RoadInput {
     /// Spacing of the road nodes, m ([`ROAD_DX`], or [`ISO_NODE_DX`] on an ISO road).
     pub node_dx: f64,
     /// The last road nodes evaluated.
-    pub memo: NodeMemo,
+    memo: NodeMemo,
 }
 
 /// The heights at the last two road nodes evaluated, by node index: a step's internal
@@ -66,7 +66,7 @@ pub struct RoadInput {
 /// (an ISO road's height is four table look-ups). A cache of a pure function: what it returns
 /// is what it would compute.
 #[derive(Clone, Debug)]
-pub struct NodeMemo(std::cell::Cell<[(f64, Vec4); 2]>);
+struct NodeMemo(std::cell::Cell<[(f64, Vec4); 2]>);
 
 impl Default for NodeMemo {
     fn default() -> Self {

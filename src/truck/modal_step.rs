@@ -502,16 +502,9 @@ impl ModalStepper {
         u1: &Vec4,
         out: &mut Modal,
     ) {
-        let c = match dt {
-            Some(dt) if self.tabled(tau, dt) => {
-                self.fractions_of(dt);
-                let mut c = Coefficients::zero(tau);
-                let f = self.fractions.as_deref().expect("built above");
-                f.coefficients(&self.lam_re, &self.lam_im, self.n, tau, &mut c);
-                c
-            }
-            _ => self.compute(tau),
-        };
+        let table = self.source(tau, dt);
+        let mut c = Coefficients::zero(tau);
+        self.fill(tau, table, &mut c);
         self.apply(&c, eta, tau, u0, u1, out);
     }
 
@@ -573,13 +566,7 @@ impl ModalStepper {
     /// table of the node interval `dt` for a fraction of it, else exactly.
     fn coefficients(&mut self, tau: f64, dt: Option<f64>) -> usize {
         self.clock += 1;
-        let table = match dt {
-            Some(dt) if self.tabled(tau, dt) => {
-                self.fractions_of(dt);
-                dt
-            }
-            _ => 0.0,
-        };
+        let table = self.source(tau, dt);
         // Exact lengths only, and from the same source: the coefficients are then a function
         // of τ (and dt) alone, whatever was kept before, so that a step redone after an FMU
         // state was set again gives the same bits. The caller passes a node interval as its
@@ -598,15 +585,36 @@ impl ModalStepper {
         } else {
             (0..KEPT).min_by_key(|&k| self.age[k]).expect("KEPT > 0")
         };
-        if table > 0.0 {
-            // Into the slot in place (a Coefficients is 1 kB).
-            let f = self.fractions.as_deref().expect("built above");
-            f.coefficients(&self.lam_re, &self.lam_im, self.n, tau, &mut self.kept[k]);
-        } else {
-            self.kept[k] = self.compute(tau);
-        }
+        // Into the slot in place (a Coefficients is 1 kB); the list is moved out meanwhile.
+        let mut kept = std::mem::take(&mut self.kept);
+        self.fill(tau, table, &mut kept[k]);
+        self.kept = kept;
         self.age[k] = self.clock;
         k
+    }
+
+    /// Where the coefficients of τ come from: the node interval of the table (built if it is
+    /// not the one held) for a fraction of `dt` that the table serves, else 0 (exactly).
+    fn source(&mut self, tau: f64, dt: Option<f64>) -> f64 {
+        match dt {
+            Some(dt) if self.tabled(tau, dt) => {
+                if self.fractions.as_ref().is_none_or(|f| f.dt != dt) {
+                    self.fractions = Some(Box::new(Fractions::new(self, dt)));
+                }
+                dt
+            }
+            _ => 0.0,
+        }
+    }
+
+    /// The coefficients of τ into `c`, from the source `table` ([`ModalStepper::source`]).
+    fn fill(&self, tau: f64, table: f64, c: &mut Coefficients) {
+        if table > 0.0 {
+            let f = self.fractions.as_deref().expect("built by `source`");
+            f.coefficients(self, tau, c);
+        } else {
+            *c = self.compute(tau);
+        }
     }
 
     /// Whether τ takes its coefficients from the table of node interval dt: a fraction of it,
@@ -618,13 +626,6 @@ impl ModalStepper {
     fn tabled(&self, tau: f64, dt: f64) -> bool {
         is_fraction(tau, dt)
             && self.lam_max * dt * (1.0 + 1e-9) <= SERIES_BELOW * FRACTION_ENTRIES as f64
-    }
-
-    /// Builds the table of node interval `dt` if it is not the one held.
-    fn fractions_of(&mut self, dt: f64) {
-        if self.fractions.as_ref().is_none_or(|f| f.dt != dt) {
-            self.fractions = Some(Box::new(Fractions::new(self, dt)));
-        }
     }
 
     fn compute(&self, tau: f64) -> Coefficients {
@@ -712,21 +713,15 @@ impl Fractions {
             dt,
             ds,
             per: 1.0 / ds,
-            terms: series_terms(r.min(SERIES_BELOW)),
+            terms: series_terms(r),
             at,
         }
     }
 
-    /// The coefficients of τ ∈ [0, dt) into `c` (see the type's notes), for the stepper's
-    /// eigenvalues `lam_re`, `lam_im` of its `n` slots.
-    fn coefficients(
-        &self,
-        lam_re: &[f64; NX],
-        lam_im: &[f64; NX],
-        n: usize,
-        tau: f64,
-        c: &mut Coefficients,
-    ) {
+    /// The coefficients of τ ∈ [0, dt) into `c` (see the type's notes), for the eigenvalues
+    /// of `m`'s slots.
+    fn coefficients(&self, m: &ModalStepper, tau: f64, c: &mut Coefficients) {
+        let (lam_re, lam_im, n) = (&m.lam_re, &m.lam_im, m.n);
         c.tau = tau;
         c.table = self.dt;
         let mut j = ((tau * self.per) as usize).min(FRACTION_ENTRIES - 1);
@@ -987,7 +982,7 @@ mod tests {
         assert_eq!(m.kept[k].table, 0.0);
         for dt in [4e-3, 8e-4, 2e-4] {
             assert!(m.tabled(0.5 * dt, dt));
-            m.fractions_of(dt);
+            m.source(0.5 * dt, Some(dt)); // builds the table
             let f = m.fractions.as_deref().expect("built").clone();
             let ds = dt / FRACTION_ENTRIES as f64;
             let mut taus: Vec<f64> = (1..2000)
@@ -1001,7 +996,7 @@ mod tests {
             for tau in taus {
                 let want = m.compute(tau);
                 let mut got = Coefficients::zero(0.0);
-                f.coefficients(&m.lam_re, &m.lam_im, m.n, tau, &mut got);
+                f.coefficients(&m, tau, &mut got);
                 for s in 0..m.n {
                     let d = |a: f64, b: f64, c: f64, e: f64| (a - c).hypot(b - e);
                     let n = |a: f64, b: f64| a.hypot(b);
