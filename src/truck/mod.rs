@@ -12,6 +12,7 @@ pub mod drive;
 pub mod elements;
 pub mod equilibrium;
 pub mod fmu;
+pub mod kernel;
 pub mod modal;
 pub mod modal_step;
 pub mod params;

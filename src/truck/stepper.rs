@@ -19,6 +19,7 @@
 use nalgebra::DMatrix;
 
 use super::assembly::{Mat20, Mat20x4, StateSpace, Vec20, Vec4, NU, NX};
+use super::kernel;
 
 /// Φ, Γ0, Γ1, γ for one step size.
 #[derive(Clone, Debug)]
@@ -53,14 +54,21 @@ impl Discretisation {
     }
 
     /// `out = Φ x + Γ0 u0 + Γ1 u1 + γ`; the u1 terms are skipped when `with_u1` is false.
-    #[inline(always)]
-    pub fn apply(&self, x: &Vec20, u0: &Vec4, u1: &Vec4, with_u1: bool, out: &mut Vec20) {
-        out.gemv(1.0, &self.phi, x, 0.0);
-        out.gemv(1.0, &self.gamma0, u0, 1.0);
-        if with_u1 {
-            out.gemv(1.0, &self.gamma1, u1, 1.0);
-        }
-        *out += &self.offset;
+    /// Returns whether `out` is finite. The product is [`kernel::affine`]: the same bits on
+    /// every x86-64 CPU, in half the instructions where AVX is there.
+    #[inline]
+    pub fn apply(&self, x: &Vec20, u0: &Vec4, u1: &Vec4, with_u1: bool, out: &mut Vec20) -> bool {
+        kernel::affine(
+            &self.phi.data.0,
+            &self.gamma0.data.0,
+            &self.gamma1.data.0,
+            &self.offset.data.0[0],
+            &x.data.0[0],
+            &u0.data.0[0],
+            &u1.data.0[0],
+            with_u1,
+            &mut out.data.0[0],
+        )
     }
 
     /// Whether every entry is finite (an absurd parameter set can overflow the exponential).
@@ -77,39 +85,13 @@ impl Discretisation {
     /// not finite.
     #[inline]
     pub fn step(&self, x: &mut Vec20, u0: &Vec4, u1: &Vec4, with_u1: bool) -> bool {
-        if with_u1 {
-            self.step_ramp(x, u0, u1)
+        let mut out = Vec20::zeros();
+        if self.apply(x, u0, u1, with_u1, &mut out) {
+            *x = out;
+            true
         } else {
-            self.step_held(x, u0)
+            false
         }
-    }
-
-    // Two monomorphic, non-inlined bodies: with the input flag a compile-time constant and the
-    // function kept apart from its caller, LLVM keeps the 20 accumulators of nalgebra's
-    // fixed-size gemv in registers; inlined, or with the flag a runtime value, it was measured
-    // 2× slower (spills and shuffles). `cargo xtask bench` shows the figures.
-    #[inline(never)]
-    fn step_held(&self, x: &mut Vec20, u0: &Vec4) -> bool {
-        let mut out = Vec20::zeros();
-        self.apply(x, u0, u0, false, &mut out);
-        commit(x, &out)
-    }
-
-    #[inline(never)]
-    fn step_ramp(&self, x: &mut Vec20, u0: &Vec4, u1: &Vec4) -> bool {
-        let mut out = Vec20::zeros();
-        self.apply(x, u0, u1, true, &mut out);
-        commit(x, &out)
-    }
-}
-
-#[inline(always)]
-fn commit(x: &mut Vec20, out: &Vec20) -> bool {
-    if out.iter().all(|v| v.is_finite()) {
-        *x = *out;
-        true
-    } else {
-        false
     }
 }
 

@@ -97,7 +97,9 @@ fn floor_per_step(n: usize) -> (f64, f64, f64) {
     let u = Vec4::repeat(0.01);
     let t_nalgebra = best_time(5, || {
         for _ in 0..n {
-            d.apply(black_box(&x), &u, &u, false, &mut out);
+            out.gemv(1.0, &d.phi, black_box(&x), 0.0);
+            out.gemv(1.0, &d.gamma0, &u, 1.0);
+            out += &d.offset;
             std::mem::swap(&mut x, &mut out);
         }
         black_box(&x);
@@ -141,14 +143,31 @@ type FloorMatvec = unsafe extern "C" fn(*const f64, *const f64, *mut f64, usize)
 /// The plain-C floor (xtask/bench_floor.c, -O3, baseline x86-64): ns per exact step and per
 /// 20×20 mat-vec.
 fn c_floor(n: usize) -> Result<(f64, f64)> {
+    c_floor_with(n, "libbench_floor.so", &[])
+}
+
+/// The same C compiled for AVX (`-mavx`, no FMA contraction: the same sums as the FMU's AVX
+/// kernel), when this CPU has AVX: the floor of the same instructions as the FMU's step.
+fn c_floor_avx(n: usize) -> Result<Option<(f64, f64)>> {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx") {
+        return c_floor_with(n, "libbench_floor_avx.so", &["-mavx", "-ffp-contract=off"]).map(Some);
+    }
+    let _ = n;
+    Ok(None)
+}
+
+fn c_floor_with(n: usize, name: &str, flags: &[&str]) -> Result<(f64, f64)> {
     let src = crate::util::root().join("xtask/bench_floor.c");
     let dir = target_dir().join("bench");
     std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
-    let so = dir.join("libbench_floor.so");
+    let so = dir.join(name);
     let cc = std::env::var("CC").unwrap_or_else(|_| "cc".into());
     crate::util::run(
         std::process::Command::new(&cc)
-            .args(["-O3", "-shared", "-fPIC", "-o"])
+            .args(["-O3", "-shared", "-fPIC"])
+            .args(flags)
+            .arg("-o")
             .arg(&so)
             .arg(&src),
     )?;
@@ -532,8 +551,10 @@ pub fn cmd(args: &[String]) -> Result {
         .and_then(|v| v.parse().ok())
         .unwrap_or(2_000_000);
     let (floor_nalgebra, floor_plain, floor_kernel) = floor_per_step(n);
-    let floor = floor_nalgebra.min(floor_plain);
+    // The fastest of the three: the FMU's own kernel (AVX where the CPU has it) included.
+    let floor = floor_nalgebra.min(floor_plain).min(floor_kernel);
     let (c_step, c_matvec) = c_floor(n)?;
+    let c_avx = c_floor_avx(n)?;
     if roads_only {
         let rb = road_steps(&api)?;
         print_roads(&rb, c_step);
@@ -589,13 +610,19 @@ pub fn cmd(args: &[String]) -> Result {
     println!("  nalgebra gemv       {:8.1} ns/step", floor_nalgebra * 1e9);
     println!("  plain loops         {:8.1} ns/step", floor_plain * 1e9);
     println!(
-        "  + finiteness check  {:8.1} ns/step (the FMU's Discretisation::step)",
+        "  the FMU's kernel    {:8.1} ns/step (Discretisation::step: AVX where the CPU has it, finiteness checked)",
         floor_kernel * 1e9
     );
     println!(
         "  plain C, -O3        {:8.1} ns/step (column-wise 20×24 multiply-add, baseline x86-64)",
         c_step * 1e9
     );
+    if let Some((step, _)) = c_avx {
+        println!(
+            "  plain C, -O3 -mavx  {:8.1} ns/step (the same C for AVX, as the FMU's kernel runs on this CPU)",
+            step * 1e9
+        );
+    }
     println!(
         "Truck::step called from Rust: {:8.1} ns/step",
         t_direct * 1e9
@@ -616,8 +643,11 @@ pub fn cmd(args: &[String]) -> Result {
         );
     }
     println!(
-        "  linear tyre against the plain-C step: {:.2}×",
-        t_abi[0] / c_step
+        "  linear tyre against the plain-C step: {:.2}×{}",
+        t_abi[0] / c_step,
+        c_avx
+            .map(|(s, _)| format!(" (against the AVX C step: {:.2}×)", t_abi[0] / s))
+            .unwrap_or_default()
     );
     println!("Model Exchange through the C ABI:");
     println!("  fmi2GetDerivatives                   {:8.1} ns = {:.2}× a plain-C 20×20 mat-vec ({:.1} ns)", t_der * 1e9, t_der / c_matvec, c_matvec * 1e9);

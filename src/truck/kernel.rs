@@ -1,0 +1,212 @@
+//! The exact step's one hot product, `out = Φ x + Γ0 u0 (+ Γ1 u1) + γ`, written once and
+//! compiled twice: for baseline x86-64 (SSE2, two lanes) and for AVX (four lanes), chosen once
+//! per process at run time ([`multiversion`]: the CPU check and the dispatch are the crate's;
+//! this module has no `unsafe` of its own).
+//!
+//! Both versions perform the same IEEE operations in the same order, the order of nalgebra's
+//! `gemv` that the step used before: for each row, the column products added one column after
+//! the other (Φ's first column, …, Φ's last, Γ0's, Γ1's), then γ. Rust never fuses a multiply
+//! and an add, so the AVX version gives the same bits as the baseline one (and as the former
+//! gemv); `apply_is_gemv_bit_for_bit` checks it on the CPU the tests run on. A 20-row column is
+//! five AVX registers against ten SSE2 ones: about half the instructions of a step.
+
+use multiversion::multiversion;
+
+/// Rows of the state (x = [q; q̇]).
+pub const N: usize = 20;
+/// A column of a 20-row matrix, as nalgebra stores it (column-major).
+pub type Col = [f64; N];
+
+/// `out = Φ x + Γ0 u0 (+ Γ1 u1 when `ramp`) + γ`; returns whether every entry of `out` is finite.
+/// `phi`, `g0`, `g1`: the matrices' columns.
+#[inline]
+#[allow(clippy::too_many_arguments)]
+pub fn affine(
+    phi: &[Col; N],
+    g0: &[Col; 4],
+    g1: &[Col; 4],
+    offset: &Col,
+    x: &Col,
+    u0: &[f64; 4],
+    u1: &[f64; 4],
+    ramp: bool,
+    out: &mut Col,
+) -> bool {
+    if ramp {
+        affine_ramp(phi, g0, g1, offset, x, u0, u1, out)
+    } else {
+        affine_held(phi, g0, offset, x, u0, out)
+    }
+}
+
+/// The product column by column, in the order stated above (the first column assigns).
+#[inline(always)]
+fn body(
+    phi: &[Col; N],
+    x: &Col,
+    inputs: [(&[Col; 4], &[f64; 4]); 2],
+    n_in: usize,
+    offset: &Col,
+    out: &mut Col,
+) -> bool {
+    let mut acc = [0.0f64; N];
+    for i in 0..N {
+        acc[i] = phi[0][i] * x[0];
+    }
+    for j in 1..N {
+        let s = x[j];
+        for i in 0..N {
+            acc[i] += phi[j][i] * s;
+        }
+    }
+    for (g, u) in inputs.iter().take(n_in) {
+        for j in 0..4 {
+            let s = u[j];
+            for i in 0..N {
+                acc[i] += g[j][i] * s;
+            }
+        }
+    }
+    for i in 0..N {
+        acc[i] += offset[i];
+    }
+    // v·0 is ±0 for a finite v and NaN otherwise; four lanes of partial sums keep it one
+    // vector operation per register instead of twenty compares and branches.
+    let mut lanes = [0.0f64; 4];
+    for c in 0..N / 4 {
+        for k in 0..4 {
+            let v = acc[4 * c + k];
+            lanes[k] += v * 0.0;
+        }
+    }
+    *out = acc;
+    (lanes[0] + lanes[1] + lanes[2] + lanes[3]) == 0.0
+}
+
+#[multiversion(targets("x86_64+avx"))]
+fn affine_held(
+    phi: &[Col; N],
+    g0: &[Col; 4],
+    offset: &Col,
+    x: &Col,
+    u0: &[f64; 4],
+    out: &mut Col,
+) -> bool {
+    body(phi, x, [(g0, u0), (g0, u0)], 1, offset, out)
+}
+
+#[multiversion(targets("x86_64+avx"))]
+#[allow(clippy::too_many_arguments)]
+fn affine_ramp(
+    phi: &[Col; N],
+    g0: &[Col; 4],
+    g1: &[Col; 4],
+    offset: &Col,
+    x: &Col,
+    u0: &[f64; 4],
+    u1: &[f64; 4],
+    out: &mut Col,
+) -> bool {
+    body(phi, x, [(g0, u0), (g1, u1)], 2, offset, out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::truck::assembly::{Mat20, Mat20x4, Vec20, Vec4};
+
+    /// A value spread over many binades and both signs, so that every rounding shows.
+    fn v(k: usize) -> f64 {
+        let s = ((k as f64) * 0.618_033_988_749_895).fract();
+        (s - 0.5) * 10f64.powi((k % 9) as i32 - 4)
+    }
+
+    #[test]
+    fn apply_is_gemv_bit_for_bit() {
+        // The former step, nalgebra's gemv in the order it has always used, is the reference:
+        // the kernel (AVX where the CPU has it, as on the machines the tests run on) must give
+        // the same bits, not nearly the same.
+        #[cfg(target_arch = "x86_64")]
+        eprintln!(
+            "AVX on this CPU: {}",
+            std::arch::is_x86_feature_detected!("avx")
+        );
+        for trial in 0..50 {
+            let o = 1000 * trial;
+            let phi = Mat20::from_fn(|i, j| v(o + 20 * j + i));
+            let g0 = Mat20x4::from_fn(|i, j| v(o + 400 + 20 * j + i));
+            let g1 = Mat20x4::from_fn(|i, j| v(o + 480 + 20 * j + i));
+            let off = Vec20::from_fn(|i, _| v(o + 560 + i));
+            let x = Vec20::from_fn(|i, _| v(o + 600 + i));
+            let (u0, u1) = (
+                Vec4::from_fn(|i, _| v(o + 620 + i)),
+                Vec4::from_fn(|i, _| v(o + 630 + i)),
+            );
+            for ramp in [false, true] {
+                let mut want = Vec20::zeros();
+                want.gemv(1.0, &phi, &x, 0.0);
+                want.gemv(1.0, &g0, &u0, 1.0);
+                if ramp {
+                    want.gemv(1.0, &g1, &u1, 1.0);
+                }
+                want += &off;
+                let mut got = [f64::NAN; N];
+                let finite = affine(
+                    &phi.data.0,
+                    &g0.data.0,
+                    &g1.data.0,
+                    &off.data.0[0],
+                    &x.data.0[0],
+                    &u0.data.0[0],
+                    &u1.data.0[0],
+                    ramp,
+                    &mut got,
+                );
+                assert!(finite);
+                for i in 0..N {
+                    assert_eq!(
+                        got[i].to_bits(),
+                        want[i].to_bits(),
+                        "trial {trial}, ramp {ramp}, row {i}: {} against {}",
+                        got[i],
+                        want[i]
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_non_finite_entry_anywhere_is_reported() {
+        let phi = [[0.5; N]; N];
+        let g = [[0.25; N]; 4];
+        let off = [0.0; N];
+        let u = [1.0; 4];
+        let mut out = [0.0; N];
+        assert!(affine(
+            &phi, &g, &g, &off, &[1.0; N], &u, &u, true, &mut out
+        ));
+        for bad in [f64::INFINITY, f64::NEG_INFINITY, f64::NAN] {
+            for row in 0..N {
+                let mut off = off;
+                off[row] = bad;
+                assert!(
+                    !affine(&phi, &g, &g, &off, &[1.0; N], &u, &u, false, &mut out),
+                    "{bad} in row {row}"
+                );
+            }
+        }
+        // An overflow of finite entries is non-finite too.
+        assert!(!affine(
+            &[[f64::MAX; N]; N],
+            &g,
+            &g,
+            &off,
+            &[2.0; N],
+            &u,
+            &u,
+            false,
+            &mut out
+        ));
+    }
+}
