@@ -43,7 +43,8 @@ impl<M: Model> Instance<M> {
         }
         let end = t + h;
         if let Some(stop) = self.env.stop_time {
-            if end > stop + tol() {
+            // The tolerance only where the end passes the stop time at all.
+            if end > stop && end > stop + tol() {
                 return Err(self.fail(
                     self.call_name(C),
                     format_args!("a step to {end} s goes beyond stopTime = {stop} s"),

@@ -337,7 +337,13 @@ impl<M: Model> Instance<M> {
     /// Whether `call` is allowed now; logs why not.
     #[inline]
     pub(crate) fn check(&self, call: Call) -> Result<(), Status> {
-        self.check_as(call, self.call_name(call))
+        let (mask, interface) = call.rule();
+        if self.env.mode as u8 & mask != 0 && Self::interface_ok(interface, self.env.interface) {
+            Ok(())
+        } else {
+            // The function's name only for the message.
+            Err(self.refuse_call(call, self.call_name(call)))
+        }
     }
 
     /// As [`Instance::check`], for a function of the standard that shares `call`'s rules

@@ -167,7 +167,8 @@ impl RoadInput {
     }
 
     fn road_exact(&self, t: f64) -> Vec4 {
-        Vec4::from_fn(|i, _| self.profile.seen(self.position(t, i), self.contact_length))
+        let x = std::array::from_fn(|i| self.position(t, i));
+        Vec4::from(self.profile.seen4(x, self.contact_length))
     }
 
     /// The built-in road under each axle group at time t, m: exact at the nodes
@@ -570,7 +571,8 @@ impl Drive<'_> {
     /// A step of at most [`EVENT_DT`] with all tyres down over a road level under every axle
     /// group (a flat road, or a bump road away from the bump) is one exact step of the linear
     /// system; if a tyre would leave the road within it, it is walked instead, with the event
-    /// located.
+    /// located. Such a level step returns the contact forces it ended with (N, those of
+    /// [`Truck::contact_forces`] at t + h with the inputs advanced), `None` a walked one.
     pub fn step(
         &mut self,
         m: &mut Motion,
@@ -579,7 +581,7 @@ impl Drive<'_> {
         inputs: &StepInputs,
         scratch: &mut Scratch,
         stats: &mut ForceStats,
-    ) -> Result<(), ModelError> {
+    ) -> Result<Option<[f64; 4]>, ModelError> {
         scratch.events.clear();
         let level = if m.contact == ContactSet::ALL && h <= EVENT_DT {
             self.road.level_over(t, h)
@@ -587,24 +589,25 @@ impl Drive<'_> {
             None
         };
         if let Some(road) = level {
-            let before = m.x;
+            // The state to redo the step from, if a unilateral tyre turns out to leave the road.
+            let before = (self.law == ContactLaw::Unilateral).then_some(m.x);
             let (u, zdot) = (inputs.z + road, inputs.zdot);
-            let fa = self.truck.contact_forces(&before, &u, &zdot);
+            let fa = self.truck.contact_forces(&m.x, &u, &zdot);
             if zdot != Vec4::zeros() {
                 self.truck.step(&mut m.x, &u, &zdot, h)?;
             } else {
                 self.truck.step_held(&mut m.x, &u, h)?;
             }
             let fb = self.truck.contact_forces(&m.x, &(u + zdot * h), &zdot);
-            if self.law == ContactLaw::Unilateral && fb.iter().any(|&f| f < 0.0) {
+            if let Some(x) = before.filter(|_| fb.iter().any(|&f| f < 0.0)) {
                 // A tyre leaves the road within this step: redo it with the event located.
-                m.x = before;
+                m.x = x;
             } else {
                 stats.segment(t, fa, t + h, fb, [false; 4]);
-                return Ok(());
+                return Ok(Some(fb));
             }
         }
-        self.walk(m, t, h, inputs, scratch, stats)
+        self.walk(m, t, h, inputs, scratch, stats).map(|()| None)
     }
 
     /// The time of the first contact change after t on the exact solution from `m` under the

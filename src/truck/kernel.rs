@@ -17,8 +17,8 @@ pub const N: usize = 20;
 /// A column of a 20-row matrix, as nalgebra stores it (column-major).
 pub type Col = [f64; N];
 
-/// `out = Φ x + Γ0 u0 (+ Γ1 u1 when `ramp`) + γ`; returns whether every entry of `out` is finite.
-/// `phi`, `g0`, `g1`: the matrices' columns.
+/// `x ← Φ x + Γ0 u0 (+ Γ1 u1 when `ramp`) + γ`, in place; returns whether the result is
+/// finite, and leaves `x` unchanged when it is not. `phi`, `g0`, `g1`: the matrices' columns.
 #[inline]
 #[allow(clippy::too_many_arguments)]
 pub fn affine(
@@ -26,28 +26,27 @@ pub fn affine(
     g0: &[Col; 4],
     g1: &[Col; 4],
     offset: &Col,
-    x: &Col,
+    x: &mut Col,
     u0: &[f64; 4],
     u1: &[f64; 4],
     ramp: bool,
-    out: &mut Col,
 ) -> bool {
     if ramp {
-        affine_ramp(phi, g0, g1, offset, x, u0, u1, out)
+        affine_ramp(phi, g0, g1, offset, x, u0, u1)
     } else {
-        affine_held(phi, g0, offset, x, u0, out)
+        affine_held(phi, g0, offset, x, u0)
     }
 }
 
-/// The product column by column, in the order stated above (the first column assigns).
+/// The product column by column, in the order stated above (the first column assigns); the
+/// sums stay in registers and are stored into `x` only when all are finite.
 #[inline(always)]
 fn body(
     phi: &[Col; N],
-    x: &Col,
+    x: &mut Col,
     inputs: [(&[Col; 4], &[f64; 4]); 2],
     n_in: usize,
     offset: &Col,
-    out: &mut Col,
 ) -> bool {
     let mut acc = [0.0f64; N];
     for i in 0..N {
@@ -79,35 +78,29 @@ fn body(
             lanes[k] += v * 0.0;
         }
     }
-    *out = acc;
-    (lanes[0] + lanes[1] + lanes[2] + lanes[3]) == 0.0
+    let finite = (lanes[0] + lanes[1] + lanes[2] + lanes[3]) == 0.0;
+    if finite {
+        *x = acc;
+    }
+    finite
 }
 
 #[multiversion(targets("x86_64+avx"))]
-fn affine_held(
-    phi: &[Col; N],
-    g0: &[Col; 4],
-    offset: &Col,
-    x: &Col,
-    u0: &[f64; 4],
-    out: &mut Col,
-) -> bool {
-    body(phi, x, [(g0, u0), (g0, u0)], 1, offset, out)
+fn affine_held(phi: &[Col; N], g0: &[Col; 4], offset: &Col, x: &mut Col, u0: &[f64; 4]) -> bool {
+    body(phi, x, [(g0, u0), (g0, u0)], 1, offset)
 }
 
 #[multiversion(targets("x86_64+avx"))]
-#[allow(clippy::too_many_arguments)]
 fn affine_ramp(
     phi: &[Col; N],
     g0: &[Col; 4],
     g1: &[Col; 4],
     offset: &Col,
-    x: &Col,
+    x: &mut Col,
     u0: &[f64; 4],
     u1: &[f64; 4],
-    out: &mut Col,
 ) -> bool {
-    body(phi, x, [(g0, u0), (g1, u1)], 2, offset, out)
+    body(phi, x, [(g0, u0), (g1, u1)], 2, offset)
 }
 
 #[cfg(test)]
@@ -150,17 +143,16 @@ mod tests {
                     want.gemv(1.0, &g1, &u1, 1.0);
                 }
                 want += &off;
-                let mut got = [f64::NAN; N];
+                let mut got = x.data.0[0];
                 let finite = affine(
                     &phi.data.0,
                     &g0.data.0,
                     &g1.data.0,
                     &off.data.0[0],
-                    &x.data.0[0],
+                    &mut got,
                     &u0.data.0[0],
                     &u1.data.0[0],
                     ramp,
-                    &mut got,
                 );
                 assert!(finite);
                 for i in 0..N {
@@ -177,36 +169,37 @@ mod tests {
     }
 
     #[test]
-    fn a_non_finite_entry_anywhere_is_reported() {
+    fn a_non_finite_entry_anywhere_is_reported_and_leaves_x_unchanged() {
         let phi = [[0.5; N]; N];
         let g = [[0.25; N]; 4];
         let off = [0.0; N];
         let u = [1.0; 4];
-        let mut out = [0.0; N];
-        assert!(affine(
-            &phi, &g, &g, &off, &[1.0; N], &u, &u, true, &mut out
-        ));
+        let mut x = [1.0; N];
+        assert!(affine(&phi, &g, &g, &off, &mut x, &u, &u, true));
+        assert_eq!(x, [0.5 * 20.0 + 0.25 * 8.0; N]);
         for bad in [f64::INFINITY, f64::NEG_INFINITY, f64::NAN] {
             for row in 0..N {
                 let mut off = off;
                 off[row] = bad;
+                let mut x = [1.0; N];
                 assert!(
-                    !affine(&phi, &g, &g, &off, &[1.0; N], &u, &u, false, &mut out),
+                    !affine(&phi, &g, &g, &off, &mut x, &u, &u, false),
                     "{bad} in row {row}"
                 );
+                assert_eq!(x, [1.0; N], "{bad} in row {row}: x changed");
             }
         }
         // An overflow of finite entries is non-finite too.
+        let mut x = [2.0; N];
         assert!(!affine(
             &[[f64::MAX; N]; N],
             &g,
             &g,
             &off,
-            &[2.0; N],
+            &mut x,
             &u,
             &u,
-            false,
-            &mut out
+            false
         ));
     }
 }

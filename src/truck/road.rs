@@ -355,6 +355,16 @@ impl Profile {
             self.height(x)
         }
     }
+
+    /// [`Profile::seen`] at four points (the axle groups at a road node): the same values, with
+    /// the kind of road told apart once instead of four times.
+    #[inline]
+    pub fn seen4(&self, x: [f64; 4], lc: f64) -> [f64; 4] {
+        match self {
+            Profile::Iso(r) if lc <= 0.0 => x.map(|xi| r.height(xi)),
+            _ => x.map(|xi| self.seen(xi, lc)),
+        }
+    }
 }
 
 /// A 64-bit SplitMix generator: the same seed gives the same road on every platform.
@@ -612,6 +622,7 @@ impl IsoRoad {
         }
     }
 
+    #[inline]
     pub fn height(&self, x: f64) -> f64 {
         let (j, s) = Self::locate(x);
         // Both grid points in one half held (all but one interval in 2¹⁴): one look-up of the

@@ -54,21 +54,11 @@ impl Discretisation {
     }
 
     /// `out = Φ x + Γ0 u0 + Γ1 u1 + γ`; the u1 terms are skipped when `with_u1` is false.
-    /// Returns whether `out` is finite. The product is [`kernel::affine`]: the same bits on
-    /// every x86-64 CPU, in half the instructions where AVX is there.
+    /// Returns whether `out` is finite (`out` is then `x`, unchanged, if it is not).
     #[inline]
     pub fn apply(&self, x: &Vec20, u0: &Vec4, u1: &Vec4, with_u1: bool, out: &mut Vec20) -> bool {
-        kernel::affine(
-            &self.phi.data.0,
-            &self.gamma0.data.0,
-            &self.gamma1.data.0,
-            &self.offset.data.0[0],
-            &x.data.0[0],
-            &u0.data.0[0],
-            &u1.data.0[0],
-            with_u1,
-            &mut out.data.0[0],
-        )
+        *out = *x;
+        self.step(out, u0, u1, with_u1)
     }
 
     /// Whether every entry is finite (an absurd parameter set can overflow the exponential).
@@ -81,17 +71,21 @@ impl Discretisation {
             .all(|v| v.is_finite())
     }
 
-    /// `x ← Φ x + Γ0 u0 + Γ1 u1 + γ`. Returns false, leaving `x` unchanged, if the result is
-    /// not finite.
+    /// `x ← Φ x + Γ0 u0 + Γ1 u1 + γ`, in place. Returns false, leaving `x` unchanged, if the
+    /// result is not finite. The product is [`kernel::affine`]: the same bits on every x86-64
+    /// CPU, in half the instructions where AVX is there.
     #[inline]
     pub fn step(&self, x: &mut Vec20, u0: &Vec4, u1: &Vec4, with_u1: bool) -> bool {
-        let mut out = Vec20::zeros();
-        if self.apply(x, u0, u1, with_u1, &mut out) {
-            *x = out;
-            true
-        } else {
-            false
-        }
+        kernel::affine(
+            &self.phi.data.0,
+            &self.gamma0.data.0,
+            &self.gamma1.data.0,
+            &self.offset.data.0[0],
+            &mut x.data.0[0],
+            &u0.data.0[0],
+            &u1.data.0[0],
+            with_u1,
+        )
     }
 }
 

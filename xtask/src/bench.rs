@@ -512,100 +512,19 @@ fn print_iso_build((cold, warm, old): (f64, f64, f64)) {
     );
 }
 
-pub fn cmd(args: &[String]) -> Result {
-    // The floors are this process's own arithmetic: timed in the release build, as the FMU's
-    // binary is built (`cargo xtask` itself runs in the dev profile).
-    if cfg!(debug_assertions) {
-        return crate::util::run(
-            crate::util::cargo()
-                .args(["run", "--quiet", "--release", "-p", "xtask", "--", "bench"])
-                .args(args),
-        );
-    }
-    // `cargo xtask bench roads`: the road table alone (with the plain-C floor).
-    let roads_only = match args.first().map(String::as_str) {
-        None => false,
-        Some("roads") => true,
-        Some(a) => {
-            return Err(format!(
-                "cargo xtask bench takes no arguments but `roads` (got {a})"
-            ))
-        }
-    };
-    fmu::build(false)?;
-    // The FMU as an importer loads it (timbertruck::importer); TIMBERTRUCK_LIB points at another
-    // build of the library (for example the `profiling` profile).
-    let lib_path = std::env::var_os("TIMBERTRUCK_LIB").map(std::path::PathBuf::from);
-    let dir = scratch_dir("bench")?;
-    let archive = fmu::fmu_path();
-    zip::ZipArchive::new(
-        std::fs::File::open(&archive)
-            .map_err(|e| format!("cannot open {}: {e}", archive.display()))?,
-    )
-    .and_then(|mut z| z.extract(&dir))
-    .map_err(|e| format!("cannot extract {}: {e}", archive.display()))?;
-    let api = Fmu::open(&archive, &dir, lib_path.as_deref())?;
-    // TIMBERTRUCK_BENCH_STEPS shortens the run (for instruction counting under callgrind).
-    let n = std::env::var("TIMBERTRUCK_BENCH_STEPS")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(2_000_000);
-    let (floor_nalgebra, floor_plain, floor_kernel) = floor_per_step(n);
-    // The fastest of the three: the FMU's own kernel (AVX where the CPU has it) included.
-    let floor = floor_nalgebra.min(floor_plain).min(floor_kernel);
-    let (c_step, c_matvec) = c_floor(n)?;
-    let c_avx = c_floor_avx(n)?;
-    if roads_only {
-        let rb = road_steps(&api)?;
-        print_roads(&rb, c_step);
-        print_iso_build(iso_road_build());
-        return Ok(());
-    }
-    let t_direct = direct_step(n);
-    let (t_der, t_rhs) = me_calls(&api, n)?;
-    let mut err = None;
-    // The report's linear model (tyre_liftoff = false), and with the default unilateral tyre.
-    let mut t_abi = [0.0; 2];
-    for (k, liftoff) in [false, true].into_iter().enumerate() {
-        t_abi[k] = best_time(5, || {
-            if let Err(e) = run_case(&api, &[], liftoff, n, 1e-3, |t| {
-                if t > 0.5 {
-                    0.03
-                } else {
-                    0.0
-                }
-            }) {
-                err = Some(e);
-            }
-        }) / n as f64;
-    }
-    if let Some(e) = err {
-        return Err(e);
-    }
-    // The report's sweep shape: 3 loads × 5 speeds × 4 roads = 60 cases of 8 s at 1 kHz.
-    let (load, speed) = (vr("load_fraction"), vr("Vx"));
-    let t_sweep = best_time(3, || {
-        for lf in [1.0, 0.5, 0.0] {
-            for v in [5.0, 10.0, 15.0, 20.0, 25.0] {
-                for kind in 0..4 {
-                    let road = move |t: f64| match kind {
-                        0 => timbertruck::truck::road::bump(v * t, v * 0.5, 0.5, 0.1),
-                        1 => timbertruck::truck::road::step(v * t, v, 0.03),
-                        2 => 0.01 * (2.0 * std::f64::consts::PI * v * t / 10.0).sin(),
-                        _ => 0.0,
-                    };
-                    if let Err(e) =
-                        run_case(&api, &[(load, lf), (speed, v)], false, 8000, 1e-3, road)
-                    {
-                        err = Some(e);
-                    }
-                }
-            }
-        }
-    });
-    if let Some(e) = err {
-        return Err(e);
-    }
+/// The floors of one exact step and the step through the C ABI against them.
+fn print_floors_and_abi(
+    (floor_nalgebra, floor_plain, floor_kernel, c_step, c_avx): (
+        f64,
+        f64,
+        f64,
+        f64,
+        Option<(f64, f64)>,
+    ),
+    t_direct: f64,
+    t_abi: &[f64; 2],
+    floor: f64,
+) {
     println!("exact step, arithmetic floor (Φx + Γu, 20×20 + 20×4):");
     println!("  nalgebra gemv       {:8.1} ns/step", floor_nalgebra * 1e9);
     println!("  plain loops         {:8.1} ns/step", floor_plain * 1e9);
@@ -648,6 +567,123 @@ pub fn cmd(args: &[String]) -> Result {
         c_avx
             .map(|(s, _)| format!(" (against the AVX C step: {:.2}×)", t_abi[0] / s))
             .unwrap_or_default()
+    );
+}
+
+pub fn cmd(args: &[String]) -> Result {
+    // The floors are this process's own arithmetic: timed in the release build, as the FMU's
+    // binary is built (`cargo xtask` itself runs in the dev profile).
+    if cfg!(debug_assertions) {
+        return crate::util::run(
+            crate::util::cargo()
+                .args(["run", "--quiet", "--release", "-p", "xtask", "--", "bench"])
+                .args(args),
+        );
+    }
+    // `cargo xtask bench roads`: the road table alone (with the plain-C floor).
+    // `cargo xtask bench abi`: the floors and the C-ABI step alone.
+    let (roads_only, abi_only) = match args.first().map(String::as_str) {
+        None => (false, false),
+        Some("roads") => (true, false),
+        Some("abi") => (false, true),
+        Some(a) => {
+            return Err(format!(
+                "cargo xtask bench takes no arguments but `roads` or `abi` (got {a})"
+            ))
+        }
+    };
+    fmu::build(false)?;
+    // The FMU as an importer loads it (timbertruck::importer); TIMBERTRUCK_LIB points at another
+    // build of the library (for example the `profiling` profile).
+    let lib_path = std::env::var_os("TIMBERTRUCK_LIB").map(std::path::PathBuf::from);
+    let dir = scratch_dir("bench")?;
+    let archive = fmu::fmu_path();
+    zip::ZipArchive::new(
+        std::fs::File::open(&archive)
+            .map_err(|e| format!("cannot open {}: {e}", archive.display()))?,
+    )
+    .and_then(|mut z| z.extract(&dir))
+    .map_err(|e| format!("cannot extract {}: {e}", archive.display()))?;
+    let api = Fmu::open(&archive, &dir, lib_path.as_deref())?;
+    // TIMBERTRUCK_BENCH_STEPS shortens the run (for instruction counting under callgrind).
+    let n = std::env::var("TIMBERTRUCK_BENCH_STEPS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(2_000_000);
+    let (floor_nalgebra, floor_plain, floor_kernel) = floor_per_step(n);
+    // The fastest of the three: the FMU's own kernel (AVX where the CPU has it) included.
+    let floor = floor_nalgebra.min(floor_plain).min(floor_kernel);
+    let (c_step, c_matvec) = c_floor(n)?;
+    let c_avx = c_floor_avx(n)?;
+    if roads_only {
+        let rb = road_steps(&api)?;
+        print_roads(&rb, c_step);
+        print_iso_build(iso_road_build());
+        return Ok(());
+    }
+    let t_direct = direct_step(n);
+    let (t_der, t_rhs) = if abi_only {
+        (f64::NAN, f64::NAN)
+    } else {
+        me_calls(&api, n)?
+    };
+    let mut err = None;
+    // The report's linear model (tyre_liftoff = false), and with the default unilateral tyre.
+    let mut t_abi = [0.0; 2];
+    for (k, liftoff) in [false, true].into_iter().enumerate() {
+        t_abi[k] = best_time(5, || {
+            if let Err(e) = run_case(&api, &[], liftoff, n, 1e-3, |t| {
+                if t > 0.5 {
+                    0.03
+                } else {
+                    0.0
+                }
+            }) {
+                err = Some(e);
+            }
+        }) / n as f64;
+    }
+    if let Some(e) = err {
+        return Err(e);
+    }
+    if abi_only {
+        print_floors_and_abi(
+            (floor_nalgebra, floor_plain, floor_kernel, c_step, c_avx),
+            t_direct,
+            &t_abi,
+            floor,
+        );
+        return Ok(());
+    }
+    // The report's sweep shape: 3 loads × 5 speeds × 4 roads = 60 cases of 8 s at 1 kHz.
+    let (load, speed) = (vr("load_fraction"), vr("Vx"));
+    let t_sweep = best_time(3, || {
+        for lf in [1.0, 0.5, 0.0] {
+            for v in [5.0, 10.0, 15.0, 20.0, 25.0] {
+                for kind in 0..4 {
+                    let road = move |t: f64| match kind {
+                        0 => timbertruck::truck::road::bump(v * t, v * 0.5, 0.5, 0.1),
+                        1 => timbertruck::truck::road::step(v * t, v, 0.03),
+                        2 => 0.01 * (2.0 * std::f64::consts::PI * v * t / 10.0).sin(),
+                        _ => 0.0,
+                    };
+                    if let Err(e) =
+                        run_case(&api, &[(load, lf), (speed, v)], false, 8000, 1e-3, road)
+                    {
+                        err = Some(e);
+                    }
+                }
+            }
+        }
+    });
+    if let Some(e) = err {
+        return Err(e);
+    }
+    print_floors_and_abi(
+        (floor_nalgebra, floor_plain, floor_kernel, c_step, c_avx),
+        t_direct,
+        &t_abi,
+        floor,
     );
     println!("Model Exchange through the C ABI:");
     println!("  fmi2GetDerivatives                   {:8.1} ns = {:.2}× a plain-C 20×20 mat-vec ({:.1} ns)", t_der * 1e9, t_der / c_matvec, c_matvec * 1e9);

@@ -58,6 +58,12 @@ pub struct TruckFmu {
     stats_start: f64,
     /// Force statistics since `stats.from` = max(stats_start, start time).
     stats: ForceStats,
+    /// Co-Simulation: the contact forces at the end of the last step, as that step computed
+    /// them for the statistics, and the time they hold at (s). fmi2GetReal of F1..F4 returns
+    /// them instead of computing them again. Only a level step on a flat road with every tyre
+    /// down keeps them (there they are `forces_now`'s formula on the same numbers, so the same
+    /// bits); every call that changes an input, a parameter, the state or the time drops them.
+    end_forces: Option<(f64, [f64; 4])>,
 }
 
 /// What the parameters, settings and experiment define: built when first needed.
@@ -337,6 +343,91 @@ impl TruckFmu {
         }
     }
 
+    /// fmi2GetReal beyond the kept forces: any variables, the model built on demand.
+    #[inline(never)]
+    fn get_real_any(&mut self, env: &Env, vrs: &[u32], out: &mut [f64]) -> ModelResult {
+        if vrs.is_empty() {
+            return Ok(());
+        }
+        // While stepping the model is built and settled; before that, build it on demand.
+        self.ready(env, "the model cannot be built from the current parameters")?;
+        // The common case while stepping: contact forces only.
+        if vrs.iter().all(|vr| variables::FORCES.contains(vr)) {
+            let f = self.forces_now(env);
+            for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
+                *o = f[(vr - variables::FORCES.start) as usize];
+            }
+            return Ok(());
+        }
+        let (mut forces, mut der) = (None, None);
+        let slots = variables::slots();
+        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
+            *o = self.value_of(env, slots[vr as usize], &mut forces, &mut der);
+        }
+        Ok(())
+    }
+
+    /// fmi2SetReal beyond road heights alone: parameters, rates, statistics start.
+    #[inline(never)]
+    fn set_real_any(&mut self, env: &Env, vrs: &[u32], values: &[f64]) -> ModelResult {
+        let before_start = env.before_start();
+        // Check everything first, so that a refused call changes nothing.
+        let slots = variables::slots();
+        let table = variables::table();
+        for (&vr, &v) in vrs.iter().zip(values) {
+            let name = &table[vr as usize].name;
+            match slots[vr as usize] {
+                Slot::Input(_) if !(v.abs() <= MAX_ROAD_HEIGHT) => {
+                    return Err(Fault::refuse(format!("input {name} = {v} refused: must be a finite road height within ±{MAX_ROAD_HEIGHT} m")));
+                }
+                Slot::InputRate(_) if !(v.abs() <= MAX_ROAD_RATE) => {
+                    return Err(Fault::refuse(format!("input {name} = {v} refused: must be a finite rate within ±{MAX_ROAD_RATE} m/s")));
+                }
+                Slot::Param(id) => id.rule().check(v).map_err(|why| {
+                    Fault::refuse(format!("parameter {name} = {v} refused: {why}"))
+                })?,
+                Slot::StatsStart if !v.is_finite() => {
+                    return Err(Fault::refuse(format!(
+                        "parameter {name} = {v} refused: must be a finite time in s"
+                    )))
+                }
+                _ => {}
+            }
+        }
+        for (&vr, &v) in vrs.iter().zip(values) {
+            match slots[vr as usize] {
+                Slot::Input(i) => {
+                    self.inputs.z[i] = v;
+                    self.inputs.zdot[i] = 0.0;
+                    self.at_rest_pending |= before_start;
+                }
+                Slot::InputRate(i) => {
+                    self.dz[i] = v;
+                    if v != 0.0 && env.interface == Interface::CoSimulation && !self.dz_warned {
+                        self.dz_warned = true;
+                        env.warn(&format!(
+                            "fmi2SetReal: {} = {v} is ignored in Co-Simulation (Model Exchange input); give the rate of z with fmi2SetRealInputDerivatives",
+                            table[vr as usize].name
+                        ));
+                    }
+                }
+                Slot::StatsStart => {
+                    self.stats_start = v;
+                    self.at_rest_pending = true;
+                }
+                Slot::Param(id) => {
+                    if self.params.get(id).to_bits() != v.to_bits() {
+                        self.params.set(id, v);
+                        self.built = None;
+                        self.at_rest_pending = true;
+                    }
+                }
+                s => unreachable!("the layer lets only inputs and parameters be set, not {s:?}"),
+            }
+        }
+        Ok(())
+    }
+
     fn settings_changed(&mut self) {
         self.built = None;
         self.at_rest_pending = true;
@@ -404,10 +495,12 @@ impl Model for TruckFmu {
             step_events: false,
             stats_start: 0.0,
             stats: ForceStats::new(0.0, [0.0; 4]),
+            end_forces: None,
         }
     }
 
     fn setup_experiment(&mut self, env: &Env, tolerance: Option<f64>) {
+        self.end_forces = None;
         if let (Some(tol), Interface::CoSimulation) = (tolerance, env.interface) {
             env.event(|| format!("tolerance {tol} ignored: Co-Simulation steps are exact"));
         }
@@ -415,6 +508,7 @@ impl Model for TruckFmu {
     }
 
     fn exit_initialization(&mut self, env: &Env) -> ModelResult {
+        self.end_forces = None;
         self.settle(env).map_err(Fault::refuse)?;
         let t = &self.b().truck;
         env.event(|| {
@@ -435,30 +529,24 @@ impl Model for TruckFmu {
 
     // ----- get / set -----------------------------------------------------------------------
 
+    #[inline]
     fn get_real(&mut self, env: &Env, vrs: &[u32], out: &mut [f64]) -> ModelResult {
-        if vrs.is_empty() {
-            return Ok(());
-        }
-        // While stepping the model is built and settled; before that, build it on demand.
-        self.ready(env, "the model cannot be built from the current parameters")?;
-        // The common case while stepping: contact forces only.
-        if vrs.iter().all(|vr| variables::FORCES.contains(vr)) {
-            let f = self.forces_now(env);
-            for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
-                *o = f[(vr - variables::FORCES.start) as usize];
+        // The common case in Co-Simulation: the forces the last step ended with. Kept apart
+        // from the general case, which needs a large stack frame this one does not.
+        if let Some((t, f)) = self.end_forces {
+            if t == env.time && vrs.iter().all(|vr| variables::FORCES.contains(vr)) {
+                for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
+                    *o = f[(vr - variables::FORCES.start) as usize];
+                }
+                return Ok(());
             }
-            return Ok(());
         }
-        let (mut forces, mut der) = (None, None);
-        let slots = variables::slots();
-        for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
-            *o = self.value_of(env, slots[vr as usize], &mut forces, &mut der);
-        }
-        Ok(())
+        self.get_real_any(env, vrs, out)
     }
 
+    #[inline]
     fn set_real(&mut self, env: &Env, vrs: &[u32], values: &[f64]) -> ModelResult {
-        let before_start = env.before_start();
+        self.end_forces = None;
         // The common case while stepping: finite road heights only.
         if vrs
             .iter()
@@ -471,64 +559,10 @@ impl Model for TruckFmu {
                 // A new value ends the extrapolation of the old one.
                 self.inputs.zdot[i] = 0.0;
             }
-            self.at_rest_pending |= before_start;
+            self.at_rest_pending |= env.before_start();
             return Ok(());
         }
-        // Otherwise check everything first, so that a refused call changes nothing.
-        let slots = variables::slots();
-        let table = variables::table();
-        for (&vr, &v) in vrs.iter().zip(values) {
-            let name = &table[vr as usize].name;
-            match slots[vr as usize] {
-                Slot::Input(_) if !(v.abs() <= MAX_ROAD_HEIGHT) => {
-                    return Err(Fault::refuse(format!("input {name} = {v} refused: must be a finite road height within ±{MAX_ROAD_HEIGHT} m")));
-                }
-                Slot::InputRate(_) if !(v.abs() <= MAX_ROAD_RATE) => {
-                    return Err(Fault::refuse(format!("input {name} = {v} refused: must be a finite rate within ±{MAX_ROAD_RATE} m/s")));
-                }
-                Slot::Param(id) => id.rule().check(v).map_err(|why| {
-                    Fault::refuse(format!("parameter {name} = {v} refused: {why}"))
-                })?,
-                Slot::StatsStart if !v.is_finite() => {
-                    return Err(Fault::refuse(format!(
-                        "parameter {name} = {v} refused: must be a finite time in s"
-                    )))
-                }
-                _ => {}
-            }
-        }
-        for (&vr, &v) in vrs.iter().zip(values) {
-            match slots[vr as usize] {
-                Slot::Input(i) => {
-                    self.inputs.z[i] = v;
-                    self.inputs.zdot[i] = 0.0;
-                    self.at_rest_pending |= before_start;
-                }
-                Slot::InputRate(i) => {
-                    self.dz[i] = v;
-                    if v != 0.0 && env.interface == Interface::CoSimulation && !self.dz_warned {
-                        self.dz_warned = true;
-                        env.warn(&format!(
-                            "fmi2SetReal: {} = {v} is ignored in Co-Simulation (Model Exchange input); give the rate of z with fmi2SetRealInputDerivatives",
-                            table[vr as usize].name
-                        ));
-                    }
-                }
-                Slot::StatsStart => {
-                    self.stats_start = v;
-                    self.at_rest_pending = true;
-                }
-                Slot::Param(id) => {
-                    if self.params.get(id).to_bits() != v.to_bits() {
-                        self.params.set(id, v);
-                        self.built = None;
-                        self.at_rest_pending = true;
-                    }
-                }
-                s => unreachable!("the layer lets only inputs and parameters be set, not {s:?}"),
-            }
-        }
-        Ok(())
+        self.set_real_any(env, vrs, values)
     }
 
     fn get_integer(&mut self, _env: &Env, vrs: &[u32], out: &mut [i32]) -> ModelResult {
@@ -541,6 +575,7 @@ impl Model for TruckFmu {
     }
 
     fn set_integer(&mut self, _env: &Env, vrs: &[u32], values: &[i32]) -> ModelResult {
+        self.end_forces = None;
         let k_of = |vr: u32| match variables::slots()[vr as usize] {
             Slot::Int(k) => k,
             s => unreachable!("Integer variable in slot {s:?}"),
@@ -577,6 +612,7 @@ impl Model for TruckFmu {
     }
 
     fn set_boolean(&mut self, _env: &Env, vrs: &[u32], values: &[bool]) -> ModelResult {
+        self.end_forces = None;
         // tyre_liftoff is the only settable Boolean.
         if let Some(&x) = values.iter().take(vrs.len()).next_back() {
             self.settings.tyre_liftoff = x;
@@ -593,6 +629,7 @@ impl Model for TruckFmu {
     }
 
     fn set_string(&mut self, _env: &Env, vrs: &[u32], values: &[&str]) -> ModelResult {
+        self.end_forces = None;
         // profile_file is the only String.
         if let Some(x) = values.iter().take(vrs.len()).next_back() {
             self.settings.profile_file = x.to_string();
@@ -609,9 +646,11 @@ impl Model for TruckFmu {
             self.build(env)
                 .map_err(|e| Fault::fail(format!("the model cannot be built: {e}")))?;
         }
+        self.end_forces = None;
         let law = self.contact_law();
         let Built { truck, road, .. } = self.built.as_mut().expect("built above");
-        Drive { truck, road, law }
+        let flat = road.profile.is_flat();
+        let level = Drive { truck, road, law }
             .step(
                 &mut self.motion,
                 t,
@@ -633,6 +672,10 @@ impl Model for TruckFmu {
         }
         self.step_events = !self.scratch.events.is_empty();
         self.inputs.advance(h);
+        if let (Some(f), true) = (level, flat) {
+            // The time the layer sets after this step: t + h, computed the same way.
+            self.end_forces = Some((t + h, f));
+        }
         Ok(())
     }
 
@@ -647,6 +690,7 @@ impl Model for TruckFmu {
         _orders: &[i32],
         values: &[f64],
     ) -> ModelResult {
+        self.end_forces = None;
         let slots = variables::slots();
         for (&vr, &v) in vrs.iter().zip(values) {
             let name = &variables::table()[vr as usize].name;
@@ -731,6 +775,7 @@ impl Model for TruckFmu {
     }
 
     fn set_continuous_states(&mut self, _env: &Env, x: &[f64]) -> ModelResult {
+        self.end_forces = None;
         if let Some(k) = x.iter().position(|v| !v.is_finite()) {
             let name = &variables::table()[Self::info().states[k] as usize].name;
             return Err(Fault::refuse(format!(
@@ -777,6 +822,7 @@ impl Model for TruckFmu {
     }
 
     fn event_update(&mut self, env: &Env) -> ModelResult<EventInfo> {
+        self.end_forces = None;
         self.ready(env, "the model cannot be built")?;
         let eps = 1e-12 * env.time.abs().max(1.0);
         let contact_before = self.motion.contact;
@@ -871,6 +917,7 @@ impl Model for TruckFmu {
     }
 
     fn restore(&mut self, env: &Env, s: &TruckSnapshot) {
+        self.end_forces = None;
         if self
             .built
             .as_ref()

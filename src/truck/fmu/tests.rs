@@ -903,3 +903,73 @@ fn force_statistics_roll_back_with_the_state() {
     assert_eq!(i.set_fmu_state(s), Status::Ok);
     assert_eq!(get(&mut i, &STAT_NAMES), before);
 }
+
+/// fmi2GetReal of F1..F4 alone returns the forces the last step ended with; asked together
+/// with another variable it computes them afresh. Whatever happens between steps (new inputs,
+/// input rates, a rewind to an FMU state, steps of another size), both must agree bit for bit:
+/// the kept forces are never stale.
+#[test]
+fn forces_kept_from_the_step_are_the_forces() {
+    let f: Vec<u32> = ["F1", "F2", "F3", "F4"].iter().map(|n| vr(n)).collect();
+    let mut fresh_vrs = f.clone();
+    fresh_vrs.push(vr("Vx"));
+    let z: Vec<u32> = ["z1", "z2", "z3", "z4"].iter().map(|n| vr(n)).collect();
+    // Damped tyres, so that the forces depend on the rates of the inputs too.
+    let mut i = new(Interface::CoSimulation);
+    assert_eq!(i.setup_experiment(None, 0.0, Some(10.0)), Status::Ok);
+    let damping: Vec<u32> = ["Dwf", "Dwr", "Dwtf", "Dwtr"]
+        .iter()
+        .map(|n| vr(n))
+        .collect();
+    assert_eq!(
+        i.set_real(&damping, &[2000.0, 3000.0, 2500.0, 1500.0]),
+        Status::Ok
+    );
+    assert_eq!(i.enter_initialization_mode(), Status::Ok);
+    assert_eq!(i.exit_initialization_mode(), Status::Ok);
+    let check = |i: &mut Inst, what: &str| {
+        let mut kept = [f64::NAN; 4];
+        assert_eq!(i.get_real(&f, &mut kept), Status::Ok);
+        let mut fresh = [f64::NAN; 5];
+        assert_eq!(i.get_real(&fresh_vrs, &mut fresh), Status::Ok);
+        for k in 0..4 {
+            assert_eq!(
+                kept[k].to_bits(),
+                fresh[k].to_bits(),
+                "{what}: F{} kept {} against fresh {}",
+                k + 1,
+                kept[k],
+                fresh[k]
+            );
+        }
+    };
+    let mut t = 0.0;
+    let mut saved = None;
+    for n in 0..60 {
+        let h = if n % 7 == 3 { 2.5e-4 } else { 1e-3 };
+        let zn = 0.01 * ((n as f64) * 0.37).sin();
+        assert_eq!(i.set_real(&z, &[zn, -zn, 0.5 * zn, 0.0]), Status::Ok);
+        check(&mut i, "after setting z");
+        assert_eq!(i.do_step(t, h), Status::Ok);
+        t += h;
+        check(&mut i, "after a step");
+        if n % 5 == 1 {
+            // New rates of the inputs as they are: the damper forces change now.
+            let rates = [0.2, -0.1, 0.05, 0.3];
+            assert_eq!(
+                i.set_real_input_derivatives(&z, &[1; 4], &rates),
+                Status::Ok
+            );
+            check(&mut i, "after setting the rates of z");
+        }
+        if n == 20 {
+            saved = Some((i.get_fmu_state(None).unwrap(), t));
+        }
+        if n == 40 {
+            let (s, ts) = saved.unwrap();
+            assert_eq!(i.set_fmu_state(s), Status::Ok);
+            t = ts;
+            check(&mut i, "after a rewind");
+        }
+    }
+}
