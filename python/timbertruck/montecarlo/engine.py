@@ -11,6 +11,7 @@ import pathlib
 import platform
 import sys
 import tempfile
+import threading
 import time
 import zipfile
 
@@ -105,8 +106,20 @@ def connect(o):
         ) from e
 
 
+def _import_plotting():
+    """Imports matplotlib (Agg) and pyplot: about 0.6 s, done while the cases run."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot  # noqa: F401
+
+
 def run(options):
     """Runs the plan of `options` (as `parse` returns them); returns the rows of cases.csv."""
+    if not getattr(options, "no_plots", False):
+        # The plots' imports beside the simulation: the FMU's doStep releases the GIL, so the
+        # import costs the run no time (report.plot's own import then finds it done).
+        threading.Thread(target=_import_plotting, name="import-matplotlib", daemon=True).start()
     approach = {load: approach_time(options.fmu, load) for load in options.load_list}
     o = Plan.of(options, next(iter(approach.values()))[1])
     approach = {k: a for k, (a, _) in approach.items()}

@@ -99,6 +99,43 @@ impl Built {
     }
 }
 
+/// The vehicles built last in this process, as built (before any step): a master that runs
+/// case after case with fmi2Reset, or several instances, on a few parameter sets (the Monte
+/// Carlo's loads and speeds) builds each once. [`Truck::new`] is a function of the parameters
+/// alone, so a copy of a kept one is what building it again would give; building costs a 29×29
+/// matrix exponential and the eigenvalues, about 1 ms, a copy a few µs.
+const KEPT_TRUCKS: usize = 16;
+
+fn built_truck(params: &Params) -> Result<Truck, crate::truck::ModelError> {
+    use std::sync::Mutex;
+    static KEPT: Mutex<Vec<Truck>> = Mutex::new(Vec::new());
+    // A poisoned lock (a panic elsewhere while it was held) only loses the cache.
+    let kept = |f: &mut dyn FnMut(&mut Vec<Truck>)| {
+        if let Ok(mut v) = KEPT.lock() {
+            f(&mut v);
+        }
+    };
+    let mut found = None;
+    // The same bits, not merely equal values (−0 and 0 are equal).
+    let same = |a: &Params| {
+        crate::truck::ParamId::ALL
+            .iter()
+            .all(|&id| a.get(id).to_bits() == params.get(id).to_bits())
+    };
+    kept(&mut |v| found = v.iter().find(|t| same(t.params())).cloned());
+    if let Some(t) = found {
+        return Ok(t);
+    }
+    let t = Truck::new(params.clone())?;
+    kept(&mut |v| {
+        if v.len() == KEPT_TRUCKS {
+            v.remove(0);
+        }
+        v.push(t.clone());
+    });
+    Ok(t)
+}
+
 /// How long after a predicted contact change its time event comes, s: late enough that the
 /// importer's state shows the crossed event indicator (not one that is zero, which CVODE
 /// would mask at the restart), early enough that the force misses nothing (≲ 1 N).
@@ -117,7 +154,7 @@ impl TruckFmu {
             }
             None => {
                 self.settings.validate().map_err(|e| e.to_string())?;
-                let truck = Truck::new(self.params.clone()).map_err(|e| e.to_string())?;
+                let truck = built_truck(&self.params).map_err(|e| e.to_string())?;
                 let (road, time_events) = Built::road(&self.params, &self.settings, env)?;
                 self.built = Some(Built {
                     truck,

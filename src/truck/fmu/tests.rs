@@ -973,3 +973,44 @@ fn forces_kept_from_the_step_are_the_forces() {
         }
     }
 }
+
+/// A vehicle from the process's kept ones is the vehicle built afresh, for the parameters
+/// asked, whatever was kept or dropped before (more parameter sets than are kept).
+#[test]
+fn kept_trucks_are_the_trucks_built_afresh() {
+    let sets: Vec<Params> = (0..KEPT_TRUCKS + 5)
+        .map(|k| Params {
+            load_fraction: (k % 5) as f64 / 4.0,
+            Vx: 5.0 + k as f64,
+            ..Params::default()
+        })
+        .collect();
+    // Twice round: the second time the first sets have been dropped and the last are kept.
+    for round in 0..2 {
+        for p in sets.iter().chain(sets.iter().rev()) {
+            let kept = format!("{:?}", built_truck(p).unwrap());
+            let fresh = format!("{:?}", Truck::new(p.clone()).unwrap());
+            assert!(
+                kept == fresh,
+                "round {round}: the kept truck for {p:?} is not the one built afresh"
+            );
+        }
+    }
+    // −0 and 0 are different parameters here (the same value, not the same bits).
+    let zero = Params {
+        x_start: 0.0,
+        ..Params::default()
+    };
+    let minus = Params {
+        x_start: -0.0,
+        ..Params::default()
+    };
+    assert_eq!(
+        built_truck(&zero).unwrap().params().x_start.to_bits(),
+        0.0f64.to_bits()
+    );
+    assert_eq!(
+        built_truck(&minus).unwrap().params().x_start.to_bits(),
+        (-0.0f64).to_bits()
+    );
+}
