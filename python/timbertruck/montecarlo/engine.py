@@ -116,9 +116,10 @@ def _import_plotting():
 
 def run(options):
     """Runs the plan of `options` (as `parse` returns them); returns the rows of cases.csv."""
-    if not getattr(options, "no_plots", False):
-        # The plots' imports beside the simulation: the FMU's doStep releases the GIL, so the
-        # import costs the run no time (report.plot's own import then finds it done).
+    if not getattr(options, "no_plots", False) and getattr(options, "scheduler", None) == "serial":
+        # Serial: the plots' imports on the idle core beside the simulation (the FMU's doStep
+        # releases the GIL; report.plot's own import then finds them done). Not beside a
+        # cluster's workers, whose cores they would take.
         threading.Thread(target=_import_plotting, name="import-matplotlib", daemon=True).start()
     approach = {load: approach_time(options.fmu, load) for load in options.load_list}
     o = Plan.of(options, next(iter(approach.values()))[1])
