@@ -104,11 +104,15 @@ impl Built {
 /// Carlo's loads and speeds) builds each once. [`Truck::new`] is a function of the parameters
 /// alone, so a copy of a kept one is what building it again would give; building costs a 29×29
 /// matrix exponential and the eigenvalues, about 1 ms, a copy a few µs.
+/// They are dropped with the last instance (fmi2FreeInstance): a library unloaded after its
+/// instances are freed holds nothing of them (Rust runs no destructors of statics).
 const KEPT_TRUCKS: usize = 16;
 
+static KEPT: std::sync::Mutex<Vec<Truck>> = std::sync::Mutex::new(Vec::new());
+/// Instances of the model alive in this process.
+static LIVE: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+
 fn built_truck(params: &Params) -> Result<Truck, crate::truck::ModelError> {
-    use std::sync::Mutex;
-    static KEPT: Mutex<Vec<Truck>> = Mutex::new(Vec::new());
     // A poisoned lock (a panic elsewhere while it was held) only loses the cache.
     let kept = |f: &mut dyn FnMut(&mut Vec<Truck>)| {
         if let Ok(mut v) = KEPT.lock() {
@@ -506,6 +510,17 @@ impl TruckFmu {
     }
 }
 
+impl Drop for TruckFmu {
+    fn drop(&mut self) {
+        // fmi2Reset makes the new model before it drops the old one: the count stays above 0.
+        if LIVE.fetch_sub(1, std::sync::atomic::Ordering::AcqRel) == 1 {
+            if let Ok(mut v) = KEPT.lock() {
+                *v = Vec::new();
+            }
+        }
+    }
+}
+
 impl Model for TruckFmu {
     type Snapshot = TruckSnapshot;
 
@@ -514,6 +529,7 @@ impl Model for TruckFmu {
     }
 
     fn new(_env: &Env) -> Self {
+        LIVE.fetch_add(1, std::sync::atomic::Ordering::AcqRel);
         TruckFmu {
             params: Params::default(),
             settings: Settings::default(),
