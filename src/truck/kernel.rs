@@ -12,42 +12,31 @@
 
 use multiversion::multiversion;
 
+use super::assembly::{Vec20, Vec4};
+use super::stepper::Discretisation;
+
 /// Rows of the state (x = [q; q̇]).
 pub const N: usize = 20;
 /// A column of a 20-row matrix, as nalgebra stores it (column-major).
-pub type Col = [f64; N];
+type Col = [f64; N];
 
-/// `x ← Φ x + Γ0 u0 (+ Γ1 u1 when `ramp`) + γ`, in place; returns whether the result is
-/// finite, and leaves `x` unchanged when it is not. `phi`, `g0`, `g1`: the matrices' columns.
+/// `x ← Φ x + Γ0 u0 (+ Γ1 u1 when `ramp`) + γ` with the matrices of `d`, in place; returns
+/// whether the result is finite, and leaves `x` unchanged when it is not.
 #[inline]
-#[allow(clippy::too_many_arguments)]
-pub fn affine(
-    phi: &[Col; N],
-    g0: &[Col; 4],
-    g1: &[Col; 4],
-    offset: &Col,
-    x: &mut Col,
-    u0: &[f64; 4],
-    u1: &[f64; 4],
-    ramp: bool,
-) -> bool {
+pub fn affine(d: &Discretisation, x: &mut Vec20, u0: &Vec4, u1: &Vec4, ramp: bool) -> bool {
+    let (x, u0) = (&mut x.data.0[0], &u0.data.0[0]);
     if ramp {
-        affine_ramp(phi, g0, g1, offset, x, u0, u1)
+        affine_ramp(d, x, u0, &u1.data.0[0])
     } else {
-        affine_held(phi, g0, offset, x, u0)
+        affine_held(d, x, u0)
     }
 }
 
 /// The product column by column, in the order stated above (the first column assigns); the
 /// sums stay in registers and are stored into `x` only when all are finite.
 #[inline(always)]
-fn body(
-    phi: &[Col; N],
-    x: &mut Col,
-    inputs: [(&[Col; 4], &[f64; 4]); 2],
-    n_in: usize,
-    offset: &Col,
-) -> bool {
+fn body(d: &Discretisation, x: &mut Col, u0: &[f64; 4], u1: Option<&[f64; 4]>) -> bool {
+    let phi: &[Col; N] = &d.phi.data.0;
     let mut acc = [0.0f64; N];
     for i in 0..N {
         acc[i] = phi[0][i] * x[0];
@@ -58,14 +47,11 @@ fn body(
             acc[i] += phi[j][i] * s;
         }
     }
-    for (g, u) in inputs.iter().take(n_in) {
-        for j in 0..4 {
-            let s = u[j];
-            for i in 0..N {
-                acc[i] += g[j][i] * s;
-            }
-        }
+    add_columns(&mut acc, &d.gamma0.data.0, u0);
+    if let Some(u1) = u1 {
+        add_columns(&mut acc, &d.gamma1.data.0, u1);
     }
+    let offset: &Col = &d.offset.data.0[0];
     for i in 0..N {
         acc[i] += offset[i];
     }
@@ -85,28 +71,41 @@ fn body(
     finite
 }
 
-#[multiversion(targets("x86_64+avx"))]
-fn affine_held(phi: &[Col; N], g0: &[Col; 4], offset: &Col, x: &mut Col, u0: &[f64; 4]) -> bool {
-    body(phi, x, [(g0, u0), (g0, u0)], 1, offset)
+/// `acc += g·u`, one column after the other.
+#[inline(always)]
+fn add_columns(acc: &mut Col, g: &[Col; 4], u: &[f64; 4]) {
+    for j in 0..4 {
+        let s = u[j];
+        for i in 0..N {
+            acc[i] += g[j][i] * s;
+        }
+    }
 }
 
 #[multiversion(targets("x86_64+avx"))]
-fn affine_ramp(
-    phi: &[Col; N],
-    g0: &[Col; 4],
-    g1: &[Col; 4],
-    offset: &Col,
-    x: &mut Col,
-    u0: &[f64; 4],
-    u1: &[f64; 4],
-) -> bool {
-    body(phi, x, [(g0, u0), (g1, u1)], 2, offset)
+fn affine_held(d: &Discretisation, x: &mut Col, u0: &[f64; 4]) -> bool {
+    body(d, x, u0, None)
+}
+
+#[multiversion(targets("x86_64+avx"))]
+fn affine_ramp(d: &Discretisation, x: &mut Col, u0: &[f64; 4], u1: &[f64; 4]) -> bool {
+    body(d, x, u0, Some(u1))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::truck::assembly::{Mat20, Mat20x4, Vec20, Vec4};
+    use crate::truck::assembly::{Mat20, Mat20x4};
+
+    fn disc(phi: Mat20, gamma0: Mat20x4, gamma1: Mat20x4, offset: Vec20) -> Discretisation {
+        Discretisation {
+            h: 1e-3,
+            phi,
+            gamma0,
+            gamma1,
+            offset,
+        }
+    }
 
     /// A value spread over many binades and both signs, so that every rounding shows.
     fn v(k: usize) -> f64 {
@@ -143,17 +142,8 @@ mod tests {
                     want.gemv(1.0, &g1, &u1, 1.0);
                 }
                 want += &off;
-                let mut got = x.data.0[0];
-                let finite = affine(
-                    &phi.data.0,
-                    &g0.data.0,
-                    &g1.data.0,
-                    &off.data.0[0],
-                    &mut got,
-                    &u0.data.0[0],
-                    &u1.data.0[0],
-                    ramp,
-                );
+                let mut got = x;
+                let finite = affine(&disc(phi, g0, g1, off), &mut got, &u0, &u1, ramp);
                 assert!(finite);
                 for i in 0..N {
                     assert_eq!(
@@ -170,36 +160,32 @@ mod tests {
 
     #[test]
     fn a_non_finite_entry_anywhere_is_reported_and_leaves_x_unchanged() {
-        let phi = [[0.5; N]; N];
-        let g = [[0.25; N]; 4];
-        let off = [0.0; N];
-        let u = [1.0; 4];
-        let mut x = [1.0; N];
-        assert!(affine(&phi, &g, &g, &off, &mut x, &u, &u, true));
-        assert_eq!(x, [0.5 * 20.0 + 0.25 * 8.0; N]);
-        for bad in [f64::INFINITY, f64::NEG_INFINITY, f64::NAN] {
-            for row in 0..N {
-                let mut off = off;
-                off[row] = bad;
-                let mut x = [1.0; N];
-                assert!(
-                    !affine(&phi, &g, &g, &off, &mut x, &u, &u, false),
-                    "{bad} in row {row}"
-                );
-                assert_eq!(x, [1.0; N], "{bad} in row {row}: x changed");
-            }
-        }
-        // An overflow of finite entries is non-finite too.
-        let mut x = [2.0; N];
-        assert!(!affine(
-            &[[f64::MAX; N]; N],
-            &g,
-            &g,
-            &off,
+        let (phi, g) = (Mat20::repeat(0.5), Mat20x4::repeat(0.25));
+        let u = Vec4::repeat(1.0);
+        let mut x = Vec20::repeat(1.0);
+        assert!(affine(
+            &disc(phi, g, g, Vec20::zeros()),
             &mut x,
             &u,
             &u,
-            false
+            true
         ));
+        assert_eq!(x, Vec20::repeat(0.5 * 20.0 + 0.25 * 8.0));
+        for bad in [f64::INFINITY, f64::NEG_INFINITY, f64::NAN] {
+            for row in 0..N {
+                let mut off = Vec20::zeros();
+                off[row] = bad;
+                let mut x = Vec20::repeat(1.0);
+                assert!(
+                    !affine(&disc(phi, g, g, off), &mut x, &u, &u, false),
+                    "{bad} in row {row}"
+                );
+                assert_eq!(x, Vec20::repeat(1.0), "{bad} in row {row}: x changed");
+            }
+        }
+        // An overflow of finite entries is non-finite too.
+        let mut x = Vec20::repeat(2.0);
+        let huge = disc(Mat20::repeat(f64::MAX), g, g, Vec20::zeros());
+        assert!(!affine(&huge, &mut x, &u, &u, false));
     }
 }

@@ -76,16 +76,7 @@ impl Discretisation {
     /// CPU, in half the instructions where AVX is there.
     #[inline]
     pub fn step(&self, x: &mut Vec20, u0: &Vec4, u1: &Vec4, with_u1: bool) -> bool {
-        kernel::affine(
-            &self.phi.data.0,
-            &self.gamma0.data.0,
-            &self.gamma1.data.0,
-            &self.offset.data.0[0],
-            &mut x.data.0[0],
-            &u0.data.0[0],
-            &u1.data.0[0],
-            with_u1,
-        )
+        kernel::affine(self, x, u0, u1, with_u1)
     }
 }
 

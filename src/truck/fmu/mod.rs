@@ -113,31 +113,36 @@ static KEPT: std::sync::Mutex<Vec<Truck>> = std::sync::Mutex::new(Vec::new());
 static LIVE: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
 
 fn built_truck(params: &Params) -> Result<Truck, crate::truck::ModelError> {
-    // A poisoned lock (a panic elsewhere while it was held) only loses the cache.
-    let kept = |f: &mut dyn FnMut(&mut Vec<Truck>)| {
-        if let Ok(mut v) = KEPT.lock() {
-            f(&mut v);
-        }
-    };
-    let mut found = None;
     // The same bits, not merely equal values (−0 and 0 are equal).
     let same = |a: &Params| {
         crate::truck::ParamId::ALL
             .iter()
             .all(|&id| a.get(id).to_bits() == params.get(id).to_bits())
     };
-    kept(&mut |v| found = v.iter().find(|t| same(t.params())).cloned());
+    // A poisoned lock (a panic elsewhere while it was held) only loses the cache.
+    let found = KEPT
+        .lock()
+        .ok()
+        .and_then(|v| v.iter().find(|t| same(t.params())).cloned());
     if let Some(t) = found {
         return Ok(t);
     }
     let t = Truck::new(params.clone())?;
-    kept(&mut |v| {
+    if let Ok(mut v) = KEPT.lock() {
         if v.len() == KEPT_TRUCKS {
             v.remove(0);
         }
         v.push(t.clone());
-    });
+    }
     Ok(t)
+}
+
+/// `out[k]` ← the force of value reference `vrs[k]` (all of them F1..F4) in `f`.
+#[inline]
+fn put_forces(vrs: &[u32], f: &[f64; 4], out: &mut [f64]) {
+    for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
+        *o = f[(vr - variables::FORCES.start) as usize];
+    }
 }
 
 /// How long after a predicted contact change its time event comes, s: late enough that the
@@ -394,10 +399,7 @@ impl TruckFmu {
         self.ready(env, "the model cannot be built from the current parameters")?;
         // The common case while stepping: contact forces only.
         if vrs.iter().all(|vr| variables::FORCES.contains(vr)) {
-            let f = self.forces_now(env);
-            for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
-                *o = f[(vr - variables::FORCES.start) as usize];
-            }
+            put_forces(vrs, &self.forces_now(env), out);
             return Ok(());
         }
         let (mut forces, mut der) = (None, None);
@@ -588,9 +590,7 @@ impl Model for TruckFmu {
         // from the general case, which needs a large stack frame this one does not.
         if let Some((t, f)) = self.end_forces {
             if t == env.time && vrs.iter().all(|vr| variables::FORCES.contains(vr)) {
-                for (&vr, o) in vrs.iter().zip(out.iter_mut()) {
-                    *o = f[(vr - variables::FORCES.start) as usize];
-                }
+                put_forces(vrs, &f, out);
                 return Ok(());
             }
         }
