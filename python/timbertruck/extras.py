@@ -5,6 +5,7 @@
 `opensees`; `all` is all three."""
 
 import importlib
+import importlib.util
 import sys
 
 # extra -> what it installs (the names of pyproject.toml's optional dependencies)
@@ -30,3 +31,15 @@ def require(module: str, extra: str, what: str, exit_code=None):
             raise MissingExtra(text) from e
         print(f"error: {text}", file=sys.stderr)
         sys.exit(exit_code)
+
+
+def installed(module: str, extra: str, what: str):
+    """Fails as `require` does (MissingExtra) if `module` is not installed, without importing it:
+    matplotlib's import takes 0.2-0.6 s, which a serial Monte Carlo then does on the idle core
+    beside its cases."""
+    try:
+        found = importlib.util.find_spec(module) is not None
+    except (ImportError, ValueError):
+        found = False
+    if not found:
+        raise MissingExtra(message(module, extra, what))

@@ -66,11 +66,25 @@ pub struct RoadInput {
 /// (an ISO road's height is four table look-ups). A cache of a pure function: what it returns
 /// is what it would compute.
 #[derive(Clone, Debug)]
-struct NodeMemo(std::cell::Cell<[(f64, Vec4); 2]>);
+struct NodeMemo {
+    /// Node indices (NaN: empty), apart from the heights so that a look-up that misses reads
+    /// two numbers and copies nothing.
+    k: [std::cell::Cell<f64>; 2],
+    v: [std::cell::Cell<Vec4>; 2],
+    /// The entry the next miss replaces (the older one).
+    next: std::cell::Cell<usize>,
+}
 
 impl Default for NodeMemo {
     fn default() -> Self {
-        NodeMemo(std::cell::Cell::new([(f64::NAN, Vec4::zeros()); 2]))
+        NodeMemo {
+            k: [
+                std::cell::Cell::new(f64::NAN),
+                std::cell::Cell::new(f64::NAN),
+            ],
+            v: Default::default(),
+            next: std::cell::Cell::new(0),
+        }
     }
 }
 
@@ -197,15 +211,17 @@ impl RoadInput {
     /// The road under each axle group at node k (time `t0 + k·dt`), m.
     #[inline]
     fn node(&self, k: f64, dt: f64) -> Vec4 {
-        let m = self.memo.0.get();
-        if m[0].0 == k {
-            return m[0].1;
-        }
-        if m[1].0 == k {
-            return m[1].1;
+        let m = &self.memo;
+        for e in 0..2 {
+            if m.k[e].get() == k {
+                return m.v[e].get();
+            }
         }
         let v = self.road_exact(self.t0 + k * dt);
-        self.memo.0.set([(k, v), m[0]]);
+        let e = m.next.get();
+        m.k[e].set(k);
+        m.v[e].set(v);
+        m.next.set(1 - e);
         v
     }
 
@@ -450,6 +466,9 @@ struct Walk {
     /// The road's node interval, s: the modal step's fractions of it come from its table.
     node_dt: Option<f64>,
     eta: [Modal; 3],
+    /// Physical: the states. Modal: their tyre rows ([`Truck::tyre_view_into`]), all that the
+    /// forces and event functions read. Either way `x[slot]` is what the forces of a slot are
+    /// computed from, read in place.
     x: [Vec20; 3],
 }
 
@@ -468,9 +487,38 @@ impl Default for Walk {
 #[derive(Clone, Copy, PartialEq, Eq)]
 struct Held(usize);
 
+/// Slot `from` to read and slot `to` (another one) to write.
+fn two<T>(slots: &mut [T; 3], (from, to): (Held, Held)) -> (&T, &mut T) {
+    let [a, b, c] = slots;
+    match (from.0, to.0) {
+        (0, 1) => (a, b),
+        (0, 2) => (a, c),
+        (1, 0) => (b, a),
+        (1, 2) => (b, c),
+        (2, 0) => (c, a),
+        (2, 1) => (c, b),
+        _ => unreachable!("distinct slots"),
+    }
+}
+
 impl Walk {
     /// Starts from the physical state `x` in mode `mask`, into slot `at`.
     fn enter(&mut self, truck: &mut Truck, mask: ContactSet, x: &Vec20, at: Held, path: Path) {
+        self.enter_as(truck, mask, x, at, path, false);
+    }
+
+    /// [`Walk::enter`]; `keep_view`: a switch from physical to modal coordinates within a mode
+    /// keeps the slot's physical tyre rows as its view, the very numbers the last segment's
+    /// end force came from, so that the next segment starts from the same force.
+    fn enter_as(
+        &mut self,
+        truck: &mut Truck,
+        mask: ContactSet,
+        x: &Vec20,
+        at: Held,
+        path: Path,
+        keep_view: bool,
+    ) {
         let modal = if path == Path::Modal {
             truck.modal(mask)
         } else {
@@ -480,6 +528,11 @@ impl Walk {
             Some(m) => {
                 self.modal = true;
                 m.to_modal_into(x, &mut self.eta[at.0]);
+                if keep_view {
+                    self.x[at.0] = *x;
+                } else {
+                    truck.tyre_view_into(mask, &self.eta[at.0], &mut self.x[at.0]);
+                }
             }
             None => {
                 self.modal = false;
@@ -499,13 +552,10 @@ impl Walk {
         }
     }
 
-    /// A state whose tyre entries (axle displacements and rates) are slot `at`'s.
-    fn tyres(&self, truck: &mut Truck, mask: ContactSet, at: Held) -> Vec20 {
-        if self.modal {
-            truck.tyre_view(mask, &self.eta[at.0])
-        } else {
-            self.x[at.0]
-        }
+    /// What the forces of slot `at` are computed from (see [`Walk::x`]).
+    #[inline]
+    fn tyres(&self, at: Held) -> &Vec20 {
+        &self.x[at.0]
     }
 
     /// Slot `to` ← the state of slot `from` after τ under the ramp `u0 + u1·τ`. `keep`: τ is a
@@ -515,7 +565,7 @@ impl Walk {
         &mut self,
         truck: &mut Truck,
         mask: ContactSet,
-        (from, to): (Held, Held),
+        slots: (Held, Held),
         tau: f64,
         (u0, u1): (&Vec4, &Vec4),
         keep: bool,
@@ -527,38 +577,26 @@ impl Walk {
         };
         if self.modal {
             let m = truck.modal(mask).expect("modal state of a modal mode");
-            let [a, b, c] = &mut self.eta;
-            let (src, dst): (&Modal, &mut Modal) = match (from.0, to.0) {
-                (0, 1) => (a, b),
-                (0, 2) => (a, c),
-                (1, 0) => (b, a),
-                (1, 2) => (b, c),
-                (2, 0) => (c, a),
-                (2, 1) => (c, b),
-                _ => unreachable!("distinct slots"),
-            };
+            let (src, dst) = two(&mut self.eta, slots);
             match (keep, self.node_dt) {
                 (true, Some(dt)) => m.step_on_nodes_into(src, tau, dt, u0, u1, dst),
                 (true, None) => m.step_into(src, tau, u0, u1, dst),
                 (false, dt) => m.step_once_into(src, tau, dt, u0, u1, dst),
             }
-            if dst.is_finite_in(m.slots()) {
-                Ok(())
-            } else {
-                Err(non_finite())
+            if !dst.is_finite_in(m.slots()) {
+                return Err(non_finite());
             }
+            truck.tyre_view_into(mask, &self.eta[slots.1 .0], &mut self.x[slots.1 .0]);
+            Ok(())
         } else if keep {
-            // In place in slot `to` (the step checks that the result is finite).
-            self.x[to.0] = self.x[from.0];
-            truck.step_in_mode(&mut self.x[to.0], mask, u0, u1, tau)
+            // From slot `from` into slot `to`, without a copy (the step checks that the result
+            // is finite).
+            let (src, dst) = two(&mut self.x, slots);
+            truck.step_in_mode_from(src, dst, mask, u0, u1, tau)
         } else {
-            let out = truck.state_after(&self.x[from.0], mask, u0, u1, tau);
-            if out.iter().all(|v| v.is_finite()) {
-                self.x[to.0] = out;
-                Ok(())
-            } else {
-                Err(non_finite())
-            }
+            let out = truck.state_after(&self.x[slots.0 .0], mask, u0, u1, tau);
+            self.x[slots.1 .0] = out.ok_or_else(non_finite)?;
+            Ok(())
         }
     }
 }
@@ -717,7 +755,6 @@ impl Drive<'_> {
         let (mut cur, mut end, mut trial) = (Held(0), Held(1), Held(2));
         walk.node_dt = node_dt;
         walk.enter(truck, *mask, x, cur, path);
-        let mut view_a = walk.tyres(truck, *mask, cur);
         for w in boundaries.windows(2) {
             let (mut a, b) = (w[0], w[1]);
             if switching && *mask == ContactSet::ALL {
@@ -729,7 +766,7 @@ impl Drive<'_> {
                 if want != path {
                     let x_a = walk.physical(truck, *mask, cur);
                     path = want;
-                    walk.enter(truck, *mask, &x_a, cur, path);
+                    walk.enter_as(truck, *mask, &x_a, cur, path, true);
                 }
             }
             let ua = u_next;
@@ -741,23 +778,21 @@ impl Drive<'_> {
                 // A whole internal step at its nominal length; the rest of one after an event as is.
                 let len = if a == w[0] { nominal(dt) } else { dt };
                 walk.after(truck, *mask, (cur, end), len, (&ua, &u1), true)?;
-                let view_b = walk.tyres(truck, *mask, end);
                 let ub = ua + u1 * dt;
                 let hit = if law == ContactLaw::Unilateral {
-                    triggered(truck, &view_b, &ub, &u1, *mask, &k)
+                    triggered(truck, walk.tyres(end), &ub, &u1, *mask, &k)
                 } else {
                     ContactSet::NONE
                 };
                 if hit.is_empty() {
                     stats.segment(
                         a,
-                        forces(truck, &view_a, &ua, &u1, *mask),
+                        forces(truck, walk.tyres(cur), &ua, &u1, *mask),
                         b,
-                        forces(truck, &view_b, &ub, &u1, *mask),
+                        forces(truck, walk.tyres(end), &ub, &u1, *mask),
                         flying(*mask),
                     );
                     std::mem::swap(&mut cur, &mut end);
-                    view_a = view_b;
                     a = b;
                     break;
                 }
@@ -766,7 +801,7 @@ impl Drive<'_> {
                     // own, for the modal coordinates. Redo this internal step there.
                     let x_a = walk.physical(truck, *mask, cur);
                     path = Path::Modal;
-                    walk.enter(truck, *mask, &x_a, cur, path);
+                    walk.enter_as(truck, *mask, &x_a, cur, path, true);
                     continue;
                 }
                 // Bisection on the exact solution: [lo, hi] brackets the first event, whose state
@@ -774,22 +809,20 @@ impl Drive<'_> {
                 // rate (up to ~1e7 N/s) moves the force by a few 1e-6 N: a trajectory does not
                 // depend on which internal step held its event.
                 let (mut lo, mut hi) = (0.0, dt);
+                // Slot `end` holds the late side's state throughout.
                 let mut hit_hi = hit;
-                let mut v_hi = view_b;
                 for _ in 0..64 {
                     let mid = 0.5 * (lo + hi);
                     if mid <= lo || mid >= hi {
                         break;
                     }
                     walk.after(truck, *mask, (cur, trial), mid, (&ua, &u1), false)?;
-                    let vm = walk.tyres(truck, *mask, trial);
-                    let hm = triggered(truck, &vm, &(ua + u1 * mid), &u1, *mask, &k);
+                    let hm = triggered(truck, walk.tyres(trial), &(ua + u1 * mid), &u1, *mask, &k);
                     if hm.is_empty() {
                         lo = mid;
                     } else {
                         hi = mid;
                         std::mem::swap(&mut end, &mut trial);
-                        v_hi = vm;
                         hit_hi = hm;
                     }
                     if hi - lo <= EVENT_RESOLUTION {
@@ -797,7 +830,7 @@ impl Drive<'_> {
                     }
                 }
                 let u_hi = ua + u1 * hi;
-                let mut f_hi = forces(truck, &v_hi, &u_hi, &u1, *mask);
+                let mut f_hi = forces(truck, walk.tyres(end), &u_hi, &u1, *mask);
                 for (i, f) in f_hi.iter_mut().enumerate() {
                     // At its event a tyre's force is zero (located to EVENT_RESOLUTION, it is a hair below).
                     if hit_hi.contains(i) {
@@ -806,7 +839,7 @@ impl Drive<'_> {
                 }
                 stats.segment(
                     a,
-                    forces(truck, &view_a, &ua, &u1, *mask),
+                    forces(truck, walk.tyres(cur), &ua, &u1, *mask),
                     a + hi,
                     f_hi,
                     flying(*mask),
@@ -824,7 +857,6 @@ impl Drive<'_> {
                 let x_hi = walk.physical(truck, *mask, end);
                 *mask = mask.toggled(hit_hi);
                 walk.enter(truck, *mask, &x_hi, cur, path);
-                view_a = walk.tyres(truck, *mask, cur);
                 ua += u1 * hi;
                 a += hi;
                 if b - a <= 1e-12 * h.max(1e-300) {
@@ -1142,6 +1174,87 @@ mod tests {
             lifted_in_a_fraction > 10,
             "the cases must include lift-offs and landings inside fractions"
         );
+    }
+
+    /// A vehicle that adopted the modal forms another one built on the same parameters (with
+    /// the coefficients they kept of that one's step lengths) walks as one that builds its own:
+    /// the same bits at every checkpoint, the same events at the same times. The forms are what
+    /// a dropped FMU instance hands to the next case of a Monte Carlo.
+    #[test]
+    fn adopted_modal_forms_step_as_built_ones() {
+        let (_, profile, node_dx) = profiles()
+            .into_iter()
+            .find(|(n, ..)| *n == "iso")
+            .expect("an ISO profile");
+        let vx = 22.22;
+        let p = Params {
+            load_fraction: 0.0,
+            Vx: vx,
+            Dwr: 800.0,
+            ..Params::default()
+        };
+        let drive = RoadInput {
+            profile,
+            contact_length: 0.0,
+            vx,
+            x_start: 0.0,
+            t0: 0.0,
+            offsets: p.axle_offsets(),
+            node_dx,
+            memo: NodeMemo::default(),
+        };
+        let span = 16.0 * node_dx / vx;
+        let windows = (1.6 / span) as usize;
+        let steps = |seed: u64| {
+            let mut rng = Rng(seed);
+            move || {
+                let n = 1 + (rng.next() * 4.0) as usize;
+                let cuts: Vec<f64> = (0..n).map(|_| 0.05 + rng.next()).collect();
+                let sum: f64 = cuts.iter().sum();
+                cuts.iter().map(|c| c / sum * span).collect::<Vec<f64>>()
+            }
+        };
+        let law = ContactLaw::Unilateral;
+        // Through lift-offs and landings: forms of several contact modes, with kept coefficients.
+        let mut first = Truck::new(p.clone()).unwrap();
+        let before = run(&mut first, &drive, law, span, windows, steps(1));
+        assert!(
+            !before.events.is_empty(),
+            "the first run must leave the road"
+        );
+        assert!(first.modal_forms_tried() > 1);
+        // Other steps on the same road: from a vehicle that builds its forms, and from one that
+        // adopted them.
+        let want = run(
+            &mut Truck::new(p.clone()).unwrap(),
+            &drive,
+            law,
+            span,
+            windows,
+            steps(2),
+        );
+        let mut adopted = Truck::new(p.clone()).unwrap();
+        adopted.adopt_modal_forms(&first);
+        assert_eq!(adopted.modal_forms_tried(), first.modal_forms_tried());
+        let got = run(&mut adopted, &drive, law, span, windows, steps(2));
+        assert!(!want.events.is_empty());
+        for (k, ((fw, mw), (fg, mg))) in want.at.iter().zip(&got.at).enumerate() {
+            assert_eq!(mw, mg, "contact set at checkpoint {k}");
+            assert_eq!(
+                fw.map(f64::to_bits),
+                fg.map(f64::to_bits),
+                "forces at checkpoint {k}: {fw:?} against {fg:?}"
+            );
+        }
+        assert_eq!(want.events, got.events);
+        // A vehicle of other parameters takes nothing.
+        let mut other = Truck::new(Params {
+            load_fraction: 1.0,
+            ..p.clone()
+        })
+        .unwrap();
+        other.adopt_modal_forms(&first);
+        assert_eq!(other.modal_forms_tried(), 0);
     }
 
     /// A minute of ISO road at 25 m/s in 2 ms steps (2.5 node intervals each: a fraction at

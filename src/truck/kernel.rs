@@ -32,10 +32,30 @@ pub fn affine(d: &Discretisation, x: &mut Vec20, u0: &Vec4, u1: &Vec4, ramp: boo
     }
 }
 
-/// The product column by column, in the order stated above (the first column assigns); the
-/// sums stay in registers and are stored into `x` only when all are finite.
+/// `to ← Φ from + Γ0 u0 (+ Γ1 u1 when `ramp`) + γ`: [`affine`] from another vector (a walk
+/// steps from one of its states into another without copying the first); `to` is unchanged
+/// when the result is not finite.
+#[inline]
+pub fn affine_from(
+    d: &Discretisation,
+    from: &Vec20,
+    to: &mut Vec20,
+    u0: &Vec4,
+    u1: &Vec4,
+    ramp: bool,
+) -> bool {
+    let (from, to, u0) = (&from.data.0[0], &mut to.data.0[0], &u0.data.0[0]);
+    if ramp {
+        affine_ramp_from(d, from, to, u0, &u1.data.0[0])
+    } else {
+        affine_held_from(d, from, to, u0)
+    }
+}
+
+/// The product column by column, in the order stated above (the first column assigns), and
+/// whether it is finite; inlined into each version, the sums stay in registers until stored.
 #[inline(always)]
-fn body(d: &Discretisation, x: &mut Col, u0: &[f64; 4], u1: Option<&[f64; 4]>) -> bool {
+fn body(d: &Discretisation, x: &Col, u0: &[f64; 4], u1: Option<&[f64; 4]>) -> (Col, bool) {
     let phi: &[Col; N] = &d.phi.data.0;
     let mut acc = [0.0f64; N];
     for i in 0..N {
@@ -65,8 +85,14 @@ fn body(d: &Discretisation, x: &mut Col, u0: &[f64; 4], u1: Option<&[f64; 4]>) -
         }
     }
     let finite = (lanes[0] + lanes[1] + lanes[2] + lanes[3]) == 0.0;
+    (acc, finite)
+}
+
+/// Stores the product in `to` if it is finite.
+#[inline(always)]
+fn store((acc, finite): (Col, bool), to: &mut Col) -> bool {
     if finite {
-        *x = acc;
+        *to = acc;
     }
     finite
 }
@@ -84,12 +110,28 @@ fn add_columns(acc: &mut Col, g: &[Col; 4], u: &[f64; 4]) {
 
 #[multiversion(targets("x86_64+avx"))]
 fn affine_held(d: &Discretisation, x: &mut Col, u0: &[f64; 4]) -> bool {
-    body(d, x, u0, None)
+    store(body(d, x, u0, None), x)
 }
 
 #[multiversion(targets("x86_64+avx"))]
 fn affine_ramp(d: &Discretisation, x: &mut Col, u0: &[f64; 4], u1: &[f64; 4]) -> bool {
-    body(d, x, u0, Some(u1))
+    store(body(d, x, u0, Some(u1)), x)
+}
+
+#[multiversion(targets("x86_64+avx"))]
+fn affine_held_from(d: &Discretisation, from: &Col, to: &mut Col, u0: &[f64; 4]) -> bool {
+    store(body(d, from, u0, None), to)
+}
+
+#[multiversion(targets("x86_64+avx"))]
+fn affine_ramp_from(
+    d: &Discretisation,
+    from: &Col,
+    to: &mut Col,
+    u0: &[f64; 4],
+    u1: &[f64; 4],
+) -> bool {
+    store(body(d, from, u0, Some(u1)), to)
 }
 
 #[cfg(test)]
@@ -142,17 +184,23 @@ mod tests {
                     want.gemv(1.0, &g1, &u1, 1.0);
                 }
                 want += &off;
-                let mut got = x;
-                let finite = affine(&disc(phi, g0, g1, off), &mut got, &u0, &u1, ramp);
-                assert!(finite);
-                for i in 0..N {
-                    assert_eq!(
-                        got[i].to_bits(),
-                        want[i].to_bits(),
-                        "trial {trial}, ramp {ramp}, row {i}: {} against {}",
-                        got[i],
-                        want[i]
-                    );
+                let d = disc(phi, g0, g1, off);
+                let mut in_place = x;
+                assert!(affine(&d, &mut in_place, &u0, &u1, ramp));
+                // From another vector: into one holding something else, x itself unchanged.
+                let mut into = Vec20::repeat(7.0);
+                assert!(affine_from(&d, &x, &mut into, &u0, &u1, ramp));
+                assert_eq!(x, Vec20::from_fn(|i, _| v(o + 600 + i)));
+                for (how, got) in [("in place", in_place), ("from x", into)] {
+                    for i in 0..N {
+                        assert_eq!(
+                            got[i].to_bits(),
+                            want[i].to_bits(),
+                            "trial {trial}, ramp {ramp}, {how}, row {i}: {} against {}",
+                            got[i],
+                            want[i]
+                        );
+                    }
                 }
             }
         }
@@ -181,6 +229,12 @@ mod tests {
                     "{bad} in row {row}"
                 );
                 assert_eq!(x, Vec20::repeat(1.0), "{bad} in row {row}: x changed");
+                let mut to = Vec20::repeat(3.0);
+                assert!(
+                    !affine_from(&disc(phi, g, g, off), &x, &mut to, &u, &u, true),
+                    "{bad} in row {row}, from x"
+                );
+                assert_eq!(to, Vec20::repeat(3.0), "{bad} in row {row}: `to` changed");
             }
         }
         // An overflow of finite entries is non-finite too.

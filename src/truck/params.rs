@@ -262,6 +262,14 @@ pub struct Derived {
 }
 
 impl Params {
+    /// Every parameter the same bits (not merely equal values: −0 and 0 differ), the test of
+    /// a kept vehicle being the one these parameters build.
+    pub fn same_bits(&self, other: &Params) -> bool {
+        ParamId::ALL
+            .iter()
+            .all(|&id| self.get(id).to_bits() == other.get(id).to_bits())
+    }
+
     /// The suspension set of the report's MATLAB script (appendix B.2, lines 10-19), which
     /// differs from Table 2; everything else as Table 2.
     pub fn report_script() -> Self {

@@ -54,11 +54,11 @@ impl Discretisation {
     }
 
     /// `out = Φ x + Γ0 u0 + Γ1 u1 + γ`; the u1 terms are skipped when `with_u1` is false.
-    /// Returns whether `out` is finite (`out` is then `x`, unchanged, if it is not).
+    /// Returns whether the result is finite (`out` is unchanged if it is not). The same bits
+    /// as [`Discretisation::step`] of a copy of x.
     #[inline]
     pub fn apply(&self, x: &Vec20, u0: &Vec4, u1: &Vec4, with_u1: bool, out: &mut Vec20) -> bool {
-        *out = *x;
-        self.step(out, u0, u1, with_u1)
+        kernel::affine_from(self, x, out, u0, u1, with_u1)
     }
 
     /// Whether every entry is finite (an absurd parameter set can overflow the exponential).
@@ -196,15 +196,17 @@ mod tests {
             d.apply(&x, &u0, &u1, with_u1, &mut a);
             let mut b = x;
             assert!(d.step(&mut b, &u0, &u1, with_u1));
-            for i in 0..NX {
-                assert!((a[i] - b[i]).abs() <= 1e-12 * a.abs().max(), "{i}");
-            }
+            // One product, from x or in place: the same bits.
+            assert_eq!(a.map(f64::to_bits), b.map(f64::to_bits));
         }
         let mut bad = Vec20::repeat(1.0);
         bad[3] = f64::INFINITY;
         let keep = bad;
         assert!(!d.step(&mut bad, &Vec4::zeros(), &Vec4::zeros(), false));
         assert_eq!(bad.map(f64::to_bits), keep.map(f64::to_bits));
+        let mut out = Vec20::repeat(2.0);
+        assert!(!d.apply(&bad, &Vec4::zeros(), &Vec4::zeros(), false, &mut out));
+        assert_eq!(out, Vec20::repeat(2.0), "apply leaves `out` as it was");
     }
 
     #[test]

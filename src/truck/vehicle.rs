@@ -192,11 +192,9 @@ impl Truck {
         if d.step(x, z, zdot, ramp) {
             Ok(())
         } else if !d.is_finite() {
-            Err(ModelError::NonFinite(format!("the exact discretisation for a step of {h} s is not finite: check the parameters (masses, stiffnesses)")))
+            Err(not_finite_discretisation(h))
         } else {
-            Err(ModelError::NonFinite(format!(
-                "the state became non-finite over a step of {h} s"
-            )))
+            Err(became_non_finite(h))
         }
     }
 
@@ -227,6 +225,38 @@ impl Truck {
         self.reference = on;
     }
 
+    /// Takes the modal forms that `other`, a vehicle of the same parameters, has built and this
+    /// one has not (a Monte Carlo runs case after case on a few parameter sets, and a form
+    /// costs about 2.5 million instructions, as much as 1800 road nodes). A form is a function
+    /// of the parameters and the contact mode alone, and the coefficients it keeps a function
+    /// of their step length alone, so a copy steps with the same bits as a form built anew
+    /// (`adopted_modal_forms_step_as_built_ones`). Vehicles of other parameters are ignored.
+    pub fn adopt_modal_forms(&mut self, other: &Truck) {
+        if !self.params.same_bits(&other.params) {
+            return;
+        }
+        for (mine, theirs) in self.modal.iter_mut().zip(&other.modal) {
+            if matches!(mine, ModalSlot::Untried) && !matches!(theirs, ModalSlot::Untried) {
+                *mine = theirs.clone();
+            }
+        }
+    }
+
+    /// The vehicle as built, before any modal form (what the tests compare kept ones by).
+    #[cfg(test)]
+    pub fn without_modal_forms(mut self) -> Truck {
+        self.modal.fill(ModalSlot::Untried);
+        self
+    }
+
+    /// How many contact modes' modal forms have been tried (built, or found to have none).
+    pub fn modal_forms_tried(&self) -> usize {
+        self.modal
+            .iter()
+            .filter(|m| !matches!(m, ModalSlot::Untried))
+            .count()
+    }
+
     /// The modal form of contact mode `mask` (bit i: tyre i on the road), built when first
     /// needed; `None` where the mode has none to working accuracy (the caller keeps the matrix
     /// exponential) or the reference stepping is selected.
@@ -252,23 +282,24 @@ impl Truck {
         }
     }
 
-    /// The tyre rows of the state in modal coordinates `eta` of mode `mask`: a state whose
-    /// axle displacements, and the rates of damped tyres (the entries the contact forces and
-    /// compressions read), are those of `eta`, the rest zero.
+    /// The tyre rows of the state in modal coordinates `eta` of mode `mask`, written into `v`:
+    /// its axle displacements, and the rates of damped tyres (the entries the contact forces
+    /// and compressions read), become those of `eta`, an undamped tyre's rate zero; the other
+    /// entries are left as they are (nothing reads them).
     #[inline]
-    pub fn tyre_view(&mut self, mask: ContactSet, eta: &Modal) -> Vec20 {
+    pub fn tyre_view_into(&mut self, mask: ContactSet, eta: &Modal, v: &mut Vec20) {
         let damped = self.tyre_c.map(|c| c != 0.0);
         let m = self
             .modal(mask)
             .expect("a modal state exists only for a mode with a modal form");
-        let mut v = Vec20::zeros();
         for (i, j) in coord::AXLE.into_iter().enumerate() {
             v[j] = m.component(eta, j);
-            if damped[i] {
-                v[NQ + j] = m.component(eta, NQ + j);
-            }
+            v[NQ + j] = if damped[i] {
+                m.component(eta, NQ + j)
+            } else {
+                0.0
+            };
         }
-        v
     }
 
     /// Advances `x` by `h` in contact mode `mask` (bit i: tyre i on the road) with road heights
@@ -284,24 +315,57 @@ impl Truck {
         if mask == ContactSet::ALL {
             return self.step(x, u0, u1, h);
         }
+        let d = self.mode_discretisation(mask, h)?;
+        if d.step(x, u0, u1, true) {
+            Ok(())
+        } else {
+            Err(became_non_finite(h))
+        }
+    }
+
+    /// [`Truck::step_in_mode`] from `from` into `to` (the same bits as a step of a copy of
+    /// `from`, without the copy); `to` is unchanged on error.
+    pub fn step_in_mode_from(
+        &mut self,
+        from: &Vec20,
+        to: &mut Vec20,
+        mask: ContactSet,
+        u0: &Vec4,
+        u1: &Vec4,
+        h: f64,
+    ) -> Result<(), ModelError> {
+        let d = self.mode_discretisation(mask, h)?;
+        if d.apply(from, u0, u1, true, to) {
+            Ok(())
+        } else if mask == ContactSet::ALL && !d.is_finite() {
+            Err(not_finite_discretisation(h))
+        } else {
+            Err(became_non_finite(h))
+        }
+    }
+
+    /// The kept discretisation of contact mode `mask` for steps of `h`.
+    #[inline]
+    fn mode_discretisation(
+        &mut self,
+        mask: ContactSet,
+        h: f64,
+    ) -> Result<&super::stepper::Discretisation, ModelError> {
         if !(h > 0.0 && h.is_finite()) {
             return Err(ModelError::NonFinite(format!(
                 "step size {h} s must be positive and finite"
             )));
         }
-        let m = self.mode_model(mask);
-        let d = m.cache.get(&m.ss, &m.bias, h);
-        if d.step(x, u0, u1, true) {
-            Ok(())
+        Ok(if mask == ContactSet::ALL {
+            self.cache.get(&self.ss, &self.bias, h)
         } else {
-            Err(ModelError::NonFinite(format!(
-                "the state became non-finite over a step of {h} s"
-            )))
-        }
+            let m = self.mode_model(mask);
+            m.cache.get(&m.ss, &m.bias, h)
+        })
     }
 
     /// The state after `tau` seconds in mode `mask` from `x`, without caching the
-    /// discretisation (for locating contact events).
+    /// discretisation (for locating contact events); `None` if it is not finite.
     pub fn state_after(
         &mut self,
         x: &Vec20,
@@ -309,7 +373,7 @@ impl Truck {
         u0: &Vec4,
         u1: &Vec4,
         tau: f64,
-    ) -> Vec20 {
+    ) -> Option<Vec20> {
         let (ss, bias) = if mask == ContactSet::ALL {
             (self.ss.clone(), self.bias)
         } else {
@@ -318,8 +382,7 @@ impl Truck {
         };
         let d = super::stepper::Discretisation::new(&ss, &bias, tau);
         let mut out = Vec20::zeros();
-        d.apply(x, u0, u1, true, &mut out);
-        out
+        d.apply(x, u0, u1, true, &mut out).then_some(out)
     }
 
     /// The state-space matrices of contact mode `mask` (bit i: tyre i on the road) and the
@@ -446,6 +509,14 @@ impl Truck {
     pub fn cached_step_sizes(&self) -> usize {
         self.cache.len()
     }
+}
+
+fn became_non_finite(h: f64) -> ModelError {
+    ModelError::NonFinite(format!("the state became non-finite over a step of {h} s"))
+}
+
+fn not_finite_discretisation(h: f64) -> ModelError {
+    ModelError::NonFinite(format!("the exact discretisation for a step of {h} s is not finite: check the parameters (masses, stiffnesses)"))
 }
 
 #[cfg(test)]

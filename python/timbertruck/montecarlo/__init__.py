@@ -31,7 +31,7 @@ for _v in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_v, "1")
 
 from .. import extras  # noqa: E402
-from .cases import Case, approach_time, case_id, chunks, cost, coupling_step, make_cases  # noqa: E402
+from .cases import Case, approach_time, approach_times, case_id, chunks, cost, coupling_step, make_cases  # noqa: E402
 from .engine import connect, read_done, run  # noqa: E402
 from .plan import AXLES, CLASSES, DEFAULTS, DEFINING, Plan, Refused, parse, validate  # noqa: E402
 from .report import headline, plot, write_report  # noqa: E402
@@ -52,6 +52,7 @@ __all__ = [
     "Refused",
     "_set_up",
     "approach_time",
+    "approach_times",
     "case_id",
     "chunks",
     "connect",

@@ -12,7 +12,7 @@ import tempfile
 import time
 
 from .. import vbi
-from .cases import approach_time, make_cases
+from .cases import approach_times, make_cases
 from .plan import parse
 from .worker import _set_up
 
@@ -48,7 +48,7 @@ def bench(argv):
     n = 27 * o.realisations
     # Floor: the doStep calls alone, in this process.
     opts = parse(["--fmu", o.fmu] + grid)
-    approach = {load: approach_time(o.fmu, load) for load in opts.load_list}
+    approach = approach_times(o.fmu, opts.load_list)
     opts.iso_dx = next(iter(approach.values()))[1]
     approach = {k: a for k, (a, _) in approach.items()}
     cases = make_cases(opts, approach, vbi.axle_offsets(o.fmu)[3])

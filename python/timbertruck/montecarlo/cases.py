@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 import dataclasses
+import hashlib
 import math
-import shutil
+import pathlib
 
 from .. import vbi
-from .plan import _variables
 
 
 def coupling_step(speed, node):
@@ -49,18 +49,19 @@ class Case:
         return self.span > 0
 
 
-def approach_time(fmu_path, load):
-    """Seconds until the truck's slowest mode has decayed to e^-7 (≈ 0.1 %) of its start:
-    7/min|Re λ| of the FMU's eigenvalues at this load, rounded up to 0.5 s; and the FMU's ISO
-    road node spacing (iso_dx), m."""
-    from fmpy import extract
-    from fmpy.fmi2 import FMU2Slave
+def approach_times(fmu_path, loads):
+    """{load: (approach, iso_dx)} for each load fraction: seconds until the truck's slowest
+    mode has decayed to e^-7 (≈ 0.1 %) of its start, 7/min|Re λ| of the FMU's eigenvalues at
+    that load rounded up to 0.5 s; and the FMU's ISO road node spacing (iso_dx), m. One
+    instance for all loads: this process's, which then runs its serial cases."""
+    from .worker import _description, slave, unpacked
 
-    md, v = _variables(fmu_path)
-    d = extract(fmu_path)
-    try:
-        f = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="eig")
-        f.instantiate()
+    data = pathlib.Path(fmu_path).read_bytes()
+    d = unpacked(data, hashlib.sha256(data).hexdigest(), "fmu")
+    v = {x.name: x for x in _description(d).modelVariables}
+    f = slave(d)
+    out = {}
+    for load in loads:
         f.setupExperiment(startTime=0.0)
         f.setReal([v["load_fraction"].valueReference], [load])
         f.enterInitializationMode()
@@ -68,11 +69,15 @@ def approach_time(fmu_path, load):
         re = f.getReal([v[f"eig_re{k:02d}"].valueReference for k in range(1, 21)])
         iso_dx = f.getReal([v["iso_dx"].valueReference])[0]
         f.terminate()
-        f.freeInstance()
-    finally:
-        shutil.rmtree(d, ignore_errors=True)
-    slowest = min(-r for r in re)
-    return math.ceil(2.0 * 7.0 / slowest) / 2.0, iso_dx
+        f.reset()
+        slowest = min(-r for r in re)
+        out[load] = (math.ceil(2.0 * 7.0 / slowest) / 2.0, iso_dx)
+    return out
+
+
+def approach_time(fmu_path, load):
+    """(approach, iso_dx) at one load fraction: see `approach_times`."""
+    return approach_times(fmu_path, [load])[load]
 
 
 def case_id(cls, speed, load, span, r):

@@ -16,7 +16,7 @@ import time
 import zipfile
 
 from .. import vbi
-from .cases import approach_time, chunks, make_cases
+from .cases import approach_times, chunks, make_cases
 from .plan import Plan, Refused
 from .report import plot, write_report
 from .statistics import statistics, write_statistics
@@ -121,7 +121,7 @@ def run(options):
         # releases the GIL; report.plot's own import then finds them done). Not beside a
         # cluster's workers, whose cores they would take.
         threading.Thread(target=_import_plotting, name="import-matplotlib", daemon=True).start()
-    approach = {load: approach_time(options.fmu, load) for load in options.load_list}
+    approach = approach_times(options.fmu, options.load_list)
     o = Plan.of(options, next(iter(approach.values()))[1])
     approach = {k: a for k, (a, _) in approach.items()}
     out = pathlib.Path(o.out)

@@ -129,7 +129,7 @@ def validate(o):
     if o.scheduler != "serial":
         extras.require("distributed", "dask", f"Dask runs (--scheduler {o.scheduler}; --scheduler serial runs without Dask)")
     if not o.no_plots:
-        extras.require("matplotlib", "plots", "The figures (--no-plots skips them)")
+        extras.installed("matplotlib", "plots", "The figures (--no-plots skips them)")
     for name in ("fmu", "bridge_fmu", "master"):
         p = getattr(o, name)
         if p and not pathlib.Path(p).is_file():

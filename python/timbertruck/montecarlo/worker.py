@@ -4,6 +4,7 @@ process and machine."""
 
 from __future__ import annotations
 
+import atexit
 import hashlib
 import io
 import os
@@ -12,6 +13,7 @@ import platform
 import shutil
 import subprocess
 import tempfile
+import threading
 import zipfile
 
 import numpy as np
@@ -105,9 +107,36 @@ def _description(path):
     return _DESCRIPTIONS[path]
 
 
-def _road_only_chunk(truck_path, cases, effects=()):
-    from fmpy.fmi2 import FMU2Slave
+_SLAVES = threading.local()
 
+
+def slave(truck_path):
+    """This thread's instance of the unpacked truck FMU at `truck_path`, made once and reset
+    between cases: loading the library and instantiating cost about 4 ms, a chunk holds about
+    40 cases, and a worker runs many chunks. Freed at exit, or by `_drop` when a chunk fails
+    (its state is then unknown)."""
+    held = getattr(_SLAVES, "held", None)
+    if held is None:
+        held = _SLAVES.held = {}
+    if truck_path not in held:
+        from fmpy.fmi2 import FMU2Slave
+
+        md = _description(truck_path)
+        fmu = FMU2Slave(guid=md.guid, unzipDirectory=truck_path, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="mc")
+        fmu.instantiate()
+        atexit.register(fmu.freeInstance)
+        held[truck_path] = fmu
+    return held[truck_path]
+
+
+def _drop(truck_path):
+    fmu = getattr(_SLAVES, "held", {}).pop(truck_path, None)
+    if fmu is not None:
+        atexit.unregister(fmu.freeInstance)
+        fmu.freeInstance()
+
+
+def _road_only_chunk(truck_path, cases, effects=()):
     md = _description(truck_path)
     vr = {v.name: v.valueReference for v in md.modelVariables}
     # cases.csv column ← the FMU's statistics output
@@ -118,8 +147,7 @@ def _road_only_chunk(truck_path, cases, effects=()):
     ]
     names = [p[0] for p in pairs]
     wanted = [vr[p[1]] for p in pairs] + [vr[f"F{i}_static"] for i in AXLES]
-    fmu = FMU2Slave(guid=md.guid, unzipDirectory=truck_path, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="mc")
-    fmu.instantiate()
+    fmu = slave(truck_path)
     rows = []
     try:
         for c in cases:
@@ -128,8 +156,9 @@ def _road_only_chunk(truck_path, cases, effects=()):
             row["F_static_max"] = max(v[16:])
             row["daf"] = ""
             rows.append(_row(c, row, effects))
-    finally:
-        fmu.freeInstance()
+    except BaseException:
+        _drop(truck_path)
+        raise
     return rows
 
 

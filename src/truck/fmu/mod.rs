@@ -103,7 +103,8 @@ impl Built {
 /// case after case with fmi2Reset, or several instances, on a few parameter sets (the Monte
 /// Carlo's loads and speeds) builds each once. [`Truck::new`] is a function of the parameters
 /// alone, so a copy of a kept one is what building it again would give; building costs a 29×29
-/// matrix exponential and the eigenvalues, about 1 ms, a copy a few µs.
+/// matrix exponential and the eigenvalues, about 1 ms, a copy a few µs. A dropped instance
+/// gives its vehicle's modal forms back to the kept one ([`give_back`]).
 /// They are dropped with the last instance (fmi2FreeInstance): a library unloaded after its
 /// instances are freed holds nothing of them (Rust runs no destructors of statics).
 const KEPT_TRUCKS: usize = 16;
@@ -113,17 +114,11 @@ static KEPT: std::sync::Mutex<Vec<Truck>> = std::sync::Mutex::new(Vec::new());
 static LIVE: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
 
 fn built_truck(params: &Params) -> Result<Truck, crate::truck::ModelError> {
-    // The same bits, not merely equal values (−0 and 0 are equal).
-    let same = |a: &Params| {
-        crate::truck::ParamId::ALL
-            .iter()
-            .all(|&id| a.get(id).to_bits() == params.get(id).to_bits())
-    };
     // A poisoned lock (a panic elsewhere while it was held) only loses the cache.
     let found = KEPT
         .lock()
         .ok()
-        .and_then(|v| v.iter().find(|t| same(t.params())).cloned());
+        .and_then(|v| v.iter().find(|t| t.params().same_bits(params)).cloned());
     if let Some(t) = found {
         return Ok(t);
     }
@@ -135,6 +130,16 @@ fn built_truck(params: &Params) -> Result<Truck, crate::truck::ModelError> {
         v.push(t.clone());
     }
     Ok(t)
+}
+
+/// The kept vehicle of `truck`'s parameters takes the modal forms `truck` has built (see
+/// [`Truck::adopt_modal_forms`]): the next instance or case on them starts with them.
+fn give_back(truck: &Truck) {
+    if let Ok(mut v) = KEPT.lock() {
+        if let Some(k) = v.iter_mut().find(|t| t.params().same_bits(truck.params())) {
+            k.adopt_modal_forms(truck);
+        }
+    }
 }
 
 /// `out[k]` ← the force of value reference `vrs[k]` (all of them F1..F4) in `f`.
@@ -514,6 +519,9 @@ impl TruckFmu {
 
 impl Drop for TruckFmu {
     fn drop(&mut self) {
+        if let Some(b) = &self.built {
+            give_back(&b.truck);
+        }
         // fmi2Reset makes the new model before it drops the old one: the count stays above 0.
         if LIVE.fetch_sub(1, std::sync::atomic::Ordering::AcqRel) == 1 {
             if let Ok(mut v) = KEPT.lock() {

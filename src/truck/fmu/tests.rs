@@ -988,7 +988,8 @@ fn kept_trucks_are_the_trucks_built_afresh() {
     // Twice round: the second time the first sets have been dropped and the last are kept.
     for round in 0..2 {
         for p in sets.iter().chain(sets.iter().rev()) {
-            let kept = format!("{:?}", built_truck(p).unwrap());
+            // Its modal forms apart: instances of other tests may have given some back.
+            let kept = format!("{:?}", built_truck(p).unwrap().without_modal_forms());
             let fresh = format!("{:?}", Truck::new(p.clone()).unwrap());
             assert!(
                 kept == fresh,
@@ -1013,4 +1014,51 @@ fn kept_trucks_are_the_trucks_built_afresh() {
         built_truck(&minus).unwrap().params().x_start.to_bits(),
         (-0.0f64).to_bits()
     );
+}
+
+/// A freed instance gives the modal forms its vehicle built to the kept vehicle of its
+/// parameters, so the next case on them starts with them (a form costs as much as 1800 road
+/// nodes); that case's outputs are the bits of the first, whose vehicle built its own.
+#[test]
+fn the_next_case_takes_the_modal_forms_the_last_one_built() {
+    // Parameters of this test alone, so that no other test's instance gives back to them.
+    let (vx, load) = (19.75, 0.375);
+    let ours = |t: &Truck| t.params().Vx == vx && t.params().load_fraction == load;
+    let tried = || {
+        KEPT.lock()
+            .unwrap()
+            .iter()
+            .find(|t| ours(t))
+            .map(Truck::modal_forms_tried)
+    };
+    let outputs = [
+        "F1", "F2", "F3", "F4", "F1_max", "F4_max", "F2_min", "DLC1", "DLC3",
+    ];
+    let case = |i: &mut Inst| -> Vec<u64> {
+        assert_eq!(i.setup_experiment(None, 0.0, Some(3.0)), Status::Ok);
+        let ints = [vr("road_profile"), vr("iso_class"), vr("road_seed")];
+        assert_eq!(i.set_integer(&ints, &[5, 3, 41]), Status::Ok);
+        assert_eq!(
+            i.set_real(&[vr("Vx"), vr("load_fraction")], &[vx, load]),
+            Status::Ok
+        );
+        assert_eq!(i.enter_initialization_mode(), Status::Ok);
+        assert_eq!(i.exit_initialization_mode(), Status::Ok);
+        // One step over the case: fractions of a node interval at both ends (the modal form).
+        assert_eq!(i.do_step(0.0, 3.0), Status::Ok);
+        get(i, &outputs).iter().map(|v| v.to_bits()).collect()
+    };
+    // The kept vehicles go with the last instance: this one holds them between the cases.
+    let _hold = new(Interface::CoSimulation);
+    let mut first = new(Interface::CoSimulation);
+    let want = case(&mut first);
+    assert_eq!(tried(), Some(0), "kept as built, before any form");
+    drop(first);
+    let given = tried().expect("the vehicle is kept");
+    assert!(given > 0, "the freed instance gave back no modal form");
+    let mut second = new(Interface::CoSimulation);
+    assert_eq!(case(&mut second), want, "the case on adopted forms");
+    // And after fmi2Reset (which drops the model too).
+    assert_eq!(second.reset(), Status::Ok);
+    assert_eq!(case(&mut second), want, "the case after a reset");
 }
