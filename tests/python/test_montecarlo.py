@@ -170,6 +170,27 @@ def test_real_cluster_with_a_worker_killed_equals_serial(fmu_path, our_bridge_fm
     assert (out / "cases.csv").read_text() == (serial / "cases.csv").read_text()
 
 
+def test_the_embedded_local_cluster_equals_serial(fmu_path, our_bridge_fmu, serial, tmp_path):
+    """The default engine: a LocalCluster of two worker threads in the command's process, each
+    with its own instance of the truck FMU (the road-only cases) and its own calls of the native
+    master (the spans), gives serial's cases.csv to the last character: on GRID (the spans), and
+    on a road-only grid of several chunks, so that both threads run road-only cases at once."""
+    out = tmp_path / "mc"
+    r = subprocess.run(cli(fmu_path, our_bridge_fmu, out, "--scheduler", "local", "--workers", "2"), capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr
+    assert (out / "cases.csv").read_text() == (serial / "cases.csv").read_text()
+    roads = ["--classes", "A,C", "--speeds", "15,25", "--loads", "0,1", "--realisations", "24", "--spans", "0", "--duration", "20"]
+    o = mc.parse(["--fmu", fmu_path, *roads])
+    approach = mc.approach_times(fmu_path, o.load_list)
+    o.iso_dx = approach[0.0][1]
+    cases = mc.make_cases(o, {k: a for k, (a, _) in approach.items()}, 0.0)
+    assert len(mc.chunks(cases)) >= 4, "the road-only grid must give each thread several chunks"
+    for scheduler in ("serial", "local"):
+        r = subprocess.run(cli(fmu_path, our_bridge_fmu, tmp_path / scheduler, "--scheduler", scheduler, grid=roads), capture_output=True, text=True, timeout=600)
+        assert r.returncode == 0, r.stderr
+    assert (tmp_path / "local" / "cases.csv").read_text() == (tmp_path / "serial" / "cases.csv").read_text()
+
+
 def test_an_interrupted_run_resumes(fmu_path, our_bridge_fmu, serial, tmp_path):
     out = tmp_path / "mc"
     run = subprocess.Popen(cli(fmu_path, our_bridge_fmu, out, "--scheduler", "serial"), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)

@@ -31,8 +31,10 @@ def _payload(o):
         return b, hashlib.sha256(b).hexdigest()
 
     p = {"system": platform.system(), "machine": platform.machine(), "effects": tuple(o.effects)}
+    # The bridge, the master and the modes serve the coupled cases only (spans > 0).
+    coupled = any(s > 0 for s in o.span_list)
     for k, path in (("truck", o.fmu), ("bridge", o.bridge_fmu), ("master", o.master), ("modes", o.bridge_modes)):
-        p[k], p[f"{k}_sha"] = blob(path)
+        p[k], p[f"{k}_sha"] = blob(path if k == "truck" or coupled else None)
     return p
 
 
@@ -95,7 +97,11 @@ def connect(o):
     from dask.distributed import Client, LocalCluster
 
     if o.scheduler == "local":
-        cluster = LocalCluster(n_workers=o.workers, threads_per_worker=1, processes=True, dashboard_address=None, silence_logs=40)
+        # Workers as threads of this process: the FMU's doStep and the native master release
+        # the GIL, so two threads keep two cores busy without starting, importing and feeding
+        # worker processes (a process cluster took 0.82 of the serial time on 2 cores, this one
+        # 0.65). A cluster by address has its own worker processes.
+        cluster = LocalCluster(n_workers=o.workers, threads_per_worker=1, processes=False, dashboard_address=None, silence_logs=40)
         return Client(cluster), cluster
     try:
         return Client(o.scheduler, timeout="20s"), None
@@ -114,13 +120,22 @@ def _import_plotting():
     import matplotlib.pyplot  # noqa: F401
 
 
+def _import_dask():
+    """Imports dask.distributed: about 0.5 s, done while the run is prepared (the approach
+    times load the FMU, the payload reads and hashes it); `connect`'s import then waits for it."""
+    import dask.distributed  # noqa: F401
+
+
 def run(options):
     """Runs the plan of `options` (as `parse` returns them); returns the rows of cases.csv."""
-    if not getattr(options, "no_plots", False) and getattr(options, "scheduler", None) == "serial":
-        # Serial: the plots' imports on the idle core beside the simulation (the FMU's doStep
-        # releases the GIL; report.plot's own import then finds them done). Not beside a
-        # cluster's workers, whose cores they would take.
+    if not getattr(options, "no_plots", False):
+        # The plots' imports beside the simulation (the FMU's doStep releases the GIL;
+        # report.plot's own import then finds them done): serially on the idle core; beside a
+        # local cluster's two workers they take 0.6 s of CPU, half of that in wall time, where
+        # after the run they would take all of it.
         threading.Thread(target=_import_plotting, name="import-matplotlib", daemon=True).start()
+    if getattr(options, "scheduler", "serial") != "serial":
+        threading.Thread(target=_import_dask, name="import-dask", daemon=True).start()
     approach = approach_times(options.fmu, options.load_list)
     o = Plan.of(options, next(iter(approach.values()))[1])
     approach = {k: a for k, (a, _) in approach.items()}

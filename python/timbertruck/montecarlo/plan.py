@@ -59,7 +59,7 @@ def parse(argv):
         help="local (an embedded LocalCluster, default), serial (in-process, no Dask) or tcp://HOST:PORT (a running cluster)",
     )
     a.add_argument(
-        "--workers", type=int, default=DEFAULTS["workers"], help="local cluster: worker processes, one thread each (default: cores)"
+        "--workers", type=int, default=DEFAULTS["workers"], help="local cluster: workers, one thread each, in this process (default: cores)"
     )
     a.add_argument("--classes", default=DEFAULTS["classes"], help="ISO 8608 road classes, e.g. A,B,C")
     a.add_argument("--speeds", default=DEFAULTS["speeds"], help="speeds, m/s (default 50, 70, 90 km/h)")
@@ -127,7 +127,7 @@ def validate(o):
     if o.scheduler not in ("local", "serial") and not o.scheduler.startswith(("tcp://", "tls://")):
         raise Refused(f"--scheduler {o.scheduler!r}: local, serial or tcp://HOST:PORT")
     if o.scheduler != "serial":
-        extras.require("distributed", "dask", f"Dask runs (--scheduler {o.scheduler}; --scheduler serial runs without Dask)")
+        extras.installed("distributed", "dask", f"Dask runs (--scheduler {o.scheduler}; --scheduler serial runs without Dask)")
     if not o.no_plots:
         extras.installed("matplotlib", "plots", "The figures (--no-plots skips them)")
     for name in ("fmu", "bridge_fmu", "master"):

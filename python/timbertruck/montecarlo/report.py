@@ -26,7 +26,11 @@ def plot(out, rows, stats, master=None, by_modes=False):
 
     def per_class(draw, xlabel, ylabel, title, name):
         """One panel per road class, drawn by draw(ax, cls); saved as `name`."""
-        fig, axes = plt.subplots(1, len(classes), figsize=(4.5 * len(classes), 3.8), sharey=True, squeeze=False)
+        width, height = 4.5 * len(classes), 3.8
+        fig, axes = plt.subplots(1, len(classes), figsize=(width, height), sharey=True, squeeze=False)
+        # Fixed margins, inches (tight_layout measured every text at 0.2 s a figure): the
+        # y label and ticks at the left, the x label below, the suptitle and titles above.
+        fig.subplots_adjust(left=0.75 / width, right=1 - 0.15 / width, bottom=0.55 / height, top=1 - 0.62 / height, wspace=0.06)
         for ax, cls in zip(axes[0], classes):
             draw(ax, cls)
             ax.set_title(f"ISO 8608 class {cls}")
@@ -35,7 +39,6 @@ def plot(out, rows, stats, master=None, by_modes=False):
         axes[0][0].set_ylabel(ylabel)
         axes[0][-1].legend(fontsize=7)
         fig.suptitle(title, fontsize=10)
-        fig.tight_layout()
         figs.append(name)
         fig.savefig(out / name, dpi=110)
         plt.close(fig)
