@@ -208,6 +208,13 @@ impl RoadInput {
         }
     }
 
+    /// The road under each axle group at node k (time `t0 + k·dt`), m, without the memo: a
+    /// walk meets each node once.
+    #[inline]
+    fn node_exact(&self, k: f64, dt: f64) -> Vec4 {
+        self.road_exact(self.t0 + k * dt)
+    }
+
     /// The road under each axle group at node k (time `t0 + k·dt`), m.
     #[inline]
     fn node(&self, k: f64, dt: f64) -> Vec4 {
@@ -217,7 +224,7 @@ impl RoadInput {
                 return m.v[e].get();
             }
         }
-        let v = self.road_exact(self.t0 + k * dt);
+        let v = self.node_exact(k, dt);
         let e = m.next.get();
         m.k[e].set(k);
         m.v[e].set(v);
@@ -280,10 +287,14 @@ impl RoadInput {
     /// group is straight on both sides (no kink there, so a step across the node follows the
     /// same input), kept at most [`EVENT_DT`] apart. Where it is straight under all of them
     /// throughout (a flat road; a bump road away from the bump): equal steps of at most
-    /// [`EVENT_DT`]. Returns whether the boundaries are road nodes.
-    fn boundaries(&self, t: f64, h: f64, out: &mut Vec<f64>) -> bool {
+    /// [`EVENT_DT`]. Returns whether the boundaries are road nodes; `nodes[k]` is boundary k's
+    /// node index where it is one (NaN for the ends and the equal parts), so that the walk
+    /// takes its heights without finding the node again.
+    fn boundaries(&self, t: f64, h: f64, out: &mut Vec<f64>, nodes: &mut Vec<f64>) -> bool {
         out.clear();
+        nodes.clear();
         out.push(t);
+        nodes.push(f64::NAN);
         let end = t + h;
         let mut on_nodes = false;
         if let Some(dt) = self.node_dt() {
@@ -306,11 +317,13 @@ impl RoadInput {
                         // internal steps within EVENT_DT.
                         on_nodes = true;
                         out.truncate(1);
+                        nodes.truncate(1);
                         last = t;
                         k = first;
                         continue;
                     }
                     out.push(tk);
+                    nodes.push(k);
                     last = tk;
                 }
                 k += 1.0;
@@ -320,9 +333,11 @@ impl RoadInput {
             let n = (h / EVENT_DT).ceil();
             for k in 1..n as usize {
                 out.push(t + h * k as f64 / n);
+                nodes.push(f64::NAN);
             }
         }
         out.push(end);
+        nodes.push(f64::NAN);
         on_nodes
     }
 
@@ -408,6 +423,8 @@ fn triggered(
 #[derive(Clone, Debug, Default)]
 pub struct Scratch {
     boundaries: Vec<f64>,
+    /// Each boundary's road node index, NaN where it is none.
+    nodes: Vec<f64>,
     walk: Box<Walk>,
     /// The contact events of the last step (or prediction), in time order.
     pub events: Vec<ContactEvent>,
@@ -696,19 +713,27 @@ impl Drive<'_> {
         let StepInputs { z, zdot } = inputs;
         let Scratch {
             boundaries,
+            nodes,
             walk,
             events,
         } = scratch;
-        let on_nodes = drive.boundaries(t, h, boundaries);
+        let on_nodes = drive.boundaries(t, h, boundaries, nodes);
         let k = [
             truck.params().Cwf,
             truck.params().Cwr,
             truck.params().Cwtf,
             truck.params().Cwtr,
         ];
-        // The road at the internal step boundaries: at road nodes exact, so each is computed once.
-        let input = |tau: f64| drive.road(tau) + z + zdot * (tau - t);
-        let mut u_next = input(t);
+        // The road at the internal step boundaries: at road nodes exact, so each is computed once,
+        // from its index (the same bits as `road` at the node's time, without finding it).
+        let input = |tau: f64, node: f64| {
+            let road = match drive.node_dt() {
+                Some(d) if !node.is_nan() => drive.node_exact(node, d),
+                _ => drive.road(tau),
+            };
+            road + z + zdot * (tau - t)
+        };
+        let mut u_next = input(t, f64::NAN);
         // A step whose internal steps are all whole node intervals (or, on a flat road, the equal
         // parts of a step of the size kept) walks in physical coordinates with the kept
         // exponentials: one matrix-vector product per internal step. A step with a fraction of a
@@ -755,7 +780,7 @@ impl Drive<'_> {
         let (mut cur, mut end, mut trial) = (Held(0), Held(1), Held(2));
         walk.node_dt = node_dt;
         walk.enter(truck, *mask, x, cur, path);
-        for w in boundaries.windows(2) {
+        for (n, w) in boundaries.windows(2).enumerate() {
             let (mut a, b) = (w[0], w[1]);
             if switching && *mask == ContactSet::ALL {
                 let want = if whole(b - a) {
@@ -770,7 +795,7 @@ impl Drive<'_> {
                 }
             }
             let ua = u_next;
-            u_next = input(b);
+            u_next = input(b, nodes[n + 1]);
             let u1 = (u_next - ua) / (b - a);
             let mut ua = ua;
             for _ in 0..MAX_EVENTS {
