@@ -324,7 +324,9 @@ impl Truck {
     }
 
     /// [`Truck::step_in_mode`] from `from` into `to` (the same bits as a step of a copy of
-    /// `from`, without the copy); `to` is unchanged on error.
+    /// `from`, without the copy); `to` is unchanged on error. Inlined into the walk, which
+    /// calls it at every road node.
+    #[inline]
     pub fn step_in_mode_from(
         &mut self,
         from: &Vec20,
