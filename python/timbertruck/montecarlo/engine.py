@@ -120,10 +120,28 @@ def _import_plotting():
     import matplotlib.pyplot  # noqa: F401
 
 
-def _import_dask():
-    """Imports dask.distributed: about 0.5 s, done while the run is prepared (the approach
-    times load the FMU, the payload reads and hashes it); `connect`'s import then waits for it."""
-    import dask.distributed  # noqa: F401
+class _Beside:
+    """`fn(*args)` in a thread beside the caller; `result()` waits for it and returns its value
+    or raises its error."""
+
+    def __init__(self, fn, *args):
+        self._out = None
+        self._err = None
+
+        def body():
+            try:
+                self._out = fn(*args)
+            except BaseException as e:  # handed to the caller in result()
+                self._err = e
+
+        self._thread = threading.Thread(target=body, name=f"beside-{fn.__name__}", daemon=True)
+        self._thread.start()
+
+    def result(self):
+        self._thread.join()
+        if self._err is not None:
+            raise self._err
+        return self._out
 
 
 def run(options):
@@ -134,8 +152,25 @@ def run(options):
         # local cluster's two workers they take 0.6 s of CPU, half of that in wall time, where
         # after the run they would take all of it.
         threading.Thread(target=_import_plotting, name="import-matplotlib", daemon=True).start()
-    if getattr(options, "scheduler", "serial") != "serial":
-        threading.Thread(target=_import_dask, name="import-dask", daemon=True).start()
+    # The embedded cluster starts (dask's import and its scheduler and workers, about 0.7 s)
+    # while the run is prepared: the approach times load the FMU, the payload reads and
+    # hashes it. A cluster by address is reached when the run has cases for it.
+    box = [_Beside(connect, options)] if getattr(options, "scheduler", "serial") == "local" else [None]
+    try:
+        return _run(options, box)
+    finally:
+        if box[0] is not None:
+            # Started but not used (nothing to run, or a refusal): closed again.
+            try:
+                client, cluster = box[0].result()
+                client.close()
+                cluster.close()
+            except Exception:  # it failed to start: nothing to close
+                pass
+
+
+def _run(options, box):
+    """`run`'s body; `box[0]`: the embedded cluster being started, if any (taken when used)."""
     approach = approach_times(options.fmu, options.load_list)
     o = Plan.of(options, next(iter(approach.values()))[1])
     approach = {k: a for k, (a, _) in approach.items()}
@@ -186,11 +221,14 @@ def run(options):
             else:
                 from dask.distributed import as_completed
 
-                client, cluster = connect(o)
+                starting, box[0] = box[0], None
+                client, cluster = starting.result() if starting else connect(o)
                 try:
-                    # The workers get this package as a zip (a cluster's workers need not have it).
-                    with tempfile.TemporaryDirectory() as ztmp:
-                        client.upload_file(_package_zip(pathlib.Path(ztmp)))
+                    if cluster is None:
+                        # A cluster's workers need not have this package: they get it as a
+                        # zip. The embedded cluster's workers are this process.
+                        with tempfile.TemporaryDirectory() as ztmp:
+                            client.upload_file(_package_zip(pathlib.Path(ztmp)))
                     data = client.scatter(payload, broadcast=True)
                     futures = [client.submit(run_chunk, data, part, pure=False, retries=3) for part in parts]
                     for fut in as_completed(futures):
