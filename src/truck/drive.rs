@@ -1259,7 +1259,7 @@ mod tests {
             steps(2),
         );
         let mut adopted = Truck::new(p.clone()).unwrap();
-        adopted.adopt_modal_forms(&first);
+        adopted.adopt_built(&first);
         assert_eq!(adopted.modal_forms_tried(), first.modal_forms_tried());
         let got = run(&mut adopted, &drive, law, span, windows, steps(2));
         assert!(!want.events.is_empty());
@@ -1278,7 +1278,7 @@ mod tests {
             ..p.clone()
         })
         .unwrap();
-        other.adopt_modal_forms(&first);
+        other.adopt_built(&first);
         assert_eq!(other.modal_forms_tried(), 0);
     }
 

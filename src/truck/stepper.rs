@@ -85,6 +85,10 @@ impl Discretisation {
 #[derive(Clone, Debug, Default)]
 pub struct StepCache {
     entries: Vec<Discretisation>,
+    /// Per entry: taken from another vehicle's cache ([`StepCache::adopt`]); such an entry
+    /// serves its own step size only, not those within [`SAME_H`] of it, so that a case's
+    /// bits do not depend on which case ran before it.
+    adopted: Vec<bool>,
     next: usize,
 }
 
@@ -97,6 +101,31 @@ const CAPACITY: usize = 8;
 impl StepCache {
     pub fn clear(&mut self) {
         self.entries.clear();
+        self.adopted.clear();
+        self.next = 0;
+    }
+
+    /// Takes the discretisations of `other` (a cache of the same system) for step sizes this
+    /// one has none of, into its free places: a discretisation is a function of the system and
+    /// the step size alone, so a copy is what computing it would give.
+    pub fn adopt(&mut self, other: &StepCache) {
+        for d in &other.entries {
+            if self.entries.len() == CAPACITY {
+                break;
+            }
+            if !self.entries.iter().any(|e| e.h.to_bits() == d.h.to_bits()) {
+                self.entries.push(d.clone());
+                self.adopted.push(true);
+            }
+        }
+    }
+
+    /// Forgets the adopted entries (the cache as this vehicle's own steps made it).
+    pub fn without_adopted(&mut self) {
+        let keep: Vec<bool> = self.adopted.iter().map(|a| !a).collect();
+        let mut k = keep.iter();
+        self.entries.retain(|_| *k.next().unwrap_or(&true));
+        self.adopted.retain(|a| !a);
         self.next = 0;
     }
 
@@ -111,20 +140,24 @@ impl StepCache {
 
     #[inline(never)]
     fn get_slow(&mut self, ss: &StateSpace, bias: &Vec20, h: f64) -> &Discretisation {
-        if let Some(i) = self
-            .entries
-            .iter()
-            .position(|d| (d.h - h).abs() <= SAME_H * h)
-        {
+        if let Some(i) = self.entries.iter().zip(&self.adopted).position(|(d, &a)| {
+            if a {
+                d.h == h
+            } else {
+                (d.h - h).abs() <= SAME_H * h
+            }
+        }) {
             return &self.entries[i];
         }
         let d = Discretisation::new(ss, bias, h);
         let slot = if self.entries.len() < CAPACITY {
             self.entries.push(d);
+            self.adopted.push(false);
             self.entries.len() - 1
         } else {
             let s = self.next;
             self.entries[s] = d;
+            self.adopted[s] = false;
             self.next = (s + 1) % CAPACITY;
             s
         };
@@ -207,6 +240,33 @@ mod tests {
         let mut out = Vec20::repeat(2.0);
         assert!(!d.apply(&bad, &Vec4::zeros(), &Vec4::zeros(), false, &mut out));
         assert_eq!(out, Vec20::repeat(2.0), "apply leaves `out` as it was");
+    }
+
+    /// An adopted discretisation serves its own step size, bit for bit, and no other: a step
+    /// size within SAME_H of it gets its own (what a cache without it would compute), while
+    /// the cache's own entries keep serving rounded step sizes.
+    #[test]
+    fn adopted_entries_serve_their_own_step_size_only() {
+        let ss = assemble(&Params::default(), [true; 4]).state_space();
+        let b = Vec20::zeros();
+        let mut theirs = StepCache::default();
+        theirs.get(&ss, &b, 2e-3);
+        let mut mine = StepCache::default();
+        mine.get(&ss, &b, 1e-3);
+        mine.adopt(&theirs);
+        assert_eq!(mine.len(), 2);
+        let want = Discretisation::new(&ss, &b, 2e-3);
+        assert_eq!(mine.get(&ss, &b, 2e-3).phi, want.phi);
+        // 2e-3 rounded: an own entry would serve it; the adopted one must not.
+        let near = 2e-3 * (1.0 + 1e-14);
+        assert_ne!(near, 2e-3);
+        assert_eq!(mine.get(&ss, &b, near).h, near);
+        assert_eq!(mine.len(), 3);
+        // The own entry of 1e-3 still serves a rounded 1e-3.
+        assert_eq!(mine.get(&ss, &b, 0.3 - 0.299).h, 1e-3);
+        mine.without_adopted();
+        assert_eq!(mine.len(), 2);
+        assert!(mine.entries.iter().all(|d| d.h != 2e-3));
     }
 
     #[test]

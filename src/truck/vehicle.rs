@@ -225,16 +225,20 @@ impl Truck {
         self.reference = on;
     }
 
-    /// Takes the modal forms that `other`, a vehicle of the same parameters, has built and this
-    /// one has not (a Monte Carlo runs case after case on a few parameter sets, and a form
-    /// costs about 2.5 million instructions, as much as 1800 road nodes). A form is a function
-    /// of the parameters and the contact mode alone, and the coefficients it keeps a function
-    /// of their step length alone, so a copy steps with the same bits as a form built anew
-    /// (`adopted_modal_forms_step_as_built_ones`). Vehicles of other parameters are ignored.
-    pub fn adopt_modal_forms(&mut self, other: &Truck) {
+    /// Takes what `other`, a vehicle of the same parameters, has built and this one has not:
+    /// its modal forms (a Monte Carlo runs case after case on a few parameter sets, and a form
+    /// costs about 2.5 million instructions, as much as 1800 road nodes) and its all-contact
+    /// discretisations (a 29×29 matrix exponential each, about 0.4 million), the latter for
+    /// their own step sizes only ([`StepCache::adopt`]). A form is a function of the
+    /// parameters and the contact mode alone, the coefficients it keeps a function of their
+    /// step length alone, a discretisation one of its step size: so the copies step with the
+    /// same bits as what this vehicle would build (`adopted_modal_forms_step_as_built_ones`).
+    /// Vehicles of other parameters are ignored.
+    pub fn adopt_built(&mut self, other: &Truck) {
         if !self.params.same_bits(&other.params) {
             return;
         }
+        self.cache.adopt(&other.cache);
         for (mine, theirs) in self.modal.iter_mut().zip(&other.modal) {
             if matches!(mine, ModalSlot::Untried) && !matches!(theirs, ModalSlot::Untried) {
                 *mine = theirs.clone();
@@ -242,10 +246,12 @@ impl Truck {
         }
     }
 
-    /// The vehicle as built, before any modal form (what the tests compare kept ones by).
+    /// The vehicle as built, without what it adopted or built since (what the tests compare
+    /// kept ones by).
     #[cfg(test)]
-    pub fn without_modal_forms(mut self) -> Truck {
+    pub fn as_built(mut self) -> Truck {
         self.modal.fill(ModalSlot::Untried);
+        self.cache.without_adopted();
         self
     }
 

@@ -104,7 +104,8 @@ impl Built {
 /// Carlo's loads and speeds) builds each once. [`Truck::new`] is a function of the parameters
 /// alone, so a copy of a kept one is what building it again would give; building costs a 29×29
 /// matrix exponential and the eigenvalues, about 1 ms, a copy a few µs. A dropped instance
-/// gives its vehicle's modal forms back to the kept one ([`give_back`]).
+/// gives what its vehicle built since (modal forms, discretisations) to the kept one
+/// ([`give_back`]).
 /// They are dropped with the last instance (fmi2FreeInstance): a library unloaded after its
 /// instances are freed holds nothing of them (Rust runs no destructors of statics).
 const KEPT_TRUCKS: usize = 16;
@@ -132,12 +133,12 @@ fn built_truck(params: &Params) -> Result<Truck, crate::truck::ModelError> {
     Ok(t)
 }
 
-/// The kept vehicle of `truck`'s parameters takes the modal forms `truck` has built (see
-/// [`Truck::adopt_modal_forms`]): the next instance or case on them starts with them.
+/// The kept vehicle of `truck`'s parameters takes the modal forms and discretisations `truck`
+/// has built ([`Truck::adopt_built`]): the next instance or case on them starts with them.
 fn give_back(truck: &Truck) {
     if let Ok(mut v) = KEPT.lock() {
         if let Some(k) = v.iter_mut().find(|t| t.params().same_bits(truck.params())) {
-            k.adopt_modal_forms(truck);
+            k.adopt_built(truck);
         }
     }
 }

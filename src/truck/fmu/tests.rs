@@ -989,7 +989,7 @@ fn kept_trucks_are_the_trucks_built_afresh() {
     for round in 0..2 {
         for p in sets.iter().chain(sets.iter().rev()) {
             // Its modal forms apart: instances of other tests may have given some back.
-            let kept = format!("{:?}", built_truck(p).unwrap().without_modal_forms());
+            let kept = format!("{:?}", built_truck(p).unwrap().as_built());
             let fresh = format!("{:?}", Truck::new(p.clone()).unwrap());
             assert!(
                 kept == fresh,
@@ -1056,6 +1056,17 @@ fn the_next_case_takes_the_modal_forms_the_last_one_built() {
     drop(first);
     let given = tried().expect("the vehicle is kept");
     assert!(given > 0, "the freed instance gave back no modal form");
+    let sizes = KEPT
+        .lock()
+        .unwrap()
+        .iter()
+        .find(|t| ours(t))
+        .map(Truck::cached_step_sizes);
+    // Built with the 1 ms check; the case's whole node intervals gave one more.
+    assert!(
+        sizes > Some(1),
+        "the freed instance gave back no discretisation: {sizes:?}"
+    );
     let mut second = new(Interface::CoSimulation);
     assert_eq!(case(&mut second), want, "the case on adopted forms");
     // And after fmi2Reset (which drops the model too).
