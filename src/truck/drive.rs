@@ -935,6 +935,35 @@ mod tests {
     use crate::truck::road::{self, Tabulated};
     use crate::truck::Params;
 
+    /// The road input of `profile` for the vehicle of `p` at `vx`, from the road's origin at
+    /// t = 0.
+    fn drive_on(
+        profile: Profile,
+        contact_length: f64,
+        vx: f64,
+        p: &Params,
+        node_dx: f64,
+    ) -> RoadInput {
+        RoadInput {
+            profile,
+            contact_length,
+            vx,
+            x_start: 0.0,
+            t0: 0.0,
+            offsets: p.axle_offsets(),
+            node_dx,
+            memo: NodeMemo::default(),
+        }
+    }
+
+    /// One to four communication steps of random length that sum to `span`.
+    fn random_steps(rng: &mut Rng, span: f64) -> Vec<f64> {
+        let n = 1 + (rng.next() * 4.0) as usize;
+        let cuts: Vec<f64> = (0..n).map(|_| 0.05 + rng.next()).collect();
+        let sum: f64 = cuts.iter().sum();
+        cuts.iter().map(|c| c / sum * span).collect()
+    }
+
     /// xorshift64*: reproducible step sizes without a dependency.
     struct Rng(u64);
     impl Rng {
@@ -1134,16 +1163,8 @@ mod tests {
                         Dwr: if load == 0.0 { 800.0 } else { 0.0 },
                         ..Params::default()
                     };
-                    let drive = RoadInput {
-                        profile: profile.clone(),
-                        contact_length: if name == "step" { 0.2 } else { 0.0 },
-                        vx,
-                        x_start: 0.0,
-                        t0: 0.0,
-                        offsets: p.axle_offsets(),
-                        node_dx,
-                        memo: NodeMemo::default(),
-                    };
+                    let lc = if name == "step" { 0.2 } else { 0.0 };
+                    let drive = drive_on(profile.clone(), lc, vx, &p, node_dx);
                     // Checkpoints 16 node intervals apart: the reference's steps end on nodes; a
                     // window covered by one or two random steps has a step with fractions at its
                     // ends and more whole intervals than SWITCH_ABOVE between (the switching walk).
@@ -1154,11 +1175,7 @@ mod tests {
                     let want = run(&mut reference, &drive, law, span, windows, || vec![span]);
                     let mut modal = Truck::new(p.clone()).unwrap();
                     let got = run(&mut modal, &drive, law, span, windows, || {
-                        // One to four steps of random length per window.
-                        let n = 1 + (rng.next() * 4.0) as usize;
-                        let cuts: Vec<f64> = (0..n).map(|_| 0.05 + rng.next()).collect();
-                        let sum: f64 = cuts.iter().sum();
-                        cuts.iter().map(|c| c / sum * span).collect()
+                        random_steps(&mut rng, span)
                     });
                     let f0 = modal.static_forces();
                     for (k, ((fw, mw), (fg, mg))) in want.at.iter().zip(&got.at).enumerate() {
@@ -1218,26 +1235,12 @@ mod tests {
             Dwr: 800.0,
             ..Params::default()
         };
-        let drive = RoadInput {
-            profile,
-            contact_length: 0.0,
-            vx,
-            x_start: 0.0,
-            t0: 0.0,
-            offsets: p.axle_offsets(),
-            node_dx,
-            memo: NodeMemo::default(),
-        };
+        let drive = drive_on(profile, 0.0, vx, &p, node_dx);
         let span = 16.0 * node_dx / vx;
         let windows = (1.6 / span) as usize;
         let steps = |seed: u64| {
             let mut rng = Rng(seed);
-            move || {
-                let n = 1 + (rng.next() * 4.0) as usize;
-                let cuts: Vec<f64> = (0..n).map(|_| 0.05 + rng.next()).collect();
-                let sum: f64 = cuts.iter().sum();
-                cuts.iter().map(|c| c / sum * span).collect::<Vec<f64>>()
-            }
+            move || random_steps(&mut rng, span)
         };
         let law = ContactLaw::Unilateral;
         // Through lift-offs and landings: forms of several contact modes, with kept coefficients.
@@ -1293,16 +1296,8 @@ mod tests {
             Vx: vx,
             ..Params::default()
         };
-        let drive = RoadInput {
-            profile: Profile::Iso(road::iso8608(3, 3, -30.0, 1600.0).unwrap()),
-            contact_length: 0.0,
-            vx,
-            x_start: 0.0,
-            t0: 0.0,
-            offsets: p.axle_offsets(),
-            node_dx: ISO_NODE_DX,
-            memo: NodeMemo::default(),
-        };
+        let iso = Profile::Iso(road::iso8608(3, 3, -30.0, 1600.0).unwrap());
+        let drive = drive_on(iso, 0.0, vx, &p, ISO_NODE_DX);
         let mut out = Vec::new();
         for reference in [true, false] {
             let mut truck = Truck::new(p.clone()).unwrap();
