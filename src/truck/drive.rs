@@ -724,10 +724,11 @@ impl Drive<'_> {
             truck.params().Cwtf,
             truck.params().Cwtr,
         ];
+        let node_dt = drive.node_dt();
         // The road at the internal step boundaries: at road nodes exact, so each is computed once,
         // from its index (the same bits as `road` at the node's time, without finding it).
         let input = |tau: f64, node: f64| {
-            let road = match drive.node_dt() {
+            let road = match node_dt {
                 Some(d) if !node.is_nan() => drive.node_exact(node, d),
                 _ => drive.road(tau),
             };
@@ -739,7 +740,6 @@ impl Drive<'_> {
         // exponentials: one matrix-vector product per internal step. A step with a fraction of a
         // node interval at either end walks in modal coordinates, where a length of its own costs
         // a few scalar exponentials instead of a matrix exponential.
-        let node_dt = drive.node_dt();
         let per_node = node_dt.map_or(0.0, |d| 1.0 / d);
         // The number of node intervals in a length, if it is a whole number of them.
         let intervals = |len: f64| -> Option<f64> {

@@ -121,10 +121,10 @@ impl StepCache {
     }
 
     /// Forgets the adopted entries (the cache as this vehicle's own steps made it).
+    #[cfg(test)]
     pub fn without_adopted(&mut self) {
-        let keep: Vec<bool> = self.adopted.iter().map(|a| !a).collect();
-        let mut k = keep.iter();
-        self.entries.retain(|_| *k.next().unwrap_or(&true));
+        let mut adopted = self.adopted.iter();
+        self.entries.retain(|_| adopted.next() == Some(&false));
         self.adopted.retain(|a| !a);
         self.next = 0;
     }

@@ -183,18 +183,11 @@ impl Truck {
         ramp: bool,
         h: f64,
     ) -> Result<(), ModelError> {
-        if !(h > 0.0 && h.is_finite()) {
-            return Err(ModelError::NonFinite(format!(
-                "step size {h} s must be positive and finite"
-            )));
-        }
-        let d = self.cache.get(&self.ss, &self.bias, h);
+        let d = self.mode_discretisation(ContactSet::ALL, h)?;
         if d.step(x, z, zdot, ramp) {
             Ok(())
-        } else if !d.is_finite() {
-            Err(not_finite_discretisation(h))
         } else {
-            Err(became_non_finite(h))
+            Err(step_failed(d, ContactSet::ALL, h))
         }
     }
 
@@ -308,30 +301,9 @@ impl Truck {
         }
     }
 
-    /// Advances `x` by `h` in contact mode `mask` (bit i: tyre i on the road) with road heights
-    /// `u0 + u1·τ`, exactly. `x` is unchanged on error.
-    pub fn step_in_mode(
-        &mut self,
-        x: &mut Vec20,
-        mask: ContactSet,
-        u0: &Vec4,
-        u1: &Vec4,
-        h: f64,
-    ) -> Result<(), ModelError> {
-        if mask == ContactSet::ALL {
-            return self.step(x, u0, u1, h);
-        }
-        let d = self.mode_discretisation(mask, h)?;
-        if d.step(x, u0, u1, true) {
-            Ok(())
-        } else {
-            Err(became_non_finite(h))
-        }
-    }
-
-    /// [`Truck::step_in_mode`] from `from` into `to` (the same bits as a step of a copy of
-    /// `from`, without the copy); `to` is unchanged on error. Inlined into the walk, which
-    /// calls it at every road node.
+    /// `to` ← the state `from` after `h` in contact mode `mask` (bit i: tyre i on the road)
+    /// with road heights `u0 + u1·τ`, exactly, with the kept discretisation of `h`; `to` is
+    /// unchanged on error. Inlined into the walk, which calls it at every road node.
     #[inline]
     pub fn step_in_mode_from(
         &mut self,
@@ -345,10 +317,8 @@ impl Truck {
         let d = self.mode_discretisation(mask, h)?;
         if d.apply(from, u0, u1, true, to) {
             Ok(())
-        } else if mask == ContactSet::ALL && !d.is_finite() {
-            Err(not_finite_discretisation(h))
         } else {
-            Err(became_non_finite(h))
+            Err(step_failed(d, mask, h))
         }
     }
 
@@ -519,12 +489,14 @@ impl Truck {
     }
 }
 
-fn became_non_finite(h: f64) -> ModelError {
-    ModelError::NonFinite(format!("the state became non-finite over a step of {h} s"))
-}
-
-fn not_finite_discretisation(h: f64) -> ModelError {
-    ModelError::NonFinite(format!("the exact discretisation for a step of {h} s is not finite: check the parameters (masses, stiffnesses)"))
+/// Why a step of `h` in mode `mask` with discretisation `d` gave a non-finite state: the
+/// all-contact discretisation itself (absurd parameters), or the state.
+fn step_failed(d: &super::stepper::Discretisation, mask: ContactSet, h: f64) -> ModelError {
+    if mask == ContactSet::ALL && !d.is_finite() {
+        ModelError::NonFinite(format!("the exact discretisation for a step of {h} s is not finite: check the parameters (masses, stiffnesses)"))
+    } else {
+        ModelError::NonFinite(format!("the state became non-finite over a step of {h} s"))
+    }
 }
 
 #[cfg(test)]

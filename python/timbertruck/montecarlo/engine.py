@@ -122,11 +122,12 @@ def _import_plotting():
 
 class _Beside:
     """`fn(*args)` in a thread beside the caller; `result()` waits for it and returns its value
-    or raises its error."""
+    or raises its error; `taken`: whether the caller has asked for it."""
 
     def __init__(self, fn, *args):
         self._out = None
         self._err = None
+        self.taken = False
 
         def body():
             try:
@@ -138,6 +139,7 @@ class _Beside:
         self._thread.start()
 
     def result(self):
+        self.taken = True
         self._thread.join()
         if self._err is not None:
             raise self._err
@@ -155,22 +157,22 @@ def run(options):
     # The embedded cluster starts (dask's import and its scheduler and workers, about 0.7 s)
     # while the run is prepared: the approach times load the FMU, the payload reads and
     # hashes it. A cluster by address is reached when the run has cases for it.
-    box = [_Beside(connect, options)] if getattr(options, "scheduler", "serial") == "local" else [None]
+    starting = _Beside(connect, options) if getattr(options, "scheduler", "serial") == "local" else None
     try:
-        return _run(options, box)
+        return _run(options, starting)
     finally:
-        if box[0] is not None:
+        if starting is not None and not starting.taken:
             # Started but not used (nothing to run, or a refusal): closed again.
             try:
-                client, cluster = box[0].result()
+                client, cluster = starting.result()
                 client.close()
                 cluster.close()
             except Exception:  # it failed to start: nothing to close
                 pass
 
 
-def _run(options, box):
-    """`run`'s body; `box[0]`: the embedded cluster being started, if any (taken when used)."""
+def _run(options, starting):
+    """`run`'s body; `starting`: the embedded cluster being started, if any."""
     approach = approach_times(options.fmu, options.load_list)
     o = Plan.of(options, next(iter(approach.values()))[1])
     approach = {k: a for k, (a, _) in approach.items()}
@@ -221,7 +223,6 @@ def _run(options, box):
             else:
                 from dask.distributed import as_completed
 
-                starting, box[0] = box[0], None
                 client, cluster = starting.result() if starting else connect(o)
                 try:
                     if cluster is None:
