@@ -25,9 +25,24 @@
 //! ill-conditioned is refused by [`ModalStepper::new`]; the caller keeps the matrix exponential
 //! there.
 
+use multiversion::multiversion;
 use nalgebra::{Complex, SMatrix, SVector};
 
 use super::assembly::{Mat20, StateSpace, Vec20, Vec4, NQ, NU, NX};
+use super::elements::coord;
+
+/// Calls `f::<W>(args)` with W the slot count n rounded up to a multiple of four.
+macro_rules! by_width {
+    ($n:expr, $f:ident($($a:expr),*)) => {
+        match $n {
+            0..=4 => $f::<4>($($a),*),
+            5..=8 => $f::<8>($($a),*),
+            9..=12 => $f::<12>($($a),*),
+            13..=16 => $f::<16>($($a),*),
+            _ => $f::<NX>($($a),*),
+        }
+    };
+}
 
 type C64 = Complex<f64>;
 type CMat20 = SMatrix<C64, NX, NX>;
@@ -55,12 +70,23 @@ impl Modal {
 
     /// Whether the first `n` slots and the free motions are finite (the rest is unused).
     pub fn is_finite_in(&self, n: usize) -> bool {
-        self.re[..n]
-            .iter()
-            .chain(&self.im[..n])
-            .chain(&self.alpha)
-            .chain(&self.beta)
-            .all(|v| v.is_finite())
+        // v·0 is ±0 for a finite v and NaN otherwise: sums of it, four lanes at a time, instead
+        // of a compare and a branch per entry.
+        let lanes = |v: &[f64]| -> f64 {
+            let mut l = [0.0f64; 4];
+            let chunks = v.chunks_exact(4);
+            let rest = chunks.remainder();
+            for c in chunks {
+                for k in 0..4 {
+                    l[k] += c[k] * 0.0;
+                }
+            }
+            for (k, &r) in rest.iter().enumerate() {
+                l[k] += r * 0.0;
+            }
+            (l[0] + l[1]) + (l[2] + l[3])
+        };
+        lanes(&self.re[..n]) + lanes(&self.im[..n]) + lanes(&self.alpha) + lanes(&self.beta) == 0.0
     }
 }
 
@@ -90,6 +116,20 @@ const SERIES_BELOW: f64 = 0.2;
 /// a fraction δ past an entry is then at most dt/32, and its series (at |λδ| ≤ 0.02 on a road
 /// at 1 ms node intervals) needs 6 or 7 terms.
 const FRACTION_ENTRIES: usize = 32;
+
+/// The rows of x that [`ModalStepper::view`] forms: the axle groups' displacements, then their
+/// rates (coordinate order of [`coord::AXLE`]).
+pub const VIEW_ROWS: [usize; VIEW] = {
+    let mut r = [0; VIEW];
+    let mut i = 0;
+    while i < 4 {
+        r[i] = coord::AXLE[i];
+        r[4 + i] = NQ + coord::AXLE[i];
+        i += 1;
+    }
+    r
+};
+pub const VIEW: usize = 8;
 
 /// Largest admissible condition number of the eigenvector matrix: the modal step's rounding
 /// error is about this times the machine epsilon relative to the state.
@@ -135,6 +175,10 @@ pub struct ModalStepper {
     /// x = Σₛ back_re[s]·η_re[s] + back_im[s]·η_im[s]: column s is wₛ Re vₛ and −wₛ Im vₛ.
     back_re: [[f64; NX]; NX],
     back_im: [[f64; NX]; NX],
+    /// The rows [`VIEW_ROWS`] of `back_re` and `back_im`, slot after slot: what the contact
+    /// forces read, in one pass over the slots ([`ModalStepper::view`]).
+    view_re: [[f64; VIEW]; NX],
+    view_im: [[f64; VIEW]; NX],
     /// The free body motions: their directions r (coordinates, unit length), the rows of V⁻¹
     /// giving α and β (column j at `[j]`), and the projections of B, E and b on them.
     rigid: Vec<Rigid>,
@@ -313,6 +357,8 @@ impl ModalStepper {
             bias_im: [0.0; NX],
             back_re: [[0.0; NX]; NX],
             back_im: [[0.0; NX]; NX],
+            view_re: [[0.0; VIEW]; NX],
+            view_im: [[0.0; VIEW]; NX],
             rigid: Vec::new(),
             kept: Vec::with_capacity(KEPT),
             age: [0; KEPT],
@@ -365,6 +411,10 @@ impl ModalStepper {
                     m.back_im[s][r] = 0.0;
                 }
             }
+            for (v, &r) in VIEW_ROWS.iter().enumerate() {
+                m.view_re[s][v] = m.back_re[s][r];
+                m.view_im[s][v] = m.back_im[s][r];
+            }
             c += if pair { 2 } else { 1 };
         }
         for (k, r) in rigid_dirs.iter().enumerate() {
@@ -404,21 +454,7 @@ impl ModalStepper {
     /// [`ModalStepper::to_modal`] into `out` (whose slots beyond this mode's are left as they
     /// are: nothing reads them).
     pub fn to_modal_into(&self, x: &Vec20, out: &mut Modal) {
-        let n = self.n;
-        out.re[..n].fill(0.0);
-        out.im[..n].fill(0.0);
-        for j in 0..NX {
-            let xj = x[j];
-            let (tr, ti) = (&self.t_re[j][..n], &self.t_im[j][..n]);
-            for ((o, t), (p, u)) in out.re[..n]
-                .iter_mut()
-                .zip(tr)
-                .zip(out.im[..n].iter_mut().zip(ti))
-            {
-                *o += t * xj;
-                *p += u * xj;
-            }
-        }
+        by_width!(self.n, to_modal_slots(self, x, out));
         for (k, g) in self.rigid.iter().enumerate() {
             out.alpha[k] = (0..NX).map(|j| g.t_alpha[j] * x[j]).sum();
             out.beta[k] = (0..NX).map(|j| g.t_beta[j] * x[j]).sum();
@@ -457,6 +493,23 @@ impl ModalStepper {
             } else {
                 eta.beta[k] * g.r[r - NQ]
             };
+        }
+        acc
+    }
+
+    /// Entries [`VIEW_ROWS`] of x = V η, each with the bits of [`ModalStepper::component`]:
+    /// the axle displacements and rates, all that the contact forces and event functions read.
+    #[inline]
+    pub fn view(&self, eta: &Modal) -> [f64; VIEW] {
+        let mut acc = view_slots(self, eta);
+        for (k, g) in self.rigid.iter().enumerate() {
+            for (a, &r) in acc.iter_mut().zip(&VIEW_ROWS) {
+                *a += if r < NQ {
+                    eta.alpha[k] * g.r[r]
+                } else {
+                    eta.beta[k] * g.r[r - NQ]
+                };
+            }
         }
         acc
     }
@@ -518,31 +571,7 @@ impl ModalStepper {
         u1: &Vec4,
         out: &mut Modal,
     ) {
-        // Per slot: the forcing g0 = V⁻¹(B u0 + E u1 + b), g1 = V⁻¹B u1, then
-        // η' = e η + a1 g0 + a2 g1 — fused in one pass (no forcing arrays to copy).
-        let (pbr, pbi, per, pei) = (&self.pb_re, &self.pb_im, &self.pe_re, &self.pe_im);
-        for s in 0..self.n {
-            let (mut g0r, mut g0i) = (self.bias_re[s], self.bias_im[s]);
-            let (mut g1r, mut g1i) = (0.0, 0.0);
-            for i in 0..NU {
-                g0r += pbr[i][s] * u0[i];
-                g0i += pbi[i][s] * u0[i];
-                g1r += pbr[i][s] * u1[i];
-                g1i += pbi[i][s] * u1[i];
-            }
-            if self.has_e {
-                for i in 0..NU {
-                    g0r += per[i][s] * u1[i];
-                    g0i += pei[i][s] * u1[i];
-                }
-            }
-            let (er, ei) = (c.e_re[s], c.e_im[s]);
-            let (a1r, a1i) = (c.a1_re[s], c.a1_im[s]);
-            let (a2r, a2i) = (c.a2_re[s], c.a2_im[s]);
-            let (yr, yi) = (eta.re[s], eta.im[s]);
-            out.re[s] = er * yr - ei * yi + a1r * g0r - a1i * g0i + a2r * g1r - a2i * g1i;
-            out.im[s] = er * yi + ei * yr + a1r * g0i + a1i * g0r + a2r * g1i + a2i * g1r;
-        }
+        by_width!(self.n, apply_slots(self, c, eta, u0, u1, out));
         if !self.rigid.is_empty() {
             self.step_rigid(eta, tau, u0, u1, out);
         }
@@ -721,7 +750,6 @@ impl Fractions {
     /// The coefficients of τ ∈ [0, dt) into `c` (see the type's notes), for the eigenvalues
     /// of `m`'s slots.
     fn coefficients(&self, m: &ModalStepper, tau: f64, c: &mut Coefficients) {
-        let (lam_re, lam_im, n) = (&m.lam_re, &m.lam_im, m.n);
         c.tau = tau;
         c.table = self.dt;
         let mut j = ((tau * self.per) as usize).min(FRACTION_ENTRIES - 1);
@@ -731,39 +759,8 @@ impl Fractions {
         }
         let a = j as f64 * self.ds;
         let d = tau - a;
-        let t = &self.at[j];
-        // φ₂(λδ) of every slot side by side (as in `compute`), then the composition.
-        let zr: [f64; NX] = std::array::from_fn(|s| lam_re[s] * d);
-        let zi: [f64; NX] = std::array::from_fn(|s| lam_im[s] * d);
-        let (mut pr, mut pi) = ([0.0; NX], [0.0; NX]);
-        for k in (0..=self.terms).rev() {
-            let ck = INV_FACTORIAL[k + 2];
-            for s in 0..n {
-                let (x, y) = (pr[s], pi[s]);
-                pr[s] = x * zr[s] - y * zi[s] + ck;
-                pi[s] = x * zi[s] + y * zr[s];
-            }
-        }
-        let d2 = d * d;
-        for s in 0..n {
-            // φ₁ = 1 + z φ₂, e^z = 1 + z φ₁; a1(δ) = δ φ₁, a2(δ) = δ² φ₂.
-            let (p1r, p1i) = (
-                1.0 + zr[s] * pr[s] - zi[s] * pi[s],
-                zr[s] * pi[s] + zi[s] * pr[s],
-            );
-            let (er, ei) = (1.0 + zr[s] * p1r - zi[s] * p1i, zr[s] * p1i + zi[s] * p1r);
-            let (b1r, b1i) = (d * p1r, d * p1i);
-            let (b2r, b2i) = (d2 * pr[s], d2 * pi[s]);
-            let (ar, ai) = (t.e_re[s], t.e_im[s]);
-            c.e_re[s] = er * ar - ei * ai;
-            c.e_im[s] = er * ai + ei * ar;
-            let (ar, ai) = (t.a1_re[s], t.a1_im[s]);
-            c.a1_re[s] = er * ar - ei * ai + b1r;
-            c.a1_im[s] = er * ai + ei * ar + b1i;
-            let (ar, ai) = (t.a2_re[s], t.a2_im[s]);
-            c.a2_re[s] = er * ar - ei * ai + b2r + a * b1r;
-            c.a2_im[s] = er * ai + ei * ar + b2i + a * b1i;
-        }
+        let (l_re, l_im, t) = (&m.lam_re, &m.lam_im, &self.at[j]);
+        by_width!(m.n, fraction_slots(l_re, l_im, t, a, d, self.terms, c));
     }
 }
 
@@ -802,6 +799,161 @@ const INV_FACTORIAL: [f64; 33] = {
     }
     t
 };
+
+// The loops over the slots, the modal step's hot arithmetic. Each runs over a fixed number W
+// of slots, the mode's n rounded up to a multiple of four (12, every slot, with all tyres
+// down), so that its sums stay in vector registers, and is compiled for baseline x86-64 and
+// for AVX, chosen once per process (as in `super::kernel`). Every slot's operations are those
+// of the scalar formulas in the notes, in the same order: the slots are independent, so
+// running them side by side changes no bit, and Rust fuses no multiply with an add, so neither
+// does the AVX version. The slots from n to W have zero rows and columns: what they compute is
+// ±0 (or a finite coefficient) and nothing reads it (the transformation back, the view and the
+// finiteness check take the first n).
+
+/// `acc[s] += a[s]·k` for every slot.
+#[inline(always)]
+fn axpy(acc: &mut [f64], a: &[f64], k: f64) {
+    for (o, &v) in acc.iter_mut().zip(a) {
+        *o += v * k;
+    }
+}
+
+/// η = T x over the slots (the free motions apart): column after column.
+#[multiversion(targets("x86_64+avx"))]
+fn to_modal_slots<const W: usize>(m: &ModalStepper, x: &Vec20, out: &mut Modal) {
+    let (re, im) = (&mut out.re[..W], &mut out.im[..W]);
+    re.fill(0.0);
+    im.fill(0.0);
+    for j in 0..NX {
+        let xj = x[j];
+        axpy(re, &m.t_re[j][..W], xj);
+        axpy(im, &m.t_im[j][..W], xj);
+    }
+}
+
+/// The slots' step (see [`ModalStepper::apply`]): per slot the forcing g0 = V⁻¹(B u0 + E u1 +
+/// b), g1 = V⁻¹B u1, input after input, then η' = e η + a1 g0 + a2 g1.
+#[multiversion(targets("x86_64+avx"))]
+fn apply_slots<const W: usize>(
+    m: &ModalStepper,
+    c: &Coefficients,
+    eta: &Modal,
+    u0: &Vec4,
+    u1: &Vec4,
+    out: &mut Modal,
+) {
+    let (mut g0r, mut g0i) = (m.bias_re, m.bias_im);
+    let (mut g1r, mut g1i) = ([0.0; NX], [0.0; NX]);
+    let (g0r, g0i) = (&mut g0r[..W], &mut g0i[..W]);
+    let (g1r, g1i) = (&mut g1r[..W], &mut g1i[..W]);
+    for i in 0..NU {
+        let (a, b) = (u0[i], u1[i]);
+        let (pr, pi) = (&m.pb_re[i][..W], &m.pb_im[i][..W]);
+        axpy(g0r, pr, a);
+        axpy(g0i, pi, a);
+        axpy(g1r, pr, b);
+        axpy(g1i, pi, b);
+    }
+    if m.has_e {
+        for i in 0..NU {
+            axpy(g0r, &m.pe_re[i][..W], u1[i]);
+            axpy(g0i, &m.pe_im[i][..W], u1[i]);
+        }
+    }
+    let (er, ei) = (&c.e_re[..W], &c.e_im[..W]);
+    let (a1r, a1i) = (&c.a1_re[..W], &c.a1_im[..W]);
+    let (a2r, a2i) = (&c.a2_re[..W], &c.a2_im[..W]);
+    let (yr, yi) = (&eta.re[..W], &eta.im[..W]);
+    let (or, oi) = (&mut out.re[..W], &mut out.im[..W]);
+    for s in 0..W {
+        or[s] = er[s] * yr[s] - ei[s] * yi[s] + a1r[s] * g0r[s] - a1i[s] * g0i[s] + a2r[s] * g1r[s]
+            - a2i[s] * g1i[s];
+        oi[s] = er[s] * yi[s]
+            + ei[s] * yr[s]
+            + a1r[s] * g0i[s]
+            + a1i[s] * g0r[s]
+            + a2r[s] * g1i[s]
+            + a2i[s] * g1r[s];
+    }
+}
+
+/// The slots' part of [`ModalStepper::view`]: the rows side by side, slot after slot (each
+/// row's sum in the order of [`ModalStepper::component`]).
+#[multiversion(targets("x86_64+avx"))]
+fn view_slots(m: &ModalStepper, eta: &Modal) -> [f64; VIEW] {
+    let n = m.n;
+    let mut acc = [0.0; VIEW];
+    for ((br, bi), (&er, &ei)) in m.view_re[..n]
+        .iter()
+        .zip(&m.view_im[..n])
+        .zip(eta.re[..n].iter().zip(&eta.im[..n]))
+    {
+        for r in 0..VIEW {
+            acc[r] += br[r] * er + bi[r] * ei;
+        }
+    }
+    acc
+}
+
+/// A fraction's coefficients from table entry `t` at length `a` and the remainder δ = `d` (see
+/// [`Fractions`]): φ₂(λδ) of every slot side by side by its series of `terms` terms, then the
+/// composition.
+#[multiversion(targets("x86_64+avx"))]
+#[allow(clippy::too_many_arguments)]
+fn fraction_slots<const W: usize>(
+    lam_re: &[f64; NX],
+    lam_im: &[f64; NX],
+    t: &Coefficients,
+    a: f64,
+    d: f64,
+    terms: usize,
+    c: &mut Coefficients,
+) {
+    let (mut zr, mut zi) = ([0.0; NX], [0.0; NX]);
+    let (zr, zi) = (&mut zr[..W], &mut zi[..W]);
+    for (z, &l) in zr.iter_mut().zip(&lam_re[..W]) {
+        *z = l * d;
+    }
+    for (z, &l) in zi.iter_mut().zip(&lam_im[..W]) {
+        *z = l * d;
+    }
+    let (mut pr, mut pi) = ([0.0; NX], [0.0; NX]);
+    let (pr, pi) = (&mut pr[..W], &mut pi[..W]);
+    for k in (0..=terms).rev() {
+        let ck = INV_FACTORIAL[k + 2];
+        for s in 0..W {
+            let (x, y) = (pr[s], pi[s]);
+            pr[s] = x * zr[s] - y * zi[s] + ck;
+            pi[s] = x * zi[s] + y * zr[s];
+        }
+    }
+    let d2 = d * d;
+    let (ter, tei) = (&t.e_re[..W], &t.e_im[..W]);
+    let (t1r, t1i) = (&t.a1_re[..W], &t.a1_im[..W]);
+    let (t2r, t2i) = (&t.a2_re[..W], &t.a2_im[..W]);
+    let (cer, cei) = (&mut c.e_re[..W], &mut c.e_im[..W]);
+    let (c1r, c1i) = (&mut c.a1_re[..W], &mut c.a1_im[..W]);
+    let (c2r, c2i) = (&mut c.a2_re[..W], &mut c.a2_im[..W]);
+    for s in 0..W {
+        // φ₁ = 1 + z φ₂, e^z = 1 + z φ₁; a1(δ) = δ φ₁, a2(δ) = δ² φ₂.
+        let (p1r, p1i) = (
+            1.0 + zr[s] * pr[s] - zi[s] * pi[s],
+            zr[s] * pi[s] + zi[s] * pr[s],
+        );
+        let (er, ei) = (1.0 + zr[s] * p1r - zi[s] * p1i, zr[s] * p1i + zi[s] * p1r);
+        let (b1r, b1i) = (d * p1r, d * p1i);
+        let (b2r, b2i) = (d2 * pr[s], d2 * pi[s]);
+        let (ar, ai) = (ter[s], tei[s]);
+        cer[s] = er * ar - ei * ai;
+        cei[s] = er * ai + ei * ar;
+        let (ar, ai) = (t1r[s], t1i[s]);
+        c1r[s] = er * ar - ei * ai + b1r;
+        c1i[s] = er * ai + ei * ar + b1i;
+        let (ar, ai) = (t2r[s], t2i[s]);
+        c2r[s] = er * ar - ei * ai + b2r + a * b1r;
+        c2i[s] = er * ai + ei * ar + b2i + a * b1i;
+    }
+}
 
 /// Right eigenvector for eigenvalue `l` by inverse iteration on `A − μI` with μ a hair off `l`
 /// (so that the matrix is invertible): two solves converge to rounding for a simple eigenvalue.
@@ -1119,6 +1271,133 @@ mod tests {
                 assert!(err < 5e-12, "{contact:?}, τ = {tau}: relative error {err}");
             }
         }
+    }
+
+    /// The slot loops (fixed widths, side by side, AVX where the CPU has it) against the
+    /// scalar formulas of the notes, slot after slot as they were first written: the same
+    /// bits, in every contact mode (slot counts 9 to 12, so padded widths too), with damped
+    /// tyres, a bias and ramp inputs; and the view's rows are `component`'s.
+    #[test]
+    fn slot_loops_give_the_scalar_formulas_bits() {
+        let p = Params {
+            Dwf: 1500.0,
+            Dwtr: 900.0,
+            ..Params::default()
+        };
+        let bias = Vec20::from_fn(|i, _| {
+            if i >= 10 {
+                -9.81 * (i as f64 - 9.5)
+            } else {
+                0.0
+            }
+        });
+        let x =
+            Vec20::from_fn(|i, _| 1e-3 * ((i as f64) * 0.9).cos() * 10f64.powi(i as i32 % 5 - 2));
+        let (u0, u1) = (
+            Vec4::new(0.02, -0.01, 3e-5, 0.01),
+            Vec4::new(-0.2, 0.4, 0.1, -7e-3),
+        );
+        let mut widths = std::collections::BTreeSet::new();
+        for mask in 0..16u8 {
+            let contact: [bool; 4] = std::array::from_fn(|i| mask & (1 << i) != 0);
+            let ss = assemble(&p, contact).state_space();
+            let mut m = ModalStepper::new(&ss, &bias).expect("a modal form");
+            let n = m.n;
+            widths.insert(n);
+            // The damped tyres on the road give an E (none with every tyre off).
+            assert_eq!(m.has_e, mask & 0b1001 != 0, "{contact:?}");
+            // η = T x, column after column.
+            let eta = m.to_modal(&x);
+            for s in 0..n {
+                let (mut re, mut im) = (0.0, 0.0);
+                for j in 0..NX {
+                    re += m.t_re[j][s] * x[j];
+                    im += m.t_im[j][s] * x[j];
+                }
+                assert_eq!(
+                    (eta.re[s].to_bits(), eta.im[s].to_bits()),
+                    (re.to_bits(), im.to_bits()),
+                    "{contact:?} η slot {s}"
+                );
+            }
+            // The view: component's rows.
+            let view = m.view(&eta);
+            for (v, &r) in view.iter().zip(&VIEW_ROWS) {
+                assert_eq!(
+                    v.to_bits(),
+                    m.component(&eta, r).to_bits(),
+                    "{contact:?} row {r}"
+                );
+            }
+            // A fraction's coefficients from the table, and the step with them.
+            let dt = 9e-4;
+            for tau in [1.3e-5, 2.9e-4, 8.1e-4] {
+                assert!(m.tabled(tau, dt));
+                let end = {
+                    let mut out = Modal::ZERO;
+                    m.step_on_nodes_into(&eta, tau, dt, &u0, &u1, &mut out);
+                    out
+                };
+                let f = m.fractions.as_deref().expect("the table");
+                let mut j = ((tau * f.per) as usize).min(FRACTION_ENTRIES - 1);
+                while j > 0 && j as f64 * f.ds > tau {
+                    j -= 1;
+                }
+                let (a, d, t) = (j as f64 * f.ds, tau - j as f64 * f.ds, &f.at[j]);
+                let mut c = Coefficients::zero(tau);
+                for s in 0..n {
+                    let z = C64::new(m.lam_re[s] * d, m.lam_im[s] * d);
+                    let (mut pr, mut pi) = (0.0, 0.0);
+                    for k in (0..=f.terms).rev() {
+                        let (x, y) = (pr, pi);
+                        pr = x * z.re - y * z.im + INV_FACTORIAL[k + 2];
+                        pi = x * z.im + y * z.re;
+                    }
+                    let (p1r, p1i) = (1.0 + z.re * pr - z.im * pi, z.re * pi + z.im * pr);
+                    let (er, ei) = (1.0 + z.re * p1r - z.im * p1i, z.re * p1i + z.im * p1r);
+                    let (b1r, b1i) = (d * p1r, d * p1i);
+                    let (b2r, b2i) = (d * d * pr, d * d * pi);
+                    c.e_re[s] = er * t.e_re[s] - ei * t.e_im[s];
+                    c.e_im[s] = er * t.e_im[s] + ei * t.e_re[s];
+                    c.a1_re[s] = er * t.a1_re[s] - ei * t.a1_im[s] + b1r;
+                    c.a1_im[s] = er * t.a1_im[s] + ei * t.a1_re[s] + b1i;
+                    c.a2_re[s] = er * t.a2_re[s] - ei * t.a2_im[s] + b2r + a * b1r;
+                    c.a2_im[s] = er * t.a2_im[s] + ei * t.a2_re[s] + b2i + a * b1i;
+                }
+                for s in 0..n {
+                    // g0 = V⁻¹(B u0 + E u1 + b), g1 = V⁻¹B u1; η' = e η + a1 g0 + a2 g1.
+                    let (mut g0r, mut g0i) = (m.bias_re[s], m.bias_im[s]);
+                    let (mut g1r, mut g1i) = (0.0, 0.0);
+                    for i in 0..NU {
+                        g0r += m.pb_re[i][s] * u0[i];
+                        g0i += m.pb_im[i][s] * u0[i];
+                        g1r += m.pb_re[i][s] * u1[i];
+                        g1i += m.pb_im[i][s] * u1[i];
+                    }
+                    for i in 0..NU {
+                        g0r += m.pe_re[i][s] * u1[i];
+                        g0i += m.pe_im[i][s] * u1[i];
+                    }
+                    let (yr, yi) = (eta.re[s], eta.im[s]);
+                    let re = c.e_re[s] * yr - c.e_im[s] * yi + c.a1_re[s] * g0r - c.a1_im[s] * g0i
+                        + c.a2_re[s] * g1r
+                        - c.a2_im[s] * g1i;
+                    let im = c.e_re[s] * yi
+                        + c.e_im[s] * yr
+                        + c.a1_re[s] * g0i
+                        + c.a1_im[s] * g0r
+                        + c.a2_re[s] * g1i
+                        + c.a2_im[s] * g1r;
+                    assert_eq!(
+                        (end.re[s].to_bits(), end.im[s].to_bits()),
+                        (re.to_bits(), im.to_bits()),
+                        "{contact:?} τ = {tau}, slot {s}"
+                    );
+                }
+            }
+        }
+        // Padded widths are exercised: every mode has 9 to 12 slots.
+        assert_eq!(widths.into_iter().collect::<Vec<_>>(), vec![9, 10, 11, 12]);
     }
 
     #[test]

@@ -291,13 +291,10 @@ impl Truck {
         let m = self
             .modal(mask)
             .expect("a modal state exists only for a mode with a modal form");
+        let rows = m.view(eta);
         for (i, j) in coord::AXLE.into_iter().enumerate() {
-            v[j] = m.component(eta, j);
-            v[NQ + j] = if damped[i] {
-                m.component(eta, NQ + j)
-            } else {
-                0.0
-            };
+            v[j] = rows[i];
+            v[NQ + j] = if damped[i] { rows[4 + i] } else { 0.0 };
         }
     }
 
