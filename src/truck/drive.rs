@@ -595,12 +595,12 @@ impl Walk {
         if self.modal {
             let m = truck.modal(mask).expect("modal state of a modal mode");
             let (src, dst) = two(&mut self.eta, slots);
-            match (keep, self.node_dt) {
+            let finite = match (keep, self.node_dt) {
                 (true, Some(dt)) => m.step_on_nodes_into(src, tau, dt, u0, u1, dst),
                 (true, None) => m.step_into(src, tau, u0, u1, dst),
                 (false, dt) => m.step_once_into(src, tau, dt, u0, u1, dst),
-            }
-            if !dst.is_finite_in(m.slots()) {
+            };
+            if !finite {
                 return Err(non_finite());
             }
             truck.tyre_view_into(mask, &self.eta[slots.1 .0], &mut self.x[slots.1 .0]);

@@ -67,27 +67,6 @@ impl Modal {
         alpha: [0.0; NQ],
         beta: [0.0; NQ],
     };
-
-    /// Whether the first `n` slots and the free motions are finite (the rest is unused).
-    pub fn is_finite_in(&self, n: usize) -> bool {
-        // v·0 is ±0 for a finite v and NaN otherwise: sums of it, four lanes at a time, instead
-        // of a compare and a branch per entry.
-        let lanes = |v: &[f64]| -> f64 {
-            let mut l = [0.0f64; 4];
-            let chunks = v.chunks_exact(4);
-            let rest = chunks.remainder();
-            for c in chunks {
-                for k in 0..4 {
-                    l[k] += c[k] * 0.0;
-                }
-            }
-            for (k, &r) in rest.iter().enumerate() {
-                l[k] += r * 0.0;
-            }
-            (l[0] + l[1]) + (l[2] + l[3])
-        };
-        lanes(&self.re[..n]) + lanes(&self.im[..n]) + lanes(&self.alpha) + lanes(&self.beta) == 0.0
-    }
 }
 
 /// `e^{λτ}`, `τφ₁(λτ)` and `τ²φ₂(λτ)` of every slot for one step length τ.
@@ -102,6 +81,13 @@ struct Coefficients {
     a1_im: [f64; NX],
     a2_re: [f64; NX],
     a2_im: [f64; NX],
+}
+
+/// Where a step's coefficients are held ([`ModalStepper::coefficients`]).
+#[derive(Clone, Copy)]
+enum At {
+    Kept(usize),
+    Fraction,
 }
 
 /// Step lengths whose coefficients are kept: a road step uses the node interval, the
@@ -183,6 +169,10 @@ pub struct ModalStepper {
     /// giving α and β (column j at `[j]`), and the projections of B, E and b on them.
     rigid: Vec<Rigid>,
     kept: Vec<Coefficients>,
+    /// The last fraction of a node interval taken from the table: a length of its own (a
+    /// communication step's end between two nodes), seldom met again bit for bit, kept apart
+    /// so that it does not push a recurring length out of `kept`.
+    fraction: Coefficients,
     /// Which entry of `kept` to replace next (least recently used first).
     age: [u64; KEPT],
     clock: u64,
@@ -361,6 +351,7 @@ impl ModalStepper {
             view_im: [[0.0; VIEW]; NX],
             rigid: Vec::new(),
             kept: Vec::with_capacity(KEPT),
+            fraction: Coefficients::zero(f64::NAN),
             age: [0; KEPT],
             clock: 0,
             fractions: None,
@@ -463,14 +454,7 @@ impl ModalStepper {
 
     /// x = Σ wₛ Re(vₛ ηₛ).
     pub fn to_physical(&self, eta: &Modal) -> Vec20 {
-        let mut x = [0.0; NX];
-        for s in 0..self.n {
-            let (er, ei) = (eta.re[s], eta.im[s]);
-            let (br, bi) = (&self.back_re[s], &self.back_im[s]);
-            for r in 0..NX {
-                x[r] += br[r] * er + bi[r] * ei;
-            }
-        }
+        let mut x = by_width!(self.n, to_physical_slots(self, eta));
         for (k, g) in self.rigid.iter().enumerate() {
             for j in 0..NQ {
                 x[j] += eta.alpha[k] * g.r[j];
@@ -522,10 +506,17 @@ impl ModalStepper {
         out
     }
 
-    /// [`ModalStepper::step`] into `out`.
-    pub fn step_into(&mut self, eta: &Modal, tau: f64, u0: &Vec4, u1: &Vec4, out: &mut Modal) {
-        let k = self.coefficients(tau, None);
-        self.apply(&self.kept[k], eta, tau, u0, u1, out);
+    /// [`ModalStepper::step`] into `out`; returns whether `out` is finite.
+    pub fn step_into(
+        &mut self,
+        eta: &Modal,
+        tau: f64,
+        u0: &Vec4,
+        u1: &Vec4,
+        out: &mut Modal,
+    ) -> bool {
+        let at = self.coefficients(tau, None);
+        self.apply(self.held(at), eta, tau, u0, u1, out)
     }
 
     /// [`ModalStepper::step_into`] on a road whose nodes are `dt` apart: a length shorter than
@@ -539,9 +530,9 @@ impl ModalStepper {
         u0: &Vec4,
         u1: &Vec4,
         out: &mut Modal,
-    ) {
-        let k = self.coefficients(tau, Some(dt));
-        self.apply(&self.kept[k], eta, tau, u0, u1, out);
+    ) -> bool {
+        let at = self.coefficients(tau, Some(dt));
+        self.apply(self.held(at), eta, tau, u0, u1, out)
     }
 
     /// [`ModalStepper::step_into`] for a length used once (a bisection's trial), leaving the
@@ -554,13 +545,15 @@ impl ModalStepper {
         u0: &Vec4,
         u1: &Vec4,
         out: &mut Modal,
-    ) {
+    ) -> bool {
         let table = self.source(tau, dt);
         let mut c = Coefficients::zero(tau);
         self.fill(tau, table, &mut c);
-        self.apply(&c, eta, tau, u0, u1, out);
+        self.apply(&c, eta, tau, u0, u1, out)
     }
 
+    /// The step with coefficients `c`; returns whether `out` is finite (its slots and free
+    /// motions).
     #[inline]
     fn apply(
         &self,
@@ -570,10 +563,21 @@ impl ModalStepper {
         u0: &Vec4,
         u1: &Vec4,
         out: &mut Modal,
-    ) {
-        by_width!(self.n, apply_slots(self, c, eta, u0, u1, out));
-        if !self.rigid.is_empty() {
-            self.step_rigid(eta, tau, u0, u1, out);
+    ) -> bool {
+        let finite = by_width!(self.n, apply_slots(self, c, eta, u0, u1, out));
+        if self.rigid.is_empty() {
+            return finite;
+        }
+        self.step_rigid(eta, tau, u0, u1, out);
+        finite && out.alpha.iter().chain(&out.beta).all(|v| v.is_finite())
+    }
+
+    /// The coefficients where [`ModalStepper::coefficients`] put them.
+    #[inline]
+    fn held(&self, at: At) -> &Coefficients {
+        match at {
+            At::Kept(k) => &self.kept[k],
+            At::Fraction => &self.fraction,
         }
     }
 
@@ -591,9 +595,9 @@ impl ModalStepper {
         }
     }
 
-    /// The index in `kept` of the coefficients for τ, computed if they are not kept: from the
-    /// table of the node interval `dt` for a fraction of it, else exactly.
-    fn coefficients(&mut self, tau: f64, dt: Option<f64>) -> usize {
+    /// Where the coefficients for τ are held, computed if they are not: a fraction of the node
+    /// interval `dt` from its table (into `fraction`), any other length exactly (into `kept`).
+    fn coefficients(&mut self, tau: f64, dt: Option<f64>) -> At {
         self.clock += 1;
         let table = self.source(tau, dt);
         // Exact lengths only, and from the same source: the coefficients are then a function
@@ -606,7 +610,19 @@ impl ModalStepper {
             .position(|c| c.tau == tau && c.table == table)
         {
             self.age[k] = self.clock;
-            return k;
+            return At::Kept(k);
+        }
+        if table > 0.0 {
+            if !(self.fraction.tau == tau && self.fraction.table == table) {
+                let f = self.fractions.as_deref().expect("built by `source`");
+                f.coefficients(
+                    self.n,
+                    (&self.lam_re, &self.lam_im),
+                    tau,
+                    &mut self.fraction,
+                );
+            }
+            return At::Fraction;
         }
         let k = if self.kept.len() < KEPT {
             self.kept.push(Coefficients::zero(tau));
@@ -619,7 +635,7 @@ impl ModalStepper {
         self.fill(tau, table, &mut kept[k]);
         self.kept = kept;
         self.age[k] = self.clock;
-        k
+        At::Kept(k)
     }
 
     /// Where the coefficients of τ come from: the node interval of the table (built if it is
@@ -640,7 +656,7 @@ impl ModalStepper {
     fn fill(&self, tau: f64, table: f64, c: &mut Coefficients) {
         if table > 0.0 {
             let f = self.fractions.as_deref().expect("built by `source`");
-            f.coefficients(self, tau, c);
+            f.coefficients(self.n, (&self.lam_re, &self.lam_im), tau, c);
         } else {
             *c = self.compute(tau);
         }
@@ -747,9 +763,15 @@ impl Fractions {
         }
     }
 
-    /// The coefficients of τ ∈ [0, dt) into `c` (see the type's notes), for the eigenvalues
-    /// of `m`'s slots.
-    fn coefficients(&self, m: &ModalStepper, tau: f64, c: &mut Coefficients) {
+    /// The coefficients of τ ∈ [0, dt) into `c` (see the type's notes), for the `n` slots'
+    /// eigenvalues `lam` (real and imaginary parts).
+    fn coefficients(
+        &self,
+        n: usize,
+        (l_re, l_im): (&[f64; NX], &[f64; NX]),
+        tau: f64,
+        c: &mut Coefficients,
+    ) {
         c.tau = tau;
         c.table = self.dt;
         let mut j = ((tau * self.per) as usize).min(FRACTION_ENTRIES - 1);
@@ -759,8 +781,8 @@ impl Fractions {
         }
         let a = j as f64 * self.ds;
         let d = tau - a;
-        let (l_re, l_im, t) = (&m.lam_re, &m.lam_im, &self.at[j]);
-        by_width!(m.n, fraction_slots(l_re, l_im, t, a, d, self.terms, c));
+        let t = &self.at[j];
+        by_width!(n, fraction_slots(l_re, l_im, t, a, d, self.terms, c));
     }
 }
 
@@ -831,6 +853,20 @@ fn to_modal_slots<const W: usize>(m: &ModalStepper, x: &Vec20, out: &mut Modal) 
     }
 }
 
+/// The slots' part of x = Σ wₛ Re(vₛ ηₛ), slot after slot.
+#[multiversion(targets("x86_64+avx"))]
+fn to_physical_slots<const W: usize>(m: &ModalStepper, eta: &Modal) -> [f64; NX] {
+    let mut x = [0.0; NX];
+    for s in 0..W {
+        let (er, ei) = (eta.re[s], eta.im[s]);
+        let (br, bi) = (&m.back_re[s], &m.back_im[s]);
+        for r in 0..NX {
+            x[r] += br[r] * er + bi[r] * ei;
+        }
+    }
+    x
+}
+
 /// The slots' step (see [`ModalStepper::apply`]): per slot the forcing g0 = V⁻¹(B u0 + E u1 +
 /// b), g1 = V⁻¹B u1, input after input, then η' = e η + a1 g0 + a2 g1.
 #[multiversion(targets("x86_64+avx"))]
@@ -841,7 +877,7 @@ fn apply_slots<const W: usize>(
     u0: &Vec4,
     u1: &Vec4,
     out: &mut Modal,
-) {
+) -> bool {
     let (mut g0r, mut g0i) = (m.bias_re, m.bias_im);
     let (mut g1r, mut g1i) = ([0.0; NX], [0.0; NX]);
     let (g0r, g0i) = (&mut g0r[..W], &mut g0i[..W]);
@@ -865,6 +901,9 @@ fn apply_slots<const W: usize>(
     let (a2r, a2i) = (&c.a2_re[..W], &c.a2_im[..W]);
     let (yr, yi) = (&eta.re[..W], &eta.im[..W]);
     let (or, oi) = (&mut out.re[..W], &mut out.im[..W]);
+    // Finite: v·0 summed is ±0 for finite slots, NaN otherwise (the padding slots are ±0
+    // whenever the inputs are finite, and non-finite inputs reach every slot).
+    let mut lanes = [0.0f64; 4];
     for s in 0..W {
         or[s] = er[s] * yr[s] - ei[s] * yi[s] + a1r[s] * g0r[s] - a1i[s] * g0i[s] + a2r[s] * g1r[s]
             - a2i[s] * g1i[s];
@@ -875,6 +914,12 @@ fn apply_slots<const W: usize>(
             + a2r[s] * g1i[s]
             + a2i[s] * g1r[s];
     }
+    for c in 0..W / 4 {
+        for k in 0..4 {
+            lanes[k] += or[4 * c + k] * 0.0 + oi[4 * c + k] * 0.0;
+        }
+    }
+    (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]) == 0.0
 }
 
 /// The slots' part of [`ModalStepper::view`]: the rows side by side, slot after slot (each
@@ -1127,11 +1172,12 @@ mod tests {
         // exactly, the same bits as `compute`.
         let slow = 0.2;
         assert!(!m.tabled(0.3 * slow, slow));
-        let k = m.coefficients(0.3 * slow, Some(slow));
+        let at = m.coefficients(0.3 * slow, Some(slow));
+        assert!(matches!(at, At::Kept(_)), "an exact length is kept");
         let exact = m.compute(0.3 * slow);
-        assert_eq!(m.kept[k].e_re, exact.e_re);
-        assert_eq!(m.kept[k].a2_im, exact.a2_im);
-        assert_eq!(m.kept[k].table, 0.0);
+        assert_eq!(m.held(at).e_re, exact.e_re);
+        assert_eq!(m.held(at).a2_im, exact.a2_im);
+        assert_eq!(m.held(at).table, 0.0);
         for dt in [4e-3, 8e-4, 2e-4] {
             assert!(m.tabled(0.5 * dt, dt));
             m.source(0.5 * dt, Some(dt)); // builds the table
@@ -1148,7 +1194,7 @@ mod tests {
             for tau in taus {
                 let want = m.compute(tau);
                 let mut got = Coefficients::zero(0.0);
-                f.coefficients(&m, tau, &mut got);
+                f.coefficients(m.n, (&m.lam_re, &m.lam_im), tau, &mut got);
                 for s in 0..m.n {
                     let d = |a: f64, b: f64, c: f64, e: f64| (a - c).hypot(b - e);
                     let n = |a: f64, b: f64| a.hypot(b);
@@ -1394,6 +1440,41 @@ mod tests {
                         "{contact:?} τ = {tau}, slot {s}"
                     );
                 }
+            }
+        }
+        // The step reports a non-finite result: an input of ±inf or NaN under any axle group,
+        // or a non-finite state (in a slot, or in a free motion of a mode with one).
+        for mask in [0b1111u8, 0b0110] {
+            let contact: [bool; 4] = std::array::from_fn(|i| mask & (1 << i) != 0);
+            let mut m = ModalStepper::new(&assemble(&p, contact).state_space(), &bias).unwrap();
+            let eta = m.to_modal(&x);
+            let mut out = Modal::ZERO;
+            assert!(m.step_into(&eta, 1e-3, &u0, &u1, &mut out), "{contact:?}");
+            for i in (0..NU).filter(|&i| contact[i]) {
+                for bad in [f64::INFINITY, f64::NEG_INFINITY, f64::NAN] {
+                    let mut u = u0;
+                    u[i] = bad;
+                    assert!(
+                        !m.step_into(&eta, 1e-3, &u, &u1, &mut out),
+                        "{contact:?} u{i} = {bad}"
+                    );
+                    assert!(
+                        !m.step_into(&eta, 1e-3, &u0, &u, &mut out),
+                        "{contact:?} u̇{i} = {bad}"
+                    );
+                }
+            }
+            for s in 0..m.n + m.free_motions() {
+                let mut bad = eta;
+                if s < m.n {
+                    bad.re[s] = f64::INFINITY;
+                } else {
+                    bad.beta[s - m.n] = f64::INFINITY;
+                }
+                assert!(
+                    !m.step_into(&bad, 1e-3, &u0, &u1, &mut out),
+                    "{contact:?} slot {s}"
+                );
             }
         }
         // Padded widths are exercised: every mode has 9 to 12 slots.
