@@ -191,6 +191,41 @@ def test_the_embedded_local_cluster_equals_serial(fmu_path, our_bridge_fmu, seri
     assert (tmp_path / "local" / "cases.csv").read_text() == (tmp_path / "serial" / "cases.csv").read_text()
 
 
+def test_the_head_start_runs_at_most_a_quarter_of_the_cases_in_order(monkeypatch):
+    """While the embedded cluster starts, the command's thread runs cases from the front of the
+    run, HEAD_PIECE at a time, at most a quarter of them; the cluster gets the rest in order,
+    each case once, and no empty chunk."""
+    from timbertruck.montecarlo import engine
+
+    monkeypatch.setattr(engine, "run_chunk", lambda payload, cases: list(cases))
+
+    class Starting:
+        """Up after `n` questions."""
+
+        def __init__(self, n):
+            self.n, self.asked = n, 0
+
+        def ready(self):
+            self.n -= 1
+            self.asked += 1
+            return self.n < 0
+
+    parts = [list(range(10 * i, 10 * i + 10)) for i in range(8)] + [list(range(80, 85))]
+    before = [list(p) for p in parts]
+    assert engine.HEAD_PIECE == 4
+    # Pieces stay within a chunk (one realisation, one road): 4 + 4 + 2 in three turns; a
+    # quarter of the 85 cases is 21 = 4 + 4 + 2 + 4 + 4 + 2 + 1, in seven turns.
+    for up_after, want in [(0, 0), (3, 10), (1000, 21)]:
+        taken, starting = [], Starting(up_after)
+        rest = engine._head_start(starting, None, parts, taken.extend)
+        assert len(taken) == want, up_after
+        # It stops when its quarter is done, without waiting for the cluster.
+        assert starting.asked <= min(up_after, 7) + 1, (up_after, starting.asked)
+        assert taken + [c for p in rest for c in p] == list(range(85)), up_after
+        assert all(rest), up_after
+    assert parts == before, "the run's chunks are left as they were"
+
+
 def test_an_interrupted_run_resumes(fmu_path, our_bridge_fmu, serial, tmp_path):
     out = tmp_path / "mc"
     run = subprocess.Popen(cli(fmu_path, our_bridge_fmu, out, "--scheduler", "serial"), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)

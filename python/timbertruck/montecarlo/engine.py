@@ -138,12 +138,39 @@ class _Beside:
         self._thread = threading.Thread(target=body, name=f"beside-{fn.__name__}", daemon=True)
         self._thread.start()
 
+    def ready(self):
+        """Whether `fn` has returned (or raised)."""
+        return not self._thread.is_alive()
+
     def result(self):
         self.taken = True
         self._thread.join()
         if self._err is not None:
             raise self._err
         return self._out
+
+
+# Cases a turn of the head start takes: about 20 ms of work, so that the cluster, once up, waits
+# little for the command's thread to hand over.
+HEAD_PIECE = 4
+
+
+def _head_start(starting, payload, parts, take):
+    """While the embedded cluster starts (dask's import, its scheduler and workers: about 0.7 s,
+    the time of some 120 cases), the command's thread runs cases from the front of the run, a
+    few at a time, and `take`s their rows; at most a quarter of the run's cases, so that the
+    cluster runs the rest whatever its start costs. Returns the chunks left for the cluster
+    (the first one shortened by the cases taken from it)."""
+    left = sum(len(p) for p in parts) // 4
+    rest = list(parts)
+    while rest and left > 0 and not starting.ready():
+        piece = rest[0][: min(HEAD_PIECE, left)]
+        take(run_chunk(payload, piece))
+        left -= len(piece)
+        rest[0] = rest[0][len(piece) :]
+        if not rest[0]:
+            rest.pop(0)
+    return rest
 
 
 def run(options):
@@ -221,6 +248,8 @@ def _run(options, starting):
                 for part in parts:
                     take(run_chunk(payload, part))
             else:
+                if starting is not None:
+                    parts = _head_start(starting, payload, parts, take)
                 from dask.distributed import as_completed
 
                 client, cluster = starting.result() if starting else connect(o)
