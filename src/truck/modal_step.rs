@@ -843,14 +843,15 @@ fn axpy(acc: &mut [f64], a: &[f64], k: f64) {
 /// η = T x over the slots (the free motions apart): column after column.
 #[multiversion(targets("x86_64+avx"))]
 fn to_modal_slots<const W: usize>(m: &ModalStepper, x: &Vec20, out: &mut Modal) {
-    let (re, im) = (&mut out.re[..W], &mut out.im[..W]);
-    re.fill(0.0);
-    im.fill(0.0);
+    // The sums in registers, stored once.
+    let (mut re, mut im) = ([0.0; W], [0.0; W]);
     for j in 0..NX {
         let xj = x[j];
-        axpy(re, &m.t_re[j][..W], xj);
-        axpy(im, &m.t_im[j][..W], xj);
+        axpy(&mut re, &m.t_re[j][..W], xj);
+        axpy(&mut im, &m.t_im[j][..W], xj);
     }
+    out.re[..W].copy_from_slice(&re);
+    out.im[..W].copy_from_slice(&im);
 }
 
 /// The slots' part of x = Σ wₛ Re(vₛ ηₛ), slot after slot.

@@ -266,19 +266,27 @@ impl Truck {
         }
         let k = mask.index();
         if matches!(self.modal[k], ModalSlot::Untried) {
-            let (ss, bias) = {
-                let (ss, bias) = self.mode_state_space(mask);
-                (ss.clone(), *bias)
-            };
-            self.modal[k] = match ModalStepper::new(&ss, &bias) {
-                Some(m) => ModalSlot::Ready(Box::new(m)),
-                None => ModalSlot::Refused,
-            };
+            self.build_modal(mask);
         }
         match &mut self.modal[k] {
             ModalSlot::Ready(m) => Some(m),
             _ => None,
         }
+    }
+
+    /// The modal form of mode `mask` tried (once per mode and vehicle): out of line, as the
+    /// walk asks for the form at every internal step.
+    #[cold]
+    #[inline(never)]
+    fn build_modal(&mut self, mask: ContactSet) {
+        let (ss, bias) = {
+            let (ss, bias) = self.mode_state_space(mask);
+            (ss.clone(), *bias)
+        };
+        self.modal[mask.index()] = match ModalStepper::new(&ss, &bias) {
+            Some(m) => ModalSlot::Ready(Box::new(m)),
+            None => ModalSlot::Refused,
+        };
     }
 
     /// The tyre rows of the state in modal coordinates `eta` of mode `mask`, written into `v`:
