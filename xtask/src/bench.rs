@@ -381,8 +381,12 @@ fn direct_step(n: usize) -> f64 {
 /// The communication step on the built-in roads, as a user's master takes it: ns per
 /// fmi2SetReal + fmi2DoStep + fmi2GetReal over a 2 s run in which the axle groups cross the
 /// feature (the bump's and the step's positions set so that the front axle group meets it at
-/// 0.5 s), linear tyre. Rows: road × speed; columns: communication step.
+/// 0.5 s), linear tyre. Rows: road × speed; columns: communication step. Steady state: what a
+/// run builds once (the modal form, new discretisations) is timed apart (`first_run`).
 struct RoadBench {
+    /// What the first run on a road pays once within its steps (the modal form, the
+    /// discretisations of its internal step lengths), s.
+    first_run: f64,
     steps: [f64; 3],
     speeds: [f64; 5],
     /// `[road][speed][step]`, seconds per communication step.
@@ -392,6 +396,24 @@ struct RoadBench {
 const ROADS: [(&str, i32); 4] = [("flat", 0), ("bump", 1), ("step", 2), ("ISO 8608 C", 5)];
 
 fn road_steps(fmu: &Fmu) -> Result<RoadBench> {
+    // An instance alive throughout, as in a master that runs case after case (or several
+    // instances at once): the process keeps the vehicles built, and what a run's vehicle builds
+    // when first needed (the modal form of a mode, the discretisation of a new internal step
+    // length, about 1 ms each time) goes to the next run. Without it every 2 s run would pay
+    // those again inside its stepping, as a single long run pays them once.
+    // What a first run pays once: an ISO 8608 road at 22.22 m/s and 10 ms steps run cold (no
+    // instance alive before it) against the same run warm.
+    let iso_run = |fmu: &Fmu| {
+        let v = 22.22;
+        let params = [(vr("Vx"), v)];
+        let ints = [(vr("road_profile"), 5), (vr("iso_class"), 3)];
+        run_road_case(fmu, &params, &ints, false, 200, 1e-2, |_| 0.0)
+    };
+    let cold = iso_run(fmu)?;
+    let _keep = fmu.instantiate("bench-keep")?;
+    iso_run(fmu)?;
+    let warm = (0..5).map(|_| iso_run(fmu)).collect::<Result<Vec<_>>>()?;
+    let first_run = cold - warm.iter().cloned().fold(f64::INFINITY, f64::min);
     let steps: [f64; 3] = [1e-4, 1e-3, 1e-2];
     // 13.89 and 22.22 m/s (50 and 80 km/h) put the 5 mm road nodes between the steps; 5, 20 and
     // 25 m/s put them on the 1 ms and 10 ms grids.
@@ -433,6 +455,7 @@ fn road_steps(fmu: &Fmu) -> Result<RoadBench> {
         return Err(e);
     }
     Ok(RoadBench {
+        first_run,
         steps,
         speeds,
         cost,
@@ -468,6 +491,10 @@ fn print_roads(rb: &RoadBench, c_step: f64) {
         }
     }
     println!("  largest ratio to the flat road: {worst:.2}×; the flat road at 1 ms = {:.2}× the plain-C step", rb.cost[0][2][1] / c_step);
+    println!(
+        "  (steady state: an instance stays alive, so each run starts with what the last built; a first run on a road pays {:.2} ms once for it)",
+        rb.first_run * 1e3
+    );
 }
 
 /// The ISO 8608 road's cost per case (the Monte Carlo builds one per case and instance), for
