@@ -56,7 +56,7 @@ def parse(argv):
     a.add_argument(
         "--scheduler",
         default=DEFAULTS["scheduler"],
-        help="local (an embedded LocalCluster, default), serial (in-process, no Dask) or tcp://HOST:PORT (a running cluster)",
+        help="local (an embedded LocalCluster, default; this process runs a few cases while it starts), serial (in-process, no Dask) or tcp://HOST:PORT (a running cluster)",
     )
     a.add_argument(
         "--workers", type=int, default=DEFAULTS["workers"], help="local cluster: workers, one thread each, in this process (default: cores)"
