@@ -410,7 +410,11 @@ fn road_steps(fmu: &Fmu) -> Result<RoadBench> {
         run_road_case(fmu, &params, &ints, false, 200, 1e-2, |_| 0.0)
     };
     let cold = iso_run(fmu)?;
-    let _keep = fmu.instantiate("bench-keep")?;
+    let keep = fmu.instantiate("bench-keep")?;
+    // Initialized, so that it ends as an instance may (fmi2Terminate after initialization).
+    keep.setup(Some(1.0))?;
+    keep.enter_initialization()?;
+    keep.exit_initialization()?;
     iso_run(fmu)?;
     let warm = (0..5).map(|_| iso_run(fmu)).collect::<Result<Vec<_>>>()?;
     let first_run = cold - warm.iter().cloned().fold(f64::INFINITY, f64::min);
@@ -451,6 +455,7 @@ fn road_steps(fmu: &Fmu) -> Result<RoadBench> {
         }
         cost.push(rows);
     }
+    keep.terminate()?;
     if let Some(e) = err {
         return Err(e);
     }
