@@ -73,6 +73,10 @@ struct NodeMemo {
     v: [std::cell::Cell<Vec4>; 2],
     /// The entry the next miss replaces (the older one).
     next: std::cell::Cell<usize>,
+    /// The last time the road was asked for between nodes, and the heights there: a step ends
+    /// there, the next one starts there and fmi2GetReal's forces read it (NaN: none).
+    t: std::cell::Cell<f64>,
+    at_t: std::cell::Cell<Vec4>,
 }
 
 impl Default for NodeMemo {
@@ -84,6 +88,8 @@ impl Default for NodeMemo {
             ],
             v: Default::default(),
             next: std::cell::Cell::new(0),
+            t: std::cell::Cell::new(f64::NAN),
+            at_t: Default::default(),
         }
     }
 }
@@ -192,6 +198,9 @@ impl RoadInput {
         match self.node_dt() {
             None => self.road_exact(t),
             Some(dt) => {
+                if self.memo.t.get() == t {
+                    return self.memo.at_t.get();
+                }
                 let k = ((t - self.t0) / dt).floor();
                 let (ta, tb) = (self.t0 + k * dt, self.t0 + (k + 1.0) * dt);
                 // At a node (every internal step boundary on a road) one evaluation is enough.
@@ -203,7 +212,10 @@ impl RoadInput {
                 }
                 let s = ((t - ta) / dt).clamp(0.0, 1.0);
                 let (ra, rb) = (self.node(k, dt), self.node(k + 1.0, dt));
-                ra + (rb - ra) * s
+                let r = ra + (rb - ra) * s;
+                self.memo.t.set(t);
+                self.memo.at_t.set(r);
+                r
             }
         }
     }
