@@ -607,10 +607,10 @@ impl Walk {
         if self.modal {
             let m = truck.modal(mask).expect("modal state of a modal mode");
             let (src, dst) = two(&mut self.eta, slots);
-            let finite = match (keep, self.node_dt) {
-                (true, Some(dt)) => m.step_on_nodes_into(src, tau, dt, u0, u1, dst),
-                (true, None) => m.step_into(src, tau, u0, u1, dst),
-                (false, dt) => m.step_once_into(src, tau, dt, u0, u1, dst),
+            let finite = if keep {
+                m.step_into(src, tau, self.node_dt, u0, u1, dst)
+            } else {
+                m.step_once_into(src, tau, self.node_dt, u0, u1, dst)
             };
             if !finite {
                 return Err(non_finite());

@@ -90,8 +90,9 @@ enum At {
     Fraction,
 }
 
-/// Step lengths whose coefficients are kept: a road step uses the node interval, the
-/// communication step and two fractions, so four cover the pattern of a constant-step master.
+/// Step lengths whose coefficients are kept: a road step uses the node interval and the
+/// communication step (and the bisections' ends); its fractions of a node interval are held
+/// apart ([`ModalStepper::fraction`]).
 const KEPT: usize = 4;
 
 /// Below this |λτ| the φ functions are summed as series (their closed forms cancel there:
@@ -442,8 +443,8 @@ impl ModalStepper {
         out
     }
 
-    /// [`ModalStepper::to_modal`] into `out` (whose slots beyond this mode's are left as they
-    /// are: nothing reads them).
+    /// [`ModalStepper::to_modal`] into `out` (its slots from this mode's n to the width of the
+    /// loops get ±0, those beyond are left as they are: nothing reads either).
     pub fn to_modal_into(&self, x: &Vec20, out: &mut Modal) {
         by_width!(self.n, to_modal_slots(self, x, out));
         for (k, g) in self.rigid.iter().enumerate() {
@@ -464,8 +465,9 @@ impl ModalStepper {
         Vec20::from(x)
     }
 
-    /// Entry r of x = V η (one physical coordinate, without forming the whole state).
-    #[inline]
+    /// Entry r of x = V η (one physical coordinate, without forming the whole state): the
+    /// scalar sum [`ModalStepper::view`] must give the bits of.
+    #[cfg(test)]
     pub fn component(&self, eta: &Modal, r: usize) -> f64 {
         let mut acc = 0.0;
         for s in 0..self.n {
@@ -481,8 +483,8 @@ impl ModalStepper {
         acc
     }
 
-    /// Entries [`VIEW_ROWS`] of x = V η, each with the bits of [`ModalStepper::component`]:
-    /// the axle displacements and rates, all that the contact forces and event functions read.
+    /// Entries [`VIEW_ROWS`] of x = V η, each the sum over the slots in slot order (the bits of
+    /// the scalar `component` of the tests): the axle displacements and rates, all that the contact forces and event functions read.
     #[inline]
     pub fn view(&self, eta: &Modal) -> [f64; VIEW] {
         let mut acc = view_slots(self, eta);
@@ -502,41 +504,28 @@ impl ModalStepper {
     /// coefficients for τ are kept for the next steps of the same length.
     pub fn step(&mut self, eta: &Modal, tau: f64, u0: &Vec4, u1: &Vec4) -> Modal {
         let mut out = Modal::ZERO;
-        self.step_into(eta, tau, u0, u1, &mut out);
+        self.step_into(eta, tau, None, u0, u1, &mut out);
         out
     }
 
-    /// [`ModalStepper::step`] into `out`; returns whether `out` is finite.
+    /// [`ModalStepper::step`] into `out`; returns whether `out` is finite. `dt`: on a road,
+    /// its node interval: a length shorter than it (a fraction of a node interval) takes its
+    /// coefficients from the table of dt, every other is kept as without one.
     pub fn step_into(
         &mut self,
         eta: &Modal,
         tau: f64,
+        dt: Option<f64>,
         u0: &Vec4,
         u1: &Vec4,
         out: &mut Modal,
     ) -> bool {
-        let at = self.coefficients(tau, None);
-        self.apply(self.held(at), eta, tau, u0, u1, out)
-    }
-
-    /// [`ModalStepper::step_into`] on a road whose nodes are `dt` apart: a length shorter than
-    /// dt (a fraction of a node interval) takes its coefficients from the table of dt, every
-    /// other as in `step_into`. Kept lengths stay kept either way.
-    pub fn step_on_nodes_into(
-        &mut self,
-        eta: &Modal,
-        tau: f64,
-        dt: f64,
-        u0: &Vec4,
-        u1: &Vec4,
-        out: &mut Modal,
-    ) -> bool {
-        let at = self.coefficients(tau, Some(dt));
+        let at = self.coefficients(tau, dt);
         self.apply(self.held(at), eta, tau, u0, u1, out)
     }
 
     /// [`ModalStepper::step_into`] for a length used once (a bisection's trial), leaving the
-    /// kept coefficients alone; `dt`: the road's node interval, as in `step_on_nodes_into`.
+    /// kept coefficients alone; `dt` as in `step_into`.
     pub fn step_once_into(
         &mut self,
         eta: &Modal,
@@ -1233,7 +1222,7 @@ mod tests {
         d.apply(&x0, &u0, &u1, true, &mut want);
         let eta = m.to_modal(&x0);
         let mut end = Modal::ZERO;
-        m.step_on_nodes_into(&eta, tau, dt, &u0, &u1, &mut end);
+        m.step_into(&eta, tau, Some(dt), &u0, &u1, &mut end);
         let err = relative(&m.to_physical(&end), &want);
         assert!(err < 5e-12, "relative error {err}");
     }
@@ -1382,7 +1371,7 @@ mod tests {
                 assert!(m.tabled(tau, dt));
                 let end = {
                     let mut out = Modal::ZERO;
-                    m.step_on_nodes_into(&eta, tau, dt, &u0, &u1, &mut out);
+                    m.step_into(&eta, tau, Some(dt), &u0, &u1, &mut out);
                     out
                 };
                 let f = m.fractions.as_deref().expect("the table");
@@ -1450,17 +1439,20 @@ mod tests {
             let mut m = ModalStepper::new(&assemble(&p, contact).state_space(), &bias).unwrap();
             let eta = m.to_modal(&x);
             let mut out = Modal::ZERO;
-            assert!(m.step_into(&eta, 1e-3, &u0, &u1, &mut out), "{contact:?}");
+            assert!(
+                m.step_into(&eta, 1e-3, None, &u0, &u1, &mut out),
+                "{contact:?}"
+            );
             for i in (0..NU).filter(|&i| contact[i]) {
                 for bad in [f64::INFINITY, f64::NEG_INFINITY, f64::NAN] {
                     let mut u = u0;
                     u[i] = bad;
                     assert!(
-                        !m.step_into(&eta, 1e-3, &u, &u1, &mut out),
+                        !m.step_into(&eta, 1e-3, None, &u, &u1, &mut out),
                         "{contact:?} u{i} = {bad}"
                     );
                     assert!(
-                        !m.step_into(&eta, 1e-3, &u0, &u, &mut out),
+                        !m.step_into(&eta, 1e-3, None, &u0, &u, &mut out),
                         "{contact:?} u̇{i} = {bad}"
                     );
                 }
@@ -1473,7 +1465,7 @@ mod tests {
                     bad.beta[s - m.n] = f64::INFINITY;
                 }
                 assert!(
-                    !m.step_into(&bad, 1e-3, &u0, &u1, &mut out),
+                    !m.step_into(&bad, 1e-3, None, &u0, &u1, &mut out),
                     "{contact:?} slot {s}"
                 );
             }
