@@ -303,6 +303,55 @@ def monolithic_convoy(beam: Beam, trucks, starts, t_eval, rtol=1e-10, road_dx=RO
         qdd = Q - 2 * beam.zeta * w * qd - w ** 2 * q
         return np.concatenate(out + [qd, qdd])
 
+    if all(P["patterns"] is None for P in parts_of):
+        # All tyres linear: the same equations as `f`, for all trucks at once (block-diagonal
+        # matrices, the axles of every truck side by side), a few numpy calls an evaluation
+        # instead of a dozen a truck. The solver's work per step is what limits this reference.
+        from scipy.linalg import block_diag
+
+        # ẋ of every truck = [A B E] [x; z; ż] + c, the trucks' blocks on the diagonal
+        big = np.hstack([block_diag(*[P["lin"].A for P in parts_of]), block_diag(*[P["lin"].B for P in parts_of]), block_diag(*[P["lin"].E for P in parts_of])])
+        big_c = np.concatenate([P["lin"].c for P in parts_of])
+        axle = np.concatenate([20 * k + np.array(ref.AXLE) for k in range(nt)])
+        tyre_k = np.concatenate([P["lin"].tyre_k for P in parts_of])
+        tyre_c = np.concatenate([P["lin"].tyre_c for P in parts_of])
+        back = np.concatenate([P["x_start"] - P["offsets"] for P in parts_of])
+        scale = 2.0 / (beam.mu * beam.L)
+        jpi_vx = jpi[:, None] * vx
+
+        if all(P["truck"].road_profile == 2 for P in parts_of) and road_dx > 0:
+            # Every truck on the step: `road` and `road_rate`'s ramps, elementwise over the axles.
+            height = np.concatenate([np.full(4, P["truck"].step_height) for P in parts_of])
+            ta = np.concatenate([P["ta"] for P in parts_of])
+            tb = np.concatenate([P["tb"] for P in parts_of])
+
+            def road_all(t, x):
+                return height * np.clip((t - ta) / dt_node, 0.0, 1.0)
+
+            def rate_all(t, x):
+                return np.where((t >= ta) & (t < tb), height / dt_node, 0.0)
+        else:
+            def road_all(t, x):
+                return np.concatenate([road(P, t, x[4 * k:4 * k + 4]) for k, P in enumerate(parts_of)])
+
+            def rate_all(t, x):
+                return np.concatenate([road_rate(P, t, x[4 * k:4 * k + 4]) for k, P in enumerate(parts_of)])
+
+        def f(t, s):  # noqa: F811
+            xs, q, qd = s[:20 * nt], s[20 * nt:20 * nt + m], s[20 * nt + m:]
+            x = back + vx * t
+            xi = x - beam.x0
+            on = (xi >= 0) & (xi <= beam.L)
+            arg = np.outer(jpi, xi)
+            phi = np.sin(arg) * on
+            dphi = (jpi_vx * np.cos(arg)) * on
+            z = road_all(t, x) - q @ phi
+            zd = rate_all(t, x) - (qd @ phi + q @ dphi)
+            forces = tyre_k * (z - xs[axle]) + tyre_c * (zd - xs[axle + 10])
+            out = big @ np.concatenate([xs, z, zd]) + big_c
+            qdd = scale * (phi @ forces) - 2 * beam.zeta * w * qd - w ** 2 * q
+            return np.concatenate([out, qd, qdd])
+
     t_eval = np.asarray(t_eval)
     marks = []
     for P in parts_of:

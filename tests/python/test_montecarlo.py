@@ -247,12 +247,14 @@ def test_an_interrupted_run_resumes(fmu_path, our_bridge_fmu, serial, tmp_path):
     assert r.returncode == 2 and "other tyre" in r.stderr, r.stderr
 
 
-def test_unreachable_scheduler_is_a_clear_error_within_30_s(fmu_path, our_bridge_fmu, tmp_path):
+def test_unreachable_scheduler_is_a_clear_error_within_its_timeout(fmu_path, our_bridge_fmu, tmp_path):
+    # 2 s instead of the default 20 (`--connect-timeout`): the same path, without the wait.
     t0 = time.monotonic()
-    r = subprocess.run(cli(fmu_path, our_bridge_fmu, tmp_path / "mc", "--scheduler", f"tcp://127.0.0.1:{free_port()}"),
+    r = subprocess.run(cli(fmu_path, our_bridge_fmu, tmp_path / "mc", "--scheduler", f"tcp://127.0.0.1:{free_port()}", "--connect-timeout", "2"),
                        capture_output=True, text=True, timeout=60)
-    assert time.monotonic() - t0 < 30
-    assert r.returncode == 2 and "cannot reach the Dask scheduler" in r.stderr, r.stderr
+    # the 2 s, the command's start (about 1 s) and a margin for a loaded host
+    assert time.monotonic() - t0 < 15
+    assert r.returncode == 2 and "cannot reach the Dask scheduler" in r.stderr and "within 2 s" in r.stderr, r.stderr
 
 
 @pytest.mark.parametrize("option, value, words", [
@@ -263,6 +265,8 @@ def test_unreachable_scheduler_is_a_clear_error_within_30_s(fmu_path, our_bridge
     ("--realisations", "0", "at least 1"),
     ("--spans", "nan", "out of range"),
     ("--scheduler", "udp://x", "tcp://HOST:PORT"),
+    ("--connect-timeout", "0", "--connect-timeout"),
+    ("--connect-timeout", "nan", "--connect-timeout"),
 ])
 def test_bad_options_fail_before_any_simulation(fmu_path, our_bridge_fmu, tmp_path, option, value, words):
     out = tmp_path / "mc"

@@ -23,6 +23,7 @@ DEFAULTS = dict(
     tyre="linear",
     workers=os.cpu_count() or 1,
     scheduler="local",
+    connect_timeout=20.0,
     out="montecarlo-output",
 )
 AXLES = range(1, 5)
@@ -57,6 +58,13 @@ def parse(argv):
         "--scheduler",
         default=DEFAULTS["scheduler"],
         help="local (an embedded LocalCluster, default; this process runs a few cases while it starts), serial (in-process, no Dask) or tcp://HOST:PORT (a running cluster)",
+    )
+    a.add_argument(
+        "--connect-timeout",
+        type=float,
+        default=DEFAULTS["connect_timeout"],
+        metavar="S",
+        help="a cluster by address: how long to try to reach its scheduler before giving up, s (default 20)",
     )
     a.add_argument(
         "--workers", type=int, default=DEFAULTS["workers"], help="local cluster: workers, one thread each, in this process (default: cores)"
@@ -124,6 +132,8 @@ def validate(o):
         raise Refused(f"--duration {o.duration}: must be > 0 s")
     if o.workers < 1:
         raise Refused(f"--workers {o.workers}: at least 1")
+    if not (math.isfinite(o.connect_timeout) and o.connect_timeout > 0):
+        raise Refused(f"--connect-timeout {o.connect_timeout}: must be > 0 s")
     if o.scheduler not in ("local", "serial") and not o.scheduler.startswith(("tcp://", "tls://")):
         raise Refused(f"--scheduler {o.scheduler!r}: local, serial or tcp://HOST:PORT")
     if o.scheduler != "serial":
@@ -228,6 +238,7 @@ class Plan:
     tyre: str
     workers: int
     scheduler: str
+    connect_timeout: float
     out: str
     no_plots: bool
     quiet: bool
