@@ -40,9 +40,16 @@ def run_fmu(s, h, t_end, names=F):
     return np.arange(n + 1) * h, np.array(out)
 
 
-def reference_run(p, road_x, vx, t_end, liftoff, t_eval, damping=False):
+def reference_run(p, road_x, vx, t_end, liftoff, t_eval, damping=False, breaks=None):
     """The report's equations with the road under each axle as an exact function of time; with
-    lift-off, contact loss and landing are located as solve_ivp events and the mode switched."""
+    lift-off, contact loss and landing are located as solve_ivp events and the mode switched.
+    `breaks`: the road coordinates where the road's slope jumps (the ends of a bump), if they are
+    all known: the solve then stops wherever an axle reaches one and is free to take long steps
+    between them; else its steps are at most 0.2 ms, so that it cannot step over a kink."""
+    if breaks is None:
+        stops, max_step = [], 2e-4
+    else:
+        stops, max_step = sorted({float(b + o) / vx for b in breaks for o in OFFSETS}), np.inf
     lins = {}
 
     def lin(mask):
@@ -78,7 +85,8 @@ def reference_run(p, road_x, vx, t_end, liftoff, t_eval, damping=False):
                     ev.direction = 1
                 ev.terminal = True
                 events.append(ev)
-        sol = solve_ivp(f, (t, t_end), x, method="DOP853", rtol=1e-10, atol=1e-12, max_step=2e-4,
+        t_next = min([b for b in stops if b > t + 1e-12] + [t_end])
+        sol = solve_ivp(f, (t, t_next), x, method="DOP853", rtol=1e-10, atol=1e-12, max_step=max_step,
                         dense_output=True, events=events or None)
         t_stop = sol.t[-1]
         sel = t_eval[(t_eval >= t) & (t_eval <= t_stop)]
@@ -110,7 +118,7 @@ def test_builtin_bump_is_independent_of_the_communication_step(slave, h):
     s = setup(slave, 1, Vx=vx, bump_x=start)
     t, f = run_fmu(s, h, t_end)
     p = ref.params(Vx=vx)
-    tr, fr = reference_run(p, road_x, vx, t_end, False, t)
+    tr, fr = reference_run(p, road_x, vx, t_end, False, t, breaks=(start, start + 0.5))
     static = ref.Linear(p).forces(ref.Linear(p).at_rest(), np.zeros(4))
     err = np.max(np.abs(f - fr), axis=0) / static
     assert np.all(err < 5e-3), f"h = {h}: largest difference {err} of the static load"
@@ -129,7 +137,7 @@ def test_tyre_damping_acts_on_the_rate_of_the_builtin_road(slave):
     s = setup(slave, 1, **over)
     t, f = run_fmu(s, h, t_end)
     p = ref.params(**{k: v for k, v in over.items() if k != "bump_x"})
-    tr, fr = reference_run(p, road_x, vx, t_end, False, t, damping=True)
+    tr, fr = reference_run(p, road_x, vx, t_end, False, t, damping=True, breaks=(start, start + 0.5))
     static = ref.Linear(p).forces(ref.Linear(p).at_rest(), np.zeros(4))
     err = np.max(np.abs(f - fr), axis=0) / static
     # The FMU follows the road linearly between nodes 5 mm apart, so its road rate is a chord
@@ -158,13 +166,13 @@ def test_other_builtin_roads_match_the_reference(slave, kind, params):
     s = setup(slave, kind, Vx=vx, **params)
     t, f = run_fmu(s, h, t_end)
     if kind == 2:
-        road_x = lambda x: ref.step(x, params["step_x"])
+        road_x, breaks = (lambda x: ref.step(x, params["step_x"])), (params["step_x"],)
     elif kind == 3:
-        road_x = lambda x: np.where((x >= 10.0101) & (x < 10.3101), 0.03, 0.0)
+        road_x, breaks = (lambda x: np.where((x >= 10.0101) & (x < 10.3101), 0.03, 0.0)), (10.0101, 10.3101)
     else:
-        road_x = lambda x: 0.01 * np.sin(2 * np.pi * x / 10.0)
+        road_x, breaks = (lambda x: 0.01 * np.sin(2 * np.pi * x / 10.0)), ()
     p = ref.params(Vx=vx)
-    tr, fr = reference_run(p, road_x, vx, t_end, False, t)
+    tr, fr = reference_run(p, road_x, vx, t_end, False, t, breaks=breaks)
     static = ref.Linear(p).forces(ref.Linear(p).at_rest(), np.zeros(4))
     err = np.max(np.abs(f - fr), axis=0) / static
     # Jumps (step, plank) are ramped over one 5 mm road node in the FMU: allow 1 %.
@@ -194,7 +202,7 @@ def test_liftoff_against_event_located_reference(slave):
     assert not contact.all(), "some axle group must leave the road"
     assert np.all(f[~contact] == 0.0)
     p = ref.params(Vx=vx, load_fraction=0.0)
-    tr, fr = reference_run(p, road_x, vx, t_end, True, t)
+    tr, fr = reference_run(p, road_x, vx, t_end, True, t, breaks=(start, start + 0.5))
     static = ref.Linear(p).forces(ref.Linear(p).at_rest(), np.zeros(4))
     err = np.max(np.abs(f - fr), axis=0) / static
     assert np.all(err < 2e-2), f"largest difference {err} of the static load"

@@ -57,7 +57,7 @@ def test_amplification_matches_an_independent_solution(sweep, load, fraction, v)
     p = ref.params(Vx=v, load_fraction=fraction)
     start = v * 0.5 - p["s1"]
     t = np.arange(8001) * 1e-3
-    _, f = reference_run(p, lambda x: ref.bump(x, start), v, 8.0, False, t)
+    _, f = reference_run(p, lambda x: ref.bump(x, start), v, 8.0, False, t, breaks=(start, start + 0.5))
     lin = ref.Linear(p)
     static = lin.forces(lin.at_rest(), np.zeros(4))
     for i, axle in enumerate(AXLES):
