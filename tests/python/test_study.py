@@ -208,13 +208,13 @@ def test_profile_file_road_from_the_resources(study, fmu_path, tmp_path):
     data = np.loadtxt(ROOT / "fmu-build" / "resources" / "expansion_joint.csv", delimiter=",", comments="#")
     p = ref.params(Vx=20.0, load_fraction=1.0)
     t = np.arange(8001) * 1e-3
-    _, f = reference_run(p, lambda x: np.interp(x, data[:, 0], data[:, 1]), 20.0, 8.0, False, t)
+    _, f = reference_run(p, lambda x: np.interp(x, data[:, 0], data[:, 1]), 20.0, 8.0, False, t, breaks=data[:, 0])
     lin = ref.Linear(p)
     static = lin.forces(lin.at_rest(), np.zeros(4))
     for i, axle in enumerate(AXLES):
         row = next(r for r in rows if r["axle_group"] == axle)
-        # the peak at the 1 ms points against the reference's at the same points; the
-        # reference's kinks at the profile's nodes are resolved to its 0.2 ms max_step
+        # the peak at the 1 ms points against the reference's at the same points (which stops
+        # at the profile's nodes, the kinks)
         assert float(row["amplification"]) == pytest.approx(f[:, i].max() / static[i], rel=1e-3), axle
         assert float(row["amplification"]) > 1.05
     r = study(fmu_path, tmp_path / "x", "--roads", "file")
