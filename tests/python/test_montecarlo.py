@@ -170,6 +170,46 @@ def test_real_cluster_with_a_worker_killed_equals_serial(fmu_path, our_bridge_fm
     assert (out / "cases.csv").read_text() == (serial / "cases.csv").read_text()
 
 
+def test_chunks_cancelled_with_a_lost_payload_run_again_on_a_fresh_one(fmu_path, tmp_path):
+    """A scattered value has no task to recompute it from: when the scheduler loses the payload
+    with a dying worker, the chunks still waiting for it are cancelled (dask/distributed#3149).
+    Here the loss is made on purpose, the payload's key cancelled after the first chunk arrives:
+    the rest are run again on the payload scattered afresh, and the rows are serial's."""
+    from dask.distributed import Client, LocalCluster
+
+    from timbertruck.montecarlo import engine
+
+    roads = ["--classes", "A", "--speeds", "20", "--loads", "0,1", "--realisations", "40", "--spans", "0", "--duration", "5"]
+    o = mc.parse(["--fmu", fmu_path, "--out", str(tmp_path / "mc"), "--quiet", "--no-plots", *roads])
+    approach = mc.approach_times(o.fmu, o.load_list)
+    plan = mc.Plan.of(o, next(iter(approach.values()))[1])
+    cases = mc.make_cases(plan, {k: a for k, (a, _) in approach.items()}, engine.vbi.axle_offsets(o.fmu)[3])
+    payload = engine._payload(plan)
+    parts = mc.chunks(cases, target=0.01)  # small chunks: many left waiting at the loss
+    assert len(parts) >= 8, len(parts)
+    expect = {r["case_id"]: r for part in parts for r in mc.run_chunk(payload, part)}
+    with LocalCluster(n_workers=1, threads_per_worker=1, processes=False, dashboard_address=None) as cluster, Client(cluster) as client:
+        scatters = []
+        scatter = client.scatter
+
+        def counted(*a, **k):
+            f = scatter(*a, **k)  # a dict scatters as a dict of futures, one a value
+            scatters.append(f)
+            return f
+
+        client.scatter = counted
+        got = {}
+
+        def take(rows):
+            if not got:
+                client.cancel([scatters[0]["truck"]], force=True)
+            got.update((r["case_id"], r) for r in rows)
+
+        engine.run_on(client, payload, parts, take)
+    assert len(scatters) == 2, scatters
+    assert got == expect
+
+
 def test_the_embedded_local_cluster_equals_serial(fmu_path, our_bridge_fmu, serial, tmp_path):
     """The default engine: a LocalCluster of two worker threads in the command's process, each
     with its own instance of the truck FMU (the road-only cases) and its own calls of the native

@@ -174,6 +174,51 @@ def _head_start(starting, payload, parts, take):
     return rest
 
 
+# How many times a run scatters its payload again after losing it (see `run_on`).
+RESCATTERS = 5
+
+
+def run_on(client, payload, parts, take):
+    """Runs the chunks `parts` on the cluster of `client` and `take`s their rows as they arrive.
+
+    The payload (the FMUs' bytes) is scattered to every worker once. A chunk whose worker dies
+    is run again elsewhere (`retries`), but a scattered value has no task to recompute it from:
+    when the scheduler loses it with a worker, every chunk still waiting for it is cancelled
+    (dask/distributed#3149, "scatter resiliency to node death"). Such chunks are submitted
+    again on the payload scattered afresh, at most `RESCATTERS` times a run."""
+    from concurrent.futures import CancelledError
+
+    from dask.distributed import as_completed
+
+    def scatter():
+        # a fresh key each time: the lost one may linger in the scheduler's state
+        return client.scatter(payload, broadcast=True, hash=False)
+
+    data, lost = scatter(), 0
+    waiting = {}
+
+    def submit(part):
+        fut = client.submit(run_chunk, data, part, pure=False, retries=3)
+        waiting[fut] = (part, data)
+        return fut
+
+    done = as_completed([submit(part) for part in parts])
+    for fut in done:
+        part, on = waiting.pop(fut)
+        try:
+            rows = fut.result()
+        except CancelledError:
+            if on is data:
+                # the first chunk to meet the loss scatters again; the others follow it
+                lost += 1
+                if lost > RESCATTERS:
+                    raise
+                data = scatter()
+            done.add(submit(part))
+            continue
+        take(rows)
+
+
 def run(options):
     """Runs the plan of `options` (as `parse` returns them); returns the rows of cases.csv."""
     if not getattr(options, "no_plots", False):
@@ -251,8 +296,6 @@ def _run(options, starting):
             else:
                 if starting is not None:
                     parts = _head_start(starting, payload, parts, take)
-                from dask.distributed import as_completed
-
                 client, cluster = starting.result() if starting else connect(o)
                 try:
                     if cluster is None:
@@ -260,10 +303,7 @@ def _run(options, starting):
                         # zip. The embedded cluster's workers are this process.
                         with tempfile.TemporaryDirectory() as ztmp:
                             client.upload_file(_package_zip(pathlib.Path(ztmp)))
-                    data = client.scatter(payload, broadcast=True)
-                    futures = [client.submit(run_chunk, data, part, pure=False, retries=3) for part in parts]
-                    for fut in as_completed(futures):
-                        take(fut.result())
+                    run_on(client, payload, parts, take)
                 finally:
                     client.close()
                     if cluster is not None:
