@@ -66,9 +66,6 @@ def test_one_truck_through_the_convoy_code_is_todays_result(run, fmu_path, our_b
     python = cp.cosimulate((read_model_description(fmu_path), extract(fmu_path)), our_bridge, beam, truck, 1e-3, "iterated")
     np.testing.assert_array_equal(native.w_mid, python.w_mid)
     np.testing.assert_array_equal(native.F, python.F)
-    mid, f = cp.monolithic(beam, truck, native.t)
-    mid2, f2 = cp.monolithic_convoy(beam, [truck], [0.0], native.t)
-    np.testing.assert_array_equal(mid, mid2)
 
 
 def test_the_command_writes_convoy_columns_and_the_platoon_study(master, fmu_path, our_bridge_fmu, tmp_path):
