@@ -319,9 +319,22 @@ fn sha256_sums(files: &[PathBuf]) -> Result<String> {
 
 /// Builds the whole release into `target/dist/` and returns the files written.
 pub fn build() -> Result<Vec<PathBuf>> {
-    fmu::build(false)?;
-    let linux = crate::portable::cli()?;
-    let windows = windows_command()?;
+    // The FMUs' libraries (target/lib) and the two commands (target/cli) build side by side:
+    // each release build ends in a long single-threaded link that leaves the other core free.
+    // zig is installed first, so that the two builds do not both install it.
+    if crate::portable::applies() {
+        crate::portable::zigbuild()?;
+    }
+    let commands = std::thread::spawn(|| -> Result<(PathBuf, PathBuf)> {
+        Ok((crate::portable::cli()?, windows_command()?))
+    });
+    let fmus = fmu::build(false);
+    let commands = commands
+        .join()
+        .map_err(|_| "the commands' build panicked".to_string())?;
+    // The FMUs' error first: it names a missing Windows toolchain.
+    fmus?;
+    let (linux, windows) = commands?;
     let dir = dist_dir();
     if dir.exists() {
         fs::remove_dir_all(&dir).map_err(|e| format!("cannot remove {}: {e}", dir.display()))?;
