@@ -17,7 +17,7 @@ import zipfile
 
 from .. import vbi
 from .cases import approach_times, chunks, make_cases
-from .plan import DEFAULTS, Plan, Refused
+from .plan import Plan, Refused
 from .report import plot, write_report
 from .statistics import statistics, write_statistics
 from .worker import columns, run_chunk
@@ -103,7 +103,7 @@ def connect(o):
         # 0.65). A cluster by address has its own worker processes.
         cluster = LocalCluster(n_workers=o.workers, threads_per_worker=1, processes=False, dashboard_address=None, silence_logs=40)
         return Client(cluster), cluster
-    timeout = getattr(o, "connect_timeout", DEFAULTS["connect_timeout"])
+    timeout = o.connect_timeout
     try:
         return Client(o.scheduler, timeout=f"{timeout}s"), None
     except (OSError, TimeoutError) as e:
