@@ -14,7 +14,6 @@ import sys
 import time
 from ctypes import byref, c_char_p, c_double, c_int, c_size_t, c_void_p, create_string_buffer
 
-from fmpy import read_model_description
 
 import helpers
 
@@ -177,7 +176,7 @@ def run_seeds(run, first, seconds, listed):
 def main():
     lib_path, md_dir, first, seconds = sys.argv[1], sys.argv[2], int(sys.argv[3]), float(sys.argv[4])
     lib = helpers.Lib(lib_path)
-    md = read_model_description(md_dir)
+    md = helpers.read_description(md_dir)
     run_seeds(lambda seed: run_sequence(lib, md, seed), first, seconds, [int(s) for s in sys.argv[5:]])
 
 

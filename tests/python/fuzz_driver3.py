@@ -15,7 +15,6 @@ import random
 import sys
 from ctypes import byref, c_bool, c_char_p, c_double, c_int32, c_size_t, c_void_p, create_string_buffer
 
-from fmpy import read_model_description
 
 import helpers
 from fuzz_driver import run_seeds
@@ -168,7 +167,7 @@ def run_sequence(lib, mds, seed, ops=300):
 def main():
     lib_path, md_dir, first, seconds = sys.argv[1], sys.argv[2], int(sys.argv[3]), float(sys.argv[4])
     lib = helpers.Lib3(lib_path)
-    mds = {m: read_model_description(os.path.join(md_dir, f"{m}.xml")) for m in ("TimberTruck", "Bridge")}
+    mds = {m: helpers.read_description(os.path.join(md_dir, f"{m}.xml")) for m in ("TimberTruck", "Bridge")}
     run_seeds(lambda seed: run_sequence(lib, mds, seed), first, seconds, [int(s) for s in sys.argv[5:]])
 
 

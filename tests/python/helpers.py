@@ -80,6 +80,38 @@ SIGNATURES = {
 COMPONENT_FUNCTIONS = [n for n, (args, res) in SIGNATURES.items() if args and args[0] is P and res is c_int]
 
 
+def read_description(path):
+    """The parts of a model description (a modelDescription.xml, or the folder of an extracted
+    FMU) that the fuzz drivers use, read with the standard library: fmpy's reader imports lxml
+    and numpy, 5.6 s of every run under valgrind. Attribute names as fmpy's (the test of the
+    memcheck runs compares the two): modelVariables (name, valueReference, in document order),
+    guid and instantiationToken (each standard's one identifier), numberOfContinuousStates,
+    numberOfEventIndicators."""
+    import os
+    import types
+    import xml.etree.ElementTree as ET
+    if os.path.isdir(path):
+        path = os.path.join(path, "modelDescription.xml")
+    root = ET.parse(path).getroot()
+    fmi2 = root.get("fmiVersion", "").startswith("2.")
+    structure = root.find("ModelStructure")
+    if fmi2:
+        variables = root.find("ModelVariables").findall("ScalarVariable")
+        states = len(structure.findall("Derivatives/Unknown"))
+        indicators = int(root.get("numberOfEventIndicators", "0"))
+    else:
+        variables = list(root.find("ModelVariables"))
+        states = len(structure.findall("ContinuousStateDerivative"))
+        indicators = len(structure.findall("EventIndicator"))
+    return types.SimpleNamespace(
+        modelVariables=[types.SimpleNamespace(name=v.get("name"), valueReference=int(v.get("valueReference")))
+                        for v in variables],
+        # fmpy gives each standard's identifier under both names.
+        guid=root.get("guid") or root.get("instantiationToken"),
+        instantiationToken=root.get("instantiationToken") or root.get("guid"),
+        numberOfContinuousStates=states, numberOfEventIndicators=indicators)
+
+
 class Lib:
     def __init__(self, path):
         self.dll = ctypes.CDLL(path)

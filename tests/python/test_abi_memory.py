@@ -11,6 +11,8 @@ import subprocess
 
 import pytest
 
+import helpers
+
 HERE = pathlib.Path(__file__).resolve().parent
 
 
@@ -109,6 +111,29 @@ def fmu_records(report, library):
     kinds = ("Invalid ", "Conditional jump", "uninitialised", "Mismatched free", "definitely lost", "indirectly lost",
              "possibly lost", "Syscall param", "Source and destination overlap")
     return [b for b in blocks if any(k in b[0] for k in kinds) and any(library in line for line in b)]
+
+
+def test_the_fuzz_drivers_read_the_descriptions_as_fmpy_does(fmu_path, tmp_path):
+    """The memcheck runs' drivers read the model descriptions with helpers.read_description
+    (no fmpy under valgrind): the same variables, value references, GUID or token and counts
+    as fmpy's reader, for both FMUs in both standards."""
+    import zipfile
+    from fmpy import read_model_description
+    folder = os.path.dirname(fmu_path)
+    archives = [os.path.join(folder, f"{m}.fmu") for m in ("TimberTruck", "Bridge")]
+    archives += [os.path.join(folder, "fmi3", f"{m}.fmu") for m in ("TimberTruck", "Bridge")]
+    for a in archives:
+        with zipfile.ZipFile(a) as z:
+            xml = z.read("modelDescription.xml")
+        path = tmp_path / (os.path.basename(os.path.dirname(a)) + "-" + os.path.basename(a) + ".xml")
+        path.write_bytes(xml)
+        ours = helpers.read_description(str(path))
+        theirs = read_model_description(str(path))
+        assert [(v.name, v.valueReference) for v in ours.modelVariables] == \
+            [(v.name, v.valueReference) for v in theirs.modelVariables], a
+        assert len(ours.modelVariables) > 50, a
+        for k in ("guid", "instantiationToken", "numberOfContinuousStates", "numberOfEventIndicators"):
+            assert getattr(ours, k) == getattr(theirs, k, None), (a, k)
 
 
 @pytest.mark.parametrize("standard", ["fmi2", "fmi3"])
