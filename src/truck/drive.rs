@@ -353,6 +353,31 @@ impl RoadInput {
         on_nodes
     }
 
+    /// Whether the road varies under the vehicle and [t, t + h] holds no road node (beyond
+    /// rounding of its ends, as [`RoadInput::boundaries`] skips them): then the input is one
+    /// ramp over the step.
+    fn no_node_within(&self, t: f64, h: f64) -> bool {
+        let Some(dt) = self.node_dt() else {
+            return false;
+        };
+        // Longer than a node interval (beyond the rounding of node times): a node inside.
+        if h > dt * (1.0 + 1e-9) {
+            return false;
+        }
+        let end = t + h;
+        let mut k = ((t - self.t0) / dt).floor() + 1.0;
+        loop {
+            let tk = self.t0 + k * dt;
+            if tk >= end - 1e-12 * dt {
+                return true;
+            }
+            if tk > t + 1e-12 * dt {
+                return false;
+            }
+            k += 1.0;
+        }
+    }
+
     /// The road heights under the four axle groups if each is level over [t, t + h] and one
     /// node interval either side: then the step is that of a flat road raised by them.
     pub fn level_over(&self, t: f64, h: f64) -> Option<Vec4> {
@@ -674,7 +699,88 @@ impl Drive<'_> {
                 return Ok(Some(fb));
             }
         }
+        if m.contact == ContactSet::ALL
+            && self.road.no_node_within(t, h)
+            && !tests_without_short_path()
+        {
+            // Left to the walk if a unilateral tyre leaves the road within the step.
+            if self.within_interval(m, t, h, inputs, stats)? {
+                return Ok(None);
+            }
+        }
         self.walk(m, t, h, inputs, scratch, stats).map(|()| None)
+    }
+
+    /// A step with every tyre down and no road node inside it (one road node interval, as a
+    /// coupled Monte Carlo case steps, or a part of one): the walk's internal steps, the step's
+    /// equal parts of at most [`EVENT_DT`], without the walk's bookkeeping. The same operations
+    /// on the same numbers in the same order as [`Drive::walk`] takes for such a step (the same
+    /// bits; a test holds the two together): exact steps under the road's ramp between the
+    /// parts' ends, with the kept discretisation of the part. Returns false, the motion and
+    /// statistics untouched, if a unilateral tyre would leave the road within it: the walk then
+    /// locates the event.
+    fn within_interval(
+        &mut self,
+        m: &mut Motion,
+        t: f64,
+        h: f64,
+        inputs: &StepInputs,
+        stats: &mut ForceStats,
+    ) -> Result<bool, ModelError> {
+        let StepInputs { z, zdot } = inputs;
+        let all = ContactSet::ALL;
+        let end = t + h;
+        // As `RoadInput::boundaries` divides a step without nodes.
+        let n = if h > EVENT_DT {
+            (h / EVENT_DT).ceil()
+        } else {
+            1.0
+        };
+        let parts = n as usize;
+        let part = h / parts as f64;
+        let unilateral = self.law == ContactLaw::Unilateral;
+        let k = {
+            let p = self.truck.params();
+            [p.Cwf, p.Cwr, p.Cwtf, p.Cwtr]
+        };
+        // What a refused step gives back: the statistics of the parts before the lift-off.
+        let before = (unilateral && parts > 1).then(|| stats.clone());
+        let (mut x, mut next) = (m.x, Vec20::zeros());
+        let mut a = t;
+        // The walk's input at its first boundary, `zdot·(a − t)` with a = t included (its ±0
+        // keeps the sign of a zero height as the walk's does).
+        let mut ua = self.road.road(a) + z + zdot * (a - t);
+        for j in 1..=parts {
+            let b = if j == parts {
+                end
+            } else {
+                t + h * j as f64 / n
+            };
+            let u_next = self.road.road(b) + z + zdot * (b - t);
+            let dt = b - a;
+            let u1 = (u_next - ua) / dt;
+            self.truck
+                .step_in_mode_from(&x, &mut next, all, &ua, &u1, part)?;
+            let ub = ua + u1 * dt;
+            if unilateral && !triggered(self.truck, &next, &ub, &u1, all, &k).is_empty() {
+                if let Some(s) = before {
+                    *stats = s;
+                }
+                return Ok(false);
+            }
+            stats.segment(
+                a,
+                forces(self.truck, &x, &ua, &u1, all),
+                b,
+                forces(self.truck, &next, &ub, &u1, all),
+                flying(all),
+            );
+            std::mem::swap(&mut x, &mut next);
+            a = b;
+            ua = u_next;
+        }
+        m.x = x;
+        Ok(true)
     }
 
     /// The time of the first contact change after t on the exact solution from `m` under the
@@ -909,6 +1015,23 @@ impl Drive<'_> {
         *x = walk.physical(truck, *mask, cur);
         Ok(())
     }
+}
+
+#[cfg(test)]
+thread_local! {
+    /// The tests' switch for the reference: steps as before the short path (`within_interval`).
+    static WITHOUT_SHORT_PATH: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+#[cfg(test)]
+fn tests_without_short_path() -> bool {
+    WITHOUT_SHORT_PATH.with(|c| c.get())
+}
+
+#[cfg(not(test))]
+#[inline(always)]
+fn tests_without_short_path() -> bool {
+    false
 }
 
 /// Model Exchange: how far ahead [`Drive::next_contact_change`] looks, s. The prediction holds
@@ -1227,6 +1350,105 @@ mod tests {
         assert!(
             lifted_in_a_fraction > 10,
             "the cases must include lift-offs and landings inside fractions"
+        );
+    }
+
+    /// The short path of a step with no road node inside ([`Drive::step`]'s `within_interval`)
+    /// against the step without it (the walk), on two vehicles side by side: whole node
+    /// intervals (of one internal step, or of two at 1.44 ms), parts of one and steps across
+    /// nodes in a random order, with ramped inputs z, on every road with nodes, linear and
+    /// unilateral tyre: the same bits of the state and of the force statistics after every
+    /// step, and the same contact events.
+    #[test]
+    fn a_step_within_a_node_interval_is_the_walks_step() {
+        let mut rng = Rng(0x2545_f491_4f6c_dd1d);
+        let (mut short, mut lifted) = (0, 0);
+        for (name, profile, node_dx) in profiles() {
+            if name == "flat" {
+                continue;
+            }
+            // 25 m/s: 20 mm nodes 0.8 ms apart; 13.89 m/s: 1.44 ms, each interval two parts.
+            for (load, vx) in [(1.0, 25.0), (0.0, 13.89)] {
+                for law in [ContactLaw::Linear, ContactLaw::Unilateral] {
+                    let p = Params {
+                        load_fraction: load,
+                        Vx: vx,
+                        ..Params::default()
+                    };
+                    let drive = drive_on(profile.clone(), 0.0, vx, &p, node_dx);
+                    let dt = node_dx / vx;
+                    let (mut ta, mut tb) = (
+                        Truck::new(p.clone()).unwrap(),
+                        Truck::new(p.clone()).unwrap(),
+                    );
+                    let x = ta.at_rest(&drive.road(0.0)).unwrap();
+                    let mut ma = Motion {
+                        x,
+                        contact: ContactSet::ALL,
+                    };
+                    let mut mb = ma;
+                    let (mut sa, mut sb) = (Scratch::default(), Scratch::default());
+                    let mut fa = ForceStats::new(0.0, ta.static_forces());
+                    let mut fb = fa.clone();
+                    let mut t = 0.0;
+                    for n in 0..300 {
+                        let r = rng.next();
+                        // From a node a whole interval; else to the next node, part of the way
+                        // to it, or across it.
+                        let k = (t / dt + 1e-9).floor();
+                        let on_node = t - k * dt <= 1e-9 * dt;
+                        let next = (k + 1.0) * dt;
+                        let h = if on_node && r < 0.3 {
+                            dt
+                        } else if r < 0.55 {
+                            next - t
+                        } else if r < 0.85 {
+                            (next - t) * (0.05 + 0.9 * rng.next())
+                        } else {
+                            dt * (0.1 + 1.5 * rng.next())
+                        };
+                        let inputs = StepInputs {
+                            z: Vec4::repeat(1e-3 * (n % 7) as f64),
+                            zdot: Vec4::repeat(if n % 3 == 0 { 0.0 } else { 0.02 }),
+                        };
+                        if ma.contact == ContactSet::ALL && drive.no_node_within(t, h) {
+                            short += 1;
+                        }
+                        Drive {
+                            truck: &mut ta,
+                            road: &drive,
+                            law,
+                        }
+                        .step(&mut ma, t, h, &inputs, &mut sa, &mut fa)
+                        .unwrap();
+                        WITHOUT_SHORT_PATH.with(|c| c.set(true));
+                        let before = Drive {
+                            truck: &mut tb,
+                            road: &drive,
+                            law,
+                        }
+                        .step(&mut mb, t, h, &inputs, &mut sb, &mut fb);
+                        WITHOUT_SHORT_PATH.with(|c| c.set(false));
+                        before.unwrap();
+                        let bits = |x: &Vec20| x.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+                        assert_eq!(bits(&ma.x), bits(&mb.x), "{name}, load {load}, {vx} m/s, {law:?}: state after step {n} at t = {t}");
+                        assert_eq!(ma.contact, mb.contact);
+                        assert_eq!(
+                            format!("{fa:?}"),
+                            format!("{fb:?}"),
+                            "{name}, {law:?}: statistics after step {n}"
+                        );
+                        assert_eq!(sa.events, sb.events);
+                        lifted += sa.events.len();
+                        t += h;
+                    }
+                }
+            }
+        }
+        eprintln!("{short} steps on the short path, {lifted} contact events");
+        assert!(
+            short > 2000 && lifted > 0,
+            "{short} short steps, {lifted} events"
         );
     }
 

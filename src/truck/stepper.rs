@@ -90,6 +90,12 @@ pub struct StepCache {
     /// bits do not depend on which case ran before it.
     adopted: Vec<bool>,
     next: usize,
+    /// The entry the last look-up found for its step size exactly, or the last one made: the
+    /// one `get_slow` returns for that size (its first match) as long as no entry is replaced
+    /// or removed, each of which sets this anew. A step of two sizes (a road node interval
+    /// split in two parts, besides a first entry of another size) then finds its own without
+    /// the scan.
+    last: usize,
 }
 
 /// Step sizes that agree to this relative tolerance share one discretisation: a master's
@@ -103,6 +109,7 @@ impl StepCache {
         self.entries.clear();
         self.adopted.clear();
         self.next = 0;
+        self.last = 0;
     }
 
     /// Takes the discretisations of `other` (a cache of the same system) for step sizes this
@@ -127,6 +134,7 @@ impl StepCache {
         self.entries.retain(|_| adopted.next() == Some(&false));
         self.adopted.retain(|a| !a);
         self.next = 0;
+        self.last = 0;
     }
 
     #[inline]
@@ -134,6 +142,9 @@ impl StepCache {
         // Fast path: a constant step size.
         if self.entries.first().is_some_and(|d| d.h == h) {
             return &self.entries[0];
+        }
+        if self.entries.get(self.last).is_some_and(|d| d.h == h) {
+            return &self.entries[self.last];
         }
         self.get_slow(ss, bias, h)
     }
@@ -147,6 +158,9 @@ impl StepCache {
                 (d.h - h).abs() <= SAME_H * h
             }
         }) {
+            if self.entries[i].h == h {
+                self.last = i;
+            }
             return &self.entries[i];
         }
         let d = Discretisation::new(ss, bias, h);
@@ -161,6 +175,7 @@ impl StepCache {
             self.next = (s + 1) % CAPACITY;
             s
         };
+        self.last = slot;
         &self.entries[slot]
     }
 
@@ -267,6 +282,56 @@ mod tests {
         mine.without_adopted();
         assert_eq!(mine.len(), 2);
         assert!(mine.entries.iter().all(|d| d.h != 2e-3));
+    }
+
+    /// The look-up of the last size found gives what the scan gives (its first match), through
+    /// insertions, replacements once full, rounded sizes, adopted entries and their removal:
+    /// random sizes from a few, some rounded, against that rule applied here to the entries.
+    #[test]
+    fn the_last_size_found_is_the_first_match() {
+        let ss = assemble(&Params::default(), [true; 4]).state_space();
+        let b = Vec20::zeros();
+        let mut theirs = StepCache::default();
+        for h in [7e-4, 1.1e-3] {
+            theirs.get(&ss, &b, h);
+        }
+        let sizes = [
+            1e-3, 5e-4, 7e-4, 7.2e-4, 1.44e-3, 2e-4, 3e-4, 4e-4, 6e-4, 8e-4, 9e-4,
+        ];
+        let mut c = StepCache::default();
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut rnd = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        for n in 0..400 {
+            if n == 50 {
+                c.adopt(&theirs);
+            }
+            if n == 300 {
+                c.without_adopted();
+            }
+            let mut h = sizes[(rnd() % sizes.len() as u64) as usize];
+            if rnd() % 4 == 0 {
+                h *= 1.0 + 1e-14;
+            }
+            let want = c
+                .entries
+                .iter()
+                .zip(&c.adopted)
+                .position(|(d, &a)| {
+                    if a {
+                        d.h == h
+                    } else {
+                        (d.h - h).abs() <= SAME_H * h
+                    }
+                })
+                .map(|i| c.entries[i].h.to_bits());
+            let got = c.get(&ss, &b, h).h.to_bits();
+            assert_eq!(got, want.unwrap_or(h.to_bits()), "look-up {n} of {h}");
+        }
     }
 
     #[test]
