@@ -467,6 +467,68 @@ fn road_steps(fmu: &Fmu) -> Result<RoadBench> {
     })
 }
 
+/// `cargo xtask bench cell ROAD SPEED STEP [SECONDS]`: the road table's run for one road
+/// (flat, bump, step, iso: class C), speed (m/s) and communication step (s), over SECONDS
+/// (default 2) of simulated time: the steady state (an instance kept alive, one run before),
+/// then the best of three runs, in ns per step.
+fn cell(args: &[String]) -> Result {
+    let usage = "cargo xtask bench cell ROAD SPEED STEP [SECONDS] (ROAD: flat, bump, step or iso)";
+    let num = |k: usize, what: &str| -> Result<Option<f64>> {
+        args.get(k)
+            .map(|a| {
+                a.parse::<f64>()
+                    .ok()
+                    .filter(|v| v.is_finite() && *v > 0.0)
+                    .ok_or_else(|| format!("{what} = {a}: a positive number ({usage})"))
+            })
+            .transpose()
+    };
+    let code = match args.first().map(String::as_str) {
+        Some("flat") => 0,
+        Some("bump") => 1,
+        Some("step") => 2,
+        Some("iso") => 5,
+        _ => return Err(format!("usage: {usage}")),
+    };
+    let (Some(v), Some(h)) = (num(1, "SPEED")?, num(2, "STEP")?) else {
+        return Err(format!("usage: {usage}"));
+    };
+    let seconds = num(3, "SECONDS")?.unwrap_or(2.0);
+    fmu::build(false)?;
+    let lib_path = std::env::var_os("TIMBERTRUCK_LIB").map(std::path::PathBuf::from);
+    let dir = scratch_dir("bench")?;
+    let archive = fmu::fmu_path();
+    zip::ZipArchive::new(
+        std::fs::File::open(&archive)
+            .map_err(|e| format!("cannot open {}: {e}", archive.display()))?,
+    )
+    .and_then(|mut z| z.extract(&dir))
+    .map_err(|e| format!("cannot extract {}: {e}", archive.display()))?;
+    let api = Fmu::open(&archive, &dir, lib_path.as_deref())?;
+    let s1 = timbertruck::truck::Params::default().s1;
+    // As in the road table: the front axle group at the feature a quarter into the run.
+    let x = 0.25 * v * seconds - s1;
+    let params = [(vr("Vx"), v), (vr("bump_x"), x), (vr("step_x"), x)];
+    let ints = [(vr("road_profile"), code), (vr("iso_class"), 3)];
+    let n = (seconds / h).round().max(1.0) as usize;
+    let keep = api.instantiate("bench-keep")?;
+    keep.setup(Some(1.0))?;
+    keep.enter_initialization()?;
+    keep.exit_initialization()?;
+    run_road_case(&api, &params, &ints, false, n, h, |_| 0.0)?;
+    let mut best = f64::INFINITY;
+    for _ in 0..3 {
+        best = best.min(run_road_case(&api, &params, &ints, false, n, h, |_| 0.0)?);
+    }
+    keep.terminate()?;
+    println!(
+        "{} at {v} m/s, h = {h} s: {n} steps a run, {:.1} ns per step (best of 3, after one run)",
+        args[0],
+        best / n as f64 * 1e9
+    );
+    Ok(())
+}
+
 fn print_roads(rb: &RoadBench, c_step: f64) {
     println!("the communication step on the built-in roads through the C ABI (2 s runs crossing the feature, linear tyre), ns per step and × the flat road at the same step:");
     println!(
@@ -614,13 +676,16 @@ pub fn cmd(args: &[String]) -> Result {
     }
     // `cargo xtask bench roads`: the road table alone (with the plain-C floor).
     // `cargo xtask bench abi`: the floors and the C-ABI step alone.
+    // `cargo xtask bench cell ROAD SPEED STEP [SECONDS]`: one cell of the road table alone,
+    // without the floors (to profile it, e.g. under callgrind with TIMBERTRUCK_LIB).
     let (roads_only, abi_only) = match args.first().map(String::as_str) {
         None => (false, false),
         Some("roads") => (true, false),
         Some("abi") => (false, true),
+        Some("cell") => return cell(&args[1..]),
         Some(a) => {
             return Err(format!(
-                "cargo xtask bench takes no arguments but `roads` or `abi` (got {a})"
+                "cargo xtask bench takes no arguments but `roads`, `abi` or `cell` (got {a})"
             ))
         }
     };

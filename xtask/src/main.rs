@@ -18,7 +18,7 @@ const USAGE: &str = "usage: cargo xtask <command>
   md      write modelDescription/*.xml (and the Python package's _version.py) from the tables
   test    every test: Rust unit and integration tests, the FMU, the Python (fmpy) tests
   lint    the style gates: cargo fmt --check, clippy -D warnings, ruff check and format --check
-  bench   steps per second through the C ABI, against the arithmetic floor (`bench roads`, `bench abi`)
+  bench   steps per second through the C ABI, against the arithmetic floor (`bench roads`, `bench abi`, `bench cell ROAD SPEED STEP`)
   cli     build the `timbertruck` command and print its path
 The product, built and run with the FMUs (`timbertruck <command> --help` lists the options):
   study   the report's load × speed × road sweep through the FMU
