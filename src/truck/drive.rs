@@ -414,6 +414,12 @@ impl RoadInput {
     }
 }
 
+/// The tyre stiffnesses of the four axle groups, N/m (what [`event_value`] scales by).
+fn tyre_stiffness(truck: &Truck) -> [f64; 4] {
+    let p = truck.params();
+    [p.Cwf, p.Cwr, p.Cwtf, p.Cwtr]
+}
+
 /// Event function of tyre i: in contact, the contact force (lift-off when it turns negative);
 /// off the road, the smaller of k·compression and the force it would carry (landing when both
 /// are positive).
@@ -739,10 +745,7 @@ impl Drive<'_> {
         let parts = n as usize;
         let part = h / parts as f64;
         let unilateral = self.law == ContactLaw::Unilateral;
-        let k = {
-            let p = self.truck.params();
-            [p.Cwf, p.Cwr, p.Cwtf, p.Cwtr]
-        };
+        let k = tyre_stiffness(self.truck);
         // What a refused step gives back: the statistics of the parts before the lift-off.
         let before = (unilateral && parts > 1).then(|| stats.clone());
         let (mut x, mut next) = (m.x, Vec20::zeros());
@@ -836,12 +839,7 @@ impl Drive<'_> {
             events,
         } = scratch;
         let on_nodes = drive.boundaries(t, h, boundaries, nodes);
-        let k = [
-            truck.params().Cwf,
-            truck.params().Cwr,
-            truck.params().Cwtf,
-            truck.params().Cwtr,
-        ];
+        let k = tyre_stiffness(truck);
         let node_dt = drive.node_dt();
         // The road at the internal step boundaries: at road nodes exact, so each is computed once,
         // from its index (the same bits as `road` at the node's time, without finding it).

@@ -467,6 +467,23 @@ fn road_steps(fmu: &Fmu) -> Result<RoadBench> {
     })
 }
 
+/// The FMU built (`fmu::build`), extracted and loaded as an importer loads it
+/// (timbertruck::importer); TIMBERTRUCK_LIB points at another build of the library (for
+/// example the `profiling` profile).
+fn built_fmu() -> Result<Fmu> {
+    fmu::build(false)?;
+    let lib_path = std::env::var_os("TIMBERTRUCK_LIB").map(std::path::PathBuf::from);
+    let dir = scratch_dir("bench")?;
+    let archive = fmu::fmu_path();
+    zip::ZipArchive::new(
+        std::fs::File::open(&archive)
+            .map_err(|e| format!("cannot open {}: {e}", archive.display()))?,
+    )
+    .and_then(|mut z| z.extract(&dir))
+    .map_err(|e| format!("cannot extract {}: {e}", archive.display()))?;
+    Ok(Fmu::open(&archive, &dir, lib_path.as_deref())?)
+}
+
 /// `cargo xtask bench cell ROAD SPEED STEP [SECONDS]`: the road table's run for one road
 /// (flat, bump, step, iso: class C), speed (m/s) and communication step (s), over SECONDS
 /// (default 2) of simulated time: the steady state (an instance kept alive, one run before),
@@ -494,17 +511,7 @@ fn cell(args: &[String]) -> Result {
         return Err(format!("usage: {usage}"));
     };
     let seconds = num(3, "SECONDS")?.unwrap_or(2.0);
-    fmu::build(false)?;
-    let lib_path = std::env::var_os("TIMBERTRUCK_LIB").map(std::path::PathBuf::from);
-    let dir = scratch_dir("bench")?;
-    let archive = fmu::fmu_path();
-    zip::ZipArchive::new(
-        std::fs::File::open(&archive)
-            .map_err(|e| format!("cannot open {}: {e}", archive.display()))?,
-    )
-    .and_then(|mut z| z.extract(&dir))
-    .map_err(|e| format!("cannot extract {}: {e}", archive.display()))?;
-    let api = Fmu::open(&archive, &dir, lib_path.as_deref())?;
+    let api = built_fmu()?;
     let s1 = timbertruck::truck::Params::default().s1;
     // As in the road table: the front axle group at the feature a quarter into the run.
     let x = 0.25 * v * seconds - s1;
@@ -689,19 +696,7 @@ pub fn cmd(args: &[String]) -> Result {
             ))
         }
     };
-    fmu::build(false)?;
-    // The FMU as an importer loads it (timbertruck::importer); TIMBERTRUCK_LIB points at another
-    // build of the library (for example the `profiling` profile).
-    let lib_path = std::env::var_os("TIMBERTRUCK_LIB").map(std::path::PathBuf::from);
-    let dir = scratch_dir("bench")?;
-    let archive = fmu::fmu_path();
-    zip::ZipArchive::new(
-        std::fs::File::open(&archive)
-            .map_err(|e| format!("cannot open {}: {e}", archive.display()))?,
-    )
-    .and_then(|mut z| z.extract(&dir))
-    .map_err(|e| format!("cannot extract {}: {e}", archive.display()))?;
-    let api = Fmu::open(&archive, &dir, lib_path.as_deref())?;
+    let api = built_fmu()?;
     // TIMBERTRUCK_BENCH_STEPS shortens the run (for instruction counting under callgrind).
     let n = std::env::var("TIMBERTRUCK_BENCH_STEPS")
         .ok()
