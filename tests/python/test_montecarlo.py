@@ -231,39 +231,144 @@ def test_the_embedded_local_cluster_equals_serial(fmu_path, our_bridge_fmu, seri
     assert (tmp_path / "local" / "cases.csv").read_text() == (tmp_path / "serial" / "cases.csv").read_text()
 
 
-def test_the_head_start_runs_at_most_a_quarter_of_the_cases_in_order(monkeypatch):
-    """While the embedded cluster starts, the command's thread runs cases from the front of the
-    run, HEAD_PIECE at a time, at most a quarter of them; the cluster gets the rest in order,
-    each case once, and no empty chunk."""
+class _Pipelined:
+    """A head-start runner with two pieces in flight, as the helper process has; `lose_at`: the
+    `next` call (1-based) at which it is lost, as a helper that died."""
+
+    depth = 2
+
+    def __init__(self, lose_at=None):
+        self.flying, self.calls, self.lose_at = [], 0, lose_at
+
+    def submit(self, piece):
+        self.flying.append(list(piece))
+
+    def next(self):
+        from timbertruck.montecarlo import engine
+
+        self.calls += 1
+        if self.calls == self.lose_at:
+            raise engine._HelperLost("gone")
+        return self.flying.pop(0)
+
+
+class _Up:
+    """The cluster starting: up after `n` questions."""
+
+    def __init__(self, n):
+        self.n, self.asked = n, 0
+
+    def ready(self):
+        self.n -= 1
+        self.asked += 1
+        return self.n < 0
+
+
+def _chunks():
+    return [list(range(10 * i, 10 * i + 10)) for i in range(8)] + [list(range(80, 85))]
+
+
+@pytest.mark.parametrize("runner", ["in this thread", "two pieces in flight"])
+def test_the_head_start_runs_at_most_a_quarter_of_the_cases_in_order(monkeypatch, runner):
+    """While the embedded cluster starts, the head start runs cases from the front of the run,
+    HEAD_PIECE at a time, at most a quarter of them; the cluster gets the rest in order, each
+    case once, and no empty chunk: in this thread (no helper process) and with the helper's two
+    pieces in flight."""
     from timbertruck.montecarlo import engine
 
     monkeypatch.setattr(engine, "run_chunk", lambda payload, cases: list(cases))
-
-    class Starting:
-        """Up after `n` questions."""
-
-        def __init__(self, n):
-            self.n, self.asked = n, 0
-
-        def ready(self):
-            self.n -= 1
-            self.asked += 1
-            return self.n < 0
-
-    parts = [list(range(10 * i, 10 * i + 10)) for i in range(8)] + [list(range(80, 85))]
+    parts = _chunks()
     before = [list(p) for p in parts]
     assert engine.HEAD_PIECE == 4
     # Pieces stay within a chunk (one realisation, one road): 4 + 4 + 2 in three turns; a
     # quarter of the 85 cases is 21 = 4 + 4 + 2 + 4 + 4 + 2 + 1, in seven turns.
     for up_after, want in [(0, 0), (3, 10), (1000, 21)]:
-        taken, starting = [], Starting(up_after)
-        rest = engine._head_start(starting, None, parts, taken.extend)
+        taken, starting = [], _Up(up_after)
+        run = engine._InThread(None) if runner == "in this thread" else _Pipelined()
+        rest = engine._head_start(starting, run, parts, taken.extend)
         assert len(taken) == want, up_after
         # It stops when its quarter is done, without waiting for the cluster.
         assert starting.asked <= min(up_after, 7) + 1, (up_after, starting.asked)
         assert taken + [c for p in rest for c in p] == list(range(85)), up_after
         assert all(rest), up_after
     assert parts == before, "the run's chunks are left as they were"
+
+
+def test_the_pieces_of_a_lost_helper_go_back_to_the_cluster_in_order():
+    """A helper process that dies (or fails a piece) loses the pieces in flight: they go back to
+    the front of the cluster's chunks, so that every case still runs once, in order."""
+    from timbertruck.montecarlo import engine
+
+    # Pieces of 4, 4 and 2 (the first chunk's end), then 4, 4, 2 and 1.
+    for lose_at, before in [(1, 0), (2, 4), (4, 10), (7, 20)]:
+        taken = []
+        rest = engine._head_start(_Up(1000), _Pipelined(lose_at), _chunks(), taken.extend)
+        assert len(taken) == before, lose_at
+        assert taken + [c for p in rest for c in p] == list(range(85)), lose_at
+        assert all(rest), lose_at
+
+
+HELPER_SCRIPT = """
+import sys, threading, time
+from timbertruck import montecarlo as mc
+from timbertruck.montecarlo import engine, worker
+
+fmu = sys.argv[1]
+o = mc.parse(["--fmu", fmu, "--classes", "B", "--speeds", "20", "--loads", "0,1", "--realisations", "2", "--spans", "0", "--duration", "5"])
+approach = mc.approach_times(fmu, o.load_list)
+o.iso_dx = approach[0.0][1]
+cases = mc.make_cases(o, {k: a for k, (a, _) in approach.items()}, 0.0)
+pieces = [cases[:2], cases[2:]]
+helper = engine._Helper.fork()
+assert helper is not None, "a process of one thread forks its helper"
+payload = engine._payload(o)
+helper.load(payload)
+for p in pieces:
+    helper.submit(p)
+got = [helper.next(), helper.next()]
+assert got == [worker.run_chunk(payload, p) for p in pieces], "the helper's rows are this process's"
+assert [r["case_id"] for rows in got for r in rows] == [c.case_id for c in cases]
+helper.close()
+
+# A helper whose piece fails (a payload for another machine) reports it and is lost.
+helper = engine._Helper.fork()
+helper.load(dict(payload, system="Plan 9"))
+helper.submit(pieces[0])
+try:
+    helper.next()
+    raise AssertionError("a failed piece must lose the helper")
+except engine._HelperLost as e:
+    assert "prepared on Plan 9" in str(e), e
+helper.close()
+
+# A helper killed with a piece in flight is lost.
+helper = engine._Helper.fork()
+helper.load(payload)
+helper.submit(pieces[0])
+helper._proc.kill()
+try:
+    helper.next()
+    raise AssertionError("a killed helper must be lost")
+except engine._HelperLost:
+    pass
+helper.close()
+
+# A process with a thread does not fork (a lock held by the thread would stay held in the copy).
+threading.Thread(target=time.sleep, args=(2,), daemon=True).start()
+assert engine._Helper.fork() is None
+print("helper ok")
+"""
+
+
+def test_the_head_start_helper_process_runs_pieces_as_this_process_would(fmu_path):
+    """The head start's helper, forked by a fresh interpreter (pytest's own process has
+    threads): its rows are run_chunk's rows in this process, a piece it fails or a kill loses
+    it (`_HelperLost`, whose pieces the head start hands back), and a process with threads
+    keeps the head start in its own thread."""
+    if not hasattr(os, "fork"):
+        pytest.skip("no fork on this platform: the head start runs in the command's thread")
+    r = subprocess.run([PY, "-c", HELPER_SCRIPT, fmu_path], capture_output=True, text=True, timeout=300, cwd=ROOT / "python")
+    assert r.returncode == 0 and "helper ok" in r.stdout, r.stdout + r.stderr
 
 
 def test_an_interrupted_run_resumes(fmu_path, our_bridge_fmu, serial, tmp_path):

@@ -101,7 +101,13 @@ def connect(o):
         # the GIL, so two threads keep two cores busy without starting, importing and feeding
         # worker processes (a process cluster took 0.82 of the serial time on 2 cores, this one
         # 0.65). A cluster by address has its own worker processes.
-        cluster = LocalCluster(n_workers=o.workers, threads_per_worker=1, processes=False, dashboard_address=None, silence_logs=40)
+        # No worker profiler: without a dashboard nobody sees its samples, and taking them
+        # (every 10 ms, on the event loop that the workers' results pass through) cost that
+        # loop's thread 0.13 s of CPU in a 5 s run (0.44 s with it, 0.31 s without).
+        import dask
+
+        with dask.config.set({"distributed.worker.profile.enabled": False}):
+            cluster = LocalCluster(n_workers=o.workers, threads_per_worker=1, processes=False, dashboard_address=None, silence_logs=40)
         return Client(cluster), cluster
     timeout = o.connect_timeout
     try:
@@ -152,26 +158,149 @@ class _Beside:
 
 
 # Cases a turn of the head start takes: about 20 ms of work, so that the cluster, once up, waits
-# little for the command's thread to hand over.
+# little for the last turns to come back.
 HEAD_PIECE = 4
 
 
-def _head_start(starting, payload, parts, take):
-    """While the embedded cluster starts (dask's import, its scheduler and workers: about 0.7 s,
-    the time of some 120 cases), the command's thread runs cases from the front of the run, a
-    few at a time, and `take`s their rows; at most a quarter of the run's cases, so that the
-    cluster runs the rest whatever its start costs. Returns the chunks left for the cluster
-    (the first one shortened by the cases taken from it)."""
+class _InThread:
+    """The head start's runner without a helper process: each piece at once, in this thread."""
+
+    def __init__(self, payload):
+        self._payload, self._done = payload, []
+
+    def submit(self, piece):
+        self._done.append(run_chunk(self._payload, piece))
+
+    def next(self):
+        return self._done.pop(0)
+
+    depth = 1
+
+
+class _Helper:
+    """A copy of this process, forked while it still has one thread, that runs the head start's
+    pieces (`submit`, then `next` for their rows in order).
+
+    Why a process: while the embedded cluster starts, this process imports dask, which holds the
+    GIL for long stretches (module code, extension loading). A case run in a thread here needs
+    the GIL between its FMU calls, so beside that import it took 13 ms instead of 5.3 (59 cases
+    in the 0.77 s the import then took, itself slowed from 0.35 s). The helper has a GIL of its
+    own. It is forked before anything of the run is loaded, so that no lock is held by a thread
+    it lacks; where there is no fork (Windows) or this process already has threads, the head
+    start runs in this thread as before (`_InThread`)."""
+
+    depth = 2  # pieces in flight, so that the helper never waits for this thread's GIL
+
+    def __init__(self, proc, conn):
+        self._proc, self._conn = proc, conn
+
+    @classmethod
+    def fork(cls):
+        """The helper, or None where it cannot be forked safely."""
+        if not hasattr(os, "fork") or threading.active_count() > 1:
+            return None
+        import multiprocessing
+
+        try:
+            ctx = multiprocessing.get_context("fork")
+            here, there = ctx.Pipe()
+            proc = ctx.Process(target=_helper_main, args=(there,), name="timbertruck-head-start", daemon=True)
+            proc.start()
+        except (OSError, ValueError):
+            return None
+        there.close()
+        return cls(proc, here)
+
+    def load(self, payload):
+        """The run's FMUs (once, before the first piece)."""
+        self._conn.send(payload)
+
+    def submit(self, piece):
+        self._conn.send(piece)
+
+    def next(self):
+        """The rows of the oldest piece submitted; raises `_HelperLost` if the helper failed."""
+        try:
+            kind, value = self._conn.recv()
+        except (EOFError, OSError) as e:
+            raise _HelperLost(f"the head start's process ended ({e!r})") from None
+        if kind != "rows":
+            raise _HelperLost(value)
+        return value
+
+    def close(self):
+        if self._conn.closed:
+            return
+        try:
+            self._conn.send(None)
+        except OSError:
+            pass
+        self._conn.close()
+        self._proc.join(timeout=5)
+        if self._proc.is_alive():
+            self._proc.kill()
+            self._proc.join()
+
+
+class _HelperLost(RuntimeError):
+    """The helper process failed; its pieces go to the cluster (which reports a real error)."""
+
+
+def _helper_main(conn):
+    """The helper's loop: the payload, then pieces until None (or the parent's end)."""
+    import signal
+    import traceback
+
+    # Ctrl-C is the parent's to handle: the helper ends when the parent closes the pipe.
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    payload = None
+    while True:
+        try:
+            msg = conn.recv()
+        except (EOFError, OSError):
+            return
+        if msg is None:
+            return
+        if isinstance(msg, dict):
+            payload = msg
+            continue
+        try:
+            conn.send(("rows", run_chunk(payload, msg)))
+        except BaseException:  # reported to the parent, which hands the piece to the cluster
+            conn.send(("error", traceback.format_exc()))
+            return
+
+
+def _head_start(starting, runner, parts, take):
+    """While the embedded cluster starts (dask's import, its scheduler and workers: about 0.35 s,
+    the time of some 65 cases), `runner` (a `_Helper`, or `_InThread`) runs cases from the front
+    of the run, HEAD_PIECE at a time, and `take`s their rows; at most a quarter of the run's
+    cases, so that the cluster runs the rest whatever its start costs. Returns the chunks left
+    for the cluster (the first one shortened by the cases taken from it); a piece the helper
+    lost goes back to the front of them."""
     left = sum(len(p) for p in parts) // 4
     rest = list(parts)
-    while rest and left > 0 and not starting.ready():
-        piece = rest[0][: min(HEAD_PIECE, left)]
-        take(run_chunk(payload, piece))
-        left -= len(piece)
-        rest[0] = rest[0][len(piece) :]
-        if not rest[0]:
-            rest.pop(0)
-    return rest
+    flying, up = [], False
+    while True:
+        while not up and len(flying) < runner.depth and rest and left > 0:
+            if starting.ready():
+                up = True
+                break
+            piece = rest[0][: min(HEAD_PIECE, left)]
+            runner.submit(piece)
+            flying.append(piece)
+            left -= len(piece)
+            rest[0] = rest[0][len(piece) :]
+            if not rest[0]:
+                rest.pop(0)
+        if not flying:
+            return rest
+        try:
+            rows = runner.next()
+        except _HelperLost:
+            return [list(p) for p in flying] + rest
+        flying.pop(0)
+        take(rows)
 
 
 # How many times a run scatters its payload again after losing it (see `run_on`).
@@ -221,6 +350,9 @@ def run_on(client, payload, parts, take):
 
 def run(options):
     """Runs the plan of `options` (as `parse` returns them); returns the rows of cases.csv."""
+    local = getattr(options, "scheduler", "serial") == "local"
+    # The head start's helper is forked first, while this process has one thread (see _Helper).
+    helper = _Helper.fork() if local else None
     if not getattr(options, "no_plots", False):
         # The plots' imports beside the simulation (the FMU's doStep releases the GIL;
         # report.plot's own import then finds them done): serially on the idle core; beside a
@@ -230,10 +362,12 @@ def run(options):
     # The embedded cluster starts (dask's import and its scheduler and workers, about 0.7 s)
     # while the run is prepared: the approach times load the FMU, the payload reads and
     # hashes it. A cluster by address is reached when the run has cases for it.
-    starting = _Beside(connect, options) if getattr(options, "scheduler", "serial") == "local" else None
+    starting = _Beside(connect, options) if local else None
     try:
-        return _run(options, starting)
+        return _run(options, starting, helper)
     finally:
+        if helper is not None:
+            helper.close()
         if starting is not None and not starting.taken:
             # Started but not used (nothing to run, or a refusal): closed again.
             try:
@@ -244,8 +378,9 @@ def run(options):
                 pass
 
 
-def _run(options, starting):
-    """`run`'s body; `starting`: the embedded cluster being started, if any."""
+def _run(options, starting, helper=None):
+    """`run`'s body; `starting`: the embedded cluster being started, if any; `helper`: the
+    process that runs its head start, if any."""
     approach = approach_times(options.fmu, options.load_list)
     o = Plan.of(options, next(iter(approach.values()))[1])
     approach = {k: a for k, (a, _) in approach.items()}
@@ -295,7 +430,11 @@ def _run(options, starting):
                     take(run_chunk(payload, part))
             else:
                 if starting is not None:
-                    parts = _head_start(starting, payload, parts, take)
+                    if helper is not None:
+                        helper.load(payload)
+                    parts = _head_start(starting, helper or _InThread(payload), parts, take)
+                    if helper is not None:
+                        helper.close()  # its work is done: its memory back before the cluster's
                 client, cluster = starting.result() if starting else connect(o)
                 try:
                     if cluster is None:
