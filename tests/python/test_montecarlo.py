@@ -365,8 +365,8 @@ def test_the_head_start_helper_process_runs_pieces_as_this_process_would(fmu_pat
     threads): its rows are run_chunk's rows in this process, a piece it fails or a kill loses
     it (`_HelperLost`, whose pieces the head start hands back), and a process with threads
     keeps the head start in its own thread."""
-    if not hasattr(os, "fork"):
-        pytest.skip("no fork on this platform: the head start runs in the command's thread")
+    if sys.platform != "linux":
+        pytest.skip("the helper is forked on Linux only: elsewhere the head start runs in the command's thread")
     r = subprocess.run([PY, "-c", HELPER_SCRIPT, fmu_path], capture_output=True, text=True, timeout=300, cwd=ROOT / "python")
     assert r.returncode == 0 and "helper ok" in r.stdout, r.stdout + r.stderr
 

@@ -186,7 +186,7 @@ class _Helper:
     the GIL between its FMU calls, so beside that import it took 13 ms instead of 5.3 (59 cases
     in the 0.77 s the import then took, itself slowed from 0.35 s). The helper has a GIL of its
     own. It is forked before anything of the run is loaded, so that no lock is held by a thread
-    it lacks; where there is no fork (Windows) or this process already has threads, the head
+    it lacks; where there is no fork (Windows, macOS) or this process already has threads, the head
     start runs in this thread as before (`_InThread`)."""
 
     depth = 2  # pieces in flight, so that the helper never waits for this thread's GIL
@@ -196,8 +196,10 @@ class _Helper:
 
     @classmethod
     def fork(cls):
-        """The helper, or None where it cannot be forked safely."""
-        if not hasattr(os, "fork") or threading.active_count() > 1:
+        """The helper, or None where it cannot be forked safely: Linux only (macOS's system
+        libraries are not safe across a fork, and the FMUs have no binaries for it; Windows has
+        no fork)."""
+        if platform.system() != "Linux" or threading.active_count() > 1:
             return None
         import multiprocessing
 

@@ -57,7 +57,7 @@ def parse(argv):
     a.add_argument(
         "--scheduler",
         default=DEFAULTS["scheduler"],
-        help="local (an embedded LocalCluster, default; this process runs a few cases while it starts), serial (in-process, no Dask) or tcp://HOST:PORT (a running cluster)",
+        help="local (an embedded LocalCluster, default; a few cases run while it starts, on Linux in a forked copy of this process), serial (in-process, no Dask) or tcp://HOST:PORT (a running cluster)",
     )
     a.add_argument(
         "--connect-timeout",
