@@ -178,16 +178,17 @@ class _InThread:
 
 
 class _Helper:
-    """A copy of this process, forked while it still has one thread, that runs the head start's
+    """A copy of this process, forked while it has one Python thread, that runs the head start's
     pieces (`submit`, then `next` for their rows in order).
 
     Why a process: while the embedded cluster starts, this process imports dask, which holds the
     GIL for long stretches (module code, extension loading). A case run in a thread here needs
     the GIL between its FMU calls, so beside that import it took 13 ms instead of 5.3 (59 cases
     in the 0.77 s the import then took, itself slowed from 0.35 s). The helper has a GIL of its
-    own. It is forked before anything of the run is loaded, so that no lock is held by a thread
-    it lacks; where there is no fork (Windows, macOS) or this process already has threads, the head
-    start runs in this thread as before (`_InThread`)."""
+    own. It is forked before anything of the run is loaded, while this process has one Python
+    thread, so that no lock is held by a thread it lacks (numpy's OpenBLAS pool, a native one,
+    is rebuilt in the child by OpenBLAS's own fork handler). Where it is not forked (Windows,
+    macOS, a process with threads already), the head start runs in this thread (`_InThread`)."""
 
     depth = 2  # pieces in flight, so that the helper never waits for this thread's GIL
 
@@ -361,8 +362,8 @@ def run(options):
         # local cluster's two workers they take 0.6 s of CPU, half of that in wall time, where
         # after the run they would take all of it.
         threading.Thread(target=_import_plotting, name="import-matplotlib", daemon=True).start()
-    # The embedded cluster starts (dask's import and its scheduler and workers, about 0.7 s)
-    # while the run is prepared: the approach times load the FMU, the payload reads and
+    # The embedded cluster starts (dask's import and its scheduler and workers, about 0.35 s
+    # alone) while the run is prepared: the approach times load the FMU, the payload reads and
     # hashes it. A cluster by address is reached when the run has cases for it.
     starting = _Beside(connect, options) if local else None
     try:
