@@ -231,6 +231,33 @@ def test_the_embedded_local_cluster_equals_serial(fmu_path, our_bridge_fmu, seri
     assert (tmp_path / "local" / "cases.csv").read_text() == (tmp_path / "serial" / "cases.csv").read_text()
 
 
+def test_the_last_chunks_come_in_quarters_and_every_case_once_in_order(fmu_path, monkeypatch):
+    """The run's last TAIL_CHUNKS chunks are split in four, so that two workers run out of work
+    within a quarter chunk of each other; every case is in one chunk, in the order the chunks
+    had."""
+    from timbertruck.montecarlo import cases as mcc
+
+    roads = ["--classes", "A,C", "--speeds", "15,25", "--loads", "0,1", "--realisations", "24", "--spans", "0", "--duration", "20"]
+    o = mc.parse(["--fmu", fmu_path, *roads])
+    approach = mc.approach_times(fmu_path, o.load_list)
+    o.iso_dx = approach[0.0][1]
+    cases = mc.make_cases(o, {k: a for k, (a, _) in approach.items()}, 0.0)
+    parts = mc.chunks(cases)
+    with monkeypatch.context() as m:
+        m.setattr(mcc, "_fine_tail", lambda p: p)
+        coarse = mc.chunks(cases)
+    assert mcc.TAIL_CHUNKS == 2 and len(coarse) >= 4 and all(len(p) >= 4 for p in coarse[-2:])
+    assert [c for p in parts for c in p] == [c for p in coarse for c in p], "every case once, in order"
+    assert parts[:-8] == coarse[:-2], "only the last two chunks are split"
+    for k, whole in enumerate(coarse[-2:]):
+        quarters = parts[len(parts) - 8 + 4 * k :][:4]
+        assert [c for q in quarters for c in q] == whole
+        assert max(map(len, quarters)) - min(map(len, quarters)) <= 1, [len(q) for q in quarters]
+    # A chunk of fewer than four cases goes in single cases; an empty run stays empty.
+    assert mcc._fine_tail([[1, 2, 3, 4, 5, 6], [7, 8], [9, 10, 11, 12, 13]]) == [[1, 2, 3, 4, 5, 6], [7], [8], [9], [10], [11, 12], [13]]
+    assert mcc._fine_tail([]) == []
+
+
 class _Pipelined:
     """A head-start runner with two pieces in flight, as the helper process has; `lose_at`: the
     `next` call (1-based) at which it is lost, as a helper that died."""

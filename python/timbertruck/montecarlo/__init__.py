@@ -23,6 +23,7 @@ is the same text whatever the engine, the number of workers or the interruptions
 
 from __future__ import annotations
 
+import gc
 import os
 import sys
 
@@ -86,4 +87,8 @@ def main(argv=None):
     except (Refused, extras.MissingExtra) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
+    # The command ends here: its files are written and closed. Frozen, the objects dask and
+    # its dependencies made are not walked again by the interpreter's last collections (a local
+    # run ended 1.8 % sooner: 0.982 of the time, 9 pairs).
+    gc.freeze()
     return 0

@@ -123,7 +123,7 @@ def chunks(cases, target=0.3):
     enough that Dask's per-task cost, ~1 ms, does not matter), one kind each. Ordered by kind
     and realisation (case order within): the FMU computes a seed's road once per process and
     keeps the last two, so the cases of one realisation — every class, speed, load and span —
-    share it within a chunk."""
+    share it within a chunk. The last TAIL_CHUNKS chunks come in quarters (see `_fine_tail`)."""
     out, cur, total, kind = [], [], 0.0, None
     for c in sorted(cases, key=lambda c: (c.coupled, c.realisation)):
         k = c.coupled
@@ -136,4 +136,22 @@ def chunks(cases, target=0.3):
         kind = k
     if cur:
         out.append(cur)
+    return _fine_tail(out)
+
+
+# How many chunks at the end of a run come in quarters.
+TAIL_CHUNKS = 2
+
+
+def _fine_tail(parts):
+    """`parts` with each of the last TAIL_CHUNKS chunks split in four (as evenly as its cases
+    go): the workers then run out of work within about a quarter chunk of each other, where a
+    whole last chunk left one of two workers idle about 0.15 s a run. The order of the cases
+    stays as it was."""
+    head, tail = parts[:-TAIL_CHUNKS], parts[-TAIL_CHUNKS:]
+    out = list(head)
+    for p in tail:
+        n = min(4, len(p))
+        bounds = [round(k * len(p) / n) for k in range(n + 1)]
+        out.extend(p[bounds[k] : bounds[k + 1]] for k in range(n))
     return out
