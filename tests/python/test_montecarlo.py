@@ -210,6 +210,18 @@ def test_chunks_cancelled_with_a_lost_payload_run_again_on_a_fresh_one(fmu_path,
     assert got == expect
 
 
+# A road-only grid of several chunks (20 s cases).
+ROADS = ["--classes", "A,C", "--speeds", "15,25", "--loads", "0,1", "--realisations", "24", "--spans", "0", "--duration", "20"]
+
+
+def road_cases(fmu_path, grid=ROADS):
+    """The cases of a road-only `grid`, in the run's order."""
+    o = mc.parse(["--fmu", fmu_path, *grid])
+    approach = mc.approach_times(fmu_path, o.load_list)
+    o.iso_dx = approach[0.0][1]
+    return mc.make_cases(o, {k: a for k, (a, _) in approach.items()}, 0.0)
+
+
 def test_the_embedded_local_cluster_equals_serial(fmu_path, our_bridge_fmu, serial, tmp_path):
     """The default engine: a LocalCluster of two worker threads in the command's process, each
     with its own instance of the truck FMU (the road-only cases) and its own calls of the native
@@ -219,14 +231,10 @@ def test_the_embedded_local_cluster_equals_serial(fmu_path, our_bridge_fmu, seri
     r = subprocess.run(cli(fmu_path, our_bridge_fmu, out, "--scheduler", "local", "--workers", "2"), capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stderr
     assert (out / "cases.csv").read_text() == (serial / "cases.csv").read_text()
-    roads = ["--classes", "A,C", "--speeds", "15,25", "--loads", "0,1", "--realisations", "24", "--spans", "0", "--duration", "20"]
-    o = mc.parse(["--fmu", fmu_path, *roads])
-    approach = mc.approach_times(fmu_path, o.load_list)
-    o.iso_dx = approach[0.0][1]
-    cases = mc.make_cases(o, {k: a for k, (a, _) in approach.items()}, 0.0)
+    cases = road_cases(fmu_path)
     assert len(mc.chunks(cases)) >= 4, "the road-only grid must give each thread several chunks"
     for scheduler in ("serial", "local"):
-        r = subprocess.run(cli(fmu_path, our_bridge_fmu, tmp_path / scheduler, "--scheduler", scheduler, grid=roads), capture_output=True, text=True, timeout=600)
+        r = subprocess.run(cli(fmu_path, our_bridge_fmu, tmp_path / scheduler, "--scheduler", scheduler, grid=ROADS), capture_output=True, text=True, timeout=600)
         assert r.returncode == 0, r.stderr
     assert (tmp_path / "local" / "cases.csv").read_text() == (tmp_path / "serial" / "cases.csv").read_text()
 
@@ -237,11 +245,7 @@ def test_the_last_chunks_come_in_quarters_and_every_case_once_in_order(fmu_path,
     had."""
     from timbertruck.montecarlo import cases as mcc
 
-    roads = ["--classes", "A,C", "--speeds", "15,25", "--loads", "0,1", "--realisations", "24", "--spans", "0", "--duration", "20"]
-    o = mc.parse(["--fmu", fmu_path, *roads])
-    approach = mc.approach_times(fmu_path, o.load_list)
-    o.iso_dx = approach[0.0][1]
-    cases = mc.make_cases(o, {k: a for k, (a, _) in approach.items()}, 0.0)
+    cases = road_cases(fmu_path)
     parts = mc.chunks(cases)
     with monkeypatch.context() as m:
         m.setattr(mcc, "_fine_tail", lambda p: p)
@@ -311,7 +315,7 @@ def test_the_head_start_runs_at_most_a_quarter_of_the_cases_in_order(monkeypatch
     # quarter of the 85 cases is 21 = 4 + 4 + 2 + 4 + 4 + 2 + 1, in seven turns.
     for up_after, want in [(0, 0), (3, 10), (1000, 21)]:
         taken, starting = [], _Up(up_after)
-        run = engine._InThread(None) if runner == "in this thread" else _Pipelined()
+        run = engine._InThread() if runner == "in this thread" else _Pipelined()
         rest = engine._head_start(starting, run, parts, taken.extend)
         assert len(taken) == want, up_after
         # It stops when its quarter is done, without waiting for the cluster.

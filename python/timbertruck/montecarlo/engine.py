@@ -165,8 +165,13 @@ HEAD_PIECE = 4
 class _InThread:
     """The head start's runner without a helper process: each piece at once, in this thread."""
 
-    def __init__(self, payload):
-        self._payload, self._done = payload, []
+    depth = 1
+
+    def __init__(self):
+        self._payload, self._done = None, []
+
+    def load(self, payload):
+        self._payload = payload
 
     def submit(self, piece):
         self._done.append(run_chunk(self._payload, piece))
@@ -174,7 +179,8 @@ class _InThread:
     def next(self):
         return self._done.pop(0)
 
-    depth = 1
+    def close(self):
+        pass
 
 
 class _Helper:
@@ -301,7 +307,7 @@ def _head_start(starting, runner, parts, take):
         try:
             rows = runner.next()
         except _HelperLost:
-            return [list(p) for p in flying] + rest
+            return flying + rest
         flying.pop(0)
         take(rows)
 
@@ -433,11 +439,10 @@ def _run(options, starting, helper=None):
                     take(run_chunk(payload, part))
             else:
                 if starting is not None:
-                    if helper is not None:
-                        helper.load(payload)
-                    parts = _head_start(starting, helper or _InThread(payload), parts, take)
-                    if helper is not None:
-                        helper.close()  # its work is done: its memory back before the cluster's
+                    runner = helper or _InThread()
+                    runner.load(payload)
+                    parts = _head_start(starting, runner, parts, take)
+                    runner.close()  # its work is done: its memory back before the cluster's
                 client, cluster = starting.result() if starting else connect(o)
                 try:
                     if cluster is None:
