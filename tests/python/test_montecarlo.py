@@ -239,6 +239,36 @@ def test_the_embedded_local_cluster_equals_serial(fmu_path, our_bridge_fmu, seri
     assert (tmp_path / "local" / "cases.csv").read_text() == (tmp_path / "serial" / "cases.csv").read_text()
 
 
+def test_the_embedded_cluster_keeps_its_housekeeping_off_the_workers_cores():
+    """The embedded cluster's servers share the command's cores with its workers: no worker
+    profiler, ticks every second, the system monitor every 10 s, the workers' memory still
+    watched (every second). Those settings are the embedded cluster's own: the user's dask
+    configuration is as it was."""
+    import types
+
+    import dask
+    import distributed  # noqa: F401 (its configuration's defaults)
+
+    from timbertruck.montecarlo import engine
+
+    before = dask.config.get("distributed.admin.tick.interval")
+    client, cluster = engine.connect(types.SimpleNamespace(scheduler="local", workers=2))
+    try:
+        servers = [cluster.scheduler, *cluster.workers.values()]
+        assert len(servers) == 3
+        for s in servers:
+            pc = s.periodic_callbacks
+            assert pc["tick"].callback_time >= 1000 and pc["monitor"].callback_time >= 10000, {k: v.callback_time for k, v in pc.items()}
+        for w in cluster.workers.values():
+            pc = w.periodic_callbacks
+            assert "profile" not in pc and "profile-cycle" not in pc, list(pc)
+            assert pc["memory_monitor"].callback_time == 1000, pc["memory_monitor"].callback_time
+    finally:
+        client.close()
+        cluster.close()
+    assert dask.config.get("distributed.admin.tick.interval") == before
+
+
 def test_the_last_chunks_come_in_quarters_and_every_case_once_in_order(fmu_path, monkeypatch):
     """The run's last TAIL_CHUNKS chunks are split in four, so that two workers run out of work
     within a quarter chunk of each other; every case is in one chunk, in the order the chunks

@@ -101,12 +101,26 @@ def connect(o):
         # the GIL, so two threads keep two cores busy without starting, importing and feeding
         # worker processes (a process cluster took 0.82 of the serial time on 2 cores, this one
         # 0.65). A cluster by address has its own worker processes.
-        # No worker profiler: without a dashboard nobody sees its samples, and taking them
-        # (every 10 ms, on the event loop that the workers' results pass through) cost that
-        # loop's thread 0.13 s of CPU in a 5 s run (0.44 s with it, 0.31 s without).
+        # The event loop that the workers' results pass through shares this process's two
+        # cores with the workers, so its housekeeping is kept to what such a cluster uses:
+        # - no worker profiler: without a dashboard nobody sees its samples, and taking them
+        #   (every 10 ms) cost the loop 0.13 s of CPU in a 5 s run;
+        # - its three servers' ticks (a check that the loop is not blocked, for a warning)
+        #   every second, not every 20 ms, and the system monitor (the dashboard's CPU and
+        #   network figures) every 10 s, not 0.5 s;
+        # - the workers' memory (pause and spill) checked every second, not every 0.1 s: a
+        #   worker holds a few chunks' rows.
+        # Idle, the loop then used 0.02 s of CPU in 5 s, not 0.17 s.
         import dask
 
-        with dask.config.set({"distributed.worker.profile.enabled": False}):
+        with dask.config.set(
+            {
+                "distributed.worker.profile.enabled": False,
+                "distributed.admin.tick.interval": "1s",
+                "distributed.admin.system-monitor.interval": "10s",
+                "distributed.worker.memory.monitor-interval": "1s",
+            }
+        ):
             cluster = LocalCluster(n_workers=o.workers, threads_per_worker=1, processes=False, dashboard_address=None, silence_logs=40)
         return Client(cluster), cluster
     timeout = o.connect_timeout
