@@ -567,9 +567,10 @@ impl Walk {
         self.enter_as(truck, mask, x, at, path, false);
     }
 
-    /// [`Walk::enter`]; `keep_view`: a switch from physical to modal coordinates within a mode
-    /// keeps the slot's physical tyre rows as its view, the very numbers the last segment's
-    /// end force came from, so that the next segment starts from the same force.
+    /// [`Walk::enter`]; `keep_view`: the slot's view is the physical state's own tyre rows (at a
+    /// step's start; at a switch from physical to modal coordinates within a mode, the very
+    /// numbers the last segment's end force came from, so that the next segment starts from
+    /// the same force).
     fn enter_as(
         &mut self,
         truck: &mut Truck,
@@ -895,7 +896,9 @@ impl Drive<'_> {
         // Slots: the current state, the end of the internal step tried, a bisection's trial.
         let (mut cur, mut end, mut trial) = (Held(0), Held(1), Held(2));
         walk.node_dt = node_dt;
-        walk.enter(truck, *mask, x, cur, path);
+        // The step's first force from the state's own tyre rows (in modal coordinates too): the
+        // physical state is what the step starts from, and its view is one product fewer.
+        walk.enter_as(truck, *mask, x, cur, path, true);
         for (n, w) in boundaries.windows(2).enumerate() {
             let (mut a, b) = (w[0], w[1]);
             if switching && *mask == ContactSet::ALL {
