@@ -31,15 +31,23 @@ use nalgebra::{Complex, SMatrix, SVector};
 use super::assembly::{Mat20, StateSpace, Vec20, Vec4, NQ, NU, NX};
 use super::elements::coord;
 
-/// Calls `f::<W>(args)` with W the slot count n rounded up to a multiple of four.
-macro_rules! by_width {
-    ($n:expr, $f:ident($($a:expr),*)) => {
-        match $n {
-            0..=4 => $f::<4>($($a),*),
-            5..=8 => $f::<8>($($a),*),
-            9..=12 => $f::<12>($($a),*),
-            13..=16 => $f::<16>($($a),*),
-            _ => $f::<NX>($($a),*),
+/// Calls `f::<W, T>(args)`: W the slot count n rounded up to a multiple of four, T the slots
+/// whose imaginary parts are computed: W − 4 where the last four slots are real eigenvalues or
+/// padding (`real_tail`: their imaginary parts are exact zeros, and so is everything computed
+/// from them; the terms they would add are zeros, which change no sum), else W.
+macro_rules! by_widths {
+    ($n:expr, $tail:expr, $f:ident($($a:expr),*)) => {
+        match ($n, $tail) {
+            (0..=4, false) => $f::<4, 4>($($a),*),
+            (0..=4, true) => $f::<4, 0>($($a),*),
+            (5..=8, false) => $f::<8, 8>($($a),*),
+            (5..=8, true) => $f::<8, 4>($($a),*),
+            (9..=12, false) => $f::<12, 12>($($a),*),
+            (9..=12, true) => $f::<12, 8>($($a),*),
+            (13..=16, false) => $f::<16, 16>($($a),*),
+            (13..=16, true) => $f::<16, 12>($($a),*),
+            (_, false) => $f::<NX, NX>($($a),*),
+            (_, true) => $f::<NX, 16>($($a),*),
         }
     };
 }
@@ -141,6 +149,11 @@ struct Rigid {
 pub struct ModalStepper {
     /// Number of slots: real eigenvalues plus one per conjugate pair.
     n: usize,
+    /// Whether the last four slots of the loops' width (n rounded up to a multiple of four)
+    /// hold real eigenvalues or padding only: their imaginary parts are then exact zeros, and
+    /// the loops leave them out ([`by_widths!`]; a truck with all tyres down has its four real
+    /// eigenvalues, the tyres' overdamped motions, last).
+    real_tail: bool,
     lam_re: [f64; NX],
     lam_im: [f64; NX],
     /// The largest |λ|, 1/s.
@@ -330,8 +343,10 @@ impl ModalStepper {
         }
 
         let n = slots.len();
+        let width = n.div_ceil(4) * 4;
         let mut m = ModalStepper {
             n,
+            real_tail: width >= 4 && slots[width - 4..].iter().all(|&(_, pair)| !pair),
             lam_re: [0.0; NX],
             lam_im: [0.0; NX],
             lam_max: slots.iter().map(|(l, _)| l.norm()).fold(0.0, f64::max),
@@ -446,7 +461,7 @@ impl ModalStepper {
     /// [`ModalStepper::to_modal`] into `out` (its slots from this mode's n to the width of the
     /// loops get ±0, those beyond are left as they are: nothing reads either).
     pub fn to_modal_into(&self, x: &Vec20, out: &mut Modal) {
-        by_width!(self.n, to_modal_slots(self, x, out));
+        by_widths!(self.n, self.real_tail, to_modal_slots(self, x, out));
         for (k, g) in self.rigid.iter().enumerate() {
             out.alpha[k] = (0..NX).map(|j| g.t_alpha[j] * x[j]).sum();
             out.beta[k] = (0..NX).map(|j| g.t_beta[j] * x[j]).sum();
@@ -455,7 +470,7 @@ impl ModalStepper {
 
     /// x = Σ wₛ Re(vₛ ηₛ).
     pub fn to_physical(&self, eta: &Modal) -> Vec20 {
-        let mut x = by_width!(self.n, to_physical_slots(self, eta));
+        let mut x = by_widths!(self.n, self.real_tail, to_physical_slots(self, eta));
         for (k, g) in self.rigid.iter().enumerate() {
             for j in 0..NQ {
                 x[j] += eta.alpha[k] * g.r[j];
@@ -553,7 +568,11 @@ impl ModalStepper {
         u1: &Vec4,
         out: &mut Modal,
     ) -> bool {
-        let finite = by_width!(self.n, apply_slots(self, c, eta, u0, u1, out));
+        let finite = by_widths!(
+            self.n,
+            self.real_tail,
+            apply_slots(self, c, eta, u0, u1, out)
+        );
         if self.rigid.is_empty() {
             return finite;
         }
@@ -605,7 +624,7 @@ impl ModalStepper {
             if !(self.fraction.tau == tau && self.fraction.table == table) {
                 let f = self.fractions.as_deref().expect("built by `source`");
                 f.coefficients(
-                    self.n,
+                    (self.n, self.real_tail),
                     (&self.lam_re, &self.lam_im),
                     tau,
                     &mut self.fraction,
@@ -645,7 +664,12 @@ impl ModalStepper {
     fn fill(&self, tau: f64, table: f64, c: &mut Coefficients) {
         if table > 0.0 {
             let f = self.fractions.as_deref().expect("built by `source`");
-            f.coefficients(self.n, (&self.lam_re, &self.lam_im), tau, c);
+            f.coefficients(
+                (self.n, self.real_tail),
+                (&self.lam_re, &self.lam_im),
+                tau,
+                c,
+            );
         } else {
             *c = self.compute(tau);
         }
@@ -753,10 +777,10 @@ impl Fractions {
     }
 
     /// The coefficients of τ ∈ [0, dt) into `c` (see the type's notes), for the `n` slots'
-    /// eigenvalues `lam` (real and imaginary parts).
+    /// eigenvalues `lam` (real and imaginary parts; `real_tail` as in [`ModalStepper`]).
     fn coefficients(
         &self,
-        n: usize,
+        (n, real_tail): (usize, bool),
         (l_re, l_im): (&[f64; NX], &[f64; NX]),
         tau: f64,
         c: &mut Coefficients,
@@ -771,7 +795,11 @@ impl Fractions {
         let a = j as f64 * self.ds;
         let d = tau - a;
         let t = &self.at[j];
-        by_width!(n, fraction_slots(l_re, l_im, t, a, d, self.terms, c));
+        by_widths!(
+            n,
+            real_tail,
+            fraction_slots(l_re, l_im, t, a, d, self.terms, c)
+        );
     }
 }
 
@@ -829,29 +857,38 @@ fn axpy(acc: &mut [f64], a: &[f64], k: f64) {
     }
 }
 
-/// η = T x over the slots (the free motions apart): column after column.
+/// η = T x over the slots (the free motions apart): column after column; the imaginary parts
+/// of the first T (the others are zero: see [`by_widths!`]).
 #[multiversion(targets("x86_64+avx"))]
-fn to_modal_slots<const W: usize>(m: &ModalStepper, x: &Vec20, out: &mut Modal) {
+fn to_modal_slots<const W: usize, const T: usize>(m: &ModalStepper, x: &Vec20, out: &mut Modal) {
     // The sums in registers, stored once.
-    let (mut re, mut im) = ([0.0; W], [0.0; W]);
+    let (mut re, mut im) = ([0.0; W], [0.0; T]);
     for j in 0..NX {
         let xj = x[j];
         axpy(&mut re, &m.t_re[j][..W], xj);
-        axpy(&mut im, &m.t_im[j][..W], xj);
+        axpy(&mut im, &m.t_im[j][..T], xj);
     }
     out.re[..W].copy_from_slice(&re);
-    out.im[..W].copy_from_slice(&im);
+    out.im[..T].copy_from_slice(&im);
+    out.im[T..W].fill(0.0);
 }
 
-/// The slots' part of x = Σ wₛ Re(vₛ ηₛ), slot after slot.
+/// The slots' part of x = Σ wₛ Re(vₛ ηₛ), slot after slot (from slot T on a real one:
+/// `bi·ei` is a zero, and adding it changes no sum).
 #[multiversion(targets("x86_64+avx"))]
-fn to_physical_slots<const W: usize>(m: &ModalStepper, eta: &Modal) -> [f64; NX] {
+fn to_physical_slots<const W: usize, const T: usize>(m: &ModalStepper, eta: &Modal) -> [f64; NX] {
     let mut x = [0.0; NX];
-    for s in 0..W {
+    for s in 0..T {
         let (er, ei) = (eta.re[s], eta.im[s]);
         let (br, bi) = (&m.back_re[s], &m.back_im[s]);
         for r in 0..NX {
             x[r] += br[r] * er + bi[r] * ei;
+        }
+    }
+    for s in T..W {
+        let (er, br) = (eta.re[s], &m.back_re[s]);
+        for r in 0..NX {
+            x[r] += br[r] * er;
         }
     }
     x
@@ -860,7 +897,7 @@ fn to_physical_slots<const W: usize>(m: &ModalStepper, eta: &Modal) -> [f64; NX]
 /// The slots' step (see [`ModalStepper::apply`]): per slot the forcing g0 = V⁻¹(B u0 + E u1 +
 /// b), g1 = V⁻¹B u1, input after input, then η' = e η + a1 g0 + a2 g1.
 #[multiversion(targets("x86_64+avx"))]
-fn apply_slots<const W: usize>(
+fn apply_slots<const W: usize, const T: usize>(
     m: &ModalStepper,
     c: &Coefficients,
     eta: &Modal,
@@ -870,11 +907,11 @@ fn apply_slots<const W: usize>(
 ) -> bool {
     let (mut g0r, mut g0i) = (m.bias_re, m.bias_im);
     let (mut g1r, mut g1i) = ([0.0; NX], [0.0; NX]);
-    let (g0r, g0i) = (&mut g0r[..W], &mut g0i[..W]);
-    let (g1r, g1i) = (&mut g1r[..W], &mut g1i[..W]);
+    let (g0r, g0i) = (&mut g0r[..W], &mut g0i[..T]);
+    let (g1r, g1i) = (&mut g1r[..W], &mut g1i[..T]);
     for i in 0..NU {
         let (a, b) = (u0[i], u1[i]);
-        let (pr, pi) = (&m.pb_re[i][..W], &m.pb_im[i][..W]);
+        let (pr, pi) = (&m.pb_re[i][..W], &m.pb_im[i][..T]);
         axpy(g0r, pr, a);
         axpy(g0i, pi, a);
         axpy(g1r, pr, b);
@@ -883,7 +920,7 @@ fn apply_slots<const W: usize>(
     if m.has_e {
         for i in 0..NU {
             axpy(g0r, &m.pe_re[i][..W], u1[i]);
-            axpy(g0i, &m.pe_im[i][..W], u1[i]);
+            axpy(g0i, &m.pe_im[i][..T], u1[i]);
         }
     }
     let (er, ei) = (&c.e_re[..W], &c.e_im[..W]);
@@ -894,7 +931,7 @@ fn apply_slots<const W: usize>(
     // Finite: v·0 summed is ±0 for finite slots, NaN otherwise (the padding slots are ±0
     // whenever the inputs are finite, and non-finite inputs reach every slot).
     let mut lanes = [0.0f64; 4];
-    for s in 0..W {
+    for s in 0..T {
         or[s] = er[s] * yr[s] - ei[s] * yi[s] + a1r[s] * g0r[s] - a1i[s] * g0i[s] + a2r[s] * g1r[s]
             - a2i[s] * g1i[s];
         oi[s] = er[s] * yi[s]
@@ -903,6 +940,11 @@ fn apply_slots<const W: usize>(
             + a1i[s] * g0r[s]
             + a2r[s] * g1i[s]
             + a2i[s] * g1r[s];
+    }
+    // Real slots: the terms left out are zeros, which change no sum.
+    for s in T..W {
+        or[s] = er[s] * yr[s] + a1r[s] * g0r[s] + a2r[s] * g1r[s];
+        oi[s] = 0.0;
     }
     for c in 0..W / 4 {
         for k in 0..4 {
@@ -918,6 +960,8 @@ fn apply_slots<const W: usize>(
 fn view_slots(m: &ModalStepper, eta: &Modal) -> [f64; VIEW] {
     let n = m.n;
     let mut acc = [0.0; VIEW];
+    // Over every slot, the real tail's zero `bi·ei` too: apart, the tail's loop cost more than
+    // the products it left out.
     for ((br, bi), (&er, &ei)) in m.view_re[..n]
         .iter()
         .zip(&m.view_im[..n])
@@ -935,7 +979,7 @@ fn view_slots(m: &ModalStepper, eta: &Modal) -> [f64; VIEW] {
 /// composition.
 #[multiversion(targets("x86_64+avx"))]
 #[allow(clippy::too_many_arguments)]
-fn fraction_slots<const W: usize>(
+fn fraction_slots<const W: usize, const T: usize>(
     lam_re: &[f64; NX],
     lam_im: &[f64; NX],
     t: &Coefficients,
@@ -945,21 +989,25 @@ fn fraction_slots<const W: usize>(
     c: &mut Coefficients,
 ) {
     let (mut zr, mut zi) = ([0.0; NX], [0.0; NX]);
-    let (zr, zi) = (&mut zr[..W], &mut zi[..W]);
+    let (zr, zi) = (&mut zr[..W], &mut zi[..T]);
     for (z, &l) in zr.iter_mut().zip(&lam_re[..W]) {
         *z = l * d;
     }
-    for (z, &l) in zi.iter_mut().zip(&lam_im[..W]) {
+    for (z, &l) in zi.iter_mut().zip(&lam_im[..T]) {
         *z = l * d;
     }
     let (mut pr, mut pi) = ([0.0; NX], [0.0; NX]);
-    let (pr, pi) = (&mut pr[..W], &mut pi[..W]);
+    let (pr, pi) = (&mut pr[..W], &mut pi[..T]);
     for k in (0..=terms).rev() {
         let ck = INV_FACTORIAL[k + 2];
-        for s in 0..W {
+        for s in 0..T {
             let (x, y) = (pr[s], pi[s]);
             pr[s] = x * zr[s] - y * zi[s] + ck;
             pi[s] = x * zi[s] + y * zr[s];
+        }
+        // Real slots (see `by_widths!`): the terms in zi and pi are zeros.
+        for s in T..W {
+            pr[s] = pr[s] * zr[s] + ck;
         }
     }
     let d2 = d * d;
@@ -969,7 +1017,7 @@ fn fraction_slots<const W: usize>(
     let (cer, cei) = (&mut c.e_re[..W], &mut c.e_im[..W]);
     let (c1r, c1i) = (&mut c.a1_re[..W], &mut c.a1_im[..W]);
     let (c2r, c2i) = (&mut c.a2_re[..W], &mut c.a2_im[..W]);
-    for s in 0..W {
+    for s in 0..T {
         // φ₁ = 1 + z φ₂, e^z = 1 + z φ₁; a1(δ) = δ φ₁, a2(δ) = δ² φ₂.
         let (p1r, p1i) = (
             1.0 + zr[s] * pr[s] - zi[s] * pi[s],
@@ -987,6 +1035,18 @@ fn fraction_slots<const W: usize>(
         let (ar, ai) = (t2r[s], t2i[s]);
         c2r[s] = er * ar - ei * ai + b2r + a * b1r;
         c2i[s] = er * ai + ei * ar + b2i + a * b1i;
+    }
+    // Real slots: the same without the zeros.
+    for s in T..W {
+        let p1r = 1.0 + zr[s] * pr[s];
+        let er = 1.0 + zr[s] * p1r;
+        let (b1r, b2r) = (d * p1r, d2 * pr[s]);
+        cer[s] = er * ter[s];
+        c1r[s] = er * t1r[s] + b1r;
+        c2r[s] = er * t2r[s] + b2r + a * b1r;
+        cei[s] = 0.0;
+        c1i[s] = 0.0;
+        c2i[s] = 0.0;
     }
 }
 
@@ -1184,7 +1244,7 @@ mod tests {
             for tau in taus {
                 let want = m.compute(tau);
                 let mut got = Coefficients::zero(0.0);
-                f.coefficients(m.n, (&m.lam_re, &m.lam_im), tau, &mut got);
+                f.coefficients((m.n, m.real_tail), (&m.lam_re, &m.lam_im), tau, &mut got);
                 for s in 0..m.n {
                     let d = |a: f64, b: f64, c: f64, e: f64| (a - c).hypot(b - e);
                     let n = |a: f64, b: f64| a.hypot(b);
@@ -1311,14 +1371,25 @@ mod tests {
 
     /// The slot loops (fixed widths, side by side, AVX where the CPU has it) against the
     /// scalar formulas of the notes, slot after slot as they were first written: the same
-    /// bits, in every contact mode (slot counts 9 to 12, so padded widths too), with damped
-    /// tyres, a bias and ramp inputs; and the view's rows are `component`'s.
+    /// bits, in every contact mode of two trucks (slot counts 6 to 12, so padded widths too;
+    /// with and without real eigenvalues in the last four slots), with damped tyres, a bias
+    /// and ramp inputs; and the view's rows are `component`'s.
     #[test]
     fn slot_loops_give_the_scalar_formulas_bits() {
-        let p = Params {
+        let heavy = Params {
             Dwf: 1500.0,
             Dwtr: 900.0,
             ..Params::default()
+        };
+        // Suspensions and drawbar damped a tenth as much: every motion oscillates with all tyres
+        // down, and no real eigenvalue is left at the end of the slots.
+        let light = Params {
+            Dsf: 1.2e3,
+            Dsr: 3.6e3,
+            Dsft: 2.6e3,
+            Dsrt: 3.9e3,
+            Dsd: 5e3,
+            ..heavy.clone()
         };
         let bias = Vec20::from_fn(|i, _| {
             if i >= 10 {
@@ -1334,12 +1405,17 @@ mod tests {
             Vec4::new(-0.2, 0.4, 0.1, -7e-3),
         );
         let mut widths = std::collections::BTreeSet::new();
-        for mask in 0..16u8 {
+        let mut tails = std::collections::BTreeSet::new();
+        for (p, mask) in [&heavy, &light]
+            .into_iter()
+            .flat_map(|p| (0..16u8).map(move |k| (p, k)))
+        {
             let contact: [bool; 4] = std::array::from_fn(|i| mask & (1 << i) != 0);
-            let ss = assemble(&p, contact).state_space();
+            let ss = assemble(p, contact).state_space();
             let mut m = ModalStepper::new(&ss, &bias).expect("a modal form");
             let n = m.n;
             widths.insert(n);
+            tails.insert(m.real_tail);
             // The damped tyres on the road give an E (none with every tyre off).
             assert_eq!(m.has_e, mask & 0b1001 != 0, "{contact:?}");
             // η = T x, column after column.
@@ -1436,7 +1512,7 @@ mod tests {
         // or a non-finite state (in a slot, or in a free motion of a mode with one).
         for mask in [0b1111u8, 0b0110] {
             let contact: [bool; 4] = std::array::from_fn(|i| mask & (1 << i) != 0);
-            let mut m = ModalStepper::new(&assemble(&p, contact).state_space(), &bias).unwrap();
+            let mut m = ModalStepper::new(&assemble(&heavy, contact).state_space(), &bias).unwrap();
             let eta = m.to_modal(&x);
             let mut out = Modal::ZERO;
             assert!(
@@ -1470,8 +1546,14 @@ mod tests {
                 );
             }
         }
-        // Padded widths are exercised: every mode has 9 to 12 slots.
-        assert_eq!(widths.into_iter().collect::<Vec<_>>(), vec![9, 10, 11, 12]);
+        // Padded widths are exercised: the modes have 6 to 12 slots.
+        assert_eq!(
+            widths.into_iter().collect::<Vec<_>>(),
+            vec![6, 7, 8, 9, 10, 11, 12]
+        );
+        // So are both kinds of loops: with the imaginary parts of the last four slots left out
+        // (real eigenvalues there) and with all of them.
+        assert_eq!(tails.into_iter().collect::<Vec<_>>(), vec![false, true]);
     }
 
     #[test]
