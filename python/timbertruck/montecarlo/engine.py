@@ -110,7 +110,7 @@ def connect(o):
         #   network figures) every 10 s, not 0.5 s;
         # - the workers' memory (pause and spill) checked every second, not every 0.1 s: a
         #   worker holds a few chunks' rows.
-        # Idle, the loop then used 0.02 s of CPU in 5 s, not 0.17 s.
+        # Idle, the loop then used 0.03 s of CPU in 5 s, not 0.17 s.
         import dask
 
         with dask.config.set(
