@@ -220,8 +220,7 @@ impl RoadInput {
         }
     }
 
-    /// The road under each axle group at node k (time `t0 + k·dt`), m, without the memo: a
-    /// walk meets each node once.
+    /// The road under each axle group at node k (time `t0 + k·dt`), m, without the memo.
     #[inline]
     fn node_exact(&self, k: f64, dt: f64) -> Vec4 {
         self.road_exact(self.t0 + k * dt)
@@ -842,11 +841,13 @@ impl Drive<'_> {
         let on_nodes = drive.boundaries(t, h, boundaries, nodes);
         let k = tyre_stiffness(truck);
         let node_dt = drive.node_dt();
-        // The road at the internal step boundaries: at road nodes exact, so each is computed once,
-        // from its index (the same bits as `road` at the node's time, without finding it).
+        // The road at the internal step boundaries: at road nodes from its index (the same bits
+        // as `road` at the node's time, without finding it), through the memo: the last step's
+        // end interpolated between the nodes around it, so the first node of this step is
+        // seldom new.
         let input = |tau: f64, node: f64| {
             let road = match node_dt {
-                Some(d) if !node.is_nan() => drive.node_exact(node, d),
+                Some(d) if !node.is_nan() => drive.node(node, d),
                 _ => drive.road(tau),
             };
             road + z + zdot * (tau - t)
