@@ -220,6 +220,12 @@ impl RoadInput {
         }
     }
 
+    /// The time of node k, s (as [`RoadInput::boundaries`] computes it).
+    #[inline]
+    fn node_time(&self, k: f64, dt: f64) -> f64 {
+        self.t0 + k * dt
+    }
+
     /// The road under each axle group at node k (time `t0 + k·dt`), m, without the memo.
     #[inline]
     fn node_exact(&self, k: f64, dt: f64) -> Vec4 {
@@ -491,12 +497,99 @@ impl StepInputs {
     }
 }
 
-/// What a step advances: the state x = [q; q̇] from the flat-road static equilibrium, and the
-/// axle groups whose tyres touch the road.
+/// What a step advances: the state x = [q; q̇] from the flat-road static equilibrium, the
+/// axle groups whose tyres touch the road, and the state at the last road node of a step that
+/// ended between two nodes.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Motion {
     pub x: Vec20,
     pub contact: ContactSet,
+    pub carry: NodeCarry,
+}
+
+impl Motion {
+    /// At state x in contact mode `contact`, with nothing carried.
+    pub fn new(x: Vec20, contact: ContactSet) -> Self {
+        Motion {
+            x,
+            contact,
+            carry: NodeCarry::NONE,
+        }
+    }
+}
+
+/// The modal state at the last road node a walked step crossed, when the step ended a fraction
+/// of a node interval past it with every tyre down. The next step, if it continues this one
+/// (from its end, with the same state, the same heights z and no rates), starts from here:
+/// its first internal step is then a whole node interval, whose coefficients are kept, instead
+/// of a fraction of one of its own, and the state need not be changed into modal coordinates.
+/// The same trajectory to rounding. Part of the FMU state, so that a step redone from a saved
+/// state gives the same bits. Kept in place (a step refills it), as it is 0.7 kB.
+#[derive(Clone, Copy, Debug)]
+pub struct NodeCarry {
+    /// Whether it holds a node state; the rest is meaningless when it does not.
+    pub valid: bool,
+    /// The node's index ([`RoadInput::boundaries`]).
+    pub node: f64,
+    /// The end of the step that left it, s.
+    pub end: f64,
+    /// The modal form `eta` is in ([`ModalStepper::form`]).
+    pub form: u64,
+    /// The state and the heights z that step ended with: the carry holds while they do.
+    pub x_end: Vec20,
+    pub z: Vec4,
+    pub eta: Modal,
+}
+
+impl PartialEq for NodeCarry {
+    /// Two carries without a node state are the same, whatever their stale numbers.
+    fn eq(&self, o: &Self) -> bool {
+        self.valid == o.valid
+            && (!self.valid
+                || (self.node.to_bits() == o.node.to_bits()
+                    && self.end.to_bits() == o.end.to_bits()
+                    && self.form == o.form
+                    && self.x_end == o.x_end
+                    && self.z == o.z
+                    && self.eta == o.eta))
+    }
+}
+
+impl NodeCarry {
+    pub const NONE: NodeCarry = NodeCarry {
+        valid: false,
+        node: 0.0,
+        end: 0.0,
+        form: 0,
+        x_end: Vec20::from_array_storage(nalgebra::ArrayStorage([[0.0; 20]; 1])),
+        z: Vec4::from_array_storage(nalgebra::ArrayStorage([[0.0; 4]; 1])),
+        eta: Modal::ZERO,
+    };
+
+    /// Whether a step from t, from state x in mode `mask` under `inputs`, continues the step
+    /// that left this carry.
+    #[inline]
+    fn continues(&self, t: f64, x: &Vec20, mask: ContactSet, inputs: &StepInputs) -> bool {
+        // The importer's t and the last step's t + h may differ in their last bits
+        // (t = k·h against (k − 1)·h + h): the same instant.
+        self.valid
+            && (t - self.end).abs() <= 8.0 * f64::EPSILON * t.abs().max(self.end.abs())
+            && mask == ContactSet::ALL
+            && same_bits(inputs.zdot.as_slice(), &[0.0; 4])
+            && same_bits(inputs.z.as_slice(), self.z.as_slice())
+            && same_bits(x.as_slice(), self.x_end.as_slice())
+    }
+}
+
+/// Whether a and b hold the same numbers bit for bit (one pass without branches: nalgebra's
+/// `==` compares entry by entry through iterators, ten times dearer).
+#[inline]
+fn same_bits(a: &[f64], b: &[f64]) -> bool {
+    a.len() == b.len()
+        && a.iter()
+            .zip(b)
+            .fold(0u64, |d, (p, q)| d | (p.to_bits() ^ q.to_bits()))
+            == 0
 }
 
 /// The truck on its road under a contact law: what every step of a run shares.
@@ -616,6 +709,27 @@ impl Walk {
     #[inline]
     fn tyres(&self, at: Held) -> &Vec20 {
         &self.x[at.0]
+    }
+
+    /// Slot `to` ← the modal state `eta` (of mode `mask`, kept outside the walk) after τ under
+    /// the ramp `u0 + u1·τ`, with the kept coefficients of τ.
+    fn after_from(
+        &mut self,
+        truck: &mut Truck,
+        mask: ContactSet,
+        eta: &Modal,
+        to: Held,
+        tau: f64,
+        (u0, u1): (&Vec4, &Vec4),
+    ) -> Result<(), ModelError> {
+        let m = truck.modal(mask).expect("modal state of a modal mode");
+        if !m.step_into(eta, tau, self.node_dt, u0, u1, &mut self.eta[to.0]) {
+            return Err(ModelError::NonFinite(format!(
+                "the state became non-finite over a step of {tau} s"
+            )));
+        }
+        truck.tyre_view_into(mask, &self.eta[to.0], &mut self.x[to.0]);
+        Ok(())
     }
 
     /// Slot `to` ← the state of slot `from` after τ under the ramp `u0 + u1·τ`. `keep`: τ is a
@@ -830,7 +944,11 @@ impl Drive<'_> {
             law,
         } = self;
         let (truck, drive, law) = (&mut **truck, *drive, *law);
-        let Motion { x, contact: mask } = m;
+        let Motion {
+            x,
+            contact: mask,
+            carry,
+        } = m;
         let StepInputs { z, zdot } = inputs;
         let Scratch {
             boundaries,
@@ -852,7 +970,6 @@ impl Drive<'_> {
             };
             road + z + zdot * (tau - t)
         };
-        let mut u_next = input(t, f64::NAN);
         // A step whose internal steps are all whole node intervals (or, on a flat road, the equal
         // parts of a step of the size kept) walks in physical coordinates with the kept
         // exponentials: one matrix-vector product per internal step. A step with a fraction of a
@@ -897,10 +1014,70 @@ impl Drive<'_> {
         // Slots: the current state, the end of the internal step tried, a bisection's trial.
         let (mut cur, mut end, mut trial) = (Held(0), Held(1), Held(2));
         walk.node_dt = node_dt;
-        // The step's first force from the state's own tyre rows (in modal coordinates too): the
-        // physical state is what the step starts from, and its view is one product fewer.
-        walk.enter_as(truck, *mask, x, cur, path, true);
-        for (n, w) in boundaries.windows(2).enumerate() {
+        // From the node state the last step left (see NodeCarry), if this step continues that
+        // one and its first internal step ends at the next node: that node interval is then
+        // stepped whole, from its start, and the step's first segment of statistics is its part
+        // from t. Refused (the step starts from x) if a tyre would leave the road within it.
+        // (Every other path of a step changes the state, so a carry it leaves behind no longer
+        // continues.)
+        let mut u_next = None;
+        if let Some(d) = node_dt
+            .filter(|_| path == Path::Modal && !switching && carry.continues(t, x, *mask, inputs))
+        {
+            let form = truck.modal(*mask).map(|m| m.form());
+            if nodes.len() > 2 && nodes[1] == carry.node + 1.0 && form == Some(carry.form) {
+                let tn = drive.node_time(carry.node, d);
+                let (un, b1) = (input(tn, carry.node), boundaries[1]);
+                let ub = input(b1, nodes[1]);
+                let u1 = (ub - un) / (b1 - tn);
+                walk.modal = true;
+                walk.after_from(truck, *mask, &carry.eta, end, d, (&un, &u1))?;
+                let lifts = law == ContactLaw::Unilateral
+                    && !triggered(truck, walk.tyres(end), &ub, &u1, *mask, &k).is_empty();
+                if !lifts {
+                    // The road at t on the same ramp (within rounding, its value there).
+                    let ua = un + u1 * (t - tn);
+                    stats.segment(
+                        t,
+                        forces(truck, x, &ua, &u1, *mask),
+                        b1,
+                        forces(truck, walk.tyres(end), &ub, &u1, *mask),
+                        flying(*mask),
+                    );
+                    std::mem::swap(&mut cur, &mut end);
+                    u_next = Some(ub);
+                    #[cfg(test)]
+                    CARRIED.with(|c| c.set(c.get() + 1));
+                }
+            }
+        }
+        carry.valid = false;
+        let first = if u_next.is_some() { 1 } else { 0 };
+        let mut u_next = match u_next {
+            Some(u) => u,
+            None => {
+                // The step's first force from the state's own tyre rows (in modal coordinates
+                // too): the physical state is what the step starts from, and its view is one
+                // product fewer.
+                walk.enter_as(truck, *mask, x, cur, path, true);
+                input(t, f64::NAN)
+            }
+        };
+        // What the step leaves for the next one: the state at its last boundary, if that is a
+        // road node, the walk is in modal coordinates there with every tyre down, and the rest
+        // of the step meets no event.
+        let last = boundaries.len() - 2;
+        let mut node_state = None;
+        for (n, w) in boundaries.windows(2).enumerate().skip(first) {
+            if n == last
+                && path == Path::Modal
+                && walk.modal
+                && *mask == ContactSet::ALL
+                && !nodes[n].is_nan()
+                && *zdot == Vec4::zeros()
+            {
+                node_state = Some((nodes[n], cur, events.len()));
+            }
             let (mut a, b) = (w[0], w[1]);
             if switching && *mask == ContactSet::ALL {
                 let want = if whole(b - a) {
@@ -1015,6 +1192,18 @@ impl Drive<'_> {
             }
         }
         *x = walk.physical(truck, *mask, cur);
+        if let Some((node, at, n_events)) = node_state {
+            // The last internal step wrote the other slot: `at` still holds its start.
+            if events.len() == n_events && *mask == ContactSet::ALL {
+                carry.form = truck.modal(*mask).map_or(0, |m| m.form());
+                carry.node = node;
+                carry.end = t + h;
+                carry.x_end = *x;
+                carry.z = *z;
+                carry.eta = walk.eta[at.0];
+                carry.valid = true;
+            }
+        }
         Ok(())
     }
 }
@@ -1023,6 +1212,8 @@ impl Drive<'_> {
 thread_local! {
     /// The tests' switch for the reference: steps as before the short path (`within_interval`).
     static WITHOUT_SHORT_PATH: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+    /// The tests' count of steps that started from a carried node state.
+    static CARRIED: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
 }
 
 #[cfg(test)]
@@ -1238,10 +1429,7 @@ mod tests {
         let x = truck
             .at_rest(&(drive.road(0.0) + Vec4::repeat(0.01)))
             .unwrap();
-        let mut m = Motion {
-            x,
-            contact: ContactSet::ALL,
-        };
+        let mut m = Motion::new(x, ContactSet::ALL);
         let mut scratch = Scratch::default();
         let mut stats = ForceStats::new(0.0, truck.static_forces());
         let mut out = Run {
@@ -1355,6 +1543,135 @@ mod tests {
         );
     }
 
+    /// A step from the node state the last step carried ([`NodeCarry`]) against the same step
+    /// from the state alone, on two vehicles side by side over an ISO 8608 class D road,
+    /// unladen (its tyres leave the road at times), at 22.22 m/s with 1 ms steps at the
+    /// importer's times k·h (a node inside nearly every step, the steps' ends between nodes),
+    /// linear and unilateral tyre: the same trajectory to rounding, and the carry taken by
+    /// most steps. Measured: the forces after any step within 2.8e-12 of the static load, the
+    /// states within 8.5e-13 (m, m/s); that is the rounding of the change into modal
+    /// coordinates (its condition number is about 2e2) that one of the two pays every step,
+    /// over 3000 steps of a damped motion. And never taken where it must not be: after heights
+    /// z that change between steps (as a bridge's deflection does), a step that starts
+    /// elsewhere than where the last one ended, a state set between two steps, or a carry of
+    /// another modal form, the two vehicles take the same bits.
+    #[test]
+    fn a_step_from_the_carried_node_state_is_the_step_from_the_state() {
+        let (profile, node_dx) = (
+            Profile::Iso(road::iso8608(4, 11, -30.0, 120.0).unwrap()),
+            ISO_NODE_DX,
+        );
+        let vx = 22.22;
+        let p = Params {
+            load_fraction: 0.0,
+            Vx: vx,
+            ..Params::default()
+        };
+        let mut worst: (f64, f64) = (0.0, 0.0);
+        for law in [ContactLaw::Linear, ContactLaw::Unilateral] {
+            for case in [
+                "carried",
+                "heights change",
+                "time jumps",
+                "state set",
+                "another form",
+            ] {
+                let drive = drive_on(profile.clone(), 0.0, vx, &p, node_dx);
+                let (mut ta, mut tb) = (
+                    Truck::new(p.clone()).unwrap(),
+                    Truck::new(p.clone()).unwrap(),
+                );
+                let x = ta.at_rest(&drive.road(0.0)).unwrap();
+                let (mut ma, mut mb) = (
+                    Motion::new(x, ContactSet::ALL),
+                    Motion::new(x, ContactSet::ALL),
+                );
+                let (mut sa, mut sb) = (Scratch::default(), Scratch::default());
+                let f0 = ta.static_forces();
+                let (mut fa, mut fb) = (ForceStats::new(0.0, f0), ForceStats::new(0.0, f0));
+                let before = CARRIED.with(|c| c.get());
+                let (h, steps) = (1e-3, 3000);
+                let mut inputs = StepInputs::default();
+                for k in 0..steps {
+                    // The importer's time, k·h, not the last step's t + h to the bit.
+                    let mut t = k as f64 * h;
+                    match case {
+                        "heights change" => inputs.z = Vec4::repeat(1e-4 * (k % 3) as f64),
+                        "time jumps" if k % 2 == 1 => t += 1e-4,
+                        // As an importer sets a state (fmi2SetReal of x, fmi2SetFMUstate).
+                        "state set" => {
+                            for m in [&mut ma, &mut mb] {
+                                m.x[3] += 1e-9;
+                            }
+                        }
+                        // A carry from a state of another vehicle (or build of the code).
+                        "another form" => ma.carry.form ^= 1,
+                        _ => {}
+                    }
+                    mb.carry = NodeCarry::NONE;
+                    for (truck, m, scratch, stats) in [
+                        (&mut ta, &mut ma, &mut sa, &mut fa),
+                        (&mut tb, &mut mb, &mut sb, &mut fb),
+                    ] {
+                        Drive {
+                            truck,
+                            road: &drive,
+                            law,
+                        }
+                        .step(m, t, h, &inputs, scratch, stats)
+                        .unwrap();
+                    }
+                    assert_eq!(
+                        ma.contact, mb.contact,
+                        "{law:?}, {case}: contact set at step {k}"
+                    );
+                    assert_eq!(
+                        sa.events.len(),
+                        sb.events.len(),
+                        "{law:?}, {case}: events at step {k}"
+                    );
+                    if case != "carried" {
+                        assert!(
+                            same_bits(ma.x.as_slice(), mb.x.as_slice()) && fa == fb,
+                            "{law:?}, {case}: a carry was taken at step {k}"
+                        );
+                        continue;
+                    }
+                    let dx = (ma.x - mb.x).amax();
+                    let df = (0..4)
+                        .map(|i| (fa.last_f[i] - fb.last_f[i]).abs() / f0[i])
+                        .fold(0.0, f64::max);
+                    worst = (worst.0.max(df), worst.1.max(dx));
+                    assert!(
+                        df <= 1e-11,
+                        "{law:?}: forces after step {k} differ by {df:e} of the static load"
+                    );
+                    assert!(
+                        dx <= 3e-12,
+                        "{law:?}: the states after step {k} differ by {dx:e} m"
+                    );
+                }
+                let carried = CARRIED.with(|c| c.get()) - before;
+                let off: f64 = fa.off.iter().sum();
+                if case == "carried" {
+                    assert!(
+                        carried > steps * 3 / 4,
+                        "{law:?}: {carried} of {steps} steps started from a carried node state"
+                    );
+                    if law == ContactLaw::Unilateral {
+                        assert!(off > 0.0, "the unladen truck must leave this road");
+                    }
+                } else {
+                    assert_eq!(carried, 0, "{law:?}, {case}");
+                }
+            }
+        }
+        eprintln!(
+            "largest differences: {:e} of the static load, {:e} m",
+            worst.0, worst.1
+        );
+    }
+
     /// The short path of a step with no road node inside ([`Drive::step`]'s `within_interval`)
     /// against the step without it (the walk), on two vehicles side by side: whole node
     /// intervals (of one internal step, or of two at 1.44 ms), parts of one and steps across
@@ -1384,10 +1701,7 @@ mod tests {
                         Truck::new(p.clone()).unwrap(),
                     );
                     let x = ta.at_rest(&drive.road(0.0)).unwrap();
-                    let mut ma = Motion {
-                        x,
-                        contact: ContactSet::ALL,
-                    };
+                    let mut ma = Motion::new(x, ContactSet::ALL);
                     let mut mb = ma;
                     let (mut sa, mut sb) = (Scratch::default(), Scratch::default());
                     let mut fa = ForceStats::new(0.0, ta.static_forces());
@@ -1539,10 +1853,7 @@ mod tests {
             let mut truck = Truck::new(p.clone()).unwrap();
             truck.set_reference_stepping(reference);
             let x = truck.at_rest(&drive.road(0.0)).unwrap();
-            let mut m = Motion {
-                x,
-                contact: ContactSet::ALL,
-            };
+            let mut m = Motion::new(x, ContactSet::ALL);
             let mut scratch = Scratch::default();
             let mut stats = ForceStats::new(0.0, truck.static_forces());
             let zero = StepInputs::default();

@@ -193,6 +193,10 @@ pub struct ModalStepper {
     /// The coefficients of the lengths within one road node interval (the fractions of a
     /// communication step that ends between two nodes), by table.
     fractions: Option<Box<Fractions>>,
+    /// A hash of the bits of what gives modal coordinates their meaning (eigenvalues, the
+    /// transformations in and out): modal coordinates kept in an FMU state are read only by
+    /// the form they were computed in ([`ModalStepper::form`]).
+    form: u64,
 }
 
 /// The coefficients of every step length in [0, dt) from a table of the exact ones at
@@ -371,6 +375,7 @@ impl ModalStepper {
             age: [0; KEPT],
             clock: 0,
             fractions: None,
+            form: 0,
         };
         let bc = ss.b.map(|a| C64::new(a, 0.0));
         let ec = ss.e.map(|a| C64::new(a, 0.0));
@@ -438,7 +443,31 @@ impl ModalStepper {
                 bias_beta: pbias[b].re,
             });
         }
+        m.form = m.fingerprint();
         Some(m)
+    }
+
+    /// See [`ModalStepper::form`].
+    fn fingerprint(&self) -> u64 {
+        let mut bytes = Vec::with_capacity(8 * (2 * NX + 4 * NX * NX + 1));
+        let rows = self
+            .t_re
+            .iter()
+            .chain(&self.t_im)
+            .chain(&self.back_re)
+            .chain(&self.back_im);
+        for v in self.lam_re.iter().chain(&self.lam_im).chain(rows.flatten()) {
+            bytes.extend_from_slice(&v.to_le_bytes());
+        }
+        bytes.extend_from_slice(&(self.n as u64).to_le_bytes());
+        crate::fmi::variables::fnv1a(0xcbf2_9ce4_8422_2325, &bytes)
+    }
+
+    /// The fingerprint of this modal form: equal for forms that give the same modal
+    /// coordinates the same meaning (the same vehicle, built by the same code).
+    #[inline]
+    pub fn form(&self) -> u64 {
+        self.form
     }
 
     /// Number of free body motions (Jordan blocks).

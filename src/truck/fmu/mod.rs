@@ -221,10 +221,7 @@ impl TruckFmu {
                 .at_rest(&(road0 + self.inputs.z))
                 .map_err(|e| e.to_string())?;
             let f0 = b.truck.static_forces();
-            self.motion = Motion {
-                x,
-                contact: ContactSet::ALL,
-            };
+            self.motion = Motion::new(x, ContactSet::ALL);
             self.at_rest_pending = false;
             self.stats = ForceStats::new(self.stats_start.max(env.start_time), f0);
             let f = self.forces_now(env);
@@ -324,7 +321,7 @@ impl TruckFmu {
     /// ẋ now, in the current contact set.
     fn derivative_now(&mut self, env: &Env) -> Vec20 {
         let (u, ud) = self.road_now(env);
-        let Motion { x, contact } = self.motion;
+        let Motion { x, contact, .. } = self.motion;
         self.b_mut().truck.derivative_in_mode(&x, contact, &u, &ud)
     }
 
@@ -547,10 +544,7 @@ impl Model for TruckFmu {
             built: None,
             predicted: None,
             last_event_update: f64::NEG_INFINITY,
-            motion: Motion {
-                x: Vec20::zeros(),
-                contact: ContactSet::ALL,
-            },
+            motion: Motion::new(Vec20::zeros(), ContactSet::ALL),
             at_rest_pending: true,
             inputs: StepInputs::default(),
             dz: Vec4::zeros(),
@@ -782,7 +776,7 @@ impl Model for TruckFmu {
     ) -> ModelResult {
         self.ready(env, "the model cannot be built")?;
         let (u, ud) = self.road_now(env);
-        let Motion { x, contact } = self.motion;
+        let Motion { x, contact, .. } = self.motion;
         let vx = self.params.Vx;
         let truck = &mut self.b_mut().truck;
         for ((&vr, &order), o) in vrs.iter().zip(orders).zip(out.iter_mut()) {
@@ -970,6 +964,7 @@ impl Model for TruckFmu {
             settings: self.settings.clone(),
             contact: self.motion.contact,
             x: self.motion.x.into(),
+            carry: self.motion.carry,
             z: self.inputs.z.into(),
             zdot: self.inputs.zdot.into(),
             dz: self.dz.into(),
@@ -990,8 +985,11 @@ impl Model for TruckFmu {
         }
         self.params = s.params.clone();
         self.settings = s.settings.clone();
-        self.motion.contact = s.contact;
-        self.motion.x = Vec20::from(s.x);
+        self.motion = Motion {
+            x: Vec20::from(s.x),
+            contact: s.contact,
+            carry: s.carry,
+        };
         self.inputs.z = Vec4::from(s.z);
         self.inputs.zdot = Vec4::from(s.zdot);
         self.dz = Vec4::from(s.dz);

@@ -6,9 +6,14 @@
 //! each, contact set (u8), tyre_liftoff (u8), 2 zero bytes, road_profile, iso_class,
 //! road_seed (i32), profile_file length (u32) and its UTF-8 bytes, then the force statistics
 //! (32 f64: the parameter stats_start, the effective start, reference ×4, last sample time and forces ×4, time, max, min, ∫dF, ∫dF²,
-//! time off contact ×4 each).
+//! time off contact ×4 each), then the node state carried to the next step (u64: 0 none, 1
+//! one, then its node index, end time (f64), modal form (u64), x at the end (20 f64), z (4),
+//! the modal state's real and imaginary parts (20 each) and free motions (10 each)).
 
+use crate::truck::assembly::{Vec20, Vec4, NQ, NX};
 use crate::truck::contact::ContactSet;
+use crate::truck::drive::NodeCarry;
+use crate::truck::modal_step::Modal;
 use crate::truck::stats::ForceStats;
 use crate::truck::{ParamId, Params, Settings};
 
@@ -25,6 +30,8 @@ pub struct TruckSnapshot {
     pub dz: [f64; 4],
     pub stats_start: f64,
     pub stats: ForceStats,
+    /// The node state the last step left for the next ([`NodeCarry`]).
+    pub carry: NodeCarry,
 }
 
 const STATS: usize = 8 * 32;
@@ -74,6 +81,56 @@ fn stats_from(v: &[f64]) -> Result<ForceStats, String> {
     Ok(s)
 }
 
+/// The carried node state's bytes after its flag.
+const CARRY: usize = 8 * (3 + 20 + 4 + 2 * NX + 2 * NQ);
+
+fn carry_values(c: &NodeCarry) -> Vec<f64> {
+    let mut v = vec![c.node, c.end, f64::from_bits(c.form)];
+    v.extend_from_slice(c.x_end.as_slice());
+    v.extend_from_slice(c.z.as_slice());
+    for a in [&c.eta.re[..], &c.eta.im, &c.eta.alpha, &c.eta.beta] {
+        v.extend_from_slice(a);
+    }
+    v
+}
+
+fn carry_from(v: &[f64]) -> Result<NodeCarry, String> {
+    let mut o = 3;
+    let mut take = |n: usize| {
+        o += n;
+        &v[o - n..o]
+    };
+    let x_end = Vec20::from_column_slice(take(20));
+    let z = Vec4::from_column_slice(take(4));
+    let mut eta = Modal::ZERO;
+    eta.re.copy_from_slice(take(NX));
+    eta.im.copy_from_slice(take(NX));
+    eta.alpha.copy_from_slice(take(NQ));
+    eta.beta.copy_from_slice(take(NQ));
+    let c = NodeCarry {
+        valid: true,
+        node: v[0],
+        end: v[1],
+        form: v[2].to_bits(),
+        x_end,
+        z,
+        eta,
+    };
+    // The form is a hash (any bits); everything else is a finite number.
+    let values = carry_values(&c);
+    if let Some(i) = values
+        .iter()
+        .enumerate()
+        .position(|(i, x)| i != 2 && !x.is_finite())
+    {
+        return Err(format!("value {i} of the carried node state is not finite"));
+    }
+    if c.node.fract() != 0.0 {
+        return Err(format!("the carried node index {} is not whole", c.node));
+    }
+    Ok(c)
+}
+
 const FIXED: usize = 8 + 8 * ParamId::ALL.len() + 8 * (20 + 3 * 4) + 4 + 3 * 4 + 4;
 
 pub fn encode(s: &TruckSnapshot, b: &mut Vec<u8>) {
@@ -99,15 +156,21 @@ pub fn encode(s: &TruckSnapshot, b: &mut Vec<u8>) {
     for v in stats_values(&s.stats) {
         b.extend_from_slice(&v.to_le_bytes());
     }
+    b.extend_from_slice(&(s.carry.valid as u64).to_le_bytes());
+    if s.carry.valid {
+        for v in carry_values(&s.carry) {
+            b.extend_from_slice(&v.to_le_bytes());
+        }
+    }
 }
 
 /// Reads and checks the truck's bytes; every refusal says what is wrong.
 pub fn decode(bytes: &[u8]) -> Result<TruckSnapshot, String> {
-    if bytes.len() < FIXED + STATS {
+    if bytes.len() < FIXED + STATS + 8 {
         return Err(format!(
             "the truck's part has {} bytes, at least {} expected",
             bytes.len(),
-            FIXED + STATS
+            FIXED + STATS + 8
         ));
     }
     let rd_u32 = |o: usize| u32::from_le_bytes(bytes[o..o + 4].try_into().expect("4 bytes"));
@@ -144,7 +207,18 @@ pub fn decode(bytes: &[u8]) -> Result<TruckSnapshot, String> {
     };
     let (road_profile, iso_class, road_seed) = (rd_i32(o + 4), rd_i32(o + 8), rd_i32(o + 12));
     let len = rd_u32(o + 16) as usize;
-    if o + 20 + len + STATS != bytes.len() {
+    // The statistics and the carry's flag follow the name, then the carry if the flag says so.
+    let flag_at = o + 20 + len + STATS;
+    let flag = bytes
+        .get(flag_at..flag_at + 8)
+        .map(|f| u64::from_le_bytes(f.try_into().expect("8 bytes")));
+    let carried = match flag {
+        Some(0) => false,
+        Some(1) => true,
+        Some(v) => return Err(format!("invalid carried node state flag {v}")),
+        None => return Err("profile_file length does not match the buffer".into()),
+    };
+    if flag_at + 8 + if carried { CARRY } else { 0 } != bytes.len() {
         return Err("profile_file length does not match the buffer".into());
     }
     let profile_file = std::str::from_utf8(&bytes[o + 20..o + 20 + len])
@@ -177,7 +251,7 @@ pub fn decode(bytes: &[u8]) -> Result<TruckSnapshot, String> {
     {
         return Err(format!("value {i} of the state vector is not finite"));
     }
-    let tail = &bytes[o + 20 + len..];
+    let tail = &bytes[o + 20 + len..flag_at];
     let values: Vec<f64> = tail
         .chunks_exact(8)
         .map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes")))
@@ -197,5 +271,14 @@ pub fn decode(bytes: &[u8]) -> Result<TruckSnapshot, String> {
         dz,
         stats_start,
         stats,
+        carry: if carried {
+            let v: Vec<f64> = bytes[flag_at + 8..]
+                .chunks_exact(8)
+                .map(|c| f64::from_le_bytes(c.try_into().expect("8 bytes")))
+                .collect();
+            carry_from(&v)?
+        } else {
+            NodeCarry::NONE
+        },
     })
 }

@@ -348,6 +348,63 @@ fn state_round_trip_across_fractional_steps_is_bit_identical() {
     }
 }
 
+/// An FMU state taken between two road nodes of an ISO 8608 road, with 1 ms steps at the
+/// importer's times k·h (where a step starts from the node state the last one carried): the
+/// carry is part of the state, so the steps after it, redone from the state and from its bytes
+/// after a detour, give the same bits.
+#[test]
+fn state_round_trip_keeps_the_carried_node_state() {
+    let mut i = new(Interface::CoSimulation);
+    assert_eq!(
+        i.set_integer(&[vr("road_profile"), vr("iso_class")], &[5, 3]),
+        Status::Ok
+    );
+    assert_eq!(i.set_real(&[vr("Vx")], &[22.22]), Status::Ok);
+    assert_eq!(i.setup_experiment(None, 0.0, Some(2.0)), Status::Ok);
+    assert_eq!(i.enter_initialization_mode(), Status::Ok);
+    assert_eq!(i.exit_initialization_mode(), Status::Ok);
+    let f = [
+        vr("F1"),
+        vr("F2"),
+        vr("F3"),
+        vr("F4"),
+        vr("F1_max"),
+        vr("F4_std"),
+    ];
+    let h = 1e-3;
+    for k in 0..500 {
+        assert_eq!(i.do_step(k as f64 * h, h), Status::Ok);
+    }
+    assert!(
+        i.model.motion.carry.valid,
+        "a step ending between two nodes leaves its last node's state"
+    );
+    let s = i.get_fmu_state(None).unwrap();
+    let mut a = Vec::new();
+    for k in 500..800 {
+        assert_eq!(i.do_step(k as f64 * h, h), Status::Ok);
+        let mut out = [0.0; 6];
+        assert_eq!(i.get_real(&f, &mut out), Status::Ok);
+        a.push(out);
+    }
+    let mut bytes = vec![0u8; i.serialized_size(s).unwrap()];
+    assert_eq!(i.serialize(s, &mut bytes), Status::Ok);
+    let s2 = i.deserialize(&bytes, None).unwrap();
+    for round in [s, s2] {
+        // A detour first, so that the instance's own carry is another one.
+        for k in 800..830 {
+            assert_eq!(i.do_step(k as f64 * h, h), Status::Ok);
+        }
+        assert_eq!(i.set_fmu_state(round), Status::Ok);
+        for (k, expect) in (500..800).zip(&a) {
+            assert_eq!(i.do_step(k as f64 * h, h), Status::Ok);
+            let mut out = [0.0; 6];
+            assert_eq!(i.get_real(&f, &mut out), Status::Ok);
+            assert_eq!(out.map(f64::to_bits), expect.map(f64::to_bits), "step {k}");
+        }
+    }
+}
+
 /// Away from the bump, the step and the plank edges the road is level under every axle group
 /// and a step of at most 1 ms takes the flat road's fast path with the road's height as input;
 /// steps longer than 1 ms never do. The two agree at common times to 1e-10 of the static load
@@ -453,19 +510,61 @@ fn snapshot_payload_round_trips() {
             st.sample(3.0, [9.3e4, 1.1e5, 0.0, 1.0e5], [false, false, true, false]);
             st
         },
+        carry: crate::truck::drive::NodeCarry::NONE,
     };
     let mut b = Vec::new();
     snapshot::encode(&s, &mut b);
     assert_eq!(snapshot::decode(&b).unwrap(), s);
     let mut bad = b.clone();
-    let o = b.len() - 32 * 8 - 4 - "roads/E4 km 12.csv".len() - 3 * 4 - 4;
+    // Before the statistics (32 f64) and the carry's flag (u64).
+    let o = b.len() - 8 - 32 * 8 - 4 - "roads/E4 km 12.csv".len() - 3 * 4 - 4;
     bad[o] = 0b1_0000;
     assert!(snapshot::decode(&bad).unwrap_err().contains("contact"));
     // A statistic that cannot be (negative time without contact) is refused.
     let mut bad = b.clone();
-    let off = b.len() - 8;
-    bad[off..].copy_from_slice(&(-1.0f64).to_le_bytes());
+    let off = b.len() - 16;
+    bad[off..off + 8].copy_from_slice(&(-1.0f64).to_le_bytes());
     assert!(snapshot::decode(&bad).unwrap_err().contains("statistics"));
+    // A flag that is neither 0 nor 1, or one that promises a carry the bytes do not hold.
+    let mut bad = b.clone();
+    let flag = b.len() - 8;
+    bad[flag] = 2;
+    assert!(snapshot::decode(&bad).unwrap_err().contains("flag"));
+    bad[flag] = 1;
+    assert!(snapshot::decode(&bad).is_err());
+
+    // With a node state carried: every number of it round-trips, the form's hash as bits.
+    let mut c = s.clone();
+    c.carry = crate::truck::drive::NodeCarry {
+        valid: true,
+        node: 1234.0,
+        end: 2.75,
+        form: 0xfff8_0000_0000_0001,
+        x_end: crate::truck::assembly::Vec20::from_fn(|i, _| i as f64 * 1e-3),
+        z: crate::truck::assembly::Vec4::new(0.01, 0.0, -0.02, 0.03),
+        eta: {
+            let mut e = crate::truck::modal_step::Modal::ZERO;
+            e.re = std::array::from_fn(|i| 1e-4 * i as f64);
+            e.im = std::array::from_fn(|i| -1e-4 * i as f64);
+            e.alpha[3] = 0.5;
+            e.beta[9] = -0.25;
+            e
+        },
+    };
+    let mut bc = Vec::new();
+    snapshot::encode(&c, &mut bc);
+    assert_eq!(bc.len(), b.len() + 8 * (3 + 20 + 4 + 40 + 20));
+    assert_eq!(snapshot::decode(&bc).unwrap(), c);
+    // A non-finite number in it, or a node index that is not whole, is refused.
+    for (at, v) in [(bc.len() - 8, f64::NAN), (b.len(), 12.5)] {
+        let mut bad = bc.clone();
+        bad[at..at + 8].copy_from_slice(&v.to_le_bytes());
+        assert!(snapshot::decode(&bad).unwrap_err().contains("carried node"));
+    }
+    // Without the flag's promise, its bytes are too many.
+    let mut bad = bc.clone();
+    bad[flag] = 0;
+    assert!(snapshot::decode(&bad).is_err());
 }
 
 /// ME right-hand side: ẋ = A x + B u (+ E u̇) of the report, here checked against the

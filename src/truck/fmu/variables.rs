@@ -32,8 +32,8 @@ pub const MODEL_IDENTIFIER: &str = "TimberTruck";
 pub const DEFAULT_STOP_TIME: f64 = 8.0;
 pub const DEFAULT_STEP_SIZE: f64 = 1e-3;
 
-/// Version of the truck's part of a serialized FMU state.
-pub const STATE_FORMAT: u32 = 4;
+/// Version of the truck's part of a serialized FMU state (5: the carried node state).
+pub const STATE_FORMAT: u32 = 5;
 
 /// Where a variable's value lives.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
