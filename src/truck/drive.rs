@@ -896,7 +896,14 @@ impl Drive<'_> {
             a = b;
             ua = u_next;
         }
+        // A carried node state holds on through a step inside the node interval after it: the
+        // walk from it to the next node follows the same ramp (one node interval, one ramp).
+        let holds = m.carry.continues(t, &m.x, m.contact, inputs);
         m.x = x;
+        if holds {
+            m.carry.end = end;
+            m.carry.x_end = x;
+        }
         Ok(true)
     }
 
@@ -1545,11 +1552,12 @@ mod tests {
 
     /// A step from the node state the last step carried ([`NodeCarry`]) against the same step
     /// from the state alone, on two vehicles side by side over an ISO 8608 class D road,
-    /// unladen (its tyres leave the road at times), at 22.22 m/s with 1 ms steps at the
-    /// importer's times k·h (a node inside nearly every step, the steps' ends between nodes),
-    /// linear and unilateral tyre: the same trajectory to rounding, and the carry taken by
-    /// most steps. Measured: the forces after any step within 2.8e-12 of the static load, the
-    /// states within 8.5e-13 (m, m/s); that is the rounding of the change into modal
+    /// unladen (its tyres leave the road at times), with 1 ms steps at the importer's times k·h
+    /// (the steps' ends between nodes) at 22.22 m/s (a node inside nearly every step) and
+    /// 13.89 m/s (a node inside two steps of three; the third, inside one node interval, keeps
+    /// the carry), linear and unilateral tyre: the same trajectory to rounding, and the carry
+    /// taken by most steps. Measured: the forces after any step within 3.6e-12 of the static
+    /// load, the states within 1.3e-12 (m, m/s); that is the rounding of the change into modal
     /// coordinates (its condition number is about 2e2) that one of the two pays every step,
     /// over 3000 steps of a damped motion. And never taken where it must not be: after heights
     /// z that change between steps (as a bridge's deflection does), a step that starts
@@ -1561,14 +1569,20 @@ mod tests {
             Profile::Iso(road::iso8608(4, 11, -30.0, 120.0).unwrap()),
             ISO_NODE_DX,
         );
-        let vx = 22.22;
-        let p = Params {
-            load_fraction: 0.0,
-            Vx: vx,
-            ..Params::default()
-        };
         let mut worst: (f64, f64) = (0.0, 0.0);
-        for law in [ContactLaw::Linear, ContactLaw::Unilateral] {
+        // 22.22 m/s: a node inside nearly every step; 13.89 m/s: in two steps of three, the
+        // third inside one node interval (the short path, which keeps the carry).
+        for (vx, law) in [
+            (22.22, ContactLaw::Linear),
+            (22.22, ContactLaw::Unilateral),
+            (13.89, ContactLaw::Linear),
+            (13.89, ContactLaw::Unilateral),
+        ] {
+            let p = Params {
+                load_fraction: 0.0,
+                Vx: vx,
+                ..Params::default()
+            };
             for case in [
                 "carried",
                 "heights change",
@@ -1605,7 +1619,7 @@ mod tests {
                             }
                         }
                         // A carry from a state of another vehicle (or build of the code).
-                        "another form" => ma.carry.form ^= 1,
+                        "another form" => ma.carry.form = 0x5eed,
                         _ => {}
                     }
                     mb.carry = NodeCarry::NONE;
@@ -1623,17 +1637,17 @@ mod tests {
                     }
                     assert_eq!(
                         ma.contact, mb.contact,
-                        "{law:?}, {case}: contact set at step {k}"
+                        "{vx} m/s, {law:?}, {case}: contact set at step {k}"
                     );
                     assert_eq!(
                         sa.events.len(),
                         sb.events.len(),
-                        "{law:?}, {case}: events at step {k}"
+                        "{vx} m/s, {law:?}, {case}: events at step {k}"
                     );
                     if case != "carried" {
                         assert!(
                             same_bits(ma.x.as_slice(), mb.x.as_slice()) && fa == fb,
-                            "{law:?}, {case}: a carry was taken at step {k}"
+                            "{vx} m/s, {law:?}, {case}: a carry was taken at step {k}"
                         );
                         continue;
                     }
@@ -1644,25 +1658,31 @@ mod tests {
                     worst = (worst.0.max(df), worst.1.max(dx));
                     assert!(
                         df <= 1e-11,
-                        "{law:?}: forces after step {k} differ by {df:e} of the static load"
+                        "{vx} m/s, {law:?}: forces after step {k} differ by {df:e} of the static load"
                     );
                     assert!(
                         dx <= 3e-12,
-                        "{law:?}: the states after step {k} differ by {dx:e} m"
+                        "{vx} m/s, {law:?}: the states after step {k} differ by {dx:e} m"
                     );
                 }
                 let carried = CARRIED.with(|c| c.get()) - before;
                 let off: f64 = fa.off.iter().sum();
                 if case == "carried" {
+                    // At 13.89 m/s the steps with a node inside (0.69 of them) take it.
+                    let most = if vx > 20.0 {
+                        steps * 3 / 4
+                    } else {
+                        steps * 3 / 5
+                    };
                     assert!(
-                        carried > steps * 3 / 4,
-                        "{law:?}: {carried} of {steps} steps started from a carried node state"
+                        carried > most,
+                        "{vx} m/s, {law:?}: {carried} of {steps} steps started from a carried node state"
                     );
                     if law == ContactLaw::Unilateral {
                         assert!(off > 0.0, "the unladen truck must leave this road");
                     }
                 } else {
-                    assert_eq!(carried, 0, "{law:?}, {case}");
+                    assert_eq!(carried, 0, "{vx} m/s, {law:?}, {case}");
                 }
             }
         }
