@@ -734,7 +734,10 @@ impl Walk {
 
     /// Slot `to` ← the state of slot `from` after τ under the ramp `u0 + u1·τ`. `keep`: τ is a
     /// step length worth keeping the coefficients (or discretisation) of; a bisection's trial
-    /// lengths are not.
+    /// lengths are not. `full`: in modal coordinates, `x[to]` gets the whole physical state
+    /// instead of its tyre rows alone (the step's last internal step, whose end the step
+    /// returns: the same sums, so the rows are the view's numbers).
+    #[allow(clippy::too_many_arguments)]
     fn after(
         &mut self,
         truck: &mut Truck,
@@ -743,6 +746,7 @@ impl Walk {
         tau: f64,
         (u0, u1): (&Vec4, &Vec4),
         keep: bool,
+        full: bool,
     ) -> Result<(), ModelError> {
         let non_finite = || {
             ModelError::NonFinite(format!(
@@ -760,7 +764,11 @@ impl Walk {
             if !finite {
                 return Err(non_finite());
             }
-            truck.tyre_view_into(mask, &self.eta[slots.1 .0], &mut self.x[slots.1 .0]);
+            if full {
+                self.x[slots.1 .0] = m.to_physical(&self.eta[slots.1 .0]);
+            } else {
+                truck.tyre_view_into(mask, &self.eta[slots.1 .0], &mut self.x[slots.1 .0]);
+            }
             Ok(())
         } else if keep {
             // From slot `from` into slot `to`, without a copy (the step checks that the result
@@ -1075,6 +1083,8 @@ impl Drive<'_> {
         // of the step meets no event.
         let last = boundaries.len() - 2;
         let mut node_state = None;
+        // Whether slot `cur` holds the whole physical state at the step's end (see Walk::after).
+        let mut ended_full = false;
         for (n, w) in boundaries.windows(2).enumerate().skip(first) {
             if n == last
                 && path == Path::Modal
@@ -1106,7 +1116,8 @@ impl Drive<'_> {
                 let dt = b - a;
                 // A whole internal step at its nominal length; the rest of one after an event as is.
                 let len = if a == w[0] { nominal(dt) } else { dt };
-                walk.after(truck, *mask, (cur, end), len, (&ua, &u1), true)?;
+                let full = n == last && a == w[0] && walk.modal;
+                walk.after(truck, *mask, (cur, end), len, (&ua, &u1), true, full)?;
                 let ub = ua + u1 * dt;
                 let hit = if law == ContactLaw::Unilateral {
                     triggered(truck, walk.tyres(end), &ub, &u1, *mask, &k)
@@ -1123,6 +1134,7 @@ impl Drive<'_> {
                     );
                     std::mem::swap(&mut cur, &mut end);
                     a = b;
+                    ended_full = full;
                     break;
                 }
                 if path == Path::Recurring && !walk.modal && truck.modal(*mask).is_some() {
@@ -1145,7 +1157,7 @@ impl Drive<'_> {
                     if mid <= lo || mid >= hi {
                         break;
                     }
-                    walk.after(truck, *mask, (cur, trial), mid, (&ua, &u1), false)?;
+                    walk.after(truck, *mask, (cur, trial), mid, (&ua, &u1), false, false)?;
                     let hm = triggered(truck, walk.tyres(trial), &(ua + u1 * mid), &u1, *mask, &k);
                     if hm.is_empty() {
                         lo = mid;
@@ -1198,7 +1210,11 @@ impl Drive<'_> {
                 return Err(ModelError::NonFinite(format!("more than {MAX_EVENTS} contact changes within one internal step at t = {a} s (chattering)")));
             }
         }
-        *x = walk.physical(truck, *mask, cur);
+        *x = if ended_full {
+            walk.x[cur.0]
+        } else {
+            walk.physical(truck, *mask, cur)
+        };
         if let Some((node, at, n_events)) = node_state {
             // The last internal step wrote the other slot: `at` still holds its start.
             if events.len() == n_events && *mask == ContactSet::ALL {
