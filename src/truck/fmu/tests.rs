@@ -31,10 +31,15 @@ fn new(interface: Interface) -> Inst {
 
 fn ready(interface: Interface) -> Inst {
     let mut i = new(interface);
-    assert_eq!(i.setup_experiment(None, 0.0, Some(10.0)), Status::Ok);
+    initialize(&mut i, 10.0);
+    i
+}
+
+/// Set up from 0 to `stop` s, through initialization.
+fn initialize(i: &mut Inst, stop: f64) {
+    assert_eq!(i.setup_experiment(None, 0.0, Some(stop)), Status::Ok);
     assert_eq!(i.enter_initialization_mode(), Status::Ok);
     assert_eq!(i.exit_initialization_mode(), Status::Ok);
-    i
 }
 
 fn get(i: &mut Inst, names: &[&str]) -> Vec<f64> {
@@ -285,9 +290,7 @@ fn state_round_trip_across_fractional_steps_is_bit_identical() {
         ),
         Status::Ok
     );
-    assert_eq!(i.setup_experiment(None, 0.0, Some(3.0)), Status::Ok);
-    assert_eq!(i.enter_initialization_mode(), Status::Ok);
-    assert_eq!(i.exit_initialization_mode(), Status::Ok);
+    initialize(&mut i, 3.0);
     let f = [
         vr("F1"),
         vr("F2"),
@@ -360,17 +363,8 @@ fn state_round_trip_keeps_the_carried_node_state() {
         Status::Ok
     );
     assert_eq!(i.set_real(&[vr("Vx")], &[22.22]), Status::Ok);
-    assert_eq!(i.setup_experiment(None, 0.0, Some(2.0)), Status::Ok);
-    assert_eq!(i.enter_initialization_mode(), Status::Ok);
-    assert_eq!(i.exit_initialization_mode(), Status::Ok);
-    let f = [
-        vr("F1"),
-        vr("F2"),
-        vr("F3"),
-        vr("F4"),
-        vr("F1_max"),
-        vr("F4_std"),
-    ];
+    initialize(&mut i, 2.0);
+    let f = ["F1", "F2", "F3", "F4", "F1_max", "F4_std"].map(vr);
     let h = 1e-3;
     for k in 0..500 {
         assert_eq!(i.do_step(k as f64 * h, h), Status::Ok);
