@@ -1091,7 +1091,7 @@ impl Drive<'_> {
                 && walk.modal
                 && *mask == ContactSet::ALL
                 && !nodes[n].is_nan()
-                && *zdot == Vec4::zeros()
+                && same_bits(zdot.as_slice(), &[0.0; 4])
             {
                 node_state = Some((nodes[n], cur, events.len()));
             }
