@@ -202,7 +202,7 @@ impl RoadInput {
                     return self.memo.at_t.get();
                 }
                 let k = ((t - self.t0) / dt).floor();
-                let (ta, tb) = (self.t0 + k * dt, self.t0 + (k + 1.0) * dt);
+                let (ta, tb) = (self.node_time(k, dt), self.node_time(k + 1.0, dt));
                 // At a node (every internal step boundary on a road) one evaluation is enough.
                 if t == ta {
                     return self.node(k, dt);
@@ -220,7 +220,8 @@ impl RoadInput {
         }
     }
 
-    /// The time of node k, s (as [`RoadInput::boundaries`] computes it).
+    /// The time of node k, s: the one formula of every node time, so that a node's time has
+    /// the same bits wherever it is asked for.
     #[inline]
     fn node_time(&self, k: f64, dt: f64) -> f64 {
         self.t0 + k * dt
@@ -229,7 +230,7 @@ impl RoadInput {
     /// The road under each axle group at node k (time `t0 + k·dt`), m, without the memo.
     #[inline]
     fn node_exact(&self, k: f64, dt: f64) -> Vec4 {
-        self.road_exact(self.t0 + k * dt)
+        self.road_exact(self.node_time(k, dt))
     }
 
     /// The road under each axle group at node k (time `t0 + k·dt`), m.
@@ -285,7 +286,7 @@ impl RoadInput {
                     let (lo, hi) = ((k - 1e-6).floor(), (k + 1e-6).ceil());
                     let mut j = lo;
                     while j <= hi {
-                        let te = self.t0 + j * dt;
+                        let te = self.node_time(j, dt);
                         if te > self.t0 && te <= until {
                             out.push(te);
                         }
@@ -319,7 +320,7 @@ impl RoadInput {
             let mut k = first;
             let mut last = t;
             loop {
-                let tk = self.t0 + k * dt;
+                let tk = self.node_time(k, dt);
                 // Skip nodes within rounding of an end point (no sliver steps).
                 if tk >= end - 1e-12 * dt {
                     break;
@@ -372,7 +373,7 @@ impl RoadInput {
         let end = t + h;
         let mut k = ((t - self.t0) / dt).floor() + 1.0;
         loop {
-            let tk = self.t0 + k * dt;
+            let tk = self.node_time(k, dt);
             if tk >= end - 1e-12 * dt {
                 return true;
             }
