@@ -250,6 +250,34 @@ impl RoadInput {
         v
     }
 
+    /// The input u of a walk at internal step boundary `tau`: the road there (at road node
+    /// `node` from its index, the same bits as `road` at the node's time; NaN: not a node),
+    /// through the memo if `memo`, plus the heights z and their rates from `t`; `node_dt`: the
+    /// road's [`RoadInput::node_dt`], found once a step. Always inlined:
+    /// a long step calls it once per node interval, and as a call it cost 40 instructions there.
+    #[inline(always)]
+    fn input_at(
+        &self,
+        node_dt: Option<f64>,
+        tau: f64,
+        node: f64,
+        memo: bool,
+        t: f64,
+        inputs: &StepInputs,
+    ) -> Vec4 {
+        let road = match node_dt {
+            Some(d) if !node.is_nan() => {
+                if memo {
+                    self.node(node, d)
+                } else {
+                    self.node_exact(node, d)
+                }
+            }
+            _ => self.road(tau),
+        };
+        road + inputs.z + inputs.zdot * (tau - t)
+    }
+
     /// Rate of [`RoadInput::road`] at time t (the slope of the segment that starts at or before t), m/s.
     pub fn road_rate(&self, t: f64) -> Vec4 {
         match self.node_dt() {
@@ -976,16 +1004,13 @@ impl Drive<'_> {
         let k = tyre_stiffness(truck);
         let node_dt = drive.node_dt();
         // The road at the internal step boundaries: at road nodes from its index (the same bits
-        // as `road` at the node's time, without finding it), through the memo: the last step's
-        // end interpolated between the nodes around it, so the first node of this step is
-        // seldom new.
-        let input = |tau: f64, node: f64| {
-            let road = match node_dt {
-                Some(d) if !node.is_nan() => drive.node(node, d),
-                _ => drive.road(tau),
-            };
-            road + z + zdot * (tau - t)
-        };
+        // as `road` at the node's time, without finding it). The first and the last interior
+        // node go through the memo: the last step's end was interpolated between the nodes
+        // around it, so the first node of this step is seldom new, and this step's end will be
+        // interpolated from its last node. The nodes between (thousands in a long step, each
+        // new) skip it: a look-up that always misses costs a tenth of the step's time there.
+        let memo_last = boundaries.len() - 2;
+        let memo = |n: usize| n <= 1 || n == memo_last;
         // A step whose internal steps are all whole node intervals (or, on a flat road, the equal
         // parts of a step of the size kept) walks in physical coordinates with the kept
         // exponentials: one matrix-vector product per internal step. A step with a fraction of a
@@ -1043,8 +1068,11 @@ impl Drive<'_> {
             let form = truck.modal(*mask).map(|m| m.form());
             if nodes.len() > 2 && nodes[1] == carry.node + 1.0 && form == Some(carry.form) {
                 let tn = drive.node_time(carry.node, d);
-                let (un, b1) = (input(tn, carry.node), boundaries[1]);
-                let ub = input(b1, nodes[1]);
+                let (un, b1) = (
+                    drive.input_at(node_dt, tn, carry.node, true, t, inputs),
+                    boundaries[1],
+                );
+                let ub = drive.input_at(node_dt, b1, nodes[1], true, t, inputs);
                 let u1 = (ub - un) / (b1 - tn);
                 walk.modal = true;
                 walk.after_from(truck, *mask, &carry.eta, end, d, (&un, &u1))?;
@@ -1076,7 +1104,7 @@ impl Drive<'_> {
                 // too): the physical state is what the step starts from, and its view is one
                 // product fewer.
                 walk.enter_as(truck, *mask, x, cur, path, true);
-                input(t, f64::NAN)
+                drive.input_at(node_dt, t, f64::NAN, true, t, inputs)
             }
         };
         // What the step leaves for the next one: the state at its last boundary, if that is a
@@ -1110,7 +1138,7 @@ impl Drive<'_> {
                 }
             }
             let ua = u_next;
-            u_next = input(b, nodes[n + 1]);
+            u_next = drive.input_at(node_dt, b, nodes[n + 1], memo(n + 1), t, inputs);
             let u1 = (u_next - ua) / (b - a);
             let mut ua = ua;
             for _ in 0..MAX_EVENTS {
