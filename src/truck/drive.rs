@@ -610,6 +610,31 @@ impl NodeCarry {
     }
 }
 
+impl NodeCarry {
+    /// Holds the modal state `eta` (of form `form`) at road node `node`, left by a step that
+    /// ended at `end` with state x under heights z.
+    #[inline]
+    fn keep(&mut self, form: u64, node: f64, end: f64, x: &Vec20, z: &Vec4, eta: &Modal) {
+        self.form = form;
+        self.node = node;
+        self.end = end;
+        self.x_end = *x;
+        self.z = *z;
+        self.eta = *eta;
+        self.valid = true;
+    }
+}
+
+/// The number of node intervals in a length, if it is a whole number of them (to 1e-9 of
+/// one: node times are sums, so a whole number of intervals differs from k·dt in its last
+/// bits); `per_node`: 1 / the node interval.
+#[inline]
+fn whole_intervals(len: f64, per_node: f64) -> Option<f64> {
+    let r = len * per_node;
+    let k = r.round();
+    (k >= 1.0 && (r - k).abs() <= 1e-9).then_some(k)
+}
+
 /// Whether a and b hold the same numbers bit for bit (one pass without branches: nalgebra's
 /// `==` compares entry by entry through iterators, ten times dearer).
 #[inline]
@@ -856,16 +881,137 @@ impl Drive<'_> {
                 return Ok(Some(fb));
             }
         }
-        if m.contact == ContactSet::ALL
-            && self.road.no_node_within(t, h)
-            && !tests_without_short_path()
-        {
-            // Left to the walk if a unilateral tyre leaves the road within the step.
-            if self.within_interval(m, t, h, inputs, stats)? {
+        if m.contact == ContactSet::ALL && !tests_without_short_path() {
+            // Each left to the walk if a unilateral tyre leaves the road within the step.
+            if self.road.no_node_within(t, h) {
+                if self.within_interval(m, t, h, inputs, stats)? {
+                    return Ok(None);
+                }
+            } else if m.carry.valid && self.continue_carry(m, t, h, inputs, scratch, stats)? {
                 return Ok(None);
             }
         }
         self.walk(m, t, h, inputs, scratch, stats).map(|()| None)
+    }
+
+    /// A step that continues the last one from the node state it carried ([`NodeCarry`]): its
+    /// first internal step ends at the node after the carried one, and it meets no contact
+    /// event (the commonest step on an ISO road at a millisecond). The walk's internal steps
+    /// on its boundaries, without the walk's bookkeeping of events, switches and slots: the
+    /// node interval after the carried node stepped whole from it (its coefficients are kept,
+    /// and the state needs no change into modal coordinates), the whole intervals after it,
+    /// the fraction at the end in modal coordinates, whose last step gives the whole state;
+    /// its statistics' first segment is that interval's part from t. The same trajectory as
+    /// the walk from the state to rounding (a test holds the two together). Returns false, the
+    /// motion and statistics untouched, if the step is not such a step or a unilateral tyre
+    /// would leave the road within it: the walk then takes it from the state.
+    fn continue_carry(
+        &mut self,
+        m: &mut Motion,
+        t: f64,
+        h: f64,
+        inputs: &StepInputs,
+        scratch: &mut Scratch,
+        stats: &mut ForceStats,
+    ) -> Result<bool, ModelError> {
+        let (truck, drive, all) = (&mut *self.truck, self.road, ContactSet::ALL);
+        let Some(d) = drive.node_dt() else {
+            return Ok(false);
+        };
+        let carry = &mut m.carry;
+        if !carry.continues(t, &m.x, m.contact, inputs) {
+            return Ok(false);
+        }
+        let Scratch {
+            boundaries,
+            nodes,
+            walk,
+            ..
+        } = scratch;
+        if !drive.boundaries(t, h, boundaries, nodes)
+            || nodes.len() < 3
+            || nodes[1] != carry.node + 1.0
+        {
+            return Ok(false);
+        }
+        // The walk's path for these boundaries must be its modal one without switches: some
+        // internal step a fraction, and few whole ones.
+        let per_node = 1.0 / d;
+        let n_whole = boundaries
+            .windows(2)
+            .filter(|w| whole_intervals(w[1] - w[0], per_node).is_some())
+            .count();
+        if n_whole + 1 == boundaries.len() || n_whole >= SWITCH_ABOVE {
+            return Ok(false);
+        }
+        let form = truck.modal(all).map(|m| m.form());
+        if form != Some(carry.form) {
+            return Ok(false);
+        }
+        let unilateral = self.law == ContactLaw::Unilateral;
+        let k = tyre_stiffness(truck);
+        // What a refused step gives back: the statistics before it.
+        let before = unilateral.then(|| stats.clone());
+        let refuse = |stats: &mut ForceStats| {
+            if let Some(s) = &before {
+                *stats = s.clone();
+            }
+            Ok(false)
+        };
+        walk.node_dt = Some(d);
+        walk.modal = true;
+        let (mut cur, mut end) = (Held(0), Held(1));
+        // The node interval from the carried node, whole.
+        let tn = drive.node_time(carry.node, d);
+        let b1 = boundaries[1];
+        let un = drive.input_at(Some(d), tn, carry.node, true, t, inputs);
+        let mut u_next = drive.input_at(Some(d), b1, nodes[1], true, t, inputs);
+        let u1 = (u_next - un) / (b1 - tn);
+        walk.after_from(truck, all, &carry.eta, end, d, (&un, &u1))?;
+        if unilateral && !triggered(truck, walk.tyres(end), &u_next, &u1, all, &k).is_empty() {
+            return refuse(stats);
+        }
+        // The road at t on the same ramp (within rounding, its value there).
+        let ua = un + u1 * (t - tn);
+        stats.segment(
+            t,
+            forces(truck, &m.x, &ua, &u1, all),
+            b1,
+            forces(truck, walk.tyres(end), &u_next, &u1, all),
+            flying(all),
+        );
+        std::mem::swap(&mut cur, &mut end);
+        // The internal steps after it, as the walk takes them: whole intervals at their nominal
+        // length, the rest as they are; the last gives the whole state.
+        let last = boundaries.len() - 2;
+        for n in 1..=last {
+            let (a, b) = (boundaries[n], boundaries[n + 1]);
+            let ua = u_next;
+            u_next = drive.input_at(Some(d), b, nodes[n + 1], n + 1 == last, t, inputs);
+            let dt = b - a;
+            let u1 = (u_next - ua) / dt;
+            let len = whole_intervals(dt, per_node).map_or(dt, |k| k * d);
+            walk.after(truck, all, (cur, end), len, (&ua, &u1), true, n == last)?;
+            let ub = ua + u1 * dt;
+            if unilateral && !triggered(truck, walk.tyres(end), &ub, &u1, all, &k).is_empty() {
+                return refuse(stats);
+            }
+            stats.segment(
+                a,
+                forces(truck, walk.tyres(cur), &ua, &u1, all),
+                b,
+                forces(truck, walk.tyres(end), &ub, &u1, all),
+                flying(all),
+            );
+            std::mem::swap(&mut cur, &mut end);
+        }
+        // The last internal step started at the step's last node, from slot `end` (swapped).
+        m.x = walk.x[cur.0];
+        #[cfg(test)]
+        CARRIED.with(|c| c.set(c.get() + 1));
+        let form = carry.form;
+        carry.keep(form, nodes[last], t + h, &m.x, &inputs.z, &walk.eta[end.0]);
+        Ok(true)
     }
 
     /// A step with every tyre down and no road node inside it (one road node interval, as a
@@ -1018,11 +1164,7 @@ impl Drive<'_> {
         // a few scalar exponentials instead of a matrix exponential.
         let per_node = node_dt.map_or(0.0, |d| 1.0 / d);
         // The number of node intervals in a length, if it is a whole number of them.
-        let intervals = |len: f64| -> Option<f64> {
-            let r = len * per_node;
-            let k = r.round();
-            (node_dt.is_some() && k >= 1.0 && (r - k).abs() <= 1e-9).then_some(k)
-        };
+        let intervals = |len: f64| node_dt.and(whole_intervals(len, per_node));
         let whole = |len: f64| intervals(len).is_some();
         // A long step (one doStep over a whole road-only case) with fractions at its ends switches
         // between the two: modal for the fractions, kept exponentials for the many whole intervals.
@@ -1055,58 +1197,13 @@ impl Drive<'_> {
         // Slots: the current state, the end of the internal step tried, a bisection's trial.
         let (mut cur, mut end, mut trial) = (Held(0), Held(1), Held(2));
         walk.node_dt = node_dt;
-        // From the node state the last step left (see NodeCarry), if this step continues that
-        // one and its first internal step ends at the next node: that node interval is then
-        // stepped whole, from its start, and the step's first segment of statistics is its part
-        // from t. Refused (the step starts from x) if a tyre would leave the road within it.
-        // (Every other path of a step changes the state, so a carry it leaves behind no longer
-        // continues.)
-        let mut u_next = None;
-        if let Some(d) = node_dt
-            .filter(|_| path == Path::Modal && !switching && carry.continues(t, x, *mask, inputs))
-        {
-            let form = truck.modal(*mask).map(|m| m.form());
-            if nodes.len() > 2 && nodes[1] == carry.node + 1.0 && form == Some(carry.form) {
-                let tn = drive.node_time(carry.node, d);
-                let (un, b1) = (
-                    drive.input_at(node_dt, tn, carry.node, true, t, inputs),
-                    boundaries[1],
-                );
-                let ub = drive.input_at(node_dt, b1, nodes[1], true, t, inputs);
-                let u1 = (ub - un) / (b1 - tn);
-                walk.modal = true;
-                walk.after_from(truck, *mask, &carry.eta, end, d, (&un, &u1))?;
-                let lifts = law == ContactLaw::Unilateral
-                    && !triggered(truck, walk.tyres(end), &ub, &u1, *mask, &k).is_empty();
-                if !lifts {
-                    // The road at t on the same ramp (within rounding, its value there).
-                    let ua = un + u1 * (t - tn);
-                    stats.segment(
-                        t,
-                        forces(truck, x, &ua, &u1, *mask),
-                        b1,
-                        forces(truck, walk.tyres(end), &ub, &u1, *mask),
-                        flying(*mask),
-                    );
-                    std::mem::swap(&mut cur, &mut end);
-                    u_next = Some(ub);
-                    #[cfg(test)]
-                    CARRIED.with(|c| c.set(c.get() + 1));
-                }
-            }
-        }
+        // Every path of the walk changes the state: a carry left behind would no longer
+        // continue (a step that continues one is `continue_carry`'s).
         carry.valid = false;
-        let first = if u_next.is_some() { 1 } else { 0 };
-        let mut u_next = match u_next {
-            Some(u) => u,
-            None => {
-                // The step's first force from the state's own tyre rows (in modal coordinates
-                // too): the physical state is what the step starts from, and its view is one
-                // product fewer.
-                walk.enter_as(truck, *mask, x, cur, path, true);
-                drive.input_at(node_dt, t, f64::NAN, true, t, inputs)
-            }
-        };
+        // The step's first force from the state's own tyre rows (in modal coordinates too): the
+        // physical state is what the step starts from, and its view is one product fewer.
+        walk.enter_as(truck, *mask, x, cur, path, true);
+        let mut u_next = drive.input_at(node_dt, t, f64::NAN, true, t, inputs);
         // What the step leaves for the next one: the state at its last boundary, if that is a
         // road node, the walk is in modal coordinates there with every tyre down, and the rest
         // of the step meets no event.
@@ -1114,7 +1211,7 @@ impl Drive<'_> {
         let mut node_state = None;
         // Whether slot `cur` holds the whole physical state at the step's end (see Walk::after).
         let mut ended_full = false;
-        for (n, w) in boundaries.windows(2).enumerate().skip(first) {
+        for (n, w) in boundaries.windows(2).enumerate() {
             if n == last
                 && path == Path::Modal
                 && walk.modal
@@ -1247,13 +1344,8 @@ impl Drive<'_> {
         if let Some((node, at, n_events)) = node_state {
             // The last internal step wrote the other slot: `at` still holds its start.
             if events.len() == n_events && *mask == ContactSet::ALL {
-                carry.form = truck.modal(*mask).map_or(0, |m| m.form());
-                carry.node = node;
-                carry.end = t + h;
-                carry.x_end = *x;
-                carry.z = *z;
-                carry.eta = walk.eta[at.0];
-                carry.valid = true;
+                let form = truck.modal(*mask).map_or(0, |m| m.form());
+                carry.keep(form, node, t + h, x, z, &walk.eta[at.0]);
             }
         }
         Ok(())
@@ -1697,13 +1789,28 @@ mod tests {
                         continue;
                     }
                     let dx = (ma.x - mb.x).amax();
+                    // The last forces, and the statistics of every segment so far (the peaks,
+                    // and the mean and mean square over the time covered): each segment's
+                    // forces at both ends, the first one's start included.
+                    let time = fa.time.max(h);
                     let df = (0..4)
-                        .map(|i| (fa.last_f[i] - fb.last_f[i]).abs() / f0[i])
+                        .map(|i| {
+                            [
+                                fa.last_f[i] - fb.last_f[i],
+                                fa.max[i] - fb.max[i],
+                                fa.min[i] - fb.min[i],
+                                (fa.s1[i] - fb.s1[i]) / time,
+                                (fa.s2[i] - fb.s2[i]) / time / f0[i],
+                            ]
+                            .iter()
+                            .fold(0.0, |w: f64, d| w.max(d.abs()))
+                                / f0[i]
+                        })
                         .fold(0.0, f64::max);
                     worst = (worst.0.max(df), worst.1.max(dx));
                     assert!(
                         df <= 1e-11,
-                        "{vx} m/s, {law:?}: forces after step {k} differ by {df:e} of the static load"
+                        "{vx} m/s, {law:?}: forces or statistics after step {k} differ by {df:e} of the static load"
                     );
                     assert!(
                         dx <= 3e-12,
