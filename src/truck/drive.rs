@@ -45,18 +45,22 @@ pub enum ContactLaw {
 /// the contact length), the forward motion and the axle offsets.
 #[derive(Clone, Debug)]
 pub struct RoadInput {
-    pub profile: Profile,
+    profile: Profile,
     /// Tyre contact length for enveloping, m (0: point contact).
     pub contact_length: f64,
     /// Forward speed, m/s.
-    pub vx: f64,
+    vx: f64,
     /// Road coordinate of the vehicle front at `t0`, m.
     pub x_start: f64,
     pub t0: f64,
     /// Axle group offsets behind the vehicle front, m.
     pub offsets: [f64; 4],
     /// Spacing of the road nodes, m ([`ROAD_DX`], or [`ISO_NODE_DX`] on an ISO road).
-    pub node_dx: f64,
+    node_dx: f64,
+    /// The time between road nodes, s, if the road varies under the vehicle (`node_dx / vx`):
+    /// found once, as every step asks for it several times (a division each time was 50
+    /// instructions of an ISO road's step). Hence the private profile, speed and spacing.
+    dt: Option<f64>,
     /// The last road nodes evaluated.
     memo: NodeMemo,
 }
@@ -160,20 +164,48 @@ impl RoadInput {
                 Profile::Table(road::read_profile_file(&path).map_err(|e| e.to_string())?)
             }
         };
-        Ok(RoadInput {
+        Ok(RoadInput::new(
             profile,
-            contact_length: p.contact_length,
-            vx: p.Vx,
-            x_start: p.x_start,
-            t0: start_time,
-            offsets: p.axle_offsets(),
-            node_dx: if kind == RoadKind::Iso8608 {
+            p.contact_length,
+            p.Vx,
+            (p.x_start, start_time),
+            p.axle_offsets(),
+            if kind == RoadKind::Iso8608 {
                 ISO_NODE_DX
             } else {
                 ROAD_DX
             },
+        ))
+    }
+
+    /// The road `profile` under axle groups `offsets` (m behind the vehicle front) at speed
+    /// `vx` (m/s), the front at road coordinate `x_start` (m) at time `t0` (s), with tyres of
+    /// contact length `contact_length` (m) and road nodes `node_dx` (m) apart.
+    pub fn new(
+        profile: Profile,
+        contact_length: f64,
+        vx: f64,
+        (x_start, t0): (f64, f64),
+        offsets: [f64; 4],
+        node_dx: f64,
+    ) -> RoadInput {
+        let dt = (!profile.is_flat() && vx > 0.0).then(|| node_dx / vx);
+        RoadInput {
+            profile,
+            contact_length,
+            vx,
+            x_start,
+            t0,
+            offsets,
+            node_dx,
+            dt,
             memo: NodeMemo::default(),
-        })
+        }
+    }
+
+    /// The road's profile.
+    pub fn profile(&self) -> &Profile {
+        &self.profile
     }
 
     /// Road coordinate of axle group i at time t, m.
@@ -182,8 +214,9 @@ impl RoadInput {
     }
 
     /// Time between road nodes, if the road varies under the vehicle.
+    #[inline]
     fn node_dt(&self) -> Option<f64> {
-        (!self.profile.is_flat() && self.vx > 0.0).then(|| self.node_dx / self.vx)
+        self.dt
     }
 
     fn road_exact(&self, t: f64) -> Vec4 {
@@ -1416,16 +1449,14 @@ mod tests {
         p: &Params,
         node_dx: f64,
     ) -> RoadInput {
-        RoadInput {
+        RoadInput::new(
             profile,
             contact_length,
             vx,
-            x_start: 0.0,
-            t0: 0.0,
-            offsets: p.axle_offsets(),
+            (0.0, 0.0),
+            p.axle_offsets(),
             node_dx,
-            memo: NodeMemo::default(),
-        }
+        )
     }
 
     /// One to four communication steps of random length that sum to `span`.
@@ -1452,16 +1483,14 @@ mod tests {
     /// two nodes around each time, computed here without the memo: the same bits.
     #[test]
     fn the_memoised_road_is_the_road() {
-        let drive = RoadInput {
-            profile: Profile::Iso(road::iso8608(3, 7, -30.0, 200.0).unwrap()),
-            contact_length: 0.0,
-            vx: 22.22,
-            x_start: 0.0,
-            t0: 0.1,
-            offsets: Params::default().axle_offsets(),
-            node_dx: ISO_NODE_DX,
-            memo: NodeMemo::default(),
-        };
+        let drive = RoadInput::new(
+            Profile::Iso(road::iso8608(3, 7, -30.0, 200.0).unwrap()),
+            0.0,
+            22.22,
+            (0.0, 0.1),
+            Params::default().axle_offsets(),
+            ISO_NODE_DX,
+        );
         let dt = ISO_NODE_DX / 22.22;
         let mut rng = Rng(7);
         let mut times = Vec::new();

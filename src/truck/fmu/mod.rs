@@ -251,7 +251,7 @@ impl TruckFmu {
     fn road_now(&self, env: &Env) -> (Vec4, Vec4) {
         let rate = self.external_rate(env);
         match &self.built {
-            Some(b) if !b.road.profile.is_flat() => (
+            Some(b) if !b.road.profile().is_flat() => (
                 b.road.road(env.time) + self.inputs.z,
                 b.road.road_rate(env.time) + rate,
             ),
@@ -260,7 +260,9 @@ impl TruckFmu {
     }
 
     fn flat_road(&self) -> bool {
-        self.built.as_ref().is_none_or(|b| b.road.profile.is_flat())
+        self.built
+            .as_ref()
+            .is_none_or(|b| b.road.profile().is_flat())
     }
 
     /// Contact forces now, N: zero for a tyre off the road.
@@ -705,7 +707,7 @@ impl Model for TruckFmu {
         self.end_forces = None;
         let law = self.contact_law();
         let Built { truck, road, .. } = self.built.as_mut().expect("built above");
-        let flat = road.profile.is_flat();
+        let flat = road.profile().is_flat();
         let level = Drive { truck, road, law }
             .step(
                 &mut self.motion,
