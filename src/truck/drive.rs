@@ -378,6 +378,31 @@ impl RoadInput {
         let mut on_nodes = false;
         if let Some(dt) = self.node_dt() {
             let first = ((t - self.t0) / dt).floor() + 1.0;
+            if self.profile.nowhere_straight() {
+                // Every node within the step is kinked: all of them, as the loop below would
+                // find them (without asking each one; on an ISO road that was 150 instructions
+                // of a 1 ms step).
+                let mut k = first;
+                loop {
+                    let tk = self.node_time(k, dt);
+                    if tk >= end - 1e-12 * dt {
+                        break;
+                    }
+                    if tk > t + 1e-12 * dt {
+                        out.push(tk);
+                        nodes.push(k);
+                        on_nodes = true;
+                    }
+                    k += 1.0;
+                }
+                out.push(end);
+                nodes.push(f64::NAN);
+                if on_nodes || h <= EVENT_DT {
+                    return on_nodes;
+                }
+                out.truncate(1);
+                nodes.truncate(1);
+            }
             let mut k = first;
             let mut last = t;
             loop {
