@@ -81,6 +81,9 @@ struct NodeMemo {
     /// there, the next one starts there and fmi2GetReal's forces read it (NaN: none).
     t: std::cell::Cell<f64>,
     at_t: std::cell::Cell<Vec4>,
+    /// The nodes around `t` (heights at the later one minus the earlier one): the road's rate
+    /// there, which fmi2GetReal's forces read after every step, is this over the interval.
+    rise_t: std::cell::Cell<Vec4>,
 }
 
 impl Default for NodeMemo {
@@ -94,6 +97,7 @@ impl Default for NodeMemo {
             next: std::cell::Cell::new(0),
             t: std::cell::Cell::new(f64::NAN),
             at_t: Default::default(),
+            rise_t: Default::default(),
         }
     }
 }
@@ -248,6 +252,7 @@ impl RoadInput {
                 let r = ra + (rb - ra) * s;
                 self.memo.t.set(t);
                 self.memo.at_t.set(r);
+                self.memo.rise_t.set(rb - ra);
                 r
             }
         }
@@ -316,6 +321,11 @@ impl RoadInput {
         match self.node_dt() {
             None => Vec4::zeros(),
             Some(dt) => {
+                // Between the nodes `road` last interpolated between (a step's end): their
+                // difference as it kept it, the same numbers.
+                if self.memo.t.get() == t {
+                    return self.memo.rise_t.get() / dt;
+                }
                 let k = ((t - self.t0) / dt).floor();
                 (self.node(k + 1.0, dt) - self.node(k, dt)) / dt
             }
