@@ -290,20 +290,11 @@ impl RoadInput {
 
     /// The input u of a walk at internal step boundary `tau`: the road there (at road node
     /// `node` from its index, the same bits as `road` at the node's time; NaN: not a node),
-    /// through the memo if `memo`, plus the heights z and their rates from `t`; `node_dt`: the
-    /// road's [`RoadInput::node_dt`], found once a step. Always inlined:
-    /// a long step calls it once per node interval, and as a call it cost 40 instructions there.
+    /// through the memo if `memo`, plus the heights z and their rates from `t`. Always inlined: a
+    /// long step calls it once per node interval, and as a call it cost 40 instructions there.
     #[inline(always)]
-    fn input_at(
-        &self,
-        node_dt: Option<f64>,
-        tau: f64,
-        node: f64,
-        memo: bool,
-        t: f64,
-        inputs: &StepInputs,
-    ) -> Vec4 {
-        let road = match node_dt {
+    fn input_at(&self, tau: f64, node: f64, memo: bool, t: f64, inputs: &StepInputs) -> Vec4 {
+        let road = match self.node_dt() {
             Some(d) if !node.is_nan() => {
                 if memo {
                     self.node(node, d)
@@ -389,7 +380,7 @@ impl RoadInput {
         if let Some(dt) = self.node_dt() {
             let first = ((t - self.t0) / dt).floor() + 1.0;
             if self.profile.nowhere_straight() {
-                // Every node within the step is kinked: all of them, as the loop below would
+                // Every node within the step is kinked: all of them, as the general loop would
                 // find them (without asking each one; on an ISO road that was 150 instructions
                 // of a 1 ms step).
                 let mut k = first;
@@ -405,42 +396,36 @@ impl RoadInput {
                     }
                     k += 1.0;
                 }
-                out.push(end);
-                nodes.push(f64::NAN);
-                if on_nodes || h <= EVENT_DT {
-                    return on_nodes;
-                }
-                out.truncate(1);
-                nodes.truncate(1);
-            }
-            let mut k = first;
-            let mut last = t;
-            loop {
-                let tk = self.node_time(k, dt);
-                // Skip nodes within rounding of an end point (no sliver steps).
-                if tk >= end - 1e-12 * dt {
-                    break;
-                }
-                if tk > t + 1e-12 * dt
-                    && (self.kinked(tk)
-                        || (on_nodes && (tk + dt).min(end) - last > EVENT_DT * (1.0 + 1e-9)))
-                {
-                    if !on_nodes {
-                        // The first kink: from here on the step follows the nodes; start again
-                        // from the step's beginning so that the nodes before it keep the
-                        // internal steps within EVENT_DT.
-                        on_nodes = true;
-                        out.truncate(1);
-                        nodes.truncate(1);
-                        last = t;
-                        k = first;
-                        continue;
+            } else {
+                let mut k = first;
+                let mut last = t;
+                loop {
+                    let tk = self.node_time(k, dt);
+                    // Skip nodes within rounding of an end point (no sliver steps).
+                    if tk >= end - 1e-12 * dt {
+                        break;
                     }
-                    out.push(tk);
-                    nodes.push(k);
-                    last = tk;
+                    if tk > t + 1e-12 * dt
+                        && (self.kinked(tk)
+                            || (on_nodes && (tk + dt).min(end) - last > EVENT_DT * (1.0 + 1e-9)))
+                    {
+                        if !on_nodes {
+                            // The first kink: from here on the step follows the nodes; start again
+                            // from the step's beginning so that the nodes before it keep the
+                            // internal steps within EVENT_DT.
+                            on_nodes = true;
+                            out.truncate(1);
+                            nodes.truncate(1);
+                            last = t;
+                            k = first;
+                            continue;
+                        }
+                        out.push(tk);
+                        nodes.push(k);
+                        last = tk;
+                    }
+                    k += 1.0;
                 }
-                k += 1.0;
             }
         }
         if !on_nodes && h > EVENT_DT {
@@ -1032,8 +1017,8 @@ impl Drive<'_> {
         // The node interval from the carried node, whole.
         let tn = drive.node_time(carry.node, d);
         let b1 = boundaries[1];
-        let un = drive.input_at(Some(d), tn, carry.node, true, t, inputs);
-        let mut u_next = drive.input_at(Some(d), b1, nodes[1], true, t, inputs);
+        let un = drive.input_at(tn, carry.node, true, t, inputs);
+        let mut u_next = drive.input_at(b1, nodes[1], true, t, inputs);
         let u1 = (u_next - un) / (b1 - tn);
         walk.after_from(truck, all, &carry.eta, end, d, (&un, &u1))?;
         if unilateral && !triggered(truck, walk.tyres(end), &u_next, &u1, all, &k).is_empty() {
@@ -1055,7 +1040,7 @@ impl Drive<'_> {
         for n in 1..=last {
             let (a, b) = (boundaries[n], boundaries[n + 1]);
             let ua = u_next;
-            u_next = drive.input_at(Some(d), b, nodes[n + 1], n + 1 == last, t, inputs);
+            u_next = drive.input_at(b, nodes[n + 1], n + 1 == last, t, inputs);
             let dt = b - a;
             let u1 = (u_next - ua) / dt;
             let len = whole_intervals(dt, per_node).map_or(dt, |k| k * d);
@@ -1098,7 +1083,6 @@ impl Drive<'_> {
         inputs: &StepInputs,
         stats: &mut ForceStats,
     ) -> Result<bool, ModelError> {
-        let StepInputs { z, zdot } = inputs;
         let all = ContactSet::ALL;
         let end = t + h;
         // As `RoadInput::boundaries` divides a step without nodes.
@@ -1117,14 +1101,14 @@ impl Drive<'_> {
         let mut a = t;
         // The walk's input at its first boundary, `zdot·(a − t)` with a = t included (its ±0
         // keeps the sign of a zero height as the walk's does).
-        let mut ua = self.road.road(a) + z + zdot * (a - t);
+        let mut ua = self.road.input_at(a, f64::NAN, true, t, inputs);
         for j in 1..=parts {
             let b = if j == parts {
                 end
             } else {
                 t + h * j as f64 / n
             };
-            let u_next = self.road.road(b) + z + zdot * (b - t);
+            let u_next = self.road.input_at(b, f64::NAN, true, t, inputs);
             let dt = b - a;
             let u1 = (u_next - ua) / dt;
             self.truck
@@ -1271,7 +1255,7 @@ impl Drive<'_> {
         // The step's first force from the state's own tyre rows (in modal coordinates too): the
         // physical state is what the step starts from, and its view is one product fewer.
         walk.enter_as(truck, *mask, x, cur, path, true);
-        let mut u_next = drive.input_at(node_dt, t, f64::NAN, true, t, inputs);
+        let mut u_next = drive.input_at(t, f64::NAN, true, t, inputs);
         // What the step leaves for the next one: the state at its last boundary, if that is a
         // road node, the walk is in modal coordinates there with every tyre down, and the rest
         // of the step meets no event.
@@ -1303,7 +1287,7 @@ impl Drive<'_> {
                 }
             }
             let ua = u_next;
-            u_next = drive.input_at(node_dt, b, nodes[n + 1], memo(n + 1), t, inputs);
+            u_next = drive.input_at(b, nodes[n + 1], memo(n + 1), t, inputs);
             let u1 = (u_next - ua) / (b - a);
             let mut ua = ua;
             for _ in 0..MAX_EVENTS {

@@ -285,9 +285,6 @@ impl Profile {
         }
     }
 
-    /// Whether the road a tyre of contact length `lc` sees is straight (affine in x) over the
-    /// whole of [a, b]: there the road nodes carry no kink and a step may run across them.
-    /// Conservative: a sine, an ISO road or a table (a profile file) is never straight.
     /// Whether [`Profile::straight`] is false over every interval (a road that varies
     /// everywhere: every road node is an internal step boundary).
     #[inline]
@@ -298,6 +295,9 @@ impl Profile {
         )
     }
 
+    /// Whether the road a tyre of contact length `lc` sees is straight (affine in x) over the
+    /// whole of [a, b]: there the road nodes carry no kink and a step may run across them.
+    /// Conservative: a sine, an ISO road or a table (a profile file) is never straight.
     pub fn straight(&self, a: f64, b: f64, lc: f64) -> bool {
         // Closed, with a margin: a node sampled exactly at a jump already has the new level
         // (and a road position is computed with rounding), so an interval that only touches
